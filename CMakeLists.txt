@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(dtes VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Mission-analysis toolkit for small tethered satellites")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DTES_BUILD_TESTS "Build the unit and validation tests" ON)
+option(DTES_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DTES_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(DTES_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+if(DTES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# All dependencies come from Debian 12 packages (scripts/setup installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(fmt 9 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(libdtes)
+add_subdirectory(modules/deployment)
+add_subdirectory(modules/debris)
+add_subdirectory(modules/survivability)
+add_subdirectory(modules/lifetime)
+add_subdirectory(modules/cli)
+
+if(DTES_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+if(DTES_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,36 @@
+#pragma once
+// File helpers at the edge: atomic writes, and a reader for numeric text tables (CSV with header, or whitespace
+// tables with '#' comments and Fortran exponents) that reports errors as FILE:LINE.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dtes::io {
+
+// Write `content` to `path` via a temporary file in the same directory and rename (no half-written files).
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+std::string read_file(const std::filesystem::path& path);  // InputError if unreadable
+
+struct NumericTable {
+  std::string file;
+  std::vector<std::string> columns;        // header names (CSV) or empty for headerless whitespace tables
+  std::vector<std::vector<double>> rows;   // all rows, same width
+  std::vector<std::size_t> line_of_row;    // 1-based source line of each row, for messages
+  std::size_t column_index(const std::string& name) const;  // InputError naming file and the columns it has
+  std::vector<double> column(std::size_t index) const;
+};
+
+// A data table shipped with the project (libdtes/data/NAME): $DTES_DATA_DIR/NAME if that variable is set, else the
+// source tree's libdtes/data (compiled in). InputError if the file is missing.
+std::filesystem::path data_file(const std::string& name);
+
+// Parse a number allowing Fortran exponents ("1.0D-03", "0.9026E-08"); false if the whole token is not a number.
+bool parse_number(std::string token, double& out);
+
+// CSV: '#' comment lines, first other line a header, then numeric rows separated by ','.
+NumericTable read_csv_table(const std::filesystem::path& path);
+NumericTable parse_csv_table(const std::string& text, const std::string& name);
+// Whitespace table: '#' or '!' comment lines, numeric rows separated by blanks.
+NumericTable parse_whitespace_table(const std::string& text, const std::string& name);
+
+}  // namespace dtes::io

@@ -1,0 +1,82 @@
+#pragma once
+// Validating reader over nlohmann::json: every accessor knows its JSON pointer path, so every error names the
+// field and what was expected. Readers record the keys they consumed; finish() rejects any key left over
+// (unknown keys are errors, never ignored). Modules build their Settings from a JsonObject.
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dtes/error.hpp"
+
+namespace dtes {
+
+// Range checks for numbers: what the value must satisfy, and the words used in the error message.
+struct Bound {
+  std::function<bool(double)> ok;
+  std::string expected;  // e.g. "a number > 0"
+  static Bound any();
+  static Bound positive();
+  static Bound non_negative();
+  static Bound at_least(double lo);
+  static Bound greater_than(double lo);
+  static Bound in_closed(double lo, double hi);
+  static Bound in_open_closed(double lo, double hi);  // (lo, hi]
+};
+
+class JsonObject {
+ public:
+  // `path` is the JSON pointer of `j` ("" for the document root). Throws InputError if `j` is not an object.
+  JsonObject(const nlohmann::json& j, std::string path);
+
+  const std::string& path() const { return path_; }
+  std::string path_of(std::string_view key) const;
+  bool has(std::string_view key) const;
+
+  double number(std::string_view key, const Bound& b = Bound::any());
+  double number_or(std::string_view key, double fallback, const Bound& b = Bound::any());
+  std::optional<double> optional_number(std::string_view key, const Bound& b = Bound::any());
+  long long integer(std::string_view key, long long lo, long long hi);
+  long long integer_or(std::string_view key, long long fallback, long long lo, long long hi);
+  bool boolean_or(std::string_view key, bool fallback);
+  std::string string(std::string_view key);
+  std::string string_or(std::string_view key, std::string fallback);
+  // A string that must be one of `options`.
+  std::string choice(std::string_view key, const std::vector<std::string>& options);
+  std::string choice_or(std::string_view key, const std::vector<std::string>& options, std::string fallback);
+  std::vector<double> number_array(std::string_view key, const Bound& b = Bound::any(), std::size_t min_size = 1);
+  JsonObject object(std::string_view key);
+  std::optional<JsonObject> optional_object(std::string_view key);
+  // Raw access for structured values (arrays of objects, ...); marks the key consumed.
+  const nlohmann::json& raw(std::string_view key);
+
+  // Throws InputError naming the first key that was never consumed.
+  void finish() const;
+
+  // Throws InputError "PATH/key: MESSAGE" (for cross-field checks).
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+
+ private:
+  const nlohmann::json& get(std::string_view key);  // required key
+  const nlohmann::json* find(std::string_view key);  // optional key
+  const nlohmann::json* j_;
+  std::string path_;
+  std::set<std::string, std::less<>> used_;
+};
+
+// Render a JSON value for messages ("-1", "\"abc\"", "an object").
+std::string describe(const nlohmann::json& v);
+
+// Parse JSON text; syntax errors become InputError with "FILE:LINE:COLUMN".
+nlohmann::json parse_json_text(const std::string& text, const std::string& source_name);
+nlohmann::json read_json_file(const std::string& file);
+
+// Apply "--set /json/pointer=VALUE". VALUE is parsed as JSON when it parses (numbers, true, [..]), else taken
+// as a string. The parent of the pointer must exist; unknown leaf keys are caught later by validation.
+void apply_override(nlohmann::json& doc, const std::string& assignment);
+
+}  // namespace dtes

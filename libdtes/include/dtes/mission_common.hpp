@@ -1,0 +1,60 @@
+#pragma once
+// The parts of a mission description every analysis shares: orbit, end bodies, tether.
+// Schema "dtes-mission/1"; SI units with the unit in each key (README "Mission schema").
+#include <string>
+
+#include "dtes/json_reader.hpp"
+
+namespace dtes {
+
+inline constexpr const char* kMissionSchema = "dtes-mission/1";
+
+struct Orbit {
+  double radius_m = 0;         // reference-orbit radius R (MODEL.md §1)
+  double rate_rad_s = 0;       // ω; explicit, or sqrt(μ/R³) when the mission says "rate from μ"
+  double mu_eff_m3_s2 = 0;     // ω²R³, so the reference point is on an exact circular orbit
+  double inclination_deg = 0;
+  bool rate_from_mu = false;
+  double altitude_m() const;   // above the WGS-84 equatorial radius
+};
+
+struct Body {
+  double mass_kg = 0;
+  double drag_area_m2 = 0;
+  double drag_coefficient = 2.2;
+};
+
+struct Tether {
+  double diameter_m = 0;
+  double youngs_modulus_Pa = 0;
+  double damping_Pa_s = 0;
+  double density_kg_m3 = 0;
+  double breaking_stress_Pa = 0;
+  int strands = 1;
+  long long knots = 0;
+  double area_m2() const;             // one strand's cross-section
+  double breaking_load_N() const;     // one strand
+};
+
+struct Common {
+  std::string name;
+  Orbit orbit;
+  Body main;  // body 1: the main satellite (deployer)
+  Body sub;   // body 2: the subsatellite
+  Tether tether;
+  // Length the tether has on station: the deployment law's final length, else /tether/length_m.
+  double deployed_length_m = 0;
+  std::string deployed_length_source;
+  // Directory of the mission file: relative file names inside the mission (flux tables, space weather) resolve
+  // against it. Set by the loader; empty means the current directory.
+  std::string mission_dir;
+  std::string resolve(const std::string& file) const;
+  double total_mass_kg() const { return main.mass_kg + sub.mass_kg; }
+  double reduced_mass_kg() const { return main.mass_kg * sub.mass_kg / total_mass_kg(); }
+};
+
+// Reads /schema, /name, /orbit, /bodies and /tether from the root object (consuming those keys).
+// `law_final_length_m` is the deployment law's final length when the mission has a deployment section.
+Common parse_common(JsonObject& root, const double* law_final_length_m);
+
+}  // namespace dtes

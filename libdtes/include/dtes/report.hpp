@@ -1,0 +1,69 @@
+#pragma once
+// Report document model: modules add sections (paragraphs, tables, figures, assumption notes); writers render
+// Markdown (+ SVG figures), plain text and a JSON dump of every figure's data. Modules never print.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace dtes::report {
+
+struct Series {
+  std::string name;
+  std::vector<double> x, y;
+  bool points = false;  // markers instead of a line
+};
+
+struct Figure {
+  std::string id;  // file stem: figures/<id>.svg; unique within a document
+  std::string title;
+  std::string x_label, y_label;  // with units, e.g. "time [s]"
+  std::vector<Series> series;
+  bool log_x = false, log_y = false;
+  bool equal_axes = false;  // same scale on both axes (loci)
+  std::string caption;
+};
+
+struct Table {
+  std::string caption;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+struct Paragraph { std::string text; };
+// An assumption or model choice with its source; also collected into the document's assumptions list.
+struct Note { std::string text; };
+
+using Block = std::variant<Paragraph, Table, Figure, Note>;
+
+struct Section {
+  std::string title;
+  std::vector<Block> blocks;
+  Section& paragraph(std::string text);
+  Section& note(std::string text);
+  Section& table(Table t);
+  Section& figure(Figure f);
+};
+
+struct Document {
+  std::string title;
+  std::vector<std::string> preamble;  // paragraphs before the first section
+  std::vector<Section> sections;
+  Section& add_section(std::string title);
+};
+
+std::string to_markdown(const Document& doc, const std::string& figure_dir = "figures");
+std::string to_text(const Document& doc);
+nlohmann::json figures_json(const Document& doc);  // {"figures":[{id,title,x_label,...,series:[{name,x,y}]}]}
+std::string figure_svg(const Figure& fig);         // SVG text drawn by PLplot's svg driver
+
+// Writes DIR/STEM.md, DIR/STEM.txt, DIR/STEM.json and DIR/figures/<id>.svg; every file goes to a temporary name
+// first and is renamed into place, so a failure leaves no half-written output.
+void write_report(const Document& doc, const std::filesystem::path& dir, const std::string& stem);
+
+// Number formatting used in tables: `sig` significant digits, no trailing noise ("0.75", "3.9e+04").
+std::string num(double v, int sig = 4);
+
+}  // namespace dtes::report

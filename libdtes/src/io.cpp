@@ -1,0 +1,152 @@
+#include "dtes/io.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "dtes/error.hpp"
+
+namespace dtes {
+
+void throw_file_error(const std::string& file, std::size_t line, const std::string& what) {
+  throw InputError(fmt::format("{}:{}: {}", file, line, what));
+}
+
+namespace io {
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const auto tmp = dir / fmt::format(".{}.tmp.{}", path.filename().string(), ::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(fmt::format("{}: cannot open for writing: {}", path.string(), std::strerror(errno)));
+    out << content;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error(fmt::format("{}: write failed", path.string()));
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot open: {}", path.string(), std::strerror(errno)));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::filesystem::path data_file(const std::string& name) {
+  const char* env = std::getenv("DTES_DATA_DIR");
+  std::filesystem::path p = std::filesystem::path(env && *env ? env : DTES_DEFAULT_DATA_DIR) / name;
+  if (!std::filesystem::exists(p))
+    throw InputError(fmt::format("{}: shipped data table not found (set DTES_DATA_DIR to the project's libdtes/data)",
+                                 p.string()));
+  return p;
+}
+
+bool parse_number(std::string token, double& out) {
+  if (token.empty()) return false;
+  std::replace(token.begin(), token.end(), 'D', 'E');
+  std::replace(token.begin(), token.end(), 'd', 'e');
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(begin, &end);
+  return end == begin + token.size() && errno != ERANGE;
+}
+
+std::size_t NumericTable::column_index(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return i;
+  std::string have;
+  for (const auto& c : columns) have += (have.empty() ? "" : ", ") + c;
+  throw InputError(fmt::format("{}:1: no column \"{}\" (columns: {})", file, name, have));
+}
+
+std::vector<double> NumericTable::column(std::size_t index) const {
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (const auto& r : rows) out.push_back(r.at(index));
+  return out;
+}
+
+static std::string trim(const std::string& s) {
+  auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+static std::vector<std::string> split(const std::string& line, bool csv) {
+  std::vector<std::string> out;
+  if (csv) {
+    std::string cell;
+    std::istringstream ss(line);
+    while (std::getline(ss, cell, ',')) out.push_back(trim(cell));
+    if (!line.empty() && line.back() == ',') out.push_back("");
+  } else {
+    std::istringstream ss(line);
+    for (std::string t; ss >> t;) out.push_back(t);
+  }
+  return out;
+}
+
+static NumericTable parse_table(const std::string& text, const std::string& name, bool csv) {
+  NumericTable t;
+  t.file = name;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t lineno = 0;
+  std::size_t width = 0;
+  bool header_done = !csv;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::string s = trim(line);
+    if (s.empty() || s[0] == '#' || (!csv && s[0] == '!')) continue;
+    auto cells = split(s, csv);
+    if (!header_done) {
+      t.columns = cells;
+      width = cells.size();
+      header_done = true;
+      continue;
+    }
+    if (width == 0) width = cells.size();
+    if (cells.size() != width)
+      throw_file_error(name, lineno, fmt::format("expected {} columns, found {}", width, cells.size()));
+    std::vector<double> row;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      double v;
+      if (!parse_number(cells[i], v))
+        throw_file_error(name, lineno,
+                         fmt::format("column {}{}: expected a number, got \"{}\"", i + 1,
+                                     t.columns.size() > i ? " (" + t.columns[i] + ")" : "", cells[i]));
+      row.push_back(v);
+    }
+    t.rows.push_back(std::move(row));
+    t.line_of_row.push_back(lineno);
+  }
+  if (csv && !header_done) throw_file_error(name, lineno, "no header line");
+  if (t.rows.empty()) throw_file_error(name, lineno, "no data rows");
+  return t;
+}
+
+NumericTable parse_csv_table(const std::string& text, const std::string& name) { return parse_table(text, name, true); }
+NumericTable read_csv_table(const std::filesystem::path& path) {
+  return parse_csv_table(read_file(path), path.string());
+}
+NumericTable parse_whitespace_table(const std::string& text, const std::string& name) {
+  return parse_table(text, name, false);
+}
+
+}  // namespace io
+}  // namespace dtes

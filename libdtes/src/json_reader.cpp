@@ -1,0 +1,227 @@
+#include "dtes/json_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "dtes/io.hpp"
+
+namespace dtes {
+
+using nlohmann::json;
+
+Bound Bound::any() { return {[](double v) { return std::isfinite(v); }, "a finite number"}; }
+Bound Bound::positive() { return {[](double v) { return std::isfinite(v) && v > 0; }, "a number > 0"}; }
+Bound Bound::non_negative() { return {[](double v) { return std::isfinite(v) && v >= 0; }, "a number >= 0"}; }
+Bound Bound::at_least(double lo) {
+  return {[lo](double v) { return std::isfinite(v) && v >= lo; }, fmt::format("a number >= {}", lo)};
+}
+Bound Bound::greater_than(double lo) {
+  return {[lo](double v) { return std::isfinite(v) && v > lo; }, fmt::format("a number > {}", lo)};
+}
+Bound Bound::in_closed(double lo, double hi) {
+  return {[lo, hi](double v) { return v >= lo && v <= hi; }, fmt::format("a number in [{}, {}]", lo, hi)};
+}
+Bound Bound::in_open_closed(double lo, double hi) {
+  return {[lo, hi](double v) { return v > lo && v <= hi; }, fmt::format("a number in ({}, {}]", lo, hi)};
+}
+
+std::string describe(const json& v) {
+  switch (v.type()) {
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::null: return "null";
+    default: {
+      std::string s = v.dump();
+      if (s.size() > 40) s = s.substr(0, 37) + "...";
+      return s;
+    }
+  }
+}
+
+namespace {
+std::string escape_pointer_token(std::string_view key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+}  // namespace
+
+JsonObject::JsonObject(const json& j, std::string path) : j_(&j), path_(std::move(path)) {
+  if (!j.is_object())
+    throw InputError(fmt::format("{}: expected an object, got {}", path_.empty() ? "/" : path_, describe(j)));
+}
+
+std::string JsonObject::path_of(std::string_view key) const { return path_ + "/" + escape_pointer_token(key); }
+
+bool JsonObject::has(std::string_view key) const { return j_->contains(std::string(key)); }
+
+void JsonObject::fail(std::string_view key, const std::string& message) const {
+  throw InputError(fmt::format("{}: {}", key.empty() ? (path_.empty() ? "/" : path_) : path_of(key), message));
+}
+
+const json* JsonObject::find(std::string_view key) {
+  auto it = j_->find(std::string(key));
+  if (it == j_->end()) return nullptr;
+  used_.insert(std::string(key));
+  return &*it;
+}
+
+const json& JsonObject::get(std::string_view key) {
+  const json* v = find(key);
+  if (!v) fail(key, "missing required field");
+  return *v;
+}
+
+static double to_number(const JsonObject& o, std::string_view key, const json& v, const Bound& b) {
+  if (!v.is_number()) o.fail(key, fmt::format("expected {}, got {}", b.expected, describe(v)));
+  double x = v.get<double>();
+  if (!b.ok(x)) o.fail(key, fmt::format("expected {}, got {}", b.expected, describe(v)));
+  return x;
+}
+
+double JsonObject::number(std::string_view key, const Bound& b) { return to_number(*this, key, get(key), b); }
+
+double JsonObject::number_or(std::string_view key, double fallback, const Bound& b) {
+  const json* v = find(key);
+  return v ? to_number(*this, key, *v, b) : fallback;
+}
+
+std::optional<double> JsonObject::optional_number(std::string_view key, const Bound& b) {
+  const json* v = find(key);
+  if (!v) return std::nullopt;
+  return to_number(*this, key, *v, b);
+}
+
+static long long to_integer(const JsonObject& o, std::string_view key, const json& v, long long lo, long long hi) {
+  const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
+  if (!v.is_number()) o.fail(key, fmt::format("expected {}, got {}", expected, describe(v)));
+  double d = v.get<double>();
+  if (!std::isfinite(d) || std::floor(d) != d || d < static_cast<double>(lo) || d > static_cast<double>(hi))
+    o.fail(key, fmt::format("expected {}, got {}", expected, describe(v)));
+  return static_cast<long long>(d);
+}
+
+long long JsonObject::integer(std::string_view key, long long lo, long long hi) {
+  return to_integer(*this, key, get(key), lo, hi);
+}
+long long JsonObject::integer_or(std::string_view key, long long fallback, long long lo, long long hi) {
+  const json* v = find(key);
+  return v ? to_integer(*this, key, *v, lo, hi) : fallback;
+}
+
+bool JsonObject::boolean_or(std::string_view key, bool fallback) {
+  const json* v = find(key);
+  if (!v) return fallback;
+  if (!v->is_boolean()) fail(key, fmt::format("expected true or false, got {}", describe(*v)));
+  return v->get<bool>();
+}
+
+std::string JsonObject::string(std::string_view key) {
+  const json& v = get(key);
+  if (!v.is_string()) fail(key, fmt::format("expected a string, got {}", describe(v)));
+  return v.get<std::string>();
+}
+
+std::string JsonObject::string_or(std::string_view key, std::string fallback) {
+  return has(key) ? string(key) : fallback;
+}
+
+std::string JsonObject::choice(std::string_view key, const std::vector<std::string>& options) {
+  const json& v = get(key);
+  std::string list;
+  for (const auto& o : options) list += (list.empty() ? "\"" : ", \"") + o + "\"";
+  if (!v.is_string()) fail(key, fmt::format("expected one of {}, got {}", list, describe(v)));
+  std::string s = v.get<std::string>();
+  for (const auto& o : options)
+    if (o == s) return s;
+  fail(key, fmt::format("expected one of {}, got {}", list, describe(v)));
+}
+
+std::string JsonObject::choice_or(std::string_view key, const std::vector<std::string>& options,
+                                  std::string fallback) {
+  return has(key) ? choice(key, options) : fallback;
+}
+
+std::vector<double> JsonObject::number_array(std::string_view key, const Bound& b, std::size_t min_size) {
+  const json& v = get(key);
+  if (!v.is_array() || v.size() < min_size)
+    fail(key, fmt::format("expected an array of at least {} numbers, got {}", min_size, describe(v)));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const json& e = v[i];
+    if (!e.is_number() || !b.ok(e.get<double>()))
+      fail(fmt::format("{}/{}", key, i), fmt::format("expected {}, got {}", b.expected, describe(e)));
+    out.push_back(e.get<double>());
+  }
+  return out;
+}
+
+JsonObject JsonObject::object(std::string_view key) { return JsonObject(get(key), path_of(key)); }
+
+std::optional<JsonObject> JsonObject::optional_object(std::string_view key) {
+  const json* v = find(key);
+  if (!v) return std::nullopt;
+  return JsonObject(*v, path_of(key));
+}
+
+const json& JsonObject::raw(std::string_view key) { return get(key); }
+
+void JsonObject::finish() const {
+  for (auto it = j_->begin(); it != j_->end(); ++it) {
+    if (!used_.count(it.key())) {
+      fail(it.key(), "unknown key (check the spelling and the unit suffix; see the README's mission schema)");
+    }
+  }
+}
+
+json parse_json_text(const std::string& text, const std::string& source_name) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Convert the byte offset into line:column for the message.
+    std::size_t line = 1, col = 1;
+    std::size_t upto = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    for (std::size_t i = 0; i < upto; ++i) {
+      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+    }
+    std::string what = e.what();
+    auto pos = what.find("error: ");
+    if (pos != std::string::npos) what = what.substr(pos + 7);
+    throw InputError(fmt::format("{}:{}:{}: malformed JSON: {}", source_name, line, col, what));
+  }
+}
+
+json read_json_file(const std::string& file) { return parse_json_text(io::read_file(file), file); }
+
+void apply_override(json& doc, const std::string& assignment) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0 || assignment[0] != '/')
+    throw InputError(fmt::format("--set {}: expected /json/pointer=VALUE", assignment));
+  std::string ptr = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  json::json_pointer p;
+  try {
+    p = json::json_pointer(ptr);
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("--set {}: invalid JSON pointer", ptr));
+  }
+  json v;
+  try {
+    v = json::parse(value);
+  } catch (const json::parse_error&) {
+    v = value;
+  }
+  const json::json_pointer parent = p.parent_pointer();
+  if (!doc.contains(parent) || !(doc[parent].is_object() || doc[parent].is_array()))
+    throw InputError(fmt::format("--set {}: {} is not an object or array in the mission", ptr,
+                                 parent.to_string().empty() ? "/" : parent.to_string()));
+  doc[p] = v;
+}
+
+}  // namespace dtes

@@ -1,0 +1,83 @@
+#include "dtes/mission_common.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "dtes/constants.hpp"
+
+namespace dtes {
+
+double Orbit::altitude_m() const { return radius_m - constants::earth_radius_m; }
+double Tether::area_m2() const { return constants::pi * diameter_m * diameter_m / 4.0; }
+double Tether::breaking_load_N() const { return breaking_stress_Pa * area_m2(); }
+
+std::string Common::resolve(const std::string& file) const {
+  std::filesystem::path p(file);
+  if (p.is_absolute() || mission_dir.empty()) return p.string();
+  return (std::filesystem::path(mission_dir) / p).string();
+}
+
+static Body parse_body(JsonObject o) {
+  Body b;
+  b.mass_kg = o.number("mass_kg", Bound::positive());
+  b.drag_area_m2 = o.number_or("drag_area_m2", 0.0, Bound::non_negative());
+  b.drag_coefficient = o.number_or("drag_coefficient", 2.2, Bound::non_negative());
+  o.finish();
+  return b;
+}
+
+Common parse_common(JsonObject& root, const double* law_final_length_m) {
+  Common c;
+  const std::string schema = root.string("schema");
+  if (schema != kMissionSchema)
+    root.fail("schema", fmt::format("expected \"{}\", got \"{}\"", kMissionSchema, schema));
+  c.name = root.string("name");
+
+  JsonObject orbit = root.object("orbit");
+  c.orbit.radius_m = orbit.number("radius_m", Bound::greater_than(constants::earth_radius_m));
+  // "rate_rad_s": a number, or the string "from_mu" for the Keplerian rate sqrt(μ/R³).
+  if (orbit.has("rate_rad_s") && orbit.raw("rate_rad_s").is_string()) {
+    if (orbit.raw("rate_rad_s").get<std::string>() != "from_mu")
+      orbit.fail("rate_rad_s", "expected a number > 0 or \"from_mu\"");
+    c.orbit.rate_from_mu = true;
+    c.orbit.rate_rad_s = std::sqrt(constants::mu_earth_m3_s2 / std::pow(c.orbit.radius_m, 3));
+  } else {
+    c.orbit.rate_rad_s = orbit.number("rate_rad_s", Bound::positive());
+  }
+  c.orbit.mu_eff_m3_s2 = c.orbit.rate_rad_s * c.orbit.rate_rad_s * std::pow(c.orbit.radius_m, 3);
+  c.orbit.inclination_deg = orbit.number_or("inclination_deg", 0.0, Bound::in_closed(0, 180));
+  orbit.finish();
+
+  JsonObject bodies = root.object("bodies");
+  c.main = parse_body(bodies.object("main"));
+  c.sub = parse_body(bodies.object("sub"));
+  bodies.finish();
+
+  JsonObject t = root.object("tether");
+  c.tether.diameter_m = t.number("diameter_m", Bound::positive());
+  c.tether.youngs_modulus_Pa = t.number("youngs_modulus_Pa", Bound::positive());
+  c.tether.damping_Pa_s = t.number_or("damping_Pa_s", 0.0, Bound::non_negative());
+  c.tether.density_kg_m3 = t.number("density_kg_m3", Bound::positive());
+  c.tether.breaking_stress_Pa = t.number("breaking_stress_Pa", Bound::positive());
+  c.tether.strands = static_cast<int>(t.integer_or("strands", 1, 1, 16));
+  c.tether.knots = t.integer_or("knots", 0, 0, 1000000000LL);
+  auto length = t.optional_number("length_m", Bound::positive());
+  if (law_final_length_m) {
+    if (length && std::abs(*length - *law_final_length_m) > 1e-9 * *law_final_length_m)
+      t.fail("length_m", fmt::format("{} m disagrees with /deployment/law/final_length_m = {} m; give one",
+                                     *length, *law_final_length_m));
+    c.deployed_length_m = *law_final_length_m;
+    c.deployed_length_source = "/deployment/law/final_length_m";
+  } else if (length) {
+    c.deployed_length_m = *length;
+    c.deployed_length_source = "/tether/length_m";
+  } else {
+    t.fail("length_m", "missing required field (needed when the mission has no /deployment section)");
+  }
+  t.finish();
+  return c;
+}
+
+}  // namespace dtes

@@ -1,0 +1,53 @@
+#include "dtes/parallel.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace dtes {
+
+unsigned default_threads() {
+  if (const char* env = std::getenv("DTES_THREADS")) {
+    try {
+      int n = std::stoi(env);
+      if (n >= 1) return static_cast<unsigned>(n);
+    } catch (...) {
+    }
+  }
+  unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : hw;
+}
+
+void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsigned threads) {
+  if (threads == 0) threads = default_threads();
+  if (threads == 1 || n <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::mutex m;
+  std::size_t error_index = n;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      try {
+        f(i);
+      } catch (...) {
+        std::lock_guard lock(m);
+        if (i < error_index) { error_index = i; error = std::current_exception(); }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const unsigned nthreads = static_cast<unsigned>(std::min<std::size_t>(threads, n));
+  for (unsigned t = 1; t < nthreads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace dtes

@@ -1,0 +1,1 @@
+# the dtes executable (added with the CLI)

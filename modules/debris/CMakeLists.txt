@@ -1,0 +1,1 @@
+# placeholder; the debris module adds its library here

@@ -1,0 +1,1 @@
+# placeholder; the deployment module adds its library here

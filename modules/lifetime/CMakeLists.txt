@@ -1,0 +1,1 @@
+# placeholder; the lifetime module adds its library here

@@ -1,0 +1,1 @@
+# placeholder; the survivability module adds its library here

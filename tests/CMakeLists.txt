@@ -1,0 +1,13 @@
+# Unit tests per module live in tests/<module>/ (each folder's CMakeLists adds its executable);
+# validation tests against the paper and the literature in tests/validation/<module>_*.cpp;
+# benchmarks in tests/bench/<module>_*.cpp (Google Benchmark; run by scripts/bench, never as timed unit tests).
+add_subdirectory(core)
+foreach(m deployment debris survivability lifetime cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
+    add_subdirectory(${m})
+  endif()
+endforeach()
+add_subdirectory(validation)
+if(DTES_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

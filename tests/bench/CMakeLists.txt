@@ -1,0 +1,8 @@
+# One Google Benchmark program per module: tests/bench/<module>_*.cpp -> bench_<module>.
+foreach(m deployment debris survivability lifetime cli)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}_*.cpp)
+  if(srcs AND TARGET dtes_${m})
+    add_executable(bench_${m} ${srcs})
+    target_link_libraries(bench_${m} PRIVATE dtes_${m} benchmark::benchmark_main)
+  endif()
+endforeach()
