@@ -22,9 +22,20 @@ unsigned default_threads() {
   return hw == 0 ? 1 : hw;
 }
 
+namespace {
+// A loop nested inside a parallel loop runs serially on its worker: the outer loop already uses every core, and
+// oversubscribing would only add contention (sweeps call analyses that have parallel Monte Carlo inside).
+thread_local bool inside_parallel_region = false;
+struct RegionGuard {
+  bool saved = inside_parallel_region;
+  RegionGuard() { inside_parallel_region = true; }
+  ~RegionGuard() { inside_parallel_region = saved; }
+};
+}  // namespace
+
 void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsigned threads) {
   if (threads == 0) threads = default_threads();
-  if (threads == 1 || n <= 1) {
+  if (threads == 1 || n <= 1 || inside_parallel_region) {
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
@@ -33,6 +44,7 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsi
   std::size_t error_index = n;
   std::exception_ptr error;
   auto worker = [&] {
+    RegionGuard guard;
     for (std::size_t i; (i = next.fetch_add(1)) < n;) {
       try {
         f(i);

@@ -1,1 +1,12 @@
-# the dtes executable (added with the CLI)
+# dtes_cli: mission loading, analyses wiring, combined report, sweeps (a library so tests can drive it);
+# dtes: the executable.
+add_library(dtes_cli src/mission.cpp src/analyses.cpp src/sweep.cpp src/app.cpp)
+add_library(dtes::cli ALIAS dtes_cli)
+target_include_directories(dtes_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dtes_cli PUBLIC dtes::core dtes::deployment dtes::debris dtes::survivability dtes::lifetime)
+target_compile_definitions(dtes_cli PRIVATE DTES_VERSION="${PROJECT_VERSION}")
+
+add_executable(dtes src/main.cpp)
+target_link_libraries(dtes PRIVATE dtes_cli)
+# The executable sits at the top of the build tree: build/dtes.
+set_target_properties(dtes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

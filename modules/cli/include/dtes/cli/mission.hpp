@@ -1,0 +1,57 @@
+#pragma once
+// The mission description, parsed and validated once at the edge (schema "dtes-mission/1"), and the analyses the
+// CLI, the combined report and sweeps run on it. This is the one place where JSON sections map to module Settings.
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dtes/debris/debris.hpp"
+#include "dtes/deployment/deployment.hpp"
+#include "dtes/lifetime/lifetime.hpp"
+#include "dtes/mission_common.hpp"
+#include "dtes/report.hpp"
+#include "dtes/survivability/survivability.hpp"
+
+namespace dtes::cli {
+
+struct Mission {
+  std::string source;         // file name (for messages)
+  nlohmann::json document;    // after --set overrides
+  Common common;
+  std::optional<deployment::Settings> deployment;
+  std::optional<deployment::StabilitySettings> stability;
+  std::optional<debris::Settings> debris;
+  std::optional<survivability::Settings> survivability;
+  std::optional<lifetime::Settings> lifetime;
+};
+
+// Parse + validate. Throws InputError naming the JSON path (prefixed with the source name).
+Mission parse_mission(nlohmann::json document, const std::string& source, const std::string& mission_dir);
+Mission load_mission(const std::string& file, const std::vector<std::string>& overrides);
+
+enum class Analysis { deployment, stability, debris, survivability, lifetime };
+const char* name_of(Analysis a);
+std::optional<Analysis> analysis_from_name(const std::string& name);
+
+struct Results {
+  std::optional<deployment::Result> deployment;
+  std::optional<deployment::StabilityResult> stability;
+  std::optional<debris::Result> debris;
+  std::optional<survivability::Settings> survivability_settings;  // as run (q filled from debris when needed)
+  std::optional<survivability::Result> survivability;
+  std::optional<lifetime::Result> lifetime;
+};
+
+// Which analyses the mission describes (sections present), in report order.
+std::vector<Analysis> available_analyses(const Mission& m);
+// Runs the requested analyses; an analysis whose section is missing is an InputError naming the section.
+Results run_analyses(const Mission& m, const std::vector<Analysis>& which);
+
+// {"schema", "mission", "<analysis>": {...}} for every analysis run.
+nlohmann::json results_json(const Mission& m, const Results& r);
+// The combined report: summary, findings, one section per analysis, assumptions.
+report::Document mission_report(const Mission& m, const Results& r);
+
+}  // namespace dtes::cli

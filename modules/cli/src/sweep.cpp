@@ -1,0 +1,312 @@
+#include "dtes/cli/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "dtes/error.hpp"
+#include "dtes/io.hpp"
+#include "dtes/parallel.hpp"
+
+namespace dtes::cli {
+
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, sep)) out.push_back(cur);
+  if (!s.empty() && s.back() == sep) out.push_back("");
+  return out;
+}
+
+double number_or_throw(const std::string& token, const std::string& spec) {
+  double v;
+  if (!io::parse_number(token, v) || !std::isfinite(v))
+    throw InputError(fmt::format("--vary {}: \"{}\" is not a number", spec, token));
+  return v;
+}
+
+// Numeric leaves of a results object, "a.b.c" -> value, in the object's (sorted) key order; arrays are series
+// data and are left out.
+void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    const auto& v = it.value();
+    if (v.is_object()) flatten(v, key, out);
+    else if (v.is_boolean()) out.emplace_back(key, v.get<bool>() ? "1" : "0");
+    else if (v.is_number()) out.emplace_back(key, fmt::format("{:.10g}", v.get<double>()));
+  }
+}
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// Rows as key->value lists; columns are the union in order of first appearance by point index, so a merged set
+// of shards yields the same header as the single run.
+SweepTable assemble(const std::vector<std::vector<std::pair<std::string, std::string>>>& rows) {
+  SweepTable t;
+  std::set<std::string> seen;
+  for (const auto& r : rows)
+    for (const auto& [k, v] : r)
+      if (seen.insert(k).second) t.columns.push_back(k);
+  for (const auto& r : rows) {
+    std::map<std::string, std::string> m(r.begin(), r.end());
+    std::vector<std::string> row;
+    for (const auto& c : t.columns) row.push_back(m.count(c) ? m[c] : "");
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+}  // namespace
+
+Axis parse_axis(const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || spec[0] != '/')
+    throw InputError(fmt::format("--vary {}: expected /json/pointer=FROM:TO:N or /json/pointer=a,b,c", spec));
+  Axis a;
+  a.pointer = spec.substr(0, eq);
+  std::string rhs = spec.substr(eq + 1);
+  if (!rhs.empty() && rhs.front() == '[' && rhs.back() == ']') rhs = rhs.substr(1, rhs.size() - 2);
+  if (rhs.find(':') != std::string::npos) {
+    bool geometric = false;
+    if (rhs.rfind("log:", 0) == 0) { geometric = true; rhs = rhs.substr(4); }
+    auto parts = split(rhs, ':');
+    if (parts.size() != 3) throw InputError(fmt::format("--vary {}: expected FROM:TO:N", spec));
+    const double from = number_or_throw(parts[0], spec), to = number_or_throw(parts[1], spec);
+    const double nd = number_or_throw(parts[2], spec);
+    if (nd < 1 || nd != std::floor(nd) || nd > 1e6)
+      throw InputError(fmt::format("--vary {}: N must be an integer in [1, 1000000]", spec));
+    if (geometric && (from <= 0 || to <= 0))
+      throw InputError(fmt::format("--vary {}: log spacing needs FROM, TO > 0", spec));
+    const auto n = static_cast<std::size_t>(nd);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
+      a.values.push_back(geometric ? from * std::pow(to / from, f) : from + (to - from) * f);
+    }
+  } else {
+    for (const auto& tok : split(rhs, ',')) a.values.push_back(number_or_throw(tok, spec));
+  }
+  if (a.values.empty()) throw InputError(fmt::format("--vary {}: no values", spec));
+  return a;
+}
+
+void parse_shard(const std::string& spec, SweepSpec& s) {
+  const auto slash = spec.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    std::size_t p1, p2;
+    const int k = std::stoi(spec.substr(0, slash), &p1);
+    const int n = std::stoi(spec.substr(slash + 1), &p2);
+    if (p1 != slash || p2 != spec.size() - slash - 1 || n < 1 || k < 1 || k > n) throw std::invalid_argument("");
+    s.shard_index = static_cast<unsigned>(k);
+    s.shard_count = static_cast<unsigned>(n);
+  } catch (const std::exception&) {
+    throw InputError(fmt::format("--shard {}: expected K/N with 1 <= K <= N", spec));
+  }
+}
+
+std::size_t grid_size(const SweepSpec& s) {
+  std::size_t n = 1;
+  for (const auto& a : s.axes) n *= a.values.size();
+  return n;
+}
+
+SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
+                     const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::size_t total = grid_size(s);
+  std::vector<std::size_t> points;
+  for (std::size_t p = 0; p < total; ++p)
+    if (p % s.shard_count == s.shard_index - 1) points.push_back(p);
+
+  // Build and validate every point first, so a bad grid fails before any work.
+  std::vector<Mission> missions;
+  std::vector<std::vector<std::pair<std::string, std::string>>> inputs;
+  for (std::size_t p : points) {
+    nlohmann::json doc = base;
+    std::vector<std::pair<std::string, std::string>> in{{"point", std::to_string(p)}};
+    std::size_t rest = p;
+    std::vector<std::size_t> idx(s.axes.size());
+    for (std::size_t k = s.axes.size(); k-- > 0;) {
+      idx[k] = rest % s.axes[k].values.size();
+      rest /= s.axes[k].values.size();
+    }
+    for (std::size_t k = 0; k < s.axes.size(); ++k) {
+      const double v = s.axes[k].values[idx[k]];
+      // Integers stay integers so integer fields (knots, strands) validate.
+      const nlohmann::json jv = (std::floor(v) == v && std::abs(v) < 9e15) ? nlohmann::json(static_cast<long long>(v))
+                                                                             : nlohmann::json(v);
+      try {
+        apply_override(doc, fmt::format("{}={}", s.axes[k].pointer, jv.dump()));
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("sweep point {}: {}", p, e.what()));
+      }
+      in.emplace_back(s.axes[k].pointer, fmt::format("{:.10g}", v));
+    }
+    try {
+      missions.push_back(parse_mission(std::move(doc), source, mission_dir));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("sweep point {} ({}): {}", p, in.size() > 1 ? in[1].second : "", e.what()));
+    }
+    inputs.push_back(std::move(in));
+  }
+
+  std::vector<std::vector<std::pair<std::string, std::string>>> rows(points.size());
+  std::atomic<std::size_t> done{0};
+  std::mutex progress_mutex;
+  parallel_for(
+      points.size(),
+      [&](std::size_t i) {
+        const Mission& m = missions[i];
+        const auto which = s.analyses.empty() ? available_analyses(m) : s.analyses;
+        const nlohmann::json j = results_json(m, run_analyses(m, which));
+        auto row = inputs[i];
+        nlohmann::json figures = j;
+        figures.erase("schema");
+        figures.erase("mission");
+        flatten(figures, "", row);
+        rows[i] = std::move(row);
+        const std::size_t d = ++done;
+        if (progress) {
+          std::lock_guard lock(progress_mutex);
+          progress(d, points.size());
+        }
+      },
+      s.threads);
+  return assemble(rows);
+}
+
+std::string to_csv(const SweepTable& t) {
+  std::string out;
+  for (std::size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + csv_cell(t.columns[i]);
+  out += "\n";
+  for (const auto& r : t.rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) out += (i ? "," : "") + csv_cell(r[i]);
+    out += "\n";
+  }
+  return out;
+}
+
+SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
+  SweepTable t;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty()) continue;
+    auto cells = split(line, ',');
+    if (t.columns.empty()) {
+      t.columns = cells;
+      if (t.columns.empty() || t.columns[0] != "point") throw_file_error(name, lineno, "not a dtes sweep CSV (first column must be \"point\")");
+      continue;
+    }
+    if (cells.size() != t.columns.size())
+      throw_file_error(name, lineno, fmt::format("expected {} columns, found {}", t.columns.size(), cells.size()));
+    double v;
+    if (!io::parse_number(cells[0], v) || v < 0 || v != std::floor(v))
+      throw_file_error(name, lineno, fmt::format("point: expected a non-negative integer, got \"{}\"", cells[0]));
+    t.rows.push_back(std::move(cells));
+  }
+  if (t.columns.empty()) throw_file_error(name, lineno, "empty file");
+  return t;
+}
+
+SweepTable merge(const std::vector<SweepTable>& shards) {
+  std::map<long long, std::vector<std::pair<std::string, std::string>>> by_point;
+  for (const auto& sh : shards)
+    for (const auto& r : sh.rows) {
+      const long long p = std::stoll(r[0]);
+      std::vector<std::pair<std::string, std::string>> kv;
+      for (std::size_t i = 0; i < r.size(); ++i)
+        if (!r[i].empty()) kv.emplace_back(sh.columns[i], r[i]);
+      if (!by_point.emplace(p, std::move(kv)).second)
+        throw InputError(fmt::format("merge: point {} appears in more than one shard", p));
+    }
+  long long expect = 0;
+  std::vector<std::vector<std::pair<std::string, std::string>>> rows;
+  for (auto& [p, kv] : by_point) {
+    if (p != expect) throw InputError(fmt::format("merge: point {} is missing (shards incomplete?)", expect));
+    ++expect;
+    rows.push_back(std::move(kv));
+  }
+  return assemble(rows);
+}
+
+report::Section sweep_section(const SweepSpec& s, const SweepTable& t) {
+  report::Section sec{"Trade study", {}};
+  std::string axes;
+  for (const auto& a : s.axes) axes += fmt::format("{}`{}` ({} values)", axes.empty() ? "" : ", ", a.pointer, a.values.size());
+  sec.paragraph(fmt::format("Grid over {}: {} points. Each point is the mission with those fields replaced, "
+                            "validated and run through the analyses; the full table is the sweep CSV.",
+                            axes, t.rows.size()));
+  if (s.axes.empty() || t.rows.empty()) return sec;
+  const std::string x_col = s.axes[0].pointer;
+  auto col = [&](const std::string& name) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < t.columns.size(); ++i)
+      if (t.columns[i] == name) return i;
+    return std::nullopt;
+  };
+  const auto xi = col(x_col);
+  // Series per combination of the other axes' values.
+  std::vector<std::size_t> other;
+  for (std::size_t k = 1; k < s.axes.size(); ++k)
+    if (auto c = col(s.axes[k].pointer)) other.push_back(*c);
+  const std::vector<std::string> main_figures = {
+      "deployment.max_tension_N", "deployment.libration_amplitude_rad", "debris.cuts_per_day",
+      "survivability.paper.mission_survival", "survivability.accumulating.mission_survival",
+      "survivability.accumulating.knots_for_target", "lifetime.lifetime_days"};
+  int k = 0;
+  for (const auto& fname : main_figures) {
+    const auto yi = col(fname);
+    if (!xi || !yi) continue;
+    std::map<std::string, report::Series> groups;
+    std::vector<std::string> order;
+    for (const auto& r : t.rows) {
+      std::string key;
+      for (auto c : other) key += fmt::format("{}{}={}", key.empty() ? "" : ", ", t.columns[c], r[c]);
+      if (!groups.count(key)) { order.push_back(key); groups[key].name = key; }
+      double x, y;
+      if (io::parse_number(r[*xi], x) && io::parse_number(r[*yi], y)) {
+        groups[key].x.push_back(x);
+        groups[key].y.push_back(y);
+      }
+    }
+    report::Figure f;
+    f.id = fmt::format("sweep_{}", ++k);
+    f.title = fmt::format("{} vs {}", fname, x_col);
+    f.x_label = x_col;
+    f.y_label = fname;
+    for (const auto& key : order) f.series.push_back(groups[key]);
+    sec.figure(std::move(f));
+  }
+  report::Table tab;
+  tab.caption = t.rows.size() > 40 ? "First 40 points (the CSV has all)" : "All points";
+  std::vector<std::size_t> show;
+  for (std::size_t i = 0; i < t.columns.size(); ++i)
+    if (i == 0 || t.columns[i][0] == '/' ||
+        std::find(main_figures.begin(), main_figures.end(), t.columns[i]) != main_figures.end())
+      show.push_back(i);
+  for (auto i : show) tab.header.push_back(t.columns[i]);
+  for (std::size_t r = 0; r < t.rows.size() && r < 40; ++r) {
+    std::vector<std::string> row;
+    for (auto i : show) row.push_back(t.rows[r][i]);
+    tab.rows.push_back(std::move(row));
+  }
+  sec.table(std::move(tab));
+  return sec;
+}
+
+}  // namespace dtes::cli

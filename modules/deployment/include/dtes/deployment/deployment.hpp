@@ -1,0 +1,88 @@
+#pragma once
+// Tethered-satellite deployment (MODEL.md §1–5): two point masses joined by a massless visco-elastic tether that
+// can go slack, full nonlinear gravity in the paper's rotating frame (X along track, Z toward the Earth, origin O
+// on the reference orbit), free length from a deployment law (law.hpp). 2-D (the paper) or 3-D.
+//
+// Equations (MODEL.md §2, the paper's eq. 9–10 with signs restored), body i of mass M_i:
+//   ẍ − 2ω ż + ω²(τ−1) x = F_x/M,   ÿ + ω² τ y = F_y/M,   z̈ + 2ω ẋ + ω²(τ−1)(z−R) = F_z/M,   τ = R³/ρ³
+// Tether (MODEL.md §3, eq. 11–12): ξ = (l − l0)/l0, ξ̇ = (l̇ l0 − l l̇0)/l0², T = max(0, EAξ + cAξ̇) if ξ > 0 else 0.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "dtes/deployment/law.hpp"
+#include "dtes/json_reader.hpp"
+#include "dtes/mission_common.hpp"
+#include "dtes/report.hpp"
+
+namespace dtes::deployment {
+
+struct Settings {
+  DeploymentLaw law = DeploymentLaw::constant_then_brake(1, 0.5, 19500, 20000);
+  // Initial separation rate along the tether; default: the law's exit velocity at t = 0 (the spring's v0, §4).
+  double initial_separation_rate_m_s = 0.5;
+  double initial_swing_rate_rad_s = 0;          // W about +Y (MODEL.md §5); > 0 pushes the subsatellite forward
+  double initial_out_of_plane_rate_rad_s = 0;   // 3-D only: rate of φ at t = 0 (subsatellite toward +Y if > 0)
+  double initial_out_of_plane_angle_rad = 0;    // 3-D only: φ at t = 0
+  int dimensions = 2;                            // 2 (y ≡ 0, the paper) or 3
+  std::string tether_model = "massless";
+  double on_station_s = 20000;                   // run length after the end of deployment
+  double output_interval_s = 10;                 // time-series sampling (dense output)
+  double relative_tolerance = 1e-9;
+  double absolute_tolerance = 1e-9;              // m and m/s
+  // Not in the JSON (tests, stability maps):
+  double initial_strain = 0;        // start with the tether stretched by this strain (e.g. the on-station value)
+  double horizon_s = -1;            // if > 0: stop at this time instead of deployment end + on_station_s
+  bool stop_when_unstable = false;  // end the run at the first violation of the paper's criterion
+  bool keep_samples = true;         // false: diagnostics only (maps)
+};
+
+// Reads the mission's /deployment object (ends with finish()). `mission_dir` resolves a law table's "file".
+Settings parse_settings(JsonObject& section, const std::string& mission_dir = "");
+double final_length_m(const Settings& s);
+
+// One output sample (paper frame, origin on the reference orbit). y ≡ 0 in 2-D.
+struct Sample {
+  double t_s;
+  double x1_m, y1_m, z1_m, x2_m, y2_m, z2_m;
+  double vx1_m_s, vy1_m_s, vz1_m_s, vx2_m_s, vy2_m_s, vz2_m_s;
+  double free_length_m, length_m, tension_N;
+  double theta_rad;  // in-plane angle atan2(x2 − x1, z2 − z1), > 0 subsatellite ahead (MODEL.md §6)
+  double phi_rad;    // out-of-plane angle asin((y2 − y1)/l)
+};
+
+struct Result {
+  int dimensions = 2;
+  double t_decel_start_s = 0, t_deploy_end_s = 0, t_end_s = 0;
+  double max_tension_N = 0, t_max_tension_s = 0;
+  double libration_amplitude_rad = 0;   // max |θ| for t >= t_deploy_end_s
+  double out_of_plane_amplitude_rad = 0;  // max |φ| for t >= t_deploy_end_s
+  double max_swing_m = 0;               // max |x2 − x_cm| over the run
+  double final_length_m = 0;            // actual (stretched) length at the end of the run
+  double final_free_length_m = 0;
+  int slack_events = 0;                 // taut → slack transitions
+  bool stable = true;                   // paper's criterion: z2 never below its initial value (and no collision)
+  double t_unstable_s = -1;             // first violation, −1 if none
+  bool collided = false;                // the bodies came within 1e-3·l_init of each other (run ended)
+  // On station (t >= t_deploy_end_s): mean tension, tension and length oscillation half-ranges (Fig. 6).
+  double on_station_mean_tension_N = 0;
+  double on_station_tension_half_range_N = 0;
+  double on_station_length_half_range_m = 0;
+  double gravity_gradient_tension_N = 0;  // 3ω² m_r l_f (MODEL.md §6)
+  double breaking_load_N = 0;             // one strand
+  long steps = 0, rhs_evaluations = 0;
+  std::vector<Sample> samples;
+};
+
+Result run(const Settings& s, const Common& common);
+nlohmann::json to_json(const Result& r);  // the "deployment" member of `dtes deploy --json`
+// Time series with header row (t_s, x1_m, z1_m, x2_m, z2_m, vx1_m_s, vz1_m_s, vx2_m_s, vz2_m_s, free_length_m,
+// length_m, tension_N, theta_rad); 3-D adds y1_m, y2_m, vy1_m_s, vy2_m_s, phi_rad at the end.
+std::string time_series_csv(const Result& r);
+void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r);
+
+// Numerically stable τ − 1 = (1 + u)^(−3/2) − 1 with u = (ρ² − R²)/R² (MODEL.md §2): no cancellation near O.
+double tau_minus_one(double u);
+
+}  // namespace dtes::deployment

@@ -1,0 +1,75 @@
+// Trade studies: grid construction, sharding + merge identical to the single run, thread-count independence.
+#include <gtest/gtest.h>
+
+#include "dtes/cli/sweep.hpp"
+#include "dtes/error.hpp"
+#include "dtes/io.hpp"
+
+using namespace dtes::cli;
+
+namespace {
+const std::string kBaseline = std::string(DTES_SOURCE_DIR) + "/mission_configs/dtes_baseline.json";
+nlohmann::json baseline() { return dtes::read_json_file(kBaseline); }
+const std::string kDir = std::string(DTES_SOURCE_DIR) + "/mission_configs";
+}  // namespace
+
+TEST(Sweep, AxisParsing) {
+  auto a = parse_axis("/tether/diameter_m=1e-4:5e-4:5");
+  EXPECT_EQ(a.pointer, "/tether/diameter_m");
+  ASSERT_EQ(a.values.size(), 5u);
+  EXPECT_DOUBLE_EQ(a.values[0], 1e-4);
+  EXPECT_NEAR(a.values[2], 3e-4, 1e-18);
+  EXPECT_DOUBLE_EQ(a.values[4], 5e-4);
+  auto l = parse_axis("/tether/knots=[1000,4000,40000]");
+  EXPECT_EQ(l.values, (std::vector<double>{1000, 4000, 40000}));
+  auto g = parse_axis("/x=log:1:100:3");
+  EXPECT_NEAR(g.values[1], 10.0, 1e-12);
+  EXPECT_THROW(parse_axis("tether=1:2:3"), dtes::InputError);
+  EXPECT_THROW(parse_axis("/t=1:2"), dtes::InputError);
+  EXPECT_THROW(parse_axis("/t=1:2:0"), dtes::InputError);
+  EXPECT_THROW(parse_axis("/t=a,b"), dtes::InputError);
+  SweepSpec s;
+  EXPECT_THROW(parse_shard("3/2", s), dtes::InputError);
+  parse_shard("2/3", s);
+  EXPECT_EQ(s.shard_index, 2u);
+  EXPECT_EQ(s.shard_count, 3u);
+}
+
+TEST(Sweep, BadGridPointNamesPointAndPath) {
+  SweepSpec s;
+  s.axes = {parse_axis("/tether/diameter_m=-1e-4:1e-4:3")};
+  s.analyses = {Analysis::survivability};
+  try {
+    run_sweep(baseline(), kBaseline, kDir, s);
+    FAIL() << "expected InputError";
+  } catch (const dtes::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep point 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/tether/diameter_m"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Sweep, ShardedThenMergedEqualsSingleRunAndThreadsDoNotMatter) {
+  SweepSpec s;
+  s.axes = {parse_axis("/tether/diameter_m=1e-4:3e-4:3"), parse_axis("/tether/knots=[1000,40000]")};
+  s.analyses = {Analysis::debris, Analysis::survivability};
+  s.threads = 1;
+  const std::string single = to_csv(run_sweep(baseline(), kBaseline, kDir, s));
+  s.threads = 2;
+  EXPECT_EQ(to_csv(run_sweep(baseline(), kBaseline, kDir, s)), single);
+  std::vector<SweepTable> shards;
+  for (unsigned k = 1; k <= 4; ++k) {
+    SweepSpec sh = s;
+    sh.shard_index = k;
+    sh.shard_count = 4;
+    shards.push_back(parse_sweep_csv(to_csv(run_sweep(baseline(), kBaseline, kDir, sh)), "shard.csv"));
+  }
+  EXPECT_EQ(to_csv(merge(shards)), single);
+  // 6 points + header; the swept inputs are columns.
+  auto t = parse_sweep_csv(single, "single.csv");
+  EXPECT_EQ(t.rows.size(), 6u);
+  EXPECT_EQ(t.columns[1], "/tether/diameter_m");
+  EXPECT_EQ(t.columns[2], "/tether/knots");
+  // Missing shard is an error.
+  shards.pop_back();
+  EXPECT_THROW(merge(shards), dtes::InputError);
+}
