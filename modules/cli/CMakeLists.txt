@@ -1,3 +1,9 @@
+# Built once every analysis module exists (modules are developed in parallel).
+if(NOT (TARGET dtes_deployment AND TARGET dtes_debris AND TARGET dtes_survivability AND TARGET dtes_lifetime
+        AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/analyses.cpp))
+  message(STATUS "dtes CLI not built: a module library is missing")
+  return()
+endif()
 # dtes_cli: mission loading, analyses wiring, combined report, sweeps (a library so tests can drive it);
 # dtes: the executable.
 add_library(dtes_cli src/mission.cpp src/analyses.cpp src/sweep.cpp src/app.cpp)
