@@ -30,7 +30,7 @@ commands:
   validate  MISSION.json                      check the mission description only
   deploy    MISSION.json [--json] [--csv FILE] deployment dynamics; --csv writes the time series
   stability MISSION.json [--json]             minimum exit velocity vs initial swing rate; brake-length scan
-  debris    MISSION.json [--json] [--flux-out FILE]  cut rate per strand; --flux-out writes the flux table used
+  debris    MISSION.json [--json] [--flux-out DIR]  cut rate per strand; --flux-out writes generated flux tables
   survive   MISSION.json [--json]             double-tether survivability and knots for the target
   lifetime  MISSION.json [--json]             drag lifetime, and lifetime vs tether length
   report    MISSION.json [--out DIR] [--only A,B]  combined report: DIR/NAME.md, .txt, .json, figures/*.svg
@@ -127,7 +127,15 @@ int single_analysis(const Options& o, Analysis a, std::ostream& out) {
   const Results r = run_analyses(m, {a});
   // Outputs are written only after every computation succeeded.
   if (a == Analysis::deployment && o.csv) io::write_file_atomic(*o.csv, deployment::time_series_csv(*r.deployment));
-  if (a == Analysis::debris && o.flux_out) io::write_file_atomic(*o.flux_out, debris::flux_table_csv(*r.debris));
+  if (a == Analysis::debris && o.flux_out) {
+    // One CSV per table an analytic model generated, for inspection (and re-import as a user table).
+    std::filesystem::create_directories(*o.flux_out);
+    for (std::size_t i = 0; i < r.debris->generated_tables.size(); ++i) {
+      const auto& t = r.debris->generated_tables[i];
+      io::write_file_atomic(std::filesystem::path(*o.flux_out) / fmt::format("flux_{}_{}.csv", i, t.model),
+                            debris::generated_table_csv(t));
+    }
+  }
   if (o.json) {
     out << results_json(m, r).dump(2) << "\n";
   } else {

@@ -23,16 +23,17 @@ Mission parse_mission(nlohmann::json document, const std::string& source, const 
     // The deployment law fixes the deployed length every other analysis uses, so it is parsed first.
     std::optional<double> final_length;
     if (auto d = root.optional_object("deployment")) {
-      std::optional<JsonObject> stab;
-      m.deployment = deployment::parse_settings(*d);
+      m.deployment = deployment::parse_settings(*d, mission_dir);
       final_length = deployment::final_length_m(*m.deployment);
     }
     m.common = parse_common(root, final_length ? &*final_length : nullptr);
     m.common.mission_dir = mission_dir;
-    if (m.deployment && m.deployment->stability) m.stability = *m.deployment->stability;
     if (auto s = root.optional_object("debris")) m.debris = debris::parse_settings(*s, m.common);
     if (auto s = root.optional_object("survivability")) m.survivability = survivability::parse_settings(*s, m.common);
     if (auto s = root.optional_object("lifetime")) m.lifetime = lifetime::parse_settings(*s, m.common);
+    if (m.survivability && !m.survivability->cuts_per_strand_per_day && !m.debris)
+      throw InputError("/survivability/cuts_per_strand_per_day: missing required field (the mission has no /debris "
+                       "section to compute it from)");
     root.finish();
   } catch (const InputError& e) {
     throw InputError(prefixed(source, e.what()));

@@ -21,7 +21,6 @@ struct Mission {
   nlohmann::json document;    // after --set overrides
   Common common;
   std::optional<deployment::Settings> deployment;
-  std::optional<deployment::StabilitySettings> stability;
   std::optional<debris::Settings> debris;
   std::optional<survivability::Settings> survivability;
   std::optional<lifetime::Settings> lifetime;
@@ -37,11 +36,11 @@ std::optional<Analysis> analysis_from_name(const std::string& name);
 
 struct Results {
   std::optional<deployment::Result> deployment;
-  std::optional<deployment::StabilityResult> stability;
   std::optional<debris::Result> debris;
   std::optional<survivability::Settings> survivability_settings;  // as run (q filled from debris when needed)
   std::optional<survivability::Result> survivability;
   std::optional<lifetime::Result> lifetime;
+  bool debris_for_survivability_only = false;  // debris ran only to give survivability its cut rate
 };
 
 // Which analyses the mission describes (sections present), in report order.
