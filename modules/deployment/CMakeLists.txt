@@ -1,1 +1,8 @@
-# placeholder; the deployment module adds its library here
+add_library(dtes_deployment
+  src/law.cpp
+  src/settings.cpp
+  src/simulate.cpp
+  src/output.cpp)
+add_library(dtes::deployment ALIAS dtes_deployment)
+target_include_directories(dtes_deployment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dtes_deployment PUBLIC dtes::core)

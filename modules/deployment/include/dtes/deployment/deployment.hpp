@@ -8,6 +8,7 @@
 // Tether (MODEL.md §3, eq. 11–12): ξ = (l − l0)/l0, ξ̇ = (l̇ l0 − l l̇0)/l0², T = max(0, EAξ + cAξ̇) if ξ > 0 else 0.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -84,5 +85,8 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
 
 // Numerically stable τ − 1 = (1 + u)^(−3/2) − 1 with u = (ρ² − R²)/R² (MODEL.md §2): no cancellation near O.
 double tau_minus_one(double u);
+// Acceleration of a free body (F = 0) in the rotating frame, MODEL.md §2; r, v = (x, y, z) relative to O.
+std::array<double, 3> free_body_acceleration(const Orbit& orbit, const std::array<double, 3>& r_m,
+                                             const std::array<double, 3>& v_m_s);
 
 }  // namespace dtes::deployment

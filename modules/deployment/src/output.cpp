@@ -1,0 +1,148 @@
+// JSON, CSV and report views of a deployment Result (no I/O here: the CLI writes the files).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "dtes/deployment/deployment.hpp"
+
+namespace dtes::deployment {
+
+nlohmann::json to_json(const Result& r) {
+  nlohmann::json j;
+  j["dimensions"] = r.dimensions;
+  j["t_decel_start_s"] = r.t_decel_start_s;
+  j["t_deploy_end_s"] = r.t_deploy_end_s;
+  j["t_end_s"] = r.t_end_s;
+  j["max_tension_N"] = r.max_tension_N;
+  j["t_max_tension_s"] = r.t_max_tension_s;
+  j["libration_amplitude_rad"] = r.libration_amplitude_rad;
+  if (r.dimensions == 3) j["out_of_plane_amplitude_rad"] = r.out_of_plane_amplitude_rad;
+  j["max_swing_m"] = r.max_swing_m;
+  j["final_length_m"] = r.final_length_m;
+  j["final_free_length_m"] = r.final_free_length_m;
+  j["slack_events"] = r.slack_events;
+  j["stable"] = r.stable;
+  j["t_unstable_s"] = r.t_unstable_s >= 0 ? nlohmann::json(r.t_unstable_s) : nlohmann::json(nullptr);
+  j["collided"] = r.collided;
+  j["on_station_mean_tension_N"] = r.on_station_mean_tension_N;
+  j["on_station_tension_half_range_N"] = r.on_station_tension_half_range_N;
+  j["on_station_length_half_range_m"] = r.on_station_length_half_range_m;
+  j["gravity_gradient_tension_N"] = r.gravity_gradient_tension_N;
+  j["breaking_load_N"] = r.breaking_load_N;
+  j["tension_margin"] = r.max_tension_N > 0 ? nlohmann::json(r.breaking_load_N / r.max_tension_N) : nlohmann::json(nullptr);
+  j["steps"] = r.steps;
+  j["rhs_evaluations"] = r.rhs_evaluations;
+  return j;
+}
+
+std::string time_series_csv(const Result& r) {
+  std::string out =
+      "t_s,x1_m,z1_m,x2_m,z2_m,vx1_m_s,vz1_m_s,vx2_m_s,vz2_m_s,free_length_m,length_m,tension_N,theta_rad";
+  if (r.dimensions == 3) out += ",y1_m,y2_m,vy1_m_s,vy2_m_s,phi_rad";
+  out += '\n';
+  out.reserve(r.samples.size() * 260);
+  for (const Sample& q : r.samples) {
+    out += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}",
+                       q.t_s, q.x1_m, q.z1_m, q.x2_m, q.z2_m, q.vx1_m_s, q.vz1_m_s, q.vx2_m_s, q.vz2_m_s,
+                       q.free_length_m, q.length_m, q.tension_N, q.theta_rad);
+    if (r.dimensions == 3)
+      out += fmt::format(",{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", q.y1_m, q.y2_m, q.vy1_m_s, q.vy2_m_s, q.phi_rad);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace dtes::deployment
+
+namespace dtes::deployment {
+
+namespace {
+// At most ~n points per plotted series (figures stay small); always keeps the last sample.
+std::vector<std::size_t> thin(std::size_t size, std::size_t n) {
+  std::vector<std::size_t> idx;
+  const std::size_t stride = std::max<std::size_t>(1, size / n);
+  for (std::size_t i = 0; i < size; i += stride) idx.push_back(i);
+  if (size && idx.back() != size - 1) idx.push_back(size - 1);
+  return idx;
+}
+}  // namespace
+
+void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r) {
+  using report::num;
+  auto& sec = doc.add_section("Deployment");
+  const DeploymentLaw& law = s.law;
+  sec.paragraph(fmt::format(
+      "Deployment law `{}`: free length {} m → {} m, exit velocity a function of time only (MODEL.md §4). "
+      "{}-D two-body model, massless visco-elastic tether, full nonlinear gravity in the rotating frame "
+      "(MODEL.md §2–3), initial swing rate W = {} rad/s, {} s on station after the stop.",
+      law.kind, num(law.initial_length_m()), num(law.final_length_m()), r.dimensions, num(s.initial_swing_rate_rad_s),
+      num(s.on_station_s)));
+  report::Table phases;
+  phases.caption = "Deployment phases (times from the start of reel-out; exact from the law)";
+  phases.header = {"phase", "start [s]", "free length at start [m]", "exit velocity at start [m/s]"};
+  for (const LawPiece& p : law.pieces())
+    phases.rows.push_back({p.phase, num(p.t_start_s, 6), num(p.free_length_m, 6), num(p.exit_velocity_m_s, 4)});
+  sec.table(phases);
+
+  report::Table fig;
+  fig.caption = "Deployment results (paper values: AAS 97-406, MODEL.md §6)";
+  fig.header = {"quantity", "value", "paper"};
+  fig.rows = {
+      {"deceleration starts t₁ [s]", num(r.t_decel_start_s, 6), "38 998"},
+      {"deployment ends t₂ [s]", num(r.t_deploy_end_s, 6), "40 998"},
+      {"maximum tension [N]", num(r.max_tension_N, 4), "0.75"},
+      {"gravity-gradient tension 3ω²m_r l_f [N]", num(r.gravity_gradient_tension_N, 4), "0.71"},
+      {"mean tension on station [N]", num(r.on_station_mean_tension_N, 4), ""},
+      {"tension oscillation on station (half range) [N]", num(r.on_station_tension_half_range_N, 3), ""},
+      {"libration amplitude after the stop [rad]", num(r.libration_amplitude_rad, 3), "0.05"},
+      {"max swing |x₂ − x_cm| [m]", num(r.max_swing_m, 4), "≤ 1 000"},
+      {"final length (stretched) [m]", num(r.final_length_m, 6), ""},
+      {"slack events", std::to_string(r.slack_events), ""},
+      {"stable (z₂ never below its initial value)", r.stable ? "yes" : "no", "yes"},
+      {"breaking load, one strand [N]", num(r.breaking_load_N, 4), ""},
+      {"tension margin (breaking load / max tension)", r.max_tension_N > 0 ? num(r.breaking_load_N / r.max_tension_N, 3) : "-", ""},
+  };
+  if (r.dimensions == 3) fig.rows.push_back({"out-of-plane amplitude after the stop [rad]", num(r.out_of_plane_amplitude_rad, 3), ""});
+  sec.table(fig);
+
+  const auto idx = thin(r.samples.size(), 1500);
+  report::Figure ft{"deployment_tension", "Tether tension", "time [s]", "tension [N]", {}, false, false, false,
+                    "Tension vs time (the paper's Fig. 6); the brake starts at t₁ and the reel stops at t₂."};
+  report::Figure fa{"deployment_libration", "Libration angle", "time [s]", "θ [rad]", {}, false, false, false,
+                    "In-plane angle θ = atan2(x₂ − x₁, z₂ − z₁), positive with the subsatellite ahead (Fig. 5)."};
+  report::Figure fl{"deployment_locus", "Subsatellite locus relative to the centre of mass", "x₂ − x_cm [m]",
+                    "z₂ − z_cm [m] (toward the Earth)", {}, false, false, true,
+                    "Locus of the subsatellite relative to the centre of mass (the paper's Fig. 7, right)."};
+  report::Series st{"tension", {}, {}, false}, sa{"θ", {}, {}, false}, sl{"subsatellite", {}, {}, false};
+  report::Series sp{"φ", {}, {}, false};
+  const double M1 = common.main.mass_kg, M2 = common.sub.mass_kg, M = M1 + M2;
+  for (std::size_t i : idx) {
+    const Sample& q = r.samples[i];
+    st.x.push_back(q.t_s); st.y.push_back(q.tension_N);
+    sa.x.push_back(q.t_s); sa.y.push_back(q.theta_rad);
+    sp.x.push_back(q.t_s); sp.y.push_back(q.phi_rad);
+    sl.x.push_back(q.x2_m - (M1 * q.x1_m + M2 * q.x2_m) / M);
+    sl.y.push_back(q.z2_m - (M1 * q.z1_m + M2 * q.z2_m) / M);
+  }
+  ft.series.push_back(st);
+  fa.series.push_back(sa);
+  if (r.dimensions == 3) fa.series.push_back(sp);
+  fl.series.push_back(sl);
+  if (!r.samples.empty()) {
+    sec.figure(ft);
+    sec.figure(fa);
+    sec.figure(fl);
+  }
+  sec.note(fmt::format(
+      "Tether E = {} Pa and c = {} Pa·s are reconstructions (MODEL.md §3): the paper's OCR gives impossible values; "
+      "the results barely depend on them (< 0.5 % in maximum tension for E = 2e10…1.12e11 Pa).",
+      num(common.tether.youngs_modulus_Pa), num(common.tether.damping_Pa_s)));
+  sec.note("Two point masses, massless tether that goes slack (zero tension, no compression), full nonlinear "
+           "central gravity with μ_eff = ω²R³ so the reference point O is on an exact circular orbit; centre of mass "
+           "starts at rest at O (MODEL.md §5). Dormand–Prince 5(4) with error control; integration restarted at phase "
+           "switches and at slack/taut transitions.");
+  sec.note("Stability criterion (the paper's Fig. 4): unstable if the subsatellite's z falls below its initial value.");
+}
+
+}  // namespace dtes::deployment

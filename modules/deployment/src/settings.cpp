@@ -1,0 +1,119 @@
+// /deployment section of the mission (README "JSON section"): every error names its JSON path.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "dtes/deployment/deployment.hpp"
+#include "dtes/io.hpp"
+
+namespace dtes::deployment {
+
+namespace {
+
+DeploymentLaw parse_law(JsonObject o, const std::string& mission_dir) {
+  const std::string kind = o.choice("kind", {"constant_then_brake", "three_phase", "table"});
+  const double l_init = o.number("initial_length_m", Bound::positive());
+  DeploymentLaw law;
+  if (kind == "constant_then_brake" || kind == "three_phase") {
+    const double v0 = o.number("exit_velocity_m_s", Bound::positive());
+    const double l1 = o.number("brake_length_m", Bound::positive());
+    const double lf = o.number("final_length_m", Bound::positive());
+    if (!(l1 < lf))
+      o.fail("brake_length_m", fmt::format("{} m must be less than final_length_m = {} m", l1, lf));
+    if (!(l_init < l1))
+      o.fail("initial_length_m", fmt::format("{} m must be less than brake_length_m = {} m", l_init, l1));
+    if (kind == "constant_then_brake") {
+      law = DeploymentLaw::constant_then_brake(l_init, v0, l1, lf);
+    } else {
+      const double ta = o.number("acceleration_time_s", Bound::positive());
+      const std::string prof =
+          o.choice_or("acceleration_profile", {"linear_velocity", "linear_acceleration"}, "linear_velocity");
+      const bool prop = prof == "linear_acceleration";
+      const double l_at_v0 = l_init + v0 * ta * (prop ? 1.0 / 3.0 : 0.5);
+      if (!(l_at_v0 <= l1))
+        o.fail("acceleration_time_s",
+               fmt::format("the acceleration phase pays out {} m before reaching exit_velocity_m_s = {} m/s, "
+                           "beyond brake_length_m = {} m: shorten it or raise the brake length",
+                           l_at_v0, v0, l1));
+      law = DeploymentLaw::three_phase(l_init, v0, ta, prop, l1, lf);
+    }
+  } else {
+    std::vector<double> t, v;
+    std::vector<std::string> where;  // message location of each row
+    if (o.has("table") == o.has("file"))
+      o.fail(o.has("table") ? "file" : "table", "give exactly one of \"table\" (inline [[t_s, v_m_s], ...]) or \"file\"");
+    if (o.has("table")) {
+      const nlohmann::json& tab = o.raw("table");
+      if (!tab.is_array() || tab.size() < 2)
+        o.fail("table", fmt::format("expected an array of at least 2 [t_s, exit_velocity_m_s] pairs, got {}",
+                                    describe(tab)));
+      for (std::size_t i = 0; i < tab.size(); ++i) {
+        const auto& row = tab[i];
+        where.push_back(fmt::format("{}/{}", o.path_of("table"), i));
+        if (!row.is_array() || row.size() != 2 || !row[0].is_number() || !row[1].is_number())
+          throw InputError(fmt::format("{}: expected [t_s, exit_velocity_m_s], got {}", where.back(), describe(row)));
+        t.push_back(row[0].get<double>());
+        v.push_back(row[1].get<double>());
+      }
+    } else {
+      const std::string file = o.string("file");
+      const std::string full =
+          mission_dir.empty() || std::filesystem::path(file).is_absolute() ? file
+                                                                            : (std::filesystem::path(mission_dir) / file).string();
+      const io::NumericTable tab = io::read_csv_table(full);
+      const auto ct = tab.column(tab.column_index("t_s"));
+      const auto cv = tab.column(tab.column_index("exit_velocity_m_s"));
+      t = ct;
+      v = cv;
+      for (std::size_t i = 0; i < t.size(); ++i) where.push_back(fmt::format("{}:{}", full, tab.line_of_row[i]));
+      if (t.size() < 2) throw InputError(fmt::format("{}: expected at least 2 rows", full));
+    }
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (i == 0 && t[0] != 0.0) throw InputError(where[0] + ": the first time must be 0 (start of deployment)");
+      if (i > 0 && !(t[i] > t[i - 1]))
+        throw InputError(fmt::format("{}: time {} s is not after the previous row's {} s (times must increase)",
+                                     where[i], t[i], t[i - 1]));
+      if (!(v[i] >= 0) || !std::isfinite(v[i]))
+        throw InputError(fmt::format("{}: exit velocity {} m/s must be >= 0", where[i], v[i]));
+    }
+    if (v.back() != 0.0)
+      throw InputError(fmt::format("{}: the last exit velocity must be 0 (the deployment must stop)", where.back()));
+    law = DeploymentLaw::from_table(l_init, t, v);
+  }
+  o.finish();
+  return law;
+}
+
+}  // namespace
+
+Settings parse_settings(JsonObject& d, const std::string& mission_dir) {
+  Settings s;
+  s.law = parse_law(d.object("law"), mission_dir);
+  s.initial_separation_rate_m_s =
+      d.number_or("initial_separation_rate_m_s", s.law.exit_velocity_m_s(0), Bound::non_negative());
+  s.initial_swing_rate_rad_s = d.number_or("initial_swing_rate_rad_s", 0.0, Bound::in_closed(-1, 1));
+  s.dimensions = static_cast<int>(d.integer_or("dimensions", 2, 2, 3));
+  if (s.dimensions == 2) {
+    for (const char* k : {"initial_out_of_plane_angle_rad", "initial_out_of_plane_rate_rad_s"})
+      if (d.has(k)) d.fail(k, "out-of-plane initial conditions need \"dimensions\": 3");
+  } else {
+    s.initial_out_of_plane_angle_rad =
+        d.number_or("initial_out_of_plane_angle_rad", 0.0, Bound::in_closed(-1.5, 1.5));
+    s.initial_out_of_plane_rate_rad_s = d.number_or("initial_out_of_plane_rate_rad_s", 0.0, Bound::in_closed(-1, 1));
+  }
+  s.tether_model = d.choice_or("tether_model", {"massless"}, "massless");
+  s.on_station_s = d.number_or("on_station_s", 20000.0, Bound::non_negative());
+  s.output_interval_s = d.number_or("output_interval_s", 10.0, Bound::positive());
+  s.relative_tolerance = d.number_or("relative_tolerance", 1e-9, Bound::in_open_closed(0, 1e-3));
+  s.absolute_tolerance = d.number_or("absolute_tolerance", 1e-9, Bound::in_open_closed(0, 1e-3));
+  const double t_total = s.law.t_deploy_end_s() + s.on_station_s;
+  if (!(t_total > 0)) d.fail("on_station_s", "the run has zero length (the law never moves and on_station_s is 0)");
+  if (t_total / s.output_interval_s > 2e7)
+    d.fail("output_interval_s", fmt::format("{} s gives more than 2e7 samples over {} s", s.output_interval_s, t_total));
+  d.finish();
+  return s;
+}
+
+double final_length_m(const Settings& s) { return s.law.final_length_m(); }
+
+}  // namespace dtes::deployment

@@ -1,0 +1,356 @@
+// Two-body massless-tether integration (MODEL.md §2–5) with Dormand–Prince 5(4) dense output (Boost.Odeint).
+// The right-hand side is smooth only between events, so the run is cut into segments:
+//  * law knots (phase switches) are integration end points; each segment uses its own law polynomial;
+//  * the tether is integrated in a fixed mode (taut: T = EAξ + cAξ̇ unclamped; slack: T = 0); the switching
+//    function g = min(ξ, ξ + (c/E)ξ̇) is located on the dense output (Illinois) and the stepper restarted there.
+#include <boost/numeric/odeint.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "dtes/deployment/deployment.hpp"
+
+namespace dtes::deployment {
+
+double tau_minus_one(double u) {
+  // (1+u)^(-3/2) − 1 = (s − 1)(s² + s + 1), s = 1/√(1+u), s − 1 = −u / (√(1+u)(1 + √(1+u))).
+  const double q = std::sqrt(1.0 + u);
+  const double s = 1.0 / q;
+  const double s_minus_1 = -u / (q * (1.0 + q));
+  return s_minus_1 * (s * s + s + 1.0);
+}
+
+std::array<double, 3> free_body_acceleration(const Orbit& o, const std::array<double, 3>& r,
+                                             const std::array<double, 3>& v) {
+  const double w = o.rate_rad_s, R = o.radius_m;
+  const double u = (r[0] * r[0] + r[1] * r[1] + r[2] * (r[2] - 2.0 * R)) / (R * R);
+  const double tm1 = tau_minus_one(u);
+  return {2.0 * w * v[2] - w * w * tm1 * r[0], -w * w * (tm1 + 1.0) * r[1],
+          -2.0 * w * v[0] - w * w * tm1 * (r[2] - R)};
+}
+
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+// State layout: r1, r2, v1, v2, each D components: (x, z) in 2-D, (x, y, z) in 3-D.
+template <int D>
+using State = std::array<double, 4 * D>;
+
+struct Params {
+  double w, w2, R, inv_R2, M1, M2, EA, cA;
+};
+
+template <int D>
+struct TetherKinematics {
+  double l, ldot, l0, l0dot, xi, xidot;
+  std::array<double, D> e;
+};
+
+template <int D>
+inline TetherKinematics<D> kinematics(const State<D>& s, const LawPiece& piece, double t) {
+  TetherKinematics<D> k;
+  double l2 = 0;
+  std::array<double, D> dr, dv;
+  for (int c = 0; c < D; ++c) {
+    dr[c] = s[D + c] - s[c];
+    dv[c] = s[3 * D + c] - s[2 * D + c];
+    l2 += dr[c] * dr[c];
+  }
+  k.l = std::sqrt(l2);
+  const double inv_l = 1.0 / k.l;
+  k.ldot = 0;
+  for (int c = 0; c < D; ++c) {
+    k.e[c] = dr[c] * inv_l;
+    k.ldot += k.e[c] * dv[c];
+  }
+  k.l0 = piece.free_length_at(t);
+  k.l0dot = piece.exit_velocity_at(t);
+  const double inv_l0 = 1.0 / k.l0;
+  k.xi = (k.l - k.l0) * inv_l0;                                   // eq. 12
+  k.xidot = (k.ldot * k.l0 - k.l * k.l0dot) * inv_l0 * inv_l0;    // MODEL.md §3
+  return k;
+}
+
+template <int D>
+struct TwoBody {
+  const Params* p;
+  const LawPiece* piece;
+  bool taut;
+  long* evals;
+
+  void operator()(const State<D>& s, State<D>& ds, double t) const {
+    ++*evals;
+    const auto k = kinematics<D>(s, *piece, t);
+    const double T = taut ? p->EA * k.xi + p->cA * k.xidot : 0.0;  // unclamped inside a taut segment
+    for (int b = 0; b < 2; ++b) {
+      const double* r = &s[b * D];
+      const double* v = &s[2 * D + b * D];
+      const double x = r[0], z = r[D - 1];
+      const double y = D == 3 ? r[1] : 0.0;
+      const double u = (x * x + y * y + z * (z - 2.0 * p->R)) * p->inv_R2;  // (ρ² − R²)/R²
+      const double tm1 = tau_minus_one(u);
+      const double f = (b == 0 ? T : -T) / (b == 0 ? p->M1 : p->M2);  // +Tê on body 1, −Tê on body 2
+      double* dr = &ds[b * D];
+      double* dv = &ds[2 * D + b * D];
+      for (int c = 0; c < D; ++c) dr[c] = v[c];
+      const double vx = v[0], vz = v[D - 1];
+      dv[0] = 2.0 * p->w * vz - p->w2 * tm1 * x + f * k.e[0];
+      if constexpr (D == 3) dv[1] = -p->w2 * (tm1 + 1.0) * y + f * k.e[1];
+      dv[D - 1] = -2.0 * p->w * vx - p->w2 * tm1 * (z - p->R) + f * k.e[D - 1];
+    }
+  }
+};
+
+// Switching function: > 0 taut, <= 0 slack (MODEL.md §3 clamp: ξ > 0 and EAξ + cAξ̇ > 0).
+inline double switching(double xi, double xidot, double c_over_E) { return std::min(xi, xi + c_over_E * xidot); }
+
+template <int D>
+Result simulate(const Settings& st, const Common& cm) {
+  Params p;
+  p.w = cm.orbit.rate_rad_s;
+  p.w2 = p.w * p.w;
+  p.R = cm.orbit.radius_m;
+  p.inv_R2 = 1.0 / (p.R * p.R);
+  p.M1 = cm.main.mass_kg;
+  p.M2 = cm.sub.mass_kg;
+  const double A = cm.tether.area_m2();
+  p.EA = cm.tether.youngs_modulus_Pa * A;
+  p.cA = cm.tether.damping_Pa_s * A;
+  const double c_over_E = cm.tether.damping_Pa_s / cm.tether.youngs_modulus_Pa;
+  const double M = p.M1 + p.M2;
+  const DeploymentLaw& law = st.law;
+
+  Result res;
+  res.dimensions = D;
+  res.t_decel_start_s = law.t_decel_start_s();
+  res.t_deploy_end_s = law.t_deploy_end_s();
+  res.t_end_s = st.horizon_s > 0 ? st.horizon_s : res.t_deploy_end_s + st.on_station_s;
+  res.final_free_length_m = law.final_length_m();
+  res.gravity_gradient_tension_N = 3.0 * p.w2 * cm.reduced_mass_kg() * law.final_length_m();
+  res.breaking_load_N = cm.tether.breaking_load_N();
+
+  // Initial conditions (MODEL.md §5): centre of mass at rest at O, separation along ê0 = (0, sin φ0, cos φ0).
+  State<D> x{};
+  {
+    const double l_init = law.initial_length_m() * (1.0 + st.initial_strain);
+    const double phi0 = D == 3 ? st.initial_out_of_plane_angle_rad : 0.0;
+    std::array<double, 3> e0{0.0, std::sin(phi0), std::cos(phi0)};  // (x, y, z)
+    const double W = st.initial_swing_rate_rad_s;
+    const double Om = D == 3 ? st.initial_out_of_plane_rate_rad_s : 0.0;
+    for (int b = 0; b < 2; ++b) {
+      const double share = b == 0 ? -p.M2 / M : p.M1 / M;
+      std::array<double, 3> r{}, v{};
+      for (int c = 0; c < 3; ++c) {
+        r[c] = share * l_init * e0[c];
+        v[c] = share * st.initial_separation_rate_m_s * e0[c];
+      }
+      v[0] += W * r[2];  // swing about +Y: ẋ = W z, ż −= W x (x = 0 here)
+      v[2] -= W * r[0];
+      v[1] += Om * r[2];  // out-of-plane rate: rotation of (y, z) toward +y
+      v[2] -= Om * r[1];
+      for (int c = 0; c < D; ++c) {
+        const int src = D == 3 ? c : (c == 0 ? 0 : 2);
+        x[b * D + c] = r[src];
+        x[2 * D + b * D + c] = v[src];
+      }
+    }
+  }
+  const double z2_initial = x[D + D - 1];
+  const double l_collide = 1e-3 * law.initial_length_m();
+
+  // --- diagnostics at one time point ---
+  double tension_sum = 0, tension_min = std::numeric_limits<double>::infinity(), tension_max_station = 0;
+  double length_min = tension_min, length_max = 0, station_t_prev = -1, station_T_prev = 0, station_time = 0;
+  bool stop = false;
+  auto sample_at = [&](double t, const State<D>& s, const LawPiece& piece) {
+    const auto k = kinematics<D>(s, piece, t);
+    Sample q{};
+    q.t_s = t;
+    q.x1_m = s[0]; q.z1_m = s[D - 1]; q.x2_m = s[D]; q.z2_m = s[2 * D - 1];
+    q.vx1_m_s = s[2 * D]; q.vz1_m_s = s[3 * D - 1]; q.vx2_m_s = s[3 * D]; q.vz2_m_s = s[4 * D - 1];
+    if constexpr (D == 3) {
+      q.y1_m = s[1]; q.y2_m = s[D + 1]; q.vy1_m_s = s[2 * D + 1]; q.vy2_m_s = s[3 * D + 1];
+    }
+    q.free_length_m = k.l0;
+    q.length_m = k.l;
+    q.tension_N = k.xi > 0 ? std::max(0.0, p.EA * k.xi + p.cA * k.xidot) : 0.0;  // physical (clamped) tension
+    q.theta_rad = std::atan2(q.x2_m - q.x1_m, q.z2_m - q.z1_m);
+    if constexpr (D == 3) q.phi_rad = std::asin(std::clamp((q.y2_m - q.y1_m) / k.l, -1.0, 1.0));
+    return q;
+  };
+  auto observe = [&](const Sample& q) {
+    if (q.tension_N > res.max_tension_N) {
+      res.max_tension_N = q.tension_N;
+      res.t_max_tension_s = q.t_s;
+    }
+    const double x_cm = (p.M1 * q.x1_m + p.M2 * q.x2_m) / M;
+    res.max_swing_m = std::max(res.max_swing_m, std::abs(q.x2_m - x_cm));
+    if (q.t_s >= res.t_deploy_end_s) {
+      res.libration_amplitude_rad = std::max(res.libration_amplitude_rad, std::abs(q.theta_rad));
+      res.out_of_plane_amplitude_rad = std::max(res.out_of_plane_amplitude_rad, std::abs(q.phi_rad));
+      tension_min = std::min(tension_min, q.tension_N);
+      tension_max_station = std::max(tension_max_station, q.tension_N);
+      length_min = std::min(length_min, q.length_m);
+      length_max = std::max(length_max, q.length_m);
+      if (station_t_prev >= 0) {  // trapezoid time average (points come in increasing time)
+        tension_sum += 0.5 * (q.tension_N + station_T_prev) * (q.t_s - station_t_prev);
+        station_time += q.t_s - station_t_prev;
+      }
+      station_t_prev = q.t_s;
+      station_T_prev = q.tension_N;
+    }
+    if (res.stable && q.z2_m < z2_initial - 1e-12) {  // the paper's criterion (Fig. 4)
+      res.stable = false;
+      res.t_unstable_s = q.t_s;
+      if (st.stop_when_unstable) stop = true;
+    }
+    if (q.length_m < l_collide) {
+      res.collided = true;
+      res.stable = false;
+      if (res.t_unstable_s < 0) res.t_unstable_s = q.t_s;
+      stop = true;
+    }
+  };
+
+  // Segment ends: knots inside the run, then the end.
+  std::vector<double> ends;
+  for (double k : law.knot_times_s())
+    if (k > 0 && k < res.t_end_s) ends.push_back(k);
+  ends.push_back(res.t_end_s);
+
+  const double dt_out = st.output_interval_s;
+  long next_out = 0;
+  if (st.keep_samples) res.samples.reserve(static_cast<std::size_t>(res.t_end_s / dt_out) + 2);
+  auto emit_outputs_until = [&](double t_hi, auto&& state_at, const LawPiece& piece, bool inclusive) {
+    if (!st.keep_samples) return;
+    while (true) {
+      const double to = static_cast<double>(next_out) * dt_out;
+      if (to > res.t_end_s || (inclusive ? to > t_hi : to >= t_hi)) break;
+      res.samples.push_back(sample_at(to, state_at(to), piece));
+      ++next_out;
+    }
+  };
+
+  auto dense = odeint::make_dense_output(st.absolute_tolerance, st.relative_tolerance,
+                                         odeint::runge_kutta_dopri5<State<D>>());
+  long evals = 0;
+  double t = 0;
+  {
+    const auto k0 = kinematics<D>(x, law.piece_at(0), 0);
+    bool taut0 = switching(k0.xi, k0.xidot, c_over_E) >= 0;
+    // Start state diagnostics.
+    const Sample q0 = sample_at(0, x, law.piece_at(0));
+    observe(q0);
+    if (st.keep_samples) {
+      res.samples.push_back(q0);
+      next_out = 1;
+    }
+    bool taut = taut0;
+    bool armed = false;  // the switching function has been seen strictly on the current mode's side
+    double dt = 0.01 * std::sqrt(cm.reduced_mass_kg() * law.initial_length_m() / p.EA);  // ~ axial period / 600
+    State<D> tmp;
+    for (double t_seg_end : ends) {
+      if (stop) break;
+      const LawPiece& piece = law.piece_at(t);
+      TwoBody<D> sys{&p, &piece, taut, &evals};
+      dense.initialize(x, t, dt);
+      while (t < t_seg_end && !stop) {
+        sys.taut = taut;
+        const auto [tp, tn] = dense.do_step(std::ref(sys));
+        ++res.steps;
+        dt = dense.current_time_step();
+        const bool past_end = tn >= t_seg_end;
+        const double t_hi = past_end ? t_seg_end : tn;
+        if (past_end) dense.calc_state(t_hi, tmp);
+        const State<D>& x_hi = past_end ? tmp : dense.current_state();
+        const auto khi = kinematics<D>(x_hi, piece, t_hi);
+        const double g_hi = switching(khi.xi, khi.xidot, c_over_E);
+        auto state_at = [&](double tt) {
+          State<D> out;
+          dense.calc_state(tt, out);
+          return out;
+        };
+        const bool inconsistent = taut ? g_hi < 0 : g_hi > 0;
+        double t_stop = t_hi;
+        State<D> x_stop = x_hi;
+        bool switched = false;
+        if (inconsistent && armed) {
+          // Locate g = 0 in (tp, t_hi] with the Illinois method on the dense output.
+          double a = tp, b = t_hi;
+          double ga = switching(kinematics<D>(dense.previous_state(), piece, tp).xi,
+                                kinematics<D>(dense.previous_state(), piece, tp).xidot, c_over_E);
+          double gb = g_hi;
+          int side = 0;
+          for (int it = 0; it < 60 && (b - a) > 1e-12 * std::max(1.0, std::abs(b)); ++it) {
+            const double c = (ga * b - gb * a) / (ga - gb);
+            const State<D> xc = state_at(c);
+            const auto kc = kinematics<D>(xc, piece, c);
+            const double gc = switching(kc.xi, kc.xidot, c_over_E);
+            if ((gc < 0) == (gb < 0)) {
+              b = c; gb = gc;
+              if (side == -1) ga *= 0.5;
+              side = -1;
+            } else {
+              a = c; ga = gc;
+              if (side == +1) gb *= 0.5;
+              side = +1;
+            }
+            if (gc == 0) { a = b = c; break; }
+          }
+          t_stop = b;  // first point on the new mode's side
+          x_stop = state_at(t_stop);
+          switched = true;
+        } else if (inconsistent) {
+          switched = true;  // a graze shorter than one step: switch at the step end
+        } else if (!armed && (taut ? g_hi > 0 : g_hi < 0)) {
+          armed = true;
+        }
+        // Diagnostics at the step's middle and end, outputs up to t_stop.
+        const double t_mid = 0.5 * (tp + t_stop);
+        observe(sample_at(t_mid, state_at(t_mid), piece));
+        emit_outputs_until(t_stop, state_at, piece, false);
+        observe(sample_at(t_stop, x_stop, piece));
+        t = t_stop;
+        x = x_stop;
+        if (switched) {
+          if (taut) ++res.slack_events;
+          taut = !taut;
+          armed = false;
+          if (!past_end || t_stop < t_seg_end) dense.initialize(x, t, dt);
+        } else if (past_end) {
+          t = t_seg_end;  // exact knot time
+        }
+        if (res.steps > 20'000'000) throw std::runtime_error("deployment: step limit exceeded");
+      }
+    }
+    // Samples at the final time (inclusive) from the final state.
+    if (st.keep_samples && !stop) {
+      const double to = static_cast<double>(next_out) * dt_out;
+      if (to <= res.t_end_s + 1e-9 * res.t_end_s) {
+        res.samples.push_back(sample_at(res.t_end_s, x, law.piece_at(res.t_end_s)));
+      } else if (res.samples.back().t_s < res.t_end_s) {
+        res.samples.push_back(sample_at(res.t_end_s, x, law.piece_at(res.t_end_s)));
+      }
+    }
+    const Sample qe = sample_at(t, x, law.piece_at(t));
+    res.final_length_m = qe.length_m;
+  }
+  res.rhs_evaluations = evals;
+  if (station_time > 0) res.on_station_mean_tension_N = tension_sum / station_time;
+  if (tension_max_station > 0) res.on_station_tension_half_range_N = 0.5 * (tension_max_station - tension_min);
+  if (length_max > 0) res.on_station_length_half_range_m = 0.5 * (length_max - length_min);
+  return res;
+}
+
+}  // namespace
+
+Result run(const Settings& s, const Common& common) {
+  if (s.dimensions == 3) return simulate<3>(s, common);
+  return simulate<2>(s, common);
+}
+
+}  // namespace dtes::deployment

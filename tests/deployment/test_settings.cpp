@@ -1,0 +1,71 @@
+// The /deployment section: defaults, and bad input rejected with InputError naming the JSON path.
+#include <gtest/gtest.h>
+
+#include "baseline_mission.hpp"
+
+using namespace dtes;
+using namespace dtes::deployment;
+using dtes::deployment::fixture::baseline;
+
+namespace {
+// Expects InputError whose message starts with `path` (JsonObject's "PATH: message" form) or contains it.
+void expect_rejected(const std::vector<std::string>& overrides, const std::string& path) {
+  try {
+    baseline(overrides);
+    ADD_FAILURE() << "accepted: " << overrides.front();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+
+TEST(Settings, BaselineParses) {
+  const auto m = baseline();
+  EXPECT_EQ(m.settings.law.kind, "constant_then_brake");
+  EXPECT_EQ(m.settings.initial_separation_rate_m_s, 0.5);  // defaults to the law's v0
+  EXPECT_EQ(final_length_m(m.settings), 20000.0);
+  EXPECT_EQ(m.common.deployed_length_m, 20000.0);
+  EXPECT_EQ(m.settings.dimensions, 2);
+}
+
+TEST(Settings, LawParametersMustBeConsistent) {
+  expect_rejected({"/deployment/law/brake_length_m=20000"}, "/deployment/law/brake_length_m");
+  expect_rejected({"/deployment/law/brake_length_m=25000"}, "/deployment/law/brake_length_m");
+  expect_rejected({"/deployment/law/initial_length_m=19500"}, "/deployment/law/initial_length_m");
+  expect_rejected({"/deployment/law/initial_length_m=0"}, "/deployment/law/initial_length_m");
+  expect_rejected({"/deployment/law/exit_velocity_m_s=0"}, "/deployment/law/exit_velocity_m_s");
+  expect_rejected({"/deployment/law/exit_velocity_m_s=-0.5"}, "/deployment/law/exit_velocity_m_s");
+  expect_rejected({"/deployment/law/kind=\"spiral\""}, "/deployment/law/kind");
+  expect_rejected({"/deployment/law/final_length_m=\"far\""}, "/deployment/law/final_length_m");
+  expect_rejected({"/deployment/law/spring_m=3"}, "/deployment/law/spring_m");
+}
+
+TEST(Settings, TableLawErrorsNameTheRow) {
+  const std::string kind = "/deployment/law={\"kind\":\"table\",\"initial_length_m\":1,";
+  expect_rejected({kind + "\"table\":[[0,0.5],[100,0.5],[100,0]]}"}, "/deployment/law/table/2");
+  expect_rejected({kind + "\"table\":[[0,0.5],[100,0.5],[50,0]]}"}, "/deployment/law/table/2");
+  expect_rejected({kind + "\"table\":[[5,0.5],[100,0]]}"}, "/deployment/law/table/0");
+  expect_rejected({kind + "\"table\":[[0,0.5],[100,0.2]]}"}, "/deployment/law/table/1");
+  expect_rejected({kind + "\"table\":[[0,0.5],[100,-0.2],[200,0]]}"}, "/deployment/law/table/1");
+  expect_rejected({kind + "\"table\":[[0,0.5],[100]]}"}, "/deployment/law/table/1");
+  expect_rejected({kind + "\"table\":[[0,0.5],[100,0]],\"file\":\"x.csv\"}"}, "/deployment/law/");
+  // A good table parses, and the final length is its integral.
+  const auto m = baseline({kind + "\"table\":[[0,0.5],[1000,0.5],[2000,0]]}"});
+  EXPECT_EQ(final_length_m(m.settings), 1 + 500 + 250);
+  EXPECT_EQ(m.settings.law.t_deploy_end_s(), 2000);
+}
+
+TEST(Settings, RunOptionsAreRangeChecked) {
+  expect_rejected({"/deployment/dimensions=4"}, "/deployment/dimensions");
+  expect_rejected({"/deployment/dimensions=2.5"}, "/deployment/dimensions");
+  expect_rejected({"/deployment/initial_out_of_plane_rate_rad_s=0.001"}, "/deployment/initial_out_of_plane_rate_rad_s");
+  expect_rejected({"/deployment/tether_model=\"rope\""}, "/deployment/tether_model");
+  expect_rejected({"/deployment/on_station_s=-1"}, "/deployment/on_station_s");
+  expect_rejected({"/deployment/output_interval_s=0"}, "/deployment/output_interval_s");
+  expect_rejected({"/deployment/output_interval_s=1e-6"}, "/deployment/output_interval_s");
+  expect_rejected({"/deployment/relative_tolerance=0"}, "/deployment/relative_tolerance");
+  expect_rejected({"/deployment/absolute_tolerance=0.1"}, "/deployment/absolute_tolerance");
+  expect_rejected({"/deployment/initial_swing_rate_rad_s=\"fast\""}, "/deployment/initial_swing_rate_rad_s");
+  expect_rejected({"/deployment/initial_separation_rate_m_s=-1"}, "/deployment/initial_separation_rate_m_s");
+  expect_rejected({"/deployment/swing=1"}, "/deployment/swing");
+}
