@@ -1,0 +1,54 @@
+#pragma once
+// Monte Carlo of the accumulating-cut process (MODEL.md §9): each trial draws, per strand, a Poisson number of
+// permanent cuts at uniform positions, finds the segments in which every strand is cut, and the time at which the
+// first of them (or a common-cause event) severs the tether. O(cuts) per trial (hash of hit segments, no O(n) pass).
+// Deterministic: trials are split into fixed blocks, each with its own generator seeded from (seed, block), run with
+// dtes::parallel_for — the result does not depend on the thread count.
+#include <cstdint>
+#include <vector>
+
+namespace dtes::survivability {
+
+struct MonteCarloInput {
+  double mu_per_strand = 0;        // expected cuts per strand over the mission
+  double common_cause_events = 0;  // expected events that sever all strands at once, over the mission
+  int strands = 2;
+  long long knots = 0;
+  // Interior knot positions as fractions of the length, sorted, in (0, 1); empty = equal spacing L/(n+1).
+  std::vector<double> knot_positions;
+  // Cut times enter only through g(t) = (cumulative rate up to t)/(cumulative rate over the mission) ∈ [0, 1]
+  // (every rate shares one time profile); survival is tallied at these g values (ascending).
+  std::vector<double> tally_fractions;
+  long long trials = 100000;
+  std::uint64_t seed = 12345;
+  unsigned threads = 0;  // 0: dtes::default_threads(); results are the same for any value
+};
+
+struct MonteCarloOutput {
+  long long trials = 0;
+  long long survivors = 0;            // trials not severed by the end of the mission
+  double mission_survival = 0;        // survivors / trials
+  double standard_error = 0;          // sqrt(p(1 − p)/trials)
+  std::vector<double> survival;       // at each tally fraction
+  std::vector<double> standard_errors;
+  double mean_cuts_per_strand = 0;    // check on the Poisson draw: → μ
+};
+
+MonteCarloOutput simulate(const MonteCarloInput& in);
+
+// One realisation of n knots placed independently and uniformly along the tether (sorted fractions in (0, 1)),
+// from its own stream of `seed`. Its exact survival is accumulating_log_survival_layout of segment_fractions().
+std::vector<double> random_knot_layout(long long knots, std::uint64_t seed);
+// Segment lengths (fractions, summing to 1) between 0, the knots, and 1.
+std::vector<double> segment_fractions(const std::vector<double>& knot_positions);
+
+// Poisson(mean) draw used by the trials (inversion below 10, Hörmann's PTRS above), exposed for tests.
+struct Xoshiro256 {
+  std::uint64_t s[4];
+  explicit Xoshiro256(std::uint64_t seed, std::uint64_t stream = 0);
+  std::uint64_t next();
+  double uniform();  // [0, 1), 53 bits
+};
+long long poisson(Xoshiro256& rng, double mean);
+
+}  // namespace dtes::survivability

@@ -1,0 +1,145 @@
+// Report section of the survivability module: both models side by side, why they differ, curves, assumptions.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+#include "dtes/survivability/survivability.hpp"
+
+namespace dtes::survivability {
+namespace {
+
+using report::num;
+
+std::string pct(double p) { return num(100 * p, 3) + " %"; }
+std::string opt_num(const std::optional<double>& v, int sig = 4) { return v ? num(*v, sig) : "—"; }
+std::string knots_str(const std::optional<long long>& k) {
+  return k ? fmt::format("{}", *k) : fmt::format("not reached (n ≤ {:.2g})", static_cast<double>(kMaxKnots));
+}
+
+}  // namespace
+
+void add_report_section(report::Document& doc, const Common& /*common*/, const Settings& s, const Result& r) {
+  report::Section& sec = doc.add_section("Tether survivability against debris cuts");
+  const double segments = static_cast<double>(r.knots) + 1;
+  sec.paragraph(fmt::format(
+      "{} strands knotted together at n = {} points ({} segments of {} m) over L = {} m. Cut rate {} cuts per strand "
+      "per day ({}); mission {} days in periods of {} day(s), so μ = {} cuts per strand over the mission and the "
+      "paper's q = {} cuts per strand per period. Target survival {}.",
+      r.strands, r.knots, num(segments, 6), num(r.length_m / segments), num(r.length_m, 6),
+      num(r.cuts_per_strand_per_day), r.q_source, num(r.mission_days), num(r.period_days), num(r.cuts_per_strand_mission),
+      num(r.q_per_period), pct(r.target)));
+
+  const auto& mc = r.monte_carlo;
+  report::Table t;
+  t.caption = fmt::format("Mission survival with n = {} knots, and the smallest n meeting the {} target", r.knots,
+                          pct(r.target));
+  t.header = {"Model", "Mission survival", "Knots for target", "Knot spacing [m]", "Mean time to severing [days]",
+              "Survival reaches target at [days]"};
+  auto row = [&](const std::string& name, const ModelResult& m) {
+    t.rows.push_back({name, m.valid ? pct(m.mission_survival) : "0 (outside n + 1 > q)", knots_str(m.knots_for_target),
+                      opt_num(m.knot_spacing_m), opt_num(m.mean_time_to_severing_days),
+                      opt_num(m.time_to_target_days)});
+  };
+  row("Paper, eq. (8): α(q, n)^periods", r.paper);
+  row("Accumulating cuts, closed form", r.accumulating);
+  t.rows.push_back({fmt::format("Accumulating cuts, Monte Carlo ({} knots)",
+                                mc.settings.knot_spacing == KnotSpacing::random ? "random" : "equal"),
+                    fmt::format("{} ± {} (closed form {})", pct(mc.output.mission_survival),
+                                pct(mc.output.standard_error), pct(mc.closed_form_mission_survival)),
+                    "—", "—", "—", "—"});
+  sec.table(std::move(t));
+
+  std::string ratio;
+  if (r.paper.knots_for_target && r.accumulating.knots_for_target && *r.paper.knots_for_target > 0)
+    ratio = fmt::format(" Here the accumulating model needs {}× the paper's knots.",
+                        num(static_cast<double>(*r.accumulating.knots_for_target + 1) /
+                                static_cast<double>(*r.paper.knots_for_target + 1), 3));
+  sec.paragraph(fmt::format(
+      "Why the two differ: the paper's model computes the survival of one period from that period's cuts and raises "
+      "it to the number of periods, so cuts from different periods never combine — a strand cut on day 1 counts as "
+      "whole again on day 2. Cuts are permanent, so in the accumulating model any cuts of all strands in one segment, "
+      "whenever they happened during the mission, sever it. For two strands and μ ≪ n + 1 the paper loses about "
+      "periods·q²/(n+1) = μ²/(periods·(n+1)) of log-survival, the accumulating model μ²/(n+1): {} times more, and it "
+      "needs about that many times the knots for the same target.{} The accumulating model is the physical one; the "
+      "paper's numbers are kept to reproduce its Table 3.",
+      num(r.periods), ratio));
+  if (!r.paper.valid)
+    sec.paragraph(fmt::format("With n + 1 = {} ≤ q = {} the paper's formula is outside its validity (n + 1 > q); its "
+                              "survival is reported as 0.",
+                              num(segments, 6), num(r.q_per_period)));
+
+  // Survival at the paper's Table 3 knot counts, the mission's n and both sizing answers.
+  std::set<long long> ns{1000, 4000, 40000, r.knots};
+  if (r.paper.knots_for_target) ns.insert(*r.paper.knots_for_target);
+  if (r.accumulating.knots_for_target) ns.insert(*r.accumulating.knots_for_target);
+  report::Table kt;
+  kt.caption = "Mission survival vs number of knots (1 000, 4 000 and 40 000 are the paper's Table 3 rows)";
+  kt.header = {"Knots n", "Knot spacing [m]", "Paper", "Accumulating"};
+  for (long long k : ns) {
+    const double acc = std::exp(accumulating_log_survival(r.cuts_per_strand_mission, k, r.strands) -
+                                r.common_cause_mission);
+    kt.rows.push_back({fmt::format("{}", k), num(r.length_m / (static_cast<double>(k) + 1)),
+                       paper_valid(r.q_per_period, k)
+                           ? pct(paper_mission_survival(r.q_per_period, k, r.periods, r.strands))
+                           : "0 (n + 1 ≤ q)",
+                       pct(acc)});
+  }
+  sec.table(std::move(kt));
+
+  report::Figure fk;
+  fk.id = "survivability_vs_knots";
+  fk.title = "Mission survival vs number of knots";
+  fk.x_label = "knots n";
+  fk.y_label = "mission survival";
+  fk.log_x = true;
+  fk.series.push_back({"paper, eq. (8)", r.curve_knots, r.paper_vs_knots});
+  fk.series.push_back({"accumulating cuts", r.curve_knots, r.accumulating_vs_knots});
+  fk.series.push_back({"target", {r.curve_knots.front(), r.curve_knots.back()}, {r.target, r.target}});
+  fk.caption = fmt::format("{} cuts per strand over {} days; the paper's curve is 0 where n + 1 ≤ q.",
+                           num(r.cuts_per_strand_mission), num(r.mission_days));
+  sec.figure(std::move(fk));
+
+  report::Figure ft;
+  ft.id = "survivability_vs_time";
+  ft.title = fmt::format("Survival vs time with n = {} knots", r.knots);
+  ft.x_label = "time [days]";
+  ft.y_label = "survival";
+  ft.series.push_back({"paper, eq. (8)", r.time_days, r.paper_vs_time});
+  ft.series.push_back({"accumulating cuts", r.time_days, r.accumulating_vs_time});
+  if (!r.layout_vs_time.empty())
+    ft.series.push_back({"accumulating cuts, random knot layout", r.time_days, r.layout_vs_time});
+  ft.series.push_back({"Monte Carlo", r.time_days, r.monte_carlo_vs_time, true});
+  ft.caption = fmt::format("Monte Carlo: {} trials, seed {}, standard error at the mission end {}.",
+                           mc.output.trials, mc.settings.seed, num(mc.output.standard_error, 2));
+  sec.figure(std::move(ft));
+
+  sec.note(fmt::format("Cut rate q = {} cuts per strand per day from {}.", num(r.cuts_per_strand_per_day),
+                       r.q_source));
+  sec.note(fmt::format("Cut rule: the tether is severed when all {} strands are cut within one segment between knots; "
+                       "cuts are Poisson in number and uniform along the length (MODEL.md §9).",
+                       r.strands));
+  sec.note("Paper model: eq. (8) is garbled in the transcription; α = [1 − (q/(n+1))²]^(n+1) is the reading that "
+           "reproduces Table 3 exactly (MODEL.md §9 [R]); valid only for n + 1 > q." +
+           std::string(r.strands != 2 ? fmt::format(" With {} strands the exponent 2 becomes {} (our extension).",
+                                                    r.strands, r.strands)
+                                      : ""));
+  sec.note("Accumulating model: cuts permanent; P = [1 − (1 − e^(−μ/(n+1)))^m]^(n+1) with equal knot spacing L/(n+1) "
+           "(standard reliability algebra, MODEL.md §9 [L]); knot sizing assumes equal spacing.");
+  if (r.common_cause_per_day > 0)
+    sec.note(fmt::format("Common cause: {} events per day sever all strands at once (particles larger than the strand "
+                         "separation, hits on knots), a factor e^(−Λ) = {} over the mission on the accumulating model "
+                         "and its Monte Carlo; the paper's model has none.",
+                         num(r.common_cause_per_day), num(std::exp(-r.common_cause_mission))));
+  if (r.has_profile)
+    sec.note(fmt::format("Cut rate varies in time by the given profile (piecewise linear, held after its last point); "
+                         "the accumulating model uses the cumulative μ(t), the paper's the mission-mean q = {} per "
+                         "period.",
+                         num(r.q_per_period)));
+  if (mc.settings.knot_spacing == KnotSpacing::random)
+    sec.note("Monte Carlo knot layout: one realisation of knots placed independently and uniformly along the tether "
+             "(from the seed); its closed form is the product over its unequal segments.");
+  (void)s;
+}
+
+}  // namespace dtes::survivability

@@ -1,0 +1,233 @@
+// Module interface: parsing (errors name the JSON path), run(), to_json members, report section.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dtes/survivability/survivability.hpp"
+
+using namespace dtes;
+using namespace dtes::survivability;
+
+namespace {
+
+nlohmann::json mission(nlohmann::json surv, long long knots = 40000, int strands = 2) {
+  return {{"schema", "dtes-mission/1"},
+          {"name", "test"},
+          {"orbit", {{"radius_m", 7078140}, {"rate_rad_s", 0.00106}}},
+          {"bodies", {{"main", {{"mass_kg", 35}}}, {"sub", {{"mass_kg", 15}}}}},
+          {"tether",
+           {{"diameter_m", 1e-4}, {"youngs_modulus_Pa", 5e10}, {"density_kg_m3", 1440}, {"breaking_stress_Pa", 2.8e9},
+            {"strands", strands}, {"knots", knots}, {"length_m", 20000}}},
+          {"survivability", surv}};
+}
+
+struct Loaded {
+  nlohmann::json doc;
+  Common common;
+  Settings settings;
+};
+
+Loaded load(const nlohmann::json& doc) {
+  Loaded l{doc, {}, {}};
+  JsonObject root(l.doc, "");
+  l.common = parse_common(root, nullptr);
+  JsonObject sec = root.object("survivability");
+  l.settings = parse_settings(sec, l.common);
+  return l;
+}
+
+// Runs parse on a bad section and returns the InputError text.
+std::string parse_error(const nlohmann::json& surv, long long knots = 40000) {
+  try {
+    load(mission(surv, knots));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const nlohmann::json kBaseline = {{"mission_days", 10}, {"period_days", 1}, {"target", 0.9},
+                                  {"cuts_per_strand_per_day", 20},
+                                  {"monte_carlo", {{"trials", 20000}, {"seed", 12345}}}};
+
+}  // namespace
+
+TEST(Parse, BaselineSectionAndSources) {
+  const auto l = load(mission(kBaseline));
+  EXPECT_EQ(l.settings.strands, 2);
+  EXPECT_EQ(l.settings.knots, 40000);
+  EXPECT_EQ(l.settings.length_m, 20000);
+  EXPECT_EQ(l.settings.mission_days, 10);
+  ASSERT_TRUE(l.settings.cuts_per_strand_per_day.has_value());
+  EXPECT_EQ(*l.settings.cuts_per_strand_per_day, 20);
+  EXPECT_EQ(l.settings.q_source, "/survivability/cuts_per_strand_per_day");
+  EXPECT_EQ(l.settings.monte_carlo.trials, 20000);
+  EXPECT_EQ(l.settings.monte_carlo.knot_spacing, KnotSpacing::equal);
+}
+
+TEST(Parse, ErrorsNameTheField) {
+  EXPECT_NE(parse_error({{"target", 0.9}}).find("/survivability/mission_days"), std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"target", 1.0}}).find("/survivability/target"), std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", -1}}).find("/survivability/mission_days"), std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"cuts_per_strand_per_day", -2}})
+                .find("/survivability/cuts_per_strand_per_day"),
+            std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"knots", 5}}).find("/survivability/knots"), std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"monte_carlo", {{"trials", 0}}}})
+                .find("/survivability/monte_carlo/trials"),
+            std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"monte_carlo", {{"knot_spacing", "fancy"}}}})
+                .find("/survivability/monte_carlo/knot_spacing"),
+            std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"monte_carlo", {{"knot_spacing", "random"}}}}, 20'000'000)
+                .find("/survivability/monte_carlo/knot_spacing"),
+            std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"cut_rate_profile", {{"time_days", {0, 5}}, {"factor", {1}}}}})
+                .find("/survivability/cut_rate_profile/factor"),
+            std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"cut_rate_profile", {{"time_days", {1, 5}}, {"factor", {1, 2}}}}})
+                .find("/survivability/cut_rate_profile/time_days/0"),
+            std::string::npos);
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"cut_rate_profile", {{"time_days", {0, 5, 5}}, {"factor", {1, 2, 3}}}}})
+                .find("/survivability/cut_rate_profile/time_days/2"),
+            std::string::npos);
+}
+
+TEST(Run, WithoutCutRateIsAnInputError) {
+  auto l = load(mission({{"mission_days", 10}}));
+  EXPECT_FALSE(l.settings.cuts_per_strand_per_day.has_value());
+  try {
+    run(l.settings, l.common);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cuts_per_strand_per_day"), std::string::npos);
+  }
+  // The CLI fills it from the debris module.
+  l.settings.cuts_per_strand_per_day = 20;
+  l.settings.q_source = "debris module (model test)";
+  const auto r = run(l.settings, l.common);
+  EXPECT_EQ(r.q_source, "debris module (model test)");
+  EXPECT_NEAR(r.cuts_per_strand_mission, 200, 1e-12);
+}
+
+TEST(CutRateProfile, PiecewiseLinearIntegralHeldAfterLastPoint) {
+  CutRateProfile p{{0, 2, 6}, {1, 3, 0}};
+  EXPECT_DOUBLE_EQ(p.factor_at(1), 2);
+  EXPECT_DOUBLE_EQ(p.factor_at(4), 1.5);
+  EXPECT_DOUBLE_EQ(p.integral(2), 4);           // (1 + 3)/2·2
+  EXPECT_DOUBLE_EQ(p.integral(4), 4 + 2 * 2.25);  // + (3 + 1.5)/2·2
+  EXPECT_DOUBLE_EQ(p.integral(6), 4 + 6);
+  EXPECT_DOUBLE_EQ(p.integral(9), 10);          // held at 0
+  CutRateProfile c{{0}, {2.5}};
+  EXPECT_DOUBLE_EQ(c.integral(4), 10);
+}
+
+TEST(Run, BaselineNumbersAndJsonMembers) {
+  const auto l = load(mission(kBaseline));
+  const auto r = run(l.settings, l.common);
+  // Paper: α^10 with q = 20, n = 40 000 (Table 3: 90.5 %).
+  EXPECT_NEAR(r.paper.mission_survival,
+              static_cast<double>(std::pow(1 - std::pow(20.0L / 40001, 2), 40001.0L * 10)), 1e-12);
+  // Accumulating: μ = 200 over the mission; exp(−μ²/S + μ³/S²) to second order in μ/S.
+  EXPECT_NEAR(r.accumulating.mission_survival,
+              static_cast<double>(std::pow(1 - std::pow(1 - std::exp(-200.0L / 40001), 2), 40001.0L)), 1e-12);
+  EXPECT_NEAR(r.accumulating.mission_survival, std::exp(-200.0 * 200 / 40001 + 200.0 * 200 * 200 / (40001.0 * 40001)),
+              1e-4);
+  // Sizing answers meet the target, one knot fewer does not.
+  ASSERT_TRUE(r.paper.knots_for_target && r.accumulating.knots_for_target);
+  EXPECT_GE(*r.paper.survival_at_knots_for_target, 0.9);
+  EXPECT_LT(*r.paper.survival_at_one_fewer, 0.9);
+  EXPECT_GE(*r.accumulating.survival_at_knots_for_target, 0.9);
+  EXPECT_LT(*r.accumulating.survival_at_one_fewer, 0.9);
+  EXPECT_NEAR(*r.accumulating.knot_spacing_m, 20000.0 / (*r.accumulating.knots_for_target + 1), 1e-12);
+  // The accumulating model needs about `periods` times the paper's knots (μ² vs periods·q²).
+  EXPECT_NEAR(static_cast<double>(*r.accumulating.knots_for_target + 1) / (*r.paper.knots_for_target + 1), 10, 0.1);
+  // Time to target: survival there equals the target; MTTS ≈ (√π/2)·√S/λ (Weibull, shape 2).
+  const double t = *r.accumulating.time_to_target_days;
+  EXPECT_NEAR(accumulating_survival(20 * t, 40000, 2), 0.9, 1e-9);
+  double trapezoid = 0;  // ∫ P dt by an independent fine trapezoid rule
+  for (int i = 0; i < 600000; ++i)
+    trapezoid += 0.5e-4 * (accumulating_survival(20 * i * 1e-4, 40000, 2) +
+                           accumulating_survival(20 * (i + 1) * 1e-4, 40000, 2));
+  EXPECT_NEAR(*r.accumulating.mean_time_to_severing_days, trapezoid, 1e-7);
+  EXPECT_NEAR(*r.accumulating.mean_time_to_severing_days, std::sqrt(M_PI) / 2 * std::sqrt(40001.0) / 20, 0.05);
+  // Paper: α^(t/τ) is exponential in t.
+  EXPECT_NEAR(*r.paper.mean_time_to_severing_days, -1 / std::log(r.paper_alpha_per_period), 1e-9);
+  EXPECT_NEAR(std::pow(r.paper_alpha_per_period, *r.paper.time_to_target_days), 0.9, 1e-12);
+  // Curves start at survival 1 and end at the mission values.
+  EXPECT_EQ(r.accumulating_vs_time.front(), 1.0);
+  EXPECT_NEAR(r.accumulating_vs_time.back(), r.accumulating.mission_survival, 1e-12);
+  EXPECT_NEAR(r.monte_carlo_vs_time.back(), r.monte_carlo.output.mission_survival, 1e-15);
+
+  const auto j = to_json(r);
+  for (const char* model : {"paper", "accumulating"}) {
+    EXPECT_TRUE(j[model]["mission_survival"].is_number()) << model;
+    EXPECT_TRUE(j[model]["knots_for_target"].is_number_integer()) << model;
+  }
+  EXPECT_TRUE(j["monte_carlo"]["mission_survival"].is_number());
+  EXPECT_TRUE(j["monte_carlo"]["standard_error"].is_number());
+  EXPECT_EQ(j["monte_carlo"]["trials"], 20000);
+  EXPECT_EQ(j["inputs"]["q_source"], "/survivability/cuts_per_strand_per_day");
+  EXPECT_EQ(j["survival_vs_time"]["time_days"].size(), j["survival_vs_time"]["monte_carlo"].size());
+}
+
+TEST(Run, PaperOutsideValidityIsMarked) {
+  auto l = load(mission(kBaseline, 10));  // n + 1 = 11 ≤ q = 20
+  const auto r = run(l.settings, l.common);
+  EXPECT_FALSE(r.paper.valid);
+  EXPECT_EQ(r.paper.mission_survival, 0.0);
+  EXPECT_FALSE(r.paper.mean_time_to_severing_days.has_value());
+  const auto j = to_json(r);
+  EXPECT_EQ(j["paper"]["valid"], false);
+  EXPECT_EQ(j["paper"]["mission_survival"], 0.0);
+  EXPECT_TRUE(j["paper"]["mean_time_to_severing_days"].is_null());
+  // Sizing still answers (it searches n with n + 1 > q).
+  EXPECT_TRUE(j["paper"]["knots_for_target"].is_number_integer());
+}
+
+TEST(Run, NoCutsMeansCertainSurvival) {
+  auto l = load(mission({{"mission_days", 10}, {"cuts_per_strand_per_day", 0}, {"monte_carlo", {{"trials", 1000}}}}));
+  const auto r = run(l.settings, l.common);
+  EXPECT_EQ(r.paper.mission_survival, 1.0);
+  EXPECT_EQ(r.accumulating.mission_survival, 1.0);
+  EXPECT_EQ(r.monte_carlo.output.mission_survival, 1.0);
+  EXPECT_EQ(r.paper.knots_for_target, 0);
+  EXPECT_EQ(r.accumulating.knots_for_target, 0);
+  EXPECT_FALSE(r.accumulating.time_to_target_days.has_value());   // never falls
+  EXPECT_FALSE(r.accumulating.mean_time_to_severing_days.has_value());  // infinite
+  EXPECT_TRUE(to_json(r)["accumulating"]["time_to_target_days"].is_null());
+}
+
+TEST(Run, ProfileChangesOnlyTheTimeStructureOfTheAccumulatingModel) {
+  // Rate ramps 0 → 2 over the mission: same μ as a constant 1, so the same mission survival, but a later decline.
+  nlohmann::json surv = kBaseline;
+  surv["cut_rate_profile"] = {{"time_days", {0, 10}}, {"factor", {0, 2}}};
+  auto l = load(mission(surv));
+  const auto ramp = run(l.settings, l.common);
+  const auto flat = run(load(mission(kBaseline)).settings, l.common);
+  EXPECT_NEAR(ramp.cuts_per_strand_mission, 200, 1e-9);
+  EXPECT_NEAR(ramp.accumulating.mission_survival, flat.accumulating.mission_survival, 1e-12);
+  EXPECT_GT(ramp.accumulating_vs_time[25], flat.accumulating_vs_time[25]);
+  // At mid-mission μ = q·∫f = 20·2.5 = 50.
+  EXPECT_NEAR(ramp.accumulating_vs_time[25], accumulating_survival(50, 40000, 2), 1e-12);
+}
+
+TEST(Report, SectionHasTablesFiguresAndNotes) {
+  const auto l = load(mission(kBaseline));
+  const auto r = run(l.settings, l.common);
+  report::Document doc;
+  add_report_section(doc, l.common, l.settings, r);
+  ASSERT_EQ(doc.sections.size(), 1u);
+  int tables = 0, figures = 0, notes = 0;
+  for (const auto& b : doc.sections[0].blocks) {
+    tables += std::holds_alternative<report::Table>(b);
+    figures += std::holds_alternative<report::Figure>(b);
+    notes += std::holds_alternative<report::Note>(b);
+  }
+  EXPECT_EQ(tables, 2);
+  EXPECT_EQ(figures, 2);
+  EXPECT_GE(notes, 4);
+  const std::string md = report::to_markdown(doc);
+  EXPECT_NE(md.find("/survivability/cuts_per_strand_per_day"), std::string::npos);  // q source stated
+  EXPECT_NE(md.find("never combine"), std::string::npos);                             // why they differ
+}
