@@ -1,0 +1,269 @@
+#include "dtes/debris/debris.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dtes/error.hpp"
+
+namespace dtes::debris {
+
+std::string to_string(CollisionWidth w) {
+  return w == CollisionWidth::diameter ? "diameter" : "diameter_plus_particle";
+}
+
+double Rates::mean_days_between_cuts() const {
+  return cuts_per_day > 0 ? 1.0 / cuts_per_day : std::numeric_limits<double>::infinity();
+}
+
+namespace {
+
+struct Limits { double lower, upper; };
+
+Limits limits_for(const FluxSource& src, const CutRule& rule, double D) {
+  const double lower = std::max(rule.lethal_ratio * D, rule.min_diameter_m);
+  const double upper = rule.max_diameter_m ? *rule.max_diameter_m : src.table.max_diameter_m();
+  return {lower, upper};
+}
+
+// Cuts per year on one strand from particles in [a, b]: L · k_geom · ∫ W f dd   (MODEL.md §8).
+double rate_between(const FluxSource& src, const CutRule& rule, double D, double L, double a, double b) {
+  const double w1 = rule.width == CollisionWidth::diameter_plus_particle ? 1.0 : 0.0;
+  return L * tether_flux_factor(src.geometry) * src.table.width_weighted_integral(a, b, D, w1);
+}
+
+}  // namespace
+
+SourceCutRate source_cut_rate(const FluxSource& src, const CutRule& rule, double D, double L) {
+  const Limits lim = limits_for(src, rule, D);
+  SourceCutRate r;
+  r.lower_m = lim.lower;
+  r.upper_m = lim.upper;
+  if (!(lim.upper > lim.lower)) return r;  // no particle both lethal and within the size limit
+  r.extrapolated = !src.table.covers(lim.lower, lim.upper);
+  if (r.extrapolated && !rule.allow_extrapolation) {
+    const auto& t = src.table;
+    const bool low = lim.lower < t.min_diameter_m() * (1 - 1e-12);
+    throw InputError(fmt::format(
+        "{}: the size range [{:.4g}, {:.4g}] m needed for a tether of diameter {:.4g} m reaches {} the table \"{}\" "
+        "([{:.4g}, {:.4g}] m); extend the table, change min/max_diameter_m, or set /debris/allow_extrapolation to "
+        "true to extend the end power laws",
+        src.json_path, lim.lower, lim.upper, D, low ? "below" : "above", src.label, t.min_diameter_m(),
+        t.max_diameter_m()));
+  }
+  r.cuts_per_year = rate_between(src, rule, D, L, lim.lower, lim.upper);
+  return r;
+}
+
+double cuts_per_strand_per_day(const std::vector<FluxSource>& sources, const CutRule& rule, double D, double L) {
+  double sum = 0;
+  for (const auto& s : sources) sum += source_cut_rate(s, rule, D, L).cuts_per_day();
+  return sum;
+}
+
+bool covered(const std::vector<FluxSource>& sources, const CutRule& rule, double D) {
+  for (const auto& s : sources) {
+    const Limits lim = limits_for(s, rule, D);
+    if (lim.upper > lim.lower && !s.table.covers(lim.lower, lim.upper)) return false;
+  }
+  return true;
+}
+
+Result run(const Settings& s, const Common& common) {
+  Result r;
+  const double D = common.tether.diameter_m, L = common.deployed_length_m;
+  r.tether_diameter_m = D;
+  r.length_m = L;
+  r.length_source = common.deployed_length_source;
+  r.lethal_diameter_m = s.rule.lethal_ratio * D;
+
+  double lo_all = std::numeric_limits<double>::infinity(), hi_all = 0;
+  for (const auto& src : s.sources) {
+    SourceResult sr;
+    sr.label = src.label;
+    sr.kind = src.kind;
+    sr.population = src.population;
+    sr.geometry = src.geometry;
+    sr.geometry_factor = tether_flux_factor(src.geometry);
+    sr.rate = source_cut_rate(src, s.rule, D, L);
+    r.extrapolated = r.extrapolated || sr.rate.extrapolated;
+    if (src.population == Population::debris) {
+      r.has_debris = true;
+      r.debris.cuts_per_day += sr.rate.cuts_per_day();
+    } else {
+      r.has_meteoroid = true;
+      r.meteoroid.cuts_per_day += sr.rate.cuts_per_day();
+    }
+    if (sr.rate.upper_m > sr.rate.lower_m) {
+      lo_all = std::min(lo_all, sr.rate.lower_m);
+      hi_all = std::max(hi_all, sr.rate.upper_m);
+    }
+    r.sources.push_back(sr);
+  }
+  r.total.cuts_per_day = r.debris.cuts_per_day + r.meteoroid.cuts_per_day;
+  r.cuts_per_strand_per_day = r.total.cuts_per_day;
+  r.band_low_cuts_per_day = r.total.cuts_per_day / s.uncertainty_factor;
+  r.band_high_cuts_per_day = r.total.cuts_per_day * s.uncertainty_factor;
+  if (s.mission_days) {
+    r.mission_days = s.mission_days;
+    r.single_strand_survival = std::exp(-r.total.cuts_per_day * *s.mission_days);
+  }
+
+  // Contributions by size decade [10^k, 10^(k+1)).
+  if (hi_all > lo_all) {
+    const int k0 = static_cast<int>(std::floor(std::log10(lo_all) + 1e-12));
+    const int k1 = static_cast<int>(std::ceil(std::log10(hi_all) - 1e-12));
+    for (int k = k0; k < k1; ++k) {
+      DecadeRow row;
+      row.from_m = std::pow(10.0, k);
+      row.to_m = std::pow(10.0, k + 1);
+      for (std::size_t i = 0; i < s.sources.size(); ++i) {
+        const auto& sr = r.sources[i];
+        const double a = std::max(row.from_m, sr.rate.lower_m), b = std::min(row.to_m, sr.rate.upper_m);
+        const double c = rate_between(s.sources[i], s.rule, D, L, a, b) / kDaysPerYear;
+        (sr.population == Population::debris ? row.debris_cuts_per_day : row.meteoroid_cuts_per_day) += c;
+      }
+      r.decades.push_back(row);
+    }
+  }
+
+  // Trades: cut rate vs tether diameter (mission length) and vs length (mission diameter).
+  auto point = [&](double d, double len) {
+    TradePoint p;
+    p.tether_diameter_m = d;
+    p.length_m = len;
+    p.lethal_diameter_m = s.rule.lethal_ratio * d;
+    p.computed = s.rule.allow_extrapolation || covered(s.sources, s.rule, d);
+    if (!p.computed) return p;
+    for (const auto& src : s.sources) {
+      const double c = source_cut_rate(src, s.rule, d, len).cuts_per_day();
+      (src.population == Population::debris ? p.debris_cuts_per_day : p.meteoroid_cuts_per_day) += c;
+    }
+    return p;
+  };
+  for (double d : s.trade_diameters_m) r.vs_diameter.push_back(point(d, L));
+  for (double len : s.trade_lengths_m) r.vs_length.push_back(point(D, len));
+
+  for (const auto& src : s.sources) {
+    if (!src.generated) continue;
+    GeneratedTable g;
+    g.label = src.label;
+    g.model = src.origin;
+    g.geometry = to_string(src.geometry);
+    g.diameter_m = src.table.diameter_m();
+    g.cumulative_flux_m2_yr = src.table.flux_m2_yr();
+    g.notes = src.notes;
+    r.generated_tables.push_back(std::move(g));
+  }
+
+  if (s.observed) {
+    r.observed = s.observed;
+    const double N = r.total.cuts_per_day * s.observed->days;
+    r.observed_probability = s.observed->outcome == "cut" ? -std::expm1(-N) : std::exp(-N);
+  }
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+namespace {
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json rates_json(const Rates& r) {
+  return {{"cuts_per_day", r.cuts_per_day},
+          {"cuts_per_year", r.cuts_per_year()},
+          {"mean_days_between_cuts", finite_or_null(r.mean_days_between_cuts())}};
+}
+
+nlohmann::json trade_json(const std::vector<TradePoint>& v) {
+  auto a = nlohmann::json::array();
+  for (const auto& p : v) {
+    nlohmann::json j = {{"tether_diameter_m", p.tether_diameter_m},
+                        {"length_m", p.length_m},
+                        {"lethal_diameter_m", p.lethal_diameter_m},
+                        {"computed", p.computed}};
+    if (p.computed) {
+      j["debris_cuts_per_day"] = p.debris_cuts_per_day;
+      j["meteoroid_cuts_per_day"] = p.meteoroid_cuts_per_day;
+      j["cuts_per_day"] = p.total();
+    }
+    a.push_back(j);
+  }
+  return a;
+}
+}  // namespace
+
+nlohmann::json to_json(const Result& r) {
+  nlohmann::json j;
+  j["tether_diameter_m"] = r.tether_diameter_m;
+  j["length_m"] = r.length_m;
+  j["length_source"] = r.length_source;
+  j["lethal_diameter_m"] = r.lethal_diameter_m;
+  j["cuts_per_day"] = r.total.cuts_per_day;
+  j["cuts_per_year"] = r.total.cuts_per_year();
+  j["mean_days_between_cuts"] = finite_or_null(r.total.mean_days_between_cuts());
+  j["cuts_per_day_band"] = {r.band_low_cuts_per_day, r.band_high_cuts_per_day};
+  if (r.mission_days) {
+    j["mission_days"] = *r.mission_days;
+    j["single_strand_survival"] = *r.single_strand_survival;
+  }
+  j["extrapolated"] = r.extrapolated;
+  nlohmann::json by_pop = nlohmann::json::object();
+  if (r.has_debris) by_pop["debris"] = rates_json(r.debris);
+  if (r.has_meteoroid) by_pop["meteoroid"] = rates_json(r.meteoroid);
+  j["by_population"] = by_pop;
+  auto src = nlohmann::json::array();
+  for (const auto& s : r.sources) {
+    Rates one{s.rate.cuts_per_day()};
+    nlohmann::json e = rates_json(one);
+    e["label"] = s.label;
+    e["kind"] = s.kind;
+    e["population"] = to_string(s.population);
+    e["geometry"] = to_string(s.geometry);
+    e["geometry_factor"] = s.geometry_factor;
+    e["lower_limit_m"] = s.rate.lower_m;
+    e["upper_limit_m"] = s.rate.upper_m;
+    e["extrapolated"] = s.rate.extrapolated;
+    src.push_back(e);
+  }
+  j["sources"] = src;
+  auto dec = nlohmann::json::array();
+  for (const auto& d : r.decades)
+    dec.push_back({{"from_m", d.from_m},
+                   {"to_m", d.to_m},
+                   {"debris_cuts_per_day", d.debris_cuts_per_day},
+                   {"meteoroid_cuts_per_day", d.meteoroid_cuts_per_day},
+                   {"cuts_per_day", d.total()},
+                   {"fraction", r.total.cuts_per_day > 0 ? d.total() / r.total.cuts_per_day : 0.0}});
+  j["by_decade"] = dec;
+  j["trade"] = {{"vs_diameter", trade_json(r.vs_diameter)}, {"vs_length", trade_json(r.vs_length)}};
+  auto gen = nlohmann::json::array();
+  for (const auto& g : r.generated_tables)
+    gen.push_back({{"label", g.label},
+                   {"model", g.model},
+                   {"geometry", g.geometry},
+                   {"notes", g.notes},
+                   {"diameter_m", g.diameter_m},
+                   {"cumulative_flux_m2_yr", g.cumulative_flux_m2_yr}});
+  j["generated_tables"] = gen;
+  if (r.observed)
+    j["observed"] = {{"outcome", r.observed->outcome},
+                     {"days", r.observed->days},
+                     {"text", r.observed->text},
+                     {"model_probability", *r.observed_probability}};
+  return j;
+}
+
+std::string generated_table_csv(const GeneratedTable& t) {
+  std::string out = fmt::format("# {}\n# {}\n", t.label, t.model);
+  for (const auto& n : t.notes) out += fmt::format("# note: {}\n", n);
+  out += fmt::format("# cumulative flux F(>=d), geometry {}, diameter in m, flux in m^-2 yr^-1\n", t.geometry);
+  out += "diameter_m,flux_m2_yr\n";
+  for (std::size_t i = 0; i < t.diameter_m.size(); ++i)
+    out += fmt::format("{:.9e},{:.9e}\n", t.diameter_m[i], t.cumulative_flux_m2_yr[i]);
+  return out;
+}
+
+}  // namespace dtes::debris

@@ -1,0 +1,292 @@
+// Parsing of the mission's /debris section: flux sources (tables from files or inline, analytic models), the cut
+// rule, trades. Table files are read here so that run() is pure.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "dtes/debris/debris.hpp"
+#include "dtes/error.hpp"
+#include "dtes/io.hpp"
+
+namespace dtes::debris {
+
+namespace {
+
+const std::vector<std::string> kGeometries = {"cross_section", "tumbling_plate", "isotropic"};
+const std::vector<std::string> kPopulations = {"debris", "meteoroid"};
+
+Geometry geometry_of(const std::string& s) {
+  if (s == "cross_section") return Geometry::cross_section;
+  if (s == "tumbling_plate") return Geometry::tumbling_plate;
+  return Geometry::isotropic;
+}
+
+double unit_scale(const std::string& u) {
+  if (u == "m") return 1.0;
+  if (u == "cm") return 1e-2;
+  if (u == "mm") return 1e-3;
+  return 1e-6;  // um
+}
+
+// Comment lines "# note: ..." in a table file are carried into the report (e.g. "this table is a reconstruction").
+std::vector<std::string> file_notes(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    auto b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line[b] != '#') continue;
+    std::string rest = line.substr(b + 1);
+    auto c = rest.find_first_not_of(" \t");
+    if (c == std::string::npos) continue;
+    rest = rest.substr(c);
+    if (rest.rfind("note:", 0) == 0) {
+      rest = rest.substr(5);
+      auto d = rest.find_first_not_of(" \t");
+      if (d != std::string::npos) {
+        rest = rest.substr(d);
+        while (!rest.empty() && (rest.back() == '\r' || rest.back() == ' ')) rest.pop_back();
+        out.push_back(rest);
+      }
+    }
+  }
+  return out;
+}
+
+// A column given as a header name (CSV) or a 1-based index (CSV or whitespace).
+std::size_t column_of(JsonObject& o, std::string_view key, const io::NumericTable& t, bool csv,
+                      const std::string& default_name, std::size_t default_index) {
+  std::size_t index;
+  if (!o.has(key)) {
+    index = csv ? t.column_index(default_name) : default_index - 1;
+  } else {
+    const auto& v = o.raw(key);
+    if (v.is_string()) {
+      if (!csv) o.fail(key, "a whitespace table has no header: give the column as a 1-based number");
+      index = t.column_index(v.get<std::string>());
+    } else if (v.is_number_integer() && v.get<long long>() >= 1) {
+      index = static_cast<std::size_t>(v.get<long long>()) - 1;
+    } else {
+      o.fail(key, fmt::format("expected a column name or a 1-based column number, got {}", describe(v)));
+    }
+  }
+  const std::size_t width = t.rows.front().size();
+  if (index >= width)
+    throw_file_error(t.file, t.line_of_row.front(),
+                     fmt::format("no column {} (the table has {} columns; {} is set at {})", index + 1, width,
+                                 std::string(key), o.path_of(key)));
+  return index;
+}
+
+std::filesystem::path locate_table(const std::string& name, const Common& common) {
+  std::filesystem::path p(name);
+  // A bare name: the mission's directory if the file is there, else the tables shipped in libdtes/data.
+  if (!p.has_parent_path() && !std::filesystem::exists(common.resolve(name))) return io::data_file(name);
+  return common.resolve(name);
+}
+
+FluxSource parse_table(JsonObject& o, const Common& common) {
+  FluxSource src;
+  src.kind = "table";
+  src.population = o.choice("source", kPopulations) == "debris" ? Population::debris : Population::meteoroid;
+  src.geometry = geometry_of(o.choice("geometry", kGeometries));
+  const bool per_bin = o.choice("quantity", {"cumulative", "per_bin"}) == "per_bin";
+  const bool has_file = o.has("file"), has_inline = o.has("inline");
+  if (has_file == has_inline) o.fail("", "give exactly one of \"file\" and \"inline\"");
+
+  std::vector<double> d, F;
+  std::function<std::string(std::size_t)> where;
+  if (has_file) {
+    const std::string name = o.string("file");
+    const bool csv = o.choice("format", {"csv", "whitespace"}) == "csv";
+    const double scale = unit_scale(o.choice_or("diameter_unit", {"m", "cm", "mm", "um"}, "m"));
+    const auto path = locate_table(name, common);
+    const std::string text = io::read_file(path);
+    const io::NumericTable t =
+        csv ? io::parse_csv_table(text, path.string()) : io::parse_whitespace_table(text, path.string());
+    const std::size_t dc = column_of(o, "diameter_column", t, csv, "diameter_m", 1);
+    const std::size_t fc = column_of(o, "flux_column", t, csv, "flux_m2_yr", 2);
+    d = t.column(dc);
+    for (double& x : d) x *= scale;
+    F = t.column(fc);
+    const std::string file = path.string();
+    const auto lines = t.line_of_row;
+    where = [file, lines](std::size_t i) { return fmt::format("{}:{}", file, lines.at(i)); };
+    src.origin = file;
+    src.label = o.string_or("label", std::filesystem::path(name).filename().string());
+    src.notes = file_notes(text);
+  } else {
+    JsonObject in = o.object("inline");
+    d = in.number_array("diameter_m", Bound::any(), 2);
+    F = in.number_array("flux_m2_yr", Bound::any(), 2);
+    const std::string dpath = in.path_of("diameter_m"), fpath = in.path_of("flux_m2_yr");
+    if (d.size() != F.size())
+      in.fail("flux_m2_yr", fmt::format("has {} values but diameter_m has {}", F.size(), d.size()));
+    in.finish();
+    where = [dpath](std::size_t i) { return fmt::format("{}/{}", dpath, i); };
+    src.origin = "inline";
+    src.label = o.string_or("label", "inline table");
+  }
+  src.table = per_bin ? CumulativeFlux::from_bins(std::move(d), F, where)
+                      : CumulativeFlux::from_nodes(std::move(d), std::move(F), where);
+  if (per_bin)
+    src.notes.push_back("per-bin table: each row is the flux in [its diameter, next row's diameter), the last row "
+                        "the flux of all larger particles; cumulative F(>=d) is the sum from that row up");
+  return src;
+}
+
+struct GridKeys { double lo, hi; int ppd; };
+GridKeys parse_grid(JsonObject& o, double default_lo, double default_hi) {
+  GridKeys g;
+  g.lo = o.number_or("table_min_diameter_m", default_lo, Bound::positive());
+  g.hi = o.number_or("table_max_diameter_m", default_hi, Bound::positive());
+  if (!(g.hi > g.lo)) o.fail("table_max_diameter_m", fmt::format("must be > table_min_diameter_m = {} m", g.lo));
+  g.ppd = static_cast<int>(o.integer_or("points_per_decade", 20, 2, 1000));
+  return g;
+}
+
+FluxSource parse_kessler(JsonObject& o, const Common& common, double altitude_km) {
+  FluxSource src;
+  src.kind = "kessler";
+  src.population = Population::debris;
+  src.geometry = Geometry::tumbling_plate;  // k = 1 in the model
+  src.generated = true;
+  src.label = o.string_or("label", "Kessler NASA-90/91 debris");
+  KesslerInputs in;
+  in.altitude_km = altitude_km;
+  in.year = o.number("year", Bound::in_closed(1988, 2100));
+  in.f107_sfu = o.number("f107_sfu", Bound::in_closed(50, 400));
+  in.inclination_deg = o.number_or("inclination_deg", common.orbit.inclination_deg, Bound::in_closed(0, 180));
+  if (auto psi = o.optional_number("psi", Bound::positive())) {
+    in.psi = *psi;
+    src.notes.push_back(fmt::format("Kessler Psi(i) = {} given by the user", in.psi));
+  } else {
+    try {
+      in.psi = kessler_psi(in.inclination_deg);
+    } catch (const InputError& e) {
+      o.fail(o.has("inclination_deg") ? "inclination_deg" : "", e.what());
+    }
+    src.notes.push_back(fmt::format(
+        "Kessler Psi(i = {} deg) = {:.4g} from the Psi(i) table of MODEL.md section 8, which is UNCONFIRMED "
+        "(recalled from SSP 30425, not checked against the source); give \"psi\" to override",
+        in.inclination_deg, in.psi));
+  }
+  const GridKeys g = parse_grid(o, 1e-5, 0.1);
+  src.table = tabulate([in](double d) { return kessler_flux(d, in); }, g.lo, g.hi, g.ppd);
+  src.origin = fmt::format("Kessler model: h = {} km, i = {} deg, Psi = {:.4g}, year {}, F10.7 = {} sfu, tumbling plate; "
+                           "tabulated {} points/decade over [{:g}, {:g}] m",
+                           altitude_km, in.inclination_deg, in.psi, in.year, in.f107_sfu, g.ppd, g.lo, g.hi);
+  return src;
+}
+
+FluxSource parse_grun(JsonObject& o, double altitude_km) {
+  FluxSource src;
+  src.kind = "grun";
+  src.population = Population::meteoroid;
+  src.geometry = Geometry::tumbling_plate;
+  src.generated = true;
+  src.label = o.string_or("label", "Gruen 1985 meteoroids");
+  GrunInputs in;
+  in.altitude_km = altitude_km;
+  in.particle_density_kg_m3 = o.number_or("particle_density_kg_m3", 2500, Bound::positive());
+  in.earth_focusing = o.boolean_or("earth_focusing", true);
+  in.earth_shielding = o.boolean_or("earth_shielding", true);
+  in.v_infinity_m_s = o.number_or("v_infinity_m_s", 20000, Bound::positive());
+  const GridKeys g = parse_grid(o, 1e-6, 1e-2);
+  src.table = tabulate([in](double d) { return grun_flux(d, in); }, g.lo, g.hi, g.ppd);
+  src.origin = fmt::format(
+      "Gruen 1985 model at 1 AU: rho_p = {} kg/m3, spheres; Earth focusing G = {:.4g}{}, shielding sf = {:.4g}{}; "
+      "h = {} km; tumbling plate; tabulated {} points/decade over [{:g}, {:g}] m",
+      in.particle_density_kg_m3, grun_focusing_factor(in),
+      in.earth_focusing ? fmt::format(" (v_inf = {} m/s)", in.v_infinity_m_s) : " (off)", grun_shielding_factor(in),
+      in.earth_shielding ? "" : " (off)", altitude_km, g.ppd, g.lo, g.hi);
+  return src;
+}
+
+std::vector<double> sorted_unique(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end(), [](double a, double b) { return std::abs(a - b) <= 1e-12 * b; }), v.end());
+  return v;
+}
+
+}  // namespace
+
+Settings parse_settings(JsonObject& sec, const Common& common) {
+  Settings s;
+  if (auto h = sec.optional_number("altitude_km", Bound::in_open_closed(0, 100000))) {
+    s.altitude_km = *h;
+    s.altitude_source = sec.path_of("altitude_km");
+  } else {
+    s.altitude_km = common.orbit.altitude_m() / 1e3;
+    s.altitude_source = "/orbit/radius_m";
+  }
+
+  s.rule.lethal_ratio = sec.number_or("lethal_ratio", 1.0 / 3.0, Bound::in_open_closed(0, 10));
+  s.rule.width = sec.choice_or("collision_width", {"diameter_plus_particle", "diameter"}, "diameter_plus_particle") ==
+                         "diameter"
+                     ? CollisionWidth::diameter
+                     : CollisionWidth::diameter_plus_particle;
+  s.rule.min_diameter_m = sec.number_or("min_diameter_m", 0.0, Bound::non_negative());
+  s.rule.max_diameter_m = sec.optional_number("max_diameter_m", Bound::positive());
+  s.rule.allow_extrapolation = sec.boolean_or("allow_extrapolation", false);
+  s.mission_days = sec.optional_number("mission_days", Bound::positive());
+  s.uncertainty_factor = sec.number_or("uncertainty_factor", 3.0, Bound::at_least(1));
+
+  // Flux sources: an array of source objects, or one object.
+  {
+    const auto& fl = sec.raw("flux");
+    const std::string base = sec.path_of("flux");
+    std::vector<std::pair<const nlohmann::json*, std::string>> items;
+    if (fl.is_array()) {
+      if (fl.empty()) sec.fail("flux", "expected at least one flux source");
+      for (std::size_t i = 0; i < fl.size(); ++i) items.emplace_back(&fl[i], fmt::format("{}/{}", base, i));
+    } else {
+      items.emplace_back(&fl, base);
+    }
+    for (const auto& [j, path] : items) {
+      JsonObject o(*j, path);
+      const std::string kind = o.choice("kind", {"table", "kessler", "grun"});
+      FluxSource src = kind == "table" ? parse_table(o, common)
+                       : kind == "kessler" ? parse_kessler(o, common, s.altitude_km)
+                                           : parse_grun(o, s.altitude_km);
+      src.json_path = path;
+      o.finish();
+      s.sources.push_back(std::move(src));
+    }
+  }
+
+  const double D = common.tether.diameter_m, L = common.deployed_length_m;
+  std::vector<double> diam = {0.05e-3, 0.1e-3, 0.2e-3, 0.3e-3, 0.5e-3, 0.75e-3, 1e-3, 2e-3};
+  std::vector<double> len = {1e3, 2e3, 5e3, 1e4, 2e4, 5e4, 1e5};
+  if (auto t = sec.optional_object("trade")) {
+    if (t->has("diameters_m")) diam = t->number_array("diameters_m", Bound::positive());
+    if (t->has("lengths_m")) len = t->number_array("lengths_m", Bound::positive());
+    t->finish();
+  }
+  diam.push_back(D);
+  len.push_back(L);
+  s.trade_diameters_m = sorted_unique(diam);
+  s.trade_lengths_m = sorted_unique(len);
+
+  if (auto ob = sec.optional_object("observed")) {
+    Observation x;
+    x.outcome = ob->choice("outcome", {"cut", "survived"});
+    x.days = ob->number("days", Bound::positive());
+    x.text = ob->string_or("text", "");
+    ob->finish();
+    s.observed = x;
+  }
+  sec.finish();
+
+  // Cross-field checks for the mission's own tether.
+  const double lower = std::max(s.rule.lethal_ratio * D, s.rule.min_diameter_m);
+  if (s.rule.max_diameter_m && !(*s.rule.max_diameter_m > lower))
+    sec.fail("max_diameter_m", fmt::format("{} m is not above the lower size limit {} m (max of lethal_ratio x D and "
+                                           "min_diameter_m)", *s.rule.max_diameter_m, lower));
+  for (const auto& src : s.sources) source_cut_rate(src, s.rule, D, L);  // InputError if a table is too short
+  return s;
+}
+
+}  // namespace dtes::debris

@@ -1,0 +1,205 @@
+// The debris section of the report: flux model and assumptions, flux-vs-size plot, cut-rate tables, trades.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "dtes/debris/debris.hpp"
+
+namespace dtes::debris {
+
+namespace {
+using report::num;
+
+std::string mm(double m) { return num(m * 1e3, 4) + " mm"; }
+std::string days(double d) { return std::isfinite(d) ? num(d, 4) : "never"; }
+
+std::string geometry_words(Geometry g) {
+  switch (g) {
+    case Geometry::cross_section: return "cross-section flux (seen directly by the tether, factor 1)";
+    case Geometry::tumbling_plate:
+      return "one-sided randomly tumbling plate; a vertical tether in a mostly horizontal flux sees the cross-section "
+             "flux, 4x the plate flux (factor 4)";
+    case Geometry::isotropic:
+      return "isotropic flux; the tether's mean projected width is pi/4 of its width (factor pi/4)";
+  }
+  return "";
+}
+}  // namespace
+
+void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r) {
+  auto& sec = doc.add_section("Debris and meteoroid cuts on one strand");
+  const bool width_plus = s.rule.width == CollisionWidth::diameter_plus_particle;
+  sec.paragraph(fmt::format(
+      "One strand of diameter D = {} and length L = {} m ({}), at {} km altitude ({}). A particle of diameter d >= "
+      "d_c = k_c D = {} x {} = {} cuts it (MODEL.md section 8). Cuts per strand N = t L k_geom Integral W(d) f(d) dd "
+      "over particle sizes from max(d_c, {}) to {}, with collision width W = {}, and f = -dF/dd the differential "
+      "flux; a single strand survives a time t with P = exp(-N). Tables are interpolated log-log and integrated "
+      "exactly as piecewise power laws.",
+      mm(r.tether_diameter_m), num(r.length_m, 6), r.length_source, num(s.altitude_km, 5), s.altitude_source,
+      num(s.rule.lethal_ratio, 4), mm(r.tether_diameter_m), mm(r.lethal_diameter_m),
+      s.rule.min_diameter_m > 0 ? mm(s.rule.min_diameter_m) : "0",
+      s.rule.max_diameter_m ? mm(*s.rule.max_diameter_m) : "each table's largest diameter",
+      width_plus ? "D + d (geometric)" : "D (the paper's \"hit straight from the side\")"));
+  sec.note(fmt::format("Lethal size d_c = k_c D with k_c = {} (classic 1/3; experimental ballistic limits give about "
+                       "half the rate, a puffed braid needs about D/2) [MODEL.md section 8, literature].",
+                       num(s.rule.lethal_ratio, 4)));
+  for (std::size_t i = 0; i < s.sources.size(); ++i) {
+    const auto& src = s.sources[i];
+    sec.note(fmt::format("Flux source \"{}\" ({}, {}): {}. Geometry: {}.", src.label, src.kind,
+                         to_string(src.population), src.origin, geometry_words(src.geometry)));
+    for (const auto& n : src.notes) sec.note(fmt::format("\"{}\": {}", src.label, n));
+    if (r.sources[i].rate.extrapolated)
+      sec.note(fmt::format("\"{}\": the size range [{}, {}] reaches outside the table [{}, {}]; the end power laws "
+                           "were EXTRAPOLATED (allowed by /debris/allow_extrapolation).",
+                           src.label, mm(r.sources[i].rate.lower_m), mm(r.sources[i].rate.upper_m),
+                           mm(src.table.min_diameter_m()), mm(src.table.max_diameter_m())));
+  }
+  sec.note(fmt::format("Flux models and the cut rule are each uncertain by a factor 2-10 (MODEL.md section 8); the "
+                       "band below is the rate divided and multiplied by {}.", num(s.uncertainty_factor, 3)));
+
+  // Flux vs size, as the tether sees it (table flux x geometry factor).
+  report::Figure fig;
+  fig.id = "debris_flux";
+  fig.title = "Cumulative flux onto the tether";
+  fig.x_label = "particle diameter d [m]";
+  fig.y_label = "F(>=d) x k_geom [m^-2 yr^-1]";
+  fig.log_x = fig.log_y = true;
+  double ymin = 1e300, ymax = 0;
+  for (const auto& src : s.sources) {
+    report::Series se;
+    se.name = src.label;
+    const double k = tether_flux_factor(src.geometry);
+    for (std::size_t i = 0; i < src.table.diameter_m().size(); ++i) {
+      se.x.push_back(src.table.diameter_m()[i]);
+      se.y.push_back(k * src.table.flux_m2_yr()[i]);
+      ymin = std::min(ymin, se.y.back());
+      ymax = std::max(ymax, se.y.back());
+    }
+    fig.series.push_back(std::move(se));
+  }
+  if (ymax > 0) {
+    report::Series dc;
+    dc.name = "lethal diameter d_c";
+    dc.points = true;
+    dc.x = {r.lethal_diameter_m, r.lethal_diameter_m};
+    dc.y = {ymin, ymax};
+    fig.series.push_back(dc);
+  }
+  fig.caption = "Cumulative flux F(>=d) of each source converted to the cross-section flux a vertical tether sees; "
+                "markers at the lethal diameter.";
+  sec.figure(fig);
+
+  report::Table t;
+  t.caption = "Cut rate on one strand";
+  t.header = {"source", "population", "sizes from", "to", "cuts/day", "cuts/year", "mean days between cuts"};
+  for (const auto& sr : r.sources)
+    t.rows.push_back({sr.label + (sr.rate.extrapolated ? " (extrapolated)" : ""), to_string(sr.population),
+                      mm(sr.rate.lower_m), mm(sr.rate.upper_m), num(sr.rate.cuts_per_day(), 4),
+                      num(sr.rate.cuts_per_year, 4), days(Rates{sr.rate.cuts_per_day()}.mean_days_between_cuts())});
+  if (r.has_debris && r.has_meteoroid) {
+    t.rows.push_back({"all debris", "debris", "", "", num(r.debris.cuts_per_day, 4), num(r.debris.cuts_per_year(), 4),
+                      days(r.debris.mean_days_between_cuts())});
+    t.rows.push_back({"all meteoroids", "meteoroid", "", "", num(r.meteoroid.cuts_per_day, 4),
+                      num(r.meteoroid.cuts_per_year(), 4), days(r.meteoroid.mean_days_between_cuts())});
+  }
+  t.rows.push_back({"total", "", "", "", num(r.total.cuts_per_day, 4), num(r.total.cuts_per_year(), 4),
+                    days(r.total.mean_days_between_cuts())});
+  t.rows.push_back({fmt::format("band (/ and x {})", num(s.uncertainty_factor, 3)), "", "", "",
+                    num(r.band_low_cuts_per_day, 3) + " - " + num(r.band_high_cuts_per_day, 3), "", ""});
+  sec.table(t);
+  if (r.mission_days)
+    sec.paragraph(fmt::format("Over the {}-day mission a single strand expects {} cuts and survives with probability "
+                              "exp(-N) = {} (band {} - {}).",
+                              num(*r.mission_days, 4), num(r.total.cuts_per_day * *r.mission_days, 4),
+                              num(*r.single_strand_survival, 4),
+                              num(std::exp(-r.band_high_cuts_per_day * *r.mission_days), 3),
+                              num(std::exp(-r.band_low_cuts_per_day * *r.mission_days), 3)));
+
+  report::Table dt;
+  dt.caption = "Contributions by particle-size decade (cuts per strand per day)";
+  dt.header = {"sizes", "debris", "meteoroids", "total", "share"};
+  for (const auto& d : r.decades)
+    dt.rows.push_back({mm(d.from_m) + " - " + mm(d.to_m), num(d.debris_cuts_per_day, 3),
+                       num(d.meteoroid_cuts_per_day, 3), num(d.total(), 3),
+                       r.total.cuts_per_day > 0 ? num(100 * d.total() / r.total.cuts_per_day, 3) + " %" : "-"});
+  sec.table(dt);
+
+  // Trades.
+  auto trade_table = [&](const std::vector<TradePoint>& v, const std::string& caption, bool by_diameter) {
+    report::Table tt;
+    tt.caption = caption;
+    tt.header = {by_diameter ? "tether diameter" : "tether length [m]", "d_c", "debris cuts/day",
+                 "meteoroid cuts/day", "total cuts/day", "mean days between cuts"};
+    for (const auto& p : v) {
+      std::vector<std::string> row = {by_diameter ? mm(p.tether_diameter_m) : num(p.length_m, 6),
+                                      mm(p.lethal_diameter_m)};
+      if (p.computed) {
+        row.insert(row.end(), {num(p.debris_cuts_per_day, 3), num(p.meteoroid_cuts_per_day, 3), num(p.total(), 4),
+                               days(Rates{p.total()}.mean_days_between_cuts())});
+      } else {
+        row.insert(row.end(), {"outside table", "", "", ""});
+      }
+      tt.rows.push_back(row);
+    }
+    sec.table(tt);
+  };
+  auto trade_figure = [&](const std::vector<TradePoint>& v, bool by_diameter) {
+    report::Figure f;
+    f.id = by_diameter ? "debris_cuts_vs_diameter" : "debris_cuts_vs_length";
+    f.title = by_diameter ? "Cut rate vs tether diameter" : "Cut rate vs tether length";
+    f.x_label = by_diameter ? "tether diameter D [m]" : "tether length L [m]";
+    f.y_label = "cuts per strand per day";
+    f.log_x = f.log_y = true;
+    report::Series tot{"total", {}, {}, false}, deb{"debris", {}, {}, false}, met{"meteoroids", {}, {}, false};
+    for (const auto& p : v) {
+      if (!p.computed) continue;
+      const double x = by_diameter ? p.tether_diameter_m : p.length_m;
+      if (p.total() > 0) { tot.x.push_back(x); tot.y.push_back(p.total()); }
+      if (p.debris_cuts_per_day > 0) { deb.x.push_back(x); deb.y.push_back(p.debris_cuts_per_day); }
+      if (p.meteoroid_cuts_per_day > 0) { met.x.push_back(x); met.y.push_back(p.meteoroid_cuts_per_day); }
+    }
+    if (tot.x.size() < 2) return;
+    f.series.push_back(tot);
+    if (r.has_debris && r.has_meteoroid) {
+      if (deb.x.size() >= 2) f.series.push_back(deb);
+      if (met.x.size() >= 2) f.series.push_back(met);
+    }
+    f.caption = by_diameter ? fmt::format("Cuts per strand per day for L = {} m, d_c = k_c D.", num(r.length_m, 6))
+                            : fmt::format("Cuts per strand per day for D = {}.", mm(r.tether_diameter_m));
+    sec.figure(f);
+  };
+  trade_table(r.vs_diameter, fmt::format("Trade: cut rate vs tether diameter (L = {} m)", num(r.length_m, 6)), true);
+  trade_figure(r.vs_diameter, true);
+  trade_table(r.vs_length, fmt::format("Trade: cut rate vs tether length (D = {})", mm(r.tether_diameter_m)), false);
+  trade_figure(r.vs_length, false);
+
+  if (r.observed) {
+    const auto& o = *r.observed;
+    report::Table ot;
+    ot.caption = "Prediction beside the flight";
+    ot.header = {"what happened", "model mean days between cuts", "band", "model probability of that outcome"};
+    const double f = s.uncertainty_factor, N = r.total.cuts_per_day * o.days;
+    const double p_lo = o.outcome == "cut" ? -std::expm1(-N / f) : std::exp(-N * f);
+    const double p_hi = o.outcome == "cut" ? -std::expm1(-N * f) : std::exp(-N / f);
+    ot.rows.push_back({fmt::format("{} after {} days{}", o.outcome, num(o.days, 4), o.text.empty() ? "" : ": " + o.text),
+                       days(r.total.mean_days_between_cuts()),
+                       days(1 / r.band_high_cuts_per_day) + " - " + days(1 / r.band_low_cuts_per_day),
+                       fmt::format("{} (band {} - {})", num(*r.observed_probability, 3), num(p_lo, 3), num(p_hi, 3))});
+    sec.table(ot);
+  }
+
+  for (const auto& g : r.generated_tables) {
+    report::Table gt;
+    gt.caption = fmt::format("Flux table generated by {} ({}; every node is in the JSON output, and `dtes debris` "
+                             "writes it as CSV)", g.label, g.geometry);
+    gt.header = {"diameter [m]", "F(>=d) [m^-2 yr^-1]"};
+    const std::size_t n = g.diameter_m.size(), step = std::max<std::size_t>(1, (n + 19) / 20);
+    for (std::size_t i = 0; i < n; i += step) gt.rows.push_back({num(g.diameter_m[i], 4), num(g.cumulative_flux_m2_yr[i], 4)});
+    if ((n - 1) % step != 0) gt.rows.push_back({num(g.diameter_m[n - 1], 4), num(g.cumulative_flux_m2_yr[n - 1], 4)});
+    sec.table(gt);
+  }
+  (void)common;
+}
+
+}  // namespace dtes::debris
