@@ -56,3 +56,27 @@ TEST(Law, FixedLength) {
   EXPECT_EQ(law.exit_velocity_m_s(10), 0);
   EXPECT_TRUE(law.knot_times_s().empty());
 }
+
+TEST(Law, ThreePhaseLinearVelocityPhaseTimesAndContinuity) {
+  // l0' = v0 t/ta for t < ta, l0(ta) = l_init + v0 ta/2; t1 = ta + (l1 − l0(ta))/v0; t2 = t1 + 2(lf − l1)/v0.
+  const auto law = DeploymentLaw::three_phase(1, 0.5, 200, false, 49500, 50000);
+  ASSERT_EQ(law.pieces().size(), 4u);
+  EXPECT_EQ(law.pieces()[1].t_start_s, 200.0);
+  EXPECT_EQ(law.pieces()[1].free_length_m, 1 + 0.5 * 200 / 2);
+  const double t1 = 200 + (49500 - 51.0) / 0.5;
+  EXPECT_DOUBLE_EQ(law.t_decel_start_s(), t1);
+  EXPECT_DOUBLE_EQ(law.t_deploy_end_s(), t1 + 2 * 500 / 0.5);
+  EXPECT_NEAR(law.exit_velocity_m_s(50), 0.5 * 50 / 200, 1e-15);
+  EXPECT_NEAR(law.free_length_m(law.t_deploy_end_s()), 50000, 1e-8);
+  expect_continuous(law);
+}
+
+TEST(Law, ThreePhaseAccelerationProportionalToTime) {
+  // l0'' = j t with j = 2 v0/ta²: l0' = v0 (t/ta)², l0(ta) = l_init + v0 ta/3; l0'' continuous at 0 only.
+  const auto law = DeploymentLaw::three_phase(1, 0.5, 300, true, 19500, 20000);
+  EXPECT_NEAR(law.pieces()[1].free_length_m, 1 + 0.5 * 300 / 3, 1e-12);
+  EXPECT_NEAR(law.exit_velocity_m_s(150), 0.5 * 0.25, 1e-15);
+  EXPECT_DOUBLE_EQ(law.t_decel_start_s(), 300 + (19500 - 51.0) / 0.5);
+  EXPECT_DOUBLE_EQ(law.t_deploy_end_s(), law.t_decel_start_s() + 2000);
+  expect_continuous(law);
+}

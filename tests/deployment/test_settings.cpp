@@ -1,11 +1,15 @@
 // The /deployment section: defaults, and bad input rejected with InputError naming the JSON path.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "baseline_mission.hpp"
+#include "dtes/io.hpp"
 
 using namespace dtes;
 using namespace dtes::deployment;
 using dtes::deployment::fixture::baseline;
+namespace fixture = dtes::deployment::fixture;
 
 namespace {
 // Expects InputError whose message starts with `path` (JsonObject's "PATH: message" form) or contains it.
@@ -68,4 +72,41 @@ TEST(Settings, RunOptionsAreRangeChecked) {
   expect_rejected({"/deployment/initial_swing_rate_rad_s=\"fast\""}, "/deployment/initial_swing_rate_rad_s");
   expect_rejected({"/deployment/initial_separation_rate_m_s=-1"}, "/deployment/initial_separation_rate_m_s");
   expect_rejected({"/deployment/swing=1"}, "/deployment/swing");
+}
+
+TEST(Settings, ThreePhaseLawIsCheckedForConsistency) {
+  const std::string law =
+      "/deployment/law={\"kind\":\"three_phase\",\"initial_length_m\":1,\"exit_velocity_m_s\":0.5,"
+      "\"brake_length_m\":19500,\"final_length_m\":20000,";
+  const auto m = baseline({law + "\"acceleration_time_s\":100}"});
+  EXPECT_EQ(m.settings.law.kind, "three_phase");
+  EXPECT_EQ(m.settings.initial_separation_rate_m_s, 0.0);  // the law's exit velocity at t = 0
+  // 0.5 m/s reached only after 1e5 s: 25 000 m paid out, past the brake length.
+  expect_rejected({law + "\"acceleration_time_s\":100000}"}, "/deployment/law/acceleration_time_s");
+  expect_rejected({law + "\"acceleration_time_s\":-5}"}, "/deployment/law/acceleration_time_s");
+  expect_rejected({law + "\"acceleration_time_s\":100,\"acceleration_profile\":\"cubic\"}"},
+                  "/deployment/law/acceleration_profile");
+  expect_rejected({law + "\"acceleration_time_s\":100,\"acceleration_profile\":\"linear_acceleration\","
+                         "\"brake_length_m\":30000}"},
+                  "/deployment/law/brake_length_m");
+}
+
+TEST(Settings, TableLawFromCsvFileReportsFileAndLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "dtes_deployment_test";
+  std::filesystem::create_directories(dir);
+  io::write_file_atomic(dir / "good.csv", "# exit-velocity profile\nt_s,exit_velocity_m_s\n0,0.5\n1000,0.5\n2000,0\n");
+  io::write_file_atomic(dir / "bad.csv", "t_s,exit_velocity_m_s\n0,0.5\n1000,0.5\n900,0\n");
+  nlohmann::json doc = parse_json_text(fixture::kBaselineJson, "baseline");
+  doc["deployment"]["law"] = {{"kind", "table"}, {"initial_length_m", 1}, {"file", "good.csv"}};
+  JsonObject dep(doc["deployment"], "/deployment");
+  const Settings s = parse_settings(dep, dir.string());
+  EXPECT_EQ(final_length_m(s), 751.0);
+  doc["deployment"]["law"]["file"] = "bad.csv";
+  JsonObject dep2(doc["deployment"], "/deployment");
+  try {
+    parse_settings(dep2, dir.string());
+    ADD_FAILURE() << "accepted a table with decreasing times";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:4"), std::string::npos) << e.what();
+  }
 }

@@ -58,3 +58,24 @@ TEST(AAS97406, BaselineDeploysStablyAndTheSubsatelliteMovesForward) {
   // On station the tether sits near the local vertical at its stretched length: l = lf (1 + T/EA).
   EXPECT_NEAR(r.final_length_m, 20000 * (1 + r.on_station_mean_tension_N / (5e10 * 7.853981633974483e-09)), 5.0);
 }
+
+TEST(AAS97406, FiftyKilometreVariantDeploysStably) {
+  // Paper's abstract: "Tether is deployed from 0 m to 50000 m"; mission_configs/dtes_50km.json, same law shape.
+  const std::string file = std::string(__FILE__).substr(0, std::string(__FILE__).rfind("/tests/")) +
+                           "/mission_configs/dtes_50km.json";
+  nlohmann::json doc = dtes::read_json_file(file);
+  dtes::JsonObject root(doc, "");
+  dtes::JsonObject dep = root.object("deployment");
+  const Settings s = parse_settings(dep);
+  const double lf = final_length_m(s);
+  const dtes::Common c = dtes::parse_common(root, &lf);
+  const Result r = run(s, c);
+  EXPECT_EQ(r.t_decel_start_s, 98998.0);  // (49 500 − 1)/0.5
+  EXPECT_EQ(r.t_deploy_end_s, 100998.0);  // + 2·500/0.5
+  EXPECT_TRUE(r.stable);
+  const double T_gg = 3 * std::pow(0.00106, 2) * c.reduced_mass_kg() * 50000;
+  EXPECT_NEAR(r.on_station_mean_tension_N, T_gg, 0.01 * T_gg);
+  EXPECT_LT(r.max_tension_N, r.breaking_load_N);
+  std::printf("50 km: max tension %.3f N, libration %.4f rad, swing %.0f m\n", r.max_tension_N,
+              r.libration_amplitude_rad, r.max_swing_m);
+}
