@@ -1,0 +1,134 @@
+#pragma once
+// Atmospheres for drag lifetime (MODEL.md §10): density at an altitude and a time, and the column ∫ρ dh that a
+// vertical tether sweeps. Every tabulated model here is piecewise exponential in altitude (Vallado's bands, or
+// log-linear interpolation between table nodes), so the column integral is exact, not quadrature.
+// Solar activity is a separate object (solar_activity.hpp) that the F10.7 atmosphere is given, as in Orekit.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dtes/lifetime/solar_activity.hpp"
+
+namespace dtes::lifetime {
+
+// ρ(h) = ρ_i exp(−(h − h_i)/H_i) for h_i ≤ h < h_{i+1}; the last band runs to max_altitude_m.
+struct ExponentialBands {
+  std::vector<double> base_altitude_m, base_density_kg_m3, scale_height_m;
+  double max_altitude_m = 0;
+  double min_altitude_m() const { return base_altitude_m.front(); }
+  std::size_t band(double altitude_m) const;               // index i with h_i ≤ h (clamped to the table)
+  double density_kg_m3(double altitude_m) const;           // no range check
+  double column_kg_m2(double from_m, double to_m) const;   // exact ∫_from^to ρ dh, from ≤ to, no range check
+};
+
+// Log-linear interpolation between nodes (h_i, ρ_i): H_i = (h_{i+1} − h_i) / ln(ρ_i / ρ_{i+1}).
+ExponentialBands bands_from_nodes(const std::vector<double>& altitude_m, const std::vector<double>& density_kg_m3);
+
+// The solar-activity levels of the CIRA-2012-style table, with the F10.7 usually quoted for them (ECSS-E-ST-10-04:
+// 65 / 140 / 250 / 300 sfu, as the data file's header states).
+enum class ActivityLevel { low = 0, moderate = 1, high_long_term = 2, high_short_term = 3 };
+inline constexpr int kActivityLevels = 4;
+const char* level_name(ActivityLevel level);                 // "low", "moderate", "high_long_term", ...
+const char* level_label(ActivityLevel level);                // "high short-term"
+double level_f107_sfu(ActivityLevel level);
+
+// The shipped tables (libdtes/data/atmosphere_*.csv), read once at parse time.
+struct AtmosphereTables {
+  ExponentialBands vallado;                  // Vallado Table 8-4, 0–1000 km
+  ExponentialBands hp_min, hp_max;           // Harris-Priester antapex / apex columns, 100–1000 km
+  ExponentialBands activity[kActivityLevels];  // by solar activity, 100–900 km
+  std::string vallado_source, hp_source, activity_source;  // file names, for the report
+};
+AtmosphereTables load_atmosphere_tables();   // reads io::data_file(...); InputError with FILE:LINE on a bad table
+
+class Atmosphere {
+ public:
+  virtual ~Atmosphere() = default;
+  virtual std::string name() const = 0;  // model and activity, for reports
+  virtual double min_altitude_m() const = 0;
+  virtual double max_altitude_m() const = 0;
+  // Density at altitude h [m] and time t [s] since the start of the decay. InputError outside the valid range.
+  double density_kg_m3(double altitude_m, double time_s) const;
+  // ∫_{from}^{to} ρ dh [kg/m²], from ≤ to. InputError if either end is outside the valid range.
+  double column_kg_m2(double from_m, double to_m, double time_s) const;
+  bool time_varying() const { return time_varying_; }
+  void check_range(double altitude_m) const;
+
+ protected:
+  explicit Atmosphere(bool time_varying) : time_varying_(time_varying) {}
+  virtual double density_unchecked(double altitude_m, double time_s) const = 0;
+  virtual double column_unchecked(double from_m, double to_m, double time_s) const = 0;
+
+ private:
+  bool time_varying_;
+};
+
+// One exponential or banded profile, time-independent (Vallado's table, one activity level, a test atmosphere).
+class BandedAtmosphere final : public Atmosphere {
+ public:
+  BandedAtmosphere(ExponentialBands bands, std::string name);
+  std::string name() const override { return name_; }
+  double min_altitude_m() const override { return bands_.min_altitude_m(); }
+  double max_altitude_m() const override { return bands_.max_altitude_m; }
+
+ private:
+  double density_unchecked(double h, double) const override { return bands_.density_kg_m3(h); }
+  double column_unchecked(double a, double b, double) const override { return bands_.column_kg_m2(a, b); }
+  ExponentialBands bands_;
+  std::string name_;
+};
+
+// A single exponential ρ0 exp(−(h − h0)/H) over [min, max] (the closed-form decay check; "kind": "exponential").
+ExponentialBands single_exponential(double reference_altitude_m, double reference_density_kg_m3,
+                                    double scale_height_m, double min_altitude_m, double max_altitude_m);
+
+// Harris-Priester (Montenbruck & Gill §3.5.2): ρ = ρ_min + (ρ_max − ρ_min) cos^n(ψ/2), ψ the angle from the bulge
+// apex. Orbit-averaged: ρ̄ = ρ_min + f (ρ_max − ρ_min), f = ⟨cos^n(ψ/2)⟩ over the orbit.
+class HarrisPriesterAtmosphere final : public Atmosphere {
+ public:
+  // `bulge_fraction` is f in [0, 1] (see the two functions below).
+  HarrisPriesterAtmosphere(const AtmosphereTables& tables, double exponent_n, double bulge_fraction);
+  std::string name() const override;
+  double min_altitude_m() const override { return min_.min_altitude_m(); }
+  double max_altitude_m() const override { return min_.max_altitude_m; }
+  // The local (not averaged) model at bulge angle ψ, for tests and plots. InputError outside the range.
+  double density_at_bulge_angle(double altitude_m, double psi_rad) const;
+  double bulge_fraction() const { return f_; }
+
+  // n from the inclination: 2 at the equator to 6 at the poles, linear in min(i, 180° − i) (M&G: "n = 2 for
+  // low-inclination, n = 6 for polar orbits").
+  static double exponent_from_inclination(double inclination_deg);
+  // f averaged over the orbit and over all orientations of the orbit plane relative to the bulge (the orbit
+  // precesses against the Sun over a lifetime): the sphere average of ((1 + cos ψ)/2)^{n/2} = 2/(n + 2).
+  static double sphere_average_fraction(double exponent_n);
+  // f for a fixed angle β between the orbit plane and the apex direction: (1/2π)∮ ((1 + cos β cos u)/2)^{n/2} du.
+  static double orbit_average_fraction(double exponent_n, double beta_rad);
+
+ private:
+  double density_unchecked(double h, double) const override;
+  double column_unchecked(double a, double b, double) const override;
+  ExponentialBands min_, max_;
+  double n_, f_;
+};
+
+// The activity table driven by F10.7: log ρ interpolated linearly in F10.7 between the two bracketing levels'
+// columns (65–140 low/moderate, 140–250 moderate/high long-term, 250–300 high long-term/high short-term).
+// Fluxes outside [65, 300] sfu are clamped to the end columns (the clamped fraction is not hidden: see
+// SolarFlux::describe and the report).
+class F107Atmosphere final : public Atmosphere {
+ public:
+  F107Atmosphere(const AtmosphereTables& tables, std::shared_ptr<const SolarFlux> flux);
+  std::string name() const override;
+  double min_altitude_m() const override { return levels_[0].min_altitude_m(); }
+  double max_altitude_m() const override { return levels_[0].max_altitude_m; }
+  // The blend used at a flux: lower column index and the weight of the next one.
+  static void bracket(double f107_sfu, int& lower_level, double& weight);
+
+ private:
+  double density_unchecked(double h, double t) const override;
+  double column_unchecked(double a, double b, double t) const override;
+  ExponentialBands levels_[kActivityLevels];
+  std::shared_ptr<const SolarFlux> flux_;
+};
+
+}  // namespace dtes::lifetime

@@ -1,0 +1,259 @@
+#include "dtes/lifetime/atmosphere.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "dtes/constants.hpp"
+#include "dtes/error.hpp"
+#include "dtes/io.hpp"
+
+namespace dtes::lifetime {
+
+std::size_t ExponentialBands::band(double h) const {
+  auto it = std::upper_bound(base_altitude_m.begin(), base_altitude_m.end(), h);
+  if (it == base_altitude_m.begin()) return 0;
+  return static_cast<std::size_t>(it - base_altitude_m.begin()) - 1;
+}
+
+double ExponentialBands::density_kg_m3(double h) const {
+  const std::size_t i = band(h);
+  return base_density_kg_m3[i] * std::exp(-(h - base_altitude_m[i]) / scale_height_m[i]);
+}
+
+double ExponentialBands::column_kg_m2(double from, double to) const {
+  double sum = 0;
+  std::size_t i = band(from);
+  double a = from;
+  while (a < to) {
+    const double top = i + 1 < base_altitude_m.size() ? std::min(to, base_altitude_m[i + 1]) : to;
+    const double H = scale_height_m[i];
+    const double rho_a = base_density_kg_m3[i] * std::exp(-(a - base_altitude_m[i]) / H);
+    sum += -rho_a * H * std::expm1(-(top - a) / H);  // ∫_a^top ρ_a e^{−(h−a)/H} dh
+    a = top;
+    ++i;
+  }
+  return sum;
+}
+
+ExponentialBands bands_from_nodes(const std::vector<double>& h, const std::vector<double>& rho) {
+  ExponentialBands b;
+  for (std::size_t i = 0; i + 1 < h.size(); ++i) {
+    b.base_altitude_m.push_back(h[i]);
+    b.base_density_kg_m3.push_back(rho[i]);
+    b.scale_height_m.push_back((h[i + 1] - h[i]) / std::log(rho[i] / rho[i + 1]));
+  }
+  b.max_altitude_m = h.back();
+  return b;
+}
+
+ExponentialBands single_exponential(double h0, double rho0, double H, double lo, double hi) {
+  ExponentialBands b;
+  b.base_altitude_m = {lo};
+  b.base_density_kg_m3 = {rho0 * std::exp(-(lo - h0) / H)};
+  b.scale_height_m = {H};
+  b.max_altitude_m = hi;
+  return b;
+}
+
+const char* level_name(ActivityLevel l) {
+  static const char* names[] = {"low", "moderate", "high_long_term", "high_short_term"};
+  return names[static_cast<int>(l)];
+}
+const char* level_label(ActivityLevel l) {
+  static const char* names[] = {"low", "moderate", "high long-term", "high short-term"};
+  return names[static_cast<int>(l)];
+}
+double level_f107_sfu(ActivityLevel l) {
+  static const double f[] = {65, 140, 250, 300};
+  return f[static_cast<int>(l)];
+}
+
+namespace {
+
+// Nodes must be strictly increasing in altitude with positive, strictly decreasing densities (a scale height
+// must be finite and positive); the message names the row.
+void check_nodes(const io::NumericTable& t, const std::vector<double>& h, const std::vector<double>& rho,
+                 const std::string& what) {
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (!(rho[i] > 0)) throw_file_error(t.file, t.line_of_row[i], what + ": density must be > 0");
+    if (i > 0 && !(h[i] > h[i - 1]))
+      throw_file_error(t.file, t.line_of_row[i], "altitudes must increase");
+    if (i > 0 && !(rho[i] < rho[i - 1]))
+      throw_file_error(t.file, t.line_of_row[i], what + ": density must decrease with altitude");
+  }
+}
+
+std::vector<double> km_to_m(std::vector<double> v) {
+  for (double& x : v) x *= 1e3;
+  return v;
+}
+
+}  // namespace
+
+AtmosphereTables load_atmosphere_tables() {
+  AtmosphereTables t;
+  {
+    const auto path = io::data_file("atmosphere_vallado_exponential.csv");
+    const auto tab = io::read_csv_table(path);
+    const auto h = km_to_m(tab.column(tab.column_index("base_altitude_km")));
+    const auto rho = tab.column(tab.column_index("nominal_density_kg_m3"));
+    const auto H = km_to_m(tab.column(tab.column_index("scale_height_km")));
+    check_nodes(tab, h, rho, "nominal_density_kg_m3");
+    for (std::size_t i = 0; i < H.size(); ++i)
+      if (!(H[i] > 0)) throw_file_error(tab.file, tab.line_of_row[i], "scale height must be > 0");
+    t.vallado.base_altitude_m = h;
+    t.vallado.base_density_kg_m3 = rho;
+    t.vallado.scale_height_m = H;
+    t.vallado.max_altitude_m = h.back();  // tabulated to 1000 km; the last band is not used above it
+    // The last row's band would start at 1000 km; with max = 1000 km it is only reached at the top edge.
+    t.vallado_source = path.filename().string();
+  }
+  {
+    const auto path = io::data_file("atmosphere_harris_priester.csv");
+    const auto tab = io::read_csv_table(path);
+    const auto h = km_to_m(tab.column(tab.column_index("altitude_km")));
+    const auto lo = tab.column(tab.column_index("density_min_kg_m3"));
+    const auto hi = tab.column(tab.column_index("density_max_kg_m3"));
+    check_nodes(tab, h, lo, "density_min_kg_m3");
+    check_nodes(tab, h, hi, "density_max_kg_m3");
+    t.hp_min = bands_from_nodes(h, lo);
+    t.hp_max = bands_from_nodes(h, hi);
+    t.hp_source = path.filename().string();
+  }
+  {
+    const auto path = io::data_file("atmosphere_mean_density_by_activity.csv");
+    const auto tab = io::read_csv_table(path);
+    const auto h = km_to_m(tab.column(tab.column_index("altitude_km")));
+    static const char* cols[] = {"low_kg_m3", "moderate_kg_m3", "high_long_term_kg_m3", "high_short_term_kg_m3"};
+    for (int l = 0; l < kActivityLevels; ++l) {
+      const auto rho = tab.column(tab.column_index(cols[l]));
+      check_nodes(tab, h, rho, cols[l]);
+      t.activity[l] = bands_from_nodes(h, rho);
+    }
+    t.activity_source = path.filename().string();
+  }
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+void Atmosphere::check_range(double h) const {
+  const double tol = 1e-6;  // metres: band edges computed from offsets
+  if (!(h >= min_altitude_m() - tol && h <= max_altitude_m() + tol))
+    throw InputError(fmt::format("{}: altitude {:.3f} km is outside the model's valid range {:g}–{:g} km", name(),
+                                 h / 1e3, min_altitude_m() / 1e3, max_altitude_m() / 1e3));
+}
+
+double Atmosphere::density_kg_m3(double h, double t) const {
+  check_range(h);
+  return density_unchecked(std::clamp(h, min_altitude_m(), max_altitude_m()), t);
+}
+
+double Atmosphere::column_kg_m2(double a, double b, double t) const {
+  check_range(a);
+  check_range(b);
+  a = std::clamp(a, min_altitude_m(), max_altitude_m());
+  b = std::clamp(b, min_altitude_m(), max_altitude_m());
+  if (b <= a) return 0.0;
+  return column_unchecked(a, b, t);
+}
+
+BandedAtmosphere::BandedAtmosphere(ExponentialBands bands, std::string name)
+    : Atmosphere(false), bands_(std::move(bands)), name_(std::move(name)) {}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+HarrisPriesterAtmosphere::HarrisPriesterAtmosphere(const AtmosphereTables& t, double n, double f)
+    : Atmosphere(false), min_(t.hp_min), max_(t.hp_max), n_(n), f_(f) {}
+
+std::string HarrisPriesterAtmosphere::name() const {
+  return fmt::format("Harris-Priester (mean activity), n = {:.3g}, orbit-averaged bulge fraction {:.3g}", n_, f_);
+}
+
+double HarrisPriesterAtmosphere::density_at_bulge_angle(double h, double psi) const {
+  check_range(h);
+  const double lo = min_.density_kg_m3(h), hi = max_.density_kg_m3(h);
+  return lo + (hi - lo) * std::pow(std::abs(std::cos(psi / 2)), n_);
+}
+
+double HarrisPriesterAtmosphere::density_unchecked(double h, double) const {
+  return (1 - f_) * min_.density_kg_m3(h) + f_ * max_.density_kg_m3(h);
+}
+
+double HarrisPriesterAtmosphere::column_unchecked(double a, double b, double) const {
+  return (1 - f_) * min_.column_kg_m2(a, b) + f_ * max_.column_kg_m2(a, b);
+}
+
+double HarrisPriesterAtmosphere::exponent_from_inclination(double i_deg) {
+  const double i = std::min(i_deg, 180.0 - i_deg);
+  return 2.0 + 4.0 * i / 90.0;
+}
+
+double HarrisPriesterAtmosphere::sphere_average_fraction(double n) { return 2.0 / (n + 2.0); }
+
+double HarrisPriesterAtmosphere::orbit_average_fraction(double n, double beta) {
+  // Periodic integrand: the trapezoid rule converges spectrally.
+  const int N = 512;
+  double sum = 0;
+  for (int k = 0; k < N; ++k) {
+    const double u = 2 * constants::pi * k / N;
+    sum += std::pow((1 + std::cos(beta) * std::cos(u)) / 2, n / 2);
+  }
+  return sum / N;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+F107Atmosphere::F107Atmosphere(const AtmosphereTables& t, std::shared_ptr<const SolarFlux> flux)
+    : Atmosphere(true), flux_(std::move(flux)) {
+  for (int l = 0; l < kActivityLevels; ++l) levels_[l] = t.activity[l];
+}
+
+std::string F107Atmosphere::name() const {
+  return "density-by-activity table (CIRA-2012-style), log-interpolated in F10.7; " + flux_->describe();
+}
+
+void F107Atmosphere::bracket(double f, int& lower, double& w) {
+  const double lo = level_f107_sfu(ActivityLevel::low), hi = level_f107_sfu(ActivityLevel::high_short_term);
+  f = std::clamp(f, lo, hi);
+  lower = 0;
+  while (lower < kActivityLevels - 2 && f > level_f107_sfu(static_cast<ActivityLevel>(lower + 1))) ++lower;
+  const double f0 = level_f107_sfu(static_cast<ActivityLevel>(lower));
+  const double f1 = level_f107_sfu(static_cast<ActivityLevel>(lower + 1));
+  w = (f - f0) / (f1 - f0);
+}
+
+double F107Atmosphere::density_unchecked(double h, double t) const {
+  int l;
+  double w;
+  bracket(flux_->f107_sfu(t), l, w);
+  const double a = levels_[l].density_kg_m3(h), b = levels_[l + 1].density_kg_m3(h);
+  return std::exp((1 - w) * std::log(a) + w * std::log(b));
+}
+
+double F107Atmosphere::column_unchecked(double from, double to, double t) const {
+  int l;
+  double w;
+  bracket(flux_->f107_sfu(t), l, w);
+  const ExponentialBands& A = levels_[l];
+  const ExponentialBands& B = levels_[l + 1];
+  // Both columns share the table's altitude nodes: the blend ρ_A^{1−w} ρ_B^w is exponential on each band, with
+  // 1/H = (1−w)/H_A + w/H_B.
+  double sum = 0;
+  std::size_t i = A.band(from);
+  double a = from;
+  while (a < to) {
+    const double top = i + 1 < A.base_altitude_m.size() ? std::min(to, A.base_altitude_m[i + 1]) : to;
+    const double inv_H = (1 - w) / A.scale_height_m[i] + w / B.scale_height_m[i];
+    const double rho0 = std::exp((1 - w) * std::log(A.base_density_kg_m3[i]) + w * std::log(B.base_density_kg_m3[i]));
+    const double rho_a = rho0 * std::exp(-(a - A.base_altitude_m[i]) * inv_H);
+    sum += -rho_a * std::expm1(-(top - a) * inv_H) / inv_H;
+    a = top;
+    ++i;
+  }
+  return sum;
+}
+
+}  // namespace dtes::lifetime

@@ -1,0 +1,203 @@
+// The lifetime section of the report: model, activity, Cd and re-entry criterion stated; lifetime vs tether length
+// under every activity level; the decay history; the paper's 450 d / 60 d beside the toolkit; the Monte Carlo.
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "dtes/lifetime/lifetime.hpp"
+
+namespace dtes::lifetime {
+
+using report::num;
+
+namespace {
+
+// "between the high short-term (350 d) and high long-term (640 d) results", or where the value falls otherwise.
+std::string place(double paper, const PaperComparison& p) {
+  for (int l = 0; l + 1 < kActivityLevels; ++l) {
+    const double a = p.by_level_days[l], b = p.by_level_days[l + 1];  // a > b: lifetimes fall as activity rises
+    if (paper <= a && paper >= b)
+      return fmt::format("between the {} ({} d) and {} ({} d) results", level_label(static_cast<ActivityLevel>(l + 1)),
+                         num(b, 3), level_label(static_cast<ActivityLevel>(l)), num(a, 3));
+  }
+  if (paper < p.by_level_days[kActivityLevels - 1])
+    return fmt::format("below even the high short-term result ({} d)", num(p.by_level_days[kActivityLevels - 1], 3));
+  return fmt::format("above even the low-activity result ({} d)", num(p.by_level_days[0], 3));
+}
+
+}  // namespace
+
+void add_report_section(report::Document& doc, const Common& c, const Settings& s, const Result& r) {
+  report::Section& sec = doc.add_section("Orbit lifetime (drag)");
+  const Body& low = s.lower_body == LowerBody::sub ? c.sub : c.main;
+  const Body& up = s.lower_body == LowerBody::sub ? c.main : c.sub;
+  const char* low_name = s.lower_body == LowerBody::sub ? "subsatellite" : "main satellite";
+  const char* up_name = s.lower_body == LowerBody::sub ? "main satellite" : "subsatellite";
+
+  sec.paragraph(fmt::format(
+      "Atmosphere: {}. The system decays from a circular orbit at {} km (centre of mass) with a straight, vertical "
+      "tether of {} km: the {} ({} kg, Cd {} × {} m²) below, the {} ({} kg, Cd {} × {} m²) above; tether {} strand(s) "
+      "of {} mm, Cd {} per projected area. Re-entry criterion: the lower end reaches {} km. Orbit-averaged circular "
+      "decay of the centre of mass (MODEL.md §10), adaptive Dormand-Prince 5(4) step in altitude.{}",
+      r.atmosphere_name, num(c.orbit.altitude_m() / 1e3, 5), num(r.tether_length_m / 1e3, 4), low_name,
+      num(low.mass_kg), num(low.drag_coefficient, 3), num(low.drag_area_m2, 3), up_name, num(up.mass_kg),
+      num(up.drag_coefficient, 3), num(up.drag_area_m2, 3), c.tether.strands, num(c.tether.diameter_m * 1e3, 3),
+      num(s.drag_coefficient_tether, 3), num(s.reentry_altitude_m / 1e3, 4),
+      s.corotating_atmosphere ? " The atmosphere co-rotates with the Earth." : " Co-rotation of the atmosphere neglected."));
+  sec.paragraph(fmt::format("Lifetime with the mission's {} km tether under this atmosphere: {} days ({} years).",
+                            num(r.tether_length_m / 1e3, 4), num(r.lifetime_days, 4),
+                            num(r.lifetime_days / 365.25, 3)));
+
+  // Lifetime vs tether length, chosen atmosphere and every activity band.
+  report::Table t;
+  t.caption = "Lifetime [days] vs tether length, chosen atmosphere and each solar-activity level of the table";
+  t.header = {"tether length [km]", "chosen atmosphere"};
+  for (const auto& b : r.bands) t.header.push_back(std::string(level_label(b.level)) + " activity");
+  for (std::size_t i = 0; i < r.by_length.size(); ++i) {
+    std::vector<std::string> row = {num(r.by_length[i].length_m / 1e3, 4), num(r.by_length[i].lifetime_days, 4)};
+    for (const auto& b : r.bands) row.push_back(num(b.by_length[i].lifetime_days, 4));
+    t.rows.push_back(row);
+  }
+  const std::size_t max_rows = 25;  // a long sweep is in the figure; the table shows every k-th length
+  if (t.rows.size() > max_rows) {
+    std::vector<std::vector<std::string>> thin;
+    const std::size_t k = (t.rows.size() + max_rows - 1) / max_rows;
+    for (std::size_t i = 0; i < t.rows.size(); i += k) thin.push_back(t.rows[i]);
+    if ((t.rows.size() - 1) % k) thin.push_back(t.rows.back());
+    t.rows = thin;
+    t.caption += fmt::format(" (every {}th length of {}; all in the figure data)", k, r.by_length.size());
+  }
+  sec.table(t);
+  if (!r.bands_note.empty()) sec.paragraph(r.bands_note + ".");
+
+  if (r.by_length.size() >= 2) {
+    report::Figure f;
+    f.id = "lifetime_vs_length";
+    f.title = "Orbit lifetime vs tether length";
+    f.x_label = "tether length [km]";
+    f.y_label = "lifetime [days]";
+    f.log_y = true;
+    auto series = [&](const std::string& name, const std::vector<LengthLifetime>& v) {
+      report::Series se;
+      se.name = name;
+      for (const auto& x : v) {
+        se.x.push_back(x.length_m / 1e3);
+        se.y.push_back(x.lifetime_days);
+      }
+      return se;
+    };
+    f.series.push_back(series("chosen atmosphere", r.by_length));
+    for (const auto& b : r.bands) f.series.push_back(series(level_label(b.level), b.by_length));
+    f.caption = "Lifetime bands over the solar-activity levels: at 700 km the density differs by two orders of "
+                "magnitude between low and high activity, and so does the lifetime.";
+    sec.figure(f);
+  }
+
+  {
+    report::Figure f;
+    f.id = "lifetime_decay_history";
+    f.title = fmt::format("Decay with a {} km tether", num(r.tether_length_m / 1e3, 4));
+    f.x_label = "time [days]";
+    f.y_label = "altitude [km]";
+    f.series.push_back({"centre of mass", r.time_days, r.cm_altitude_km, false});
+    f.series.push_back({"lower end", r.time_days, r.lower_altitude_km, false});
+    f.caption = r.atmosphere_name;
+    sec.figure(f);
+  }
+
+  if (!r.paper.empty()) {
+    report::Table p;
+    p.caption = "The paper's lifetimes (AAS 97-406, 'Orbit Lifetime') beside the toolkit's under each activity "
+                "level, mission bodies and Cd; last rows: tether drag of one strand only";
+    p.header = {"tether length [km]", "tether drag", "paper [days]"};
+    for (int l = kActivityLevels - 1; l >= 0; --l)
+      p.header.push_back(std::string(level_label(static_cast<ActivityLevel>(l))) + " [days]");
+    for (int one = 0; one < 2; ++one)
+      for (const auto& row : r.paper) {
+        std::vector<std::string> cells = {num(row.length_m / 1e3, 4),
+                                          one ? "1 strand" : fmt::format("{} strand(s)", c.tether.strands),
+                                          num(row.paper_days, 4)};
+        for (int l = kActivityLevels - 1; l >= 0; --l)
+          cells.push_back(num(one ? row.one_strand_by_level_days[l] : row.by_level_days[l], 4));
+        p.rows.push_back(cells);
+      }
+    sec.table(p);
+    const auto& a = r.paper[0];
+    const auto& b = r.paper[1];
+    constexpr int hst = static_cast<int>(ActivityLevel::high_short_term);
+    constexpr int hlt = static_cast<int>(ActivityLevel::high_long_term);
+    auto bracketed = [&](const double* a_days, const double* b_days) {
+      return a.paper_days >= a_days[hst] && a.paper_days <= a_days[hlt] && b.paper_days >= b_days[hst] &&
+             b.paper_days <= b_days[hlt];
+    };
+    std::string assumed;
+    if (bracketed(a.by_level_days, b.by_level_days)) {
+      assumed = "Both fall between the high short-term and high long-term results: the paper must have assumed a "
+                "high-activity (near solar maximum) atmosphere.";
+    } else if (bracketed(a.one_strand_by_level_days, b.one_strand_by_level_days)) {
+      assumed = fmt::format(
+          "With the tether's drag counted for one strand (the paper's tether model is a single φ{} mm line), both "
+          "fall between the high short-term and high long-term results ({}–{} d at 20 km, {}–{} d at 100 km): the "
+          "paper must have assumed a high-activity (near solar maximum) atmosphere and a single strand's drag (MODEL.md "
+          "§10's reconstruction, Cd ≈ 1 on both strands, is nearly the same drag).",
+          num(c.tether.diameter_m * 1e3, 3), num(a.one_strand_by_level_days[hst], 3),
+          num(a.one_strand_by_level_days[hlt], 3), num(b.one_strand_by_level_days[hst], 3),
+          num(b.one_strand_by_level_days[hlt], 3));
+    } else {
+      assumed = "Neither the mission's drag nor one strand's brackets both figures between the high short-term and "
+                "high long-term results; the paper's drag assumptions cannot be recovered from it.";
+    }
+    double lo = 1e300, hi = 0;
+    for (int l = 0; l < kActivityLevels; ++l) {
+      lo = std::min(lo, a.by_level_days[l] / b.by_level_days[l]);
+      hi = std::max(hi, a.by_level_days[l] / b.by_level_days[l]);
+    }
+    sec.paragraph(fmt::format(
+        "The paper's 450 d (20 km) lies {}; its 60 d (100 km) lies {}. {} Under moderate activity the toolkit gives "
+        "{} d and {} d. The ratio of the two lifetimes, {} in the paper, is {}–{} here across the activity levels "
+        "and is the robust figure.",
+        place(a.paper_days, a), place(b.paper_days, b), assumed, num(a.by_level_days[1], 3),
+        num(b.by_level_days[1], 3), num(a.paper_days / b.paper_days, 3), num(lo, 3), num(hi, 3)));
+  }
+
+  if (r.monte_carlo) {
+    const auto& m = *r.monte_carlo;
+    report::Table t2;
+    t2.caption = fmt::format(
+        "Solar-cycle Monte Carlo ({} cases, seed {}): random start phase in a {} cycle, {} km tether", m.cases, m.seed,
+        fmt::format("{}-year, F10.7 {}–{} sfu", num(m.cycle.period_years, 3), num(m.cycle.min_sfu, 3),
+                    num(m.cycle.max_sfu, 3)),
+        num(r.tether_length_m / 1e3, 4));
+    t2.header = {"median [days]", "5 % [days]", "95 % [days]", "mean [days]", "min [days]", "max [days]"};
+    t2.rows.push_back({num(m.median_days, 4), num(m.p05_days, 4), num(m.p95_days, 4), num(m.mean_days, 4),
+                       num(m.min_days, 4), num(m.max_days, 4)});
+    sec.table(t2);
+    report::Figure f;
+    f.id = "lifetime_monte_carlo";
+    f.title = "Lifetime distribution over the solar-cycle start phase";
+    f.x_label = "lifetime [days]";
+    f.y_label = "cumulative fraction of cases";
+    report::Series cdf;
+    cdf.name = "empirical distribution";
+    std::vector<double> v = m.lifetime_days;
+    std::sort(v.begin(), v.end());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      cdf.x.push_back(v[i]);
+      cdf.y.push_back(static_cast<double>(i + 1) / static_cast<double>(v.size()));
+    }
+    f.series.push_back(cdf);
+    report::Series phase;
+    f.caption = "As NASA's OLMC does: each case starts at a uniformly random phase of the cycle.";
+    sec.figure(f);
+  }
+
+  sec.note("Lifetime: straight, vertical, massless tether (gravity-gradient stable); circular orbit-averaged decay of "
+           "the centre of mass; drag on the tether integrated exactly along its length (MODEL.md §10).");
+  sec.note(fmt::format("Tether Cd {} per projected area (free-molecular thin cylinder: 2.2–2.6 in the literature); "
+                       "body Cd from the mission.",
+                       num(s.drag_coefficient_tether, 3)));
+  sec.note("The density-by-activity table is laid out like CIRA-2012 / ISO 14222; its provenance is unconfirmed [U]. "
+           "F10.7 levels 65 / 140 / 250 / 300 sfu (ECSS) map F10.7 onto its columns.");
+}
+
+}  // namespace dtes::lifetime

@@ -1,0 +1,170 @@
+// Tethered-system drag and decay (MODEL.md §10).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "baseline_mission.hpp"
+#include "dtes/constants.hpp"
+#include "dtes/error.hpp"
+#include "dtes/lifetime/decay.hpp"
+
+using namespace dtes;
+using namespace dtes::lifetime;
+
+namespace {
+
+constexpr double mu = constants::mu_earth_m3_s2;
+constexpr double Re = constants::earth_radius_m;
+
+// Closed form for one body in ρ = ρ0 exp(−(a − a0)/H) (a the orbit radius, one scale height):
+//   da/dt = −δ ρ(a) √(μ a)  ⇒  T = ∫_{a_e}^{a_i} da / (δ ρ(a) √(μ a)) = e^{−a0/H}/(δ ρ0 √μ) [I(a_i) − I(a_e)],
+//   I(a) = ∫ e^{a/H} a^{−1/2} da = 2√H ∫ e^{x²} dx (a = H x²) = 2√H e^{x²} D(x), D Dawson's function.
+// For x² = a/H ≫ 1, D(x) = (1/2x) Σ_k (2k−1)!! / (2x²)^k, so
+//   T = H/(δ √μ) [ S(a_i)/(ρ(a_i) √a_i) − S(a_e)/(ρ(a_e) √a_e) ],  S(a) = Σ_k (2k−1)!! (H/2a)^k.
+// (Leading term alone, √a frozen: T ≈ H / (δ ρ(a_i) √(μ a_i)) for H ≪ the height lost.)
+double closed_form_lifetime_s(double delta, double rho_at, double (*rho)(double), double H, double a_i,
+                              double a_e) {
+  auto S = [&](double a) {
+    double sum = 0, term = 1;
+    for (int k = 0; k < 8; ++k) {
+      sum += term;
+      term *= (2 * k + 1) * H / (2 * a);
+    }
+    return sum;
+  };
+  (void)rho_at;
+  return H / (delta * std::sqrt(mu)) * (S(a_i) / (rho(a_i) * std::sqrt(a_i)) - S(a_e) / (rho(a_e) * std::sqrt(a_e)));
+}
+
+constexpr double kH = 60e3, kRho700 = 2e-13, kH0 = 700e3;
+double rho_exp(double a) { return kRho700 * std::exp(-(a - Re - kH0) / kH); }
+
+BandedAtmosphere exponential_atmosphere() {
+  return BandedAtmosphere(single_exponential(kH0, kRho700, kH, 0, 2000e3), "exponential, one scale height");
+}
+
+TetheredSystem single_body(double mass_kg, double cd_area_m2) {
+  TetheredSystem s;
+  s.upper_mass_kg = mass_kg;
+  s.upper_cd_area_m2 = cd_area_m2;
+  return s;
+}
+
+}  // namespace
+
+TEST(Decay, SingleBodyMatchesTheExponentialClosedForm) {
+  const auto atm = exponential_atmosphere();
+  const TetheredSystem body = single_body(50, 2.2 * 0.34);
+  DecayOptions o;
+  o.reentry_altitude_m = 120e3;
+  const DecayResult r = decay(body, atm, kH0, o);
+  const double delta = 2.2 * 0.34 / 50;
+  const double T = closed_form_lifetime_s(delta, 0, rho_exp, kH, Re + kH0, Re + 120e3);
+  EXPECT_NEAR(r.lifetime_s / T, 1.0, 0.01);  // the criterion
+  EXPECT_NEAR(r.lifetime_s / T, 1.0, 1e-6);  // what the integrator actually achieves
+  // The leading-order form (√a frozen at the start) is within H/(2a) ≈ 0.4 % of it.
+  const double leading = kH / (delta * kRho700 * std::sqrt(mu * (Re + kH0)));
+  EXPECT_NEAR(r.lifetime_s / leading, 1.0, 0.01);
+  EXPECT_GT(std::abs(r.lifetime_s / leading - 1.0), 1e-4);
+}
+
+TEST(Decay, HalvingBallisticCoefficientDoublesLifetime) {
+  const auto atm = exponential_atmosphere();
+  DecayOptions o;
+  const double t1 = decay(single_body(50, 0.748), atm, kH0, o).lifetime_s;
+  const double t2 = decay(single_body(50, 0.374), atm, kH0, o).lifetime_s;  // Cd·A halved
+  const double t3 = decay(single_body(100, 0.748), atm, kH0, o).lifetime_s; // M doubled
+  EXPECT_NEAR(t2 / t1, 2.0, 2e-7);
+  EXPECT_NEAR(t3 / t1, 2.0, 2e-7);
+}
+
+TEST(Decay, EndsWhenTheLowerEndReachesReentry) {
+  const Common c = lt_test::baseline_common(50000);
+  const Settings s = lt_test::settings_from(lt_test::level_section("high_short_term"), c);
+  auto atm = make_atmosphere(s.atmosphere);
+  const DecayResult r = decay(make_system(s, c, 50000), *atm, c.orbit.altitude_m(), decay_options(s, c));
+  ASSERT_GT(r.time_s.size(), 10u);
+  EXPECT_NEAR(r.lower_altitude_m.back(), 120e3, 1e-6);
+  // Lower end is the subsatellite, L·M_main/M = 35 km below the centre of mass.
+  EXPECT_NEAR(r.cm_altitude_m.back(), 155e3, 1e-6);
+  EXPECT_NEAR(r.cm_altitude_m.front(), c.orbit.altitude_m(), 1e-9);
+  for (std::size_t i = 1; i < r.time_s.size(); ++i) {
+    EXPECT_GT(r.time_s[i], r.time_s[i - 1]);
+    EXPECT_LT(r.cm_altitude_m[i], r.cm_altitude_m[i - 1]);
+  }
+}
+
+TEST(Decay, ConvergesWithTolerance) {
+  const Common c = lt_test::baseline_common(20000);
+  nlohmann::json j = lt_test::level_section("moderate");
+  j["atmosphere"] = {{"kind", "harris_priester"}};
+  Settings s = lt_test::settings_from(j, c);
+  s.relative_tolerance = 1e-5;
+  const double coarse = lifetime_days(s, c, 20000);
+  s.relative_tolerance = 1e-11;
+  const double fine = lifetime_days(s, c, 20000);
+  EXPECT_NEAR(coarse / fine, 1.0, 1e-4);
+}
+
+TEST(TetheredDrag, TetherColumnMatchesTheExponentialIntegral) {
+  // ∫_{h−d_low}^{h+d_up} ρ0 e^{−(h'−h)/H} dh' = ρ(h) H (e^{d_low/H} − e^{−d_up/H}).
+  const auto atm = exponential_atmosphere();
+  const Common c = lt_test::baseline_common();
+  const Settings s = lt_test::settings_from(lt_test::level_section("moderate"), c);
+  const TetheredSystem sys = make_system(s, c, 20000);
+  EXPECT_DOUBLE_EQ(sys.lower_offset_m(), 14000);  // 20 km · 35/50: the subsatellite below
+  EXPECT_DOUBLE_EQ(sys.upper_offset_m(), 6000);
+  EXPECT_DOUBLE_EQ(sys.tether_cd_width_m, 2.2 * 1e-4 * 2);
+  const double h = 650e3, rho = atm.density_kg_m3(h, 0);
+  const double tether = 2.2 * 1e-4 * 2 * rho * kH * (std::exp(14e3 / kH) - std::exp(-6e3 / kH));
+  const double bodies = 2.2 * 0.25 * atm.density_kg_m3(h + 6e3, 0) + 2.2 * 0.09 * atm.density_kg_m3(h - 14e3, 0);
+  EXPECT_NEAR(sys.drag_factor_kg_m(atm, h, 0) / (tether + bodies), 1.0, 1e-12);
+  // A 20 km tether of 2 × 0.1 mm has 4 m² of projected area: its drag dominates the bodies' 0.75 m².
+  EXPECT_GT(tether, 3 * bodies);
+}
+
+TEST(TetheredDrag, ZeroLengthIsOneBody) {
+  const Common c = lt_test::baseline_common();
+  const Settings s = lt_test::settings_from(lt_test::level_section("high_long_term"), c);
+  auto atm = make_atmosphere(s.atmosphere);
+  const double h0 = c.orbit.altitude_m();
+  DecayOptions o = decay_options(s, c);
+  const double tethered = decay(make_system(s, c, 0), *atm, h0, o).lifetime_s;
+  const double single = decay(single_body(50, 2.2 * 0.34), *atm, h0, o).lifetime_s;
+  EXPECT_NEAR(tethered / single, 1.0, 1e-7);  // same B(h); step paths differ only by rounding
+  // And the length dependence is continuous at zero.
+  const double one_metre = decay(make_system(s, c, 1), *atm, h0, o).lifetime_s;
+  EXPECT_NEAR(one_metre / single, 1.0, 1e-3);
+  EXPECT_LT(one_metre, single);
+}
+
+TEST(TetheredDrag, LongerTetherShorterLifetime) {
+  const Common c = lt_test::baseline_common();
+  const Settings s = lt_test::settings_from(lt_test::level_section("moderate"), c);
+  double prev = 1e300;
+  for (double L : {0.0, 5e3, 20e3, 50e3, 100e3, 150e3}) {
+    const double t = lifetime_days(s, c, L);
+    EXPECT_LT(t, prev) << L;
+    prev = t;
+  }
+}
+
+TEST(TetheredDrag, WhichBodyIsLowerMatters) {
+  const Common c = lt_test::baseline_common();
+  nlohmann::json j = lt_test::level_section("moderate");
+  Settings sub_low = lt_test::settings_from(j, c);
+  j["lower_body"] = "main";
+  Settings main_low = lt_test::settings_from(j, c);
+  const TetheredSystem a = make_system(main_low, c, 20000);
+  EXPECT_DOUBLE_EQ(a.lower_offset_m(), 6000);  // the light subsatellite above: the heavy main hangs 6 km low
+  // The lower end re-enters later relative to the centre of mass's fall when it hangs only 6 km below it.
+  EXPECT_GT(lifetime_days(main_low, c, 20000), lifetime_days(sub_low, c, 20000));
+}
+
+TEST(Decay, LowerEndBelowReentryIsAnError) {
+  const auto atm = exponential_atmosphere();
+  TetheredSystem s = single_body(35, 0.5);
+  s.lower_mass_kg = 15;
+  s.tether_length_m = 900e3;  // lower end 630 km below a 700 km centre of mass
+  EXPECT_THROW(decay(s, atm, kH0, DecayOptions{}), InputError);
+}

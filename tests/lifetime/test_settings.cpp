@@ -1,0 +1,192 @@
+// The /lifetime JSON section, run(), to_json and the report section.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+
+#include "baseline_mission.hpp"
+#include "dtes/error.hpp"
+
+using namespace dtes;
+using namespace dtes::lifetime;
+using nlohmann::json;
+
+namespace {
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+std::string parse_error(const json& section, double orbit_radius_m = 7078140, double length_m = 20000) {
+  Common c = lt_test::baseline_common(length_m);
+  c.orbit.radius_m = orbit_radius_m;
+  return error_of([&] { lt_test::settings_from(section, c); });
+}
+#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+}  // namespace
+
+TEST(Settings, BaselineSection) {
+  const Common c = lt_test::baseline_common();
+  const json j = {{"atmosphere", {{"kind", "activity_table"}, {"level", "high_short_term"}}},
+                  {"drag_coefficient_tether", 2.4},
+                  {"reentry_altitude_km", 150},
+                  {"lower_body", "sub"},
+                  {"tether_lengths_m", {{"from", 10000}, {"to", 100000}, {"count", 10}}},
+                  {"monte_carlo", {{"cases", 20}, {"seed", 7}, {"solar_cycle", {{"min_sfu", 75}, {"max_sfu", 180}}}}}};
+  const Settings s = lt_test::settings_from(j, c);
+  EXPECT_EQ(s.atmosphere.kind, AtmosphereKind::activity_table);
+  EXPECT_EQ(s.atmosphere.level, ActivityLevel::high_short_term);
+  EXPECT_DOUBLE_EQ(s.drag_coefficient_tether, 2.4);
+  EXPECT_DOUBLE_EQ(s.reentry_altitude_m, 150e3);
+  ASSERT_EQ(s.tether_lengths_m.size(), 10u);
+  EXPECT_DOUBLE_EQ(s.tether_lengths_m[1], 20000);
+  EXPECT_DOUBLE_EQ(s.tether_lengths_m.back(), 100000);
+  EXPECT_EQ(s.monte_carlo.cases, 20);
+  EXPECT_EQ(s.monte_carlo.seed, 7u);
+  EXPECT_DOUBLE_EQ(s.monte_carlo.cycle.max_sfu, 180);
+  // Defaults: the mission's own length only; HP exponent from the inclination.
+  const Settings d = lt_test::settings_from({{"atmosphere", {{"kind", "harris_priester"}}}}, c);
+  ASSERT_EQ(d.tether_lengths_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(d.tether_lengths_m[0], 20000);
+  EXPECT_DOUBLE_EQ(d.reentry_altitude_m, 120e3);
+  EXPECT_NEAR(d.atmosphere.harris_priester_exponent, 2 + 4 * 81.82 / 90, 1e-12);
+}
+
+TEST(Settings, BadInputNamesThePath) {
+  const json ok = lt_test::level_section("moderate");
+  json j = ok;
+  j["drag_coefficient_tether"] = -2.2;
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/drag_coefficient_tether: expected a number >= 0, got -2.2");
+  j = ok;
+  j["atmosphere"]["level"] = "extreme";
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/atmosphere/level: expected one of");
+  j = ok;
+  j["atmosphere"] = {{"kind", "vallado"}, {"level", "low"}};
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/atmosphere/level: only used with \"kind\": \"activity_table\"");
+  j = ok;
+  j["atmosphere"] = {{"kind", "f107"}, {"f107_sfu", 400}};
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/atmosphere/f107_sfu: expected");
+  j = ok;
+  j["atmosphere"] = {{"kind", "f107"}};
+  EXPECT_CONTAINS(parse_error(j), "give exactly one of");
+  j = ok;
+  j["reentry_dalt_km"] = 1;
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/reentry_dalt_km: unknown key");
+  j = ok;
+  j["tether_lengths_m"] = {20000, -5};
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/tether_lengths_m/1: expected a number >= 0");
+  j = ok;
+  j["tether_lengths_m"] = {{"from", 5000}, {"to", 1000}, {"count", 3}};
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/tether_lengths_m/to: must be ≥ from");
+  j = ok;
+  j["monte_carlo"] = {{"cases", 0}};
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/monte_carlo/cases: expected an integer in [1, 1000000]");
+}
+
+TEST(Settings, AltitudesOutsideTheModelsRange) {
+  json j = lt_test::level_section("low");
+  // 950 km orbit: above the activity table's 900 km.
+  EXPECT_CONTAINS(parse_error(j, 6378137 + 950e3),
+                  "/lifetime/tether_lengths_m: tether length 20000 m: the upper end starts at 956.0 km, above the "
+                  "valid range of");
+  // Harris-Priester starts at 100 km: a 90 km re-entry criterion is outside it.
+  j = {{"atmosphere", {{"kind", "harris_priester"}}}, {"reentry_altitude_km", 90}};
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/reentry_altitude_km: 90 km is below the valid range of Harris-Priester");
+  // A tether so long its lower end starts below re-entry.
+  j = lt_test::level_section("low");
+  j["tether_lengths_m"] = {900000};
+  EXPECT_CONTAINS(parse_error(j), "tether length 900000 m: the lower end starts at");
+  // Vallado ends at 1000 km.
+  j = {{"atmosphere", {{"kind", "vallado"}}}, {"tether_lengths_m", {100000}}};
+  EXPECT_CONTAINS(parse_error(j, 6378137 + 990e3), "above the valid range of Vallado");
+}
+
+TEST(Settings, SpaceWeatherFileErrorsCarryFileAndLine) {
+  Common c = lt_test::baseline_common();
+  c.mission_dir = DTES_LIFETIME_TEST_DATA;
+  json j = {{"atmosphere",
+             {{"kind", "f107"}, {"space_weather_file", "sw_malformed.csv"}, {"start_date", "2025-01-01"}}}};
+  EXPECT_CONTAINS(error_of([&] { lt_test::settings_from(j, c); }), "sw_malformed.csv:7:");
+  j["atmosphere"]["space_weather_file"] = "missing.csv";
+  EXPECT_CONTAINS(error_of([&] { lt_test::settings_from(j, c); }), "missing.csv: cannot open");
+  j["atmosphere"]["space_weather_file"] = "sw_sample.csv";
+  j["atmosphere"]["start_date"] = "2025-02-30";
+  EXPECT_CONTAINS(error_of([&] { lt_test::settings_from(j, c); }), "/lifetime/atmosphere/start_date: expected YYYY-MM-DD");
+}
+
+TEST(Run, SpaceWeatherAtConstantFluxEqualsTheModerateLevel) {
+  Common c = lt_test::baseline_common(100000);
+  c.mission_dir = DTES_LIFETIME_TEST_DATA;
+  const json j = {{"atmosphere",
+                   {{"kind", "f107"}, {"space_weather_file", "sw_sample.csv"}, {"f107_column", "F10.7_ADJ"},
+                    {"start_date", "2025-01-05"}}}};
+  const Settings s = lt_test::settings_from(j, c);
+  const double from_file = lifetime_days(s, c, 100000);
+  const double moderate = lifetime_days(lt_test::settings_from(lt_test::level_section("moderate"), c), c, 100000);
+  EXPECT_NEAR(from_file / moderate, 1.0, 1e-6);  // F10.7_ADJ = 140 sfu throughout the sample = moderate
+  // The falling F10.7_OBS_CENTER81 (200 → …) gives a lifetime between the constant 140 and 200 sfu ones.
+  json k = j;
+  k["atmosphere"]["f107_column"] = "F10.7_OBS_CENTER81";
+  const double falling = lifetime_days(lt_test::settings_from(k, c), c, 100000);
+  const double at200 = lifetime_days(
+      lt_test::settings_from({{"atmosphere", {{"kind", "f107"}, {"f107_sfu", 200}}}}, c), c, 100000);
+  EXPECT_GT(falling, at200);
+  EXPECT_LT(falling, moderate);
+}
+
+TEST(Run, ResultBandsMonteCarloAndJson) {
+  const Common c = lt_test::baseline_common(20000);
+  json j = lt_test::level_section("high_short_term");
+  j["tether_lengths_m"] = {20000, 50000, 100000};
+  j["monte_carlo"] = {{"cases", 40}, {"seed", 3}};
+  const Settings s = lt_test::settings_from(j, c);
+  const Result r = run(s, c);
+  EXPECT_DOUBLE_EQ(r.lifetime_days, lifetime_days(s, c, 20000));
+  ASSERT_EQ(r.by_length.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.by_length[0].lifetime_days, r.lifetime_days);
+  ASSERT_EQ(r.bands.size(), 4u);
+  for (int l = 1; l < 4; ++l) EXPECT_LT(r.bands[l].lifetime_days, r.bands[l - 1].lifetime_days);
+  EXPECT_DOUBLE_EQ(r.bands[3].lifetime_days, r.lifetime_days);  // the chosen level is one of the bands
+  ASSERT_EQ(r.paper.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.paper[0].by_level_days[3], r.lifetime_days);
+
+  // Monte Carlo: every case lies between the lifetimes at the cycle's constant extremes (lifetime falls with
+  // density, density rises with F10.7).
+  ASSERT_TRUE(r.monte_carlo);
+  const auto& m = *r.monte_carlo;
+  const double at_min = lifetime_days(s, c, 20000, cycle_spec(s.atmosphere, {m.cycle.min_sfu, m.cycle.min_sfu, 11, 0}));
+  const double at_max = lifetime_days(s, c, 20000, cycle_spec(s.atmosphere, {m.cycle.max_sfu, m.cycle.max_sfu, 11, 0}));
+  for (double t : m.lifetime_days) {
+    EXPECT_GT(t, at_max);
+    EXPECT_LT(t, at_min);
+  }
+  EXPECT_LE(m.p05_days, m.median_days);
+  EXPECT_LE(m.median_days, m.p95_days);
+  EXPECT_GT(m.p95_days / m.p05_days, 1.2);  // the start phase matters
+
+  // Deterministic whatever the thread count.
+  setenv("DTES_THREADS", "1", 1);
+  const Result serial = run(s, c);
+  unsetenv("DTES_THREADS");
+  EXPECT_EQ(serial.monte_carlo->lifetime_days, m.lifetime_days);
+
+  const json out = to_json(r);
+  EXPECT_DOUBLE_EQ(out.at("lifetime_days").get<double>(), r.lifetime_days);
+  ASSERT_EQ(out.at("by_length").size(), 3u);
+  EXPECT_DOUBLE_EQ(out["by_length"][2].at("length_m").get<double>(), 100000);
+  EXPECT_DOUBLE_EQ(out["by_length"][2].at("lifetime_days").get<double>(), r.by_length[2].lifetime_days);
+  EXPECT_EQ(out["bands"][0].at("level"), "low");
+  EXPECT_DOUBLE_EQ(out["monte_carlo"].at("median_days").get<double>(), m.median_days);
+
+  report::Document doc;
+  add_report_section(doc, c, s, r);
+  ASSERT_EQ(doc.sections.size(), 1u);
+  const std::string md = report::to_markdown(doc);
+  EXPECT_CONTAINS(md, "The paper's 450 d (20 km) lies between the high long-term");
+  EXPECT_CONTAINS(md, "With the tether's drag counted for one strand");
+  EXPECT_CONTAINS(md, "Re-entry criterion: the lower end reaches 120 km");
+  EXPECT_CONTAINS(md, "high short-term activity");
+}
