@@ -195,6 +195,9 @@ FluxSource parse_grun(JsonObject& o, double altitude_km) {
   in.earth_shielding = o.boolean_or("earth_shielding", true);
   in.v_infinity_m_s = o.number_or("v_infinity_m_s", 20000, Bound::positive());
   const GridKeys g = parse_grid(o, 1e-6, 1e-2);
+  src.notes.push_back(
+      "Gruen focusing uses one meteoroid speed v_inf (ECSS-E-ST-10-04C eq. C-1), not the mean of G over the velocity "
+      "distribution (C-5, C-6); the enhancement from the spacecraft's own motion (K, C.1.3.2) is not applied");
   src.table = tabulate([in](double d) { return grun_flux(d, in); }, g.lo, g.hi, g.ppd);
   src.origin = fmt::format(
       "Gruen 1985 model at 1 AU: rho_p = {} kg/m3, spheres; Earth focusing G = {:.4g}{}, shielding sf = {:.4g}{}; "

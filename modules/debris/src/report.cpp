@@ -118,27 +118,34 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
 
   report::Table dt;
   dt.caption = "Contributions by particle-size decade (cuts per strand per day)";
-  dt.header = {"sizes", "debris", "meteoroids", "total", "share"};
-  for (const auto& d : r.decades)
-    dt.rows.push_back({mm(d.from_m) + " - " + mm(d.to_m), num(d.debris_cuts_per_day, 3),
-                       num(d.meteoroid_cuts_per_day, 3), num(d.total(), 3),
-                       r.total.cuts_per_day > 0 ? num(100 * d.total() / r.total.cuts_per_day, 3) + " %" : "-"});
+  const bool both = r.has_debris && r.has_meteoroid;  // split columns only when both populations are present
+  dt.header = both ? std::vector<std::string>{"sizes", "debris", "meteoroids", "total", "share"}
+                   : std::vector<std::string>{"sizes", "cuts/day", "share"};
+  for (const auto& d : r.decades) {
+    std::vector<std::string> row = {mm(d.from_m) + " - " + mm(d.to_m)};
+    if (both) row.insert(row.end(), {num(d.debris_cuts_per_day, 3), num(d.meteoroid_cuts_per_day, 3)});
+    row.push_back(num(d.total(), 3));
+    row.push_back(r.total.cuts_per_day > 0 ? num(100 * d.total() / r.total.cuts_per_day, 3) + " %" : "-");
+    dt.rows.push_back(row);
+  }
   sec.table(dt);
 
   // Trades.
   auto trade_table = [&](const std::vector<TradePoint>& v, const std::string& caption, bool by_diameter) {
     report::Table tt;
     tt.caption = caption;
-    tt.header = {by_diameter ? "tether diameter" : "tether length [m]", "d_c", "debris cuts/day",
-                 "meteoroid cuts/day", "total cuts/day", "mean days between cuts"};
+    tt.header = {by_diameter ? "tether diameter" : "tether length [m]", "d_c"};
+    if (both) tt.header.insert(tt.header.end(), {"debris cuts/day", "meteoroid cuts/day"});
+    tt.header.insert(tt.header.end(), {"total cuts/day", "mean days between cuts"});
     for (const auto& p : v) {
       std::vector<std::string> row = {by_diameter ? mm(p.tether_diameter_m) : num(p.length_m, 6),
                                       mm(p.lethal_diameter_m)};
       if (p.computed) {
-        row.insert(row.end(), {num(p.debris_cuts_per_day, 3), num(p.meteoroid_cuts_per_day, 3), num(p.total(), 4),
-                               days(Rates{p.total()}.mean_days_between_cuts())});
+        if (both) row.insert(row.end(), {num(p.debris_cuts_per_day, 3), num(p.meteoroid_cuts_per_day, 3)});
+        row.insert(row.end(), {num(p.total(), 4), days(Rates{p.total()}.mean_days_between_cuts())});
       } else {
-        row.insert(row.end(), {"outside table", "", "", ""});
+        row.push_back("outside table");
+        row.resize(tt.header.size());
       }
       tt.rows.push_back(row);
     }
