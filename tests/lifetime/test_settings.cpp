@@ -90,18 +90,18 @@ TEST(Settings, AltitudesOutsideTheModelsRange) {
   json j = lt_test::level_section("low");
   // 950 km orbit: above the activity table's 900 km.
   EXPECT_CONTAINS(parse_error(j, 6378137 + 950e3),
-                  "/lifetime/tether_lengths_m: tether length 20000 m: the upper end starts at 956.0 km, above the "
-                  "valid range of");
+                  "/tether/length_m: tether length 20000 m: the upper end starts at 956.0 km, above the valid range of");
   // Harris-Priester starts at 100 km: a 90 km re-entry criterion is outside it.
   j = {{"atmosphere", {{"kind", "harris_priester"}}}, {"reentry_altitude_km", 90}};
   EXPECT_CONTAINS(parse_error(j), "/lifetime/reentry_altitude_km: 90 km is below the valid range of Harris-Priester");
   // A tether so long its lower end starts below re-entry.
   j = lt_test::level_section("low");
   j["tether_lengths_m"] = {900000};
-  EXPECT_CONTAINS(parse_error(j), "tether length 900000 m: the lower end starts at");
+  EXPECT_CONTAINS(parse_error(j), "/lifetime/tether_lengths_m/0: tether length 900000 m: the lower end starts at");
   // Vallado ends at 1000 km.
   j = {{"atmosphere", {{"kind", "vallado"}}}, {"tether_lengths_m", {100000}}};
-  EXPECT_CONTAINS(parse_error(j, 6378137 + 990e3), "above the valid range of Vallado");
+  EXPECT_CONTAINS(parse_error(j, 6378137 + 990e3), "/lifetime/tether_lengths_m/0: tether length 100000 m: the upper "
+                                                    "end starts at 1020.0 km, above the valid range of Vallado");
 }
 
 TEST(Settings, SpaceWeatherFileErrorsCarryFileAndLine) {

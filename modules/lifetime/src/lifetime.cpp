@@ -247,6 +247,8 @@ Settings parse_settings(JsonObject& section, const Common& common) {
   s.reentry_altitude_m = section.number_or("reentry_altitude_km", 120.0, Bound::positive()) * 1e3;
   s.lower_body = section.choice_or("lower_body", {"sub", "main"}, "sub") == "sub" ? LowerBody::sub : LowerBody::main;
   s.corotating_atmosphere = section.boolean_or("corotating_atmosphere", false);
+  const bool lengths_given = section.has("tether_lengths_m");
+  const bool lengths_are_list = lengths_given && section.raw("tether_lengths_m").is_array();
   s.tether_lengths_m = parse_lengths(section, common);
   if (auto mc = section.optional_object("monte_carlo")) {
     s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000));
@@ -272,21 +274,24 @@ Settings parse_settings(JsonObject& section, const Common& common) {
     section.fail("reentry_altitude_km", fmt::format("{:g} km is below the valid range of {} ({:g}–{:g} km)",
                                                     s.reentry_altitude_m / 1e3, atm->name(),
                                                     atm->min_altitude_m() / 1e3, atm->max_altitude_m() / 1e3));
-  std::vector<double> all = s.tether_lengths_m;
-  all.push_back(common.deployed_length_m);
-  for (double L : all) {
+  // Each length is checked where it came from: the list's element, or the mission's own /tether or /deployment.
+  for (std::size_t i = 0; i <= s.tether_lengths_m.size(); ++i) {
+    const bool own = i == s.tether_lengths_m.size();
+    const double L = own ? common.deployed_length_m : s.tether_lengths_m[i];
+    const std::string where = own || !lengths_given ? (common.deployed_length_source.empty() ? "/tether/length_m"
+                                                                           : common.deployed_length_source)
+                                  : section.path_of("tether_lengths_m") +
+                                        (lengths_are_list ? fmt::format("/{}", i) : "");
     const TetheredSystem sys = make_system(s, common, L);
-    // The mission's own length comes from /tether or /deployment; the message names it by its value.
-    const std::string where = "tether_lengths_m";
     if (h0 - sys.lower_offset_m() <= s.reentry_altitude_m)
-      section.fail(where, fmt::format("tether length {:g} m: the lower end starts at {:.1f} km, at or below the "
-                                      "re-entry altitude {:g} km",
-                                      L, (h0 - sys.lower_offset_m()) / 1e3, s.reentry_altitude_m / 1e3));
+      throw InputError(fmt::format("{}: tether length {:g} m: the lower end starts at {:.1f} km, at or below the "
+                                   "re-entry altitude {:g} km",
+                                   where, L, (h0 - sys.lower_offset_m()) / 1e3, s.reentry_altitude_m / 1e3));
     if (h0 + sys.upper_offset_m() > atm->max_altitude_m())
-      section.fail(where, fmt::format("tether length {:g} m: the upper end starts at {:.1f} km, above the valid "
-                                      "range of {} ({:g}–{:g} km)",
-                                      L, (h0 + sys.upper_offset_m()) / 1e3, atm->name(),
-                                      atm->min_altitude_m() / 1e3, atm->max_altitude_m() / 1e3));
+      throw InputError(fmt::format("{}: tether length {:g} m: the upper end starts at {:.1f} km, above the valid "
+                                   "range of {} ({:g}–{:g} km)",
+                                   where, L, (h0 + sys.upper_offset_m()) / 1e3, atm->name(),
+                                   atm->min_altitude_m() / 1e3, atm->max_altitude_m() / 1e3));
   }
   if (s.monte_carlo.cases > 0) {
     // The Monte Carlo drives the activity table by F10.7: it must cover the mission's configuration.

@@ -164,7 +164,7 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
     const auto& m = *r.monte_carlo;
     report::Table t2;
     t2.caption = fmt::format(
-        "Solar-cycle Monte Carlo ({} cases, seed {}): random start phase in a {} cycle, {} km tether", m.cases, m.seed,
+        "Solar-cycle Monte Carlo ({} cases, seed {}): random start phase in an {} cycle, {} km tether", m.cases, m.seed,
         fmt::format("{}-year, F10.7 {}–{} sfu", num(m.cycle.period_years, 3), num(m.cycle.min_sfu, 3),
                     num(m.cycle.max_sfu, 3)),
         num(r.tether_length_m / 1e3, 4));
