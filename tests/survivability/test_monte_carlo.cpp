@@ -120,3 +120,23 @@ TEST(RandomLayout, SortedInsideAndReproducible) {
   const double ratio = accumulating_log_survival_layout(10, big, 2) / accumulating_log_survival(10, 10000, 2);
   EXPECT_NEAR(ratio, 2.0, 0.2);  // relative spread of Σℓ² is about sqrt(5/n) = 0.02
 }
+
+TEST(MonteCarlo, BitmapAndHashBookkeepingAgreeExactly) {
+  // Both bookkeepings consume the same draws: identical tallies, trial by trial in aggregate.
+  for (double mu : {0.5, 40.0, 200.0}) {
+    MonteCarloInput in;
+    in.mu_per_strand = mu;
+    in.common_cause_events = 0.05;
+    in.strands = 2;
+    in.knots = 3000;
+    in.tally_fractions = {0.1, 0.5, 0.9, 1.0};
+    in.trials = 20000;
+    in.seed = 3;
+    const auto bitmap = simulate(in);
+    in.force_table = true;
+    const auto table = simulate(in);
+    EXPECT_EQ(bitmap.survivors, table.survivors) << mu;
+    EXPECT_EQ(bitmap.survival, table.survival) << mu;
+    EXPECT_LT(bitmap.survivors, in.trials);
+  }
+}

@@ -86,6 +86,16 @@ double first_of(Xoshiro256& rng, long long k) {
   return -std::expm1(std::log1p(-rng.uniform()) / static_cast<double>(k));
 }
 
+// Largest S for the bitmap bookkeeping (2 MB of bits per block); above it, the hash table.
+constexpr std::uint64_t kMaxBitmapSegments = 1ULL << 24;
+
+// Per-segment cuts of each strand in the segments every strand cut, in the order strand m first completed them.
+struct Severed {
+  std::vector<std::uint32_t> cuts;  // cuts[i·m + j]
+  std::size_t count = 0;
+  void clear() { cuts.clear(), count = 0; }
+};
+
 void run_block(const MonteCarloInput& in, long long first_trial, long long n_trials, BlockTally& out) {
   Xoshiro256 rng(in.seed, static_cast<std::uint64_t>(first_trial / kBlockTrials));
   const int m = in.strands;
@@ -98,46 +108,108 @@ void run_block(const MonteCarloInput& in, long long first_trial, long long n_tri
     const double u = rng.uniform();
     return static_cast<std::uint64_t>(std::upper_bound(pos.begin(), pos.end(), u) - pos.begin());
   };
+  // Double tether, equal spacing, few expected severed segments: two bitmaps over the segments instead of the
+  // table. Draws are consumed in the same order, so both give the same result for a seed.
+  const double mu = in.mu_per_strand;
+  const bool bitmap = !in.force_table && m == 2 && equal && segments <= kMaxBitmapSegments &&
+                      mu * mu <= 64.0 * static_cast<double>(segments);
 
   SegmentTable table;
   table.m = m;
-  std::vector<std::size_t> severed;  // slots whose segment every strand cut
+  std::vector<std::uint64_t> hit1, done, strand1;  // bitmaps: strand 1 cut it; already listed as severed
+  std::vector<std::uint64_t> severed_segments;
+  if (bitmap) {
+    hit1.assign((segments + 63) / 64, 0);
+    done.assign((segments + 63) / 64, 0);
+  }
+  auto test = [](const std::vector<std::uint64_t>& b, std::uint64_t i) { return (b[i >> 6] >> (i & 63)) & 1; };
+  auto set = [](std::vector<std::uint64_t>& b, std::uint64_t i) { b[i >> 6] |= 1ULL << (i & 63); };
+  auto index_of = [&](std::uint64_t seg) {
+    return static_cast<std::size_t>(std::find(severed_segments.begin(), severed_segments.end(), seg) -
+                                    severed_segments.begin());
+  };
+
+  Severed sev;
+  std::vector<std::size_t> severed_slots;
   out.severed_in_bin.assign(in.tally_fractions.size() + 1, 0);
   for (long long t = 0; t < n_trials; ++t) {
-    severed.clear();
-    const long long k1 = poisson(rng, in.mu_per_strand);
+    sev.clear();
+    const long long k1 = poisson(rng, mu);
     out.strand1_cuts += k1;
-    table.start(k1);
-    for (long long i = 0; i < k1; ++i) {
-      bool inserted;
-      const std::size_t s = table.insert(segment_of_cut(), inserted);
-      ++table.cuts[s * m];
-      if (inserted && m == 1) severed.push_back(s);
-    }
-    // Strand j only matters in segments strands 1..j−1 all cut; stop drawing once no such segment is left.
-    long long candidates = k1;
-    for (int j = 1; j < m && candidates > 0; ++j) {
-      const long long kj = poisson(rng, in.mu_per_strand);
-      long long next_candidates = 0;
-      for (long long i = 0; i < kj; ++i) {
-        const std::size_t s = table.find(segment_of_cut());
-        if (s == SegmentTable::npos) continue;
-        auto& slot = table.slots[s];
-        if (slot.strands_hit == static_cast<std::uint32_t>(j)) {
-          slot.strands_hit = static_cast<std::uint32_t>(j + 1);
-          ++next_candidates;
-          if (j + 1 == m) severed.push_back(s);
-        }
-        if (slot.strands_hit == static_cast<std::uint32_t>(j + 1)) ++table.cuts[s * m + j];
+    if (bitmap) {
+      // Hot loops on a local copy of the generator and raw pointers: stores into the cut list could otherwise alias
+      // the generator state and keep it out of registers.
+      Xoshiro256 g = rng;
+      strand1.resize(static_cast<std::size_t>(k1));
+      std::uint64_t* cuts1 = strand1.data();
+      std::uint64_t* bits1 = hit1.data();
+      for (long long i = 0; i < k1; ++i) {
+        const auto seg = static_cast<std::uint64_t>((static_cast<u128>(g.next()) * segments) >> 64);
+        cuts1[i] = seg;
+        bits1[seg >> 6] |= 1ULL << (seg & 63);
       }
-      candidates = next_candidates;
+      rng = g;
+      if (k1 > 0) {
+        severed_segments.clear();
+        const long long k2 = poisson(rng, mu);
+        g = rng;
+        for (long long i = 0; i < k2; ++i) {
+          const auto seg = static_cast<std::uint64_t>((static_cast<u128>(g.next()) * segments) >> 64);
+          if (!((bits1[seg >> 6] >> (seg & 63)) & 1)) continue;
+          if (!test(done, seg)) {
+            set(done, seg);
+            severed_segments.push_back(seg);
+            sev.cuts.insert(sev.cuts.end(), {0u, 1u});
+          } else {
+            ++sev.cuts[index_of(seg) * 2 + 1];
+          }
+        }
+        rng = g;
+        sev.count = severed_segments.size();
+        if (sev.count > 0)
+          for (std::uint64_t seg : strand1)
+            if (test(done, seg)) ++sev.cuts[index_of(seg) * 2];
+        for (long long i = 0; i < k1; ++i) bits1[cuts1[i] >> 6] = 0;  // every set bit belongs to a listed cut
+        for (std::uint64_t seg : severed_segments) done[seg >> 6] = 0;
+      }
+    } else {
+      severed_slots.clear();
+      table.start(k1);
+      for (long long i = 0; i < k1; ++i) {
+        bool inserted;
+        const std::size_t s = table.insert(segment_of_cut(), inserted);
+        ++table.cuts[s * m];
+        if (inserted && m == 1) severed_slots.push_back(s);
+      }
+      // Strand j only matters in segments strands 1..j−1 all cut; stop drawing once no such segment is left.
+      long long candidates = k1;
+      for (int j = 1; j < m && candidates > 0; ++j) {
+        const long long kj = poisson(rng, mu);
+        long long next_candidates = 0;
+        for (long long i = 0; i < kj; ++i) {
+          const std::size_t s = table.find(segment_of_cut());
+          if (s == SegmentTable::npos) continue;
+          auto& slot = table.slots[s];
+          if (slot.strands_hit == static_cast<std::uint32_t>(j)) {
+            slot.strands_hit = static_cast<std::uint32_t>(j + 1);
+            ++next_candidates;
+            if (j + 1 == m) severed_slots.push_back(s);
+          }
+          if (slot.strands_hit == static_cast<std::uint32_t>(j + 1)) ++table.cuts[s * m + j];
+        }
+        candidates = next_candidates;
+      }
+      for (std::size_t s : severed_slots)
+        sev.cuts.insert(sev.cuts.end(), table.cuts.begin() + static_cast<std::ptrdiff_t>(s * m),
+                        table.cuts.begin() + static_cast<std::ptrdiff_t>((s + 1) * m));
+      sev.count = severed_slots.size();
     }
     // Severing time (as a fraction of the cumulative rate): a segment goes when the last of its strands takes its
     // first cut; the tether goes with the first such segment or the first common-cause event.
     double severed_at = 2.0;  // > 1: not severed within the mission
-    for (std::size_t s : severed) {
+    for (std::size_t i = 0; i < sev.count; ++i) {
       double seg_at = 0.0;
-      for (int j = 0; j < m; ++j) seg_at = std::max(seg_at, first_of(rng, table.cuts[s * m + j]));
+      for (int j = 0; j < m; ++j) seg_at = std::max(seg_at, first_of(rng, sev.cuts[i * m + j]));
       severed_at = std::min(severed_at, seg_at);
     }
     if (in.common_cause_events > 0) {
@@ -161,20 +233,6 @@ Xoshiro256::Xoshiro256(std::uint64_t seed, std::uint64_t stream) {
   std::uint64_t x = seed ^ (0xD1B54A32D192ED03ULL * (stream + 1));
   for (auto& w : s) w = splitmix64(x);
 }
-
-std::uint64_t Xoshiro256::next() {  // xoshiro256** (Blackman & Vigna 2018)
-  const std::uint64_t result = std::rotl(s[1] * 5, 7) * 9;
-  const std::uint64_t t = s[1] << 17;
-  s[2] ^= s[0];
-  s[3] ^= s[1];
-  s[1] ^= s[2];
-  s[0] ^= s[3];
-  s[2] ^= t;
-  s[3] = std::rotl(s[3], 45);
-  return result;
-}
-
-double Xoshiro256::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 long long poisson(Xoshiro256& rng, double mean) {
   if (mean <= 0) return 0;

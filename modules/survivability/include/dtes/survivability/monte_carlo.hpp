@@ -1,9 +1,11 @@
 #pragma once
 // Monte Carlo of the accumulating-cut process (MODEL.md §9): each trial draws, per strand, a Poisson number of
 // permanent cuts at uniform positions, finds the segments in which every strand is cut, and the time at which the
-// first of them (or a common-cause event) severs the tether. O(cuts) per trial (hash of hit segments, no O(n) pass).
+// first of them (or a common-cause event) severs the tether. O(cuts) per trial: a hash of the segments strand 1 cut
+// (or, for m = 2 and equal spacing, a bitmap cleared through the cut list), probed by the other strands' cuts.
 // Deterministic: trials are split into fixed blocks, each with its own generator seeded from (seed, block), run with
 // dtes::parallel_for — the result does not depend on the thread count.
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +24,9 @@ struct MonteCarloInput {
   long long trials = 100000;
   std::uint64_t seed = 12345;
   unsigned threads = 0;  // 0: dtes::default_threads(); results are the same for any value
+  // The double tether with equal spacing uses two bitmaps over the segments; this forces the general hash table
+  // (same draws, same result — for tests).
+  bool force_table = false;
 };
 
 struct MonteCarloOutput {
@@ -46,8 +51,18 @@ std::vector<double> segment_fractions(const std::vector<double>& knot_positions)
 struct Xoshiro256 {
   std::uint64_t s[4];
   explicit Xoshiro256(std::uint64_t seed, std::uint64_t stream = 0);
-  std::uint64_t next();
-  double uniform();  // [0, 1), 53 bits
+  std::uint64_t next() {  // xoshiro256** (Blackman & Vigna 2018)
+    const std::uint64_t result = std::rotl(s[1] * 5, 7) * 9;
+    const std::uint64_t t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = std::rotl(s[3], 45);
+    return result;
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1), 53 bits
 };
 long long poisson(Xoshiro256& rng, double mean);
 

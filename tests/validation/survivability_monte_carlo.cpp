@@ -1,0 +1,77 @@
+// Monte Carlo of the accumulating-cut process against its closed form (MODEL.md §9: "A Monte Carlo of the
+// accumulating process (random cut counts and positions) must agree with the closed form"). Fixed seeds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/monte_carlo.hpp"
+
+using namespace dtes::survivability;
+
+struct McCase {
+  double mu;
+  long long knots;
+  int strands;
+};
+
+class MonteCarloVsClosedForm : public ::testing::TestWithParam<McCase> {};
+
+TEST_P(MonteCarloVsClosedForm, WithinThreeStandardErrors) {
+  const McCase c = GetParam();
+  MonteCarloInput in;
+  in.mu_per_strand = c.mu;
+  in.knots = c.knots;
+  in.strands = c.strands;
+  in.tally_fractions = {0.25, 0.5, 0.75, 1.0};
+  in.trials = 200000;
+  in.seed = 20240601;
+  const auto out = simulate(in);
+  const double p = accumulating_survival(c.mu, c.knots, c.strands);
+  ASSERT_GT(out.standard_error, 0) << "choose cases with 0 < P < 1";
+  EXPECT_NEAR(out.mission_survival, p, 3 * out.standard_error) << "closed form " << p;
+  // Along the mission: cuts accumulate, μ(g) = μ·g.
+  for (std::size_t i = 0; i < in.tally_fractions.size(); ++i) {
+    const double pg = accumulating_survival(c.mu * in.tally_fractions[i], c.knots, c.strands);
+    EXPECT_NEAR(out.survival[i], pg, std::max(3 * out.standard_errors[i], 1e-12)) << "g = " << in.tally_fractions[i];
+  }
+  EXPECT_NEAR(out.mean_cuts_per_strand, c.mu, 4 * std::sqrt(c.mu / in.trials));
+}
+
+INSTANTIATE_TEST_SUITE_P(SeveralMuKnotsStrands, MonteCarloVsClosedForm,
+                         ::testing::Values(McCase{200, 40000, 2},   // the baseline: μ = 200 over 10 days
+                                           McCase{20, 100, 2},      // μ/S ≈ 0.2: far from the Weibull limit
+                                           McCase{3, 0, 2},         // n = 0: a single segment
+                                           McCase{2, 5, 1},         // m = 1: e^(−μ)
+                                           McCase{60, 200, 3},      // three strands
+                                           McCase{1000, 1000000, 2},
+                                           McCase{2000, 100000000, 2}));  // S > 2^24: hash bookkeeping
+
+TEST(MonteCarloVsClosedForm, CommonCauseMultipliesSurvival) {
+  MonteCarloInput in;
+  in.mu_per_strand = 100;
+  in.common_cause_events = 0.3;
+  in.knots = 20000;
+  in.tally_fractions = {0.5, 1.0};
+  in.trials = 200000;
+  in.seed = 7;
+  const auto out = simulate(in);
+  const double p = accumulating_survival(100, 20000, 2) * std::exp(-0.3);
+  EXPECT_NEAR(out.mission_survival, p, 3 * out.standard_error);
+  EXPECT_NEAR(out.survival[0], accumulating_survival(50, 20000, 2) * std::exp(-0.15), 3 * out.standard_errors[0]);
+}
+
+TEST(MonteCarloVsClosedForm, RandomKnotLayoutMatchesItsProductFormula) {
+  // Unequal spacing: P = Π_i [1 − (1 − e^(−μℓ_i))²] for the drawn layout, well below equal spacing.
+  MonteCarloInput in;
+  in.mu_per_strand = 50;
+  in.knots = 5000;
+  in.knot_positions = random_knot_layout(in.knots, 11);
+  in.tally_fractions = {1.0};
+  in.trials = 200000;
+  in.seed = 11;
+  const auto out = simulate(in);
+  const double p = std::exp(accumulating_log_survival_layout(50, segment_fractions(in.knot_positions), 2));
+  EXPECT_NEAR(out.mission_survival, p, 3 * out.standard_error);
+  EXPECT_LT(p, accumulating_survival(50, 5000, 2) - 10 * out.standard_error);
+}
