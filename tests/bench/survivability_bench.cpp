@@ -29,3 +29,15 @@ static void BM_KnotSizingPaper(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(paper_knots_for_target(20, 10, 2, 0.9));
 }
 BENCHMARK(BM_KnotSizingPaper)->Unit(benchmark::kMicrosecond);
+
+static void BM_MonteCarloRandomLayout1e5(benchmark::State& state) {
+  MonteCarloInput in;
+  in.mu_per_strand = 200;
+  in.knots = 40000;
+  in.knot_positions = random_knot_layout(in.knots, 1);
+  in.tally_fractions = {1.0};
+  in.trials = 100000;
+  in.threads = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(simulate(in).survivors);
+}
+BENCHMARK(BM_MonteCarloRandomLayout1e5)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

@@ -75,3 +75,48 @@ TEST(MonteCarloVsClosedForm, RandomKnotLayoutMatchesItsProductFormula) {
   EXPECT_NEAR(out.mission_survival, p, 3 * out.standard_error);
   EXPECT_LT(p, accumulating_survival(50, 5000, 2) - 10 * out.standard_error);
 }
+
+// Through the module: a time-varying cut rate (profile) and the survival-vs-time curve. The closed form takes the
+// cumulative μ(t) = q∫f; the Monte Carlo draws cut times from the profile.
+#include "dtes/survivability/survivability.hpp"
+
+TEST(MonteCarloVsClosedForm, TimeVaryingCutRateAlongTheMission) {
+  Settings s;
+  s.strands = 2;
+  s.knots = 20000;
+  s.length_m = 20000;
+  s.mission_days = 10;
+  s.cuts_per_strand_per_day = 10;
+  s.q_source = "test";
+  s.common_cause_per_day = 0.01;
+  s.cut_rate_profile = {{0, 4, 10}, {0.2, 3, 1}};
+  s.monte_carlo.trials = 200000;
+  s.monte_carlo.seed = 5;
+  const auto r = run(s, dtes::Common{});
+  ASSERT_EQ(r.time_days.size(), r.monte_carlo_vs_time.size());
+  for (std::size_t i : {5u, 10u, 20u, 30u, 40u, 50u}) {
+    EXPECT_NEAR(r.monte_carlo_vs_time[i], r.accumulating_vs_time[i], 3 * r.monte_carlo_se_vs_time[i])
+        << "t = " << r.time_days[i] << " days";
+  }
+  EXPECT_NEAR(r.monte_carlo.output.mission_survival, r.accumulating.mission_survival,
+              3 * r.monte_carlo.output.standard_error);
+  EXPECT_LT(std::abs(r.monte_carlo.z_score), 3);
+}
+
+TEST(MonteCarloVsClosedForm, RandomLayoutThroughTheModule) {
+  Settings s;
+  s.strands = 2;
+  s.knots = 40000;
+  s.length_m = 20000;
+  s.mission_days = 10;
+  s.cuts_per_strand_per_day = 20;
+  s.monte_carlo.trials = 100000;
+  s.monte_carlo.knot_spacing = KnotSpacing::random;
+  const auto r = run(s, dtes::Common{});
+  // Closed form of the drawn layout, not the equal-spacing one: random knots roughly square the survival.
+  EXPECT_NEAR(r.monte_carlo.output.mission_survival, r.monte_carlo.closed_form_mission_survival,
+              3 * r.monte_carlo.output.standard_error);
+  EXPECT_NEAR(r.monte_carlo.closed_form_mission_survival, r.accumulating.mission_survival *
+                                                               r.accumulating.mission_survival, 0.03);
+  EXPECT_EQ(r.layout_vs_time.size(), r.time_days.size());
+}

@@ -96,22 +96,45 @@ struct Severed {
   void clear() { cuts.clear(), count = 0; }
 };
 
-void run_block(const MonteCarloInput& in, long long first_trial, long long n_trials, BlockTally& out) {
+// Unequal knots: bucket b of B = n + 1 equal buckets starts at knot first[b] (knots < b/B), so a cut's segment (the
+// number of knots ≤ u) is found by a short forward scan from its bucket — O(1) expected, not O(log n).
+struct LayoutIndex {
+  std::vector<std::uint32_t> first;
+  void build(const std::vector<double>& pos) {
+    const std::size_t buckets = pos.size() + 1;
+    first.resize(buckets + 1);
+    std::size_t k = 0;
+    for (std::size_t b = 0; b <= buckets; ++b) {
+      const double edge = static_cast<double>(b) / static_cast<double>(buckets);
+      while (k < pos.size() && pos[k] < edge) ++k;
+      first[b] = static_cast<std::uint32_t>(k);
+    }
+  }
+};
+
+void run_block(const MonteCarloInput& in, const LayoutIndex& layout, long long first_trial, long long n_trials,
+               BlockTally& out) {
   Xoshiro256 rng(in.seed, static_cast<std::uint64_t>(first_trial / kBlockTrials));
   const int m = in.strands;
   const bool equal = in.knot_positions.empty();
   const std::uint64_t segments = static_cast<std::uint64_t>(in.knots) + 1;
   const auto& pos = in.knot_positions;
-  auto segment_of_cut = [&]() -> std::uint64_t {
+  // Hot loops draw from a local copy `g` of the generator (copied back after): stores into the cut lists could
+  // otherwise alias the generator state and keep it out of registers.
+  auto segment_of_cut = [&](Xoshiro256& g) -> std::uint64_t {
     if (equal)  // floor(u·S) on 64-bit integers: u = r/2^64, so the index is the high word of r·S
-      return static_cast<std::uint64_t>((static_cast<u128>(rng.next()) * segments) >> 64);
-    const double u = rng.uniform();
-    return static_cast<std::uint64_t>(std::upper_bound(pos.begin(), pos.end(), u) - pos.begin());
+      return static_cast<std::uint64_t>((static_cast<u128>(g.next()) * segments) >> 64);
+    const double u = g.uniform();
+    const auto b = std::min<std::size_t>(static_cast<std::size_t>(u * static_cast<double>(segments)),
+                                         static_cast<std::size_t>(segments) - 1);
+    std::size_t k = layout.first[b];
+    while (k < pos.size() && pos[k] <= u) ++k;
+    return k;
   };
-  // Double tether, equal spacing, few expected severed segments: two bitmaps over the segments instead of the
-  // table. Draws are consumed in the same order, so both give the same result for a seed.
+  // Double tether, few expected severed segments: two bitmaps over the segments instead of the table. Draws are
+  // consumed in the same order, so both give the same result for a seed.
   const double mu = in.mu_per_strand;
-  const bool bitmap = !in.force_table && m == 2 && equal && segments <= kMaxBitmapSegments &&
+  const bool bitmap = !in.force_table && m == 2 && segments <= kMaxBitmapSegments &&
                       mu * mu <= 64.0 * static_cast<double>(segments);
 
   SegmentTable table;
@@ -137,14 +160,12 @@ void run_block(const MonteCarloInput& in, long long first_trial, long long n_tri
     const long long k1 = poisson(rng, mu);
     out.strand1_cuts += k1;
     if (bitmap) {
-      // Hot loops on a local copy of the generator and raw pointers: stores into the cut list could otherwise alias
-      // the generator state and keep it out of registers.
       Xoshiro256 g = rng;
       strand1.resize(static_cast<std::size_t>(k1));
       std::uint64_t* cuts1 = strand1.data();
       std::uint64_t* bits1 = hit1.data();
       for (long long i = 0; i < k1; ++i) {
-        const auto seg = static_cast<std::uint64_t>((static_cast<u128>(g.next()) * segments) >> 64);
+        const std::uint64_t seg = segment_of_cut(g);
         cuts1[i] = seg;
         bits1[seg >> 6] |= 1ULL << (seg & 63);
       }
@@ -154,7 +175,7 @@ void run_block(const MonteCarloInput& in, long long first_trial, long long n_tri
         const long long k2 = poisson(rng, mu);
         g = rng;
         for (long long i = 0; i < k2; ++i) {
-          const auto seg = static_cast<std::uint64_t>((static_cast<u128>(g.next()) * segments) >> 64);
+          const std::uint64_t seg = segment_of_cut(g);
           if (!((bits1[seg >> 6] >> (seg & 63)) & 1)) continue;
           if (!test(done, seg)) {
             set(done, seg);
@@ -175,19 +196,22 @@ void run_block(const MonteCarloInput& in, long long first_trial, long long n_tri
     } else {
       severed_slots.clear();
       table.start(k1);
+      Xoshiro256 g = rng;
       for (long long i = 0; i < k1; ++i) {
         bool inserted;
-        const std::size_t s = table.insert(segment_of_cut(), inserted);
+        const std::size_t s = table.insert(segment_of_cut(g), inserted);
         ++table.cuts[s * m];
         if (inserted && m == 1) severed_slots.push_back(s);
       }
+      rng = g;
       // Strand j only matters in segments strands 1..j−1 all cut; stop drawing once no such segment is left.
       long long candidates = k1;
       for (int j = 1; j < m && candidates > 0; ++j) {
         const long long kj = poisson(rng, mu);
         long long next_candidates = 0;
+        g = rng;
         for (long long i = 0; i < kj; ++i) {
-          const std::size_t s = table.find(segment_of_cut());
+          const std::size_t s = table.find(segment_of_cut(g));
           if (s == SegmentTable::npos) continue;
           auto& slot = table.slots[s];
           if (slot.strands_hit == static_cast<std::uint32_t>(j)) {
@@ -197,6 +221,7 @@ void run_block(const MonteCarloInput& in, long long first_trial, long long n_tri
           }
           if (slot.strands_hit == static_cast<std::uint32_t>(j + 1)) ++table.cuts[s * m + j];
         }
+        rng = g;
         candidates = next_candidates;
       }
       for (std::size_t s : severed_slots)
@@ -285,11 +310,13 @@ std::vector<double> segment_fractions(const std::vector<double>& knot_positions)
 MonteCarloOutput simulate(const MonteCarloInput& in) {
   const long long blocks = (in.trials + kBlockTrials - 1) / kBlockTrials;
   std::vector<BlockTally> tallies(static_cast<std::size_t>(blocks));
+  LayoutIndex layout;
+  if (!in.knot_positions.empty()) layout.build(in.knot_positions);
   parallel_for(
       static_cast<std::size_t>(blocks),
       [&](std::size_t b) {
         const long long first = static_cast<long long>(b) * kBlockTrials;
-        run_block(in, first, std::min(kBlockTrials, in.trials - first), tallies[b]);
+        run_block(in, layout, first, std::min(kBlockTrials, in.trials - first), tallies[b]);
       },
       in.threads);
 
