@@ -117,6 +117,21 @@ TEST(Settings, SpaceWeatherFileErrorsCarryFileAndLine) {
   EXPECT_CONTAINS(error_of([&] { lt_test::settings_from(j, c); }), "/lifetime/atmosphere/start_date: expected YYYY-MM-DD");
 }
 
+TEST(Settings, ClampedFluxIsStated) {
+  Common c = lt_test::baseline_common();
+  c.mission_dir = DTES_LIFETIME_TEST_DATA;
+  // The sample's F10.7_OBS_CENTER81 falls from 200 to ~20 sfu: its values below 65 sfu are clamped.
+  json j = {{"atmosphere",
+             {{"kind", "f107"}, {"space_weather_file", "sw_sample.csv"}, {"start_date", "2025-01-01"}}}};
+  Settings s = lt_test::settings_from(j, c);
+  EXPECT_CONTAINS(s.flux_note, "of the 68 F10.7 values in");
+  EXPECT_CONTAINS(s.flux_note, "outside the activity table's 65–300 sfu");
+  j = {{"atmosphere", {{"kind", "f107"}, {"solar_cycle", {{"min_sfu", 60}, {"max_sfu", 200}}}}}};
+  EXPECT_CONTAINS(lt_test::settings_from(j, c).flux_note, "The solar cycle's F10.7 60–200 sfu exceeds");
+  j = {{"atmosphere", {{"kind", "f107"}, {"solar_cycle", {{"min_sfu", 70}, {"max_sfu", 200}}}}}};
+  EXPECT_EQ(lt_test::settings_from(j, c).flux_note, "");
+}
+
 TEST(Run, SpaceWeatherAtConstantFluxEqualsTheModerateLevel) {
   Common c = lt_test::baseline_common(100000);
   c.mission_dir = DTES_LIFETIME_TEST_DATA;

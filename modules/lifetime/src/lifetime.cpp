@@ -262,6 +262,27 @@ Settings parse_settings(JsonObject& section, const Common& common) {
   s.relative_tolerance = section.number_or("relative_tolerance", 1e-8, Bound::in_closed(1e-12, 1e-3));
   section.finish();
 
+  // F10.7 beyond the table's levels is clamped to its end columns; say so rather than hide it.
+  const double f_lo = level_f107_sfu(ActivityLevel::low), f_hi = level_f107_sfu(ActivityLevel::high_short_term);
+  auto cycle_note = [&](const SolarCycle& c, const char* what) {
+    if (c.min_sfu < f_lo || c.max_sfu > f_hi)
+      s.flux_note += fmt::format("{} F10.7 {:g}–{:g} sfu exceeds the activity table's {:g}–{:g} sfu; clamped to its "
+                                 "end columns. ",
+                                 what, c.min_sfu, c.max_sfu, f_lo, f_hi);
+  };
+  if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle)
+    cycle_note(s.atmosphere.cycle, "The solar cycle's");
+  if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::space_weather_file) {
+    const auto& f = s.atmosphere.series->f107_sfu;
+    const auto outside = std::count_if(f.begin(), f.end(), [&](double x) { return x < f_lo || x > f_hi; });
+    if (outside > 0)
+      s.flux_note += fmt::format("{} of the {} F10.7 values in {} lie outside the activity table's {:g}–{:g} sfu; "
+                                 "clamped to its end columns. ",
+                                 outside, f.size(), s.atmosphere.series->file, f_lo, f_hi);
+  }
+  if (s.monte_carlo.cases > 0) cycle_note(s.monte_carlo.cycle, "The Monte Carlo cycle's");
+  if (!s.flux_note.empty()) s.flux_note.pop_back();
+
   // Cross-field checks now, so run() meets no input error: something must feel drag, and every tether length's
   // extent must lie inside the atmosphere's valid range from the start to re-entry.
   const TetheredSystem sys0 = make_system(s, common, 0);
@@ -316,6 +337,7 @@ double quantile_sorted(const std::vector<double>& v, double p) {
 
 Result run(const Settings& s, const Common& c) {
   Result r;
+  r.flux_note = s.flux_note;
   const double L = c.deployed_length_m;
   r.tether_length_m = L;
   {
@@ -434,6 +456,7 @@ nlohmann::json to_json(const Result& r) {
                           {"by_length", bl}});
   }
   if (!r.bands_note.empty()) j["bands_note"] = r.bands_note;
+  if (!r.flux_note.empty()) j["flux_note"] = r.flux_note;
   j["paper_comparison"] = json::array();
   for (const auto& p : r.paper) {
     json lv;

@@ -186,11 +186,11 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
       cdf.y.push_back(static_cast<double>(i + 1) / static_cast<double>(v.size()));
     }
     f.series.push_back(cdf);
-    report::Series phase;
     f.caption = "As NASA's OLMC does: each case starts at a uniformly random phase of the cycle.";
     sec.figure(f);
   }
 
+  if (!r.flux_note.empty()) sec.note(r.flux_note);
   sec.note("Lifetime: straight, vertical, massless tether (gravity-gradient stable); circular orbit-averaged decay of "
            "the centre of mass; drag on the tether integrated exactly along its length (MODEL.md §10).");
   sec.note(fmt::format("Tether Cd {} per projected area (free-molecular thin cylinder: 2.2–2.6 in the literature); "

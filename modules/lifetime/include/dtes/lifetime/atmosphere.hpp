@@ -113,8 +113,8 @@ class HarrisPriesterAtmosphere final : public Atmosphere {
 
 // The activity table driven by F10.7: log ρ interpolated linearly in F10.7 between the two bracketing levels'
 // columns (65–140 low/moderate, 140–250 moderate/high long-term, 250–300 high long-term/high short-term).
-// Fluxes outside [65, 300] sfu are clamped to the end columns (the clamped fraction is not hidden: see
-// SolarFlux::describe and the report).
+// Fluxes outside [65, 300] sfu are clamped to the end columns (parse_settings says so in Settings::flux_note, which
+// the report and JSON carry).
 class F107Atmosphere final : public Atmosphere {
  public:
   F107Atmosphere(const AtmosphereTables& tables, std::shared_ptr<const SolarFlux> flux);

@@ -56,6 +56,8 @@ struct Settings {
   std::vector<double> tether_lengths_m;  // lifetime vs length
   MonteCarloSettings monte_carlo;
   double relative_tolerance = 1e-8;
+  // Set when the F10.7 of the atmosphere or the Monte Carlo cycle leaves the table's 65–300 sfu (then clamped).
+  std::string flux_note;
 };
 
 // The mission's /lifetime object. Reads the shipped atmosphere tables and any space-weather file now; checks that
@@ -116,6 +118,7 @@ struct Result {
   std::string bands_note;
   std::vector<PaperComparison> paper;
   std::optional<MonteCarloResult> monte_carlo;
+  std::string flux_note;  // Settings::flux_note
 };
 
 // Deterministic; the bands, paper comparison and Monte Carlo cases run in parallel (dtes::parallel_for).
