@@ -104,8 +104,10 @@ Settings parse_settings(JsonObject& d, const std::string& mission_dir) {
   s.tether_model = d.choice_or("tether_model", {"massless"}, "massless");
   s.on_station_s = d.number_or("on_station_s", 20000.0, Bound::non_negative());
   s.output_interval_s = d.number_or("output_interval_s", 10.0, Bound::positive());
-  s.relative_tolerance = d.number_or("relative_tolerance", 1e-9, Bound::in_open_closed(0, 1e-3));
-  s.absolute_tolerance = d.number_or("absolute_tolerance", 1e-9, Bound::in_open_closed(0, 1e-3));
+  s.relative_tolerance = d.number_or("relative_tolerance", 1e-8, Bound::in_open_closed(0, 1e-3));
+  s.absolute_tolerance = d.number_or("absolute_tolerance", 1e-8, Bound::in_open_closed(0, 1e-3));
+  if (auto so = d.optional_object("stability"))
+    s.stability = parse_stability_settings(*so, s.law.initial_length_m(), s.law.final_length_m());
   const double t_total = s.law.t_deploy_end_s() + s.on_station_s;
   if (!(t_total > 0)) d.fail("on_station_s", "the run has zero length (the law never moves and on_station_s is 0)");
   if (t_total / s.output_interval_s > 2e7)

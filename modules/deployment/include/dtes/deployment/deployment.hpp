@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dtes/deployment/law.hpp"
+#include "dtes/deployment/stability.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/mission_common.hpp"
 #include "dtes/report.hpp"
@@ -30,8 +31,9 @@ struct Settings {
   std::string tether_model = "massless";
   double on_station_s = 20000;                   // run length after the end of deployment
   double output_interval_s = 10;                 // time-series sampling (dense output)
-  double relative_tolerance = 1e-9;
-  double absolute_tolerance = 1e-9;              // m and m/s
+  double relative_tolerance = 1e-8;
+  double absolute_tolerance = 1e-8;              // m and m/s
+  StabilitySettings stability;                   // /deployment/stability (defaults if absent)
   // Not in the JSON (tests, stability maps):
   double initial_strain = 0;        // start with the tether stretched by this strain (e.g. the on-station value)
   double horizon_s = -1;            // if > 0: stop at this time instead of deployment end + on_station_s

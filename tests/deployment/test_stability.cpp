@@ -1,0 +1,100 @@
+// Stability maps: determinism across thread counts, and the /deployment/stability section's bad input.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "baseline_mission.hpp"
+
+using namespace dtes;
+using namespace dtes::deployment;
+using dtes::deployment::fixture::baseline;
+
+TEST(Stability, MapIsIdenticalWhateverTheThreadCount) {
+  auto m = baseline({"/deployment/stability={\"swing_rate_range_rad_s\":[-0.01,0.01,5],\"horizon_s\":3000,"
+                     "\"exit_velocity_tolerance_m_s\":0.005,\"brake_lengths_m\":[19500]}",
+                     "/deployment/on_station_s=2000"});
+  m.settings.stability.threads = 1;
+  const auto a = run_stability(m.settings, m.common);
+  m.settings.stability.threads = 3;
+  const auto b = run_stability(m.settings, m.common);
+  EXPECT_EQ(to_json(a).dump(), to_json(b).dump());
+  ASSERT_EQ(a.swing_rate_map.size(), 5u);
+  EXPECT_DOUBLE_EQ(a.swing_rate_map[2].swing_rate_rad_s, 0.0);
+  for (const auto& p : a.swing_rate_map) {
+    ASSERT_TRUE(p.min_exit_velocity_m_s.has_value());
+    // The bisection result is stable and within the tolerance of an unstable value (or the bracket minimum).
+    EXPECT_GE(*p.min_exit_velocity_m_s, 0.001);
+  }
+}
+
+TEST(Stability, BisectionBracketsTheThreshold) {
+  // Just above the reported minimum v0 the deployment is stable, one tolerance below it is not.
+  auto m = baseline({"/deployment/stability={\"swing_rate_range_rad_s\":[0.01,0.01,1],\"horizon_s\":10000,"
+                     "\"exit_velocity_tolerance_m_s\":0.002}"});
+  const auto r = run_stability(m.settings, m.common);
+  ASSERT_EQ(r.swing_rate_map.size(), 1u);
+  ASSERT_TRUE(r.swing_rate_map[0].min_exit_velocity_m_s);
+  const double v = *r.swing_rate_map[0].min_exit_velocity_m_s;
+  auto stable = [&](double v0) {
+    Settings s = m.settings;
+    s.law = DeploymentLaw::constant_then_brake(1, v0, 19500, 20000);
+    s.initial_separation_rate_m_s = v0;
+    s.initial_swing_rate_rad_s = 0.01;
+    s.horizon_s = 10000;
+    s.keep_samples = false;
+    return run(s, m.common).stable;
+  };
+  EXPECT_TRUE(stable(v));
+  EXPECT_FALSE(stable(v - 0.002));
+  EXPECT_EQ(r.brake_scan.size(), 2u);  // default pair: the mission's l1 and lf − (lf − l1)/5
+  EXPECT_EQ(r.brake_scan[1].brake_length_m, 19900.0);
+}
+
+namespace {
+void expect_rejected(const std::string& stability_json, const std::string& path) {
+  try {
+    baseline({"/deployment/stability=" + stability_json});
+    ADD_FAILURE() << "accepted: " << stability_json;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+
+TEST(Stability, BadInputNamesThePath) {
+  expect_rejected("{\"swing_rate_range_rad_s\":[0.01,-0.01,5]}", "/deployment/stability/swing_rate_range_rad_s");
+  expect_rejected("{\"swing_rate_range_rad_s\":[-0.01,0.01,2.5]}", "/deployment/stability/swing_rate_range_rad_s");
+  expect_rejected("{\"swing_rate_range_rad_s\":[-0.01,0.01]}", "/deployment/stability/swing_rate_range_rad_s");
+  expect_rejected("{\"exit_velocity_range_m_s\":[0.5,0.1]}", "/deployment/stability/exit_velocity_range_m_s");
+  expect_rejected("{\"exit_velocity_range_m_s\":[0,0.1]}", "/deployment/stability/exit_velocity_range_m_s");
+  expect_rejected("{\"horizon_s\":0}", "/deployment/stability/horizon_s");
+  expect_rejected("{\"brake_lengths_m\":[19500,20000]}", "/deployment/stability/brake_lengths_m/1");
+  expect_rejected("{\"exit_velocity_tolerance_m_s\":-1}", "/deployment/stability/exit_velocity_tolerance_m_s");
+  expect_rejected("{\"horizon\":10}", "/deployment/stability/horizon");
+}
+
+TEST(Stability, NeedsAConstantThenBrakeLaw) {
+  auto m = baseline({"/deployment/law={\"kind\":\"table\",\"initial_length_m\":1,\"table\":[[0,0.5],[100,0]]}"});
+  EXPECT_THROW(run_stability(m.settings, m.common), InputError);
+}
+
+TEST(Report, DeploymentAndStabilitySectionsCarryTheirFigures) {
+  auto m = baseline({"/deployment/stability={\"swing_rate_range_rad_s\":[-0.01,0.01,3],\"horizon_s\":2000,"
+                     "\"exit_velocity_tolerance_m_s\":0.01}",
+                     "/deployment/on_station_s=3000"});
+  const Result r = run(m.settings, m.common);
+  const StabilityResult sr = run_stability(m.settings, m.common);
+  report::Document doc;
+  add_report_section(doc, m.common, m.settings, r);
+  add_stability_report_section(doc, m.common, m.settings, sr);
+  const auto figs = report::figures_json(doc)["figures"];
+  std::set<std::string> ids;
+  for (const auto& f : figs) ids.insert(f["id"].get<std::string>());
+  for (const char* id : {"deployment_tension", "deployment_libration", "deployment_locus", "stability_min_exit_velocity",
+                         "stability_brake_tension", "stability_brake_tension_final"})
+    EXPECT_TRUE(ids.count(id)) << id;
+  const std::string md = report::to_markdown(doc);
+  EXPECT_NE(md.find("38998"), std::string::npos);
+  EXPECT_NE(md.find("tension margin"), std::string::npos);
+  EXPECT_NE(md.find("MODEL.md §3"), std::string::npos);  // the E, c reconstruction note
+}
