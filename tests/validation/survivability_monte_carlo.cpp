@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
+#include <string>
 
 #include "dtes/survivability/models.hpp"
 #include "dtes/survivability/monte_carlo.hpp"
@@ -14,10 +16,11 @@ struct McCase {
   long long knots;
   int strands;
 };
+void PrintTo(const McCase& c, std::ostream* os) { *os << "mu=" << c.mu << " n=" << c.knots << " m=" << c.strands; }
 
-class MonteCarloVsClosedForm : public ::testing::TestWithParam<McCase> {};
+class SurvivabilityMonteCarloVsClosedForm : public ::testing::TestWithParam<McCase> {};
 
-TEST_P(MonteCarloVsClosedForm, WithinThreeStandardErrors) {
+TEST_P(SurvivabilityMonteCarloVsClosedForm, WithinThreeStandardErrors) {
   const McCase c = GetParam();
   MonteCarloInput in;
   in.mu_per_strand = c.mu;
@@ -38,16 +41,20 @@ TEST_P(MonteCarloVsClosedForm, WithinThreeStandardErrors) {
   EXPECT_NEAR(out.mean_cuts_per_strand, c.mu, 4 * std::sqrt(c.mu / in.trials));
 }
 
-INSTANTIATE_TEST_SUITE_P(SeveralMuKnotsStrands, MonteCarloVsClosedForm,
+INSTANTIATE_TEST_SUITE_P(SeveralMuKnotsStrands, SurvivabilityMonteCarloVsClosedForm,
                          ::testing::Values(McCase{200, 40000, 2},   // the baseline: μ = 200 over 10 days
                                            McCase{20, 100, 2},      // μ/S ≈ 0.2: far from the Weibull limit
                                            McCase{3, 0, 2},         // n = 0: a single segment
                                            McCase{2, 5, 1},         // m = 1: e^(−μ)
                                            McCase{60, 200, 3},      // three strands
                                            McCase{1000, 1000000, 2},
-                                           McCase{2000, 100000000, 2}));  // S > 2^24: hash bookkeeping
+                                           McCase{2000, 100000000, 2}),  // S > 2^24: hash bookkeeping
+                         [](const ::testing::TestParamInfo<McCase>& i) {
+                           return "mu" + std::to_string(static_cast<long long>(i.param.mu)) + "_n" +
+                                  std::to_string(i.param.knots) + "_m" + std::to_string(i.param.strands);
+                         });
 
-TEST(MonteCarloVsClosedForm, CommonCauseMultipliesSurvival) {
+TEST(SurvivabilityMonteCarloVsClosedForm, CommonCauseMultipliesSurvival) {
   MonteCarloInput in;
   in.mu_per_strand = 100;
   in.common_cause_events = 0.3;
@@ -61,7 +68,7 @@ TEST(MonteCarloVsClosedForm, CommonCauseMultipliesSurvival) {
   EXPECT_NEAR(out.survival[0], accumulating_survival(50, 20000, 2) * std::exp(-0.15), 3 * out.standard_errors[0]);
 }
 
-TEST(MonteCarloVsClosedForm, RandomKnotLayoutMatchesItsProductFormula) {
+TEST(SurvivabilityMonteCarloVsClosedForm, RandomKnotLayoutMatchesItsProductFormula) {
   // Unequal spacing: P = Π_i [1 − (1 − e^(−μℓ_i))²] for the drawn layout, well below equal spacing.
   MonteCarloInput in;
   in.mu_per_strand = 50;
@@ -80,7 +87,7 @@ TEST(MonteCarloVsClosedForm, RandomKnotLayoutMatchesItsProductFormula) {
 // cumulative μ(t) = q∫f; the Monte Carlo draws cut times from the profile.
 #include "dtes/survivability/survivability.hpp"
 
-TEST(MonteCarloVsClosedForm, TimeVaryingCutRateAlongTheMission) {
+TEST(SurvivabilityMonteCarloVsClosedForm, TimeVaryingCutRateAlongTheMission) {
   Settings s;
   s.strands = 2;
   s.knots = 20000;
@@ -103,7 +110,7 @@ TEST(MonteCarloVsClosedForm, TimeVaryingCutRateAlongTheMission) {
   EXPECT_LT(std::abs(r.monte_carlo.z_score), 3);
 }
 
-TEST(MonteCarloVsClosedForm, RandomLayoutThroughTheModule) {
+TEST(SurvivabilityMonteCarloVsClosedForm, RandomLayoutThroughTheModule) {
   Settings s;
   s.strands = 2;
   s.knots = 40000;

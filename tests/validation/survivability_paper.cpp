@@ -14,14 +14,14 @@ namespace {
 double percent_1dp(double p) { return std::round(1000 * p) / 10; }
 }  // namespace
 
-TEST(AAS97406_Table3, SurvivabilityOfTheDoubleTetherIn10DayMission) {
+TEST(SurvivabilityAAS97406Table3, SurvivabilityOfTheDoubleTetherIn10DayMission) {
   const double q = 20, periods = 10;
   EXPECT_EQ(percent_1dp(paper_mission_survival(q, 1000, periods, 2)), 1.8);
   EXPECT_EQ(percent_1dp(paper_mission_survival(q, 4000, periods, 2)), 36.8);
   EXPECT_EQ(percent_1dp(paper_mission_survival(q, 40000, periods, 2)), 90.5);
 }
 
-TEST(AAS97406_Table3, NinetyPercentNeedsOnTheOrderOf40000Knots) {
+TEST(SurvivabilityAAS97406Table3, NinetyPercentNeedsOnTheOrderOf40000Knots) {
   // "Considering 90 % survivability, the number of knots should be more than 40000": of the paper's rows only
   // 40 000 reaches 90 %; the smallest n that does is within 10 % of it.
   const auto n = paper_knots_for_target(20, 10, 2, 0.9);
@@ -34,14 +34,14 @@ TEST(AAS97406_Table3, NinetyPercentNeedsOnTheOrderOf40000Knots) {
   EXPECT_GE(paper_mission_survival(20, 40000, 10, 2), 0.9);
 }
 
-TEST(AAS97406_Eq8, ValidOnlyForMoreSegmentsThanCuts) {
+TEST(SurvivabilityAAS97406Eq8, ValidOnlyForMoreSegmentsThanCuts) {
   // "If (n + 1) > q, the life of double tether can be extended."
   EXPECT_TRUE(paper_valid(20, 20));
   EXPECT_FALSE(paper_valid(20, 19));
   EXPECT_EQ(paper_mission_survival(20, 19, 10, 2), 0.0);
 }
 
-TEST(AAS97406_Table3, ThroughTheModuleWithTheBaselineSection) {
+TEST(SurvivabilityAAS97406Table3, ThroughTheModuleWithTheBaselineSection) {
   // Same numbers via parse → run, with the mission's tether (2 strands, 40 000 knots, 20 km).
   nlohmann::json doc = {
       {"schema", "dtes-mission/1"},
