@@ -22,8 +22,7 @@ constexpr double Re = constants::earth_radius_m;
 // For x² = a/H ≫ 1, D(x) = (1/2x) Σ_k (2k−1)!! / (2x²)^k, so
 //   T = H/(δ √μ) [ S(a_i)/(ρ(a_i) √a_i) − S(a_e)/(ρ(a_e) √a_e) ],  S(a) = Σ_k (2k−1)!! (H/2a)^k.
 // (Leading term alone, √a frozen: T ≈ H / (δ ρ(a_i) √(μ a_i)) for H ≪ the height lost.)
-double closed_form_lifetime_s(double delta, double rho_at, double (*rho)(double), double H, double a_i,
-                              double a_e) {
+double closed_form_lifetime_s(double delta, double (*rho)(double), double H, double a_i, double a_e) {
   auto S = [&](double a) {
     double sum = 0, term = 1;
     for (int k = 0; k < 8; ++k) {
@@ -32,7 +31,6 @@ double closed_form_lifetime_s(double delta, double rho_at, double (*rho)(double)
     }
     return sum;
   };
-  (void)rho_at;
   return H / (delta * std::sqrt(mu)) * (S(a_i) / (rho(a_i) * std::sqrt(a_i)) - S(a_e) / (rho(a_e) * std::sqrt(a_e)));
 }
 
@@ -59,7 +57,7 @@ TEST(Decay, SingleBodyMatchesTheExponentialClosedForm) {
   o.reentry_altitude_m = 120e3;
   const DecayResult r = decay(body, atm, kH0, o);
   const double delta = 2.2 * 0.34 / 50;
-  const double T = closed_form_lifetime_s(delta, 0, rho_exp, kH, Re + kH0, Re + 120e3);
+  const double T = closed_form_lifetime_s(delta, rho_exp, kH, Re + kH0, Re + 120e3);
   EXPECT_NEAR(r.lifetime_s / T, 1.0, 0.01);  // the criterion
   EXPECT_NEAR(r.lifetime_s / T, 1.0, 1e-6);  // what the integrator actually achieves
   // The leading-order form (√a frozen at the start) is within H/(2a) ≈ 0.4 % of it.
