@@ -157,7 +157,7 @@ std::vector<double> JsonObject::number_array(std::string_view key, const Bound& 
   for (std::size_t i = 0; i < v.size(); ++i) {
     const json& e = v[i];
     if (!e.is_number() || !b.ok(e.get<double>()))
-      fail(fmt::format("{}/{}", key, i), fmt::format("expected {}, got {}", b.expected, describe(e)));
+      throw InputError(fmt::format("{}/{}: expected {}, got {}", path_of(key), i, b.expected, describe(e)));
     out.push_back(e.get<double>());
   }
   return out;

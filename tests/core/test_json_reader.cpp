@@ -47,3 +47,10 @@ TEST(JsonReader, OverrideByPointer) {
   EXPECT_THROW(dtes::apply_override(j, "/nope/x=1"), InputError);
   EXPECT_THROW(dtes::apply_override(j, "tether=1"), InputError);
 }
+
+TEST(JsonReader, ArrayElementErrorsNameTheIndex) {
+  json j = json::parse(R"({"l_m": [1, -2]})");
+  JsonObject o(j, "/lifetime");
+  EXPECT_NE(error_of([&] { o.number_array("l_m", Bound::positive()); }).find("/lifetime/l_m/1: expected a number > 0"),
+            std::string::npos);
+}
