@@ -29,6 +29,19 @@ nlohmann::json to_json(const Result& r) {
   j["on_station_tension_half_range_N"] = r.on_station_tension_half_range_N;
   j["on_station_length_half_range_m"] = r.on_station_length_half_range_m;
   j["gravity_gradient_tension_N"] = r.gravity_gradient_tension_N;
+  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  j["axial_period_s"] = r.axial_period_s;
+  j["length_decay_time_s"] = opt(r.length_decay_time_s);
+  j["axial_amplitude_start_m"] = r.axial_amplitude_start_m;
+  j["axial_amplitude_end_m"] = r.axial_amplitude_end_m;
+  if (r.undamped_length_decay_time_s || r.undamped_length_half_range_m > 0) {
+    j["end_damper"] = {{"final_extension_m", r.final_damper_extension_m},
+                       {"undamped_length_decay_time_s", opt(r.undamped_length_decay_time_s)},
+                       {"undamped_axial_amplitude_start_m", r.undamped_axial_amplitude_start_m},
+                       {"undamped_axial_amplitude_end_m", r.undamped_axial_amplitude_end_m},
+                       {"undamped_length_half_range_m", r.undamped_length_half_range_m},
+                       {"undamped_tension_half_range_N", r.undamped_tension_half_range_N}};
+  }
   j["breaking_load_N"] = r.breaking_load_N;
   j["tension_margin"] = r.max_tension_N > 0 ? nlohmann::json(r.breaking_load_N / r.max_tension_N) : nlohmann::json(nullptr);
   j["steps"] = r.steps;
@@ -104,6 +117,17 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
       {"tension margin (breaking load / max tension)", r.max_tension_N > 0 ? num(r.breaking_load_N / r.max_tension_N, 3) : "-", ""},
   };
   if (r.dimensions == 3) fig.rows.push_back({"out-of-plane amplitude after the stop [rad]", num(r.out_of_plane_amplitude_rad, 3), ""});
+  auto decay = [](const std::optional<double>& v) { return v ? num(*v, 3) : std::string("no decay in the run"); };
+  fig.rows.push_back({"length oscillation on station (half range) [m]", num(r.on_station_length_half_range_m, 3), ""});
+  fig.rows.push_back({"axial (length) oscillation period [s]", num(r.axial_period_s, 4), ""});
+  fig.rows.push_back({"axial oscillation amplitude, first / last period on station [m]",
+                      num(r.axial_amplitude_start_m, 3) + " / " + num(r.axial_amplitude_end_m, 3), ""});
+  fig.rows.push_back({"axial oscillation decay time [s]", decay(r.length_decay_time_s), ""});
+  if (s.damper.enabled) {
+    fig.rows.push_back({"  without the end damper: decay time [s]", decay(r.undamped_length_decay_time_s), ""});
+    fig.rows.push_back({"  without the end damper: amplitude first / last period [m]",
+                        num(r.undamped_axial_amplitude_start_m, 3) + " / " + num(r.undamped_axial_amplitude_end_m, 3), ""});
+  }
   sec.table(fig);
 
   const auto idx = thin(r.samples.size(), 1500);
@@ -142,6 +166,11 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
            "central gravity with μ_eff = ω²R³ so the reference point O is on an exact circular orbit; centre of mass "
            "starts at rest at O (MODEL.md §5). Dormand–Prince 5(4) with error control; integration restarted at phase "
            "switches and at slack/taut transitions.");
+  if (s.damper.enabled)
+    sec.note(fmt::format("End damper (MODEL.md §7): spring {} N/m and dashpot {} N·s/m in parallel, in series with the "
+                         "tether at the main satellite, active throughout. Decay time = 1/e time of the axial oscillation's "
+                         "cycle half-ranges (least-squares fit; length minus its running mean over one axial period).",
+                         num(s.damper.stiffness_N_m), num(s.damper.damping_N_s_m)));
   sec.note("Stability criterion (the paper's Fig. 4): unstable if the subsatellite's z falls below its initial value.");
 }
 

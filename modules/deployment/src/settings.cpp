@@ -106,6 +106,12 @@ Settings parse_settings(JsonObject& d, const std::string& mission_dir) {
   s.output_interval_s = d.number_or("output_interval_s", 10.0, Bound::positive());
   s.relative_tolerance = d.number_or("relative_tolerance", 1e-8, Bound::in_open_closed(0, 1e-3));
   s.absolute_tolerance = d.number_or("absolute_tolerance", 1e-8, Bound::in_open_closed(0, 1e-3));
+  if (auto dm = d.optional_object("end_damper")) {
+    s.damper.enabled = true;
+    s.damper.stiffness_N_m = dm->number("stiffness_N_m", Bound::non_negative());
+    s.damper.damping_N_s_m = dm->number("damping_N_s_m", Bound::positive());
+    dm->finish();
+  }
   if (auto so = d.optional_object("stability"))
     s.stability = parse_stability_settings(*so, s.law.initial_length_m(), s.law.final_length_m());
   const double t_total = s.law.t_deploy_end_s() + s.on_station_s;

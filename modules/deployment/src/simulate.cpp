@@ -9,8 +9,10 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
+#include "dtes/constants.hpp"
 #include "dtes/deployment/deployment.hpp"
 
 namespace dtes::deployment {
@@ -37,11 +39,13 @@ namespace {
 namespace odeint = boost::numeric::odeint;
 
 // State layout: r1, r2, v1, v2, each D components: (x, z) in 2-D, (x, y, z) in 3-D.
+// The last element is the end damper's extension d (MODEL.md §7), 0 without a damper.
 template <int D>
-using State = std::array<double, 4 * D>;
+using State = std::array<double, 4 * D + 1>;
 
 struct Params {
   double w, w2, R, inv_R2, M1, M2, EA, cA;
+  double k_d = 0, c_d = 0;  // end damper spring and dashpot (series with the tether, massless junction)
 };
 
 template <int D>
@@ -70,9 +74,29 @@ inline TetherKinematics<D> kinematics(const State<D>& s, const LawPiece& piece, 
   k.l0 = piece.free_length_at(t);
   k.l0dot = piece.exit_velocity_at(t);
   const double inv_l0 = 1.0 / k.l0;
-  k.xi = (k.l - k.l0) * inv_l0;                                   // eq. 12
-  k.xidot = (k.ldot * k.l0 - k.l * k.l0dot) * inv_l0 * inv_l0;    // MODEL.md §3
+  const double lt = k.l - s[4 * D];                               // tether length: body distance − damper
+  k.xi = (lt - k.l0) * inv_l0;                                    // eq. 12
+  k.xidot = (k.ldot * k.l0 - lt * k.l0dot) * inv_l0 * inv_l0;     // MODEL.md §3, at ḋ = 0
   return k;
+}
+
+// Tether tension if taut, and the damper rate. Without a damper T = EAξ + cAξ̇. With the damper (spring k_d,
+// dashpot c_d in parallel, in series with the tether): k_d d + c_d ḋ = T = a − (cA/l0) ḋ, a = EAξ + cAξ̇|ḋ=0.
+struct TetherForce {
+  double T_taut, ddot_taut, ddot_slack;
+};
+template <int D>
+inline TetherForce tether_force(const Params& p, const TetherKinematics<D>& k, double d, bool damper_on) {
+  const double a = p.EA * k.xi + p.cA * k.xidot;
+  if (!damper_on) return {a, 0.0, 0.0};
+  const double b = p.cA / k.l0;
+  const double ddot = (a - p.k_d * d) / (p.c_d + b);
+  return {a - b * ddot, ddot, -p.k_d * d / p.c_d};
+}
+// Switching function: > 0 taut, <= 0 slack (MODEL.md §3 clamp: ξ > 0 and T > 0).
+template <int D>
+inline double switching(const Params& p, const TetherKinematics<D>& k, const TetherForce& f) {
+  return std::min(k.xi, f.T_taut / p.EA);
 }
 
 template <int D>
@@ -80,12 +104,15 @@ struct TwoBody {
   const Params* p;
   const LawPiece* piece;
   bool taut;
+  bool damper_on;
   long* evals;
 
   void operator()(const State<D>& s, State<D>& ds, double t) const {
     ++*evals;
     const auto k = kinematics<D>(s, *piece, t);
-    const double T = taut ? p->EA * k.xi + p->cA * k.xidot : 0.0;  // unclamped inside a taut segment
+    const TetherForce tf = tether_force<D>(*p, k, s[4 * D], damper_on);
+    const double T = taut ? tf.T_taut : 0.0;  // unclamped inside a taut segment
+    ds[4 * D] = taut ? tf.ddot_taut : tf.ddot_slack;
     for (int b = 0; b < 2; ++b) {
       const double* r = &s[b * D];
       const double* v = &s[2 * D + b * D];
@@ -105,8 +132,43 @@ struct TwoBody {
   }
 };
 
-// Switching function: > 0 taut, <= 0 slack (MODEL.md §3 clamp: ξ > 0 and EAξ + cAξ̇ > 0).
-inline double switching(double xi, double xidot, double c_over_E) { return std::min(xi, xi + c_over_E * xidot); }
+
+// Decay time of an oscillation sampled as (t, y): half-ranges between successive extrema, least-squares fit of
+// ln A = a − t/τ over the cycles until A falls below 5 % of the first. None if fewer than 4 cycles or no decay.
+std::optional<double> oscillation_decay_time(const std::vector<double>& t, const std::vector<double>& y) {
+  std::vector<double> ext_t, ext_y;
+  for (std::size_t i = 1; i + 1 < y.size(); ++i) {
+    const bool mx = y[i] > y[i - 1] && y[i] >= y[i + 1], mn = y[i] < y[i - 1] && y[i] <= y[i + 1];
+    if (mx || mn) {
+      ext_t.push_back(t[i]);
+      ext_y.push_back(y[i]);
+    }
+  }
+  std::vector<double> at, aln;
+  for (std::size_t i = 1; i < ext_y.size(); ++i) {
+    const double a = 0.5 * std::abs(ext_y[i] - ext_y[i - 1]);
+    if (a <= 0) continue;
+    if (!aln.empty() && a < 0.05 * std::exp(aln.front())) break;
+    at.push_back(0.5 * (ext_t[i] + ext_t[i - 1]));
+    aln.push_back(std::log(a));
+  }
+  if (at.size() < 4) return std::nullopt;
+  double mt = 0, ma = 0;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    mt += at[i];
+    ma += aln[i];
+  }
+  mt /= static_cast<double>(at.size());
+  ma /= static_cast<double>(at.size());
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    sxy += (at[i] - mt) * (aln[i] - ma);
+    sxx += (at[i] - mt) * (at[i] - mt);
+  }
+  const double slope = sxy / sxx;
+  if (!(slope < 0)) return std::nullopt;
+  return -1.0 / slope;
+}
 
 template <int D>
 Result simulate(const Settings& st, const Common& cm) {
@@ -120,9 +182,16 @@ Result simulate(const Settings& st, const Common& cm) {
   const double A = cm.tether.area_m2();
   p.EA = cm.tether.youngs_modulus_Pa * A;
   p.cA = cm.tether.damping_Pa_s * A;
-  const double c_over_E = cm.tether.damping_Pa_s / cm.tether.youngs_modulus_Pa;
   const double M = p.M1 + p.M2;
   const DeploymentLaw& law = st.law;
+  if (st.damper.enabled) {
+    p.k_d = st.damper.stiffness_N_m;
+    p.c_d = st.damper.damping_N_s_m;
+  }
+  auto damper_on_in = [&](const LawPiece& piece) {
+    (void)piece;
+    return st.damper.enabled;
+  };
 
   Result res;
   res.dimensions = D;
@@ -168,6 +237,7 @@ Result simulate(const Settings& st, const Common& cm) {
   bool stop = false;
   auto sample_at = [&](double t, const State<D>& s, const LawPiece& piece) {
     const auto k = kinematics<D>(s, piece, t);
+    const TetherForce tf = tether_force<D>(p, k, s[4 * D], damper_on_in(piece));
     Sample q{};
     q.t_s = t;
     q.x1_m = s[0]; q.z1_m = s[D - 1]; q.x2_m = s[D]; q.z2_m = s[2 * D - 1];
@@ -177,7 +247,8 @@ Result simulate(const Settings& st, const Common& cm) {
     }
     q.free_length_m = k.l0;
     q.length_m = k.l;
-    q.tension_N = k.xi > 0 ? std::max(0.0, p.EA * k.xi + p.cA * k.xidot) : 0.0;  // physical (clamped) tension
+    q.tension_N = switching<D>(p, k, tf) > 0 ? tf.T_taut : 0.0;  // physical tension: exactly 0 when slack
+    q.damper_extension_m = s[4 * D];
     q.theta_rad = std::atan2(q.x2_m - q.x1_m, q.z2_m - q.z1_m);
     if constexpr (D == 3) q.phi_rad = std::asin(std::clamp((q.y2_m - q.y1_m) / k.l, -1.0, 1.0));
     return q;
@@ -225,13 +296,31 @@ Result simulate(const Settings& st, const Common& cm) {
   const double dt_out = st.output_interval_s;
   long next_out = 0;
   if (st.keep_samples) res.samples.reserve(static_cast<std::size_t>(res.t_end_s / dt_out) + 2);
+  // On-station length record for the axial-mode decay time, at most 1/20 of the axial period apart.
+  const double k_series =
+      1.0 / (law.final_length_m() / p.EA + (st.damper.enabled && p.k_d > 0 ? 1.0 / p.k_d : 0.0));
+  const double axial_period_s = 2.0 * constants::pi * std::sqrt(cm.reduced_mass_kg() / k_series);
+  res.axial_period_s = axial_period_s;
+  const double dt_rec = axial_period_s / 20.0;
+  long next_rec = static_cast<long>(std::ceil(res.t_deploy_end_s / dt_rec));
+  std::vector<double> station_t, station_l;
   auto emit_outputs_until = [&](double t_hi, auto&& state_at, const LawPiece& piece, bool inclusive) {
-    if (!st.keep_samples) return;
+    auto due = [&](double to) { return !(to > res.t_end_s || (inclusive ? to > t_hi : to >= t_hi)); };
     while (true) {
       const double to = static_cast<double>(next_out) * dt_out;
-      if (to > res.t_end_s || (inclusive ? to > t_hi : to >= t_hi)) break;
-      res.samples.push_back(sample_at(to, state_at(to), piece));
+      if (!due(to)) break;
+      if (st.keep_samples) res.samples.push_back(sample_at(to, state_at(to), piece));
       ++next_out;
+    }
+    while (true) {
+      const double tr = static_cast<double>(next_rec) * dt_rec;
+      if (!due(tr)) break;
+      const auto xr = state_at(tr);
+      double l2 = 0;
+      for (int c = 0; c < D; ++c) l2 += (xr[D + c] - xr[c]) * (xr[D + c] - xr[c]);
+      station_t.push_back(tr);
+      station_l.push_back(std::sqrt(l2));
+      ++next_rec;
     }
   };
 
@@ -241,14 +330,12 @@ Result simulate(const Settings& st, const Common& cm) {
   double t = 0;
   {
     const auto k0 = kinematics<D>(x, law.piece_at(0), 0);
-    bool taut0 = switching(k0.xi, k0.xidot, c_over_E) >= 0;
+    bool taut0 = switching<D>(p, k0, tether_force<D>(p, k0, 0.0, damper_on_in(law.piece_at(0)))) >= 0;
     // Start state diagnostics.
     const Sample q0 = sample_at(0, x, law.piece_at(0));
     observe(q0);
-    if (st.keep_samples) {
-      res.samples.push_back(q0);
-      next_out = 1;
-    }
+    if (st.keep_samples) res.samples.push_back(q0);
+    next_out = 1;
     bool taut = taut0;
     bool armed = false;  // the switching function has been seen strictly on the current mode's side
     double dt = 0.01 * std::sqrt(cm.reduced_mass_kg() * law.initial_length_m() / p.EA);  // ~ axial period / 600
@@ -256,7 +343,12 @@ Result simulate(const Settings& st, const Common& cm) {
     for (double t_seg_end : ends) {
       if (stop) break;
       const LawPiece& piece = law.piece_at(t);
-      TwoBody<D> sys{&p, &piece, taut, &evals};
+      const bool damper_on = damper_on_in(piece);
+      TwoBody<D> sys{&p, &piece, taut, damper_on, &evals};
+      auto g_of = [&](const State<D>& xs, double tt) {
+        const auto kk = kinematics<D>(xs, piece, tt);
+        return switching<D>(p, kk, tether_force<D>(p, kk, xs[4 * D], damper_on));
+      };
       dense.initialize(x, t, dt);
       while (t < t_seg_end && !stop) {
         sys.taut = taut;
@@ -267,8 +359,7 @@ Result simulate(const Settings& st, const Common& cm) {
         const double t_hi = past_end ? t_seg_end : tn;
         if (past_end) dense.calc_state(t_hi, tmp);
         const State<D>& x_hi = past_end ? tmp : dense.current_state();
-        const auto khi = kinematics<D>(x_hi, piece, t_hi);
-        const double g_hi = switching(khi.xi, khi.xidot, c_over_E);
+        const double g_hi = g_of(x_hi, t_hi);
         auto state_at = [&](double tt) {
           State<D> out;
           dense.calc_state(tt, out);
@@ -281,15 +372,13 @@ Result simulate(const Settings& st, const Common& cm) {
         if (inconsistent && armed) {
           // Locate g = 0 in (tp, t_hi] with the Illinois method on the dense output.
           double a = tp, b = t_hi;
-          double ga = switching(kinematics<D>(dense.previous_state(), piece, tp).xi,
-                                kinematics<D>(dense.previous_state(), piece, tp).xidot, c_over_E);
+          double ga = g_of(dense.previous_state(), tp);
           double gb = g_hi;
           int side = 0;
           for (int it = 0; it < 60 && (b - a) > 1e-12 * std::max(1.0, std::abs(b)); ++it) {
             const double c = (ga * b - gb * a) / (ga - gb);
             const State<D> xc = state_at(c);
-            const auto kc = kinematics<D>(xc, piece, c);
-            const double gc = switching(kc.xi, kc.xidot, c_over_E);
+            const double gc = g_of(xc, c);
             if ((gc < 0) == (gb < 0)) {
               b = c; gb = gc;
               if (side == -1) ga *= 0.5;
@@ -327,17 +416,34 @@ Result simulate(const Settings& st, const Common& cm) {
         if (res.steps > 20'000'000) throw std::runtime_error("deployment: step limit exceeded");
       }
     }
-    // Samples at the final time (inclusive) from the final state.
-    if (st.keep_samples && !stop) {
-      const double to = static_cast<double>(next_out) * dt_out;
-      if (to <= res.t_end_s + 1e-9 * res.t_end_s) {
-        res.samples.push_back(sample_at(res.t_end_s, x, law.piece_at(res.t_end_s)));
-      } else if (res.samples.back().t_s < res.t_end_s) {
-        res.samples.push_back(sample_at(res.t_end_s, x, law.piece_at(res.t_end_s)));
-      }
-    }
+    // Sample at the final time from the final state.
     const Sample qe = sample_at(t, x, law.piece_at(t));
+    if (st.keep_samples && !stop && (res.samples.empty() || res.samples.back().t_s < res.t_end_s))
+      res.samples.push_back(qe);
     res.final_length_m = qe.length_m;
+    res.final_damper_extension_m = x[4 * D];
+  }
+  // Axial mode = length minus its running mean over one axial period (removes the slow, libration-driven part).
+  {
+    const std::size_t w = 20, n = station_l.size();
+    std::vector<double> rt, rl;
+    for (std::size_t i = w / 2; i + w / 2 < n; ++i) {
+      double m = 0;
+      for (std::size_t j = i - w / 2; j < i + w / 2; ++j) m += 0.5 * (station_l[j] + station_l[j + 1]);
+      rt.push_back(station_t[i]);
+      rl.push_back(station_l[i] - m / static_cast<double>(w));
+    }
+    res.length_decay_time_s = oscillation_decay_time(rt, rl);
+    // A fitted time far beyond the on-station span is noise on a non-decaying oscillation.
+    if (res.length_decay_time_s && *res.length_decay_time_s > 10.0 * (res.t_end_s - res.t_deploy_end_s))
+      res.length_decay_time_s.reset();
+    double a0 = 0, a1 = 0;  // axial amplitude in the first and the last axial period on station
+    for (std::size_t i = 0; i < rl.size(); ++i) {
+      if (i < 20) a0 = std::max(a0, std::abs(rl[i]));
+      if (i + 20 >= rl.size()) a1 = std::max(a1, std::abs(rl[i]));
+    }
+    res.axial_amplitude_start_m = a0;
+    res.axial_amplitude_end_m = a1;
   }
   res.rhs_evaluations = evals;
   if (station_time > 0) res.on_station_mean_tension_N = tension_sum / station_time;
@@ -349,8 +455,19 @@ Result simulate(const Settings& st, const Common& cm) {
 }  // namespace
 
 Result run(const Settings& s, const Common& common) {
-  if (s.dimensions == 3) return simulate<3>(s, common);
-  return simulate<2>(s, common);
+  Result r = s.dimensions == 3 ? simulate<3>(s, common) : simulate<2>(s, common);
+  if (s.damper.enabled && s.damper.compare_without) {  // the same run without the damper, for the report
+    Settings u = s;
+    u.damper.enabled = false;
+    u.keep_samples = false;
+    const Result ru = s.dimensions == 3 ? simulate<3>(u, common) : simulate<2>(u, common);
+    r.undamped_length_decay_time_s = ru.length_decay_time_s;
+    r.undamped_axial_amplitude_start_m = ru.axial_amplitude_start_m;
+    r.undamped_axial_amplitude_end_m = ru.axial_amplitude_end_m;
+    r.undamped_length_half_range_m = ru.on_station_length_half_range_m;
+    r.undamped_tension_half_range_N = ru.on_station_tension_half_range_N;
+  }
+  return r;
 }
 
 }  // namespace dtes::deployment

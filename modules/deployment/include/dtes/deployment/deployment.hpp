@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,15 @@
 #include "dtes/report.hpp"
 
 namespace dtes::deployment {
+
+// End damper (MODEL.md §7): spring k_d and dashpot c_d in parallel, in series with the tether at the main body
+// (massless junction: k_d d + c_d ḋ = T), active from the start (it preloads while the tension builds up).
+struct EndDamper {
+  bool enabled = false;
+  double stiffness_N_m = 0;
+  double damping_N_s_m = 0;
+  bool compare_without = true;  // run() also runs without the damper and reports that decay time
+};
 
 struct Settings {
   DeploymentLaw law = DeploymentLaw::constant_then_brake(1, 0.5, 19500, 20000);
@@ -33,6 +43,7 @@ struct Settings {
   double output_interval_s = 10;                 // time-series sampling (dense output)
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-8;              // m and m/s
+  EndDamper damper;                              // /deployment/end_damper (absent: none)
   StabilitySettings stability;                   // /deployment/stability (defaults if absent)
   // Not in the JSON (tests, stability maps):
   double initial_strain = 0;        // start with the tether stretched by this strain (e.g. the on-station value)
@@ -53,6 +64,7 @@ struct Sample {
   double free_length_m, length_m, tension_N;
   double theta_rad;  // in-plane angle atan2(x2 − x1, z2 − z1), > 0 subsatellite ahead (MODEL.md §6)
   double phi_rad;    // out-of-plane angle asin((y2 − y1)/l)
+  double damper_extension_m;  // end damper extension d (0 without a damper)
 };
 
 struct Result {
@@ -73,6 +85,17 @@ struct Result {
   double on_station_tension_half_range_N = 0;
   double on_station_length_half_range_m = 0;
   double gravity_gradient_tension_N = 0;  // 3ω² m_r l_f (MODEL.md §6)
+  // Axial (length) oscillation on station: l minus its running mean over one axial period 2π√(m_r/k), with k the
+  // tether stiffness EA/l_f in series with the damper spring. Its 1/e decay time from the cycle half-ranges (none if
+  // it does not decay), and its amplitude in the first and the last axial period of the run.
+  double axial_period_s = 0;
+  std::optional<double> length_decay_time_s;
+  double axial_amplitude_start_m = 0, axial_amplitude_end_m = 0;
+  double final_damper_extension_m = 0;
+  // With a damper: the same run without it (EndDamper::compare_without).
+  std::optional<double> undamped_length_decay_time_s;
+  double undamped_axial_amplitude_start_m = 0, undamped_axial_amplitude_end_m = 0;
+  double undamped_length_half_range_m = 0, undamped_tension_half_range_N = 0;
   double breaking_load_N = 0;             // one strand
   long steps = 0, rhs_evaluations = 0;
   std::vector<Sample> samples;
