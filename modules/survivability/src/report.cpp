@@ -55,15 +55,20 @@ void add_report_section(report::Document& doc, const Common& /*common*/, const S
     ratio = fmt::format(" Here the accumulating model needs {}× the paper's knots.",
                         num(static_cast<double>(*r.accumulating.knots_for_target + 1) /
                                 static_cast<double>(*r.paper.knots_for_target + 1), 3));
-  sec.paragraph(fmt::format(
+  const std::string scaling =
+      r.strands == 1
+          ? "With a single strand every cut severs and knots change nothing: both models lose about μ."
+          : fmt::format("For {0} strands and μ ≪ n + 1 the paper loses about μ^{0}/(periods^{1}·(n+1)^{1}) of "
+                        "log-survival, the accumulating model μ^{0}/(n+1)^{1}: periods^{1} = {2} times more, so it "
+                        "needs about periods = {3} times the knots for the same target.{4}",
+                        r.strands, r.strands - 1, num(std::pow(r.periods, r.strands - 1)), num(r.periods), ratio);
+  sec.paragraph(
       "Why the two differ: the paper's model computes the survival of one period from that period's cuts and raises "
       "it to the number of periods, so cuts from different periods never combine — a strand cut on day 1 counts as "
       "whole again on day 2. Cuts are permanent, so in the accumulating model any cuts of all strands in one segment, "
-      "whenever they happened during the mission, sever it. For two strands and μ ≪ n + 1 the paper loses about "
-      "periods·q²/(n+1) = μ²/(periods·(n+1)) of log-survival, the accumulating model μ²/(n+1): {} times more, and it "
-      "needs about that many times the knots for the same target.{} The accumulating model is the physical one; the "
-      "paper's numbers are kept to reproduce its Table 3.",
-      num(r.periods), ratio));
+      "whenever they happened during the mission, sever it. " +
+      scaling +
+      " The accumulating model is the physical one; the paper's numbers are kept to reproduce its Table 3.");
   if (!r.paper.valid)
     sec.paragraph(fmt::format("With n + 1 = {} ≤ q = {} the paper's formula is outside its validity (n + 1 > q); its "
                               "survival is reported as 0.",
