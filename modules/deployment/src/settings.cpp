@@ -101,7 +101,24 @@ Settings parse_settings(JsonObject& d, const std::string& mission_dir) {
         d.number_or("initial_out_of_plane_angle_rad", 0.0, Bound::in_closed(-1.5, 1.5));
     s.initial_out_of_plane_rate_rad_s = d.number_or("initial_out_of_plane_rate_rad_s", 0.0, Bound::in_closed(-1, 1));
   }
-  s.tether_model = d.choice_or("tether_model", {"massless"}, "massless");
+  s.tether_model = d.choice_or("tether_model", {"massless", "beads"}, "massless");
+  if (auto b = d.optional_object("beads")) {
+    if (s.tether_model != "beads") d.fail("beads", "bead settings need \"tether_model\": \"beads\"");
+    if (b->has("count") == b->has("segment_length_m"))
+      b->fail("count", "give exactly one of \"count\" (beads at the end of deployment) or \"segment_length_m\"");
+    if (b->has("count")) {
+      s.beads.count = static_cast<int>(b->integer("count", 1, 2000));
+    } else {
+      s.beads.segment_length_m = b->number("segment_length_m", Bound::positive());
+      if (s.law.final_length_m() / s.beads.segment_length_m > 2001)
+        b->fail("segment_length_m", fmt::format("{} m gives more than 2000 beads over {} m", s.beads.segment_length_m,
+                                                s.law.final_length_m()));
+    }
+    s.beads.insert_at_segments = b->number_or("insert_at_segments", 1.5, Bound::in_closed(1.2, 2.0));
+    b->finish();
+  } else if (s.tether_model == "beads") {
+    d.fail("beads", "missing: \"tether_model\": \"beads\" needs {\"count\": N} or {\"segment_length_m\": L}");
+  }
   s.on_station_s = d.number_or("on_station_s", 20000.0, Bound::non_negative());
   s.output_interval_s = d.number_or("output_interval_s", 10.0, Bound::positive());
   s.relative_tolerance = d.number_or("relative_tolerance", 1e-8, Bound::in_open_closed(0, 1e-3));

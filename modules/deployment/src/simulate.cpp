@@ -455,6 +455,7 @@ Result simulate(const Settings& st, const Common& cm) {
 }  // namespace
 
 Result run(const Settings& s, const Common& common) {
+  if (s.tether_model == "beads") return run_beads(s, common);
   Result r = s.dimensions == 3 ? simulate<3>(s, common) : simulate<2>(s, common);
   if (s.damper.enabled && s.damper.compare_without) {  // the same run without the damper, for the report
     Settings u = s;

@@ -30,6 +30,14 @@ struct EndDamper {
   bool compare_without = true;  // run() also runs without the damper and reports that decay time
 };
 
+// Lumped-mass tether (MODEL.md §7): give `count` (l_s = l_f/(count + 1), count beads at the end of deployment) or
+// `segment_length_m`; a bead is inserted when the deployer segment's free length reaches insert_at_segments·l_s.
+struct BeadSettings {
+  int count = 0;
+  double segment_length_m = 0;
+  double insert_at_segments = 1.5;
+};
+
 struct Settings {
   DeploymentLaw law = DeploymentLaw::constant_then_brake(1, 0.5, 19500, 20000);
   // Initial separation rate along the tether; default: the law's exit velocity at t = 0 (the spring's v0, §4).
@@ -38,7 +46,8 @@ struct Settings {
   double initial_out_of_plane_rate_rad_s = 0;   // 3-D only: rate of φ at t = 0 (subsatellite toward +Y if > 0)
   double initial_out_of_plane_angle_rad = 0;    // 3-D only: φ at t = 0
   int dimensions = 2;                            // 2 (y ≡ 0, the paper) or 3
-  std::string tether_model = "massless";
+  std::string tether_model = "massless";        // or "beads"
+  BeadSettings beads;
   double on_station_s = 20000;                   // run length after the end of deployment
   double output_interval_s = 10;                 // time-series sampling (dense output)
   double relative_tolerance = 1e-8;
@@ -98,10 +107,16 @@ struct Result {
   double undamped_length_half_range_m = 0, undamped_tension_half_range_N = 0;
   double breaking_load_N = 0;             // one strand
   long steps = 0, rhs_evaluations = 0;
+  // Bead model only: beads at the end, nominal segment length, bead mass; total mass and momentum at the end.
+  int bead_count = 0;
+  double bead_segment_length_m = 0, bead_mass_kg = 0;
+  double total_mass_kg = 0;
+  std::array<double, 3> total_momentum_kg_m_s{0, 0, 0};  // (x, y, z)
   std::vector<Sample> samples;
 };
 
-Result run(const Settings& s, const Common& common);
+Result run(const Settings& s, const Common& common);  // dispatches on tether_model
+Result run_beads(const Settings& s, const Common& common);
 nlohmann::json to_json(const Result& r);  // the "deployment" member of `dtes deploy --json`
 // Time series with header row (t_s, x1_m, z1_m, x2_m, z2_m, vx1_m_s, vz1_m_s, vx2_m_s, vz2_m_s, free_length_m,
 // length_m, tension_N, theta_rad); 3-D adds y1_m, y2_m, vy1_m_s, vy2_m_s, phi_rad at the end.

@@ -1,0 +1,75 @@
+// Lumped-mass (bead) tether (MODEL.md §7): conservation at bead insertion, slack segments, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "baseline_mission.hpp"
+
+using namespace dtes;
+using namespace dtes::deployment;
+using dtes::deployment::fixture::baseline;
+
+TEST(Beads, MassAndMomentumConservedInForceFreeDeployment) {
+  // ω = 0: no gravity, no frame rotation; 0.5 m/s pay-out to 100 m with 10 m segments (9 bead insertions),
+  // a swing for transverse motion. Mass and linear momentum must be kept to round-off.
+  auto m = baseline({"/deployment/tether_model=\"beads\"", "/deployment/beads={\"segment_length_m\":10}",
+                     "/deployment/initial_swing_rate_rad_s=0.01"});
+  m.common.orbit.rate_rad_s = 0;
+  m.settings.law = DeploymentLaw::constant_then_brake(1, 0.5, 90, 100);
+  m.settings.on_station_s = 200;
+  const Result r = run(m.settings, m.common);
+  EXPECT_EQ(r.bead_count, 9);
+  EXPECT_NEAR(r.bead_mass_kg, 1440 * m.common.tether.area_m2() * 10, 1e-18);
+  EXPECT_NEAR(r.total_mass_kg, 50.0, 1e-12);
+  const double scale = 50.0 * 0.5;  // M v0
+  for (double p : r.total_momentum_kg_m_s) EXPECT_LT(std::abs(p), 1e-11 * scale) << p;
+  std::printf("force-free: |p| = (%.2g, %.2g) kg m/s, slack events %d\n", r.total_momentum_kg_m_s[0],
+              r.total_momentum_kg_m_s[2], r.slack_events);
+  // Without gravity gradient nothing keeps the tether taut: segments go slack, and slack means zero tension.
+  EXPECT_GT(r.slack_events, 0);
+  int slack = 0;
+  for (const Sample& q : r.samples) {
+    EXPECT_GE(q.tension_N, 0.0);
+    if (q.tension_N == 0.0) ++slack;
+  }
+  EXPECT_GT(slack, 0);
+}
+
+TEST(Beads, InsertionTimesFollowTheFreeLength) {
+  // count N: l_s = l_f/(N + 1), N beads on station, deployer segment back to one l_s at the end.
+  auto m = baseline({"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":4}",
+                     "/deployment/on_station_s=0", "/deployment/relative_tolerance=1e-7",
+                     "/deployment/absolute_tolerance=1e-7"});
+  const Result r = run(m.settings, m.common);
+  EXPECT_EQ(r.bead_count, 4);
+  EXPECT_DOUBLE_EQ(r.bead_segment_length_m, 4000.0);
+  EXPECT_NEAR(r.total_mass_kg, 50.0, 1e-12);
+  EXPECT_TRUE(r.stable);
+  // Stretched tether length on station ≈ l_f (1 + T/EA) summed over the chain.
+  EXPECT_NEAR(r.final_length_m, 20000, 60);
+}
+
+TEST(Beads, BadInputNamesThePath) {
+  for (const auto& [ov, path] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":-3}"}, "/deployment/beads/count"},
+           {{"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":0}"}, "/deployment/beads/count"},
+           {{"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":2.5}"}, "/deployment/beads/count"},
+           {{"/deployment/tether_model=\"beads\"", "/deployment/beads={\"segment_length_m\":-10}"},
+            "/deployment/beads/segment_length_m"},
+           {{"/deployment/tether_model=\"beads\"", "/deployment/beads={\"segment_length_m\":1}"},
+            "/deployment/beads/segment_length_m"},
+           {{"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":5,\"segment_length_m\":100}"},
+            "/deployment/beads/count"},
+           {{"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":5,\"insert_at_segments\":3}"},
+            "/deployment/beads/insert_at_segments"},
+           {{"/deployment/tether_model=\"beads\""}, "/deployment/beads"},
+           {{"/deployment/beads={\"count\":5}"}, "/deployment/beads"}}) {
+    try {
+      baseline(ov);
+      ADD_FAILURE() << "accepted " << ov.back();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+}
