@@ -50,18 +50,28 @@ static std::string md_escape_cell(const std::string& s) {
   return out;
 }
 
+// Display width of UTF-8 text: code points, not bytes (ω, ², · are one column each).
+static std::size_t display_width(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+  return n;
+}
+
 static std::vector<std::size_t> column_widths(const Table& t, bool md) {
   std::vector<std::size_t> w(t.header.size(), 3);
   auto fit = [&](const std::vector<std::string>& row) {
     for (std::size_t i = 0; i < row.size() && i < w.size(); ++i)
-      w[i] = std::max(w[i], md ? md_escape_cell(row[i]).size() : row[i].size());
+      w[i] = std::max(w[i], display_width(md ? md_escape_cell(row[i]) : row[i]));
   };
   fit(t.header);
   for (const auto& r : t.rows) fit(r);
   return w;
 }
 
-static std::string pad(const std::string& s, std::size_t w) { return s.size() >= w ? s : s + std::string(w - s.size(), ' '); }
+static std::string pad(const std::string& s, std::size_t w) {
+  const std::size_t d = display_width(s);
+  return d >= w ? s : s + std::string(w - d, ' ');
+}
 
 static void md_table(std::ostringstream& o, const Table& t) {
   if (!t.caption.empty()) o << "*" << t.caption << "*\n\n";

@@ -13,6 +13,7 @@
 #include "dtes/cli/sweep.hpp"
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "dtes/json_reader.hpp"
 #include "dtes/report.hpp"
 
 #ifndef DTES_VERSION
@@ -21,6 +22,8 @@
 
 namespace dtes::cli {
 namespace {
+
+constexpr const char* kSweepSchema = "dtes-sweep/1";
 
 constexpr const char* kUsage = R"(dtes — mission analysis for small tethered satellites (AAS 97-406 and beyond)
 
@@ -36,6 +39,7 @@ commands:
   report    MISSION.json [--out DIR] [--only A,B]  combined report: DIR/NAME.md, .txt, .json, figures/*.svg
   sweep     MISSION.json --vary PTR=FROM:TO:N [--vary ...] [--analyses A,B] [--out FILE.csv]
             [--shard K/N] [--report DIR]      trade study over any numeric fields, CSV out, all cores
+            (or TRADE.json: a dtes-sweep/1 file naming the mission, its axes and analyses)
   merge     OUT.csv SHARD1.csv SHARD2.csv ... join sharded sweep CSVs into the single-run file
 
 common options:
@@ -151,22 +155,52 @@ int command_report(const Options& o, std::ostream& out) {
   const Mission m = load_mission(file, o.sets);
   std::vector<Analysis> which = o.only ? analysis_list(*o.only) : available_analyses(m);
   const Results r = run_analyses(m, which);
-  const std::filesystem::path dir = o.out ? *o.out : std::filesystem::path("reports") / stem_of(file);
+  const std::filesystem::path dir = o.out ? std::filesystem::path(*o.out) : std::filesystem::path("reports") / stem_of(file);
   report::write_report(mission_report(m, r), dir, stem_of(file));
   if (!o.quiet) out << fmt::format("wrote {}/{}.md, .txt, .json and figures/\n", dir.string(), stem_of(file));
   return 0;
 }
 
 int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
-  const std::string& file = mission_file(o);
-  if (o.varies.empty()) throw UsageError("dtes sweep: give at least one --vary PTR=FROM:TO:N");
+  std::string file = mission_file(o);
+  std::vector<std::string> varies, sets;
+  std::optional<std::string> analyses = o.analyses;
+  nlohmann::json doc = read_json_file(file);
+  // A trade-study file (schema dtes-sweep/1) names its mission and axes; command-line --vary/--set add to them.
+  if (doc.is_object() && doc.value("schema", "") == kSweepSchema) {
+    JsonObject t(doc, "");
+    t.string("schema");
+    const std::filesystem::path mission = std::filesystem::path(file).parent_path() / t.string("mission");
+    const auto& v = t.raw("vary");
+    if (!v.is_array() || v.empty()) t.fail("vary", "expected a non-empty array of \"PTR=FROM:TO:N\" strings");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_string()) throw InputError(fmt::format("{}: /vary/{}: expected a string", file, i));
+      varies.push_back(v[i].get<std::string>());
+    }
+    if (t.has("set"))
+      for (const auto& e : t.raw("set")) {
+        if (!e.is_string()) throw InputError(fmt::format("{}: /set: expected strings \"PTR=VALUE\"", file));
+        sets.push_back(e.get<std::string>());
+      }
+    if (t.has("analyses") && !analyses) {
+      std::string list;
+      for (const auto& e : t.raw("analyses")) list += (list.empty() ? "" : ",") + e.get<std::string>();
+      analyses = list;
+    }
+    t.string_or("description", "");
+    t.finish();
+    file = mission.string();
+    doc = read_json_file(file);
+  }
+  varies.insert(varies.end(), o.varies.begin(), o.varies.end());
+  sets.insert(sets.end(), o.sets.begin(), o.sets.end());
+  if (varies.empty()) throw UsageError("dtes sweep: give at least one --vary PTR=FROM:TO:N");
   SweepSpec spec;
-  for (const auto& v : o.varies) spec.axes.push_back(parse_axis(v));
-  if (o.analyses) spec.analyses = analysis_list(*o.analyses);
+  for (const auto& v : varies) spec.axes.push_back(parse_axis(v));
+  if (analyses) spec.analyses = analysis_list(*analyses);
   if (o.shard) parse_shard(*o.shard, spec);
   spec.threads = o.threads;
-  nlohmann::json doc = read_json_file(file);
-  for (const auto& s : o.sets) apply_override(doc, s);
+  for (const auto& s : sets) apply_override(doc, s);
   const std::string dir = std::filesystem::path(file).parent_path().string();
   const bool tty = !o.quiet && isatty(STDERR_FILENO);
   auto progress = [&](std::size_t done, std::size_t total) {
@@ -183,7 +217,7 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
     report::Document d;
     d.title = fmt::format("Trade study: {}", m.common.name);
     d.sections.push_back(sweep_section(spec, t));
-    report::write_report(d, *o.report_dir, stem_of(file) + "_sweep");
+    report::write_report(d, *o.report_dir, stem_of(mission_file(o)));
   }
   if (o.out) io::write_file_atomic(*o.out, csv);
   else out << csv;
