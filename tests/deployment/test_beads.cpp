@@ -64,6 +64,9 @@ TEST(Beads, BadInputNamesThePath) {
            {{"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":5,\"insert_at_segments\":3}"},
             "/deployment/beads/insert_at_segments"},
            {{"/deployment/tether_model=\"beads\""}, "/deployment/beads"},
+           {{"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":5}",
+             "/deployment/end_damper={\"stiffness_N_m\":0.02,\"damping_N_s_m\":1}"},
+            "/deployment/end_damper"},
            {{"/deployment/beads={\"count\":5}"}, "/deployment/beads"}}) {
     try {
       baseline(ov);

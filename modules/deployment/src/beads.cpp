@@ -331,6 +331,10 @@ Result run_beads(const Settings& st, const Common& cm) {
   if (st.keep_samples && !stop && (res.samples.empty() || res.samples.back().t_s < res.t_end_s))
     res.samples.push_back(qe);
   res.final_length_m = qe.length_m;
+  {
+    double e[3];
+    res.taut_at_end = ch.tension(x, ch.n, t, e) > 0;  // deployer segment
+  }
   res.rhs_evaluations = evals;
   if (station_time > 0) res.on_station_mean_tension_N = tension_sum / station_time;
   if (tension_max_station > 0) res.on_station_tension_half_range_N = 0.5 * (tension_max_station - tension_min);

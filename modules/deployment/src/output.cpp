@@ -25,6 +25,13 @@ nlohmann::json to_json(const Result& r) {
   j["stable"] = r.stable;
   j["t_unstable_s"] = r.t_unstable_s >= 0 ? nlohmann::json(r.t_unstable_s) : nlohmann::json(nullptr);
   j["collided"] = r.collided;
+  j["taut_at_end"] = r.taut_at_end;
+  if (r.bead_count > 0) {
+    j["beads"] = {{"count", r.bead_count},
+                  {"segment_length_m", r.bead_segment_length_m},
+                  {"bead_mass_kg", r.bead_mass_kg},
+                  {"total_mass_kg", r.total_mass_kg}};
+  }
   j["on_station_mean_tension_N"] = r.on_station_mean_tension_N;
   j["on_station_tension_half_range_N"] = r.on_station_tension_half_range_N;
   j["on_station_length_half_range_m"] = r.on_station_length_half_range_m;
@@ -113,10 +120,17 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
       {"final length (stretched) [m]", num(r.final_length_m, 6), ""},
       {"slack events", std::to_string(r.slack_events), ""},
       {"stable (z₂ never below its initial value)", r.stable ? "yes" : "no", "yes"},
+      {"tether taut at the end", r.taut_at_end ? "yes" : "no", ""},
       {"breaking load, one strand [N]", num(r.breaking_load_N, 4), ""},
       {"tension margin (breaking load / max tension)", r.max_tension_N > 0 ? num(r.breaking_load_N / r.max_tension_N, 3) : "-", ""},
   };
   if (r.dimensions == 3) fig.rows.push_back({"out-of-plane amplitude after the stop [rad]", num(r.out_of_plane_amplitude_rad, 3), ""});
+  if (r.bead_count > 0) {
+    fig.rows.push_back({"beads (lumped-mass tether) / segment length [m] / bead mass [kg]",
+                        std::to_string(r.bead_count) + " / " + num(r.bead_segment_length_m, 4) + " / " +
+                            num(r.bead_mass_kg, 3),
+                        ""});
+  }
   auto decay = [](const std::optional<double>& v) { return v ? num(*v, 3) : std::string("no decay in the run"); };
   fig.rows.push_back({"length oscillation on station (half range) [m]", num(r.on_station_length_half_range_m, 3), ""});
   fig.rows.push_back({"axial (length) oscillation period [s]", num(r.axial_period_s, 4), ""});
@@ -162,6 +176,12 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
       "Tether E = {} Pa and c = {} Pa·s are reconstructions (MODEL.md §3): the paper's OCR gives impossible values; "
       "the results barely depend on them (< 0.5 % in maximum tension for E = 2e10…1.12e11 Pa).",
       num(common.tether.youngs_modulus_Pa), num(common.tether.damping_Pa_s)));
+  if (s.tether_model == "beads")
+    sec.note("Lumped-mass tether (MODEL.md §7): beads of mass ρA·l_s joined by the same visco-elastic law per segment, "
+             "inserted at the deployer when its segment reaches 1.5 l_s, mass and momentum taken from the main body "
+             "(conserved exactly). Tensions are the largest segment tension; length is the stretched chain length. "
+             "One strand's area and density (the paper's model). Explicit Dormand–Prince: the fast bead modes are "
+             "undamped oscillations that an L-stable implicit method would damp artificially.");
   sec.note("Two point masses, massless tether that goes slack (zero tension, no compression), full nonlinear "
            "central gravity with μ_eff = ω²R³ so the reference point O is on an exact circular orbit; centre of mass "
            "starts at rest at O (MODEL.md §5). Dormand–Prince 5(4) with error control; integration restarted at phase "

@@ -124,6 +124,8 @@ Settings parse_settings(JsonObject& d, const std::string& mission_dir) {
   s.relative_tolerance = d.number_or("relative_tolerance", 1e-8, Bound::in_open_closed(0, 1e-3));
   s.absolute_tolerance = d.number_or("absolute_tolerance", 1e-8, Bound::in_open_closed(0, 1e-3));
   if (auto dm = d.optional_object("end_damper")) {
+    if (s.tether_model == "beads")
+      d.fail("end_damper", "the end damper is implemented for the massless tether only (tether_model \"massless\")");
     s.damper.enabled = true;
     s.damper.stiffness_N_m = dm->number("stiffness_N_m", Bound::non_negative());
     s.damper.damping_N_s_m = dm->number("damping_N_s_m", Bound::positive());

@@ -421,6 +421,7 @@ Result simulate(const Settings& st, const Common& cm) {
     if (st.keep_samples && !stop && (res.samples.empty() || res.samples.back().t_s < res.t_end_s))
       res.samples.push_back(qe);
     res.final_length_m = qe.length_m;
+    res.taut_at_end = qe.tension_N > 0;
     res.final_damper_extension_m = x[4 * D];
   }
   // Axial mode = length minus its running mean over one axial period (removes the slow, libration-driven part).

@@ -89,6 +89,7 @@ struct Result {
   bool stable = true;                   // paper's criterion: z2 never below its initial value (and no collision)
   double t_unstable_s = -1;             // first violation, −1 if none
   bool collided = false;                // the bodies came within 1e-3·l_init of each other (run ended)
+  bool taut_at_end = false;             // tether taut at the end of the run (not left slack behind the law)
   // On station (t >= t_deploy_end_s): mean tension, tension and length oscillation half-ranges (Fig. 6).
   double on_station_mean_tension_N = 0;
   double on_station_tension_half_range_N = 0;
