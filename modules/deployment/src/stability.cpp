@@ -94,6 +94,7 @@ StabilityResult run_stability(const Settings& s, const Common& c) {
         ++p.runs;
         if (stable_at(p.swing_rate_rad_s, lo)) {
           p.min_exit_velocity_m_s = lo;
+          p.at_bracket_minimum = true;
           return;
         }
         while (hi - lo > ss.exit_velocity_tolerance_m_s) {
@@ -144,6 +145,7 @@ nlohmann::json to_json(const StabilityResult& r) {
                                    {"min_exit_velocity_m_s", p.min_exit_velocity_m_s
                                                                  ? nlohmann::json(*p.min_exit_velocity_m_s)
                                                                  : nlohmann::json(nullptr)},
+                                   {"at_bracket_minimum", p.at_bracket_minimum},
                                    {"runs", p.runs}});
   j["brake_scan"] = nlohmann::json::array();
   for (const auto& b : r.brake_scan)
@@ -172,11 +174,12 @@ void add_stability_report_section(report::Document& doc, const Common&, const Se
   t.header = {"W [rad/s]", "min v₀ [m/s]", "runs"};
   report::Figure f{"stability_min_exit_velocity", "Minimum exit velocity for a stable deployment",
                    "initial swing rate W [rad/s]", "minimum v₀ [m/s]", {}, false, false, false,
-                   "The paper's Fig. 4: negative W (subsatellite pushed backward) allows smaller v₀."};
+                   "The paper's Fig. 4: a positive W (subsatellite pushed forward) needs a larger v₀; points at the "
+                   "bracket minimum mean the true minimum is at or below it."};
   report::Series ser{"min v₀", {}, {}, true};
   for (const auto& p : r.swing_rate_map) {
     t.rows.push_back({num(p.swing_rate_rad_s, 4),
-                      p.min_exit_velocity_m_s ? num(*p.min_exit_velocity_m_s, 4)
+                      p.min_exit_velocity_m_s ? (p.at_bracket_minimum ? "≤ " : "") + num(*p.min_exit_velocity_m_s, 4)
                                               : fmt::format("> {}", num(r.settings.exit_velocity_max_m_s)),
                       std::to_string(p.runs)});
     if (p.min_exit_velocity_m_s) {

@@ -37,6 +37,7 @@ StabilitySettings parse_stability_settings(JsonObject& o, double initial_length_
 struct SwingRatePoint {
   double swing_rate_rad_s = 0;
   std::optional<double> min_exit_velocity_m_s;  // none: unstable even at exit_velocity_max_m_s
+  bool at_bracket_minimum = false;              // stable already at exit_velocity_min_m_s (true minimum <= it)
   int runs = 0;                                 // deployments simulated for this point
 };
 
