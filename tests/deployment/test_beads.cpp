@@ -76,3 +76,17 @@ TEST(Beads, BadInputNamesThePath) {
     }
   }
 }
+
+TEST(Beads, ThreeDimensionalChainWithZeroOutOfPlaneStateReproducesTwoD) {
+  auto m = baseline({"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":3}",
+                     "/deployment/on_station_s=2000", "/deployment/relative_tolerance=1e-7",
+                     "/deployment/absolute_tolerance=1e-7"});
+  m.settings.keep_samples = false;
+  const Result r2 = run(m.settings, m.common);
+  m.settings.dimensions = 3;
+  const Result r3 = run(m.settings, m.common);
+  EXPECT_NEAR(r3.max_tension_N, r2.max_tension_N, 1e-6 * r2.max_tension_N);
+  EXPECT_NEAR(r3.libration_amplitude_rad, r2.libration_amplitude_rad, 1e-6 * r2.libration_amplitude_rad);
+  EXPECT_EQ(r3.out_of_plane_amplitude_rad, 0.0);
+  EXPECT_EQ(r3.bead_count, 3);
+}
