@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "dtes/cli/app.hpp"
 #include "dtes/io.hpp"
 
