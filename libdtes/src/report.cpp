@@ -232,12 +232,27 @@ std::string figure_svg(const Figure& fig) {
   plscol0(0, 255, 255, 255);
   plscol0(1, 0, 0, 0);
   for (int k = 0; k < 8; ++k) plscol0(2 + k, kPalette[k][0], kPalette[k][1], kPalette[k][2]);
+  plscol0(10, 215, 215, 215);  // grid
   plinit();
   plfontld(1);
   plcol0(1);
-  // plenv axis code: 2 = box, labels and grid; +10 log x, +20 log y.
-  const PLINT axis = (fig.log_x ? 10 : 0) + (fig.log_y ? 20 : 0) + 2;
-  plenv(xr.lo, xr.hi, yr.lo, yr.hi, fig.equal_axes ? 1 : 0, axis);
+  pladv(0);
+  // Equal scales only where they leave a readable plot (a 14 km x 1 km locus would be a sliver).
+  const double aspect = (yr.hi - yr.lo) / (xr.hi - xr.lo);
+  if (fig.equal_axes && aspect > 0.25 && aspect < 4) {
+    plvpas(0.12, 0.95, 0.12, 0.9, aspect);
+  } else {
+    plvpor(0.12, 0.95, 0.12, 0.9);
+  }
+  plwind(xr.lo, xr.hi, yr.lo, yr.hi);
+  // Light grid first, then the black frame with ticks and labels ("l": log-labelled axis).
+  const std::string xopt = fig.log_x ? "l" : "", yopt = fig.log_y ? "l" : "";
+  plcol0(10);
+  plwidth(0.5);
+  plbox(("g" + xopt).c_str(), 0, 0, ("g" + yopt).c_str(), 0, 0);
+  plcol0(1);
+  plwidth(1.0);
+  plbox(("bcnst" + xopt).c_str(), 0, 0, ("bcnstv" + yopt).c_str(), 0, 0);
   pllab(fig.x_label.c_str(), fig.y_label.c_str(), fig.title.c_str());
 
   std::vector<PLINT> opts, colors, styles, symcolors, symnumbers;
@@ -269,7 +284,7 @@ std::string figure_svg(const Figure& fig) {
     styles.push_back(1);
     widths.push_back(1.5);
     symcolors.push_back(col);
-    symnumbers.push_back(3);
+    symnumbers.push_back(1);
     symscales.push_back(1.0);
     texts.push_back(s.name.c_str());
     symbols.push_back("#(728)");
@@ -279,7 +294,7 @@ std::string figure_svg(const Figure& fig) {
     plcol0(1);
     plwidth(1.0);
     pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE,
-             0.02, 0.02, 0.08, 0, 1, 1, 0, 0, static_cast<PLINT>(opts.size()), opts.data(), 1.0, 0.8, 2.0, 0.0,
+             0.02, 0.02, 0.1, 0, 1, 1, 0, 0, static_cast<PLINT>(opts.size()), opts.data(), 1.0, 0.8, 2.0, 0.0,
              colors.data(), texts.data(), nullptr, nullptr, nullptr, nullptr, colors.data(), styles.data(),
              widths.data(), symcolors.data(), symscales.data(), symnumbers.data(), symbols.data());
   }
