@@ -221,6 +221,12 @@ void apply_override(json& doc, const std::string& assignment) {
   if (!doc.contains(parent) || !(doc[parent].is_object() || doc[parent].is_array()))
     throw InputError(fmt::format("--set {}: {} is not an object or array in the mission", ptr,
                                  parent.to_string().empty() ? "/" : parent.to_string()));
+  if (v.is_null()) {
+    // "PTR=null" removes the field, so that an alternative key can be given instead.
+    auto& parent_value = doc[parent];
+    if (parent_value.is_object()) parent_value.erase(p.back());
+    return;
+  }
   doc[p] = v;
 }
 

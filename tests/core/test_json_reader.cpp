@@ -44,6 +44,8 @@ TEST(JsonReader, OverrideByPointer) {
   EXPECT_EQ(j["l"][1].get<int>(), 5);
   dtes::apply_override(j, "/tether/kind=abc");
   EXPECT_EQ(j["tether"]["kind"], "abc");
+  dtes::apply_override(j, "/tether/kind=null");
+  EXPECT_FALSE(j["tether"].contains("kind"));
   EXPECT_THROW(dtes::apply_override(j, "/nope/x=1"), InputError);
   EXPECT_THROW(dtes::apply_override(j, "tether=1"), InputError);
 }

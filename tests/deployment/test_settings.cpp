@@ -110,3 +110,15 @@ TEST(Settings, TableLawFromCsvFileReportsFileAndLine) {
     EXPECT_NE(std::string(e.what()).find("bad.csv:4"), std::string::npos) << e.what();
   }
 }
+
+TEST(Settings, BrakeDistanceIsTheAlternativeToBrakeLength) {
+  // l1 = lf - 500 m: the paper's brake point, expressed so it follows the final length in a trade study.
+  const auto m = baseline({"/deployment/law/brake_length_m=null", "/deployment/law/brake_distance_m=500",
+                           "/deployment/law/final_length_m=30000"});
+  EXPECT_DOUBLE_EQ(m.settings.law.t_decel_start_s(), (29500.0 - 1.0) / 0.5);
+  EXPECT_DOUBLE_EQ(m.settings.law.t_deploy_end_s(), (29500.0 - 1.0) / 0.5 + 2 * 500.0 / 0.5);
+  expect_rejected({"/deployment/law/brake_distance_m=500"}, "give exactly one of brake_length_m or brake_distance_m");
+  expect_rejected({"/deployment/law/brake_length_m=null"}, "give exactly one of brake_length_m or brake_distance_m");
+  expect_rejected({"/deployment/law/brake_length_m=null", "/deployment/law/brake_distance_m=20000"},
+                  "/deployment/law/brake_distance_m");
+}

@@ -76,7 +76,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 nlohmann::json read_json_file(const std::string& file);
 
 // Apply "--set /json/pointer=VALUE". VALUE is parsed as JSON when it parses (numbers, true, [..]), else taken
-// as a string. The parent of the pointer must exist; unknown leaf keys are caught later by validation.
+// as a string; "null" removes the field. The parent of the pointer must exist; unknown leaf keys are caught later
+// by validation.
 void apply_override(nlohmann::json& doc, const std::string& assignment);
 
 }  // namespace dtes

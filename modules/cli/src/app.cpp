@@ -143,7 +143,7 @@ int single_analysis(const Options& o, Analysis a, std::ostream& out) {
   if (o.json) {
     out << results_json(m, r).dump(2) << "\n";
   } else {
-    report::Document d = mission_report(m, r);
+    report::Document d = mission_report(m, r, false);
     d.title = fmt::format("{} — {}", m.common.name, name_of(a));
     out << report::to_text(d);
   }

@@ -24,6 +24,7 @@ Mission parse_mission(nlohmann::json document, const std::string& source, const 
     std::optional<double> final_length;
     if (auto d = root.optional_object("deployment")) {
       m.deployment = deployment::parse_settings(*d, mission_dir);
+      m.stability = d->has("stability");
       final_length = deployment::final_length_m(*m.deployment);
     }
     m.common = parse_common(root, final_length ? &*final_length : nullptr);

@@ -170,7 +170,11 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
       points.size(),
       [&](std::size_t i) {
         const Mission& m = missions[i];
-        const auto which = s.analyses.empty() ? available_analyses(m) : s.analyses;
+        // Stability maps (dozens of deployments each) run in a sweep only when asked for by name.
+        auto which = s.analyses;
+        if (which.empty())
+          for (Analysis a : available_analyses(m))
+            if (a != Analysis::stability) which.push_back(a);
         const nlohmann::json j = results_json(m, run_analyses(m, which));
         auto row = inputs[i];
         nlohmann::json figures = j;

@@ -16,12 +16,21 @@ DeploymentLaw parse_law(JsonObject o, const std::string& mission_dir) {
   DeploymentLaw law;
   if (kind == "constant_then_brake" || kind == "three_phase") {
     const double v0 = o.number("exit_velocity_m_s", Bound::positive());
-    const double l1 = o.number("brake_length_m", Bound::positive());
     const double lf = o.number("final_length_m", Bound::positive());
+    // The brake point as a length (the paper's l1) or as the distance before the stop (l_f - l1), which keeps the
+    // braking the same when a trade study varies the final length.
+    if (o.has("brake_length_m") == o.has("brake_distance_m"))
+      o.fail("brake_length_m", "give exactly one of brake_length_m or brake_distance_m");
+    const double l1 = o.has("brake_length_m") ? o.number("brake_length_m", Bound::positive())
+                                              : lf - o.number("brake_distance_m", Bound::positive());
     if (!(l1 < lf))
-      o.fail("brake_length_m", fmt::format("{} m must be less than final_length_m = {} m", l1, lf));
-    if (!(l_init < l1))
+      o.fail(o.has("brake_length_m") ? "brake_length_m" : "brake_distance_m", fmt::format("{} m must be less than final_length_m = {} m", l1, lf));
+    if (!(l_init < l1)) {
+      if (o.has("brake_distance_m"))
+        o.fail("brake_distance_m", fmt::format("leaves a brake length of {} m, not above initial_length_m = {} m",
+                                               l1, l_init));
       o.fail("initial_length_m", fmt::format("{} m must be less than brake_length_m = {} m", l_init, l1));
+    }
     if (kind == "constant_then_brake") {
       law = DeploymentLaw::constant_then_brake(l_init, v0, l1, lf);
     } else {

@@ -21,6 +21,7 @@ struct Mission {
   nlohmann::json document;    // after --set overrides
   Common common;
   std::optional<deployment::Settings> deployment;
+  bool stability = false;     // the mission has /deployment/stability (maps run only when asked for)
   std::optional<debris::Settings> debris;
   std::optional<survivability::Settings> survivability;
   std::optional<lifetime::Settings> lifetime;
@@ -36,6 +37,7 @@ std::optional<Analysis> analysis_from_name(const std::string& name);
 
 struct Results {
   std::optional<deployment::Result> deployment;
+  std::optional<deployment::StabilityResult> stability;
   std::optional<debris::Result> debris;
   std::optional<survivability::Settings> survivability_settings;  // as run (q filled from debris when needed)
   std::optional<survivability::Result> survivability;
@@ -50,7 +52,8 @@ Results run_analyses(const Mission& m, const std::vector<Analysis>& which);
 
 // {"schema", "mission", "<analysis>": {...}} for every analysis run.
 nlohmann::json results_json(const Mission& m, const Results& r);
-// The combined report: summary, findings, one section per analysis, assumptions.
-report::Document mission_report(const Mission& m, const Results& r);
+// The combined report: summary, findings, one section per analysis, assumptions. `combined` false gives only the
+// analyses' own sections (the text a single-analysis command prints).
+report::Document mission_report(const Mission& m, const Results& r, bool combined = true);
 
 }  // namespace dtes::cli
