@@ -31,6 +31,9 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(DtesModule)
+
 add_subdirectory(libdtes)
 add_subdirectory(modules/deployment)
 add_subdirectory(modules/debris)

@@ -24,6 +24,14 @@ Section& Document::add_section(std::string t) {
   return sections.back();
 }
 
+std::vector<std::size_t> thin_indices(std::size_t size, std::size_t n) {
+  std::vector<std::size_t> idx;
+  const std::size_t stride = std::max<std::size_t>(1, size / std::max<std::size_t>(n, 1));
+  for (std::size_t i = 0; i < size; i += stride) idx.push_back(i);
+  if (size && idx.back() != size - 1) idx.push_back(size - 1);
+  return idx;
+}
+
 std::string num(double v, int sig) {
   if (std::isnan(v)) return "n/a";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";

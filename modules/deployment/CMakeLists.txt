@@ -1,10 +1,9 @@
-add_library(dtes_deployment
+# Tether deployment dynamics: laws, two-body 2-D/3-D, bead tether, end damper, stability maps (MODEL.md §1-7).
+dtes_add_module(deployment
   src/law.cpp
   src/settings.cpp
   src/simulate.cpp
   src/output.cpp
   src/stability.cpp
   src/beads.cpp)
-add_library(dtes::deployment ALIAS dtes_deployment)
-target_include_directories(dtes_deployment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dtes_deployment PUBLIC dtes::core)
+

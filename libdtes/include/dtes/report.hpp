@@ -63,6 +63,10 @@ std::string figure_svg(const Figure& fig);         // SVG text drawn by PLplot's
 // first and is renamed into place, so a failure leaves no half-written output.
 void write_report(const Document& doc, const std::filesystem::path& dir, const std::string& stem);
 
+// Indices of about n evenly spaced samples out of `size` (always keeping the last), so figures of long time series
+// stay small.
+std::vector<std::size_t> thin_indices(std::size_t size, std::size_t n);
+
 // Number formatting used in tables: `sig` significant digits, no trailing noise ("0.75", "3.9e+04").
 std::string num(double v, int sig = 4);
 

@@ -77,17 +77,6 @@ std::string time_series_csv(const Result& r) {
 
 namespace dtes::deployment {
 
-namespace {
-// At most ~n points per plotted series (figures stay small); always keeps the last sample.
-std::vector<std::size_t> thin(std::size_t size, std::size_t n) {
-  std::vector<std::size_t> idx;
-  const std::size_t stride = std::max<std::size_t>(1, size / n);
-  for (std::size_t i = 0; i < size; i += stride) idx.push_back(i);
-  if (size && idx.back() != size - 1) idx.push_back(size - 1);
-  return idx;
-}
-}  // namespace
-
 void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r) {
   using report::num;
   auto& sec = doc.add_section("Deployment");
@@ -144,7 +133,7 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
   }
   sec.table(fig);
 
-  const auto idx = thin(r.samples.size(), 1500);
+  const auto idx = report::thin_indices(r.samples.size(), 1500);
   report::Figure ft{"deployment_tension", "Tether tension", "time [s]", "tension [N]", {}, false, false, false,
                     "Tension vs time (the paper's Fig. 6); the brake starts at t₁ and the reel stops at t₂."};
   report::Figure fa{"deployment_libration", "Libration angle", "time [s]", "θ [rad]", {}, false, false, false,

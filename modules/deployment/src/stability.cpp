@@ -45,16 +45,6 @@ StabilitySettings parse_stability_settings(JsonObject& o, double l_init, double 
   return s;
 }
 
-namespace {
-std::vector<std::size_t> thin_indices(std::size_t size, std::size_t n) {
-  std::vector<std::size_t> idx;
-  const std::size_t stride = std::max<std::size_t>(1, size / n);
-  for (std::size_t i = 0; i < size; i += stride) idx.push_back(i);
-  if (size && idx.back() != size - 1) idx.push_back(size - 1);
-  return idx;
-}
-}  // namespace
-
 StabilityResult run_stability(const Settings& s, const Common& c) {
   const DeploymentLaw& law = s.law;
   if (law.kind != "constant_then_brake")
@@ -124,7 +114,7 @@ StabilityResult run_stability(const Settings& s, const Common& c) {
         b.on_station_tension_half_range_N = r.on_station_tension_half_range_N;
         b.on_station_length_half_range_m = r.on_station_length_half_range_m;
         b.libration_amplitude_rad = r.libration_amplitude_rad;
-        for (std::size_t k : thin_indices(r.samples.size(), 3000)) {
+        for (std::size_t k : report::thin_indices(r.samples.size(), 3000)) {
           b.t_s.push_back(r.samples[k].t_s);
           b.tension_N.push_back(r.samples[k].tension_N);
         }
