@@ -158,3 +158,74 @@ TEST(Cli, ExecutableExitCodes) {
   EXPECT_EQ(status(std::string(DTES_BINARY) + " validate " + kBaseline + " --set /tether/diameter_m=0"), 2);
   EXPECT_EQ(status(std::string(DTES_BINARY) + " --nonsense"), 2);
 }
+
+TEST(Cli, MalformedFluxTableNamesFileAndLineExitTwo) {
+  const std::string bad = std::string(DTES_SOURCE_DIR) + "/tests/debris/data/bad_number.csv";
+  auto r = dtes_run({"debris", kBaseline, "--set", "/debris/flux/0/file=" + bad});
+  expect_input_error(r, "bad_number.csv:4:");
+  r = dtes_run({"debris", kBaseline, "--set", "/debris/flux/0/geometry=sideways"});
+  expect_input_error(r, "/debris/flux/0/geometry");
+}
+
+TEST(Cli, DebrisWritesTheGeneratedFluxTables) {
+  auto d = temp_dir("flux_out");
+  const std::string seds2 = std::string(DTES_SOURCE_DIR) + "/mission_configs/seds2.json";
+  auto r = dtes_run({"debris", seds2, "--json", "--flux-out", (d / "tables").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  int tables = 0;
+  for (const auto& e : fs::directory_iterator(d / "tables")) {
+    ++tables;
+    // The written table reads back as a numeric CSV with the importer's default columns.
+    auto t = dtes::io::read_csv_table(e.path());
+    EXPECT_GT(t.rows.size(), 10u);
+    EXPECT_NO_THROW(t.column_index("diameter_m"));
+  }
+  EXPECT_EQ(tables, 2);  // Kessler debris and Grün meteoroids
+  auto j = nlohmann::json::parse(r.out)["debris"];
+  EXPECT_GT(j["cuts_per_day"].get<double>(), 0.0);
+}
+
+TEST(Cli, SurvivabilityTakesItsCutRateFromDebrisUnlessGiven) {
+  auto from_debris = nlohmann::json::parse(dtes_run({"survive", kBaseline, "--json"}).out)["survivability"];
+  auto debris = nlohmann::json::parse(dtes_run({"debris", kBaseline, "--json"}).out)["debris"];
+  EXPECT_DOUBLE_EQ(from_debris["inputs"]["cuts_per_strand_per_day"].get<double>(), debris["cuts_per_day"].get<double>());
+  EXPECT_NE(from_debris["inputs"]["q_source"].get<std::string>().find("debris module"), std::string::npos);
+  auto given = nlohmann::json::parse(
+      dtes_run({"survive", kBaseline, "--json", "--set", "/survivability/cuts_per_strand_per_day=20"}).out)["survivability"];
+  EXPECT_EQ(given["inputs"]["cuts_per_strand_per_day"].get<double>(), 20.0);
+  // The paper's Table 3 value at q = 20/day, 10 days, 40 000 knots.
+  EXPECT_NEAR(given["paper"]["mission_survival"].get<double>(), 0.905, 0.0005);
+  // Without /debris and without q, validation names the missing field.
+  expect_input_error(dtes_run({"validate", kBaseline, "--set", "/debris=null"}), "/survivability/cuts_per_strand_per_day");
+}
+
+TEST(Cli, SweepShardsMergeToTheSingleRunFile) {
+  auto d = temp_dir("sweep_cli");
+  const std::vector<std::string> grid = {"--vary", "/tether/knots=1000:41000:5", "--analyses", "survivability",
+                                         "--set", "/survivability/monte_carlo/trials=2000", "--quiet"};
+  auto args = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = {"sweep", kBaseline};
+    a.insert(a.end(), grid.begin(), grid.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  ASSERT_EQ(dtes_run(args({"--out", (d / "all.csv").string()})).code, 0);
+  ASSERT_EQ(dtes_run(args({"--shard", "1/2", "--out", (d / "s1.csv").string()})).code, 0);
+  ASSERT_EQ(dtes_run(args({"--shard", "2/2", "--out", (d / "s2.csv").string()})).code, 0);
+  auto m = dtes_run({"merge", (d / "merged.csv").string(), (d / "s2.csv").string(), (d / "s1.csv").string(), "--quiet"});
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_EQ(dtes::io::read_file(d / "merged.csv"), dtes::io::read_file(d / "all.csv"));
+  expect_input_error(dtes_run(args({"--shard", "3/2"})), "--shard 3/2");
+  expect_input_error(dtes_run({"sweep", kBaseline, "--vary", "/tether/knots=-5:5:3", "--quiet"}), "sweep point 0");
+}
+
+TEST(Cli, StabilityJsonHasTheMapAndBrakeScan) {
+  auto r = dtes_run({"stability", kBaseline, "--json", "--set", "/deployment/stability/swing_rate_range_rad_s=[-0.01,0.01,3]"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out)["stability"];
+  ASSERT_EQ(j["swing_rate_map"].size(), 3u);
+  ASSERT_EQ(j["brake_scan"].size(), 3u);
+  // Fig. 4: W = +0.01 rad/s needs a larger exit velocity than W = 0.
+  EXPECT_GT(j["swing_rate_map"][2]["min_exit_velocity_m_s"].get<double>(),
+            j["swing_rate_map"][1]["min_exit_velocity_m_s"].get<double>());
+}

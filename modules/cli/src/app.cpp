@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -117,6 +118,16 @@ std::vector<Analysis> analysis_list(const std::string& csv) {
   return out;
 }
 
+// File-name-safe first word of a description ("Kessler model: h = ..." -> "kessler").
+std::string slug(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (std::isalnum(static_cast<unsigned char>(c))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (!out.empty()) break;
+  }
+  return out.empty() ? "table" : out;
+}
+
 std::string stem_of(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
 const std::string& mission_file(const Options& o) {
@@ -136,7 +147,7 @@ int single_analysis(const Options& o, Analysis a, std::ostream& out) {
     std::filesystem::create_directories(*o.flux_out);
     for (std::size_t i = 0; i < r.debris->generated_tables.size(); ++i) {
       const auto& t = r.debris->generated_tables[i];
-      io::write_file_atomic(std::filesystem::path(*o.flux_out) / fmt::format("flux_{}_{}.csv", i, t.model),
+      io::write_file_atomic(std::filesystem::path(*o.flux_out) / fmt::format("flux_{}_{}.csv", i, slug(t.model)),
                             debris::generated_table_csv(t));
     }
   }
