@@ -195,6 +195,12 @@ json parse_json_text(const std::string& text, const std::string& source_name) {
     auto pos = what.find("error: ");
     if (pos != std::string::npos) what = what.substr(pos + 7);
     throw InputError(fmt::format("{}:{}:{}: malformed JSON: {}", source_name, line, col, what));
+  } catch (const json::exception& e) {
+    // e.g. out_of_range for a number that overflows a double (5e1001): no position is known.
+    std::string what = e.what();
+    auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    throw InputError(fmt::format("{}: malformed JSON: {}", source_name, what));
   }
 }
 
@@ -214,8 +220,8 @@ void apply_override(json& doc, const std::string& assignment) {
   json v;
   try {
     v = json::parse(value);
-  } catch (const json::parse_error&) {
-    v = value;
+  } catch (const json::exception&) {
+    v = value;  // not JSON (or a number out of range): taken as a string; validation rejects it where a number is due
   }
   const json::json_pointer parent = p.parent_pointer();
   if (!doc.contains(parent) || !(doc[parent].is_object() || doc[parent].is_array()))

@@ -56,3 +56,12 @@ TEST(JsonReader, ArrayElementErrorsNameTheIndex) {
   EXPECT_NE(error_of([&] { o.number_array("l_m", Bound::positive()); }).find("/lifetime/l_m/1: expected a number > 0"),
             std::string::npos);
 }
+
+TEST(JsonReader, NumberOverflowIsAnInputError) {
+  // Found by fuzz_mission: nlohmann reports this as out_of_range, not a parse error.
+  std::string msg = error_of([&] { dtes::parse_json_text("{\"E_Pa\": 5.0e1001}", "m.json"); });
+  EXPECT_EQ(msg.rfind("m.json: malformed JSON", 0), 0u) << msg;
+  json j = json::parse(R"({"tether": {"diameter_m": 1e-4}})");
+  dtes::apply_override(j, "/tether/diameter_m=1e999");
+  EXPECT_TRUE(j["tether"]["diameter_m"].is_string());
+}
