@@ -5,5 +5,6 @@ dtes_add_module(deployment
   src/simulate.cpp
   src/output.cpp
   src/stability.cpp
-  src/beads.cpp)
+  src/beads.cpp
+  src/diagnostics.hpp)
 

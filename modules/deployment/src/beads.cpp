@@ -13,10 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "dtes/deployment/deployment.hpp"
+#include "diagnostics.hpp"
 
 namespace dtes::deployment {
 
@@ -174,8 +174,7 @@ Result run_beads(const Settings& st, const Common& cm) {
   }
   const double z2_initial = x[static_cast<std::size_t>(2 * D + D - 1)];
 
-  double tension_sum = 0, tension_min = std::numeric_limits<double>::infinity(), tension_max_station = 0;
-  double length_min = tension_min, length_max = 0, t_prev_station = -1, T_prev_station = 0, station_time = 0;
+  detail::Diagnostics diag(res, z2_initial, st.stop_when_unstable);
   std::vector<char> was_taut(static_cast<std::size_t>(n_max + 1), 0);
   bool stop = false;
   auto sample_at = [&](double t, const Vec& s) {
@@ -202,35 +201,12 @@ Result run_beads(const Settings& st, const Common& cm) {
     return q;
   };
   auto observe = [&](const Sample& q, const Vec& s) {
-    if (q.tension_N > res.max_tension_N) {
-      res.max_tension_N = q.tension_N;
-      res.t_max_tension_s = q.t_s;
-    }
     double mx = 0, mt = 0;  // centre of mass x over all nodes
     for (int i = 0; i < ch.node_count(); ++i) {
       mx += ch.mass(i) * ch.r(s, i)[0];
       mt += ch.mass(i);
     }
-    res.max_swing_m = std::max(res.max_swing_m, std::abs(q.x2_m - mx / mt));
-    if (q.t_s >= res.t_deploy_end_s) {
-      res.libration_amplitude_rad = std::max(res.libration_amplitude_rad, std::abs(q.theta_rad));
-      res.out_of_plane_amplitude_rad = std::max(res.out_of_plane_amplitude_rad, std::abs(q.phi_rad));
-      tension_min = std::min(tension_min, q.tension_N);
-      tension_max_station = std::max(tension_max_station, q.tension_N);
-      length_min = std::min(length_min, q.length_m);
-      length_max = std::max(length_max, q.length_m);
-      if (t_prev_station >= 0) {
-        tension_sum += 0.5 * (q.tension_N + T_prev_station) * (q.t_s - t_prev_station);
-        station_time += q.t_s - t_prev_station;
-      }
-      t_prev_station = q.t_s;
-      T_prev_station = q.tension_N;
-    }
-    if (res.stable && q.z2_m < z2_initial - 1e-12) {
-      res.stable = false;
-      res.t_unstable_s = q.t_s;
-      if (st.stop_when_unstable) stop = true;
-    }
+    if (diag.observe(q, mx / mt)) stop = true;
     double e[3];
     bool taut;
     for (int sgm = 0; sgm <= ch.n; ++sgm) {  // slack transitions seen at accepted steps
@@ -243,8 +219,7 @@ Result run_beads(const Settings& st, const Common& cm) {
     double l2 = 0;
     for (int c = 0; c < D; ++c) l2 += (r2[c] - r1[c]) * (r2[c] - r1[c]);
     if (std::sqrt(l2) < 1e-3 * law.initial_length_m()) {
-      res.collided = true;
-      res.stable = false;
+      diag.collision(q.t_s, false);
       stop = true;
     }
   };
@@ -336,9 +311,7 @@ Result run_beads(const Settings& st, const Common& cm) {
     res.taut_at_end = ch.tension(x, ch.n, t, e) > 0;  // deployer segment
   }
   res.rhs_evaluations = evals;
-  if (station_time > 0) res.on_station_mean_tension_N = tension_sum / station_time;
-  if (tension_max_station > 0) res.on_station_tension_half_range_N = 0.5 * (tension_max_station - tension_min);
-  if (length_max > 0) res.on_station_length_half_range_m = 0.5 * (length_max - length_min);
+  diag.finish();
   // Conservation diagnostics (exact in a force-free frame, ω = 0).
   res.total_mass_kg = 0;
   for (int c = 0; c < 3; ++c) res.total_momentum_kg_m_s[c] = 0;

@@ -8,12 +8,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 
 #include "dtes/constants.hpp"
 #include "dtes/deployment/deployment.hpp"
+#include "diagnostics.hpp"
 
 namespace dtes::deployment {
 
@@ -232,8 +232,7 @@ Result simulate(const Settings& st, const Common& cm) {
   const double l_collide = 1e-3 * law.initial_length_m();
 
   // --- diagnostics at one time point ---
-  double tension_sum = 0, tension_min = std::numeric_limits<double>::infinity(), tension_max_station = 0;
-  double length_min = tension_min, length_max = 0, station_t_prev = -1, station_T_prev = 0, station_time = 0;
+  detail::Diagnostics diag(res, z2_initial, st.stop_when_unstable);
   bool stop = false;
   auto sample_at = [&](double t, const State<D>& s, const LawPiece& piece) {
     const auto k = kinematics<D>(s, piece, t);
@@ -254,35 +253,9 @@ Result simulate(const Settings& st, const Common& cm) {
     return q;
   };
   auto observe = [&](const Sample& q) {
-    if (q.tension_N > res.max_tension_N) {
-      res.max_tension_N = q.tension_N;
-      res.t_max_tension_s = q.t_s;
-    }
-    const double x_cm = (p.M1 * q.x1_m + p.M2 * q.x2_m) / M;
-    res.max_swing_m = std::max(res.max_swing_m, std::abs(q.x2_m - x_cm));
-    if (q.t_s >= res.t_deploy_end_s) {
-      res.libration_amplitude_rad = std::max(res.libration_amplitude_rad, std::abs(q.theta_rad));
-      res.out_of_plane_amplitude_rad = std::max(res.out_of_plane_amplitude_rad, std::abs(q.phi_rad));
-      tension_min = std::min(tension_min, q.tension_N);
-      tension_max_station = std::max(tension_max_station, q.tension_N);
-      length_min = std::min(length_min, q.length_m);
-      length_max = std::max(length_max, q.length_m);
-      if (station_t_prev >= 0) {  // trapezoid time average (points come in increasing time)
-        tension_sum += 0.5 * (q.tension_N + station_T_prev) * (q.t_s - station_t_prev);
-        station_time += q.t_s - station_t_prev;
-      }
-      station_t_prev = q.t_s;
-      station_T_prev = q.tension_N;
-    }
-    if (res.stable && q.z2_m < z2_initial - 1e-12) {  // the paper's criterion (Fig. 4)
-      res.stable = false;
-      res.t_unstable_s = q.t_s;
-      if (st.stop_when_unstable) stop = true;
-    }
+    if (diag.observe(q, (p.M1 * q.x1_m + p.M2 * q.x2_m) / M)) stop = true;
     if (q.length_m < l_collide) {
-      res.collided = true;
-      res.stable = false;
-      if (res.t_unstable_s < 0) res.t_unstable_s = q.t_s;
+      diag.collision(q.t_s, true);
       stop = true;
     }
   };
@@ -447,9 +420,7 @@ Result simulate(const Settings& st, const Common& cm) {
     res.axial_amplitude_end_m = a1;
   }
   res.rhs_evaluations = evals;
-  if (station_time > 0) res.on_station_mean_tension_N = tension_sum / station_time;
-  if (tension_max_station > 0) res.on_station_tension_half_range_N = 0.5 * (tension_max_station - tension_min);
-  if (length_max > 0) res.on_station_length_half_range_m = 0.5 * (length_max - length_min);
+  diag.finish();
   return res;
 }
 
