@@ -114,7 +114,8 @@ FluxSource parse_table(JsonObject& o, const Common& common) {
     const std::string file = path.string();
     const auto lines = t.line_of_row;
     where = [file, lines](std::size_t i) { return fmt::format("{}:{}", file, lines.at(i)); };
-    src.origin = file;
+    // A shipped table is named by its place in the project, so reports do not depend on the checkout's path.
+    src.origin = path == common.resolve(name) ? file : "libdtes/data/" + name + " (shipped with DTES)";
     src.label = o.string_or("label", std::filesystem::path(name).filename().string());
     src.notes = file_notes(text);
   } else {
