@@ -1,6 +1,7 @@
 # Unit tests per module live in tests/<module>/ (each folder's CMakeLists adds its executable);
 # validation tests against the paper and the literature in tests/validation/<module>_*.cpp;
 # benchmarks in tests/bench/<module>_*.cpp (Google Benchmark; run by scripts/bench, never as timed unit tests).
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)  # shared test helpers (dtes_test.hpp)
 add_subdirectory(core)
 foreach(m deployment debris survivability lifetime cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)

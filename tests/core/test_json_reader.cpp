@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "dtes_test.hpp"
+
 #include "dtes/json_reader.hpp"
 
 using dtes::Bound;
@@ -7,10 +9,7 @@ using dtes::InputError;
 using dtes::JsonObject;
 using nlohmann::json;
 
-static std::string error_of(const std::function<void()>& f) {
-  try { f(); } catch (const InputError& e) { return e.what(); }
-  return "";
-}
+using dtes::test::error_of;
 
 TEST(JsonReader, NamesPathOfMissingWrongTypeAndRange) {
   json j = json::parse(R"({"a": {"m_kg": -1, "s": "x", "k": 2.5}})");

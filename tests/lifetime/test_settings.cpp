@@ -1,6 +1,8 @@
 // The /lifetime JSON section, run(), to_json and the report section.
 #include <gtest/gtest.h>
 
+#include "dtes_test.hpp"
+
 #include <cstdlib>
 #include <functional>
 
@@ -12,14 +14,7 @@ using namespace dtes::lifetime;
 using nlohmann::json;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using dtes::test::error_of;
 std::string parse_error(const json& section, double orbit_radius_m = 7078140, double length_m = 20000) {
   Common c = lt_test::baseline_common(length_m);
   c.orbit.radius_m = orbit_radius_m;

@@ -1,6 +1,8 @@
 // Solar activity providers: the 11-year cycle and CelesTrak SW-All.csv files.
 #include <gtest/gtest.h>
 
+#include "dtes_test.hpp"
+
 #include <cmath>
 #include <functional>
 
@@ -17,14 +19,7 @@ std::string data(const std::string& name) { return std::string(DTES_LIFETIME_TES
 FluxSeries read(const std::string& name, const std::string& column, const std::string& start) {
   return parse_space_weather(io::read_file(data(name)), name, column, start);
 }
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using dtes::test::error_of;
 }  // namespace
 
 TEST(Dates, DaysSince1970) {
