@@ -73,3 +73,9 @@ TEST(Sweep, ShardedThenMergedEqualsSingleRunAndThreadsDoNotMatter) {
   shards.pop_back();
   EXPECT_THROW(merge(shards), dtes::InputError);
 }
+
+TEST(Sweep, OversizedGridIsAnInputErrorNotAnAllocationFailure) {
+  SweepSpec s;
+  for (int k = 0; k < 4; ++k) s.axes.push_back(parse_axis("/tether/knots=1:1000:1000"));  // 10^12 points
+  EXPECT_THROW(run_sweep(baseline(), kBaseline, kDir, s), dtes::InputError);
+}

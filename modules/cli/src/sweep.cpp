@@ -18,6 +18,8 @@ namespace dtes::cli {
 
 namespace {
 
+constexpr std::size_t kMaxGridPoints = 10'000'000;
+
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::string cur;
@@ -119,30 +121,33 @@ void parse_shard(const std::string& spec, SweepSpec& s) {
 }
 
 std::size_t grid_size(const SweepSpec& s) {
+  // Saturating product: a grid too large to run is reported, not overflowed.
   std::size_t n = 1;
-  for (const auto& a : s.axes) n *= a.values.size();
+  for (const auto& a : s.axes) n = a.values.size() > SIZE_MAX / std::max<std::size_t>(n, 1) ? SIZE_MAX : n * a.values.size();
   return n;
 }
 
 SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
                      const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
   const std::size_t total = grid_size(s);
+  if (total > kMaxGridPoints)
+    throw InputError(fmt::format("--vary: the grid has {} points, more than {}: split it with --shard or a coarser "
+                                 "grid", total, kMaxGridPoints));
   std::vector<std::size_t> points;
   for (std::size_t p = 0; p < total; ++p)
     if (p % s.shard_count == s.shard_index - 1) points.push_back(p);
 
-  // Build and validate every point first, so a bad grid fails before any work.
-  std::vector<Mission> missions;
-  std::vector<std::vector<std::pair<std::string, std::string>>> inputs;
-  for (std::size_t p : points) {
+  // The mission document of grid point p, and its input columns.
+  auto point_mission = [&](std::size_t p, std::vector<std::pair<std::string, std::string>>* in) {
     nlohmann::json doc = base;
-    std::vector<std::pair<std::string, std::string>> in{{"point", std::to_string(p)}};
+    if (in) in->emplace_back("point", std::to_string(p));
     std::size_t rest = p;
     std::vector<std::size_t> idx(s.axes.size());
     for (std::size_t k = s.axes.size(); k-- > 0;) {
       idx[k] = rest % s.axes[k].values.size();
       rest /= s.axes[k].values.size();
     }
+    std::string where;
     for (std::size_t k = 0; k < s.axes.size(); ++k) {
       const double v = s.axes[k].values[idx[k]];
       // Integers stay integers so integer fields (knots, strands) validate.
@@ -153,15 +158,19 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
       } catch (const InputError& e) {
         throw InputError(fmt::format("sweep point {}: {}", p, e.what()));
       }
-      in.emplace_back(s.axes[k].pointer, fmt::format("{:.10g}", v));
+      where += fmt::format("{}{}={:.10g}", where.empty() ? "" : ", ", s.axes[k].pointer, v);
+      if (in) in->emplace_back(s.axes[k].pointer, fmt::format("{:.10g}", v));
     }
     try {
-      missions.push_back(parse_mission(std::move(doc), source, mission_dir));
+      return parse_mission(std::move(doc), source, mission_dir);
     } catch (const InputError& e) {
-      throw InputError(fmt::format("sweep point {} ({}): {}", p, in.size() > 1 ? in[1].second : "", e.what()));
+      throw InputError(fmt::format("sweep point {} ({}): {}", p, where, e.what()));
     }
-    inputs.push_back(std::move(in));
-  }
+  };
+  // Validate every point first, so a bad grid fails before any work; the missions are parsed again by the workers
+  // so memory does not grow with the grid.
+  std::vector<std::vector<std::pair<std::string, std::string>>> inputs(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) (void)point_mission(points[i], &inputs[i]);
 
   std::vector<std::vector<std::pair<std::string, std::string>>> rows(points.size());
   std::atomic<std::size_t> done{0};
@@ -169,7 +178,7 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
   parallel_for(
       points.size(),
       [&](std::size_t i) {
-        const Mission& m = missions[i];
+        const Mission m = point_mission(points[i], nullptr);
         // Stability maps (dozens of deployments each) run in a sweep only when asked for by name.
         auto which = s.analyses;
         if (which.empty())
