@@ -174,8 +174,7 @@ void findings_section(report::Document& doc, const Mission& m, const Results& r)
     };
     t.rows.push_back({fmt::format("knots for {} % survival", num(100 * sv.target)),
                       fmt::format("paper model: {}; accumulating-cut model: {}", knots(sv.paper), knots(sv.accumulating)),
-                      fmt::format("{} days, q = {} cuts/strand/day ({})", num(sv.mission_days), num(sv.cuts_per_strand_per_day, 4),
-                                  sv.q_source)});
+                      fmt::format("{} days; q from {}", num(sv.mission_days), sv.q_source)});
     t.rows.push_back({fmt::format("survival with {} knots", sv.knots),
                       fmt::format("paper: {} %; accumulating: {} %; Monte Carlo: {} ± {} %",
                                   num(100 * sv.paper.mission_survival, 3), num(100 * sv.accumulating.mission_survival, 3),
@@ -187,6 +186,12 @@ void findings_section(report::Document& doc, const Mission& m, const Results& r)
     const auto& l = *r.lifetime;
     t.rows.push_back({"orbit lifetime", fmt::format("{} days with {} km of tether", num(l.lifetime_days, 3),
                                                     num(l.tether_length_m / 1e3, 4)), l.atmosphere_name});
+    if (l.monte_carlo)
+      t.rows.push_back({"  lifetime over the solar cycle",
+                        fmt::format("median {} days (5–95 %: {}–{} days)", num(l.monte_carlo->median_days, 3),
+                                    num(l.monte_carlo->p05_days, 3), num(l.monte_carlo->p95_days, 3)),
+                        fmt::format("{} cases, random start phase in an F10.7 cycle {}–{} sfu", l.monte_carlo->cases,
+                                    num(l.monte_carlo->cycle.min_sfu), num(l.monte_carlo->cycle.max_sfu))});
     for (const auto& b : l.bands)
       t.rows.push_back({std::string("  lifetime, ") + lifetime::level_label(b.level) + " activity", num(b.lifetime_days, 3) + " days",
                         "activity table (CIRA-2012-style, provenance unconfirmed)"});
