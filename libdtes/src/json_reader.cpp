@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -101,11 +104,27 @@ std::optional<double> JsonObject::optional_number(std::string_view key, const Bo
 
 static long long to_integer(const JsonObject& o, std::string_view key, const json& v, long long lo, long long hi) {
   const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
-  if (!v.is_number()) o.fail(key, fmt::format("expected {}, got {}", expected, describe(v)));
-  double d = v.get<double>();
-  if (!std::isfinite(d) || std::floor(d) != d || d < static_cast<double>(lo) || d > static_cast<double>(hi))
-    o.fail(key, fmt::format("expected {}, got {}", expected, describe(v)));
-  return static_cast<long long>(d);
+  auto bad = [&] { o.fail(key, fmt::format("expected {}, got {}", expected, describe(v))); };
+  // Integers are compared as integers (a double would round above 2^53); a float counts only if it is whole and
+  // exactly representable.
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(std::numeric_limits<long long>::max())) bad();
+    const auto i = static_cast<long long>(u);
+    if (i < lo || i > hi) bad();
+    return i;
+  }
+  if (v.is_number_integer()) {
+    const auto i = v.get<long long>();
+    if (i < lo || i > hi) bad();
+    return i;
+  }
+  if (!v.is_number()) bad();
+  const double d = v.get<double>();
+  if (!std::isfinite(d) || std::floor(d) != d || std::abs(d) > 9007199254740992.0) bad();
+  const auto i = static_cast<long long>(d);
+  if (i < lo || i > hi) bad();
+  return i;
 }
 
 long long JsonObject::integer(std::string_view key, long long lo, long long hi) {
@@ -159,6 +178,19 @@ std::vector<double> JsonObject::number_array(std::string_view key, const Bound& 
     if (!e.is_number() || !b.ok(e.get<double>()))
       throw InputError(fmt::format("{}/{}: expected {}, got {}", path_of(key), i, b.expected, describe(e)));
     out.push_back(e.get<double>());
+  }
+  return out;
+}
+
+std::vector<std::string> JsonObject::string_array(std::string_view key, std::size_t min_size) {
+  const json& v = get(key);
+  if (!v.is_array() || v.size() < min_size)
+    fail(key, fmt::format("expected an array of at least {} strings, got {}", min_size, describe(v)));
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].is_string())
+      throw InputError(fmt::format("{}/{}: expected a string, got {}", path_of(key), i, describe(v[i])));
+    out.push_back(v[i].get<std::string>());
   }
   return out;
 }
@@ -227,13 +259,22 @@ void apply_override(json& doc, const std::string& assignment) {
   if (!doc.contains(parent) || !(doc[parent].is_object() || doc[parent].is_array()))
     throw InputError(fmt::format("--set {}: {} is not an object or array in the mission", ptr,
                                  parent.to_string().empty() ? "/" : parent.to_string()));
-  if (v.is_null()) {
-    // "PTR=null" removes the field, so that an alternative key can be given instead.
-    auto& parent_value = doc[parent];
-    if (parent_value.is_object()) parent_value.erase(p.back());
+  json& target = doc[parent];
+  if (target.is_array()) {
+    // An array element must exist already (no silent null padding); "null" removes it.
+    const std::string& token = p.back();
+    std::size_t index = 0;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), index);
+    if (ec != std::errc() || end != token.data() + token.size() || index >= target.size())
+      throw InputError(fmt::format("--set {}: \"{}\" is not an index of the {}-element array {}", ptr, token,
+                                   target.size(), parent.to_string()));
+    if (v.is_null()) target.erase(index);
+    else target[index] = std::move(v);
     return;
   }
-  doc[p] = v;
+  // "PTR=null" removes the field, so that an alternative key can be given instead.
+  if (v.is_null()) target.erase(p.back());
+  else target[p.back()] = std::move(v);
 }
 
 }  // namespace dtes

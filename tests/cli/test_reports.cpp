@@ -93,15 +93,14 @@ TEST(Reports, CommittedTradeStudiesAreCurrent) {
     const std::string stem = f.stem().string();
     const fs::path committed = kSource / "reports" / stem / (stem + ".csv");
     ASSERT_TRUE(fs::exists(committed)) << committed << " missing: run scripts/regenerate-reports";
-    json trade = dtes::read_json_file(f.string());
+    const auto trade = dtes::cli::read_trade_study(dtes::read_json_file(f.string()), f.string());
+    ASSERT_TRUE(trade.has_value());
     dtes::cli::SweepSpec spec;
-    for (const auto& v : trade["vary"]) spec.axes.push_back(dtes::cli::parse_axis(v.get<std::string>()));
-    if (trade.contains("analyses"))
-      for (const auto& a : trade["analyses"]) spec.analyses.push_back(*dtes::cli::analysis_from_name(a.get<std::string>()));
-    const fs::path mission = f.parent_path() / trade["mission"].get<std::string>();
+    for (const auto& v : trade->vary) spec.axes.push_back(dtes::cli::parse_axis(v));
+    for (const auto& a : trade->analyses) spec.analyses.push_back(*dtes::cli::analysis_from_name(a));
+    const fs::path mission = trade->mission_file;
     json doc = dtes::read_json_file(mission.string());
-    if (trade.contains("set"))
-      for (const auto& s : trade["set"]) dtes::apply_override(doc, s.get<std::string>());
+    for (const auto& s : trade->set) dtes::apply_override(doc, s);
     auto now = dtes::cli::run_sweep(doc, mission.string(), mission.parent_path().string(), spec);
     auto old = dtes::cli::parse_sweep_csv(dtes::io::read_file(committed), committed.string());
     ASSERT_EQ(now.columns, old.columns) << stem;

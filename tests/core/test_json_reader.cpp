@@ -2,6 +2,8 @@
 
 #include "dtes_test.hpp"
 
+#include <limits>
+
 #include "dtes/json_reader.hpp"
 
 using dtes::Bound;
@@ -63,4 +65,23 @@ TEST(JsonReader, NumberOverflowIsAnInputError) {
   json j = json::parse(R"({"tether": {"diameter_m": 1e-4}})");
   dtes::apply_override(j, "/tether/diameter_m=1e999");
   EXPECT_TRUE(j["tether"]["diameter_m"].is_string());
+}
+
+TEST(JsonReader, LargeIntegersAreExactOrRejected) {
+  json j = json::parse(R"({"seed": 9007199254740993, "big": 9223372036854775808, "f": 3.0, "h": 2.5})");
+  JsonObject o(j, "");
+  EXPECT_EQ(o.integer("seed", 0, std::numeric_limits<long long>::max()), 9007199254740993LL);
+  EXPECT_NE(error_of([&] { o.integer("big", 0, std::numeric_limits<long long>::max()); }).find("/big: expected an integer"),
+            std::string::npos);
+  EXPECT_EQ(o.integer("f", 0, 10), 3);
+  EXPECT_NE(error_of([&] { o.integer("h", 0, 10); }).find("/h"), std::string::npos);
+}
+
+TEST(JsonReader, OverrideOfArrayElements) {
+  json j = json::parse(R"({"flux": [{"a": 1}, {"b": 2}]})");
+  EXPECT_NE(error_of([&] { dtes::apply_override(j, "/flux/abc=1"); }).find("is not an index"), std::string::npos);
+  EXPECT_NE(error_of([&] { dtes::apply_override(j, "/flux/5=1"); }).find("2-element array"), std::string::npos);
+  dtes::apply_override(j, "/flux/0=null");
+  ASSERT_EQ(j["flux"].size(), 1u);
+  EXPECT_EQ(j["flux"][0]["b"], 2);
 }

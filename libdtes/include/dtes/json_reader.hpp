@@ -48,6 +48,7 @@ class JsonObject {
   // A string that must be one of `options`.
   std::string choice(std::string_view key, const std::vector<std::string>& options);
   std::string choice_or(std::string_view key, const std::vector<std::string>& options, std::string fallback);
+  std::vector<std::string> string_array(std::string_view key, std::size_t min_size = 1);
   std::vector<double> number_array(std::string_view key, const Bound& b = Bound::any(), std::size_t min_size = 1);
   JsonObject object(std::string_view key);
   std::optional<JsonObject> optional_object(std::string_view key);

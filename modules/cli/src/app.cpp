@@ -24,7 +24,6 @@
 namespace dtes::cli {
 namespace {
 
-constexpr const char* kSweepSchema = "dtes-sweep/1";
 
 constexpr const char* kUsage = R"(dtes — mission analysis for small tethered satellites (AAS 97-406 and beyond)
 
@@ -178,29 +177,15 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   std::optional<std::string> analyses = o.analyses;
   nlohmann::json doc = read_json_file(file);
   // A trade-study file (schema dtes-sweep/1) names its mission and axes; command-line --vary/--set add to them.
-  if (doc.is_object() && doc.value("schema", "") == kSweepSchema) {
-    JsonObject t(doc, "");
-    t.string("schema");
-    const std::filesystem::path mission = std::filesystem::path(file).parent_path() / t.string("mission");
-    const auto& v = t.raw("vary");
-    if (!v.is_array() || v.empty()) t.fail("vary", "expected a non-empty array of \"PTR=FROM:TO:N\" strings");
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!v[i].is_string()) throw InputError(fmt::format("{}: /vary/{}: expected a string", file, i));
-      varies.push_back(v[i].get<std::string>());
-    }
-    if (t.has("set"))
-      for (const auto& e : t.raw("set")) {
-        if (!e.is_string()) throw InputError(fmt::format("{}: /set: expected strings \"PTR=VALUE\"", file));
-        sets.push_back(e.get<std::string>());
-      }
-    if (t.has("analyses") && !analyses) {
+  if (auto trade = read_trade_study(doc, file)) {
+    file = trade->mission_file;
+    varies = trade->vary;
+    sets = trade->set;
+    if (!analyses && !trade->analyses.empty()) {
       std::string list;
-      for (const auto& e : t.raw("analyses")) list += (list.empty() ? "" : ",") + e.get<std::string>();
+      for (const auto& a : trade->analyses) list += (list.empty() ? "" : ",") + a;
       analyses = list;
     }
-    t.string_or("description", "");
-    t.finish();
-    file = mission.string();
     doc = read_json_file(file);
   }
   varies.insert(varies.end(), o.varies.begin(), o.varies.end());

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <set>
@@ -12,6 +13,7 @@
 
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "dtes/json_reader.hpp"
 #include "dtes/parallel.hpp"
 
 namespace dtes::cli {
@@ -73,6 +75,24 @@ SweepTable assemble(const std::vector<std::vector<std::pair<std::string, std::st
 }
 
 }  // namespace
+
+std::optional<TradeStudy> read_trade_study(const nlohmann::json& doc, const std::string& file) {
+  if (!doc.is_object() || !doc.contains("schema") || doc["schema"] != kSweepSchema) return std::nullopt;
+  try {
+    JsonObject t(doc, "");
+    TradeStudy ts;
+    t.string("schema");
+    ts.mission_file = (std::filesystem::path(file).parent_path() / t.string("mission")).string();
+    ts.vary = t.string_array("vary");
+    if (t.has("set")) ts.set = t.string_array("set", 0);
+    if (t.has("analyses")) ts.analyses = t.string_array("analyses");
+    t.string_or("description", "");
+    t.finish();
+    return ts;
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", file, e.what()));
+  }
+}
 
 Axis parse_axis(const std::string& spec) {
   const auto eq = spec.find('=');

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,15 @@ struct Axis {
 };
 // "PTR=FROM:TO:N" (N points, linear; "log:FROM:TO:N" for geometric), or "PTR=a,b,c" / "PTR=[a,b,c]".
 Axis parse_axis(const std::string& spec);
+
+// A trade-study file (schema "dtes-sweep/1"): the mission it varies (relative to the file), its --vary and --set
+// strings and the analyses to run. nullopt when `doc` is not such a file; InputError naming FILE and the path.
+struct TradeStudy {
+  std::string mission_file;
+  std::vector<std::string> vary, set, analyses;
+};
+inline constexpr const char* kSweepSchema = "dtes-sweep/1";
+std::optional<TradeStudy> read_trade_study(const nlohmann::json& doc, const std::string& file);
 
 struct SweepSpec {
   std::vector<Axis> axes;                 // cartesian product, first axis varies slowest
