@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +21,12 @@ void throw_file_error(const std::string& file, std::size_t line, const std::stri
 
 namespace io {
 
+void create_directories(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot create the directory: {}", dir.string(), ec.message()));
+}
+
 void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
   const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   const auto tmp = dir / fmt::format(".{}.tmp.{}", path.filename().string(), ::getpid());
@@ -34,7 +41,12 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
       throw std::runtime_error(fmt::format("{}: write failed", path.string()));
     }
   }
-  std::filesystem::rename(tmp, path);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(fmt::format("{}: cannot write: {}", path.string(), ec.message()));
+  }
 }
 
 std::string read_file(const std::filesystem::path& path) {
@@ -62,7 +74,8 @@ bool parse_number(std::string token, double& out) {
   char* end = nullptr;
   errno = 0;
   out = std::strtod(begin, &end);
-  return end == begin + token.size() && errno != ERANGE;
+  // nan, inf and overflow are not table values.
+  return end == begin + token.size() && errno != ERANGE && std::isfinite(out);
 }
 
 std::size_t NumericTable::column_index(const std::string& name) const {
@@ -70,7 +83,7 @@ std::size_t NumericTable::column_index(const std::string& name) const {
     if (columns[i] == name) return i;
   std::string have;
   for (const auto& c : columns) have += (have.empty() ? "" : ", ") + c;
-  throw InputError(fmt::format("{}:1: no column \"{}\" (columns: {})", file, name, have));
+  throw InputError(fmt::format("{}:{}: no column \"{}\" (columns: {})", file, header_line, name, have));
 }
 
 std::vector<double> NumericTable::column(std::size_t index) const {
@@ -116,6 +129,7 @@ static NumericTable parse_table(const std::string& text, const std::string& name
     auto cells = split(s, csv);
     if (!header_done) {
       t.columns = cells;
+      t.header_line = lineno;
       width = cells.size();
       header_done = true;
       continue;

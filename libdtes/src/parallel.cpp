@@ -1,6 +1,10 @@
 #include "dtes/parallel.hpp"
 
+#include "dtes/error.hpp"
+
 #include <atomic>
+#include <charconv>
+#include <system_error>
 #include <cstdlib>
 #include <exception>
 #include <mutex>
@@ -11,12 +15,14 @@
 namespace dtes {
 
 unsigned default_threads() {
-  if (const char* env = std::getenv("DTES_THREADS")) {
-    try {
-      int n = std::stoi(env);
-      if (n >= 1) return static_cast<unsigned>(n);
-    } catch (...) {
-    }
+  if (const char* env = std::getenv("DTES_THREADS"); env && *env) {
+    // Same rule as --threads: an integer in [1, 1024]; anything else is an input error, not silently ignored.
+    const std::string v = env;
+    unsigned n = 0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+    if (ec != std::errc() || end != v.data() + v.size() || n < 1 || n > 1024)
+      throw InputError("DTES_THREADS=" + v + ": expected an integer in [1, 1024]");
+    return n;
   }
   unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : hw;
@@ -54,11 +60,16 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsi
       }
     }
   };
-  std::vector<std::thread> pool;
+  // jthread joins on destruction, so a failure to start a thread cannot leave joinable threads behind.
+  std::vector<std::jthread> pool;
   const unsigned nthreads = static_cast<unsigned>(std::min<std::size_t>(threads, n));
-  for (unsigned t = 1; t < nthreads; ++t) pool.emplace_back(worker);
+  try {
+    for (unsigned t = 1; t < nthreads; ++t) pool.emplace_back(worker);
+  } catch (const std::system_error&) {
+    // Fewer threads than asked: the running workers and this one finish the loop.
+  }
   worker();
-  for (auto& th : pool) th.join();
+  pool.clear();
   if (error) std::rethrow_exception(error);
 }
 

@@ -326,7 +326,7 @@ void write_report(const Document& doc, const std::filesystem::path& dir, const s
   files.emplace_back(dir / (stem + ".md"), to_markdown(doc));
   files.emplace_back(dir / (stem + ".txt"), to_text(doc));
   files.emplace_back(dir / (stem + ".json"), figures_json(doc).dump(1) + "\n");
-  std::filesystem::create_directories(dir / "figures");
+  io::create_directories(dir / "figures");
   for (const auto& [path, content] : files) io::write_file_atomic(path, content);
 }
 

@@ -79,3 +79,18 @@ TEST(Sweep, OversizedGridIsAnInputErrorNotAnAllocationFailure) {
   for (int k = 0; k < 4; ++k) s.axes.push_back(parse_axis("/tether/knots=1:1000:1000"));  // 10^12 points
   EXPECT_THROW(run_sweep(baseline(), kBaseline, kDir, s), dtes::InputError);
 }
+
+TEST(Sweep, RepeatedAxisIsAnInputError) {
+  SweepSpec s;
+  s.axes = {parse_axis("/tether/diameter_m=[1e-4,2e-4]"), parse_axis("/tether/diameter_m=[3e-4,4e-4]")};
+  s.analyses = {Analysis::debris};
+  EXPECT_THROW(run_sweep(baseline(), kBaseline, kDir, s), dtes::InputError);
+}
+
+TEST(Sweep, MergeRejectsShardsOfDifferentSweepsAndBadPoints) {
+  auto a = parse_sweep_csv("point,/x,y\n0,1,2\n", "a.csv");
+  auto b = parse_sweep_csv("point,/z,y\n1,1,2\n", "b.csv");
+  EXPECT_THROW(merge({a, b}), dtes::InputError);
+  EXPECT_THROW(parse_sweep_csv("point,/x\n1e0,1\n", "c.csv"), dtes::InputError);
+  EXPECT_THROW(parse_sweep_csv("point,/x\n99999999999999999999,1\n", "d.csv"), dtes::InputError);
+}

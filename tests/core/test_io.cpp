@@ -35,3 +35,26 @@ TEST(Io, WhitespaceTable) {
   EXPECT_DOUBLE_EQ(t.rows[0][0], 1e-5);
   EXPECT_DOUBLE_EQ(t.rows[0][1], 90.0);
 }
+
+TEST(Io, NonFiniteNumbersAreNotTableValues) {
+  double v;
+  EXPECT_FALSE(dtes::io::parse_number("nan", v));
+  EXPECT_FALSE(dtes::io::parse_number("inf", v));
+  EXPECT_FALSE(dtes::io::parse_number("1e999", v));
+  EXPECT_THROW(dtes::io::parse_csv_table("a,b\n1,inf\n", "t.csv"), dtes::InputError);
+}
+
+TEST(Io, MissingColumnNamesTheHeaderLine) {
+  auto t = dtes::io::parse_csv_table("# one\n# two\na,b\n1,2\n", "t.csv");
+  try {
+    t.column_index("c");
+    FAIL();
+  } catch (const dtes::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("t.csv:3: no column \"c\"", 0), 0u) << e.what();
+  }
+}
+
+TEST(Io, UnwritableOutputIsAnInputError) {
+  EXPECT_THROW(dtes::io::write_file_atomic("/nonexistent-dir/x.txt", "x"), dtes::InputError);
+  EXPECT_THROW(dtes::io::create_directories("/proc/dtes-cannot-create"), dtes::InputError);
+}

@@ -10,10 +10,12 @@ namespace dtes::io {
 // Write `content` to `path` via a temporary file in the same directory and rename (no half-written files).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 std::string read_file(const std::filesystem::path& path);  // InputError if unreadable
+void create_directories(const std::filesystem::path& dir);  // InputError naming the directory on failure
 
 struct NumericTable {
   std::string file;
   std::vector<std::string> columns;        // header names (CSV) or empty for headerless whitespace tables
+  std::size_t header_line = 0;             // 1-based line of the header (CSV)
   std::vector<std::vector<double>> rows;   // all rows, same width
   std::vector<std::size_t> line_of_row;    // 1-based source line of each row, for messages
   std::size_t column_index(const std::string& name) const;  // InputError naming file and the columns it has

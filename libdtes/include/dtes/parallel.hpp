@@ -6,7 +6,8 @@
 
 namespace dtes {
 
-// Number of workers to use: DTES_THREADS if set, else the hardware concurrency (at least 1).
+// Number of workers to use: DTES_THREADS if set (InputError unless an integer in [1, 1024]), else the hardware
+// concurrency (at least 1).
 unsigned default_threads();
 void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsigned threads = 0);
 

@@ -111,6 +111,7 @@ namespace {
 void summary_section(report::Document& doc, const Mission& m) {
   const Common& c = m.common;
   auto& s = doc.add_section("Mission summary");
+  const double tether_mass_kg = c.tether.density_kg_m3 * c.tether.area_m2() * c.deployed_length_m * c.tether.strands;
   report::Table t;
   t.caption = "Mission description (" + m.source + ")";
   t.header = {"quantity", "value", "source"};
@@ -131,11 +132,8 @@ void summary_section(report::Document& doc, const Mission& m) {
                                       num(c.tether.damping_Pa_s, 3), num(c.tether.density_kg_m3),
                                       num(c.tether.breaking_stress_Pa, 3), num(c.tether.breaking_load_N(), 3)),
        "/tether"},
-      {"tether mass", fmt::format("{} kg ({} % of the system)",
-                                  num(c.tether.density_kg_m3 * c.tether.area_m2() * c.deployed_length_m *
-                                      c.tether.strands, 3),
-                                  num(100 * c.tether.density_kg_m3 * c.tether.area_m2() * c.deployed_length_m *
-                                      c.tether.strands / c.total_mass_kg(), 3)), "derived"},
+      {"tether mass", fmt::format("{} kg ({} % of the system)", num(tether_mass_kg, 3),
+                                  num(100 * tether_mass_kg / c.total_mass_kg(), 3)), "derived"},
   };
   s.table(std::move(t));
 }
@@ -150,10 +148,11 @@ void findings_section(report::Document& doc, const Mission& m, const Results& r)
     t.rows.push_back({"deployment time", fmt::format("{} s ({} h); brake starts at {} s", num(d.t_deploy_end_s, 6),
                                                      num(d.t_deploy_end_s / 3600, 3), num(d.t_decel_start_s, 6)),
                       "deployment law: " + m.deployment->law.kind});
-    t.rows.push_back({"maximum tension", fmt::format("{} N at t = {} s; breaking load {} N per strand (margin × {})",
+    const std::string margin =
+        d.max_tension_N > 0 ? fmt::format("margin × {}", num(d.breaking_load_N / d.max_tension_N, 3)) : "never taut";
+    t.rows.push_back({"maximum tension", fmt::format("{} N at t = {} s; breaking load {} N per strand ({})",
                                                      num(d.max_tension_N, 3), num(d.t_max_tension_s, 5),
-                                                     num(d.breaking_load_N, 3),
-                                                     num(d.breaking_load_N / std::max(d.max_tension_N, 1e-300), 3)),
+                                                     num(d.breaking_load_N, 3), margin),
                       fmt::format("{}-D, {} tether", d.dimensions, m.deployment->tether_model)});
     t.rows.push_back({"final libration amplitude", fmt::format("{} rad ({} deg)", num(d.libration_amplitude_rad, 3),
                                                                num(d.libration_amplitude_rad * 180 / constants::pi, 3)),

@@ -143,7 +143,7 @@ int single_analysis(const Options& o, Analysis a, std::ostream& out) {
   if (a == Analysis::deployment && o.csv) io::write_file_atomic(*o.csv, deployment::time_series_csv(*r.deployment));
   if (a == Analysis::debris && o.flux_out) {
     // One CSV per table an analytic model generated, for inspection (and re-import as a user table).
-    std::filesystem::create_directories(*o.flux_out);
+    io::create_directories(*o.flux_out);
     for (std::size_t i = 0; i < r.debris->generated_tables.size(); ++i) {
       const auto& t = r.debris->generated_tables[i];
       io::write_file_atomic(std::filesystem::path(*o.flux_out) / fmt::format("flux_{}_{}.csv", i, slug(t.model)),

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <regex>
 
 #include "dtes/cli/mission.hpp"
 #include "dtes/error.hpp"
@@ -10,7 +11,8 @@ namespace dtes::cli {
 namespace {
 std::string prefixed(const std::string& source, const std::string& msg) {
   // Messages that already carry FILE:LINE (malformed JSON, tables) keep it; JSON paths get the mission file name.
-  return msg.rfind(source + ":", 0) == 0 || msg.find(".csv:") != std::string::npos ? msg : source + ": " + msg;
+  static const std::regex file_line(R"(^[^\s:]+:[0-9]+:)");
+  return msg.rfind(source + ":", 0) == 0 || std::regex_search(msg, file_line) ? msg : source + ": " + msg;
 }
 }  // namespace
 

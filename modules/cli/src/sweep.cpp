@@ -149,6 +149,10 @@ std::size_t grid_size(const SweepSpec& s) {
 
 SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
                      const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
+  for (std::size_t a = 0; a < s.axes.size(); ++a)
+    for (std::size_t b = a + 1; b < s.axes.size(); ++b)
+      if (s.axes[a].pointer == s.axes[b].pointer)
+        throw InputError(fmt::format("--vary {}: given twice (each field can be one axis of the grid)", s.axes[a].pointer));
   const std::size_t total = grid_size(s);
   if (total > kMaxGridPoints)
     throw InputError(fmt::format("--vary: the grid has {} points, more than {}: split it with --shard or a coarser "
@@ -187,13 +191,13 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
       throw InputError(fmt::format("sweep point {} ({}): {}", p, where, e.what()));
     }
   };
-  // Validate every point first, so a bad grid fails before any work; the missions are parsed again by the workers
-  // so memory does not grow with the grid.
+  // Validate every point first (in parallel; the lowest failing point is reported), so a bad grid fails before any
+  // work; the missions are parsed again by the workers so memory does not grow with the grid.
   std::vector<std::vector<std::pair<std::string, std::string>>> inputs(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) (void)point_mission(points[i], &inputs[i]);
+  parallel_for(points.size(), [&](std::size_t i) { (void)point_mission(points[i], &inputs[i]); }, s.threads);
 
   std::vector<std::vector<std::pair<std::string, std::string>>> rows(points.size());
-  std::atomic<std::size_t> done{0};
+  std::size_t done = 0;
   std::mutex progress_mutex;
   parallel_for(
       points.size(),
@@ -211,10 +215,9 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
         figures.erase("mission");
         flatten(figures, "", row);
         rows[i] = std::move(row);
-        const std::size_t d = ++done;
         if (progress) {
-          std::lock_guard lock(progress_mutex);
-          progress(d, points.size());
+          std::lock_guard lock(progress_mutex);  // count and print together so the bar never goes backwards
+          progress(++done, points.size());
         }
       },
       s.threads);
@@ -248,8 +251,8 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
     }
     if (cells.size() != t.columns.size())
       throw_file_error(name, lineno, fmt::format("expected {} columns, found {}", t.columns.size(), cells.size()));
-    double v;
-    if (!io::parse_number(cells[0], v) || v < 0 || v != std::floor(v))
+    if (cells[0].empty() || cells[0].size() > 15 ||
+        cells[0].find_first_not_of("0123456789") != std::string::npos)
       throw_file_error(name, lineno, fmt::format("point: expected a non-negative integer, got \"{}\"", cells[0]));
     t.rows.push_back(std::move(cells));
   }
@@ -259,9 +262,20 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
 
 SweepTable merge(const std::vector<SweepTable>& shards) {
   std::map<long long, std::vector<std::pair<std::string, std::string>>> by_point;
+  for (const auto& sh : shards) {
+    // Shards of one sweep share the point column and the swept inputs (the columns starting with '/').
+    auto inputs_of = [](const SweepTable& t) {
+      std::vector<std::string> c;
+      for (const auto& name : t.columns)
+        if (name == "point" || name.rfind('/', 0) == 0) c.push_back(name);
+      return c;
+    };
+    if (inputs_of(sh) != inputs_of(shards.front()))
+      throw InputError("merge: the shards' input columns differ (they are not shards of one sweep)");
+  }
   for (const auto& sh : shards)
     for (const auto& r : sh.rows) {
-      const long long p = std::stoll(r[0]);
+      const long long p = std::stoll(r[0]);  // parse_sweep_csv checked it is a plain non-negative integer
       std::vector<std::pair<std::string, std::string>> kv;
       for (std::size_t i = 0; i < r.size(); ++i)
         if (!r[i].empty()) kv.emplace_back(sh.columns[i], r[i]);
