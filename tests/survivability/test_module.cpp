@@ -73,7 +73,7 @@ TEST(Parse, ErrorsNameTheField) {
                 .find("/survivability/cuts_per_strand_per_day"),
             std::string::npos);
   EXPECT_NE(parse_error({{"mission_days", 10}, {"knots", 5}}).find("/survivability/knots"), std::string::npos);
-  EXPECT_NE(parse_error({{"mission_days", 10}, {"monte_carlo", {{"trials", 0}}}})
+  EXPECT_NE(parse_error({{"mission_days", 10}, {"monte_carlo", {{"trials", -1}}}})
                 .find("/survivability/monte_carlo/trials"),
             std::string::npos);
   EXPECT_NE(parse_error({{"mission_days", 10}, {"monte_carlo", {{"knot_spacing", "fancy"}}}})
@@ -230,4 +230,91 @@ TEST(Report, SectionHasTablesFiguresAndNotes) {
   const std::string md = report::to_markdown(doc);
   EXPECT_NE(md.find("/survivability/cuts_per_strand_per_day"), std::string::npos);  // q source stated
   EXPECT_NE(md.find("never combine"), std::string::npos);                             // why they differ
+}
+
+TEST(Parse, OversizedMonteCarloIsAnInputErrorNamingTrials) {
+  const std::string path = "/survivability/monte_carlo/trials";
+  // μ = 10⁶ cuts per strand × 10⁵ trials ≈ 2·10¹¹ draws: a hang before the bound.
+  const std::string draws =
+      parse_error({{"mission_days", 10}, {"cuts_per_strand_per_day", 1e5}, {"monte_carlo", {{"trials", 100000}}}},
+                  1'000'000'000LL);
+  EXPECT_EQ(draws.rfind(path, 0), 0u) << draws;
+  EXPECT_NE(draws.find("fewer trials"), std::string::npos) << draws;
+  EXPECT_NE(draws.find("2e+09"), std::string::npos) << draws;  // the limit
+  EXPECT_NE(draws.find("2e+11"), std::string::npos) << draws;  // the expected work
+  // μ = 10⁹ cuts per strand in one trial (~32 GB of bookkeeping before the bound), even with the default trials.
+  const std::string memory = parse_error({{"mission_days", 10}, {"cuts_per_strand_per_day", 1e8}}, 40000);
+  EXPECT_EQ(memory.rfind(path, 0), 0u) << memory;
+  EXPECT_NE(memory.find("0 to skip"), std::string::npos) << memory;
+  const std::string one = parse_error(
+      {{"mission_days", 10}, {"cuts_per_strand_per_day", 1e8}, {"monte_carlo", {{"trials", 1}}}}, 40000);
+  EXPECT_EQ(one.rfind(path, 0), 0u) << one;
+  // 10¹⁰ trials exceed the bound whatever μ, also when the cut rate is not known yet.
+  const std::string many = parse_error({{"mission_days", 10}, {"monte_carlo", {{"trials", 10'000'000'000LL}}}});
+  EXPECT_EQ(many.rfind(path, 0), 0u) << many;
+  // The profile counts: 2·10⁴ per day × ∫f = 10 × 10 days gives μ = 2·10⁶ > 10⁶.
+  const std::string profile = parse_error({{"mission_days", 10},
+                                           {"cuts_per_strand_per_day", 2e4},
+                                           {"cut_rate_profile", {{"time_days", {0}}, {"factor", {10}}}},
+                                           {"monte_carlo", {{"trials", 10}}}});
+  EXPECT_EQ(profile.rfind(path, 0), 0u) << profile;
+  // Just inside the bound parses: 10⁶ trials of the baseline, μ = 200 (≈ 4·10⁸ draws).
+  EXPECT_EQ(parse_error({{"mission_days", 10}, {"cuts_per_strand_per_day", 20}, {"monte_carlo", {{"trials", 1000000}}}}),
+            "no error");
+}
+
+TEST(Run, OversizedMonteCarloFromTheDebrisRateIsAnInputError) {
+  // The CLI fills the cut rate after parsing: run() must bound the work too, still as InputError naming the path.
+  auto l = load(mission({{"mission_days", 10}, {"monte_carlo", {{"trials", 100000}}}}, 1'000'000'000LL));
+  l.settings.cuts_per_strand_per_day = 1e5;  // μ = 10⁶
+  l.settings.q_source = "debris module (model test)";
+  try {
+    run(l.settings, l.common);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/survivability/monte_carlo/trials", 0), 0u) << e.what();
+  }
+  l.settings.cuts_per_strand_per_day = 1e7;  // μ = 10⁸: per-trial memory
+  EXPECT_THROW(run(l.settings, l.common), InputError);
+  // Settings built in code (no parse) name the default path.
+  Settings s = l.settings;
+  s.monte_carlo = MonteCarloSettings{};
+  EXPECT_EQ(s.monte_carlo.trials_path, "/survivability/monte_carlo/trials");
+  EXPECT_THROW(run(s, l.common), InputError);
+}
+
+TEST(Run, ZeroTrialsSkipsTheMonteCarlo) {
+  nlohmann::json surv = kBaseline;
+  surv["monte_carlo"]["trials"] = 0;
+  const auto l = load(mission(surv));
+  EXPECT_EQ(l.settings.monte_carlo.trials, 0);
+  const auto r = run(l.settings, l.common);
+  EXPECT_FALSE(r.monte_carlo.run);
+  EXPECT_EQ(r.monte_carlo.output.trials, 0);
+  EXPECT_TRUE(std::isnan(r.monte_carlo.output.mission_survival));
+  EXPECT_TRUE(r.monte_carlo_vs_time.empty());
+  // The closed forms are unaffected.
+  const auto full = run(load(mission(kBaseline)).settings, l.common);
+  EXPECT_TRUE(full.monte_carlo.run);
+  EXPECT_EQ(r.accumulating.mission_survival, full.accumulating.mission_survival);
+  EXPECT_EQ(r.paper.knots_for_target, full.paper.knots_for_target);
+  const auto j = to_json(r);
+  EXPECT_EQ(j["monte_carlo"]["run"], false);
+  EXPECT_EQ(j["monte_carlo"]["trials"], 0);
+  EXPECT_TRUE(j["monte_carlo"]["mission_survival"].is_null());
+  EXPECT_TRUE(j["monte_carlo"]["z_score"].is_null());
+  EXPECT_TRUE(j["survival_vs_time"]["monte_carlo"].is_null());
+  EXPECT_EQ(to_json(full)["monte_carlo"]["run"], true);
+  // The report says so instead of printing NaN; the time figure has no Monte Carlo series.
+  report::Document doc;
+  add_report_section(doc, l.common, l.settings, r);
+  const std::string md = report::to_markdown(doc);
+  EXPECT_NE(md.find("not run (/survivability/monte_carlo/trials = 0)"), std::string::npos);
+  EXPECT_EQ(md.find("nan"), std::string::npos);
+  // Random spacing with trials 0 draws no layout either.
+  surv["monte_carlo"]["knot_spacing"] = "random";
+  const auto lr = load(mission(surv));
+  const auto rr = run(lr.settings, lr.common);
+  EXPECT_FALSE(rr.monte_carlo.run);
+  EXPECT_TRUE(rr.layout_vs_time.empty());
 }

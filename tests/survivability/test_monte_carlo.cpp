@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "dtes/survivability/models.hpp"
 #include "dtes/survivability/monte_carlo.hpp"
@@ -139,4 +140,65 @@ TEST(MonteCarlo, BitmapAndHashBookkeepingAgreeExactly) {
     EXPECT_EQ(bitmap.survival, table.survival) << mu;
     EXPECT_LT(bitmap.survivors, in.trials);
   }
+}
+
+TEST(MonteCarlo, ManyBlocksIndependentOfThreadCount) {
+  // Per-worker tallies over a shared block counter: the totals must not depend on which worker ran which block —
+  // many more blocks than workers, for each bookkeeping.
+  for (int strands : {1, 2, 3}) {
+    MonteCarloInput in;
+    in.mu_per_strand = 20;
+    in.common_cause_events = 0.05;
+    in.strands = strands;
+    in.knots = 400;
+    in.tally_fractions = {0.5, 1.0};
+    in.trials = 41 * 4096 + 17;
+    in.seed = 7;
+    in.threads = 1;
+    const auto a = simulate(in);
+    in.threads = 3;
+    const auto b = simulate(in);
+    in.threads = 64;  // more workers than cores
+    const auto c = simulate(in);
+    EXPECT_EQ(a.survivors, b.survivors) << strands;
+    EXPECT_EQ(a.survivors, c.survivors) << strands;
+    EXPECT_EQ(a.survival, c.survival) << strands;
+    EXPECT_EQ(a.mean_cuts_per_strand, b.mean_cuts_per_strand) << strands;
+    EXPECT_EQ(c.trials, in.trials);
+  }
+}
+
+TEST(MonteCarlo, ZeroTrialsIsNotRun) {
+  MonteCarloInput in;
+  in.mu_per_strand = 200;
+  in.knots = 40000;
+  in.tally_fractions = {0.5, 1.0};
+  in.trials = 0;
+  const auto out = simulate(in);
+  EXPECT_EQ(out.trials, 0);
+  EXPECT_EQ(out.survivors, 0);
+  EXPECT_TRUE(std::isnan(out.mission_survival));
+  ASSERT_EQ(out.survival.size(), 2u);
+  EXPECT_TRUE(std::isnan(out.survival[1]));
+}
+
+TEST(MonteCarlo, WorkBoundsRefusedBeforeAllocating) {
+  // μ = 10⁹ in one trial would need ~32 GB of bookkeeping; 10⁵ trials at μ = 10⁶ ~2·10¹¹ draws.
+  MonteCarloInput in;
+  in.knots = 1'000'000'000LL;
+  in.tally_fractions = {1.0};
+  in.mu_per_strand = 1e9;
+  in.trials = 1;
+  EXPECT_THROW(simulate(in), std::invalid_argument);
+  in.mu_per_strand = 1e6;
+  in.trials = 100000;
+  EXPECT_THROW(simulate(in), std::invalid_argument);
+  EXPECT_GT(monte_carlo_expected_draws(in.trials, in.mu_per_strand, in.strands), kMaxMonteCarloDraws);
+  // At the per-trial limit with few trials it runs (one block).
+  in.mu_per_strand = kMaxMonteCarloCutsPerStrand;
+  in.trials = 3;
+  in.threads = 1;
+  const auto out = simulate(in);
+  EXPECT_EQ(out.trials, 3);
+  EXPECT_NEAR(out.mean_cuts_per_strand, 1e6, 5 * std::sqrt(1e6 / 3));
 }

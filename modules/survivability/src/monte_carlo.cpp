@@ -1,8 +1,11 @@
 #include "dtes/survivability/monte_carlo.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "dtes/parallel.hpp"
 
@@ -42,7 +45,10 @@ struct SegmentTable {
       generation = 0;
       shift = 64 - std::countr_zero(want);
     }
-    ++generation;
+    if (++generation == 0) {  // wrapped (the table is reused by a worker's blocks): clear the stale stamps
+      std::fill(slots.begin(), slots.end(), Slot{0, 0, 0});
+      generation = 1;
+    }
   }
   std::size_t home(std::uint64_t segment) const {
     return static_cast<std::size_t>((segment * 0x9E3779B97F4A7C15ULL) >> shift);
@@ -76,7 +82,8 @@ struct SegmentTable {
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 };
 
-struct BlockTally {
+// Integer sums over the blocks a worker ran: exact and order-free, so any grouping of blocks gives the same totals.
+struct Tally {
   long long trials = 0, survivors = 0, strand1_cuts = 0;
   std::vector<long long> severed_in_bin;  // first tally index whose fraction ≥ the severing fraction
 };
@@ -112,8 +119,18 @@ struct LayoutIndex {
   }
 };
 
+// Scratch reused by one worker across its blocks (its contents never carry over: bitmaps are cleared through the cut
+// lists, the table by generation stamps).
+struct Workspace {
+  SegmentTable table;
+  std::vector<std::uint64_t> hit1, done, strand1;  // bitmaps: strand 1 cut it; already listed as severed
+  std::vector<std::uint64_t> severed_segments;
+  Severed sev;
+  std::vector<std::size_t> severed_slots;
+};
+
 void run_block(const MonteCarloInput& in, const LayoutIndex& layout, long long first_trial, long long n_trials,
-               BlockTally& out) {
+               Workspace& ws, Tally& out) {
   Xoshiro256 rng(in.seed, static_cast<std::uint64_t>(first_trial / kBlockTrials));
   const int m = in.strands;
   const bool equal = in.knot_positions.empty();
@@ -137,11 +154,13 @@ void run_block(const MonteCarloInput& in, const LayoutIndex& layout, long long f
   const bool bitmap = !in.force_table && m == 2 && segments <= kMaxBitmapSegments &&
                       mu * mu <= 64.0 * static_cast<double>(segments);
 
-  SegmentTable table;
+  SegmentTable& table = ws.table;
   table.m = m;
-  std::vector<std::uint64_t> hit1, done, strand1;  // bitmaps: strand 1 cut it; already listed as severed
-  std::vector<std::uint64_t> severed_segments;
-  if (bitmap) {
+  auto& hit1 = ws.hit1;
+  auto& done = ws.done;
+  auto& strand1 = ws.strand1;
+  auto& severed_segments = ws.severed_segments;
+  if (bitmap && hit1.empty()) {
     hit1.assign((segments + 63) / 64, 0);
     done.assign((segments + 63) / 64, 0);
   }
@@ -152,9 +171,8 @@ void run_block(const MonteCarloInput& in, const LayoutIndex& layout, long long f
                                     severed_segments.begin());
   };
 
-  Severed sev;
-  std::vector<std::size_t> severed_slots;
-  out.severed_in_bin.assign(in.tally_fractions.size() + 1, 0);
+  Severed& sev = ws.sev;
+  auto& severed_slots = ws.severed_slots;
   for (long long t = 0; t < n_trials; ++t) {
     sev.clear();
     const long long k1 = poisson(rng, mu);
@@ -249,7 +267,7 @@ void run_block(const MonteCarloInput& in, const LayoutIndex& layout, long long f
       ++out.severed_in_bin[static_cast<std::size_t>(bin)];
     }
   }
-  out.trials = n_trials;
+  out.trials += n_trials;
 }
 
 }  // namespace
@@ -308,20 +326,42 @@ std::vector<double> segment_fractions(const std::vector<double>& knot_positions)
 }
 
 MonteCarloOutput simulate(const MonteCarloInput& in) {
-  const long long blocks = (in.trials + kBlockTrials - 1) / kBlockTrials;
-  std::vector<BlockTally> tallies(static_cast<std::size_t>(blocks));
-  LayoutIndex layout;
-  if (!in.knot_positions.empty()) layout.build(in.knot_positions);
-  parallel_for(
-      static_cast<std::size_t>(blocks),
-      [&](std::size_t b) {
-        const long long first = static_cast<long long>(b) * kBlockTrials;
-        run_block(in, layout, first, std::min(kBlockTrials, in.trials - first), tallies[b]);
-      },
-      in.threads);
-
   MonteCarloOutput out;
   const std::size_t nt = in.tally_fractions.size();
+  if (in.trials <= 0) {  // not run
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.mission_survival = out.standard_error = out.mean_cuts_per_strand = nan;
+    out.survival.assign(nt, nan);
+    out.standard_errors.assign(nt, nan);
+    return out;
+  }
+  if (!(in.mu_per_strand <= kMaxMonteCarloCutsPerStrand) ||
+      !(monte_carlo_expected_draws(in.trials, in.mu_per_strand, in.strands) <= kMaxMonteCarloDraws))
+    throw std::invalid_argument("survivability Monte Carlo: above kMaxMonteCarloCutsPerStrand or kMaxMonteCarloDraws");
+
+  const long long blocks = (in.trials + kBlockTrials - 1) / kBlockTrials;
+  LayoutIndex layout;
+  if (!in.knot_positions.empty()) layout.build(in.knot_positions);
+  // One tally and workspace per worker; workers take the next block from a shared counter. Each block's draws depend
+  // only on (seed, block), and the tallies are integer sums, so the totals are the same for any thread count or
+  // schedule — and memory is O(threads), not O(trials).
+  const unsigned threads = in.threads ? in.threads : default_threads();
+  const auto workers = static_cast<std::size_t>(std::min<long long>(threads, blocks));
+  std::vector<Tally> tallies(workers);
+  std::atomic<long long> next_block{0};
+  parallel_for(
+      workers,
+      [&](std::size_t w) {
+        Workspace ws;
+        Tally& t = tallies[w];
+        t.severed_in_bin.assign(nt + 1, 0);
+        for (long long b; (b = next_block.fetch_add(1)) < blocks;) {
+          const long long first = b * kBlockTrials;
+          run_block(in, layout, first, std::min(kBlockTrials, in.trials - first), ws, t);
+        }
+      },
+      threads);
+
   std::vector<long long> severed_in_bin(nt + 1, 0);
   long long cuts = 0;
   for (const auto& t : tallies) {

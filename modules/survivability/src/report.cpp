@@ -45,8 +45,9 @@ void add_report_section(report::Document& doc, const Common& /*common*/, const S
   row("Accumulating cuts, closed form", r.accumulating);
   t.rows.push_back({fmt::format("Accumulating cuts, Monte Carlo ({} knots)",
                                 mc.settings.knot_spacing == KnotSpacing::random ? "random" : "equal"),
-                    fmt::format("{} ± {} (closed form {})", pct(mc.output.mission_survival),
-                                pct(mc.output.standard_error), pct(mc.closed_form_mission_survival)),
+                    mc.run ? fmt::format("{} ± {} (closed form {})", pct(mc.output.mission_survival),
+                                         pct(mc.output.standard_error), pct(mc.closed_form_mission_survival))
+                           : fmt::format("not run ({} = 0)", mc.settings.trials_path),
                     "—", "—", "—", "—"});
   sec.table(std::move(t));
 
@@ -114,9 +115,13 @@ void add_report_section(report::Document& doc, const Common& /*common*/, const S
   ft.series.push_back({"accumulating cuts", r.time_days, r.accumulating_vs_time});
   if (!r.layout_vs_time.empty())
     ft.series.push_back({"accumulating cuts, random knot layout", r.time_days, r.layout_vs_time});
-  ft.series.push_back({"Monte Carlo", r.time_days, r.monte_carlo_vs_time, true});
-  ft.caption = fmt::format("Monte Carlo: {} trials, seed {}, standard error at the mission end {}.",
-                           mc.output.trials, mc.settings.seed, num(mc.output.standard_error, 2));
+  if (mc.run) {
+    ft.series.push_back({"Monte Carlo", r.time_days, r.monte_carlo_vs_time, true});
+    ft.caption = fmt::format("Monte Carlo: {} trials, seed {}, standard error at the mission end {}.",
+                             mc.output.trials, mc.settings.seed, num(mc.output.standard_error, 2));
+  } else {
+    ft.caption = "Monte Carlo not run (trials = 0).";
+  }
   sec.figure(std::move(ft));
 
   sec.note(fmt::format("Cut rate q = {} cuts per strand per day from {}.", num(r.cuts_per_strand_per_day),
@@ -141,7 +146,7 @@ void add_report_section(report::Document& doc, const Common& /*common*/, const S
                          "the accumulating model uses the cumulative μ(t), the paper's the mission-mean q = {} per "
                          "period.",
                          num(r.q_per_period)));
-  if (mc.settings.knot_spacing == KnotSpacing::random)
+  if (mc.run && mc.settings.knot_spacing == KnotSpacing::random)
     sec.note("Monte Carlo knot layout: one realisation of knots placed independently and uniformly along the tether "
              "(from the seed); its closed form is the product over its unequal segments.");
   (void)s;

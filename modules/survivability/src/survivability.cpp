@@ -54,6 +54,27 @@ std::optional<double> mean_time(F&& survival, double start_days, std::vector<dou
   return sum;
 }
 
+// Bounds on the Monte Carlo's work (README "Monte Carlo limits"). μ is known at parse time only when the cut rate is
+// given in the section (the CLI may fill it from the debris module), so run() checks again.
+void check_monte_carlo_work(long long trials, double mu, int strands, const std::string& path) {
+  if (trials <= 0) return;
+  if (!(mu <= kMaxMonteCarloCutsPerStrand))
+    throw InputError(fmt::format(
+        "{}: the Monte Carlo holds every cut of a trial, and μ = {:.4g} expected cuts per strand over the mission "
+        "exceeds its limit of {:.0e} (memory per trial grows with μ); set trials to 0 to skip the Monte Carlo (the "
+        "closed forms do not need it)",
+        path, mu, kMaxMonteCarloCutsPerStrand));
+  const double draws = monte_carlo_expected_draws(trials, mu, strands);
+  if (!(draws <= kMaxMonteCarloDraws)) {
+    const auto most = static_cast<long long>(kMaxMonteCarloDraws / (mu * strands + 1.0));
+    throw InputError(fmt::format(
+        "{}: {} trials would draw about {:.3g} random numbers (trials × (μ·m + 1), μ = {:.4g} expected cuts per "
+        "strand, m = {}), above the Monte Carlo's limit of {:.0e}; use fewer trials (at most {} here), or 0 to skip "
+        "the Monte Carlo",
+        path, trials, draws, mu, strands, kMaxMonteCarloDraws, most));
+  }
+}
+
 std::vector<double> log_grid(long long lo, long long hi, int points) {
   std::vector<double> g;
   for (int i = 0; i < points; ++i) {
@@ -119,7 +140,8 @@ Settings parse_settings(JsonObject& section, const Common& common) {
   }
 
   if (auto mc = section.optional_object("monte_carlo")) {
-    s.monte_carlo.trials = mc->integer_or("trials", s.monte_carlo.trials, 1, 10'000'000'000LL);
+    s.monte_carlo.trials = mc->integer_or("trials", s.monte_carlo.trials, 0, 10'000'000'000LL);
+    s.monte_carlo.trials_path = mc->path_of("trials");
     s.monte_carlo.seed = static_cast<std::uint64_t>(
         mc->integer_or("seed", static_cast<long long>(s.monte_carlo.seed), 0, std::numeric_limits<long long>::max()));
     const std::string spacing = mc->choice_or("knot_spacing", {"equal", "random"}, "equal");
@@ -128,7 +150,13 @@ Settings parse_settings(JsonObject& section, const Common& common) {
       mc->fail("knot_spacing", fmt::format("\"random\" stores every knot position; /tether/knots = {} exceeds {}",
                                            s.knots, kMaxRandomLayoutKnots));
     mc->finish();
+  } else {
+    s.monte_carlo.trials_path = section.path_of("monte_carlo") + "/trials";
   }
+  // μ ≥ 0, so without a cut rate yet this still bounds the trials; run() checks again with the rate it is given.
+  const double mu =
+      s.cuts_per_strand_per_day ? *s.cuts_per_strand_per_day * rate_integral(s.cut_rate_profile, s.mission_days) : 0.0;
+  check_monte_carlo_work(s.monte_carlo.trials, mu, s.strands, s.monte_carlo.trials_path);
   section.finish();
   return s;
 }
@@ -159,6 +187,7 @@ Result run(const Settings& s, const Common& /*common*/) {
   auto cc_at = [&](double t) { return cc_day * rate_integral(prof, t); };
   r.cuts_per_strand_mission = mu_at(s.mission_days);
   r.common_cause_mission = cc_at(s.mission_days);
+  check_monte_carlo_work(s.monte_carlo.trials, r.cuts_per_strand_mission, m, s.monte_carlo.trials_path);
   r.q_per_period = r.cuts_per_strand_mission * s.period_days / s.mission_days;
   std::vector<double> breaks;
   for (double t : prof.time_days) breaks.push_back(t);
@@ -221,8 +250,17 @@ Result run(const Settings& s, const Common& /*common*/) {
     }
   }
 
-  // ---- Monte Carlo of the accumulating process ----
-  {
+  // ---- Monte Carlo of the accumulating process (not run with trials = 0) ----
+  if (s.monte_carlo.trials <= 0) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    MonteCarloResult& mc = r.monte_carlo;
+    mc.settings = s.monte_carlo;
+    mc.run = false;
+    MonteCarloInput none;
+    none.trials = 0;
+    mc.output = simulate(none);
+    mc.closed_form_mission_survival = mc.z_score = nan;
+  } else {
     MonteCarloInput in;
     in.mu_per_strand = r.cuts_per_strand_mission;
     in.common_cause_events = r.common_cause_mission;
@@ -237,6 +275,7 @@ Result run(const Settings& s, const Common& /*common*/) {
     in.threads = s.threads;
     MonteCarloResult& mc = r.monte_carlo;
     mc.settings = s.monte_carlo;
+    mc.run = true;
     mc.output = simulate(in);
     r.monte_carlo_vs_time = mc.output.survival;
     r.monte_carlo_se_vs_time = mc.output.standard_errors;
@@ -291,21 +330,24 @@ nlohmann::json to_json(const Result& r) {
   j["paper"]["alpha_per_period"] = r.paper_alpha_per_period;
   j["accumulating"] = model_json(r.accumulating);
   const auto& mc = r.monte_carlo;
-  j["monte_carlo"] = {{"mission_survival", mc.output.mission_survival},
-                      {"standard_error", mc.output.standard_error},
+  auto if_run = [&](double v) { return mc.run ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  j["monte_carlo"] = {{"run", mc.run},
+                      {"mission_survival", if_run(mc.output.mission_survival)},
+                      {"standard_error", if_run(mc.output.standard_error)},
                       {"trials", mc.output.trials},
                       {"seed", mc.settings.seed},
                       {"knot_spacing", mc.settings.knot_spacing == KnotSpacing::random ? "random" : "equal"},
-                      {"closed_form_mission_survival", mc.closed_form_mission_survival},
-                      {"z_score", mc.z_score},
-                      {"mean_cuts_per_strand", mc.output.mean_cuts_per_strand}};
+                      {"closed_form_mission_survival", if_run(mc.closed_form_mission_survival)},
+                      {"z_score", if_run(mc.z_score)},
+                      {"mean_cuts_per_strand", if_run(mc.output.mean_cuts_per_strand)}};
   j["survival_vs_knots"] = {
       {"knots", r.curve_knots}, {"paper", r.paper_vs_knots}, {"accumulating", r.accumulating_vs_knots}};
   j["survival_vs_time"] = {{"time_days", r.time_days},
                            {"paper", r.paper_vs_time},
                            {"accumulating", r.accumulating_vs_time},
-                           {"monte_carlo", r.monte_carlo_vs_time},
-                           {"monte_carlo_standard_error", r.monte_carlo_se_vs_time}};
+                           {"monte_carlo", mc.run ? nlohmann::json(r.monte_carlo_vs_time) : nlohmann::json(nullptr)},
+                           {"monte_carlo_standard_error",
+                            mc.run ? nlohmann::json(r.monte_carlo_se_vs_time) : nlohmann::json(nullptr)}};
   if (!r.layout_vs_time.empty()) j["survival_vs_time"]["accumulating_random_layout"] = r.layout_vs_time;
   return j;
 }

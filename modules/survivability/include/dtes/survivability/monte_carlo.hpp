@@ -4,7 +4,9 @@
 // first of them (or a common-cause event) severs the tether. O(cuts) per trial: a hash of the segments strand 1 cut
 // (or, for m = 2 and equal spacing, a bitmap cleared through the cut list), probed by the other strands' cuts.
 // Deterministic: trials are split into fixed blocks, each with its own generator seeded from (seed, block), run with
-// dtes::parallel_for — the result does not depend on the thread count.
+// dtes::parallel_for — the result does not depend on the thread count. Each worker reuses one workspace and sums
+// its blocks into one integer tally (sums of integers: the grouping cannot change the result), so memory does not
+// grow with the trials.
 #include <bit>
 #include <cstdint>
 #include <vector>
@@ -39,6 +41,16 @@ struct MonteCarloOutput {
   double mean_cuts_per_strand = 0;    // check on the Poisson draw: → μ
 };
 
+// Work bounds (modules/survivability/README.md, "Monte Carlo limits"). Expected random draws ≈ trials·(μ·m + 1): one
+// per cut plus the per-trial draws; one trial's bookkeeping holds about 2μ hash slots of 16 + 4m bytes.
+inline constexpr double kMaxMonteCarloDraws = 2e9;        // trials·(μ·m + 1): about 5 s on one core
+inline constexpr double kMaxMonteCarloCutsPerStrand = 1e6;  // μ: at most ~120 MB of bookkeeping per worker
+inline double monte_carlo_expected_draws(long long trials, double mu_per_strand, int strands) {
+  return static_cast<double>(trials) * (mu_per_strand * strands + 1.0);
+}
+
+// trials = 0: nothing is drawn; trials 0 and NaN survival. Throws std::invalid_argument past the work bounds (the
+// module's run() reports them first as InputError naming /survivability/monte_carlo/trials).
 MonteCarloOutput simulate(const MonteCarloInput& in);
 
 // One realisation of n knots placed independently and uniformly along the tether (sorted fractions in (0, 1)),

@@ -30,7 +30,8 @@ struct CutRateProfile {
 };
 
 struct MonteCarloSettings {
-  long long trials = 100000;
+  long long trials = 100000;  // 0: the Monte Carlo is not run; bounded by kMaxMonteCarloDraws/…CutsPerStrand
+  std::string trials_path = "/survivability/monte_carlo/trials";  // named by the work-bound InputError
   std::uint64_t seed = 12345;
   KnotSpacing knot_spacing = KnotSpacing::equal;
 };
@@ -67,6 +68,7 @@ struct ModelResult {
 
 struct MonteCarloResult {
   MonteCarloSettings settings;
+  bool run = false;         // false with trials = 0: output, closed form and z-score are NaN, the curves empty
   MonteCarloOutput output;
   double closed_form_mission_survival = 0;  // accumulating closed form for the same knot layout
   double z_score = 0;                        // (MC − closed form)/standard error; 0 when the error is 0
