@@ -1,12 +1,14 @@
 // Atmosphere models (MODEL.md §10): the shipped tables as the models see them.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "dtes/constants.hpp"
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
 #include "dtes/lifetime/atmosphere.hpp"
+#include "dtes/lifetime/decay.hpp"
 
 using namespace dtes;
 using namespace dtes::lifetime;
@@ -150,4 +152,72 @@ TEST(Columns, ExactIntegralMatchesQuadrature) {
       EXPECT_NEAR(exact / quad, 1.0, 1e-8) << atm->name() << " " << a << "–" << b;
     }
   }
+}
+
+namespace {
+// A solar cycle that counts how often it is asked for F10.7.
+class CountingFlux final : public SolarFlux {
+ public:
+  explicit CountingFlux(const SolarCycle& c) : cycle_(c) {}
+  double f107_sfu(double t) const override {
+    ++calls;
+    return cycle_.f107_sfu(t);
+  }
+  std::string describe() const override { return "counting"; }
+  mutable std::atomic<int> calls{0};
+
+ private:
+  CycleFlux cycle_;
+};
+}  // namespace
+
+TEST(F107, AtTimeResolvesTheFluxOnceForDensitiesAndColumn) {
+  auto flux = std::make_shared<CountingFlux>(SolarCycle{70, 260, 11, 0.2});
+  F107Atmosphere atm(tables(), flux);
+  TetheredSystem sys;
+  sys.upper_mass_kg = 35;
+  sys.lower_mass_kg = 15;
+  sys.upper_cd_area_m2 = 0.55;
+  sys.lower_cd_area_m2 = 0.2;
+  sys.tether_length_m = 20000;
+  sys.tether_cd_width_m = 4.4e-4;
+  for (double t : {0.0, 3e7, 1.2e8}) {
+    flux->calls = 0;
+    const double b = sys.drag_factor_kg_m(atm, 650e3, t);
+    EXPECT_EQ(flux->calls, 1) << "one F10.7 evaluation per right-hand side, t = " << t;
+    // The view gives what the time-taking calls give, from one bracket.
+    const Atmosphere::At at = atm.at_time(t);
+    int lower;
+    double w;
+    F107Atmosphere::bracket(flux->f107_sfu(t), lower, w);
+    EXPECT_EQ(at.state().lower_level, lower);
+    EXPECT_EQ(at.state().weight, w);
+    EXPECT_EQ(at.density_kg_m3(656e3), atm.density_kg_m3(656e3, t));
+    EXPECT_EQ(at.column_kg_m2(636e3, 656e3), atm.column_kg_m2(636e3, 656e3, t));
+    EXPECT_EQ(b, 0.55 * at.density_kg_m3(656e3) + 0.2 * at.density_kg_m3(636e3) +
+                     4.4e-4 * at.column_kg_m2(636e3, 656e3));
+  }
+  EXPECT_THROW(atm.at_time(0).density_kg_m3(950e3), InputError);
+  EXPECT_THROW(atm.at_time(0).column_kg_m2(800e3, 950e3), InputError);
+}
+
+TEST(Columns, BlendedAndSingleTableWalksAgreeAcrossBands) {
+  // The F10.7 blend at a level's own flux (weight 0 or 1) is that level's column, over many bands.
+  for (int l = 0; l < kActivityLevels; ++l) {
+    const auto level = static_cast<ActivityLevel>(l);
+    F107Atmosphere f107(tables(), std::make_shared<ConstantFlux>(level_f107_sfu(level)));
+    for (auto [a, b] : {std::pair{100e3, 900e3}, std::pair{123.4e3, 456.7e3}, std::pair{700e3, 700.5e3}})
+      EXPECT_NEAR(f107.column_kg_m2(a, b, 0) / tables().activity[l].column_kg_m2(a, b), 1.0, 1e-12)
+          << level_name(level) << " " << a << "–" << b;
+  }
+}
+
+TEST(ShippedTables, ReadOnceAndShared) {
+  const auto a = shipped_atmosphere_tables();
+  const auto b = shipped_atmosphere_tables();
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a.get(), b.get());
+  EXPECT_EQ(a->vallado.base_density_kg_m3, tables().vallado.base_density_kg_m3);
+  EXPECT_EQ(a->activity[2].scale_height_m, tables().activity[2].scale_height_m);
+  EXPECT_EQ(a->hp_source, tables().hp_source);
 }

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <utility>
 
 #include "dtes/constants.hpp"
 #include "dtes/error.hpp"
@@ -22,19 +25,33 @@ double ExponentialBands::density_kg_m3(double h) const {
   return base_density_kg_m3[i] * std::exp(-(h - base_altitude_m[i]) / scale_height_m[i]);
 }
 
-double ExponentialBands::column_kg_m2(double from, double to) const {
+namespace {
+
+// ∫_from^to ρ dh (from ≤ to, no range check) over the bands of `grid`, band i being ρ = ρ0_i exp(−(h − h_i)/H_i)
+// with (ρ0_i, 1/H_i) = band(i): exact on each band. Shared by the single tables and the F10.7 blend of two.
+template <class Band>
+double band_column(const ExponentialBands& grid, double from, double to, Band band) {
+  const std::vector<double>& base = grid.base_altitude_m;
   double sum = 0;
-  std::size_t i = band(from);
+  std::size_t i = grid.band(from);
   double a = from;
   while (a < to) {
-    const double top = i + 1 < base_altitude_m.size() ? std::min(to, base_altitude_m[i + 1]) : to;
-    const double H = scale_height_m[i];
-    const double rho_a = base_density_kg_m3[i] * std::exp(-(a - base_altitude_m[i]) / H);
-    sum += -rho_a * H * std::expm1(-(top - a) / H);  // ∫_a^top ρ_a e^{−(h−a)/H} dh
+    const double top = i + 1 < base.size() ? std::min(to, base[i + 1]) : to;
+    const auto [rho0, inv_H] = band(i);
+    const double rho_a = rho0 * std::exp(-(a - base[i]) * inv_H);
+    sum += -rho_a * std::expm1(-(top - a) * inv_H) / inv_H;  // ∫_a^top ρ_a e^{−(h−a)/H} dh
     a = top;
     ++i;
   }
   return sum;
+}
+
+}  // namespace
+
+double ExponentialBands::column_kg_m2(double from, double to) const {
+  return band_column(*this, from, to, [this](std::size_t i) {
+    return std::pair{base_density_kg_m3[i], 1.0 / scale_height_m[i]};
+  });
 }
 
 ExponentialBands bands_from_nodes(const std::vector<double>& h, const std::vector<double>& rho) {
@@ -137,6 +154,22 @@ AtmosphereTables load_atmosphere_tables() {
   return t;
 }
 
+std::shared_ptr<const AtmosphereTables> shipped_atmosphere_tables() {
+  // Keyed by the files io::data_file resolves to (a changed DTES_DATA_DIR is honoured); a failed read is not cached.
+  static std::mutex mutex;
+  static std::vector<std::filesystem::path> cached_paths;
+  static std::shared_ptr<const AtmosphereTables> cached;
+  const std::vector<std::filesystem::path> paths = {io::data_file("atmosphere_vallado_exponential.csv"),
+                                                    io::data_file("atmosphere_harris_priester.csv"),
+                                                    io::data_file("atmosphere_mean_density_by_activity.csv")};
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (!cached || paths != cached_paths) {
+    cached = std::make_shared<const AtmosphereTables>(load_atmosphere_tables());
+    cached_paths = paths;
+  }
+  return cached;
+}
+
 // ---------------------------------------------------------------------------------------------------------------
 
 void Atmosphere::check_range(double h) const {
@@ -146,18 +179,18 @@ void Atmosphere::check_range(double h) const {
                                  h / 1e3, min_altitude_m() / 1e3, max_altitude_m() / 1e3));
 }
 
-double Atmosphere::density_kg_m3(double h, double t) const {
-  check_range(h);
-  return density_unchecked(std::clamp(h, min_altitude_m(), max_altitude_m()), t);
+double Atmosphere::At::density_kg_m3(double h) const {
+  atm_->check_range(h);
+  return atm_->density_unchecked(std::clamp(h, atm_->min_altitude_m(), atm_->max_altitude_m()), state_);
 }
 
-double Atmosphere::column_kg_m2(double a, double b, double t) const {
-  check_range(a);
-  check_range(b);
-  a = std::clamp(a, min_altitude_m(), max_altitude_m());
-  b = std::clamp(b, min_altitude_m(), max_altitude_m());
+double Atmosphere::At::column_kg_m2(double a, double b) const {
+  atm_->check_range(a);
+  atm_->check_range(b);
+  a = std::clamp(a, atm_->min_altitude_m(), atm_->max_altitude_m());
+  b = std::clamp(b, atm_->min_altitude_m(), atm_->max_altitude_m());
   if (b <= a) return 0.0;
-  return column_unchecked(a, b, t);
+  return atm_->column_unchecked(a, b, state_);
 }
 
 BandedAtmosphere::BandedAtmosphere(ExponentialBands bands, std::string name)
@@ -178,11 +211,11 @@ double HarrisPriesterAtmosphere::density_at_bulge_angle(double h, double psi) co
   return lo + (hi - lo) * std::pow(std::abs(std::cos(psi / 2)), n_);
 }
 
-double HarrisPriesterAtmosphere::density_unchecked(double h, double) const {
+double HarrisPriesterAtmosphere::density_unchecked(double h, const AtmosphereState&) const {
   return (1 - f_) * min_.density_kg_m3(h) + f_ * max_.density_kg_m3(h);
 }
 
-double HarrisPriesterAtmosphere::column_unchecked(double a, double b, double) const {
+double HarrisPriesterAtmosphere::column_unchecked(double a, double b, const AtmosphereState&) const {
   return (1 - f_) * min_.column_kg_m2(a, b) + f_ * max_.column_kg_m2(a, b);
 }
 
@@ -208,7 +241,10 @@ double HarrisPriesterAtmosphere::orbit_average_fraction(double n, double beta) {
 
 F107Atmosphere::F107Atmosphere(const AtmosphereTables& t, std::shared_ptr<const SolarFlux> flux)
     : Atmosphere(true), flux_(std::move(flux)) {
-  for (int l = 0; l < kActivityLevels; ++l) levels_[l] = t.activity[l];
+  for (int l = 0; l < kActivityLevels; ++l) {
+    levels_[l] = t.activity[l];
+    for (double rho : levels_[l].base_density_kg_m3) log_base_density_[l].push_back(std::log(rho));
+  }
 }
 
 std::string F107Atmosphere::name() const {
@@ -225,35 +261,31 @@ void F107Atmosphere::bracket(double f, int& lower, double& w) {
   w = (f - f0) / (f1 - f0);
 }
 
-double F107Atmosphere::density_unchecked(double h, double t) const {
-  int l;
-  double w;
-  bracket(flux_->f107_sfu(t), l, w);
+AtmosphereState F107Atmosphere::resolve(double t) const {
+  AtmosphereState st;
+  bracket(flux_->f107_sfu(t), st.lower_level, st.weight);
+  return st;
+}
+
+double F107Atmosphere::density_unchecked(double h, const AtmosphereState& st) const {
+  const int l = st.lower_level;
+  const double w = st.weight;
   const double a = levels_[l].density_kg_m3(h), b = levels_[l + 1].density_kg_m3(h);
   return std::exp((1 - w) * std::log(a) + w * std::log(b));
 }
 
-double F107Atmosphere::column_unchecked(double from, double to, double t) const {
-  int l;
-  double w;
-  bracket(flux_->f107_sfu(t), l, w);
+double F107Atmosphere::column_unchecked(double from, double to, const AtmosphereState& st) const {
+  const int l = st.lower_level;
+  const double w = st.weight;
   const ExponentialBands& A = levels_[l];
   const ExponentialBands& B = levels_[l + 1];
+  const std::vector<double>& log_A = log_base_density_[l];
+  const std::vector<double>& log_B = log_base_density_[l + 1];
   // Both columns share the table's altitude nodes: the blend ρ_A^{1−w} ρ_B^w is exponential on each band, with
   // 1/H = (1−w)/H_A + w/H_B.
-  double sum = 0;
-  std::size_t i = A.band(from);
-  double a = from;
-  while (a < to) {
-    const double top = i + 1 < A.base_altitude_m.size() ? std::min(to, A.base_altitude_m[i + 1]) : to;
-    const double inv_H = (1 - w) / A.scale_height_m[i] + w / B.scale_height_m[i];
-    const double rho0 = std::exp((1 - w) * std::log(A.base_density_kg_m3[i]) + w * std::log(B.base_density_kg_m3[i]));
-    const double rho_a = rho0 * std::exp(-(a - A.base_altitude_m[i]) * inv_H);
-    sum += -rho_a * std::expm1(-(top - a) * inv_H) / inv_H;
-    a = top;
-    ++i;
-  }
-  return sum;
+  return band_column(A, from, to, [&](std::size_t i) {
+    return std::pair{std::exp((1 - w) * log_A[i] + w * log_B[i]), (1 - w) / A.scale_height_m[i] + w / B.scale_height_m[i]};
+  });
 }
 
 }  // namespace dtes::lifetime

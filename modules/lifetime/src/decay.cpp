@@ -12,8 +12,9 @@ namespace dtes::lifetime {
 
 double TetheredSystem::drag_factor_kg_m(const Atmosphere& atm, double h, double t) const {
   const double h_low = h - lower_offset_m(), h_up = h + upper_offset_m();
-  double b = upper_cd_area_m2 * atm.density_kg_m3(h_up, t) + lower_cd_area_m2 * atm.density_kg_m3(h_low, t);
-  if (tether_length_m > 0 && tether_cd_width_m > 0) b += tether_cd_width_m * atm.column_kg_m2(h_low, h_up, t);
+  const Atmosphere::At at = atm.at_time(t);  // the solar flux and its level bracket once for all three terms
+  double b = upper_cd_area_m2 * at.density_kg_m3(h_up) + lower_cd_area_m2 * at.density_kg_m3(h_low);
+  if (tether_length_m > 0 && tether_cd_width_m > 0) b += tether_cd_width_m * at.column_kg_m2(h_low, h_up);
   return b;
 }
 

@@ -32,7 +32,7 @@ const char* level_name(ActivityLevel level);                 // "low", "moderate
 const char* level_label(ActivityLevel level);                // "high short-term"
 double level_f107_sfu(ActivityLevel level);
 
-// The shipped tables (libdtes/data/atmosphere_*.csv), read once at parse time.
+// The shipped tables (libdtes/data/atmosphere_*.csv).
 struct AtmosphereTables {
   ExponentialBands vallado;                  // Vallado Table 8-4, 0–1000 km
   ExponentialBands hp_min, hp_max;           // Harris-Priester antapex / apex columns, 100–1000 km
@@ -40,24 +40,54 @@ struct AtmosphereTables {
   std::string vallado_source, hp_source, activity_source;  // file names, for the report
 };
 AtmosphereTables load_atmosphere_tables();   // reads io::data_file(...); InputError with FILE:LINE on a bad table
+// The same, read once per process and shared (thread-safe): re-read only if io::data_file resolves to other files
+// (DTES_DATA_DIR changed). parse_settings uses this, so a sweep does not re-read the tables at every point.
+std::shared_ptr<const AtmosphereTables> shipped_atmosphere_tables();
+
+// What an atmosphere's time dependence resolves to at one instant: for the F10.7 model, the lower bracketing level
+// of the table and the weight of the next (F107Atmosphere::bracket); time-independent models ignore it.
+struct AtmosphereState {
+  int lower_level = 0;
+  double weight = 0;
+};
 
 class Atmosphere {
  public:
+  // The atmosphere frozen at one time: the solar flux and its level bracket are evaluated once (at_time), then any
+  // number of densities and columns are read from it (the decay's right-hand side needs two densities and a column).
+  class At {
+   public:
+    double density_kg_m3(double altitude_m) const;        // InputError outside the valid range
+    double column_kg_m2(double from_m, double to_m) const;  // from ≤ to; InputError if an end is outside
+    const AtmosphereState& state() const { return state_; }
+
+   private:
+    friend class Atmosphere;
+    At(const Atmosphere& atm, AtmosphereState state) : atm_(&atm), state_(state) {}
+    const Atmosphere* atm_;
+    AtmosphereState state_;
+  };
+
   virtual ~Atmosphere() = default;
   virtual std::string name() const = 0;  // model and activity, for reports
   virtual double min_altitude_m() const = 0;
   virtual double max_altitude_m() const = 0;
+  // Valid while this atmosphere lives.
+  At at_time(double time_s) const { return At(*this, resolve(time_s)); }
   // Density at altitude h [m] and time t [s] since the start of the decay. InputError outside the valid range.
-  double density_kg_m3(double altitude_m, double time_s) const;
+  double density_kg_m3(double altitude_m, double time_s) const { return at_time(time_s).density_kg_m3(altitude_m); }
   // ∫_{from}^{to} ρ dh [kg/m²], from ≤ to. InputError if either end is outside the valid range.
-  double column_kg_m2(double from_m, double to_m, double time_s) const;
+  double column_kg_m2(double from_m, double to_m, double time_s) const {
+    return at_time(time_s).column_kg_m2(from_m, to_m);
+  }
   bool time_varying() const { return time_varying_; }
   void check_range(double altitude_m) const;
 
  protected:
   explicit Atmosphere(bool time_varying) : time_varying_(time_varying) {}
-  virtual double density_unchecked(double altitude_m, double time_s) const = 0;
-  virtual double column_unchecked(double from_m, double to_m, double time_s) const = 0;
+  virtual AtmosphereState resolve(double /*time_s*/) const { return {}; }
+  virtual double density_unchecked(double altitude_m, const AtmosphereState& state) const = 0;
+  virtual double column_unchecked(double from_m, double to_m, const AtmosphereState& state) const = 0;
 
  private:
   bool time_varying_;
@@ -72,8 +102,10 @@ class BandedAtmosphere final : public Atmosphere {
   double max_altitude_m() const override { return bands_.max_altitude_m; }
 
  private:
-  double density_unchecked(double h, double) const override { return bands_.density_kg_m3(h); }
-  double column_unchecked(double a, double b, double) const override { return bands_.column_kg_m2(a, b); }
+  double density_unchecked(double h, const AtmosphereState&) const override { return bands_.density_kg_m3(h); }
+  double column_unchecked(double a, double b, const AtmosphereState&) const override {
+    return bands_.column_kg_m2(a, b);
+  }
   ExponentialBands bands_;
   std::string name_;
 };
@@ -105,8 +137,8 @@ class HarrisPriesterAtmosphere final : public Atmosphere {
   static double orbit_average_fraction(double exponent_n, double beta_rad);
 
  private:
-  double density_unchecked(double h, double) const override;
-  double column_unchecked(double a, double b, double) const override;
+  double density_unchecked(double h, const AtmosphereState&) const override;
+  double column_unchecked(double a, double b, const AtmosphereState&) const override;
   ExponentialBands min_, max_;
   double n_, f_;
 };
@@ -125,9 +157,11 @@ class F107Atmosphere final : public Atmosphere {
   static void bracket(double f107_sfu, int& lower_level, double& weight);
 
  private:
-  double density_unchecked(double h, double t) const override;
-  double column_unchecked(double a, double b, double t) const override;
+  AtmosphereState resolve(double t) const override;
+  double density_unchecked(double h, const AtmosphereState& st) const override;
+  double column_unchecked(double a, double b, const AtmosphereState& st) const override;
   ExponentialBands levels_[kActivityLevels];
+  std::vector<double> log_base_density_[kActivityLevels];  // ln ρ_i of each level's bands, for the blended column
   std::shared_ptr<const SolarFlux> flux_;
 };
 
