@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "baseline_mission.hpp"
 #include "dtes/constants.hpp"
@@ -165,4 +166,33 @@ TEST(Decay, LowerEndBelowReentryIsAnError) {
   s.lower_mass_kg = 15;
   s.tether_length_m = 900e3;  // lower end 630 km below a 700 km centre of mass
   EXPECT_THROW(decay(s, atm, kH0, DecayOptions{}), InputError);
+}
+
+TEST(Decay, NoDragAtAllIsAnErrorNotAHang) {
+  // B = 0: the rate dt/dh is infinite. This used to reject every step forever.
+  const auto atm = exponential_atmosphere();
+  EXPECT_THROW(decay(single_body(50, 0), atm, kH0, DecayOptions{}), InputError);
+  TetheredSystem s = single_body(35, 0);
+  s.lower_mass_kg = 15;
+  s.tether_cd_width_m = 4.4e-4;  // a tether of zero length has no drag either
+  EXPECT_THROW(decay(s, atm, kH0, DecayOptions{}), InputError);
+  s.tether_length_m = 20000;  // with length it has
+  EXPECT_GT(decay(s, atm, kH0, DecayOptions{}).lifetime_s, 0);
+}
+
+TEST(Decay, RejectedStepsCountAgainstTheStepLimit) {
+  const Common c = lt_test::baseline_common(20000);
+  const Settings s = lt_test::settings_from(lt_test::level_section("moderate"), c);
+  auto atm = make_atmosphere(s.atmosphere);
+  DecayOptions o = decay_options(s, c);
+  o.record_history = false;
+  o.relative_tolerance = 1e-12;  // the first, coarse step is rejected
+  const TetheredSystem sys = make_system(s, c, 20000);
+  const DecayResult full = decay(sys, *atm, c.orbit.altitude_m(), o);
+  ASSERT_GT(full.rejected_steps, 0u);
+  o.max_steps = full.steps + full.rejected_steps;  // exactly enough attempts
+  EXPECT_EQ(decay(sys, *atm, c.orbit.altitude_m(), o).lifetime_s, full.lifetime_s);
+  o.max_steps = full.steps + full.rejected_steps - 1;  // more than the accepted steps, fewer than the attempts
+  ASSERT_GT(o.max_steps, full.steps);
+  EXPECT_THROW(decay(sys, *atm, c.orbit.altitude_m(), o), std::runtime_error);
 }

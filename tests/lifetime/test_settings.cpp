@@ -200,3 +200,24 @@ TEST(Run, ResultBandsMonteCarloAndJson) {
   EXPECT_CONTAINS(md, "Re-entry criterion: the lower end reaches 120 km");
   EXPECT_CONTAINS(md, "high short-term activity");
 }
+
+TEST(Settings, ZeroLengthTetherWithoutBodyDragIsAnError) {
+  // Bodies without drag area and a zero tether length: nothing feels drag (the decay used to hang on it).
+  Common c = lt_test::baseline_common();
+  c.main.drag_area_m2 = 0;
+  c.sub.drag_area_m2 = 0;
+  json j = lt_test::level_section("high_short_term");
+  j["tether_lengths_m"] = {20000, 0};
+  EXPECT_CONTAINS(error_of([&] { lt_test::settings_from(j, c); }),
+                  "/lifetime/tether_lengths_m/1: tether length 0 m: no drag at all");
+  j["tether_lengths_m"] = {{"from", 0}, {"to", 20000}, {"count", 3}};
+  EXPECT_CONTAINS(error_of([&] { lt_test::settings_from(j, c); }),
+                  "/lifetime/tether_lengths_m: tether length 0 m: no drag at all");
+  // With length, the tether alone is drag enough; with body drag, so is a zero length.
+  j["tether_lengths_m"] = {20000, 100000};
+  const Settings s = lt_test::settings_from(j, c);
+  EXPECT_GT(lifetime_days(s, c, 100000), 0);
+  c.sub.drag_area_m2 = 0.09;
+  j["tether_lengths_m"] = {0};
+  EXPECT_GT(lifetime_days(lt_test::settings_from(j, c), c, 0), 0);
+}

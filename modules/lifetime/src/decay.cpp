@@ -41,7 +41,13 @@ DecayResult decay(const TetheredSystem& sys, const Atmosphere& atm, double h0, c
     const double h = h0 - s;
     const double a = o.earth_radius_m + h;
     const double B = sys.drag_factor_kg_m(atm, h, t) * o.drag_factor_scale;
-    return M / (std::sqrt(o.mu_m3_s2 * a) * B);
+    const double k = M / (std::sqrt(o.mu_m3_s2 * a) * B);
+    // B = 0 (nothing feels drag) gives k = ∞ and a NaN error estimate that no step size cures: stop, don't spin.
+    if (!std::isfinite(k) || !(k > 0))
+      throw InputError(fmt::format("tether length {:g} km: the decay rate is not finite at a centre-of-mass altitude "
+                                   "of {:.3f} km (drag factor B = {:g} kg/m): nothing feels drag",
+                                   L_km, h / 1e3, B));
+    return k;
   };
 
   // Dormand-Prince 5(4), first same as last.
@@ -66,9 +72,12 @@ DecayResult decay(const TetheredSystem& sys, const Atmosphere& atm, double h0, c
     r.lower_altitude_m.push_back(h0 - s - sys.lower_offset_m());
   };
   record();
-  const std::size_t max_steps = 2000000;
+  // Accepted and rejected steps both count: a step that is always rejected must end here too.
   while (s < span) {
-    if (r.steps > max_steps) throw std::runtime_error("lifetime decay: step limit exceeded");
+    if (r.steps + r.rejected_steps >= o.max_steps)
+      throw std::runtime_error(fmt::format("lifetime decay: step limit exceeded ({} steps, {} of them rejected, at "
+                                           "centre-of-mass altitude {:.3f} km)",
+                                           r.steps + r.rejected_steps, r.rejected_steps, (h0 - s) / 1e3));
     bool last = false;
     if (s + ds >= span) {
       ds = span - s;
@@ -93,7 +102,11 @@ DecayResult decay(const TetheredSystem& sys, const Atmosphere& atm, double h0, c
       record();
       ds = std::min(ds * grow, max_step);
     } else {
+      ++r.rejected_steps;
       ds *= std::max(grow, 0.1);
+      if (!(s + ds > s))
+        throw std::runtime_error(fmt::format("lifetime decay: step size underflow at centre-of-mass altitude {:.3f} km",
+                                             (h0 - s) / 1e3));
     }
   }
   r.lifetime_s = t;

@@ -304,6 +304,11 @@ Settings parse_settings(JsonObject& section, const Common& common) {
                                   : section.path_of("tether_lengths_m") +
                                         (lengths_are_list ? fmt::format("/{}", i) : "");
     const TetheredSystem sys = make_system(s, common, L);
+    // With L = 0 only the bodies can feel drag: B = 0 would make the decay rate infinite.
+    if (!(sys.upper_cd_area_m2 + sys.lower_cd_area_m2 > 0) && !(L > 0 && sys.tether_cd_width_m > 0))
+      throw InputError(fmt::format("{}: tether length {:g} m: no drag at all: the bodies' "
+                                   "drag_coefficient·drag_area_m2 are zero and {}",
+                                   where, L, L > 0 ? "the tether's Cd is zero" : "a zero-length tether has no drag"));
     if (h0 - sys.lower_offset_m() <= s.reentry_altitude_m)
       throw InputError(fmt::format("{}: tether length {:g} m: the lower end starts at {:.1f} km, at or below the "
                                    "re-entry altitude {:g} km",

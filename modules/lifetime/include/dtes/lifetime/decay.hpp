@@ -39,17 +39,21 @@ struct DecayOptions {
   double drag_factor_scale = 1.0;
   double relative_tolerance = 1e-8;  // per step, on the time increment
   bool record_history = true;
+  // Attempted steps (accepted + rejected) before decay() gives up with std::runtime_error.
+  std::size_t max_steps = 2000000;
 };
 
 struct DecayResult {
   double lifetime_s = 0;
-  std::size_t steps = 0;
+  std::size_t steps = 0;           // accepted
+  std::size_t rejected_steps = 0;
   // Accepted steps, from the start to re-entry.
   std::vector<double> time_s, cm_altitude_m, lower_altitude_m;
 };
 
-// InputError if the lower end already starts at or below the re-entry altitude, or if the tether's extent leaves
-// the atmosphere's valid range (checked at the start and at the end).
+// InputError if the lower end already starts at or below the re-entry altitude, if the tether's extent leaves
+// the atmosphere's valid range (checked at the start and at the end), or if the decay rate is not finite (nothing
+// feels drag: B = 0). std::runtime_error if DecayOptions::max_steps attempted steps do not reach re-entry.
 DecayResult decay(const TetheredSystem& system, const Atmosphere& atm, double initial_cm_altitude_m,
                   const DecayOptions& options);
 
