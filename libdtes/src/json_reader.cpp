@@ -31,6 +31,13 @@ Bound Bound::in_open_closed(double lo, double hi) {
   return {[lo, hi](double v) { return v > lo && v <= hi; }, fmt::format("a number in ({}, {}]", lo, hi)};
 }
 
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json finite_or_null(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(finite_or_null(x));
+  return a;
+}
+
 std::string describe(const json& v) {
   switch (v.type()) {
     case json::value_t::object: return "an object";

@@ -12,6 +12,7 @@
 
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "dtes/json_reader.hpp"
 
 namespace dtes::report {
 
@@ -169,12 +170,6 @@ std::string to_text(const Document& doc) {
 }
 
 // ---------- JSON ----------
-
-static nlohmann::json finite_or_null(const std::vector<double>& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
-  return a;
-}
 
 nlohmann::json figures_json(const Document& doc) {
   nlohmann::json figs = nlohmann::json::array();

@@ -69,6 +69,10 @@ class JsonObject {
   std::set<std::string, std::less<>> used_;
 };
 
+// A number for JSON output, null when it is not finite (JSON has no inf or NaN).
+nlohmann::json finite_or_null(double v);
+nlohmann::json finite_or_null(const std::vector<double>& v);
+
 // Render a JSON value for messages ("-1", "\"abc\"", "an object").
 std::string describe(const nlohmann::json& v);
 

@@ -175,10 +175,12 @@ void findings_section(report::Document& doc, const Mission& m, const Results& r)
                       fmt::format("paper model: {}; accumulating-cut model: {}", knots(sv.paper), knots(sv.accumulating)),
                       fmt::format("{} days; q from {}", num(sv.mission_days), sv.q_source)});
     t.rows.push_back({fmt::format("survival with {} knots", sv.knots),
-                      fmt::format("paper: {} %; accumulating: {} %; Monte Carlo: {} ± {} %",
+                      fmt::format("paper: {} %; accumulating: {} %; Monte Carlo: {}",
                                   num(100 * sv.paper.mission_survival, 3), num(100 * sv.accumulating.mission_survival, 3),
-                                  num(100 * sv.monte_carlo.output.mission_survival, 3),
-                                  num(100 * sv.monte_carlo.output.standard_error, 2)),
+                                  sv.monte_carlo.output.trials > 0
+                                      ? fmt::format("{} ± {} %", num(100 * sv.monte_carlo.output.mission_survival, 3),
+                                                    num(100 * sv.monte_carlo.output.standard_error, 2))
+                                      : std::string("not run")),
                       fmt::format("{} strands", sv.strands)});
   }
   if (r.lifetime) {

@@ -169,7 +169,6 @@ Result run(const Settings& s, const Common& common) {
 // ---------------------------------------------------------------------------------------------------------------
 
 namespace {
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json rates_json(const Rates& r) {
   return {{"cuts_per_day", r.cuts_per_day},

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dtes/constants.hpp"
 #include "dtes/debris/flux.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/mission_common.hpp"
@@ -17,7 +18,7 @@
 
 namespace dtes::debris {
 
-inline constexpr double kDaysPerYear = 365.25;  // Julian year, as the flux models' yr⁻¹
+inline constexpr double kDaysPerYear = constants::days_per_year;  // the flux models' yr⁻¹
 
 enum class CollisionWidth {
   diameter_plus_particle,  // W = D + d: geometric, centre of the particle within (D + d)/2 of the axis
