@@ -67,7 +67,6 @@ AtmosphereSpec parse_atmosphere(JsonObject& a, const Common& common) {
     case AtmosphereKind::vallado: break;
     case AtmosphereKind::harris_priester: {
       auto n = a.optional_number("harris_priester_exponent", Bound::in_closed(1, 12));
-      spec.exponent_from_inclination = !n;
       spec.harris_priester_exponent =
           n ? *n : HarrisPriesterAtmosphere::exponent_from_inclination(common.orbit.inclination_deg);
       if (auto beta = a.optional_number("harris_priester_beta_deg", Bound::in_closed(-90, 90)))
@@ -400,13 +399,16 @@ Result run(const Settings& s, const Common& c) {
     r.paper.resize(2);
     Common one = c;
     one.tether.strands = 1;
+    for (std::size_t i = 0; i < 2; ++i) {
+      r.paper[i].length_m = paper_length_m[i];
+      r.paper[i].paper_days = paper_days[i];
+    }
+    // Each task writes only its own (length, strands, level) slot.
     parallel_for(4 * kActivityLevels, [&](std::size_t k) {
       const std::size_t i = (k / kActivityLevels) % 2;
       const bool single = k >= 2 * kActivityLevels;
       const int l = static_cast<int>(k % kActivityLevels);
       const AtmosphereSpec spec = activity_level_spec(s.atmosphere, static_cast<ActivityLevel>(l));
-      r.paper[i].length_m = paper_length_m[i];
-      r.paper[i].paper_days = paper_days[i];
       if (single)
         r.paper[i].one_strand_by_level_days[l] = lifetime_days(s, one, paper_length_m[i], spec);
       else
@@ -414,7 +416,8 @@ Result run(const Settings& s, const Common& c) {
     });
   }
 
-  if (s.monte_carlo.cases > 0 && covered(L)) {
+  // parse_settings has checked that the activity table covers the mission's configuration when cases > 0.
+  if (s.monte_carlo.cases > 0) {
     MonteCarloResult mc;
     mc.cases = s.monte_carlo.cases;
     mc.seed = s.monte_carlo.seed;

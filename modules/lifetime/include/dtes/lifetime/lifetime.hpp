@@ -25,8 +25,7 @@ enum class LowerBody { sub, main };
 struct AtmosphereSpec {
   AtmosphereKind kind = AtmosphereKind::activity_table;
   ActivityLevel level = ActivityLevel::moderate;           // activity_table
-  double harris_priester_exponent = 2;                     // harris_priester: n
-  bool exponent_from_inclination = true;
+  double harris_priester_exponent = 2;                     // harris_priester: n (given, or from the inclination)
   std::optional<double> harris_priester_beta_rad;          // absent: averaged over orbit orientations
   FluxSource flux_source = FluxSource::constant;           // f107
   double f107_sfu = 140;
