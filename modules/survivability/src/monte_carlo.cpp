@@ -8,16 +8,10 @@
 #include <stdexcept>
 
 #include "dtes/parallel.hpp"
+#include "dtes/random.hpp"
 
 namespace dtes::survivability {
 namespace {
-
-std::uint64_t splitmix64(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 __extension__ typedef unsigned __int128 u128;  // for the 64×64 → 128-bit product of floor(u·S)
 
@@ -274,7 +268,7 @@ void run_block(const MonteCarloInput& in, const LayoutIndex& layout, long long f
 
 Xoshiro256::Xoshiro256(std::uint64_t seed, std::uint64_t stream) {
   std::uint64_t x = seed ^ (0xD1B54A32D192ED03ULL * (stream + 1));
-  for (auto& w : s) w = splitmix64(x);
+  for (auto& w : s) w = dtes::splitmix64_next(x);
 }
 
 long long poisson(Xoshiro256& rng, double mean) {
