@@ -3,11 +3,17 @@
 
 #include "dtes_test.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 
 #include "baseline_mission.hpp"
 #include "dtes/error.hpp"
+#include "dtes/io.hpp"
 
 using namespace dtes;
 using namespace dtes::lifetime;
@@ -220,4 +226,37 @@ TEST(Settings, ZeroLengthTetherWithoutBodyDragIsAnError) {
   c.sub.drag_area_m2 = 0.09;
   j["tether_lengths_m"] = {0};
   EXPECT_GT(lifetime_days(lt_test::settings_from(j, c), c, 0), 0);
+}
+
+TEST(Settings, TablesAndSpaceWeatherAreReadOncePerFile) {
+  Common c = lt_test::baseline_common();
+  const auto dir = std::filesystem::temp_directory_path() / ("dtes_lifetime_sw_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(std::filesystem::path(DTES_LIFETIME_TEST_DATA) / "sw_sample.csv", dir / "sw.csv",
+                             std::filesystem::copy_options::overwrite_existing);
+  c.mission_dir = dir.string();
+  const json j = {{"atmosphere", {{"kind", "f107"}, {"space_weather_file", "sw.csv"}, {"start_date", "2025-01-01"}}}};
+  const Settings a = lt_test::settings_from(j, c);
+  const Settings b = lt_test::settings_from(j, c);
+  EXPECT_EQ(a.atmosphere.tables.get(), b.atmosphere.tables.get());
+  EXPECT_EQ(a.atmosphere.series.get(), b.atmosphere.series.get());
+  EXPECT_EQ(a.atmosphere.tables.get(), lt_test::settings_from(lt_test::level_section("low"), c).atmosphere.tables.get());
+  // Another start date or column is another series.
+  json k = j;
+  k["atmosphere"]["start_date"] = "2025-01-03";
+  const Settings d = lt_test::settings_from(k, c);
+  EXPECT_NE(d.atmosphere.series.get(), a.atmosphere.series.get());
+  EXPECT_EQ(d.atmosphere.series->start_date, "2025-01-03");
+  // A rewritten file is read again.
+  std::string text = io::read_file(dir / "sw.csv");
+  {
+    std::ofstream out(dir / "sw.csv", std::ios::trunc);
+    out << text.substr(0, text.rfind('\n', text.size() - 2) + 1);  // drop the last row
+  }
+  std::filesystem::last_write_time(dir / "sw.csv", std::filesystem::last_write_time(dir / "sw.csv") +
+                                                       std::chrono::seconds(5));
+  const Settings e = lt_test::settings_from(j, c);
+  EXPECT_NE(e.atmosphere.series.get(), a.atmosphere.series.get());
+  EXPECT_EQ(e.atmosphere.series->f107_sfu.size() + 1, a.atmosphere.series->f107_sfu.size());
+  std::filesystem::remove_all(dir);
 }

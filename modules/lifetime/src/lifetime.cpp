@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <filesystem>
 #include <map>
+#include <mutex>
 #include <numeric>
 
 #include "dtes/constants.hpp"
@@ -50,13 +53,48 @@ SolarCycle parse_cycle(JsonObject o) {
   return c;
 }
 
+// A space-weather series, parsed once per (file, column, start date) and shared: a sweep parses every point's
+// settings (twice), and SW-All.csv is large. An entry is reused only while the file's size and modification time are
+// unchanged; failures are not cached (the next parse reports them again). A few entries, the oldest dropped first.
+std::shared_ptr<const FluxSeries> space_weather_series(const std::string& file, const std::string& column,
+                                                       const std::string& start) {
+  struct Entry {
+    std::string file, column, start;
+    std::uintmax_t size;
+    std::filesystem::file_time_type mtime;
+    std::shared_ptr<const FluxSeries> series;
+  };
+  static std::mutex mutex;
+  static std::deque<Entry> cache;
+  constexpr std::size_t kCapacity = 8;
+  std::error_code ec1, ec2;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec1);
+  const auto mtime = std::filesystem::last_write_time(file, ec2);
+  const bool stat_ok = !ec1 && !ec2;
+  if (stat_ok) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const Entry& e : cache)
+      if (e.file == file && e.column == column && e.start == start && e.size == size && e.mtime == mtime)
+        return e.series;
+  }
+  // Read and parse outside the lock (io::read_file reports a missing or unreadable file).
+  auto series = std::make_shared<const FluxSeries>(parse_space_weather(io::read_file(file), file, column, start));
+  if (stat_ok) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    std::erase_if(cache, [&](const Entry& e) { return e.file == file && e.column == column && e.start == start; });
+    if (cache.size() >= kCapacity) cache.pop_front();
+    cache.push_back({file, column, start, size, mtime, series});
+  }
+  return series;
+}
+
 AtmosphereSpec parse_atmosphere(JsonObject& a, const Common& common) {
   AtmosphereSpec spec;
   const std::string kind = a.choice("kind", kKinds);
   spec.kind = static_cast<AtmosphereKind>(std::find(kKinds.begin(), kKinds.end(), kind) - kKinds.begin());
   for (const auto& [key, owner] : kKindOfKey)
     if (owner != kind && a.has(key)) a.fail(key, fmt::format("only used with \"kind\": \"{}\"", owner));
-  spec.tables = std::make_shared<const AtmosphereTables>(load_atmosphere_tables());
+  spec.tables = shipped_atmosphere_tables();
 
   switch (spec.kind) {
     case AtmosphereKind::activity_table: {
@@ -90,7 +128,7 @@ AtmosphereSpec parse_atmosphere(JsonObject& a, const Common& common) {
         const std::string start = a.string("start_date");
         long long day;
         if (!parse_date(start, day)) a.fail("start_date", fmt::format("expected YYYY-MM-DD, got \"{}\"", start));
-        spec.series = std::make_shared<const FluxSeries>(parse_space_weather(io::read_file(file), file, column, start));
+        spec.series = space_weather_series(file, column, start);
       }
       if (!a.has("space_weather_file") && (a.has("start_date") || a.has("f107_column")))
         a.fail(a.has("start_date") ? "start_date" : "f107_column", "only used with \"space_weather_file\"");

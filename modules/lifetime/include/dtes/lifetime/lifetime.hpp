@@ -59,8 +59,9 @@ struct Settings {
   std::string flux_note;
 };
 
-// The mission's /lifetime object. Reads the shipped atmosphere tables and any space-weather file now; checks that
-// every tether length's initial extent and the re-entry altitude lie in the atmosphere's valid range.
+// The mission's /lifetime object. Takes the shipped atmosphere tables and any space-weather file now (each read once
+// per process and shared, see shipped_atmosphere_tables); checks that every tether length's initial extent and the
+// re-entry altitude lie in the atmosphere's valid range, and that every length feels some drag.
 Settings parse_settings(JsonObject& section, const Common& common);
 
 // The system for one tether length: bodies from `common` (the heavier above unless lower_body says otherwise is
