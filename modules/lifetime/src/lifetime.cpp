@@ -14,6 +14,7 @@
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
 #include "dtes/parallel.hpp"
+#include "dtes/random.hpp"
 
 namespace dtes::lifetime {
 
@@ -176,13 +177,6 @@ std::vector<double> parse_lengths(JsonObject& s, const Common& common) {
     out.push_back(v[i].get<double>());
   }
   return out;
-}
-
-std::uint64_t splitmix64(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
 }
 
 }  // namespace
@@ -465,7 +459,7 @@ Result run(const Settings& s, const Common& c) {
     mc.lifetime_days.resize(m);
     parallel_for(m, [&](std::size_t i) {
       // Case i's phase depends on (seed, i) only: any case reruns alone, whatever the thread count.
-      const std::uint64_t z = splitmix64(mc.seed ^ splitmix64(static_cast<std::uint64_t>(i)));
+      const std::uint64_t z = dtes::splitmix64(mc.seed ^ dtes::splitmix64(static_cast<std::uint64_t>(i)));
       SolarCycle cyc = mc.cycle;
       cyc.start_phase = static_cast<double>(z >> 11) * 0x1.0p-53;
       mc.start_phase[i] = cyc.start_phase;
