@@ -70,7 +70,49 @@ TEST(Stability, BadInputNamesThePath) {
   expect_rejected("{\"horizon_s\":0}", "/deployment/stability/horizon_s");
   expect_rejected("{\"brake_lengths_m\":[19500,20000]}", "/deployment/stability/brake_lengths_m/1");
   expect_rejected("{\"exit_velocity_tolerance_m_s\":-1}", "/deployment/stability/exit_velocity_tolerance_m_s");
+  // Below 1e-9 of the bracket's maximum the bisection could not split it any more.
+  expect_rejected("{\"exit_velocity_tolerance_m_s\":1e-12}", "/deployment/stability/exit_velocity_tolerance_m_s");
+  expect_rejected("{\"exit_velocity_range_m_s\":[0.001,100],\"exit_velocity_tolerance_m_s\":5e-8}",
+                  "/deployment/stability/exit_velocity_tolerance_m_s");
+  baseline({"/deployment/stability={\"exit_velocity_tolerance_m_s\":1e-9}"});  // 1e-9 of 1 m/s: accepted
   expect_rejected("{\"horizon\":10}", "/deployment/stability/horizon");
+}
+
+TEST(Stability, BisectionEndsEvenWithAToleranceBelowRoundOff) {
+  // Set directly (the parser rejects it): hi − lo would stop shrinking at adjacent doubles; the bisection must
+  // stop there (or after 60 halvings) and still bracket the threshold.
+  auto m = baseline();
+  m.settings.stability.swing_rate_from_rad_s = m.settings.stability.swing_rate_to_rad_s = 0.01;
+  m.settings.stability.swing_rate_points = 1;
+  m.settings.stability.exit_velocity_tolerance_m_s = 1e-300;
+  m.settings.stability.brake_lengths_m = std::vector<double>{};
+  const auto r = run_stability(m.settings, m.common);
+  ASSERT_EQ(r.swing_rate_map.size(), 1u);
+  const auto& p = r.swing_rate_map[0];
+  ASSERT_TRUE(p.min_exit_velocity_m_s);
+  EXPECT_FALSE(p.at_bracket_minimum);
+  EXPECT_GT(p.runs, 2 + 40);
+  EXPECT_LE(p.runs, 2 + 60);
+  EXPECT_TRUE(r.brake_scan.empty());
+}
+
+TEST(Stability, MapWithAnEndDamperMatchesTheDirectRuns) {
+  // With a damper the map's runs skip the undamped comparison (it is not reported); the verdicts are unchanged.
+  auto m = baseline({"/deployment/end_damper={\"stiffness_N_m\":0.02,\"damping_N_s_m\":1.0}",
+                     "/deployment/stability={\"swing_rate_range_rad_s\":[0.01,0.01,1],\"horizon_s\":3000,"
+                     "\"exit_velocity_tolerance_m_s\":0.01,\"brake_lengths_m\":[19500]}"});
+  const auto r = run_stability(m.settings, m.common);
+  ASSERT_TRUE(r.swing_rate_map[0].min_exit_velocity_m_s);
+  const double v = *r.swing_rate_map[0].min_exit_velocity_m_s;
+  Settings s = m.settings;
+  s.law = DeploymentLaw::constant_then_brake(1, v, 19500, 20000);
+  s.initial_separation_rate_m_s = v;
+  s.initial_swing_rate_rad_s = 0.01;
+  s.horizon_s = 3000;
+  s.keep_samples = false;
+  EXPECT_TRUE(run(s, m.common).stable);
+  const Result direct = run(m.settings, m.common);
+  EXPECT_EQ(r.brake_scan[0].max_tension_N, direct.max_tension_N);
 }
 
 TEST(Stability, NeedsAConstantThenBrakeLaw) {

@@ -31,6 +31,11 @@ StabilitySettings parse_stability_settings(JsonObject& o, double l_init, double 
     s.exit_velocity_max_m_s = r[1];
   }
   s.exit_velocity_tolerance_m_s = o.number_or("exit_velocity_tolerance_m_s", 1e-3, Bound::positive());
+  // Below ~1e-9 of the bracket the bisection would only split adjacent doubles (it stops there anyway).
+  if (!(s.exit_velocity_tolerance_m_s >= 1e-9 * s.exit_velocity_max_m_s))
+    o.fail("exit_velocity_tolerance_m_s",
+           fmt::format("{} m/s is below 1e-9 of the exit velocity range's maximum {} m/s", s.exit_velocity_tolerance_m_s,
+                       s.exit_velocity_max_m_s));
   s.horizon_s = o.number_or("horizon_s", 10000.0, Bound::positive());
   if (o.has("brake_lengths_m")) {
     s.brake_lengths_m = o.number_array("brake_lengths_m", Bound::positive(), 0);
@@ -66,6 +71,7 @@ StabilityResult run_stability(const Settings& s, const Common& c) {
     t.horizon_s = ss.horizon_s;
     t.keep_samples = false;
     t.stop_when_unstable = true;
+    t.damper.compare_without = false;  // only .stable is used: no second, undamped run
     return run(t, c).stable;
   };
 
@@ -87,8 +93,12 @@ StabilityResult run_stability(const Settings& s, const Common& c) {
           p.at_bracket_minimum = true;
           return;
         }
-        while (hi - lo > ss.exit_velocity_tolerance_m_s) {
+        // Stops at the tolerance, when the bracket cannot be split any more (adjacent doubles), or after
+        // kMaxBisections halvings (2^-60 of the bracket: far below any tolerance the parser accepts).
+        constexpr int kMaxBisections = 60;
+        for (int it = 0; it < kMaxBisections && hi - lo > ss.exit_velocity_tolerance_m_s; ++it) {
           const double mid = 0.5 * (lo + hi);
+          if (mid <= lo || mid >= hi) break;
           ++p.runs;
           (stable_at(p.swing_rate_rad_s, mid) ? hi : lo) = mid;
         }
@@ -107,6 +117,7 @@ StabilityResult run_stability(const Settings& s, const Common& c) {
         b.brake_length_m = brakes[i];
         Settings t = s;
         t.law = DeploymentLaw::constant_then_brake(l_init, v0_mission, b.brake_length_m, lf);
+        t.damper.compare_without = false;  // the undamped comparison is not reported here
         const Result r = run(t, c);
         b.t_decel_start_s = r.t_decel_start_s;
         b.t_deploy_end_s = r.t_deploy_end_s;
