@@ -100,17 +100,20 @@ static std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-static std::vector<std::string> split(const std::string& line, bool csv) {
+std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
-  if (csv) {
-    std::string cell;
-    std::istringstream ss(line);
-    while (std::getline(ss, cell, ',')) out.push_back(trim(cell));
-    if (!line.empty() && line.back() == ',') out.push_back("");
-  } else {
-    std::istringstream ss(line);
-    for (std::string t; ss >> t;) out.push_back(t);
-  }
+  std::string cell;
+  std::istringstream ss(line);
+  while (std::getline(ss, cell, ',')) out.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+static std::vector<std::string> split(const std::string& line, bool csv) {
+  if (csv) return split_csv_line(line);
+  std::vector<std::string> out;
+  std::istringstream ss(line);
+  for (std::string t; ss >> t;) out.push_back(t);
   return out;
 }
 

@@ -29,6 +29,9 @@ std::filesystem::path data_file(const std::string& name);
 // Parse a number allowing Fortran exponents ("1.0D-03", "0.9026E-08"); false if the whole token is not a number.
 bool parse_number(std::string token, double& out);
 
+// One CSV line split at commas, each cell trimmed of blanks ("a, b," -> {"a", "b", ""}). No quoting.
+std::vector<std::string> split_csv_line(const std::string& line);
+
 // CSV: '#' comment lines, first other line a header, then numeric rows separated by ','.
 NumericTable read_csv_table(const std::filesystem::path& path);
 NumericTable parse_csv_table(const std::string& text, const std::string& name);

@@ -42,21 +42,6 @@ bool parse_date(const std::string& s, long long& days) {
   return true;
 }
 
-namespace {
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream ss(line);
-  while (std::getline(ss, cell, ',')) {
-    auto b = cell.find_first_not_of(" \t\r");
-    auto e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-}  // namespace
-
 FluxSeries parse_space_weather(const std::string& text, const std::string& file, const std::string& column,
                                const std::string& start_date) {
   FluxSeries s;
@@ -77,7 +62,7 @@ FluxSeries parse_space_weather(const std::string& text, const std::string& file,
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
-    auto cells = split_csv(line);
+    auto cells = io::split_csv_line(line);
     if (!header) {
       width = cells.size();
       auto find = [&](const std::string& name) {
