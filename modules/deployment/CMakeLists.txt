@@ -6,5 +6,6 @@ dtes_add_module(deployment
   src/output.cpp
   src/stability.cpp
   src/beads.cpp
-  src/diagnostics.hpp)
+  src/diagnostics.hpp
+  src/dynamics.hpp)
 

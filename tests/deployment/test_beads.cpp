@@ -90,3 +90,47 @@ TEST(Beads, ThreeDimensionalChainWithZeroOutOfPlaneStateReproducesTwoD) {
   EXPECT_EQ(r3.out_of_plane_amplitude_rad, 0.0);
   EXPECT_EQ(r3.bead_count, 3);
 }
+
+TEST(Beads, TetherHeavierThanTheMainBodyIsRejected) {
+  // The bead model takes each bead's mass from the main body: a tether outweighing it would leave a zero or
+  // negative main-body mass (division by zero, NaN). Rejected before integrating, naming the density.
+  auto m = baseline({"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":4}"});
+  m.settings.keep_samples = false;
+  auto heavy = m;
+  heavy.common.tether.density_kg_m3 = 1e6;  // ρ·A·l_f ≈ 157 kg > 35 kg
+  auto light_main = m;
+  light_main.common.main.mass_kg = 0.2;  // ρ·A·l_f ≈ 0.226 kg > 0.2 kg
+  for (const auto* c : {&heavy, &light_main}) {
+    try {
+      run(c->settings, c->common);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("/tether/density_kg_m3"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("outweighs the main body"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Beads, AxialRowsAreComputedAndTheReportDescribesTheBeadModel) {
+  auto m = baseline({"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":4,\"insert_at_segments\":1.8}",
+                     "/deployment/on_station_s=3000", "/deployment/relative_tolerance=1e-7",
+                     "/deployment/absolute_tolerance=1e-7"});
+  const Result r = run(m.settings, m.common);
+  const double EA = m.common.tether.youngs_modulus_Pa * m.common.tether.area_m2();
+  EXPECT_NEAR(r.axial_period_s, 2 * M_PI * std::sqrt(m.common.reduced_mass_kg() * 20000 / EA), 1e-9);
+  EXPECT_GT(r.axial_amplitude_start_m, 0.0);
+  EXPECT_GT(r.axial_amplitude_end_m, 0.0);
+  EXPECT_LT(r.axial_amplitude_start_m, r.on_station_length_half_range_m * 1.01);
+  report::Document doc;
+  add_report_section(doc, m.common, m.settings, r);
+  const std::string md = report::to_markdown(doc);
+  EXPECT_EQ(md.find("massless"), std::string::npos);
+  EXPECT_EQ(md.find("1.5 l_s"), std::string::npos);
+  EXPECT_NE(md.find("1.8 l_s"), std::string::npos);
+  EXPECT_NE(md.find("lumped-mass model"), std::string::npos);
+  // The massless report keeps its wording.
+  auto mm = baseline({"/deployment/on_station_s=100"});
+  report::Document d2;
+  add_report_section(d2, mm.common, mm.settings, run(mm.settings, mm.common));
+  EXPECT_NE(report::to_markdown(d2).find("massless visco-elastic tether"), std::string::npos);
+}

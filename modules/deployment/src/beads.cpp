@@ -11,12 +11,15 @@
 // or EAξ + cAξ̇ <= 0) is a clamp inside the RHS; the error control refines the step at the kinks.
 #include <boost/numeric/odeint.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "dtes/deployment/deployment.hpp"
 #include "diagnostics.hpp"
+#include "dynamics.hpp"
 
 namespace dtes::deployment {
 
@@ -27,7 +30,8 @@ using Vec = std::vector<double>;
 
 struct Chain {
   int D = 2;
-  double w = 0, w2 = 0, R = 0, inv_R2 = 0, EA = 0, cA = 0, l_s = 0, m_b = 0, M1_0 = 0, M2 = 0;
+  detail::FrameGravity g;  // rotating-frame gravity (MODEL.md §2)
+  double EA = 0, cA = 0, l_s = 0, m_b = 0, M1_0 = 0, M2 = 0;
   int n = 0;  // active beads
   const LawPiece* piece = nullptr;
   long* evals = nullptr;
@@ -55,10 +59,9 @@ struct Chain {
       e[c] /= l;
       ldot += e[c] * (vb[c] - va[c]);
     }
-    const double l0 = free_length(seg, t), l0dot = free_rate(seg, t);
-    const double xi = (l - l0) / l0, xidot = (ldot * l0 - l * l0dot) / (l0 * l0);
-    const double T = EA * xi + cA * xidot;
-    const bool tt = xi > 0 && T > 0;
+    const detail::Strain sn = detail::tether_strain(l, ldot, free_length(seg, t), free_rate(seg, t));
+    const double T = detail::viscoelastic_force(EA, cA, sn);
+    const bool tt = detail::pulls(sn, T);
     if (len) *len = l;
     if (taut) *taut = tt;
     return tt ? T : 0.0;
@@ -73,11 +76,7 @@ struct Chain {
       double* dr = &dx[static_cast<std::size_t>(i * 2 * D)];
       double* dv = dr + D;
       for (int c = 0; c < D; ++c) dr[c] = vi[c];
-      const double X = ri[0], Z = ri[D - 1], Y = D == 3 ? ri[1] : 0.0;
-      const double tm1 = tau_minus_one((X * X + Y * Y + Z * (Z - 2.0 * R)) * inv_R2);
-      dv[0] = 2.0 * w * vi[D - 1] - w2 * tm1 * X;
-      if (D == 3) dv[1] = -w2 * (tm1 + 1.0) * Y;
-      dv[D - 1] = -2.0 * w * vi[0] - w2 * tm1 * (Z - R);
+      g.accel(D, ri, vi, dv);
     }
     double e[3];
     for (int s = 0; s <= n; ++s) {  // segment s pulls chain(s) toward chain(s+1) and back
@@ -112,10 +111,7 @@ Result run_beads(const Settings& st, const Common& cm) {
   Chain ch;
   ch.D = st.dimensions;
   const int D = ch.D;
-  ch.w = cm.orbit.rate_rad_s;
-  ch.w2 = ch.w * ch.w;
-  ch.R = cm.orbit.radius_m;
-  ch.inv_R2 = 1.0 / (ch.R * ch.R);
+  ch.g = detail::FrameGravity(cm.orbit);
   const double A = cm.tether.area_m2();
   ch.EA = cm.tether.youngs_modulus_Pa * A;
   ch.cA = cm.tether.damping_Pa_s * A;
@@ -133,7 +129,14 @@ Result run_beads(const Settings& st, const Common& cm) {
     insert_t.push_back(time_of_free_length(law, target, std::max(law.t_deploy_end_s(), 1.0)));
   }
   const int n_max = static_cast<int>(insert_t.size());
-  const double M = cm.main.mass_kg + cm.sub.mass_kg;
+  // The beads' mass is taken from the main body as they are paid out: it must stay positive (Chain::mass, the
+  // momentum transfer at insertion), i.e. the whole tether ρ·A·l_f must weigh less than the main body.
+  const double tether_mass = cm.tether.density_kg_m3 * A * lf;
+  if (!(tether_mass < ch.M1_0 && n_max * ch.m_b < ch.M1_0))
+    throw InputError(fmt::format(
+        "/tether/density_kg_m3: the tether (ρ·A·l_f = {} kg/m³ × {:.4g} m² × {} m = {:.4g} kg) outweighs the main "
+        "body ({} kg), which carries the undeployed tether in the bead model",
+        cm.tether.density_kg_m3, A, lf, tether_mass, ch.M1_0));
 
   Result res;
   res.dimensions = D;
@@ -141,36 +144,20 @@ Result run_beads(const Settings& st, const Common& cm) {
   res.t_deploy_end_s = law.t_deploy_end_s();
   res.t_end_s = st.horizon_s > 0 ? st.horizon_s : res.t_deploy_end_s + st.on_station_s;
   res.final_free_length_m = lf;
-  res.gravity_gradient_tension_N = 3.0 * ch.w2 * cm.reduced_mass_kg() * lf;
+  res.gravity_gradient_tension_N = 3.0 * ch.g.w2 * cm.reduced_mass_kg() * lf;
   res.breaking_load_N = cm.tether.breaking_load_N();
   res.bead_count = n_max;
   res.bead_segment_length_m = ch.l_s;
   res.bead_mass_kg = ch.m_b;
 
   Vec x(static_cast<std::size_t>((n_max + 2) * 2 * D), 0.0);
-  {  // MODEL.md §5 initial conditions, as in the massless model
-    const double l_init = law.initial_length_m() * (1.0 + st.initial_strain);
-    const double phi0 = D == 3 ? st.initial_out_of_plane_angle_rad : 0.0;
-    const double e0[3] = {0.0, std::sin(phi0), std::cos(phi0)};
-    for (int b = 0; b < 2; ++b) {
-      const double share = b == 0 ? -cm.sub.mass_kg / M : cm.main.mass_kg / M;
-      double rr[3], vv[3];
-      for (int c = 0; c < 3; ++c) {
-        rr[c] = share * l_init * e0[c];
-        vv[c] = share * st.initial_separation_rate_m_s * e0[c];
-      }
-      vv[0] += st.initial_swing_rate_rad_s * rr[2];
-      vv[2] -= st.initial_swing_rate_rad_s * rr[0];
-      if (D == 3) {
-        vv[1] += st.initial_out_of_plane_rate_rad_s * rr[2];
-        vv[2] -= st.initial_out_of_plane_rate_rad_s * rr[1];
-      }
+  {  // MODEL.md §5 initial conditions, the same as the massless model's
+    const auto bodies = detail::initial_bodies(st, cm.main.mass_kg, cm.sub.mass_kg);
+    for (int b = 0; b < 2; ++b)
       for (int c = 0; c < D; ++c) {
-        const int src = D == 3 ? c : (c == 0 ? 0 : 2);
-        x[static_cast<std::size_t>(b * 2 * D + c)] = rr[src];
-        x[static_cast<std::size_t>(b * 2 * D + D + c)] = vv[src];
+        x[static_cast<std::size_t>(b * 2 * D + c)] = bodies[b].r[detail::xyz_index(D, c)];
+        x[static_cast<std::size_t>(b * 2 * D + D + c)] = bodies[b].v[detail::xyz_index(D, c)];
       }
-    }
   }
   const double z2_initial = x[static_cast<std::size_t>(2 * D + D - 1)];
 
@@ -219,7 +206,7 @@ Result run_beads(const Settings& st, const Common& cm) {
     double l2 = 0;
     for (int c = 0; c < D; ++c) l2 += (r2[c] - r1[c]) * (r2[c] - r1[c]);
     if (std::sqrt(l2) < 1e-3 * law.initial_length_m()) {
-      diag.collision(q.t_s, false);
+      diag.collision(q.t_s);
       stop = true;
     }
   };
@@ -234,6 +221,15 @@ Result run_beads(const Settings& st, const Common& cm) {
   ends.push_back(res.t_end_s);
   std::size_t next_insert = 0;
 
+  // On-station body-distance record for the axial-mode period, decay time and amplitudes (as the massless model;
+  // the period is the two-body value with k = EA/l_f, the tether being a small fraction of the system mass).
+  detail::AxialRecord station(res, detail::axial_period_s(cm, lf, 0.0));
+  auto body_distance = [&](const Vec& s) {
+    const double *r1 = ch.r(s, 0), *r2 = ch.r(s, 1);
+    double l2 = 0;
+    for (int c = 0; c < D; ++c) l2 += (r2[c] - r1[c]) * (r2[c] - r1[c]);
+    return std::sqrt(l2);
+  };
   long evals = 0;
   ch.evals = &evals;
   const double dt_out = st.output_interval_s;
@@ -294,6 +290,12 @@ Result run_beads(const Settings& st, const Common& cm) {
         res.samples.push_back(sample_at(to, xo));
         ++next_out;
       }
+      while (true) {
+        const double tr = station.next_time();
+        if (tr >= t_hi || tr > res.t_end_s) break;
+        dense.calc_state(tr, xo);
+        station.add(tr, body_distance(xo));
+      }
       (void)tp;  // steps are far shorter than the axial period here: step ends suffice for the maxima
       observe(sample_at(t_hi, tmp), tmp);
       t = t_hi;
@@ -312,6 +314,7 @@ Result run_beads(const Settings& st, const Common& cm) {
   }
   res.rhs_evaluations = evals;
   diag.finish();
+  station.finish();
   // Conservation diagnostics (exact in a force-free frame, ω = 0).
   res.total_mass_kg = 0;
   for (int c = 0; c < 3; ++c) res.total_momentum_kg_m_s[c] = 0;

@@ -2,11 +2,17 @@
 // Per-sample run diagnostics shared by the massless (simulate.cpp) and bead (beads.cpp) models, so that both
 // report maxima, the stability criterion and the on-station statistics the same way. Header-only: it sits on the
 // massless model's per-step path and should inline there.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <vector>
 
+#include "dtes/constants.hpp"
 #include "dtes/deployment/deployment.hpp"
+#include "dtes/error.hpp"
 
 namespace dtes::deployment::detail {
 
@@ -45,12 +51,12 @@ class Diagnostics {
     return false;
   }
 
-  // The bodies met (the caller ends the run). record_t_unstable: the massless model also records the time, the
-  // bead model never did; kept as is.
-  void collision(double t_s, bool record_t_unstable) {
+  // The bodies met (the caller ends the run): unstable, and t_unstable_s is the collision time unless the paper's
+  // criterion was violated earlier.
+  void collision(double t_s) {
     res_.collided = true;
     res_.stable = false;
-    if (record_t_unstable && res_.t_unstable_s < 0) res_.t_unstable_s = t_s;
+    if (res_.t_unstable_s < 0) res_.t_unstable_s = t_s;
   }
 
   // On-station mean tension and tension/length half-ranges, left at 0 if nothing was seen on station.
@@ -67,6 +73,106 @@ class Diagnostics {
   double tension_sum_ = 0, tension_min_ = std::numeric_limits<double>::infinity(), tension_max_ = 0;
   double length_min_ = std::numeric_limits<double>::infinity(), length_max_ = 0;
   double t_prev_ = -1, T_prev_ = 0, station_time_ = 0;  // previous on-station sample; -1: none yet
+};
+
+// Decay time of an oscillation sampled as (t, y): half-ranges between successive extrema, least-squares fit of
+// ln A = a − t/τ over the cycles until A falls below 5 % of the first. None if fewer than 4 cycles or no decay.
+inline std::optional<double> oscillation_decay_time(const std::vector<double>& t, const std::vector<double>& y) {
+  std::vector<double> ext_t, ext_y;
+  for (std::size_t i = 1; i + 1 < y.size(); ++i) {
+    const bool mx = y[i] > y[i - 1] && y[i] >= y[i + 1], mn = y[i] < y[i - 1] && y[i] <= y[i + 1];
+    if (mx || mn) {
+      ext_t.push_back(t[i]);
+      ext_y.push_back(y[i]);
+    }
+  }
+  std::vector<double> at, aln;
+  for (std::size_t i = 1; i < ext_y.size(); ++i) {
+    const double a = 0.5 * std::abs(ext_y[i] - ext_y[i - 1]);
+    if (a <= 0) continue;
+    if (!aln.empty() && a < 0.05 * std::exp(aln.front())) break;
+    at.push_back(0.5 * (ext_t[i] + ext_t[i - 1]));
+    aln.push_back(std::log(a));
+  }
+  if (at.size() < 4) return std::nullopt;
+  double mt = 0, ma = 0;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    mt += at[i];
+    ma += aln[i];
+  }
+  mt /= static_cast<double>(at.size());
+  ma /= static_cast<double>(at.size());
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    sxy += (at[i] - mt) * (aln[i] - ma);
+    sxx += (at[i] - mt) * (at[i] - mt);
+  }
+  const double slope = sxy / sxx;
+  if (!(slope < 0)) return std::nullopt;
+  return -1.0 / slope;
+}
+
+// Axial (length) period 2π√(m_r/k) of the two-body system, k = EA/l_f in series with a damper spring k_d (0: none).
+inline double axial_period_s(const Common& cm, double final_length_m, double k_d) {
+  const double EA = cm.tether.youngs_modulus_Pa * cm.tether.area_m2();
+  const double k_series = 1.0 / (final_length_m / EA + (k_d > 0 ? 1.0 / k_d : 0.0));
+  return 2.0 * constants::pi * std::sqrt(cm.reduced_mass_kg() / k_series);
+}
+
+// On-station record of the body distance, 1/20 of the axial period apart, for the axial-mode decay time and
+// amplitudes (Result::axial_*). Bounded: more than kMaxRecords records is rejected before the run starts (InputError
+// naming /deployment/on_station_s), never silently truncated.
+class AxialRecord {
+ public:
+  static constexpr double kMaxRecords = 2e7;
+
+  AxialRecord(Result& res, double axial_period_s) : res_(res), dt_rec_(axial_period_s / 20.0) {
+    res_.axial_period_s = axial_period_s;
+    const double span = res_.t_end_s - res_.t_deploy_end_s;
+    if (span > 0 && !(span / dt_rec_ <= kMaxRecords))
+      throw InputError(fmt::format(
+          "/deployment/on_station_s: {} s on station gives {:.3g} on-station length records (one per 1/20 of the "
+          "axial period, {:.4g} s), more than {:.0e}: shorten the run",
+          span, span / dt_rec_, dt_rec_, kMaxRecords));
+    next_rec_ = static_cast<long>(std::ceil(res_.t_deploy_end_s / dt_rec_));
+  }
+
+  double next_time() const { return static_cast<double>(next_rec_) * dt_rec_; }
+  void add(double t, double length_m) {
+    t_.push_back(t);
+    l_.push_back(length_m);
+    ++next_rec_;
+  }
+  std::size_t size() const { return l_.size(); }
+
+  // Axial mode = length minus its running mean over one axial period (removes the slow, libration-driven part).
+  void finish() const {
+    const std::size_t w = 20, n = l_.size();
+    std::vector<double> rt, rl;
+    for (std::size_t i = w / 2; i + w / 2 < n; ++i) {
+      double m = 0;
+      for (std::size_t j = i - w / 2; j < i + w / 2; ++j) m += 0.5 * (l_[j] + l_[j + 1]);
+      rt.push_back(t_[i]);
+      rl.push_back(l_[i] - m / static_cast<double>(w));
+    }
+    res_.length_decay_time_s = oscillation_decay_time(rt, rl);
+    // A fitted time far beyond the on-station span is noise on a non-decaying oscillation.
+    if (res_.length_decay_time_s && *res_.length_decay_time_s > 10.0 * (res_.t_end_s - res_.t_deploy_end_s))
+      res_.length_decay_time_s.reset();
+    double a0 = 0, a1 = 0;  // axial amplitude in the first and the last axial period on station
+    for (std::size_t i = 0; i < rl.size(); ++i) {
+      if (i < 20) a0 = std::max(a0, std::abs(rl[i]));
+      if (i + 20 >= rl.size()) a1 = std::max(a1, std::abs(rl[i]));
+    }
+    res_.axial_amplitude_start_m = a0;
+    res_.axial_amplitude_end_m = a1;
+  }
+
+ private:
+  Result& res_;
+  double dt_rec_;
+  long next_rec_ = 0;
+  std::vector<double> t_, l_;
 };
 
 }  // namespace dtes::deployment::detail

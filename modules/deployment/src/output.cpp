@@ -81,11 +81,17 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
   using report::num;
   auto& sec = doc.add_section("Deployment");
   const DeploymentLaw& law = s.law;
+  const bool beads = s.tether_model == "beads";
+  const std::string model =
+      beads ? fmt::format("{}-D lumped-mass model (main body, subsatellite and {} beads of {} kg every {} m of "
+                          "tether, visco-elastic segments, MODEL.md §7)",
+                          r.dimensions, r.bead_count, num(r.bead_mass_kg, 3), num(r.bead_segment_length_m, 4))
+            : fmt::format("{}-D two-body model, massless visco-elastic tether", r.dimensions);
   sec.paragraph(fmt::format(
       "Deployment law `{}`: free length {} m → {} m, exit velocity a function of time only (MODEL.md §4). "
-      "{}-D two-body model, massless visco-elastic tether, full nonlinear gravity in the rotating frame "
-      "(MODEL.md §2–3), initial swing rate W = {} rad/s, {} s on station after the stop.",
-      law.kind, num(law.initial_length_m()), num(law.final_length_m()), r.dimensions, num(s.initial_swing_rate_rad_s),
+      "{}, full nonlinear gravity in the rotating frame (MODEL.md §2–3), initial swing rate W = {} rad/s, {} s on "
+      "station after the stop.",
+      law.kind, num(law.initial_length_m()), num(law.final_length_m()), model, num(s.initial_swing_rate_rad_s),
       num(s.on_station_s)));
   report::Table phases;
   phases.caption = "Deployment phases (times from the start of reel-out; exact from the law)";
@@ -122,7 +128,9 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
   }
   auto decay = [](const std::optional<double>& v) { return v ? num(*v, 3) : std::string("no decay in the run"); };
   fig.rows.push_back({"length oscillation on station (half range) [m]", num(r.on_station_length_half_range_m, 3), ""});
-  fig.rows.push_back({"axial (length) oscillation period [s]", num(r.axial_period_s, 4), ""});
+  fig.rows.push_back({beads ? "axial (length) oscillation period, two-body estimate 2π√(m_r l_f/EA) [s]"
+                            : "axial (length) oscillation period [s]",
+                      num(r.axial_period_s, 4), ""});
   fig.rows.push_back({"axial oscillation amplitude, first / last period on station [m]",
                       num(r.axial_amplitude_start_m, 3) + " / " + num(r.axial_amplitude_end_m, 3), ""});
   fig.rows.push_back({"axial oscillation decay time [s]", decay(r.length_decay_time_s), ""});
@@ -165,16 +173,25 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
       "Tether E = {} Pa and c = {} Pa·s are reconstructions (MODEL.md §3): the paper's OCR gives impossible values; "
       "the results barely depend on them (< 0.5 % in maximum tension for E = 2e10…1.12e11 Pa).",
       num(common.tether.youngs_modulus_Pa), num(common.tether.damping_Pa_s)));
-  if (s.tether_model == "beads")
-    sec.note("Lumped-mass tether (MODEL.md §7): beads of mass ρA·l_s joined by the same visco-elastic law per segment, "
-             "inserted at the deployer when its segment reaches 1.5 l_s, mass and momentum taken from the main body "
-             "(conserved exactly). Tensions are the largest segment tension; length is the stretched chain length. "
-             "One strand's area and density (the paper's model). Explicit Dormand–Prince: the fast bead modes are "
-             "undamped oscillations that an L-stable implicit method would damp artificially.");
-  sec.note("Two point masses, massless tether that goes slack (zero tension, no compression), full nonlinear "
-           "central gravity with μ_eff = ω²R³ so the reference point O is on an exact circular orbit; centre of mass "
-           "starts at rest at O (MODEL.md §5). Dormand–Prince 5(4) with error control; integration restarted at phase "
-           "switches and at slack/taut transitions.");
+  if (beads) {
+    sec.note(fmt::format(
+        "Lumped-mass tether (MODEL.md §7): beads of mass ρA·l_s joined by the same visco-elastic law per segment, "
+        "inserted at the deployer when its segment reaches {} l_s, mass and momentum taken from the main body "
+        "(conserved exactly). Tensions are the largest segment tension; length is the stretched chain length. "
+        "One strand's area and density (the paper's model). Explicit Dormand–Prince: the fast bead modes are "
+        "undamped oscillations that an L-stable implicit method would damp artificially.",
+        num(s.beads.insert_at_segments, 3)));
+    sec.note("Point masses and beads, segments that go slack (zero tension, no compression), full nonlinear central "
+             "gravity with μ_eff = ω²R³ so the reference point O is on an exact circular orbit; centre of mass starts "
+             "at rest at O (MODEL.md §5). Dormand–Prince 5(4) with error control; integration restarted at phase "
+             "switches and bead insertions, segment slack clamped inside the right-hand side. The axial oscillation "
+             "rows use the distance between the main body and the subsatellite.");
+  } else {
+    sec.note("Two point masses, massless tether that goes slack (zero tension, no compression), full nonlinear "
+             "central gravity with μ_eff = ω²R³ so the reference point O is on an exact circular orbit; centre of "
+             "mass starts at rest at O (MODEL.md §5). Dormand–Prince 5(4) with error control; integration restarted "
+             "at phase switches and at slack/taut transitions.");
+  }
   if (s.damper.enabled)
     sec.note(fmt::format("End damper (MODEL.md §7): spring {} N/m and dashpot {} N·s/m in parallel, in series with the "
                          "tether at the main satellite, active throughout. Decay time = 1/e time of the axial oscillation's "

@@ -14,24 +14,17 @@
 #include "dtes/constants.hpp"
 #include "dtes/deployment/deployment.hpp"
 #include "diagnostics.hpp"
+#include "dynamics.hpp"
 
 namespace dtes::deployment {
 
-double tau_minus_one(double u) {
-  // (1+u)^(-3/2) − 1 = (s − 1)(s² + s + 1), s = 1/√(1+u), s − 1 = −u / (√(1+u)(1 + √(1+u))).
-  const double q = std::sqrt(1.0 + u);
-  const double s = 1.0 / q;
-  const double s_minus_1 = -u / (q * (1.0 + q));
-  return s_minus_1 * (s * s + s + 1.0);
-}
+double tau_minus_one(double u) { return detail::tau_minus_one_inline(u); }
 
 std::array<double, 3> free_body_acceleration(const Orbit& o, const std::array<double, 3>& r,
                                              const std::array<double, 3>& v) {
-  const double w = o.rate_rad_s, R = o.radius_m;
-  const double u = (r[0] * r[0] + r[1] * r[1] + r[2] * (r[2] - 2.0 * R)) / (R * R);
-  const double tm1 = tau_minus_one(u);
-  return {2.0 * w * v[2] - w * w * tm1 * r[0], -w * w * (tm1 + 1.0) * r[1],
-          -2.0 * w * v[0] - w * w * tm1 * (r[2] - R)};
+  std::array<double, 3> a;
+  detail::FrameGravity(o).accel<3>(r.data(), v.data(), a.data());
+  return a;
 }
 
 namespace {
@@ -44,7 +37,8 @@ template <int D>
 using State = std::array<double, 4 * D + 1>;
 
 struct Params {
-  double w, w2, R, inv_R2, M1, M2, EA, cA;
+  detail::FrameGravity g;  // rotating-frame gravity (MODEL.md §2)
+  double M1, M2, EA, cA;
   double k_d = 0, c_d = 0;  // end damper spring and dashpot (series with the tether, massless junction)
 };
 
@@ -73,10 +67,10 @@ inline TetherKinematics<D> kinematics(const State<D>& s, const LawPiece& piece, 
   }
   k.l0 = piece.free_length_at(t);
   k.l0dot = piece.exit_velocity_at(t);
-  const double inv_l0 = 1.0 / k.l0;
-  const double lt = k.l - s[4 * D];                               // tether length: body distance − damper
-  k.xi = (lt - k.l0) * inv_l0;                                    // eq. 12
-  k.xidot = (k.ldot * k.l0 - lt * k.l0dot) * inv_l0 * inv_l0;     // MODEL.md §3, at ḋ = 0
+  const double lt = k.l - s[4 * D];  // tether length: body distance − damper
+  const detail::Strain sn = detail::tether_strain(lt, k.ldot, k.l0, k.l0dot);  // eq. 12, ξ̇ at ḋ = 0
+  k.xi = sn.xi;
+  k.xidot = sn.xidot;
   return k;
 }
 
@@ -87,7 +81,7 @@ struct TetherForce {
 };
 template <int D>
 inline TetherForce tether_force(const Params& p, const TetherKinematics<D>& k, double d, bool damper_on) {
-  const double a = p.EA * k.xi + p.cA * k.xidot;
+  const double a = detail::viscoelastic_force(p.EA, p.cA, {k.xi, k.xidot});
   if (!damper_on) return {a, 0.0, 0.0};
   const double b = p.cA / k.l0;
   const double ddot = (a - p.k_d * d) / (p.c_d + b);
@@ -116,67 +110,21 @@ struct TwoBody {
     for (int b = 0; b < 2; ++b) {
       const double* r = &s[b * D];
       const double* v = &s[2 * D + b * D];
-      const double x = r[0], z = r[D - 1];
-      const double y = D == 3 ? r[1] : 0.0;
-      const double u = (x * x + y * y + z * (z - 2.0 * p->R)) * p->inv_R2;  // (ρ² − R²)/R²
-      const double tm1 = tau_minus_one(u);
       const double f = (b == 0 ? T : -T) / (b == 0 ? p->M1 : p->M2);  // +Tê on body 1, −Tê on body 2
       double* dr = &ds[b * D];
       double* dv = &ds[2 * D + b * D];
       for (int c = 0; c < D; ++c) dr[c] = v[c];
-      const double vx = v[0], vz = v[D - 1];
-      dv[0] = 2.0 * p->w * vz - p->w2 * tm1 * x + f * k.e[0];
-      if constexpr (D == 3) dv[1] = -p->w2 * (tm1 + 1.0) * y + f * k.e[1];
-      dv[D - 1] = -2.0 * p->w * vx - p->w2 * tm1 * (z - p->R) + f * k.e[D - 1];
+      p->g.accel<D>(r, v, dv);
+      for (int c = 0; c < D; ++c) dv[c] += f * k.e[c];
     }
   }
 };
 
 
-// Decay time of an oscillation sampled as (t, y): half-ranges between successive extrema, least-squares fit of
-// ln A = a − t/τ over the cycles until A falls below 5 % of the first. None if fewer than 4 cycles or no decay.
-std::optional<double> oscillation_decay_time(const std::vector<double>& t, const std::vector<double>& y) {
-  std::vector<double> ext_t, ext_y;
-  for (std::size_t i = 1; i + 1 < y.size(); ++i) {
-    const bool mx = y[i] > y[i - 1] && y[i] >= y[i + 1], mn = y[i] < y[i - 1] && y[i] <= y[i + 1];
-    if (mx || mn) {
-      ext_t.push_back(t[i]);
-      ext_y.push_back(y[i]);
-    }
-  }
-  std::vector<double> at, aln;
-  for (std::size_t i = 1; i < ext_y.size(); ++i) {
-    const double a = 0.5 * std::abs(ext_y[i] - ext_y[i - 1]);
-    if (a <= 0) continue;
-    if (!aln.empty() && a < 0.05 * std::exp(aln.front())) break;
-    at.push_back(0.5 * (ext_t[i] + ext_t[i - 1]));
-    aln.push_back(std::log(a));
-  }
-  if (at.size() < 4) return std::nullopt;
-  double mt = 0, ma = 0;
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    mt += at[i];
-    ma += aln[i];
-  }
-  mt /= static_cast<double>(at.size());
-  ma /= static_cast<double>(at.size());
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    sxy += (at[i] - mt) * (aln[i] - ma);
-    sxx += (at[i] - mt) * (at[i] - mt);
-  }
-  const double slope = sxy / sxx;
-  if (!(slope < 0)) return std::nullopt;
-  return -1.0 / slope;
-}
-
 template <int D>
 Result simulate(const Settings& st, const Common& cm) {
   Params p;
-  p.w = cm.orbit.rate_rad_s;
-  p.w2 = p.w * p.w;
-  p.R = cm.orbit.radius_m;
-  p.inv_R2 = 1.0 / (p.R * p.R);
+  p.g = detail::FrameGravity(cm.orbit);
   p.M1 = cm.main.mass_kg;
   p.M2 = cm.sub.mass_kg;
   const double A = cm.tether.area_m2();
@@ -188,10 +136,7 @@ Result simulate(const Settings& st, const Common& cm) {
     p.k_d = st.damper.stiffness_N_m;
     p.c_d = st.damper.damping_N_s_m;
   }
-  auto damper_on_in = [&](const LawPiece& piece) {
-    (void)piece;
-    return st.damper.enabled;
-  };
+  const bool damper_on = st.damper.enabled;  // active from the start, in every law phase
 
   Result res;
   res.dimensions = D;
@@ -199,34 +144,18 @@ Result simulate(const Settings& st, const Common& cm) {
   res.t_deploy_end_s = law.t_deploy_end_s();
   res.t_end_s = st.horizon_s > 0 ? st.horizon_s : res.t_deploy_end_s + st.on_station_s;
   res.final_free_length_m = law.final_length_m();
-  res.gravity_gradient_tension_N = 3.0 * p.w2 * cm.reduced_mass_kg() * law.final_length_m();
+  res.gravity_gradient_tension_N = 3.0 * p.g.w2 * cm.reduced_mass_kg() * law.final_length_m();
   res.breaking_load_N = cm.tether.breaking_load_N();
 
-  // Initial conditions (MODEL.md §5): centre of mass at rest at O, separation along ê0 = (0, sin φ0, cos φ0).
+  // Initial conditions (MODEL.md §5): centre of mass at rest at O.
   State<D> x{};
   {
-    const double l_init = law.initial_length_m() * (1.0 + st.initial_strain);
-    const double phi0 = D == 3 ? st.initial_out_of_plane_angle_rad : 0.0;
-    std::array<double, 3> e0{0.0, std::sin(phi0), std::cos(phi0)};  // (x, y, z)
-    const double W = st.initial_swing_rate_rad_s;
-    const double Om = D == 3 ? st.initial_out_of_plane_rate_rad_s : 0.0;
-    for (int b = 0; b < 2; ++b) {
-      const double share = b == 0 ? -p.M2 / M : p.M1 / M;
-      std::array<double, 3> r{}, v{};
-      for (int c = 0; c < 3; ++c) {
-        r[c] = share * l_init * e0[c];
-        v[c] = share * st.initial_separation_rate_m_s * e0[c];
-      }
-      v[0] += W * r[2];  // swing about +Y: ẋ = W z, ż −= W x (x = 0 here)
-      v[2] -= W * r[0];
-      v[1] += Om * r[2];  // out-of-plane rate: rotation of (y, z) toward +y
-      v[2] -= Om * r[1];
+    const auto bodies = detail::initial_bodies(st, p.M1, p.M2);
+    for (int b = 0; b < 2; ++b)
       for (int c = 0; c < D; ++c) {
-        const int src = D == 3 ? c : (c == 0 ? 0 : 2);
-        x[b * D + c] = r[src];
-        x[2 * D + b * D + c] = v[src];
+        x[b * D + c] = bodies[b].r[detail::xyz_index(D, c)];
+        x[2 * D + b * D + c] = bodies[b].v[detail::xyz_index(D, c)];
       }
-    }
   }
   const double z2_initial = x[D + D - 1];
   const double l_collide = 1e-3 * law.initial_length_m();
@@ -236,7 +165,7 @@ Result simulate(const Settings& st, const Common& cm) {
   bool stop = false;
   auto sample_at = [&](double t, const State<D>& s, const LawPiece& piece) {
     const auto k = kinematics<D>(s, piece, t);
-    const TetherForce tf = tether_force<D>(p, k, s[4 * D], damper_on_in(piece));
+    const TetherForce tf = tether_force<D>(p, k, s[4 * D], damper_on);
     Sample q{};
     q.t_s = t;
     q.x1_m = s[0]; q.z1_m = s[D - 1]; q.x2_m = s[D]; q.z2_m = s[2 * D - 1];
@@ -255,7 +184,7 @@ Result simulate(const Settings& st, const Common& cm) {
   auto observe = [&](const Sample& q) {
     if (diag.observe(q, (p.M1 * q.x1_m + p.M2 * q.x2_m) / M)) stop = true;
     if (q.length_m < l_collide) {
-      diag.collision(q.t_s, true);
+      diag.collision(q.t_s);
       stop = true;
     }
   };
@@ -269,14 +198,8 @@ Result simulate(const Settings& st, const Common& cm) {
   const double dt_out = st.output_interval_s;
   long next_out = 0;
   if (st.keep_samples) res.samples.reserve(static_cast<std::size_t>(res.t_end_s / dt_out) + 2);
-  // On-station length record for the axial-mode decay time, at most 1/20 of the axial period apart.
-  const double k_series =
-      1.0 / (law.final_length_m() / p.EA + (st.damper.enabled && p.k_d > 0 ? 1.0 / p.k_d : 0.0));
-  const double axial_period_s = 2.0 * constants::pi * std::sqrt(cm.reduced_mass_kg() / k_series);
-  res.axial_period_s = axial_period_s;
-  const double dt_rec = axial_period_s / 20.0;
-  long next_rec = static_cast<long>(std::ceil(res.t_deploy_end_s / dt_rec));
-  std::vector<double> station_t, station_l;
+  // On-station length record for the axial-mode decay time, 1/20 of the axial period apart (bounded).
+  detail::AxialRecord station(res, detail::axial_period_s(cm, law.final_length_m(), p.k_d));
   auto emit_outputs_until = [&](double t_hi, auto&& state_at, const LawPiece& piece, bool inclusive) {
     auto due = [&](double to) { return !(to > res.t_end_s || (inclusive ? to > t_hi : to >= t_hi)); };
     while (true) {
@@ -286,14 +209,12 @@ Result simulate(const Settings& st, const Common& cm) {
       ++next_out;
     }
     while (true) {
-      const double tr = static_cast<double>(next_rec) * dt_rec;
+      const double tr = station.next_time();
       if (!due(tr)) break;
       const auto xr = state_at(tr);
       double l2 = 0;
       for (int c = 0; c < D; ++c) l2 += (xr[D + c] - xr[c]) * (xr[D + c] - xr[c]);
-      station_t.push_back(tr);
-      station_l.push_back(std::sqrt(l2));
-      ++next_rec;
+      station.add(tr, std::sqrt(l2));
     }
   };
 
@@ -303,7 +224,7 @@ Result simulate(const Settings& st, const Common& cm) {
   double t = 0;
   {
     const auto k0 = kinematics<D>(x, law.piece_at(0), 0);
-    bool taut0 = switching<D>(p, k0, tether_force<D>(p, k0, 0.0, damper_on_in(law.piece_at(0)))) >= 0;
+    bool taut0 = switching<D>(p, k0, tether_force<D>(p, k0, 0.0, damper_on)) >= 0;
     // Start state diagnostics.
     const Sample q0 = sample_at(0, x, law.piece_at(0));
     observe(q0);
@@ -316,7 +237,6 @@ Result simulate(const Settings& st, const Common& cm) {
     for (double t_seg_end : ends) {
       if (stop) break;
       const LawPiece& piece = law.piece_at(t);
-      const bool damper_on = damper_on_in(piece);
       TwoBody<D> sys{&p, &piece, taut, damper_on, &evals};
       auto g_of = [&](const State<D>& xs, double tt) {
         const auto kk = kinematics<D>(xs, piece, tt);
@@ -397,28 +317,7 @@ Result simulate(const Settings& st, const Common& cm) {
     res.taut_at_end = qe.tension_N > 0;
     res.final_damper_extension_m = x[4 * D];
   }
-  // Axial mode = length minus its running mean over one axial period (removes the slow, libration-driven part).
-  {
-    const std::size_t w = 20, n = station_l.size();
-    std::vector<double> rt, rl;
-    for (std::size_t i = w / 2; i + w / 2 < n; ++i) {
-      double m = 0;
-      for (std::size_t j = i - w / 2; j < i + w / 2; ++j) m += 0.5 * (station_l[j] + station_l[j + 1]);
-      rt.push_back(station_t[i]);
-      rl.push_back(station_l[i] - m / static_cast<double>(w));
-    }
-    res.length_decay_time_s = oscillation_decay_time(rt, rl);
-    // A fitted time far beyond the on-station span is noise on a non-decaying oscillation.
-    if (res.length_decay_time_s && *res.length_decay_time_s > 10.0 * (res.t_end_s - res.t_deploy_end_s))
-      res.length_decay_time_s.reset();
-    double a0 = 0, a1 = 0;  // axial amplitude in the first and the last axial period on station
-    for (std::size_t i = 0; i < rl.size(); ++i) {
-      if (i < 20) a0 = std::max(a0, std::abs(rl[i]));
-      if (i + 20 >= rl.size()) a1 = std::max(a1, std::abs(rl[i]));
-    }
-    res.axial_amplitude_start_m = a0;
-    res.axial_amplitude_end_m = a1;
-  }
+  station.finish();
   res.rhs_evaluations = evals;
   diag.finish();
   return res;
