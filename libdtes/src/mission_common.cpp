@@ -13,11 +13,13 @@ double Orbit::altitude_m() const { return radius_m - constants::earth_radius_m; 
 double Tether::area_m2() const { return constants::pi * diameter_m * diameter_m / 4.0; }
 double Tether::breaking_load_N() const { return breaking_stress_Pa * area_m2(); }
 
-std::string Common::resolve(const std::string& file) const {
+std::string resolve_path(const std::string& dir, const std::string& file) {
   std::filesystem::path p(file);
-  if (p.is_absolute() || mission_dir.empty()) return p.string();
-  return (std::filesystem::path(mission_dir) / p).string();
+  if (p.is_absolute() || dir.empty()) return p.string();
+  return (std::filesystem::path(dir) / p).string();
 }
+
+std::string Common::resolve(const std::string& file) const { return resolve_path(mission_dir, file); }
 
 static Body parse_body(JsonObject o) {
   Body b;

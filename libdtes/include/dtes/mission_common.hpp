@@ -53,6 +53,9 @@ struct Common {
   double reduced_mass_kg() const { return main.mass_kg * sub.mass_kg / total_mass_kg(); }
 };
 
+// `file` relative to `dir` (unless absolute or `dir` is empty): how names inside a mission resolve.
+std::string resolve_path(const std::string& dir, const std::string& file);
+
 // Reads /schema, /name, /orbit, /bodies and /tether from the root object (consuming those keys).
 // `law_final_length_m` is the deployment law's final length when the mission has a deployment section.
 Common parse_common(JsonObject& root, const double* law_final_length_m);

@@ -5,6 +5,7 @@
 
 #include "dtes/deployment/deployment.hpp"
 #include "dtes/io.hpp"
+#include "dtes/mission_common.hpp"
 
 namespace dtes::deployment {
 
@@ -66,9 +67,7 @@ DeploymentLaw parse_law(JsonObject o, const std::string& mission_dir) {
       }
     } else {
       const std::string file = o.string("file");
-      const std::string full =
-          mission_dir.empty() || std::filesystem::path(file).is_absolute() ? file
-                                                                            : (std::filesystem::path(mission_dir) / file).string();
+      const std::string full = resolve_path(mission_dir, file);
       const io::NumericTable tab = io::read_csv_table(full);
       const auto ct = tab.column(tab.column_index("t_s"));
       const auto cv = tab.column(tab.column_index("exit_velocity_m_s"));
