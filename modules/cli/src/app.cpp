@@ -141,6 +141,9 @@ int single_analysis(const Options& o, Analysis a, std::ostream& out) {
   const Results r = run_analyses(m, {a});
   // Outputs are written only after every computation succeeded.
   if (a == Analysis::deployment && o.csv) io::write_file_atomic(*o.csv, deployment::time_series_csv(*r.deployment));
+  if (a == Analysis::debris && o.flux_out && r.debris->generated_tables.empty())
+    throw InputError(fmt::format("--flux-out {}: this mission's flux sources are all tables it reads (no analytic model "
+                                 "generated one), so there is nothing to write", *o.flux_out));
   if (a == Analysis::debris && o.flux_out) {
     // One CSV per table an analytic model generated, for inspection (and re-import as a user table).
     io::create_directories(*o.flux_out);
@@ -167,7 +170,8 @@ int command_report(const Options& o, std::ostream& out) {
   const Results r = run_analyses(m, which);
   const std::filesystem::path dir = o.out ? std::filesystem::path(*o.out) : std::filesystem::path("reports") / stem_of(file);
   report::write_report(mission_report(m, r), dir, stem_of(file));
-  if (!o.quiet) out << fmt::format("wrote {}/{}.md, .txt, .json and figures/\n", dir.string(), stem_of(file));
+  if (!o.quiet)
+    out << fmt::format("wrote {}.md, .txt, .json and figures/\n", (dir / stem_of(file)).lexically_normal().string());
   return 0;
 }
 
