@@ -181,6 +181,9 @@ TEST(Cli, DebrisWritesTheGeneratedFluxTables) {
     EXPECT_NO_THROW(t.column_index("diameter_m"));
   }
   EXPECT_EQ(tables, 2);  // Kessler debris and Grün meteoroids
+  // The baseline reads its (reconstructed) table: nothing generated, so --flux-out is an error and writes nothing.
+  expect_input_error(dtes_run({"debris", kBaseline, "--flux-out", (d / "none").string()}), "nothing to write");
+  EXPECT_FALSE(fs::exists(d / "none"));
   auto j = nlohmann::json::parse(r.out)["debris"];
   EXPECT_GT(j["cuts_per_day"].get<double>(), 0.0);
 }
