@@ -16,7 +16,10 @@ pybind11_add_module(_dtes MODULE src/module.cpp src/mission.cpp src/sweep.cpp sr
 target_link_libraries(_dtes PRIVATE dtes::cli pybind11_json)
 set_target_properties(_dtes PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DTES_PYTHON_DIR}/dtes)
 # The pure-Python part of the package, next to the extension (a configure-time copy: an edit re-configures).
-configure_file(dtes/__init__.py ${DTES_PYTHON_DIR}/dtes/__init__.py COPYONLY)
+set(DTES_PYTHON_SOURCES dtes/__init__.py dtes/results.py)
+foreach(py IN LISTS DTES_PYTHON_SOURCES)
+  configure_file(${py} ${DTES_PYTHON_DIR}/${py} COPYONLY)
+endforeach()
 
 # cmake --install: the package into <prefix>/DTES_PYTHON_INSTALL_DIR/dtes (default: the interpreter's own layout
 # relative to /usr/local, lib/python3.X/dist-packages on Debian, so that with the default prefix `import dtes` works
@@ -31,7 +34,7 @@ if(NOT DEFINED DTES_PYTHON_INSTALL_DIR)
   set(DTES_PYTHON_INSTALL_DIR ${dtes_python_rel} CACHE STRING "Where cmake --install puts the dtes package, relative to the prefix")
 endif()
 install(TARGETS _dtes LIBRARY DESTINATION ${DTES_PYTHON_INSTALL_DIR}/dtes COMPONENT python)
-install(FILES dtes/__init__.py DESTINATION ${DTES_PYTHON_INSTALL_DIR}/dtes COMPONENT python)
+install(FILES ${DTES_PYTHON_SOURCES} DESTINATION ${DTES_PYTHON_INSTALL_DIR}/dtes COMPONENT python)
 
 if(DTES_BUILD_TESTS)
   set(py_env "PYTHONPATH=${DTES_PYTHON_DIR}" "DTES_CLI=$<TARGET_FILE:dtes>" "DTES_SOURCE_DIR=${PROJECT_SOURCE_DIR}"

@@ -84,7 +84,8 @@ def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
     platform = sysconfig.get_platform().replace("-", "_").replace(".", "_")
     wheel_name = f"{NAME}-{VERSION}-{tag}-{tag}-{platform}.whl"
     dist_info = f"{NAME}-{VERSION}.dist-info"
-    files = [(f"{NAME}/__init__.py", package / "__init__.py"), (f"{NAME}/{extension.name}", extension)]
+    files = [(f"{NAME}/{py.name}", py) for py in sorted(package.glob("*.py"))]  # __init__.py, results.py
+    files += [(f"{NAME}/{extension.name}", extension)]
     files += list(_data_files())
     wheel_meta = f"Wheel-Version: 1.0\nGenerator: dtes_build_backend\nRoot-Is-Purelib: false\nTag: {tag}-{tag}-{platform}\n"
     out = pathlib.Path(wheel_directory) / wheel_name

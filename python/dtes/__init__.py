@@ -1,13 +1,30 @@
-"""DTES mission analysis from Python.
+"""DTES mission analysis from Python: the ``dtes`` program's analyses, on the same code.
 
 The C++ extension ``_dtes`` links the CLI library, so every call here runs exactly the code the ``dtes``
 executable runs: the same mission loader and validation, the same analysis registry, the same JSON.
 
+Quick start::
+
     import dtes
     m = dtes.Mission.load("mission_configs/dtes_baseline.json", set={"/deployment/output_interval_s": 5})
-    r = m.run("deployment")            # the dict `dtes deploy --json` prints
-    s = m.deployment_series()          # NumPy arrays: t_s, length_m, tension_N, theta_rad, ...
-    rows = dtes.sweep(m, vary={"/tether/diameter_m": [1e-4, 2e-4]}, analyses=["debris"])
+    r = m.results()                         # every analysis the mission describes, typed
+    r.deployment.max_tension_N              # a float, its unit in its name
+    r.deployment.verdict.level              # "nominal" / "marginal" / "fails"
+    r.lifetime.by_length["lifetime_days"]   # a NumPy array (a table's column)
+    r.lifetime.history.time_days            # a NumPy array (a series)
+    s = m.deployment_series()               # NumPy arrays: t_s, length_m, tension_N, theta_rad, ...
+    t = dtes.sweep(m, vary={"/tether/diameter_m": [1e-4, 2e-4]}, analyses=["debris"], as_table=True)
+    t["debris.cuts_per_day"]                # a column as a NumPy array; t.to_dataframe() with pandas
+
+What each call returns:
+
+* ``Mission.load(path, set=None)`` / ``Mission.from_dict(d, ...)``: a validated mission (``set`` is the CLI's
+  ``--set``: {JSON pointer: value}; None removes the field).
+* ``Mission.run(*names)``: the dict ``dtes <command> --json`` prints (``{"schema", "mission", "<analysis>": ...}``).
+* ``Mission.results(*names)``: the same run as a :class:`Results` (typed: floats, NumPy arrays, :class:`Table`).
+* ``sweep(...)``, ``dispersion(...)``: the CLI's trade-study engine; rows as dicts, a NumPy structured array
+  (``as_array=True``) or a :class:`Table` (``as_table=True``, with ``to_dataframe()`` when pandas is present).
+* ``optimize(problem)``: ``dtes optimize`` (NLopt / pagmo2), the summary and every evaluation.
 
 Bad input raises ``dtes.InputError`` (a ``ValueError``) with ``.path`` (the JSON pointer, or ``LINE[:COLUMN]`` of a
 text file), ``.source`` (the file, or the name given to a dict) and ``.message``.
@@ -17,8 +34,9 @@ import os
 
 from . import _dtes
 from ._dtes import InputError
+from .results import Results, Section, Table
 
-__all__ = ["Mission", "InputError", "sweep", "optimize"]
+__all__ = ["Mission", "InputError", "Results", "Section", "Table", "sweep", "dispersion", "optimize"]
 
 
 def _assignments(overrides):
@@ -32,7 +50,13 @@ def _assignments(overrides):
 
 
 class Mission:
-    """A mission parsed and validated completely (as ``dtes validate`` does); immutable."""
+    """A mission parsed and validated completely (as ``dtes validate`` does); immutable.
+
+    Make one with ``Mission.load(path)`` or ``Mission.from_dict(d)``; ``with_set({pointer: value})`` gives a changed
+    copy (validated again). Run analyses with ``run(*names)`` (the ``--json`` dict) or ``results(*names)`` (typed:
+    ``results().deployment.max_tension_N``); ``deployment_series()`` gives the time series as NumPy arrays. The
+    analyses are those of ``dtes``: deployment, stability, debris, survivability, lifetime (``analyses`` lists the
+    ones this mission describes)."""
 
     def __init__(self, core):
         self._core = core
@@ -61,14 +85,17 @@ class Mission:
 
     @property
     def source(self):
+        """The file the mission was read from, or the name given to its dict (errors name it)."""
         return self._core.source
 
     @property
     def mission_dir(self):
+        """The directory the files the mission names (tables, space weather) are relative to."""
         return self._core.mission_dir
 
     @property
     def name(self):
+        """The mission's name (/name), as reports and CSVs carry it."""
         return self._core.name
 
     @property
@@ -81,6 +108,12 @@ class Mission:
 
         Returns the dict ``dtes <command> --json`` prints: {"schema", "mission", "<analysis>": {...}}."""
         return self._core.run(list(analyses))
+
+    def results(self, *analyses):
+        """Run the named analyses (none: every one the mission describes) and return a typed :class:`Results`:
+        ``results().lifetime.lifetime_days`` (a float), ``.lifetime.by_length`` (a :class:`Table`),
+        ``.deployment.verdict.checks`` (a Table), series as NumPy arrays; ``.json`` is the dict ``run`` returns."""
+        return Results(self.run(*analyses))
 
     def deployment_series(self):
         """The deployment's time series (paper's frame) as a dict of NumPy arrays, named as in ``dtes deploy --csv``:
@@ -98,13 +131,14 @@ def _cell(column, text):
     return int(text) if column in ("point", "sample") else float(text)
 
 
-def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False):
+def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_table=False):
     """A trade study with the CLI's sweep engine (``dtes sweep``): the cartesian grid of `vary`, first axis slowest.
 
     vary: {pointer: [values]} or {pointer: "FROM:TO:N" / "log:FROM:TO:N"} (the --vary forms).
     analyses: names (default: those the mission describes; stability only when named). set: --set overrides.
     Returns one dict per grid point (columns as in the CSV: "point", the swept fields, "deployment.max_tension_N",
-    …; numbers as the CSV writes them, 10 significant digits), or with as_array=True a NumPy structured array."""
+    …; numbers as the CSV writes them, 10 significant digits), with as_array=True a NumPy structured array, or with
+    as_table=True a :class:`Table` (columns in the CSV's order; ``table[column]`` a NumPy array; ``to_dataframe()``)."""
     if set:
         mission = mission.with_set(set)
     axes = []
@@ -115,6 +149,8 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False):
             axes.append((ptr, [float(v) for v in values]))
     columns, rows = _dtes._sweep(mission._core, axes, list(analyses or []), int(threads))
     records = [{c: _cell(c, v) for c, v in zip(columns, row)} for row in rows]
+    if as_table:
+        return Table(records, columns)
     if not as_array:
         return records
     import numpy as np  # only here and in deployment_series: `import dtes` itself needs no NumPy
@@ -124,13 +160,14 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False):
 
 
 def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success=None, analyses=None, set=None,
-               threads=0, as_array=False):
+               threads=0, as_array=False, as_table=False):
     """A dispersion study with the CLI's sweep engine (``dtes sweep --sample``): `samples` draws of the inputs
     `sample` ({pointer: "normal:MU:SIGMA" | "lognormal:MEDIAN:FACTOR" | "uniform:A:B" | "triangular:A:MODE:B" |
     "choice:[a,b,c]"}) at every grid point of `vary` (optional, as for sweep). design "mc" or "lhs"; success: the
     trade file's "success" object as a dict. Returns (rows, summary): the rows as sweep() returns them (columns
     "point", the swept fields, "sample", the dispersed fields, the results, the "success.*" flags) and the dict
-    `dtes sweep` writes to FILE.summary.json (same bytes for the same seed, whatever the threads)."""
+    `dtes sweep` writes to FILE.summary.json (same bytes for the same seed, whatever the threads). as_array and
+    as_table give the rows as sweep() does."""
     if set:
         mission = mission.with_set(set)
     axes = []
@@ -144,6 +181,8 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
                                                _dtes._json_text(success, "success") if success is not None else "",
                                                list(analyses or []), int(threads))
     records = [{c: _cell(c, v) for c, v in zip(columns, row)} for row in rows]
+    if as_table:
+        return Table(records, columns), json.loads(summary)
     if as_array:
         import numpy as np
 
