@@ -14,6 +14,7 @@ dtes_add_module(lifetime
   src/settings_nrlmsise00.cpp
   src/nrlmsise00_atmosphere.cpp
   src/lifetime.cpp
+  src/outputs.cpp
   src/output.cpp
   src/report.cpp
   src/report_compliance.cpp

@@ -2,7 +2,8 @@ if(NOT TARGET dtes_cli)
   return()
 endif()
 add_executable(test_cli test_cli.cpp test_commands.cpp test_sweep.cpp test_reports.cpp test_outputs.cpp test_validate.cpp test_report_content.cpp test_validate_all.cpp test_init.cpp test_schema_help.cpp test_report_sections.cpp
-               test_dispersion.cpp test_until_reentry.cpp test_density.cpp test_sweep_contour.cpp test_reliability.cpp)
+               test_dispersion.cpp test_until_reentry.cpp test_density.cpp test_sweep_contour.cpp test_reliability.cpp
+               test_requests.cpp)
 target_link_libraries(test_cli PRIVATE dtes::cli GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE DTES_BINARY="$<TARGET_FILE:dtes>")
 add_dependencies(test_cli dtes)

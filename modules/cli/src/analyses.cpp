@@ -19,6 +19,30 @@ bool contains(const std::vector<Analysis>& list, Analysis a) { return std::find(
 bool reported(const AnalysisDescriptor& d, const Results& r) { return d.has_result(r) && !contains(r.supporting, d.id); }
 }  // namespace
 
+std::optional<std::pair<Analysis, std::string>> result_member(const std::string& name) {
+  // "a.b.c" (a sweep column) or "/a/b/c" (a JSON pointer; "~1" and "~0" do not occur in analysis or member names).
+  const bool pointer = !name.empty() && name[0] == '/';
+  const char sep = pointer ? '/' : '.';
+  const std::string rest = pointer ? name.substr(1) : name;
+  const auto at = rest.find(sep);
+  const std::string analysis = rest.substr(0, at);
+  const auto* d = descriptor_by_name(analysis);
+  if (!d) return std::nullopt;
+  if (at == std::string::npos) return std::pair{d->id, std::string()};
+  const auto next = rest.find(sep, at + 1);
+  return std::pair{d->id, rest.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1)};
+}
+
+void request_outputs(Mission& m, const ResultRequest& q) {
+  for (const auto& d : analysis_registry()) {
+    if (!d.request_outputs) continue;
+    std::vector<std::string> members;
+    for (const auto& name : q.names)
+      if (auto hit = result_member(name); hit && hit->first == d.id) members.push_back(hit->second);
+    d.request_outputs(m, members, q.columns);
+  }
+}
+
 Results run_analyses(const Mission& m, const std::vector<Analysis>& which, const RunContext& ctx) {
   const auto& registry = analysis_registry();
   // The inputs the requested analyses take from others run too (the registry lists them before their users).

@@ -128,6 +128,8 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   std::string file = mission_file(o);
   std::vector<std::string> varies, sets;
   std::optional<std::string> analyses = o.analyses;
+  std::vector<std::string> columns;
+  if (o.columns) columns = detail::split_fields(*o.columns, ',');
   nlohmann::json doc = read_json_file(file);
   // A trade-study file (schema dtes-sweep/1) names its mission and axes; command-line --vary/--set add to them.
   std::string trade_file;  // the trade-study file, when the axes and overrides come (partly) from one
@@ -142,6 +144,7 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
     if (!seed && trade->seed) seed = std::to_string(*trade->seed);
     if (!design && trade->design) design = trade->design;
     if (trade->success) success = *trade->success;
+    if (!o.columns) columns = trade->columns;
     trade_file = file;
     trade_varies = trade->vary.size();
     trade_sets = trade->set.size();
@@ -195,6 +198,7 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
       throw;
     }
   if (analyses) spec.analyses = analysis_list(*analyses);
+  spec.columns = columns;
   if (o.shard) parse_shard(*o.shard, spec);
   spec.context = o.context;
   for (std::size_t i = 0; i < sets.size(); ++i) try {

@@ -56,6 +56,10 @@ Command make_command(const std::string& name, Options& o) {
     c.app->add_option("--analyses", o.analyses, "Run only these analyses (comma-separated: " + analysis_names() +
                                                     "); stability maps run only when named.")
         ->type_name("A,B");
+    c.app->add_option("--columns", o.columns, "Keep only these result columns (comma-separated; a prefix keeps the "
+                                              "columns below it: lifetime.severed); the points compute only what they "
+                                              "read.")
+        ->type_name("C,D");
     c.app->add_option("-o,--out", o.out, "Write the CSV to FILE (default: standard output).")->type_name("FILE");
     c.app->add_option("--shard", o.shard, "Run only the points i with i mod N = K - 1 (join shards with dtes merge).")
         ->type_name("K/N");

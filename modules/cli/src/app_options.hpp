@@ -29,7 +29,7 @@ struct Options {
   bool json = false, quiet = false;
   std::optional<std::string> kind;        // init: the starter's kind of design
   bool force = false;                     // init: replace existing files
-  std::optional<std::string> out, only, analyses, shard, report_dir, threads;
+  std::optional<std::string> out, only, analyses, shard, report_dir, threads, columns;
   std::map<std::string, std::string> outputs;  // a single-analysis command's output options given (flag -> value)
   RunContext context;                     // from --threads and --quiet, passed to every analysis
 };

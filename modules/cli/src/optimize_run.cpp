@@ -79,8 +79,26 @@ void check_bounds(const Optimization& o, const std::vector<double>& own) {
   }
 }
 
+// The results the objectives and constraints read: each design computes only those (issue #24 item 1, #26 item 5).
+std::vector<std::string> names_read(const optimize::Problem& p) {
+  std::vector<std::string> out;
+  for (const auto& o : p.objectives) out.push_back(o.result);
+  for (const auto& c : p.constraints) out.push_back(c.result);
+  return out;
+}
+
+// The problem's "analyses", else those its result names belong to (every one when a name belongs to none: the
+// first design's results then say it is misspelt).
 std::vector<Analysis> analyses_of(const optimize::Problem& p) {
   std::vector<Analysis> out;
+  if (p.analyses.empty()) {
+    for (const auto& name : names_read(p)) {
+      const auto hit = result_member(name);
+      if (!hit) return {};
+      if (std::find(out.begin(), out.end(), hit->first) == out.end()) out.push_back(hit->first);
+    }
+    return out;
+  }
   for (std::size_t i = 0; i < p.analyses.size(); ++i) {
     const auto a = analysis_from_name(p.analyses[i]);
     if (!a)
@@ -126,7 +144,8 @@ Optimization run_optimization(const nlohmann::json& doc, const std::string& file
         [&](std::size_t i) {
           Evaluation& e = batch[i];
           try {
-            const Mission m = parse_mission(with_design(o, e.design), p.mission_file, o.mission_dir);
+            Mission m = parse_mission(with_design(o, e.design), p.mission_file, o.mission_dir);
+            request_outputs(m, {names_read(p), false});
             PointResults r = run_point(m, analyses, ctx);
             e.results = std::move(r.results);
             e.cells = std::move(r.cells);

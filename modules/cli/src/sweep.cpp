@@ -29,13 +29,6 @@ namespace {
 
 constexpr std::size_t kMaxGridPoints = kMaxSweepPoints;
 
-double number_or_throw(const std::string& token, const std::string& spec) {
-  double v;
-  if (!io::parse_number(token, v) || !std::isfinite(v))
-    throw InputError(fmt::format("--vary {}: \"{}\" is not a number", spec, token));
-  return v;
-}
-
 // Numeric leaves of a results object, "a.b.c" -> value, in the object's (sorted) key order; arrays are series
 // data and are left out.
 void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
@@ -179,6 +172,10 @@ std::string sweep_fingerprint(const nlohmann::json& mission, const SweepSpec& s,
     for (double v : a.values) fnv1a(h, fmt::format("{:.17g}", v));
   }
   for (Analysis a : s.analyses) fnv1a(h, name_of(a));
+  if (!s.columns.empty()) {  // only then, so a sweep of every column keeps its fingerprint
+    fnv1a(h, "columns");
+    for (const auto& c : s.columns) fnv1a(h, c);
+  }
   if (!s.input_hashes.empty()) {  // only then, so a sweep that reads no table keeps its fingerprint
     std::vector<std::string> hashes = s.input_hashes;
     std::sort(hashes.begin(), hashes.end());  // the order of reading depends on the threads
@@ -193,73 +190,6 @@ std::string sweep_fingerprint(const nlohmann::json& mission, const SweepSpec& s,
     fnv1a(h, describe(s.success, survival_target(mission)));
   }
   return fmt::format("{:016x}", h);
-}
-
-std::optional<TradeStudy> read_trade_study(const nlohmann::json& doc, const std::string& file) {
-  if (!doc.is_object() || !doc.contains("schema") || doc["schema"] != kSweepSchema) return std::nullopt;
-  try {
-    JsonObject t(doc, "");
-    TradeStudy ts;
-    t.string("schema");
-    ts.mission_file = (std::filesystem::path(file).parent_path() / t.string("mission")).string();
-    ts.vary = t.has("vary") || !t.has("sample") ? t.string_array("vary") : std::vector<std::string>{};
-    if (t.has("sample")) ts.sample = t.string_array("sample");
-    if (t.has("samples")) ts.samples = static_cast<std::size_t>(t.integer("samples", 1, kMaxSamples));
-    if (t.has("seed")) ts.seed = static_cast<std::uint64_t>(t.integer("seed", 0, static_cast<long long>(kMaxSeed)));
-    if (t.has("design")) ts.design = t.choice("design", {"mc", "lhs"});
-    if (t.has("success")) ts.success = parse_success(t.raw("success"), file);
-    if (t.has("set")) ts.set = t.string_array("set", 0);
-    if (t.has("analyses")) ts.analyses = t.string_array("analyses");
-    t.string_or("description", "");
-    t.finish();
-    return ts;
-  } catch (const InputError& e) {
-    throw e.in_source(file);  // the JSON paths are of the trade-study file
-  }
-}
-
-Axis parse_axis(const std::string& spec) {
-  const auto eq = spec.find('=');
-  if (eq == std::string::npos || eq == 0 || spec[0] != '/')
-    throw InputError(fmt::format("--vary {}: expected /json/pointer=FROM:TO:N or /json/pointer=a,b,c", spec));
-  // The spec is written into the CSV's "# vary" line: one line, printable.
-  for (unsigned char c : spec)
-    if (c < 0x20 || c == 0x7f) throw InputError(fmt::format("--vary: a control character in \"{}\"", spec.substr(0, eq)));
-  Axis a;
-  a.pointer = spec.substr(0, eq);
-  std::string rhs = spec.substr(eq + 1);
-  if (!rhs.empty() && rhs.front() == '[' && rhs.back() == ']') rhs = rhs.substr(1, rhs.size() - 2);
-  if (rhs.find(':') != std::string::npos) {
-    bool geometric = false;
-    if (rhs.rfind("log:", 0) == 0) { geometric = true; rhs = rhs.substr(4); }
-    auto parts = detail::split_fields(rhs, ':');
-    if (parts.size() != 3) throw InputError(fmt::format("--vary {}: expected FROM:TO:N", spec));
-    const double from = number_or_throw(parts[0], spec), to = number_or_throw(parts[1], spec);
-    const double nd = number_or_throw(parts[2], spec);
-    if (nd < 1 || nd != std::floor(nd) || nd > 1e6)
-      throw InputError(fmt::format("--vary {}: N must be an integer in [1, 1000000]", spec));
-    if (geometric && (from <= 0 || to <= 0))
-      throw InputError(fmt::format("--vary {}: log spacing needs FROM, TO > 0", spec));
-    const auto n = static_cast<std::size_t>(nd);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
-      a.values.push_back(geometric ? from * std::pow(to / from, f) : from + (to - from) * f);
-    }
-  } else {
-    for (const auto& tok : detail::split_fields(rhs, ',')) a.values.push_back(number_or_throw(tok, spec));
-  }
-  if (a.values.empty()) throw InputError(fmt::format("--vary {}: no values", spec));
-  return a;
-}
-
-void parse_shard(const std::string& spec, SweepSpec& s) {
-  const auto slash = spec.find('/');
-  std::uint64_t k = 0, n = 0;
-  if (slash == std::string::npos || !detail::parse_count(spec.substr(0, slash), kMaxShardCount, k) ||
-      !detail::parse_count(spec.substr(slash + 1), kMaxShardCount, n) || k < 1 || k > n)
-    throw InputError(fmt::format("--shard {}: expected K/N with 1 <= K <= N <= {}", spec, kMaxShardCount));
-  s.shard_index = static_cast<unsigned>(k);
-  s.shard_count = static_cast<unsigned>(n);
 }
 
 std::size_t grid_size(const SweepSpec& s) {
@@ -286,8 +216,10 @@ PointResults run_point(const Mission& m, const std::vector<Analysis>& analyses, 
   return out;
 }
 
-SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
-                     const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
+namespace {
+
+// The same field twice (two axes, two dispersed inputs, an axis and an input), or samples without inputs.
+void check_axes_and_inputs(const SweepSpec& s) {
   for (std::size_t a = 0; a < s.axes.size(); ++a)
     for (std::size_t b = a + 1; b < s.axes.size(); ++b)
       if (s.axes[a].pointer == s.axes[b].pointer)
@@ -305,6 +237,33 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
   if (ds.active() != !ds.inputs.empty())
     throw InputError(ds.active() ? "--samples: give the dispersed inputs with --sample PTR=DIST"
                                  : "--sample: give the number of samples with --samples N");
+}
+
+// A result cell the CSV keeps: every one without --columns, else those named or below a named prefix.
+bool kept_column(const std::vector<std::string>& columns, const std::string& cell) {
+  if (columns.empty()) return true;
+  for (const auto& c : columns)
+    if (cell == c || (cell.size() > c.size() && cell.compare(0, c.size(), c) == 0 && cell[c.size()] == '.')) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<Analysis> analyses_of_columns(const std::vector<std::string>& columns) {
+  std::vector<Analysis> out;
+  for (const auto& c : columns) {
+    const auto hit = result_member(c);
+    if (!hit) throw InputError(fmt::format("--columns {}: not a result column (it starts with an analysis name: {})",
+                                           c, analysis_names()));
+    if (std::find(out.begin(), out.end(), hit->first) == out.end()) out.push_back(hit->first);
+  }
+  return out;
+}
+
+SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
+                     const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
+  check_axes_and_inputs(s);
+  const SampleDesign& ds = s.dispersion;
   const std::size_t total = grid_size(s);
   if (total > kMaxGridPoints)
     throw InputError(fmt::format("--vary: the grid has {} points, more than {}: split it with --shard or a coarser "
@@ -365,16 +324,30 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
     }, s.context.threads);
   }
 
+  // The CSV's columns (--columns: those named, else every one) and the success flags are what the points compute.
+  ResultRequest request{s.columns, s.columns.empty()};
+  if (ds.active()) {  // what success_flags() reads
+    const SuccessCriteria& c = s.success;
+    if (c.stable_deployment) request.names.push_back("deployment.stable");
+    if (c.tension_margin_min > 0) request.names.push_back("deployment.tension_margin");
+    if (!c.survival_off) request.names.push_back("survivability." + c.survival_model + ".mission_survival");
+    if (c.compliance) request.names.push_back("lifetime.compliance");
+    if (c.lifetime_min_days) request.names.push_back("lifetime.lifetime_days");
+  }
+  const std::vector<Analysis> analyses =
+      s.analyses.empty() && !s.columns.empty() ? analyses_of_columns(request.names) : s.analyses;
   std::vector<std::vector<std::pair<std::string, std::string>>> rows(points.size());
   std::size_t done = 0;
   std::mutex progress_mutex;
   parallel_for(
       points.size(),
       [&](std::size_t i) {
-        const Mission m = point_mission(points[i], nullptr);
-        PointResults point = run_point(m, s.analyses, s.context);
+        Mission m = point_mission(points[i], nullptr);
+        request_outputs(m, request);  // only what the CSV's columns and the success flags read
+        PointResults point = run_point(m, analyses, s.context);
         auto row = inputs[i];
-        row.insert(row.end(), point.cells.begin(), point.cells.end());
+        for (auto& cell : point.cells)
+          if (kept_column(s.columns, cell.first)) row.push_back(std::move(cell));
         if (ds.active()) {
           nlohmann::json figures = std::move(point.results);
           figures.erase("schema");

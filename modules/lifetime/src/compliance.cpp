@@ -193,7 +193,13 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
     basis = fmt::format("nominal: this mission's own decay ({})", r.history_basis);
   else
     basis = r.basis + " (no solar-cycle Monte Carlo: the activity table does not cover this orbit)";
-  SeveredResult sev = run_severed(s, c, cases, per_case, hazard, basis, percentile, ctx);
+  // Without the severed configurations (Settings::outputs) the verdicts need only the intact lifetimes: the
+  // mission's own Monte Carlo's when the cases are its cases, none for the nominal basis (it reads the history).
+  const MonteCarloResult* same_cases =
+      s.compliance_basis == ComplianceBasis::monte_carlo && monte_carlo && r.monte_carlo ? &*r.monte_carlo : nullptr;
+  SeveredResult sev = s.outputs.severed ? run_severed(s, c, cases, per_case, hazard, basis, percentile, ctx)
+                                        : intact_draws(s, c, nominal ? std::vector<AtmosphereCase>{} : cases, per_case,
+                                                       same_cases, ctx);
   const std::size_t n = sev.draws.size();
   sev.basis = n == 1 ? basis + "; the median cut time, at the middle of the tether"
               : esa   ? fmt::format("{}; worst over {} joint draws of the cut time and position", basis, n)
@@ -226,9 +232,11 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
   } else {
     r.compliance = compliance_entries(s, r.decay_unix_s, basis, 0.5);
   }
-  r.severed = std::move(sev);
-  large_object_collisions(r, s, c, cases, per_case, large, percentile);
   r.esa_method = esa;
+  if (!s.outputs.severed) return;  // the verdicts alone were asked for
+  r.severed = std::move(sev);
+  if (!s.outputs.matrix) return;
+  large_object_collisions(r, s, c, cases, per_case, large, percentile);
   r.compliance_matrix = compliance_matrix(r);
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <stdexcept>
@@ -15,6 +16,8 @@ namespace dtes::lifetime {
 namespace odeint = boost::numeric::odeint;
 
 namespace {
+
+std::atomic<std::uint64_t> g_decays_started{0};
 constexpr double kAbsoluteTolerance_s = 1e-12;  // floor of the per-step error tolerance on t
 }  // namespace
 
@@ -29,7 +32,10 @@ double TetheredSystem::drag_factor_kg_m(const Atmosphere::At& at, double h) cons
   return b;
 }
 
+std::uint64_t decays_started() { return g_decays_started.load(std::memory_order_relaxed); }
+
 DecayResult decay(const TetheredSystem& sys, const Atmosphere& atm, double h0, const DecayOptions& o) {
+  g_decays_started.fetch_add(1, std::memory_order_relaxed);
   if (o.initial_eccentricity > 0) return decay_eccentric(sys, atm, h0, o);
   const double h_end = o.reentry_altitude_m + sys.lower_offset_m();  // centre of mass when the lower end re-enters
   const double L_km = sys.tether_length_m / 1e3;

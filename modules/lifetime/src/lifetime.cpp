@@ -189,12 +189,11 @@ MonteCarloResult run_monte_carlo(const Settings& s, const Common& c, const Monte
   return mc;
 }
 
-Result run(const Settings& s, const Common& c, const RunContext& ctx, const CutHazard& hazard,
-           const LargeObjectFlux& large) {
-  Result r;
+namespace {
+
+// What run() states beside the numbers: the atmosphere, how heights are measured, the epoch and the mission's end.
+void describe_frame(Result& r, const Settings& s) {
   r.flux_note = s.flux_note;
-  const double L = c.deployed_length_m;
-  r.tether_length_m = L;
   r.atmosphere_name = make_atmosphere(s.atmosphere)->name();
   r.mean_height_offset_m = s.mean_height_offset_m;
   r.height_reference =
@@ -203,28 +202,47 @@ Result run(const Settings& s, const Common& c, const RunContext& ctx, const CutH
                         "{:.2f} km above the height over the equatorial radius on average)",
                         s.height_offsets_m.size() * 4, s.mean_height_offset_m / 1e3)
           : std::string("height above the WGS-84 equatorial radius (no latitude correction)");
-  r.chosen_atmosphere_days = lifetime_days(s, c, L);
-  // The decay history under the headline's deterministic long-term atmosphere.
-  const AtmosphereSpec long_term = long_term_spec(s);
-  double history_days = 0;
-  {
-    auto atm = make_orbit_atmosphere(s, long_term);
-    r.history_basis = atm->name();
-    const DecayResult d = decay(make_system(s, c, L), *atm, c.orbit.altitude_m(), decay_options(s, c));
-    history_days = d.lifetime_s / constants::seconds_per_day;
-    r.beyond_horizon = d.beyond_horizon;
-    for (std::size_t i = 0; i < d.time_s.size(); ++i) {
-      r.time_days.push_back(d.time_s[i] / constants::seconds_per_day);
-      r.cm_altitude_km.push_back(d.cm_altitude_m[i] / 1e3);
-      r.lower_altitude_km.push_back(d.lower_altitude_m[i] / 1e3);
-    }
-    for (std::size_t i = 0; i < d.eccentricity.size(); ++i) {
-      r.eccentricity.push_back(d.eccentricity[i]);
-      r.cm_perigee_altitude_km.push_back(d.cm_perigee_altitude_m[i] / 1e3);
-      r.cm_apogee_altitude_km.push_back(d.cm_apogee_altitude_m[i] / 1e3);
-    }
-  }
+  r.epoch_unix_s = s.epoch_unix_s;
+  r.epoch_note = s.epoch_note;
+  r.end_of_mission_unix_s = s.end_of_mission_unix_s;
+  r.end_of_mission_source = s.end_of_mission_source;
+}
 
+// The decay history under the headline's deterministic long-term atmosphere; its lifetime [days].
+double decay_history(Result& r, const Settings& s, const Common& c, const AtmosphereSpec& long_term) {
+  auto atm = make_orbit_atmosphere(s, long_term);
+  r.history_basis = atm->name();
+  const DecayResult d = decay(make_system(s, c, r.tether_length_m), *atm, c.orbit.altitude_m(), decay_options(s, c));
+  r.beyond_horizon = d.beyond_horizon;
+  for (std::size_t i = 0; i < d.time_s.size(); ++i) {
+    r.time_days.push_back(d.time_s[i] / constants::seconds_per_day);
+    r.cm_altitude_km.push_back(d.cm_altitude_m[i] / 1e3);
+    r.lower_altitude_km.push_back(d.lower_altitude_m[i] / 1e3);
+  }
+  for (std::size_t i = 0; i < d.eccentricity.size(); ++i) {
+    r.eccentricity.push_back(d.eccentricity[i]);
+    r.cm_perigee_altitude_km.push_back(d.cm_perigee_altitude_m[i] / 1e3);
+    r.cm_apogee_altitude_km.push_back(d.cm_apogee_altitude_m[i] / 1e3);
+  }
+  return d.lifetime_s / constants::seconds_per_day;
+}
+
+// Whether the activity table covers the system with a tether of `length`: the upper end at apogee below its top,
+// the re-entry altitude above its bottom, the lower end at perigee above the re-entry altitude. The bands and the
+// paper comparison need it for every configuration they decay.
+struct TableCoverage {
+  const Settings& s;
+  const Common& c;
+  std::unique_ptr<Atmosphere> table = make_orbit_atmosphere(s, activity_level_spec(s.atmosphere, ActivityLevel::low));
+  double reentry_m = decay_options(s, c).reentry_altitude_m;
+  bool operator()(double length) const {
+    const TetheredSystem sys = make_system(s, c, length);
+    return c.orbit.apogee_altitude_m() + sys.upper_offset_m() <= table->max_altitude_m() &&
+           reentry_m >= table->min_altitude_m() && c.orbit.perigee_altitude_m() - sys.lower_offset_m() > reentry_m;
+  }
+};
+
+void lifetimes_by_length(Result& r, const Settings& s, const Common& c, const RunContext& ctx) {
   const std::size_t n = s.tether_lengths_m.size();
   r.by_length.resize(n);
   Progress length_bar("lifetime by tether length", n);
@@ -232,21 +250,15 @@ Result run(const Settings& s, const Common& c, const RunContext& ctx, const CutH
     r.by_length[i] = {s.tether_lengths_m[i], lifetime_days(s, c, s.tether_lengths_m[i])};
     length_bar.advance();
   }, ctx.threads);
+}
 
-  // Bands and the paper comparison need the activity table to cover every configuration.
-  static const double paper_length_m[] = {20000, 100000}, paper_days[] = {450, 60};
-  const ExponentialBands& tab = s.atmosphere.tables->activity[0];
-  const double h0 = c.orbit.altitude_m(), hp = c.orbit.perigee_altitude_m(), ha = c.orbit.apogee_altitude_m();
-  const auto tab_atm = make_orbit_atmosphere(s, activity_level_spec(s.atmosphere, ActivityLevel::low));
-  const double reentry = decay_options(s, c).reentry_altitude_m;
-  auto covered = [&](double length) {
-    const TetheredSystem sys = make_system(s, c, length);
-    return ha + sys.upper_offset_m() <= tab_atm->max_altitude_m() && reentry >= tab_atm->min_altitude_m() &&
-           hp - sys.lower_offset_m() > reentry;
-  };
-  bool bands_ok = covered(L);
-  for (double x : s.tether_lengths_m) bands_ok = bands_ok && covered(x);
-  if (bands_ok) {
+// Every activity level at the mission's length and every tether length (Outputs::bands), or the high short-term
+// level at the mission's length alone (Outputs::worst_case); the worst case with its basis either way.
+void activity_bands(Result& r, const Settings& s, const Common& c, const RunContext& ctx) {
+  const std::size_t n = s.tether_lengths_m.size();
+  const double L = r.tether_length_m;
+  const auto worst = static_cast<int>(ActivityLevel::high_short_term);
+  if (s.outputs.bands) {
     r.bands.resize(kActivityLevels);
     for (int l = 0; l < kActivityLevels; ++l) {
       r.bands[l].level = static_cast<ActivityLevel>(l);
@@ -262,34 +274,42 @@ Result run(const Settings& s, const Common& c, const RunContext& ctx, const CutH
       else
         r.bands[l].by_length[j] = {s.tether_lengths_m[j], lifetime_days(s, c, s.tether_lengths_m[j], spec)};
     }, ctx.threads);
+    r.worst_case_days = r.bands[worst].lifetime_days;
   } else {
-    r.bands_note = fmt::format(
-        "activity bands not computed: the orbit ({:.0f} km), tether extent or re-entry altitude lies outside the "
-        "activity table's {:g}–{:g} km",
-        h0 / 1e3, tab.min_altitude_m() / 1e3, tab.max_altitude_m / 1e3);
+    r.worst_case_days = lifetime_days(s, c, L, activity_level_spec(s.atmosphere, ActivityLevel::high_short_term));
   }
-  if (covered(paper_length_m[0]) && covered(paper_length_m[1])) {
-    r.paper.resize(2);
-    Common one = c;
-    one.tether.strands = 1;
-    for (std::size_t i = 0; i < 2; ++i) {
-      r.paper[i].length_m = paper_length_m[i];
-      r.paper[i].paper_days = paper_days[i];
-    }
-    // Each task writes only its own (length, strands, level) slot.
-    parallel_for(4 * kActivityLevels, [&](std::size_t k) {
-      const std::size_t i = (k / kActivityLevels) % 2;
-      const bool single = k >= 2 * kActivityLevels;
-      const int l = static_cast<int>(k % kActivityLevels);
-      const AtmosphereSpec spec = activity_level_spec(s.atmosphere, static_cast<ActivityLevel>(l));
-      if (single)
-        r.paper[i].one_strand_by_level_days[l] = lifetime_days(s, one, paper_length_m[i], spec);
-      else
-        r.paper[i].by_level_days[l] = lifetime_days(s, c, paper_length_m[i], spec);
-    }, ctx.threads);
-  }
+  r.worst_case_basis = "high short-term activity (F10.7 ≈ 300 sfu; ECSS-E-ST-10-04C keeps short-term values for "
+                       "analyses of a week or less): worst case";
+}
 
-  // The headline on a long-term basis; the short-term level as the worst case (issue #11 item 1).
+// The paper's "450 days with a 20 km tether, 60 days with 100 km" beside each activity level, for the mission's
+// bodies with its strands and with one strand.
+void paper_comparison(Result& r, const Settings& s, const Common& c, const RunContext& ctx) {
+  static const double paper_length_m[] = {20000, 100000}, paper_days[] = {450, 60};
+  r.paper.resize(2);
+  Common one = c;
+  one.tether.strands = 1;
+  for (std::size_t i = 0; i < 2; ++i) {
+    r.paper[i].length_m = paper_length_m[i];
+    r.paper[i].paper_days = paper_days[i];
+  }
+  // Each task writes only its own (length, strands, level) slot.
+  parallel_for(4 * kActivityLevels, [&](std::size_t k) {
+    const std::size_t i = (k / kActivityLevels) % 2;
+    const bool single = k >= 2 * kActivityLevels;
+    const int l = static_cast<int>(k % kActivityLevels);
+    const AtmosphereSpec spec = activity_level_spec(s.atmosphere, static_cast<ActivityLevel>(l));
+    if (single)
+      r.paper[i].one_strand_by_level_days[l] = lifetime_days(s, one, paper_length_m[i], spec);
+    else
+      r.paper[i].by_level_days[l] = lifetime_days(s, c, paper_length_m[i], spec);
+  }, ctx.threads);
+}
+
+// The headline on a long-term basis (issue #11 item 1): the solar-cycle Monte Carlo's median, else the long-term
+// decay history's end.
+void headline(Result& r, const Settings& s, const Common& c, const AtmosphereSpec& long_term, double history_days,
+              const RunContext& ctx) {
   if (s.monte_carlo.cases > 0) {
     r.monte_carlo = run_monte_carlo(s, c, s.monte_carlo, ctx);  // the compliance draws rerun its cases with history
     const auto& m = *r.monte_carlo;
@@ -308,19 +328,59 @@ Result run(const Settings& s, const Common& c, const RunContext& ctx, const CutH
   if (r.beyond_horizon)
     r.basis += fmt::format("; the decay was stopped at the {:g}-year horizon (/lifetime/horizon_years) before "
                            "re-entry: the lifetime is at least that", s.horizon_years);
-  if (!r.bands.empty()) {
-    r.worst_case_days = r.bands[static_cast<int>(ActivityLevel::high_short_term)].lifetime_days;
-    r.worst_case_basis = "high short-term activity (F10.7 ≈ 300 sfu; ECSS-E-ST-10-04C keeps short-term values for "
-                         "analyses of a week or less): worst case";
-  }
-  r.epoch_unix_s = s.epoch_unix_s;
-  r.epoch_note = s.epoch_note;
   r.decay_unix_s = s.epoch_unix_s + r.lifetime_days * constants::seconds_per_day;
-  r.end_of_mission_unix_s = s.end_of_mission_unix_s;
-  r.end_of_mission_source = s.end_of_mission_source;
+}
 
-  // Every compliance verdict, intact and severed, on one basis (compliance.cpp).
-  run_compliance(r, s, c, covered(L), history_days, hazard, large, ctx);
+}  // namespace
+
+Outputs Outputs::closed() const {
+  Outputs o = *this;
+  o.severed = o.severed || o.matrix;
+  o.compliance = o.compliance || o.severed;
+  o.worst_case = o.worst_case || o.bands;
+  return o;
+}
+
+Result run(const Settings& given, const Common& c, const RunContext& ctx, const CutHazard& hazard,
+           const LargeObjectFlux& large) {
+  if (given.outputs != given.outputs.closed()) {
+    Settings closed = given;
+    closed.outputs = given.outputs.closed();
+    return run(closed, c, ctx, hazard, large);
+  }
+  const Settings& s = given;
+  const Outputs& want = s.outputs;
+  Result r;
+  r.computed = want;
+  r.computed.paper_comparison = want.paper_comparison && c.is_paper_case();
+  describe_frame(r, s);
+  const double L = c.deployed_length_m;
+  r.tether_length_m = L;
+  const AtmosphereSpec long_term = long_term_spec(s);
+  const double history_days = decay_history(r, s, c, long_term);
+  // The chosen atmosphere is the long-term one unless it is the short-term activity level: then its decay is the
+  // history's (the same decay; recording the history does not change its steps).
+  const bool chosen_is_long_term =
+      !(s.atmosphere.kind == AtmosphereKind::activity_table && s.atmosphere.level == ActivityLevel::high_short_term);
+  r.chosen_atmosphere_days = chosen_is_long_term ? history_days : lifetime_days(s, c, L);
+  if (want.by_length) lifetimes_by_length(r, s, c, ctx);
+
+  const TableCoverage covered{s, c};
+  bool bands_ok = covered(L);
+  for (double x : s.tether_lengths_m) bands_ok = bands_ok && covered(x);
+  if (!bands_ok) {
+    const ExponentialBands& tab = s.atmosphere.tables->activity[0];
+    r.bands_note = fmt::format(
+        "activity bands not computed: the orbit ({:.0f} km), tether extent or re-entry altitude lies outside the "
+        "activity table's {:g}–{:g} km",
+        c.orbit.altitude_m() / 1e3, tab.min_altitude_m() / 1e3, tab.max_altitude_m / 1e3);
+  } else if (want.worst_case) {
+    activity_bands(r, s, c, ctx);
+  }
+  if (r.computed.paper_comparison && covered(20000) && covered(100000)) paper_comparison(r, s, c, ctx);
+  headline(r, s, c, long_term, history_days, ctx);
+  // Every compliance verdict, intact and severed, on one basis (compliance.cpp), as far as asked for.
+  if (want.compliance) run_compliance(r, s, c, covered(L), history_days, hazard, large, ctx);
   return r;
 }
 

@@ -57,73 +57,74 @@ nlohmann::json severed_json(const SeveredResult& sv, const Verdicts& verdicts) {
 
 }  // namespace
 
-nlohmann::json to_json(const Result& r) {
+namespace {
+
+nlohmann::json verdicts_json(const std::vector<ComplianceEntry>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& e : v)
+    a.push_back({{"rule", kComplianceRuleNames[static_cast<std::size_t>(e.rule)]},
+                 {"limit_years", e.limit_years},
+                 {"lifetime_years", e.lifetime_years},
+                 {"basis", e.basis},
+                 {"percentile", e.percentile},
+                 {"decay_date", format_utc_date(e.decay_unix_s)},
+                 {"verdict", e.pass ? "PASS" : "FAIL"},
+                 {"margin_years", e.margin_years},
+                 {"down_before_end_of_mission", e.down_before_end_of_mission}});
+  return a;
+}
+
+// The verdicts, the matrix, the severed configurations and the large-object collisions, as far as computed.
+void compliance_json(nlohmann::json& j, const Result& r) {
   using nlohmann::json;
-  json j;
-  j["atmosphere"] = r.atmosphere_name;
-  j["tether_length_m"] = r.tether_length_m;
-  j["lifetime_days"] = r.lifetime_days;
-  j["beyond_horizon"] = r.beyond_horizon;
-  j["basis"] = r.basis;
-  j["chosen_atmosphere_days"] = r.chosen_atmosphere_days;
-  if (r.worst_case_days)
-    j["worst_case"] = {{"lifetime_days", *r.worst_case_days}, {"basis", r.worst_case_basis},
-                       {"decay_date", format_utc_date(r.epoch_unix_s + *r.worst_case_days * constants::seconds_per_day)}};
-  j["height_reference"] = r.height_reference;
-  j["mean_geodetic_offset_km"] = r.mean_height_offset_m / 1e3;
-  j["epoch_utc"] = format_utc_date(r.epoch_unix_s);
-  if (!r.epoch_note.empty()) j["epoch_note"] = r.epoch_note;
-  j["decay_date"] = format_utc_date(r.decay_unix_s);
-  j["end_of_mission_utc"] = format_utc_date(r.end_of_mission_unix_s);
-  j["end_of_mission_source"] = r.end_of_mission_source;
-  auto verdicts = [](const std::vector<ComplianceEntry>& v) {
-    json a = json::array();
-    for (const auto& e : v)
-      a.push_back({{"rule", kComplianceRuleNames[static_cast<std::size_t>(e.rule)]},
-                   {"limit_years", e.limit_years},
-                   {"lifetime_years", e.lifetime_years},
-                   {"basis", e.basis},
-                   {"percentile", e.percentile},
-                   {"decay_date", format_utc_date(e.decay_unix_s)},
-                   {"verdict", e.pass ? "PASS" : "FAIL"},
-                   {"margin_years", e.margin_years},
-                   {"down_before_end_of_mission", e.down_before_end_of_mission}});
-    return a;
-  };
-  j["compliance"] = verdicts(r.compliance);
-  j["compliance_matrix"] = json::array();
-  for (const MatrixRow& m : r.compliance_matrix) {
-    auto number = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
-    j["compliance_matrix"].push_back({{"requirement", m.requirement}, {"clause", m.clause},
-                                      {"configuration", m.configuration}, {"value", m.value},
-                                      {"value_number", number(m.value_number)}, {"limit", m.limit},
-                                      {"limit_number", number(m.limit_number)}, {"verdict", m.verdict},
-                                      {"basis", m.basis}, {"margin", m.margin},
-                                      {"margin_number", number(m.margin_number)}});
+  if (r.computed.compliance) j["compliance"] = verdicts_json(r.compliance);
+  if (r.computed.matrix) {
+    j["compliance_matrix"] = json::array();
+    for (const MatrixRow& m : r.compliance_matrix) {
+      auto number = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
+      j["compliance_matrix"].push_back({{"requirement", m.requirement}, {"clause", m.clause},
+                                        {"configuration", m.configuration}, {"value", m.value},
+                                        {"value_number", number(m.value_number)}, {"limit", m.limit},
+                                        {"limit_number", number(m.limit_number)}, {"verdict", m.verdict},
+                                        {"basis", m.basis}, {"margin", m.margin},
+                                        {"margin_number", number(m.margin_number)}});
+    }
   }
-  j["severed"] = severed_json(r.severed, verdicts);
-  j["large_object_collisions"] = json::array();
-  for (const LargeObjectCollision& x : r.large_object_collisions)
-    j["large_object_collisions"].push_back({{"configuration", x.configuration},
-                                            {"expected_collisions", x.expected_collisions},
-                                            {"probability", x.probability},
-                                            {"exposure_days", x.exposure_days},
-                                            {"area_m2", x.area_m2},
-                                            {"verdict", x.pass ? "PASS" : "FAIL"}});
-  j["large_object_basis"] = r.large_object_basis;
-  j["by_length"] = json::array();
-  for (const auto& x : r.by_length) j["by_length"].push_back({{"length_m", x.length_m}, {"lifetime_days", x.lifetime_days}});
-  j["bands"] = json::array();
-  for (const auto& b : r.bands) {
-    json bl = json::array();
-    for (const auto& x : b.by_length) bl.push_back({{"length_m", x.length_m}, {"lifetime_days", x.lifetime_days}});
-    j["bands"].push_back({{"level", level_name(b.level)},
-                          {"f107_sfu", level_f107_sfu(b.level)},
-                          {"lifetime_days", b.lifetime_days},
-                          {"by_length", bl}});
+  if (r.computed.severed) j["severed"] = severed_json(r.severed, verdicts_json);
+  if (r.computed.matrix) {
+    j["large_object_collisions"] = json::array();
+    for (const LargeObjectCollision& x : r.large_object_collisions)
+      j["large_object_collisions"].push_back({{"configuration", x.configuration},
+                                              {"expected_collisions", x.expected_collisions},
+                                              {"probability", x.probability},
+                                              {"exposure_days", x.exposure_days},
+                                              {"area_m2", x.area_m2},
+                                              {"verdict", x.pass ? "PASS" : "FAIL"}});
+    j["large_object_basis"] = r.large_object_basis;
+  }
+}
+
+nlohmann::json lengths_json(const std::vector<LengthLifetime>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& x : v) a.push_back({{"length_m", x.length_m}, {"lifetime_days", x.lifetime_days}});
+  return a;
+}
+
+// By length, the activity bands and the paper comparison, as far as computed.
+void tables_json(nlohmann::json& j, const Result& r) {
+  using nlohmann::json;
+  if (r.computed.by_length) j["by_length"] = lengths_json(r.by_length);
+  if (r.computed.bands) {
+    j["bands"] = json::array();
+    for (const auto& b : r.bands)
+      j["bands"].push_back({{"level", level_name(b.level)},
+                            {"f107_sfu", level_f107_sfu(b.level)},
+                            {"lifetime_days", b.lifetime_days},
+                            {"by_length", lengths_json(b.by_length)}});
   }
   if (!r.bands_note.empty()) j["bands_note"] = r.bands_note;
   if (!r.flux_note.empty()) j["flux_note"] = r.flux_note;
+  if (!r.computed.paper_comparison) return;
   j["paper_comparison"] = json::array();
   for (const auto& p : r.paper) {
     json lv;
@@ -135,6 +136,10 @@ nlohmann::json to_json(const Result& r) {
                                      {"by_level_days", lv},
                                      {"one_strand_by_level_days", one}});
   }
+}
+
+// The solar-cycle Monte Carlo (null without one), the compliance basis's own, and the decay history.
+void monte_carlo_and_history_json(nlohmann::json& j, const Result& r) {
   if (r.monte_carlo) {
     const auto& m = *r.monte_carlo;
     j["monte_carlo"] = {{"cases", m.cases},
@@ -165,6 +170,31 @@ nlohmann::json to_json(const Result& r) {
     j["history"]["cm_perigee_altitude_km"] = r.cm_perigee_altitude_km;
     j["history"]["cm_apogee_altitude_km"] = r.cm_apogee_altitude_km;
   }
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Result& r) {
+  nlohmann::json j;
+  j["atmosphere"] = r.atmosphere_name;
+  j["tether_length_m"] = r.tether_length_m;
+  j["lifetime_days"] = r.lifetime_days;
+  j["beyond_horizon"] = r.beyond_horizon;
+  j["basis"] = r.basis;
+  j["chosen_atmosphere_days"] = r.chosen_atmosphere_days;
+  if (r.worst_case_days)
+    j["worst_case"] = {{"lifetime_days", *r.worst_case_days}, {"basis", r.worst_case_basis},
+                       {"decay_date", format_utc_date(r.epoch_unix_s + *r.worst_case_days * constants::seconds_per_day)}};
+  j["height_reference"] = r.height_reference;
+  j["mean_geodetic_offset_km"] = r.mean_height_offset_m / 1e3;
+  j["epoch_utc"] = format_utc_date(r.epoch_unix_s);
+  if (!r.epoch_note.empty()) j["epoch_note"] = r.epoch_note;
+  j["decay_date"] = format_utc_date(r.decay_unix_s);
+  j["end_of_mission_utc"] = format_utc_date(r.end_of_mission_unix_s);
+  j["end_of_mission_source"] = r.end_of_mission_source;
+  compliance_json(j, r);
+  tables_json(j, r);
+  monte_carlo_and_history_json(j, r);
   return j;
 }
 

@@ -27,6 +27,12 @@ AnalysisDescriptor lifetime_descriptor() {
     r.lifetime = lifetime::run(*m.lifetime, m.common, ctx, cut_hazard(m), large_object_flux(m));
   };
   d.has_result = [](const Results& r) { return r.lifetime.has_value(); };
+  // Which lifetime outputs a result name needs is the lifetime module's (lifetime::outputs_for).
+  d.request_outputs = [](Mission& m, const std::vector<std::string>& members, bool columns) {
+    if (!m.lifetime) return;
+    const lifetime::Outputs o = lifetime::outputs_for(members);
+    m.lifetime->outputs = columns ? o | lifetime::column_outputs() : o;
+  };
   d.to_json = [](const Results& r) { return lifetime::to_json(*r.lifetime); };
   d.report = [](report::Document& doc, const Mission& m, const Results& r) {
     lifetime::add_report_section(doc, m.common, *m.lifetime, *r.lifetime);

@@ -45,6 +45,11 @@ struct AnalysisDescriptor {
   std::function<std::vector<Analysis>(const Mission&)> needs;
   std::function<void(const Mission&, const RunContext&, Results&)> run;  // ctx: threads, quiet (not physics)
   std::function<bool(const Results&)> has_result;
+  // Compute only what is read (issue #24 item 1): restricts the mission's analysis to the outputs these members of
+  // its result need (each the first member below the analysis's own object: "worst_case" for
+  // "lifetime.worst_case.lifetime_days"; "" for the whole object), plus every output with a sweep column when
+  // `columns`. No members and no columns: the analysis runs only as another's input. Empty: it always runs whole.
+  std::function<void(Mission&, const std::vector<std::string>& members, bool columns)> request_outputs;
 
   // Output.
   std::function<nlohmann::json(const Results&)> to_json;
@@ -56,6 +61,19 @@ struct AnalysisDescriptor {
   std::vector<std::string> sweep_columns;  // CSV columns the trade-study report plots ("lifetime.lifetime_days")
   bool in_sweep_by_default = true;         // false: runs in a sweep only when named (the stability maps)
 };
+
+// What a caller reads of the results: everything (`dtes lifetime`, `dtes report`: the default, the mission as
+// parsed), or the named results — sweep columns ("lifetime.worst_case.lifetime_days") or JSON pointers
+// ("/lifetime/compliance/0/verdict") — and, with `columns`, every numeric leaf a sweep CSV writes.
+struct ResultRequest {
+  std::vector<std::string> names;
+  bool columns = false;
+};
+// Tells each analysis (AnalysisDescriptor::request_outputs) what of it is read; the mission then computes only that.
+void request_outputs(Mission& m, const ResultRequest& q);
+// The analysis a result name belongs to ("lifetime.x", "/lifetime/x/0"), and its first member below it ("x"; "" for
+// the whole analysis); nullopt when the name names no analysis.
+std::optional<std::pair<Analysis, std::string>> result_member(const std::string& name);
 
 // Every analysis, in report order.
 const std::vector<AnalysisDescriptor>& analysis_registry();

@@ -49,6 +49,7 @@ struct TradeStudy {
   std::string mission_file;
   std::vector<std::string> vary, set, analyses;
   std::vector<std::string> sample;               // "sample": ["PTR=DIST", ...]
+  std::vector<std::string> columns;              // "columns": the result columns to keep (SweepSpec::columns)
   std::optional<std::size_t> samples;            // "samples"
   std::optional<std::uint64_t> seed;             // "seed"
   std::optional<std::string> design;             // "design": "mc" | "lhs"
@@ -67,7 +68,13 @@ struct SweepSpec {
   std::vector<std::string> input_hashes;  // content hashes of the other files read (io::inputs_read), fingerprinted
   SampleDesign dispersion;                // samples > 0: N samples of the inputs at every grid point
   SuccessCriteria success;                // per-sample success flags (dispersions only)
+  // --columns: the result columns the CSV keeps (a column, or a prefix of columns: "lifetime.severed"); the points
+  // then run only the analyses and outputs those (and the success flags) read. Empty: every column.
+  std::vector<std::string> columns;
 };
+// The analyses that result names ("deployment.max_tension_N", "/lifetime/compliance") belong to, in order of first
+// mention; InputError for a name that starts with no analysis's name.
+std::vector<Analysis> analyses_of_columns(const std::vector<std::string>& columns);
 // 64-bit FNV-1a of the mission document (after --set), the axes' values, the analyses and the tool version, as 16
 // hex digits: shards of one sweep carry the same one, whatever the thread count or the mission file's name.
 std::string sweep_fingerprint(const nlohmann::json& mission, const SweepSpec& s, const std::string& version);

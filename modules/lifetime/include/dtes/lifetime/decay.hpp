@@ -13,6 +13,7 @@
 // integrated until the lower end reaches the re-entry altitude. The integration runs in altitude (t as a function
 // of the centre of mass's altitude, dt/dh = −M / (√(μ a) B)), so the end condition is met exactly; Boost.Odeint's
 // Dormand–Prince 5(4) under its step-size controller (error relative to the step's time increment, a maximum step).
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -70,6 +71,9 @@ struct DecayResult {
 // With options.initial_eccentricity > 0 it is decay_eccentric.
 DecayResult decay(const TetheredSystem& system, const Atmosphere& atm, double initial_cm_altitude_m,
                   const DecayOptions& options);
+// How many decays (circular or eccentric) this process has started: an observable for the tests that an analysis
+// computes only what is asked (issue #24 item 1). Relaxed atomic: exact once the threads that decayed have joined.
+std::uint64_t decays_started();
 
 // Eccentric orbit (King-Hele 1987, "Satellite orbits in an atmosphere", ch. 3; the averaged Gauss equations for a
 // drag acceleration ½ v² B / M against the velocity, in eccentric anomaly E, r = a(1 − e cos E)):

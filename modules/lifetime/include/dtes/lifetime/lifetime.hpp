@@ -18,7 +18,15 @@ Settings parse_settings(JsonObject& section, const Common& common);
 
 // {"lifetime_days", "tether_length_m", "atmosphere", "by_length": [{"length_m","lifetime_days"}], "bands": [...],
 //  "paper_comparison": [...], "monte_carlo": {...} | null, "history": {...}} (modules/lifetime/README.md).
+// Members run() did not compute (Result::computed) are left out, not written empty.
 nlohmann::json to_json(const Result& r);
+
+// The outputs (Settings::outputs) that reading these members of the result needs (outputs.cpp): each a top-level
+// member of to_json's object ("worst_case", "compliance", "severed" …); "" (the whole result) or a member it does not
+// have asks for everything. The one place that says which output a result name needs (issue #24 item 1).
+Outputs outputs_for(const std::vector<std::string>& members);
+// The outputs whose members have sweep CSV columns (numeric leaves outside arrays).
+Outputs column_outputs();
 
 void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r);
 // The report's opening "Compliance" section (report_compliance.cpp): every verdict, intact and severed, with its

@@ -78,6 +78,33 @@ inline constexpr int kComplianceRules = 2;
 // Heights the density is read at: above the WGS-84 ellipsoid averaged over the orbit's latitudes (default), or above
 // the equatorial radius (the toolkit before issue #11; kept to show the difference).
 enum class HeightReference { geodetic, equatorial };
+
+// Which of run()'s optional outputs to compute (issue #24 item 1). The headline (lifetime_days with its basis, the
+// solar-cycle Monte Carlo when the settings have one, chosen_atmosphere_days) and the decay history are always
+// computed; everything else only when asked. `dtes lifetime` and `dtes report` ask for everything; a sweep, a
+// dispersion or an optimization asks for what its columns, success flags, objectives and constraints read
+// (outputs_for() in lifetime.hpp maps result names to these flags: the one place that says what a result needs).
+struct Outputs {
+  bool by_length = true;         // lifetime vs tether length (/lifetime/tether_lengths_m)
+  bool bands = true;             // every activity level, at the mission's length and at every tether length
+  bool worst_case = true;        // the high short-term level at the mission's length (part of bands)
+  bool paper_comparison = true;  // the paper's 450 d / 60 d, and only for the paper's case (is_paper_case())
+  bool compliance = true;        // the verdicts on the compliance basis (r.compliance, compliance_monte_carlo)
+  bool severed = true;           // the joint draws, the severed bodies and the disposal reliability (r.severed)
+  bool matrix = true;            // the large-object collisions and the compliance matrix (need both above)
+  static Outputs everything() { return {}; }
+  static Outputs headline() { return {false, false, false, false, false, false, false}; }
+  // With what each output needs asked for too (matrix → severed → compliance; bands → worst_case): run() computes
+  // the closed set.
+  Outputs closed() const;
+  // Every output either asks for.
+  friend Outputs operator|(const Outputs& a, const Outputs& b) {
+    return {a.by_length || b.by_length, a.bands || b.bands, a.worst_case || b.worst_case,
+            a.paper_comparison || b.paper_comparison, a.compliance || b.compliance, a.severed || b.severed,
+            a.matrix || b.matrix};
+  }
+  bool operator==(const Outputs&) const = default;
+};
 inline constexpr std::array<std::string_view, 2> kHeightReferenceNames = {"geodetic", "equatorial"};
 
 // The paper's year, the epoch assumed when /orbit/epoch_utc is absent (a stated choice: AAS 97-406 was presented
@@ -119,6 +146,7 @@ struct Settings {
   double horizon_years = 200;  // /lifetime/horizon_years: decays stop there ("≥ 200 y"), far past every rule
   // Set when the F10.7 of the atmosphere or the Monte Carlo cycle leaves the table's 65–300 sfu (then clamped).
   std::string flux_note;
+  Outputs outputs;  // what run() computes besides the headline (not read from the mission file: set by the caller)
 };
 
 
@@ -322,6 +350,9 @@ struct Result {
   std::vector<PaperComparison> paper;
   std::optional<MonteCarloResult> monte_carlo;
   std::string flux_note;  // Settings::flux_note
+  // What this run computed (Settings::outputs, with paper_comparison false outside the paper's case): to_json
+  // leaves out the members that were not computed rather than writing empty ones.
+  Outputs computed;
 };
 
 // The atmosphere of `spec` as the decay reads it: wrapped in GeodeticAtmosphere unless the settings say equatorial.
@@ -359,6 +390,11 @@ struct AtmosphereCase {
 SeveredResult run_severed(const Settings& s, const Common& common, const std::vector<AtmosphereCase>& cases,
                           int draws_per_case, const CutHazard& hazard, const std::string& basis, double percentile,
                           const RunContext& ctx = {});
+// The joint draws' intact lifetimes alone (no history, no cut, no pieces: Outputs::severed off), which is all the
+// verdicts read: `same_cases`' own lifetimes when `cases` are that Monte Carlo's cases (no decay at all), else one
+// decay per case. Draw j is case j / draws_per_case, as in run_severed.
+SeveredResult intact_draws(const Settings& s, const Common& common, const std::vector<AtmosphereCase>& cases,
+                           int draws_per_case, const MonteCarloResult* same_cases, const RunContext& ctx = {});
 // Piece 0 (main) or 1 (sub) of draw w decayed from its cut: the body at its altitude then (from the intact decay's
 // history), its remnant, the atmosphere of `spec` moved on by the cut time. Its clock starts at the cut.
 DecayResult piece_decay(const Settings& s, const Common& common, const AtmosphereSpec& spec, const DecayResult& intact,

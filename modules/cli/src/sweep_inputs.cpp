@@ -1,0 +1,94 @@
+// The sweep's inputs: a trade-study file, a --vary axis, a --shard (split from sweep.cpp).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "dtes/cli/sweep.hpp"
+#include "dtes/error.hpp"
+#include "dtes/io.hpp"
+#include "dtes/json_reader.hpp"
+#include "sweep_grid.hpp"
+
+namespace dtes::cli {
+
+namespace {
+
+double number_or_throw(const std::string& token, const std::string& spec) {
+  double v;
+  if (!io::parse_number(token, v) || !std::isfinite(v))
+    throw InputError(fmt::format("--vary {}: \"{}\" is not a number", spec, token));
+  return v;
+}
+
+}  // namespace
+
+std::optional<TradeStudy> read_trade_study(const nlohmann::json& doc, const std::string& file) {
+  if (!doc.is_object() || !doc.contains("schema") || doc["schema"] != kSweepSchema) return std::nullopt;
+  try {
+    JsonObject t(doc, "");
+    TradeStudy ts;
+    t.string("schema");
+    ts.mission_file = (std::filesystem::path(file).parent_path() / t.string("mission")).string();
+    ts.vary = t.has("vary") || !t.has("sample") ? t.string_array("vary") : std::vector<std::string>{};
+    if (t.has("sample")) ts.sample = t.string_array("sample");
+    if (t.has("samples")) ts.samples = static_cast<std::size_t>(t.integer("samples", 1, kMaxSamples));
+    if (t.has("seed")) ts.seed = static_cast<std::uint64_t>(t.integer("seed", 0, static_cast<long long>(kMaxSeed)));
+    if (t.has("design")) ts.design = t.choice("design", {"mc", "lhs"});
+    if (t.has("success")) ts.success = parse_success(t.raw("success"), file);
+    if (t.has("set")) ts.set = t.string_array("set", 0);
+    if (t.has("columns")) ts.columns = t.string_array("columns");
+    if (t.has("analyses")) ts.analyses = t.string_array("analyses");
+    t.string_or("description", "");
+    t.finish();
+    return ts;
+  } catch (const InputError& e) {
+    throw e.in_source(file);  // the JSON paths are of the trade-study file
+  }
+}
+
+Axis parse_axis(const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || spec[0] != '/')
+    throw InputError(fmt::format("--vary {}: expected /json/pointer=FROM:TO:N or /json/pointer=a,b,c", spec));
+  // The spec is written into the CSV's "# vary" line: one line, printable.
+  for (unsigned char c : spec)
+    if (c < 0x20 || c == 0x7f) throw InputError(fmt::format("--vary: a control character in \"{}\"", spec.substr(0, eq)));
+  Axis a;
+  a.pointer = spec.substr(0, eq);
+  std::string rhs = spec.substr(eq + 1);
+  if (!rhs.empty() && rhs.front() == '[' && rhs.back() == ']') rhs = rhs.substr(1, rhs.size() - 2);
+  if (rhs.find(':') != std::string::npos) {
+    bool geometric = false;
+    if (rhs.rfind("log:", 0) == 0) { geometric = true; rhs = rhs.substr(4); }
+    auto parts = detail::split_fields(rhs, ':');
+    if (parts.size() != 3) throw InputError(fmt::format("--vary {}: expected FROM:TO:N", spec));
+    const double from = number_or_throw(parts[0], spec), to = number_or_throw(parts[1], spec);
+    const double nd = number_or_throw(parts[2], spec);
+    if (nd < 1 || nd != std::floor(nd) || nd > 1e6)
+      throw InputError(fmt::format("--vary {}: N must be an integer in [1, 1000000]", spec));
+    if (geometric && (from <= 0 || to <= 0))
+      throw InputError(fmt::format("--vary {}: log spacing needs FROM, TO > 0", spec));
+    const auto n = static_cast<std::size_t>(nd);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
+      a.values.push_back(geometric ? from * std::pow(to / from, f) : from + (to - from) * f);
+    }
+  } else {
+    for (const auto& tok : detail::split_fields(rhs, ',')) a.values.push_back(number_or_throw(tok, spec));
+  }
+  if (a.values.empty()) throw InputError(fmt::format("--vary {}: no values", spec));
+  return a;
+}
+
+void parse_shard(const std::string& spec, SweepSpec& s) {
+  const auto slash = spec.find('/');
+  std::uint64_t k = 0, n = 0;
+  if (slash == std::string::npos || !detail::parse_count(spec.substr(0, slash), kMaxShardCount, k) ||
+      !detail::parse_count(spec.substr(slash + 1), kMaxShardCount, n) || k < 1 || k > n)
+    throw InputError(fmt::format("--shard {}: expected K/N with 1 <= K <= N <= {}", spec, kMaxShardCount));
+  s.shard_index = static_cast<unsigned>(k);
+  s.shard_count = static_cast<unsigned>(n);
+}
+
+}  // namespace dtes::cli
