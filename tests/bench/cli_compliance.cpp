@@ -8,6 +8,7 @@
 
 #include "../../modules/cli/src/analyses/reentry_exposure.hpp"  // the CLI's hazard and flux builders (internal)
 #include "dtes/cli/mission.hpp"
+#include "dtes/cli/registry.hpp"
 #include "dtes/constants.hpp"
 #include "dtes_test.hpp"
 
@@ -62,3 +63,33 @@ static void BM_Compliance_DispersionSampleComplianceOnly(benchmark::State& state
   }
 }
 BENCHMARK(BM_Compliance_DispersionSampleComplianceOnly)->Unit(benchmark::kMillisecond);
+
+// The same sample as a dispersion runs it now (issue #24 item 1): the lifetime asked only for what the sweep CSV and
+// the compliance success flag read (cli::request_outputs with every column: the headline, the worst case, the
+// verdicts and the severed configurations; no bands by length, no paper rows, no collisions, no matrix).
+static void BM_Compliance_DispersionSampleAsSwept(benchmark::State& state) {
+  cli::Mission m = baseline({"/lifetime/monte_carlo=null", "/lifetime/tether_lengths_m=[20000]",
+                             "/lifetime/atmosphere={\"kind\": \"f107\", \"f107_sfu\": 150}",
+                             "/lifetime/compliance={\"basis\": \"nominal\"}"});
+  cli::request_outputs(m, {{"lifetime.compliance"}, true});
+  const RunContext ctx{1};
+  for (auto _ : state) {
+    const cli::Results r = cli::run_analyses(m, {cli::Analysis::lifetime}, ctx);
+    benchmark::DoNotOptimize(r.lifetime->severed.draws.size());
+  }
+}
+BENCHMARK(BM_Compliance_DispersionSampleAsSwept)->Unit(benchmark::kMillisecond);
+
+// One design of `dtes optimize examples/optimize_baseline.json` (issue #26 item 5): the baseline's lifetime at 20 km
+// asked for the FCC verdict alone (/lifetime/compliance/0/verdict): the decay history, the chosen short-term level
+// and the 200 solar-cycle cases, whose lifetimes the verdicts' percentile reads (no joint draws of their own).
+static void BM_Compliance_OptimizerDesignVerdictsOnly(benchmark::State& state) {
+  cli::Mission m = baseline({"/deployment=null", "/tether/length_m=20000", "/lifetime/tether_lengths_m=[20000]"});
+  cli::request_outputs(m, {{"/lifetime/compliance/0/verdict"}, false});
+  const RunContext ctx{1};
+  for (auto _ : state) {
+    const cli::Results r = cli::run_analyses(m, {cli::Analysis::lifetime}, ctx);
+    benchmark::DoNotOptimize(r.lifetime->compliance.size());
+  }
+}
+BENCHMARK(BM_Compliance_OptimizerDesignVerdictsOnly)->Unit(benchmark::kMillisecond);
