@@ -49,6 +49,8 @@ TEST(Requests, SweepOfDeploymentColumnsRunsNoLifetimeDecay) {
   for (const auto& [k, v] : full.cells)
     if (k == "deployment.max_tension_N") EXPECT_EQ(t.rows[1][2], v);
   EXPECT_THROW(analyses_of_columns({"nosuch.column"}), dtes::InputError);
+  s.columns = {"deployment.no_such_result"};
+  EXPECT_THROW(run_sweep(doc, kBaseline, kDir, s), dtes::InputError);
 }
 
 TEST(Requests, EverySweepColumnIsTheFullRunsAndFewerDecays) {

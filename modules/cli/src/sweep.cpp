@@ -362,6 +362,11 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
       },
       s.context.threads);
   SweepTable t = assemble(rows, input_columns(s.axes, ds.inputs));
+  for (const auto& c : s.columns)  // a misspelt --columns name is an error, not a silently missing column
+    if (!points.empty() && std::none_of(t.columns.begin(), t.columns.end(),
+                                        [&](const std::string& k) { return kept_column({c}, k); }))
+      throw InputError(fmt::format("--columns {}: no such result column (the CSV of a sweep without --columns lists "
+                                   "them)", c));
   t.fingerprint = s.fingerprint;
   if (ds.active()) {
     for (const auto& in : ds.inputs) t.sample.push_back(in.spec);
