@@ -47,11 +47,10 @@ void add_verdict_report(report::Section& sec, const Common& common, const Settin
                        num(s.verdict.fail_slack_orbit_fraction), num(s.verdict.marginal_tension_margin),
                        num(s.verdict.fail_tension_margin)));
 }
-}  // namespace
 
-void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r) {
+// The run described: the law, the tether model, the frame; the law's phases.
+void add_deployment_intro(report::Section& sec, const Settings& s, const Result& r) {
   using report::num;
-  auto& sec = doc.add_section("Deployment");
   const DeploymentLaw& law = s.law;
   const bool beads = s.tether_model == TetherModel::beads;
   const std::string model =
@@ -81,7 +80,12 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
   for (const LawPiece& p : law.pieces())
     phases.rows.push_back({p.phase, num(p.t_start_s, 6), num(p.free_length_m, 6), num(p.exit_velocity_m_s, 4)});
   if (!s.closed_loop || s.closed_loop->reference) sec.table(phases);
+}
 
+// The results table, with the paper's column beside the paper's case only.
+report::Table deployment_results_table(const Common& common, const Settings& s, const Result& r) {
+  using report::num;
+  const bool beads = s.tether_model == TetherModel::beads;
   report::Table fig;
   fig.caption = "Deployment results (paper values: AAS 97-406, MODEL.md §6)";
   fig.header = {"quantity", "value", "paper"};
@@ -139,10 +143,12 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
     fig.header.pop_back();
     for (auto& row : fig.rows) row.resize(2);
   }
-  sec.table(fig);
-  add_verdict_report(sec, common, s, r);
-  add_closed_loop_report(sec, s, r);
+  return fig;
+}
 
+// Tension, libration and locus figures from the thinned samples.
+void add_deployment_figures(report::Section& sec, const Common& common, const Settings& s, const Result& r) {
+  using report::num;
   const auto idx = report::thin_indices(r.samples.size(), 1500);
   const bool paper = common.is_paper_case();
   // Runs of more than three hours read better in hours than in tens of thousands of seconds.
@@ -187,6 +193,13 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
     sec.figure(fa);
     sec.figure(fl);
   }
+}
+
+// The notes: the tether's E and damping, the model and the integration.
+void add_deployment_notes(report::Section& sec, const Common& common, const Settings& s) {
+  using report::num;
+  const bool beads = s.tether_model == TetherModel::beads;
+  const bool paper = common.is_paper_case();
   if (paper) {
     sec.note(fmt::format(
         "Tether E = {} Pa is a reconstruction (MODEL.md §3): the paper's OCR gives impossible values for E and c; "
@@ -222,6 +235,17 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
                          num(s.damper.stiffness_N_m), num(s.damper.damping_N_s_m)));
   sec.note(std::string("Stability criterion") + (paper ? " (the paper's Fig. 4)" : "") +
            ": unstable if the subsatellite's z falls below its initial value.");
+}
+}  // namespace
+
+void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r) {
+  auto& sec = doc.add_section("Deployment");
+  add_deployment_intro(sec, s, r);
+  sec.table(deployment_results_table(common, s, r));
+  add_verdict_report(sec, common, s, r);
+  add_closed_loop_report(sec, s, r);
+  add_deployment_figures(sec, common, s, r);
+  add_deployment_notes(sec, common, s);
 }
 
 void add_stability_report_section(report::Document& doc, const Common& common, const Settings& s,

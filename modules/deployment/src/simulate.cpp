@@ -148,53 +148,104 @@ struct TwoBody {
 };
 
 
-// Reel is OpenLoopReel (final: the compiler calls its evaluate() directly on this hot path) or ReelModel.
+// One massless run. Reel is OpenLoopReel (final: the compiler calls its evaluate() directly on this hot path) or
+// ReelModel. run() integrates segment by segment (the reel's breakpoints), each step in integrate_step().
 template <int D, int R, class Reel>
-Result simulate(const Settings& st, const Common& cm, Reel& reel) {
-  Params p;
-  p.g = detail::FrameGravity(cm.orbit);
-  p.M1 = cm.main.mass_kg;
-  p.M2 = cm.sub.mass_kg;
-  p.EA = detail::axial_stiffness_N(cm.tether);  // n strands sharing the load (tether_strands.hpp)
-  p.damping = detail::MaterialDamping(cm.tether, cm.reduced_mass_kg());
-  const double M = p.M1 + p.M2;
-  const DeploymentLaw& law = st.law;
-  if (st.damper.enabled) {
-    p.k_d = st.damper.stiffness_N_m;
-    p.c_d = st.damper.damping_N_s_m;
+class TwoBodyRun {
+ public:
+  using StateT = State<D, R>;
+  TwoBodyRun(const Settings& st, const Common& cm, Reel& reel) : st_(st), cm_(cm), reel_(reel) {
+    p_.g = detail::FrameGravity(cm.orbit);
+    p_.M1 = cm.main.mass_kg;
+    p_.M2 = cm.sub.mass_kg;
+    p_.EA = detail::axial_stiffness_N(cm.tether);  // n strands sharing the load (tether_strands.hpp)
+    p_.damping = detail::MaterialDamping(cm.tether, cm.reduced_mass_kg());
+    M_ = p_.M1 + p_.M2;
+    if (st.damper.enabled) {
+      p_.k_d = st.damper.stiffness_N_m;
+      p_.c_d = st.damper.damping_N_s_m;
+    }
+    damper_on_ = st.damper.enabled;  // active from the start, in every law phase
+
+    res_.dimensions = D;
+    res_.t_decel_start_s = reel.t_decel_start_s();
+    res_.t_deploy_end_s = reel.t_deploy_end_s();
+    res_.t_end_s = st.horizon_s > 0 ? st.horizon_s : res_.t_deploy_end_s + st.on_station_s;
+    res_.final_free_length_m = reel.final_length_m();
+    res_.gravity_gradient_tension_N = 3.0 * p_.g.w2 * cm.reduced_mass_kg() * reel.final_length_m();
+    res_.breaking_load_N = detail::tether_breaking_load_N(cm.tether);
+
+    // Initial conditions (MODEL.md §5): centre of mass at rest at O.
+    if constexpr (R > 0) reel.initial_state(&x_[4 * D + 1]);
+    {
+      const auto bodies = detail::initial_bodies(st, p_.M1, p_.M2);
+      for (int b = 0; b < 2; ++b)
+        for (int c = 0; c < D; ++c) {
+          x_[b * D + c] = bodies[b].r[detail::xyz_index(D, c)];
+          x_[2 * D + b * D + c] = bodies[b].v[detail::xyz_index(D, c)];
+        }
+    }
+    const double z2_initial = x_[D + D - 1];
+    l_collide_ = 1e-3 * st.law.initial_length_m();
+
+    // --- diagnostics at one time point ---
+    diag_.emplace(res_, z2_initial, st.stop_when_unstable);
+    diag_->set_axial_mode(cm.reduced_mass_kg(), p_.EA);
+
+    // Segment ends: knots inside the run, then the end.
+    for (double k : reel.breakpoints_s())
+      if (k > 0 && k < res_.t_end_s) ends_.push_back(k);
+    ends_.push_back(res_.t_end_s);
+
+    dt_out_ = st.output_interval_s;
+    if (st.keep_samples) res_.samples.reserve(static_cast<std::size_t>(res_.t_end_s / dt_out_) + 2);
+    // On-station length record for the axial-mode decay time, 1/20 of the axial period apart (bounded).
+    station_.emplace(res_, detail::axial_period_s(cm, reel.final_length_m(), p_.k_d));
   }
-  const bool damper_on = st.damper.enabled;  // active from the start, in every law phase
 
-  Result res;
-  res.dimensions = D;
-  res.t_decel_start_s = reel.t_decel_start_s();
-  res.t_deploy_end_s = reel.t_deploy_end_s();
-  res.t_end_s = st.horizon_s > 0 ? st.horizon_s : res.t_deploy_end_s + st.on_station_s;
-  res.final_free_length_m = reel.final_length_m();
-  res.gravity_gradient_tension_N = 3.0 * p.g.w2 * cm.reduced_mass_kg() * reel.final_length_m();
-  res.breaking_load_N = detail::tether_breaking_load_N(cm.tether);
-
-  // Initial conditions (MODEL.md §5): centre of mass at rest at O.
-  State<D, R> x{};
-  if constexpr (R > 0) reel.initial_state(&x[4 * D + 1]);
-  {
-    const auto bodies = detail::initial_bodies(st, p.M1, p.M2);
-    for (int b = 0; b < 2; ++b)
-      for (int c = 0; c < D; ++c) {
-        x[b * D + c] = bodies[b].r[detail::xyz_index(D, c)];
-        x[2 * D + b * D + c] = bodies[b].v[detail::xyz_index(D, c)];
-      }
+  Result run() {
+    reel_.begin_segment(0);
+    const auto k0 = kinematics<D, R, Reel>(x_, reel_, 0);
+    taut_ = switching<D>(p_, k0, tether_force<D>(p_, k0, 0.0, damper_on_)) >= 0;
+    // Start state diagnostics.
+    const Sample q0 = sample_at(0, x_);
+    observe(q0);
+    if (st_.keep_samples) res_.samples.push_back(q0);
+    next_out_ = 1;
+    dt_ = 0.01 * std::sqrt(cm_.reduced_mass_kg() * st_.law.initial_length_m() / p_.EA);  // ~ axial period / 600
+    // Reel events: values at the last accepted point (a sign change over a step is an event).
+    n_events_ = reel_.event_count();
+    ev_prev_.resize(static_cast<std::size_t>(n_events_));
+    reel_events_at(x_, 0, ev_prev_);
+    ev_hi_.resize(ev_prev_.size());
+    for (double t_seg_end : ends_) {
+      if (stop_) break;
+      reel_.begin_segment(t_);
+      TwoBody<D, R, Reel> sys{&p_, &reel_, taut_, damper_on_, &evals_};
+      dense_.initialize(x_, t_, dt_);
+      while (t_ < t_seg_end && !stop_) integrate_step(sys, t_seg_end);
+    }
+    // Sample at the final time from the final state.
+    reel_.begin_segment(t_);
+    const Sample qe = sample_at(t_, x_);
+    if (st_.keep_samples && !stop_ && (res_.samples.empty() || res_.samples.back().t_s < res_.t_end_s))
+      res_.samples.push_back(qe);
+    res_.final_length_m = qe.length_m;
+    res_.taut_at_end = qe.tension_N > 0;
+    res_.final_damper_extension_m = x_[4 * D];
+    if constexpr (R > 0) reel_.on_finish(t_, &x_[4 * D + 1]);
+    else reel_.on_finish(t_, nullptr);
+    reel_.report(res_);
+    station_->finish();
+    res_.rhs_evaluations = evals_;
+    diag_->finish();
+    return std::move(res_);
   }
-  const double z2_initial = x[D + D - 1];
-  const double l_collide = 1e-3 * law.initial_length_m();
 
-  // --- diagnostics at one time point ---
-  detail::Diagnostics diag(res, z2_initial, st.stop_when_unstable);
-  diag.set_axial_mode(cm.reduced_mass_kg(), p.EA);
-  bool stop = false;
-  auto sample_at = [&](double t, const State<D, R>& s) {
-    const auto k = kinematics<D, R, Reel>(s, reel, t);
-    const TetherForce tf = tether_force<D>(p, k, s[4 * D], damper_on);
+ private:
+  Sample sample_at(double t, const StateT& s) const {
+    const auto k = kinematics<D, R, Reel>(s, reel_, t);
+    const TetherForce tf = tether_force<D>(p_, k, s[4 * D], damper_on_);
     Sample q{};
     q.t_s = t;
     q.x1_m = s[0]; q.z1_m = s[D - 1]; q.x2_m = s[D]; q.z2_m = s[2 * D - 1];
@@ -205,178 +256,149 @@ Result simulate(const Settings& st, const Common& cm, Reel& reel) {
     q.free_length_m = k.l0;
     q.exit_velocity_m_s = k.l0dot;
     q.length_m = k.l;
-    q.tension_N = switching<D>(p, k, tf) > 0 ? tf.T_taut : 0.0;  // physical tension: exactly 0 when slack
+    q.tension_N = switching<D>(p_, k, tf) > 0 ? tf.T_taut : 0.0;  // physical tension: exactly 0 when slack
     q.damper_extension_m = s[4 * D];
     q.theta_rad = std::atan2(q.x2_m - q.x1_m, q.z2_m - q.z1_m);
     if constexpr (D == 3) q.phi_rad = std::asin(std::clamp((q.y2_m - q.y1_m) / k.l, -1.0, 1.0));
     return q;
-  };
-  auto observe = [&](const Sample& q) {
-    if (diag.observe(q, (p.M1 * q.x1_m + p.M2 * q.x2_m) / M)) stop = true;
-    if (q.length_m < l_collide) {
-      diag.collision(q.t_s);
-      stop = true;
+  }
+  void observe(const Sample& q) {
+    if (diag_->observe(q, (p_.M1 * q.x1_m + p_.M2 * q.x2_m) / M_)) stop_ = true;
+    if (q.length_m < l_collide_) {
+      diag_->collision(q.t_s);
+      stop_ = true;
     }
-  };
-
-  // Segment ends: knots inside the run, then the end.
-  std::vector<double> ends;
-  for (double k : reel.breakpoints_s())
-    if (k > 0 && k < res.t_end_s) ends.push_back(k);
-  ends.push_back(res.t_end_s);
-
-  const double dt_out = st.output_interval_s;
-  long next_out = 0;
-  if (st.keep_samples) res.samples.reserve(static_cast<std::size_t>(res.t_end_s / dt_out) + 2);
-  // On-station length record for the axial-mode decay time, 1/20 of the axial period apart (bounded).
-  detail::AxialRecord station(res, detail::axial_period_s(cm, reel.final_length_m(), p.k_d));
-  auto emit_outputs_until = [&](double t_hi, auto&& state_at, bool inclusive) {
-    auto due = [&](double to) { return !(to > res.t_end_s || (inclusive ? to > t_hi : to >= t_hi)); };
+  }
+  template <class StateAt>
+  void emit_outputs_until(double t_hi, StateAt&& state_at, bool inclusive) {
+    auto due = [&](double to) { return !(to > res_.t_end_s || (inclusive ? to > t_hi : to >= t_hi)); };
     while (true) {
-      const double to = static_cast<double>(next_out) * dt_out;
+      const double to = static_cast<double>(next_out_) * dt_out_;
       if (!due(to)) break;
-      if (st.keep_samples) res.samples.push_back(sample_at(to, state_at(to)));
-      ++next_out;
+      if (st_.keep_samples) res_.samples.push_back(sample_at(to, state_at(to)));
+      ++next_out_;
     }
     while (true) {
-      const double tr = station.next_time();
+      const double tr = station_->next_time();
       if (!due(tr)) break;
       const auto xr = state_at(tr);
       double l2 = 0;
       for (int c = 0; c < D; ++c) l2 += (xr[D + c] - xr[c]) * (xr[D + c] - xr[c]);
-      station.add(tr, std::sqrt(l2));
+      station_->add(tr, std::sqrt(l2));
     }
-  };
+  }
+  void reel_events_at(const StateT& xs, double tt, std::vector<double>& out) const {
+    for (int i = 0; i < n_events_; ++i) out[static_cast<std::size_t>(i)] = reel_.event(i, reel_input<D, R>(xs, tt));
+  }
+  double g_of(const StateT& xs, double tt) const {
+    const auto kk = kinematics<D, R, Reel>(xs, reel_, tt);
+    return switching<D>(p_, kk, tether_force<D>(p_, kk, xs[4 * D], damper_on_));
+  }
+  StateT state_at(double tt) const {
+    StateT out;
+    dense_.calc_state(tt, out);
+    return out;
+  }
 
-  auto dense = odeint::make_dense_output(st.absolute_tolerance, st.relative_tolerance,
-                                         odeint::runge_kutta_dopri5<State<D, R>>());
-  long evals = 0;
-  double t = 0;
-  {
-    reel.begin_segment(0);
-    const auto k0 = kinematics<D, R, Reel>(x, reel, 0);
-    bool taut0 = switching<D>(p, k0, tether_force<D>(p, k0, 0.0, damper_on)) >= 0;
-    // Start state diagnostics.
-    const Sample q0 = sample_at(0, x);
-    observe(q0);
-    if (st.keep_samples) res.samples.push_back(q0);
-    next_out = 1;
-    bool taut = taut0;
-    bool armed = false;  // the switching function has been seen strictly on the current mode's side
-    double dt = 0.01 * std::sqrt(cm.reduced_mass_kg() * law.initial_length_m() / p.EA);  // ~ axial period / 600
-    State<D, R> tmp;
-    // Reel events: values at the last accepted point (a sign change over a step is an event).
-    const int n_events = reel.event_count();
-    std::vector<double> ev_prev(static_cast<std::size_t>(n_events));
-    auto reel_events_at = [&](const State<D, R>& xs, double tt, std::vector<double>& out) {
-      for (int i = 0; i < n_events; ++i) out[static_cast<std::size_t>(i)] = reel.event(i, reel_input<D, R>(xs, tt));
-    };
-    reel_events_at(x, 0, ev_prev);
-    std::vector<double> ev_hi(ev_prev.size());
-    for (double t_seg_end : ends) {
-      if (stop) break;
-      reel.begin_segment(t);
-      TwoBody<D, R, Reel> sys{&p, &reel, taut, damper_on, &evals};
-      auto g_of = [&](const State<D, R>& xs, double tt) {
-        const auto kk = kinematics<D, R, Reel>(xs, reel, tt);
-        return switching<D>(p, kk, tether_force<D>(p, kk, xs[4 * D], damper_on));
-      };
-      dense.initialize(x, t, dt);
-      while (t < t_seg_end && !stop) {
-        sys.taut = taut;
-        const auto [tp, tn] = dense.do_step(std::ref(sys));
-        ++res.steps;
-        dt = dense.current_time_step();
-        const bool past_end = tn >= t_seg_end;
-        const double t_hi = past_end ? t_seg_end : tn;
-        if (past_end) dense.calc_state(t_hi, tmp);
-        const State<D, R>& x_hi = past_end ? tmp : dense.current_state();
-        const double g_hi = g_of(x_hi, t_hi);
-        auto state_at = [&](double tt) {
-          State<D, R> out;
-          dense.calc_state(tt, out);
-          return out;
-        };
-        const bool inconsistent = taut ? g_hi < 0 : g_hi > 0;
-        double t_stop = t_hi;
-        State<D, R> x_stop = x_hi;
-        bool switched = false;
-        if (inconsistent && armed) {
-          // Locate g = 0 in (tp, t_hi] on the dense output; t_stop is the first point on the new mode's side.
-          t_stop = detail::locate_sign_change([&](double c) { return g_of(state_at(c), c); }, tp,
-                                              g_of(dense.previous_state(), tp), t_hi, g_hi);
-          x_stop = state_at(t_stop);
-          switched = true;
-        } else if (inconsistent) {
-          switched = true;  // a graze shorter than one step: switch at the step end
-        } else if (!armed && (taut ? g_hi > 0 : g_hi < 0)) {
-          armed = true;
+  // One accepted step of the segment ending at t_seg_end; cut at the earliest located slack/taut switch or reel
+  // event, with the diagnostics and outputs up to the cut.
+  void integrate_step(TwoBody<D, R, Reel>& sys, double t_seg_end) {
+    sys.taut = taut_;
+    const auto [tp, tn] = dense_.do_step(std::ref(sys));
+    ++res_.steps;
+    dt_ = dense_.current_time_step();
+    const bool past_end = tn >= t_seg_end;
+    const double t_hi = past_end ? t_seg_end : tn;
+    if (past_end) dense_.calc_state(t_hi, tmp_);
+    const StateT& x_hi = past_end ? tmp_ : dense_.current_state();
+    const double g_hi = g_of(x_hi, t_hi);
+    auto at = [&](double tt) { return state_at(tt); };
+    const bool inconsistent = taut_ ? g_hi < 0 : g_hi > 0;
+    double t_stop = t_hi;
+    StateT x_stop = x_hi;
+    bool switched = false;
+    if (inconsistent && armed_) {
+      // Locate g = 0 in (tp, t_hi] on the dense output; t_stop is the first point on the new mode's side.
+      t_stop = detail::locate_sign_change([&](double c) { return g_of(state_at(c), c); }, tp,
+                                          g_of(dense_.previous_state(), tp), t_hi, g_hi);
+      x_stop = state_at(t_stop);
+      switched = true;
+    } else if (inconsistent) {
+      switched = true;  // a graze shorter than one step: switch at the step end
+    } else if (!armed_ && (taut_ ? g_hi > 0 : g_hi < 0)) {
+      armed_ = true;
+    }
+    // A reel event before the switch point (or the step end) ends the step there instead; the mode is kept
+    // (a pending switch is seen again on the next step).
+    int reel_event = -1;
+    if (n_events_ > 0) {
+      reel_events_at(x_hi, t_hi, ev_hi_);
+      for (int i = 0; i < n_events_; ++i) {
+        const double g0 = ev_prev_[static_cast<std::size_t>(i)], g1 = ev_hi_[static_cast<std::size_t>(i)];
+        if ((g0 < 0) == (g1 < 0)) continue;
+        const double te = detail::locate_sign_change(
+            [&](double c) { return reel_.event(i, reel_input<D, R>(state_at(c), c)); }, tp, g0, t_hi, g1);
+        if (te < t_stop || (reel_event < 0 && te <= t_stop && !switched)) {
+          t_stop = te;
+          reel_event = i;
         }
-        // A reel event before the switch point (or the step end) ends the step there instead; the mode is kept
-        // (a pending switch is seen again on the next step).
-        int reel_event = -1;
-        if (n_events > 0) {
-          reel_events_at(x_hi, t_hi, ev_hi);
-          for (int i = 0; i < n_events; ++i) {
-            const double g0 = ev_prev[static_cast<std::size_t>(i)], g1 = ev_hi[static_cast<std::size_t>(i)];
-            if ((g0 < 0) == (g1 < 0)) continue;
-            const double te = detail::locate_sign_change(
-                [&](double c) { return reel.event(i, reel_input<D, R>(state_at(c), c)); }, tp, g0, t_hi, g1);
-            if (te < t_stop || (reel_event < 0 && te <= t_stop && !switched)) {
-              t_stop = te;
-              reel_event = i;
-            }
-          }
-          if (reel_event >= 0) {
-            x_stop = state_at(t_stop);
-            switched = false;
-          }
-        }
-        // Diagnostics at the step's middle and end, outputs up to t_stop.
-        const double t_mid = 0.5 * (tp + t_stop);
-        observe(sample_at(t_mid, state_at(t_mid)));
-        emit_outputs_until(t_stop, state_at, false);
-        observe(sample_at(t_stop, x_stop));
-        t = t_stop;
-        x = x_stop;
-        if (reel_event >= 0) {
-          // Every reel event that changed sign up to the cut fires here (simultaneous events must not hide).
-          reel_events_at(x, t, ev_hi);
-          for (int i = 0; i < n_events; ++i) {
-            if ((ev_prev[static_cast<std::size_t>(i)] < 0) == (ev_hi[static_cast<std::size_t>(i)] < 0)) continue;
-            if constexpr (R > 0) reel.on_event(i, t, &x[4 * D + 1]);
-            else reel.on_event(i, t, nullptr);
-          }
-          if (!past_end || t_stop < t_seg_end) dense.initialize(x, t, dt);
-          else t = t_seg_end;
-        } else if (switched) {
-          if (taut) ++res.slack_events;
-          taut = !taut;
-          armed = false;
-          if (!past_end || t_stop < t_seg_end) dense.initialize(x, t, dt);
-        } else if (past_end) {
-          t = t_seg_end;  // exact knot time
-        }
-        if (n_events > 0) reel_events_at(x, t, ev_prev);
-        if (res.steps > 20'000'000) throw detail::integration_failed(st, "the step limit (20 000 000) was reached", t);
+      }
+      if (reel_event >= 0) {
+        x_stop = state_at(t_stop);
+        switched = false;
       }
     }
-    // Sample at the final time from the final state.
-    reel.begin_segment(t);
-    const Sample qe = sample_at(t, x);
-    if (st.keep_samples && !stop && (res.samples.empty() || res.samples.back().t_s < res.t_end_s))
-      res.samples.push_back(qe);
-    res.final_length_m = qe.length_m;
-    res.taut_at_end = qe.tension_N > 0;
-    res.final_damper_extension_m = x[4 * D];
-    if constexpr (R > 0) reel.on_finish(t, &x[4 * D + 1]);
-    else reel.on_finish(t, nullptr);
-    reel.report(res);
+    // Diagnostics at the step's middle and end, outputs up to t_stop.
+    const double t_mid = 0.5 * (tp + t_stop);
+    observe(sample_at(t_mid, state_at(t_mid)));
+    emit_outputs_until(t_stop, at, false);
+    observe(sample_at(t_stop, x_stop));
+    t_ = t_stop;
+    x_ = x_stop;
+    if (reel_event >= 0) {
+      // Every reel event that changed sign up to the cut fires here (simultaneous events must not hide).
+      reel_events_at(x_, t_, ev_hi_);
+      for (int i = 0; i < n_events_; ++i) {
+        if ((ev_prev_[static_cast<std::size_t>(i)] < 0) == (ev_hi_[static_cast<std::size_t>(i)] < 0)) continue;
+        if constexpr (R > 0) reel_.on_event(i, t_, &x_[4 * D + 1]);
+        else reel_.on_event(i, t_, nullptr);
+      }
+      if (!past_end || t_stop < t_seg_end) dense_.initialize(x_, t_, dt_);
+      else t_ = t_seg_end;
+    } else if (switched) {
+      if (taut_) ++res_.slack_events;
+      taut_ = !taut_;
+      armed_ = false;
+      if (!past_end || t_stop < t_seg_end) dense_.initialize(x_, t_, dt_);
+    } else if (past_end) {
+      t_ = t_seg_end;  // exact knot time
+    }
+    if (n_events_ > 0) reel_events_at(x_, t_, ev_prev_);
+    if (res_.steps > 20'000'000) throw detail::integration_failed(st_, "the step limit (20 000 000) was reached", t_);
   }
-  station.finish();
-  res.rhs_evaluations = evals;
-  diag.finish();
-  return res;
+
+  const Settings& st_;
+  const Common& cm_;
+  Reel& reel_;
+  Params p_;
+  double M_ = 0, l_collide_ = 0, dt_out_ = 0, dt_ = 0, t_ = 0;
+  bool damper_on_ = false, stop_ = false, taut_ = false;
+  bool armed_ = false;  // the switching function has been seen strictly on the current mode's side
+  Result res_;
+  StateT x_{}, tmp_;
+  std::optional<detail::Diagnostics> diag_;
+  std::optional<detail::AxialRecord> station_;
+  std::vector<double> ends_, ev_prev_, ev_hi_;
+  long next_out_ = 0, evals_ = 0;
+  int n_events_ = 0;
+  decltype(odeint::make_dense_output(1.0, 1.0, odeint::runge_kutta_dopri5<StateT>())) dense_ =
+      odeint::make_dense_output(st_.absolute_tolerance, st_.relative_tolerance,
+                                odeint::runge_kutta_dopri5<StateT>());
+};
+
+template <int D, int R, class Reel>
+Result simulate(const Settings& st, const Common& cm, Reel& reel) {
+  return TwoBodyRun<D, R, Reel>(st, cm, reel).run();
 }
 
 // The massless model with the run's reel: no extra reel states (the open-loop laws) keeps the minimal state.
