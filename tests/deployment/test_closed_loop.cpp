@@ -91,8 +91,9 @@ TEST(ClosedLoop, TensionControlDecayMatchesLinearTheoryWithin5Percent) {
   const auto m = tension_control(6, 1);
   const Result r = run(m.settings, m.common);
   ASSERT_TRUE(r.closed_loop && r.closed_loop->linear && r.closed_loop->linear->slowest_decay_time_s);
-  // The simulated θ decay agrees with the lag-free quartic (7 413 s); the quintic with the tension loop's lag
-  // (τ = 10 s) says 7 930 s, which DTES's own simulation does not show here (an open discrepancy, MODEL.md §14).
+  // The extrema fit of θ (7 362 s) is within 5 % of the lag-free quartic (7 413 s) and of the quintic with the tension
+  // loop's lag (7 930 s): it cannot tell them apart (θ barely excited, both pairs in its extrema); a two-mode fit of
+  // the length signal shows the lag's slowing (MODEL.md §14, issue #22). Pinned to the quartic, the nearer.
   ASSERT_TRUE(r.closed_loop->linear->ideal_slowest_decay_time_s);
   const double theory = *r.closed_loop->linear->ideal_slowest_decay_time_s;
   const auto sim = simulated_theta_decay(r, 12000);
