@@ -332,10 +332,12 @@ class ChainRun {
     // Error control on the end bodies and the reel (what the results are made of: body distance, libration,
     // swing, the reel's states). The beads follow in the L-stable step: their slow motion couples into the
     // bodies' error, their undamped high axial modes (re-excited at every insertion) are damped instead of
-    // resolved. Controlling the beads too keeps h at ~5–50 ms for those modes alone (1.3 million steps at
-    // 100 beads, 1e-7) for a change in the results of 4e-5 in maximum tension, 2e-8 in libration (README).
-    const double e =
-        detail::chain_error<D>(x_, xn_, err_, st_.absolute_tolerance, st_.relative_tolerance, ch_.main_node());
+    // resolved. Controlling the bead velocities too keeps h at ~5–50 ms for those modes alone (1.3 million steps
+    // at 100 beads, 1e-7) for a change in the results of 4e-5 in maximum tension, 2e-8 in libration (README); the
+    // bead positions only while a segment is slack (chain_error: why).
+    const bool beads_free = std::find(ch_.taut_mode.begin(), ch_.taut_mode.end(), 0) != ch_.taut_mode.end();
+    const double e = detail::chain_error<D>(x_, xn_, err_, st_.absolute_tolerance, st_.relative_tolerance,
+                                            ch_.main_node(), beads_free);
     if (!control_step(e, hs, to_end)) return;
     if (++res_.steps > 50'000'000)
       throw detail::integration_failed(st_, "the step limit (50 000 000) was reached (beads)", t_);

@@ -215,7 +215,7 @@ void add_deployment_notes(report::Section& sec, const Common& common, const Sett
         "Every strand's area and density (the strands share the load, MODEL.md §3). Rosenbrock 4(3), L-stable, "
         "with the chain's "
         "block-tridiagonal Jacobian: the undamped axial bead modes above 1/h (up to 2√(EA/(m_b l_s))) are damped "
-        "numerically instead of limiting the step; error control on the end bodies, the bead positions and the reel.",
+        "numerically instead of limiting the step; error control on the end bodies and the reel, and on the bead positions while a segment is slack.",
         num(s.beads.insert_at_segments, 3)));
     sec.note("Point masses and beads, segments that go slack (zero tension, no compression), full nonlinear central "
              "gravity with μ_eff = ω²R³ so the reference point O is on an exact circular orbit; centre of mass starts "

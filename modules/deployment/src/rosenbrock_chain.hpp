@@ -213,15 +213,22 @@ class RosenbrockChain {
 };
 
 // Error norm: the largest err_i/(atol + rtol·max(|x_old|, |x_new|)) over the end bodies' states (nodes 0 and
-// `last`), the beads' positions (not their velocities) and the reel's states: the max norm, as odeint's explicit
-// controllers (zero out-of-plane entries leave a 3-D run's steps those of 2-D).
+// `last`), the reel's states and, while any segment is slack (`beads_free`), the beads' positions (not their
+// velocities): the max norm, as odeint's explicit controllers (zero out-of-plane entries leave a 3-D run's steps
+// those of 2-D). With every segment taut a bead's position is slaved to its stiff segments: its axial modes are
+// damped by the L-stable step, not resolved, and what they leave in the bodies' states is controlled there;
+// controlling the bead positions too made the step count grow with the bead count (115 175 steps at 100 beads
+// on the baseline, 1e-8, against 33 595 without; max tension and libration equal to 5e-9 and 1e-6, issue #24).
+// A slack segment's beads fly free: their positions are controlled then, to locate the segment's re-tautening.
 template <int D>
 double chain_error(const std::vector<double>& x_old, const std::vector<double>& x_new, const std::vector<double>& err,
-                   double atol, double rtol, int last) {
+                   double atol, double rtol, int last, bool beads_free) {
   double e = 0;
   for (std::size_t i = 0; i < err.size(); ++i) {
     const std::size_t node = i / (2 * D);
-    if (node > 0 && node < static_cast<std::size_t>(last) && i % (2 * D) >= static_cast<std::size_t>(D)) continue;
+    if (node > 0 && node < static_cast<std::size_t>(last) &&
+        (!beads_free || i % (2 * D) >= static_cast<std::size_t>(D)))
+      continue;
     const double sk = atol + rtol * std::max(std::abs(x_old[i]), std::abs(x_new[i]));
     e = std::max(e, std::abs(err[i]) / sk);
   }
