@@ -116,67 +116,71 @@ void viridis_colour_map() {
   plscmap1l(1, 9, pos, r, g, b, nullptr);
 }
 
-}  // namespace
+// One contour figure being drawn: the grid in plotted units (log10 where the axis is logarithmic), the levels, and
+// the mapping between plotted units and page units once the frame is placed.
+struct ContourPlot {
+  const Figure& fig;
+  const ContourField& c;
+  std::size_t nx = 0, ny = 0;
+  std::vector<PLFLT> xs, ys, lv;
+  std::vector<std::vector<PLFLT>> zt;
+  bool complete = true;
+  FigureGeometry g;
+  double xlo = 0, xhi = 0, ylo = 0, yhi = 0, w = 0, h = 0;
+  double tx(double v) const { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; }
+  double ty(double v) const { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; }
+  double tz(double v) const { return !std::isfinite(v) ? NAN : c.log_z ? (v > 0 ? std::log10(v) : NAN) : v; }
+  std::pair<double, double> to_page(double x, double y) const {
+    return std::pair{g.plot.x0 + (x - xlo) / (xhi - xlo) * w, g.plot.y0 + (y - ylo) / (yhi - ylo) * h};
+  }
+  std::pair<double, double> to_world(double px, double py) const {
+    return std::pair{xlo + (px - g.plot.x0) / w * (xhi - xlo), ylo + (py - g.plot.y0) / h * (yhi - ylo)};
+  }
+};
 
-FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
-  const ContourField& c = *fig.contour;
+// The grid checked and in plotted units; a cell with a corner without a value is left unfilled.
+ContourPlot prepare_contour(const Figure& fig) {
+  ContourPlot p{fig, *fig.contour};
+  const ContourField& c = p.c;
   const std::size_t nx = c.x.size(), ny = c.y.size();
+  p.nx = nx, p.ny = ny;
   if (nx < 2 || ny < 2 || c.z.size() != nx)
     throw std::invalid_argument("contour figure " + fig.id + ": needs a grid of at least 2 x 2 with z[x][y]");
   for (const auto& col : c.z)
     if (col.size() != ny) throw std::invalid_argument("contour figure " + fig.id + ": z[i] must have one value per y");
-  auto tx = [&](double v) { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; };
-  auto ty = [&](double v) { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; };
-  auto tz = [&](double v) { return !std::isfinite(v) ? NAN : c.log_z ? (v > 0 ? std::log10(v) : NAN) : v; };
-  std::vector<PLFLT> xs(nx), ys(ny);
-  for (std::size_t i = 0; i < nx; ++i) xs[i] = tx(c.x[i]);
-  for (std::size_t j = 0; j < ny; ++j) ys[j] = ty(c.y[j]);
+  auto& xs = p.xs;
+  auto& ys = p.ys;
+  xs.resize(nx), ys.resize(ny);
+  for (std::size_t i = 0; i < nx; ++i) xs[i] = p.tx(c.x[i]);
+  for (std::size_t j = 0; j < ny; ++j) ys[j] = p.ty(c.y[j]);
   for (double v : xs) if (!std::isfinite(v)) throw std::invalid_argument("contour figure " + fig.id + ": bad x");
   for (double v : ys) if (!std::isfinite(v)) throw std::invalid_argument("contour figure " + fig.id + ": bad y");
 
   // The field in plotted units (log10 z for log levels); a cell with a corner without a value is left unfilled.
-  std::vector<std::vector<PLFLT>> zt(nx, std::vector<PLFLT>(ny));
+  p.zt.assign(nx, std::vector<PLFLT>(ny));
   double zlo = INFINITY, zhi = -INFINITY;
-  bool complete = true;
   for (std::size_t i = 0; i < nx; ++i)
     for (std::size_t j = 0; j < ny; ++j) {
-      zt[i][j] = tz(c.z[i][j]);
-      if (std::isfinite(zt[i][j])) { zlo = std::min(zlo, c.z[i][j]); zhi = std::max(zhi, c.z[i][j]); }
-      else complete = false;
+      p.zt[i][j] = p.tz(c.z[i][j]);
+      if (std::isfinite(p.zt[i][j])) { zlo = std::min(zlo, c.z[i][j]); zhi = std::max(zhi, c.z[i][j]); }
+      else p.complete = false;
     }
-  FigureGeometry g;
-  g.levels = contour_levels(zlo, zhi, c.log_z);
-  std::vector<PLFLT> lv;
-  for (double v : g.levels) lv.push_back(c.log_z ? std::log10(v) : v);
+  p.g.levels = contour_levels(zlo, zhi, c.log_z);
+  for (double v : p.g.levels) p.lv.push_back(c.log_z ? std::log10(v) : v);
+  return p;
+}
 
-  const std::string design_text = c.design_label.empty() ? "design" : c.design_label;
-  // Beside the frame: the colour bar (bar, tick labels, its title above) and below it the design point's legend.
-  const bool design_inside = c.design && c.design->first >= c.x.front() && c.design->first <= c.x.back() &&
-                             c.design->second >= c.y.front() && c.design->second <= c.y.back();
-  const std::string legend_entry = design_inside ? design_text : design_text + " (outside the map)";
-  // The colour bar's title runs across above it (about 10 units per character at its text scale).
-  g.page_width = kPlotWidth + std::max({190.0, c.design ? legend_width({legend_entry}) : 0.0,
-                                        90.0 + 10.0 * static_cast<double>(code_points(c.z_label))});
-  g.page_height = kPageHeight;
-  const io::TemporaryFile scratch("dtes-fig");
-  const std::string file = scratch.path().string();
-  begin_svg_page(file, g.page_width, g.page_height);
-  plscol0(12, 190, 190, 190);  // cells without a value
-  viridis_colour_map();
-  plvpor(0.16 * kPlotWidth / g.page_width, 0.95 * kPlotWidth / g.page_width, 0.14, 0.88);
-  const double xlo = xs.front(), xhi = xs.back(), ylo = ys.front(), yhi = ys.back();
-  plwind(xlo, xhi, ylo, yhi);
-  PLFLT px0, px1, py0, py1;
-  plgvpd(&px0, &px1, &py0, &py1);
-  g.plot = {px0 * g.page_width, px1 * g.page_width, py0 * g.page_height, py1 * g.page_height};
-  const double w = g.plot.x1 - g.plot.x0, h = g.plot.y1 - g.plot.y0;
-  auto to_page = [&](double x, double y) {
-    return std::pair{g.plot.x0 + (x - xlo) / (xhi - xlo) * w, g.plot.y0 + (y - ylo) / (yhi - ylo) * h};
-  };
-  auto to_world = [&](double px, double py) {
-    return std::pair{xlo + (px - g.plot.x0) / w * (xhi - xlo), ylo + (py - g.plot.y0) / h * (yhi - ylo)};
-  };
-
+// The level fills (grey under them where a cell has no value) and the level lines, recorded for the geometry.
+void draw_fills(ContourPlot& p) {
+  FigureGeometry& g = p.g;
+  const auto& xs = p.xs;
+  const auto& ys = p.ys;
+  const auto& zt = p.zt;
+  const auto& lv = p.lv;
+  const std::size_t nx = p.nx, ny = p.ny;
+  const double xlo = p.xlo, xhi = p.xhi, ylo = p.ylo, yhi = p.yhi;
+  auto to_page = [&](double x, double y) { return p.to_page(x, y); };
+  const bool complete = p.complete;
   // Grey under everything: what no level fills (cells with a missing corner) shows as "no value".
   if (!complete) {
     PLFLT bx[] = {xlo, xhi, xhi, xlo}, by[] = {ylo, ylo, yhi, yhi};
@@ -216,10 +220,22 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
     g.fills.push_back(std::move(page));
   }
   recorded_fills = nullptr;
+}
 
-  // Line labels in the real values, on a white patch, each at the crossing farthest from the labels placed so far
-  // and the design point (and clear of the frame); a level with no spot clear of them (a short line in a crowded
-  // corner) goes unlabelled: the colour bar names it.
+// Line labels in the real values, on a white patch, each at the crossing farthest from the labels placed so far
+// and the design point (and clear of the frame); a level with no spot clear of them (a short line in a crowded
+// corner) goes unlabelled: the colour bar names it.
+void draw_line_labels(ContourPlot& p) {
+  const ContourField& c = p.c;
+  FigureGeometry& g = p.g;
+  const auto& xs = p.xs;
+  const auto& ys = p.ys;
+  const auto& zt = p.zt;
+  const auto& lv = p.lv;
+  auto to_page = [&](double x, double y) { return p.to_page(x, y); };
+  auto to_world = [&](double px, double py) { return p.to_world(px, py); };
+  auto tx = [&](double v) { return p.tx(v); };
+  auto ty = [&](double v) { return p.ty(v); };
   PLFLT def_mm, char_mm;
   plschr(0, 0.62);
   plgchr(&def_mm, &char_mm);
@@ -235,13 +251,13 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
     double best = -1;
     std::pair<double, double> at;
     for (const auto& [x, y] : level_crossings(xs, ys, zt, lv[k])) {
-      const auto p = to_page(x, y);
-      const double edge = std::min({p.first - g.plot.x0 - half_w, g.plot.x1 - p.first - half_w,
-                                    p.second - g.plot.y0 - half_h, g.plot.y1 - p.second - half_h});
+      const auto pt = to_page(x, y);
+      const double edge = std::min({pt.first - g.plot.x0 - half_w, g.plot.x1 - pt.first - half_w,
+                                    pt.second - g.plot.y0 - half_h, g.plot.y1 - pt.second - half_h});
       if (edge < 2) continue;
       double clear = edge + 1e6;
-      for (const auto& q : taken) clear = std::min(clear, std::hypot(p.first - q.first, p.second - q.second));
-      if (clear > best) { best = clear; at = p; }
+      for (const auto& q : taken) clear = std::min(clear, std::hypot(pt.first - q.first, pt.second - q.second));
+      if (clear > best) { best = clear; at = pt; }
     }
     if (best < 2.5 * half_w + 10) continue;
     taken.push_back(at);
@@ -256,15 +272,14 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
     plptex(base.first, base.second, 1, 0, 0.5, text.c_str());
   }
   plschr(0, 1.0);
+}
 
-  // The frame over the fills, ticks outward so they are visible on any colour.
-  const std::string xopt = fig.log_x ? "l" : "", yopt = fig.log_y ? "l" : "";
-  plcol0(1);
-  plwidth(1.0);
-  plbox(("bcnsti" + xopt).c_str(), 0, 0, ("bcnstvi" + yopt).c_str(), 0, 0);
-  pllab(fig.x_label.c_str(), fig.y_label.c_str(), fig.title.c_str());
-
-  const char* cross = "×";
+// Beside the frame: the colour bar, level with its top, and the design point's legend entry below it.
+void draw_colour_bar_and_legend(ContourPlot& p, const std::string& legend_entry, const char* cross) {
+  const ContourField& c = p.c;
+  FigureGeometry& g = p.g;
+  const auto& lv = p.lv;
+  const double w = p.w, h = p.h;
   // The colour bar beside the frame, level with its top; "inside, top left" with an x offset of 1 + gap puts its top
   // left corner at (1 + gap, 1) of the viewport, as the line figures' legends.
   if (lv.size() >= 2) {
@@ -300,10 +315,51 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
              &sym_col, &sym_scale, &sym_n, symbols);
     g.legend = Box{g.plot.x1 + kLegendGap * w, g.plot.x1 + (kLegendGap + lw) * w, g.plot.y0, g.plot.y0 + lh * h};
   }
+}
+
+}  // namespace
+
+FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
+  ContourPlot p = prepare_contour(fig);
+  const ContourField& c = p.c;
+  FigureGeometry& g = p.g;
+  const std::string design_text = c.design_label.empty() ? "design" : c.design_label;
+  // Beside the frame: the colour bar (bar, tick labels, its title above) and below it the design point's legend.
+  const bool design_inside = c.design && c.design->first >= c.x.front() && c.design->first <= c.x.back() &&
+                             c.design->second >= c.y.front() && c.design->second <= c.y.back();
+  const std::string legend_entry = design_inside ? design_text : design_text + " (outside the map)";
+  // The colour bar's title runs across above it (about 10 units per character at its text scale).
+  g.page_width = kPlotWidth + std::max({190.0, c.design ? legend_width({legend_entry}) : 0.0,
+                                        90.0 + 10.0 * static_cast<double>(code_points(c.z_label))});
+  g.page_height = kPageHeight;
+  const io::TemporaryFile scratch("dtes-fig");
+  const std::string file = scratch.path().string();
+  begin_svg_page(file, g.page_width, g.page_height);
+  plscol0(12, 190, 190, 190);  // cells without a value
+  viridis_colour_map();
+  plvpor(0.16 * kPlotWidth / g.page_width, 0.95 * kPlotWidth / g.page_width, 0.14, 0.88);
+  p.xlo = p.xs.front(), p.xhi = p.xs.back(), p.ylo = p.ys.front(), p.yhi = p.ys.back();
+  plwind(p.xlo, p.xhi, p.ylo, p.yhi);
+  PLFLT px0, px1, py0, py1;
+  plgvpd(&px0, &px1, &py0, &py1);
+  g.plot = {px0 * g.page_width, px1 * g.page_width, py0 * g.page_height, py1 * g.page_height};
+  p.w = g.plot.x1 - g.plot.x0, p.h = g.plot.y1 - g.plot.y0;
+  draw_fills(p);
+  draw_line_labels(p);
+
+  // The frame over the fills, ticks outward so they are visible on any colour.
+  const std::string xopt = fig.log_x ? "l" : "", yopt = fig.log_y ? "l" : "";
+  plcol0(1);
+  plwidth(1.0);
+  plbox(("bcnsti" + xopt).c_str(), 0, 0, ("bcnstvi" + yopt).c_str(), 0, 0);
+  pllab(fig.x_label.c_str(), fig.y_label.c_str(), fig.title.c_str());
+
+  const char* cross = "×";
+  draw_colour_bar_and_legend(p, legend_entry, cross);
   // Last, on a page-sized viewport so that a design point on the grid's edge (a swept range starting at the design)
   // is not clipped in half by the frame: a black cross on a white halo, readable on every level's colour.
   if (design_inside) {
-    const auto at = to_page(tx(c.design->first), ty(c.design->second));
+    const auto at = p.to_page(p.tx(c.design->first), p.ty(c.design->second));
     if (std::isfinite(at.first) && std::isfinite(at.second)) {
       plvpor(0, 1, 0, 1);
       plwind(0, g.page_width, 0, g.page_height);

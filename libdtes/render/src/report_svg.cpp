@@ -78,15 +78,30 @@ struct Range {
   }
 };
 
-}  // namespace
-
-FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
-  std::lock_guard lock(plplot_mutex);
-  if (fig.contour) return contour_geometry(fig, svg_out);
-  // Transform data for log axes (PLplot plots log10 values with log-labelled axes).
-  auto tx = [&](double v) { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; };
-  auto ty = [&](double v) { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; };
+// A line figure being drawn: its axis ranges in plotted units (log10 on a log axis), the page geometry recorded
+// as it is drawn, and the legend's entries in PLplot's parallel arrays (bands, then series, then markers).
+struct LinePlot {
+  const Figure& fig;
   Range xr, yr;
+  FigureGeometry g;
+  std::vector<PLINT> opts, colors, styles, symcolors, symnumbers, text_colors;
+  std::vector<PLFLT> widths, symscales;
+  std::vector<const char*> texts, symbols;
+  double tx(double v) const { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; }
+  double ty(double v) const { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; }
+  std::pair<double, double> to_page(double x, double y) const {
+    return std::pair{g.plot.x0 + (x - xr.lo) / (xr.hi - xr.lo) * (g.plot.x1 - g.plot.x0),
+                     g.plot.y0 + (y - yr.lo) / (yr.hi - yr.lo) * (g.plot.y1 - g.plot.y0)};
+  }
+};
+
+// The axis ranges over every series, band and marker.
+void find_ranges(LinePlot& p) {
+  const Figure& fig = p.fig;
+  auto tx = [&](double v) { return p.tx(v); };
+  auto ty = [&](double v) { return p.ty(v); };
+  Range& xr = p.xr;
+  Range& yr = p.yr;
   for (const auto& s : fig.series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       const double x = tx(s.x[i]), y = ty(s.y[i]);
@@ -102,11 +117,156 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
   for (const auto& mk : fig.markers) (mk.axis == Marker::Axis::x ? xr.add(tx(mk.value)) : yr.add(ty(mk.value)));
   xr.finalize(fig.log_x);
   yr.finalize(fig.log_y);
+}
 
+// Bands first, under the lines: a polygon along the low curve and back along the high one, in a light tint
+// (colour 12 + k: the series colour mixed 3:1 with white), with a thick line of that tint in the legend.
+void draw_bands(LinePlot& p) {
+  const Figure& fig = p.fig;
+  auto tx = [&](double v) { return p.tx(v); };
+  auto ty = [&](double v) { return p.ty(v); };
+  for (std::size_t k = 0; k < fig.bands.size() && k < 4; ++k) {
+    const auto& b = fig.bands[k];
+    PLINT r, gr, bl;
+    plgcol0(2 + static_cast<PLINT>(b.color % 8), &r, &gr, &bl);
+    const PLINT tint = 12 + static_cast<PLINT>(k);
+    plscol0(tint, (r + 3 * 255) / 4, (gr + 3 * 255) / 4, (bl + 3 * 255) / 4);
+    std::vector<PLFLT> xs, ys;
+    const std::size_t n = std::min({b.x.size(), b.low.size(), b.high.size()});
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(tx(b.x[i])) && std::isfinite(ty(b.low[i]))) { xs.push_back(tx(b.x[i])); ys.push_back(ty(b.low[i])); }
+    for (std::size_t i = n; i-- > 0;)
+      if (std::isfinite(tx(b.x[i])) && std::isfinite(ty(b.high[i]))) { xs.push_back(tx(b.x[i])); ys.push_back(ty(b.high[i])); }
+    if (xs.size() < 3) continue;
+    plcol0(tint);
+    plfill(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+    p.opts.push_back(PL_LEGEND_LINE);
+    p.colors.push_back(tint);
+    p.text_colors.push_back(2 + static_cast<PLINT>(b.color % 8));  // the name in the full colour: the tint is too light
+    p.styles.push_back(1);
+    p.widths.push_back(6.0);
+    p.symcolors.push_back(tint);
+    p.symnumbers.push_back(1);
+    p.symscales.push_back(1.0);
+    p.texts.push_back(b.name.c_str());
+    p.symbols.push_back("#(728)");
+  }
+}
+
+void draw_series(LinePlot& p) {
+  const Figure& fig = p.fig;
+  FigureGeometry& g = p.g;
+  auto tx = [&](double v) { return p.tx(v); };
+  auto ty = [&](double v) { return p.ty(v); };
+  auto to_page = [&](double x, double y) { return p.to_page(x, y); };
+  for (std::size_t k = 0; k < fig.series.size(); ++k) {
+    const auto& s = fig.series[k];
+    const PLINT col = s.muted ? 12 : 2 + static_cast<PLINT>(k % 8);
+    plcol0(col);
+    plwidth(1.5);
+    // Split the line at non-finite points.
+    std::vector<PLFLT> xs, ys;
+    auto flush = [&] {
+      if (xs.empty()) return;
+      if (s.points) plpoin(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), 17);
+      else if (xs.size() > 1) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+      else plpoin(1, xs.data(), ys.data(), 17);
+      // Markers alone have no segments between them: one "polyline" per point.
+      if (s.points || xs.size() == 1)
+        for (std::size_t i = 0; i < xs.size(); ++i) g.polylines.push_back({to_page(xs[i], ys[i])});
+      else {
+        std::vector<std::pair<double, double>> line;
+        for (std::size_t i = 0; i < xs.size(); ++i) line.push_back(to_page(xs[i], ys[i]));
+        g.polylines.push_back(std::move(line));
+      }
+      xs.clear();
+      ys.clear();
+    };
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      const double x = tx(s.x[i]), y = ty(s.y[i]);
+      if (std::isfinite(x) && std::isfinite(y)) { xs.push_back(x); ys.push_back(y); }
+      else flush();
+    }
+    flush();
+    p.opts.push_back(s.points ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE);
+    p.colors.push_back(col);
+    p.text_colors.push_back(col);
+    p.styles.push_back(1);
+    p.widths.push_back(1.5);
+    p.symcolors.push_back(col);
+    p.symnumbers.push_back(1);
+    p.symscales.push_back(1.0);
+    p.texts.push_back(s.name.c_str());
+    p.symbols.push_back("#(728)");
+  }
+}
+
+// Markers: dashed reference lines across the whole frame.
+void draw_markers(LinePlot& p) {
+  const Figure& fig = p.fig;
+  FigureGeometry& g = p.g;
+  const Range& xr = p.xr;
+  const Range& yr = p.yr;
+  auto tx = [&](double v) { return p.tx(v); };
+  auto ty = [&](double v) { return p.ty(v); };
+  auto to_page = [&](double x, double y) { return p.to_page(x, y); };
+  for (std::size_t k = 0; k < fig.markers.size(); ++k) {
+    const auto& mk = fig.markers[k];
+    const PLINT dash = 2 + static_cast<PLINT>(k % 7);  // PLplot's dash patterns 2–8: each marker its own
+    const bool vertical = mk.axis == Marker::Axis::x;
+    const double v = vertical ? tx(mk.value) : ty(mk.value);
+    if (!std::isfinite(v)) continue;
+    PLFLT xs[2], ys[2];
+    if (vertical) { xs[0] = xs[1] = v; ys[0] = yr.lo; ys[1] = yr.hi; }
+    else { xs[0] = xr.lo; xs[1] = xr.hi; ys[0] = ys[1] = v; }
+    plcol0(11);
+    plwidth(1.0);
+    pllsty(dash);
+    plline(2, xs, ys);
+    pllsty(1);
+    g.polylines.push_back({to_page(xs[0], ys[0]), to_page(xs[1], ys[1])});
+    p.opts.push_back(PL_LEGEND_LINE);
+    p.colors.push_back(11);
+    p.text_colors.push_back(11);
+    p.styles.push_back(dash);
+    p.widths.push_back(1.0);
+    p.symcolors.push_back(11);
+    p.symnumbers.push_back(1);
+    p.symscales.push_back(1.0);
+    p.texts.push_back(mk.label.c_str());
+    p.symbols.push_back("#(728)");
+  }
+}
+
+void draw_legend(LinePlot& p) {
+  FigureGeometry& g = p.g;
+  PLFLT lw = 0, lh = 0;
+  plcol0(1);
+  plwidth(1.0);
+  const PLFLT text_scale = 0.8;
+  pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_TOP | PL_POSITION_INSIDE,
+           1 + kLegendGap, 0.0, 0.1, 0, 1, 1, 0, 0, static_cast<PLINT>(p.opts.size()), p.opts.data(), 1.0, text_scale, 2.0,
+           0.0, p.text_colors.data(), p.texts.data(), nullptr, nullptr, nullptr, nullptr, p.colors.data(), p.styles.data(),
+           p.widths.data(), p.symcolors.data(), p.symscales.data(), p.symnumbers.data(), p.symbols.data());
+  // pllegend reports its size in normalized viewport units; "inside, top left" with an x offset of 1 + gap puts
+  // its top left corner at (1 + gap, 1) of the viewport: beside the frame, level with its top.
+  const double w = g.plot.x1 - g.plot.x0, h = g.plot.y1 - g.plot.y0;
+  g.legend = Box{g.plot.x1 + kLegendGap * w, g.plot.x1 + (kLegendGap + lw) * w, g.plot.y1 - lh * h, g.plot.y1};
+}
+
+}  // namespace
+
+FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
+  std::lock_guard lock(plplot_mutex);
+  if (fig.contour) return contour_geometry(fig, svg_out);
+  LinePlot p{fig};
+  find_ranges(p);
+  const Range& xr = p.xr;
+  const Range& yr = p.yr;
   std::vector<const Series*> named;
   for (const auto& s : fig.series) if (!s.name.empty()) named.push_back(&s);
   const bool has_legend = fig.series.size() > 1 || !named.empty() || !fig.markers.empty() || !fig.bands.empty();
-  FigureGeometry g;
+  FigureGeometry& g = p.g;
   std::vector<std::string> labels;
   for (const auto& se : fig.series) labels.push_back(se.name);
   for (const auto& mk : fig.markers) labels.push_back(mk.label);
@@ -139,10 +299,6 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
   PLFLT px0, px1, py0, py1;  // the viewport actually used (plvpas may shrink it), normalized page units
   plgvpd(&px0, &px1, &py0, &py1);
   g.plot = {px0 * g.page_width, px1 * g.page_width, py0 * g.page_height, py1 * g.page_height};
-  auto to_page = [&](double x, double y) {
-    return std::pair{g.plot.x0 + (x - xr.lo) / (xr.hi - xr.lo) * (g.plot.x1 - g.plot.x0),
-                     g.plot.y0 + (y - yr.lo) / (yr.hi - yr.lo) * (g.plot.y1 - g.plot.y0)};
-  };
   // Light grid first, then the black frame with ticks and labels ("l": log-labelled axis).
   // A date axis draws its own grid, ticks and labels on month or year starts (date_axis.cpp).
   const std::string xopt = fig.log_x ? "l" : "", yopt = fig.log_y ? "l" : "";
@@ -156,118 +312,10 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
   if (dates) g.x_date_ticks = draw_date_axis(xr.lo, xr.hi, yr.lo, yr.hi);
   pllab(fig.x_label.c_str(), fig.y_label.c_str(), title.c_str());
 
-  std::vector<PLINT> opts, colors, styles, symcolors, symnumbers, text_colors;
-  std::vector<PLFLT> widths, symscales;
-  std::vector<const char*> texts, symbols;
-  // Bands first, under the lines: a polygon along the low curve and back along the high one, in a light tint
-  // (colour 12 + k: the series colour mixed 3:1 with white), with a thick line of that tint in the legend.
-  for (std::size_t k = 0; k < fig.bands.size() && k < 4; ++k) {
-    const auto& b = fig.bands[k];
-    PLINT r, gr, bl;
-    plgcol0(2 + static_cast<PLINT>(b.color % 8), &r, &gr, &bl);
-    const PLINT tint = 12 + static_cast<PLINT>(k);
-    plscol0(tint, (r + 3 * 255) / 4, (gr + 3 * 255) / 4, (bl + 3 * 255) / 4);
-    std::vector<PLFLT> xs, ys;
-    const std::size_t n = std::min({b.x.size(), b.low.size(), b.high.size()});
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::isfinite(tx(b.x[i])) && std::isfinite(ty(b.low[i]))) { xs.push_back(tx(b.x[i])); ys.push_back(ty(b.low[i])); }
-    for (std::size_t i = n; i-- > 0;)
-      if (std::isfinite(tx(b.x[i])) && std::isfinite(ty(b.high[i]))) { xs.push_back(tx(b.x[i])); ys.push_back(ty(b.high[i])); }
-    if (xs.size() < 3) continue;
-    plcol0(tint);
-    plfill(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
-    opts.push_back(PL_LEGEND_LINE);
-    colors.push_back(tint);
-    text_colors.push_back(2 + static_cast<PLINT>(b.color % 8));  // the name in the full colour: the tint is too light
-    styles.push_back(1);
-    widths.push_back(6.0);
-    symcolors.push_back(tint);
-    symnumbers.push_back(1);
-    symscales.push_back(1.0);
-    texts.push_back(b.name.c_str());
-    symbols.push_back("#(728)");
-  }
-  for (std::size_t k = 0; k < fig.series.size(); ++k) {
-    const auto& s = fig.series[k];
-    const PLINT col = s.muted ? 12 : 2 + static_cast<PLINT>(k % 8);
-    plcol0(col);
-    plwidth(1.5);
-    // Split the line at non-finite points.
-    std::vector<PLFLT> xs, ys;
-    auto flush = [&] {
-      if (xs.empty()) return;
-      if (s.points) plpoin(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), 17);
-      else if (xs.size() > 1) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
-      else plpoin(1, xs.data(), ys.data(), 17);
-      // Markers alone have no segments between them: one "polyline" per point.
-      if (s.points || xs.size() == 1)
-        for (std::size_t i = 0; i < xs.size(); ++i) g.polylines.push_back({to_page(xs[i], ys[i])});
-      else {
-        std::vector<std::pair<double, double>> line;
-        for (std::size_t i = 0; i < xs.size(); ++i) line.push_back(to_page(xs[i], ys[i]));
-        g.polylines.push_back(std::move(line));
-      }
-      xs.clear();
-      ys.clear();
-    };
-    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      const double x = tx(s.x[i]), y = ty(s.y[i]);
-      if (std::isfinite(x) && std::isfinite(y)) { xs.push_back(x); ys.push_back(y); }
-      else flush();
-    }
-    flush();
-    opts.push_back(s.points ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE);
-    colors.push_back(col);
-    text_colors.push_back(col);
-    styles.push_back(1);
-    widths.push_back(1.5);
-    symcolors.push_back(col);
-    symnumbers.push_back(1);
-    symscales.push_back(1.0);
-    texts.push_back(s.name.c_str());
-    symbols.push_back("#(728)");
-  }
-  // Markers: dashed reference lines across the whole frame.
-  for (std::size_t k = 0; k < fig.markers.size(); ++k) {
-    const auto& mk = fig.markers[k];
-    const PLINT dash = 2 + static_cast<PLINT>(k % 7);  // PLplot's dash patterns 2–8: each marker its own
-    const bool vertical = mk.axis == Marker::Axis::x;
-    const double v = vertical ? tx(mk.value) : ty(mk.value);
-    if (!std::isfinite(v)) continue;
-    PLFLT xs[2], ys[2];
-    if (vertical) { xs[0] = xs[1] = v; ys[0] = yr.lo; ys[1] = yr.hi; }
-    else { xs[0] = xr.lo; xs[1] = xr.hi; ys[0] = ys[1] = v; }
-    plcol0(11);
-    plwidth(1.0);
-    pllsty(dash);
-    plline(2, xs, ys);
-    pllsty(1);
-    g.polylines.push_back({to_page(xs[0], ys[0]), to_page(xs[1], ys[1])});
-    opts.push_back(PL_LEGEND_LINE);
-    colors.push_back(11);
-    text_colors.push_back(11);
-    styles.push_back(dash);
-    widths.push_back(1.0);
-    symcolors.push_back(11);
-    symnumbers.push_back(1);
-    symscales.push_back(1.0);
-    texts.push_back(mk.label.c_str());
-    symbols.push_back("#(728)");
-  }
-  if (has_legend) {
-    PLFLT lw = 0, lh = 0;
-    plcol0(1);
-    plwidth(1.0);
-    const PLFLT text_scale = 0.8;
-    pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_TOP | PL_POSITION_INSIDE,
-             1 + kLegendGap, 0.0, 0.1, 0, 1, 1, 0, 0, static_cast<PLINT>(opts.size()), opts.data(), 1.0, text_scale, 2.0,
-             0.0, text_colors.data(), texts.data(), nullptr, nullptr, nullptr, nullptr, colors.data(), styles.data(),
-             widths.data(), symcolors.data(), symscales.data(), symnumbers.data(), symbols.data());
-    // pllegend reports its size in normalized viewport units; "inside, top left" with an x offset of 1 + gap puts
-    // its top left corner at (1 + gap, 1) of the viewport: beside the frame, level with its top.
-    const double w = g.plot.x1 - g.plot.x0, h = g.plot.y1 - g.plot.y0;
-    g.legend = Box{g.plot.x1 + kLegendGap * w, g.plot.x1 + (kLegendGap + lw) * w, g.plot.y1 - lh * h, g.plot.y1};
-  }
+  draw_bands(p);
+  draw_series(p);
+  draw_markers(p);
+  if (has_legend) draw_legend(p);
   plend1();
   if (svg_out) *svg_out = io::read_scratch_file(file);
   return g;

@@ -136,17 +136,7 @@ double unix_time(const PointsTable& t, std::size_t r, const std::string& why) {
 // A computed cell: ten significant digits (the check cases print five or six).
 std::string cell(double v) { return fmt::format("{:.10g}", v); }
 
-}  // namespace
-
-int run_density(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  DensityOptions o;
-  CLI::App app("Evaluate an atmosphere of the lifetime module at the points of a CSV file (for checking a model): "
-               "writes the points' columns plus density_kg_m3 (NRLMSISE-00: the drag density, anomalous O "
-               "included; also mass_density_kg_m3 without it, the model's total as its check cases print it, "
-               "temperature_K at the altitude and exospheric_temperature_K).",
-               "dtes density");
-  app.set_help_flag("-h,--help", "Print this command's options and exit.");
-  app.get_formatter()->column_width(30);
+void add_density_options(CLI::App& app, DensityOptions& o) {
   app.add_option("--model", o.model, "nrlmsise00, activity_table, vallado, harris_priester, f107 or exponential.")
       ->required()->type_name("KIND");
   app.add_option("--points", o.points, "CSV with a header: altitude_km always; nrlmsise00 also date_utc (ISO 8601), "
@@ -167,6 +157,94 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
   app.add_option("--reference-density-kg-m3", o.ref_density, "exponential: rho0 [kg/m3].")->type_name("RHO");
   app.add_option("--scale-height-km", o.scale_height_km, "exponential: H [km].")->type_name("KM");
   app.add_option("-o,--out", o.out, "Write the CSV to FILE (atomically; default: standard output).")->type_name("FILE");
+}
+
+// The model for the table kinds (time-independent, or F10.7 given per point), its options checked.
+AtmosphereSpec density_spec(const DensityOptions& o, AtmosphereKind kind) {
+  auto usage = [](const std::string& what) { return InputError(fmt::format("dtes density: {}", what)); };
+  AtmosphereSpec spec;
+  spec.kind = kind;
+  spec.tables = shipped_atmosphere_tables();
+  if (kind == AtmosphereKind::activity_table) {
+    int l = -1;
+    for (int i = 0; i < kActivityLevels; ++i) if (o.level == level_name(static_cast<ActivityLevel>(i))) l = i;
+    if (l < 0) throw usage(fmt::format("--level: expected low, moderate, high_long_term or high_short_term; got \"{}\"",
+                                       o.level));
+    spec.level = static_cast<ActivityLevel>(l);
+  }
+  if (kind == AtmosphereKind::exponential) {
+    if (!o.ref_altitude_km || !o.ref_density || !o.scale_height_km)
+      throw usage("--model exponential needs --reference-altitude-km, --reference-density-kg-m3 and --scale-height-km");
+    if (!(*o.ref_density > 0) || !(*o.scale_height_km > 0) || !(*o.ref_altitude_km >= 0) ||
+        !std::isfinite(*o.ref_density) || !std::isfinite(*o.scale_height_km) || !std::isfinite(*o.ref_altitude_km))
+      throw usage("exponential: expected --reference-density-kg-m3 > 0, --scale-height-km > 0, "
+                  "--reference-altitude-km >= 0, all finite");
+    spec.exponential = single_exponential(*o.ref_altitude_km * 1e3, *o.ref_density, *o.scale_height_km * 1e3,
+                                          o.exp_min_km * 1e3, o.exp_max_km * 1e3);
+  }
+  if (kind == AtmosphereKind::harris_priester && !(o.hp_exponent >= 1 && o.hp_exponent <= 12))
+    throw usage(fmt::format("--harris-priester-exponent: expected a number in [1, 12], got {}", o.hp_exponent));
+  return spec;
+}
+
+// The NRLMSISE-00 inputs of point `r` at time `u` (unix seconds) and altitude `h_km`.
+nrlmsise00::Inputs msis_inputs(const PointsTable& t, std::size_t r, const std::string& why, double u,
+                               const MsisSpaceWeather& w, double h_km) {
+  const long long day = static_cast<long long>(std::floor(u / 86400.0));
+  nrlmsise00::Inputs in;
+  in.day_of_year = day_of_year(day);
+  in.ut_s = u - 86400.0 * static_cast<double>(day);
+  in.altitude_km = h_km;
+  in.latitude_deg = degrees(t, r, "latitude_deg", -90, 90, why);
+  in.longitude_deg = degrees(t, r, "longitude_deg", -360, 360, why);
+  in.f107_sfu = w.f107_previous_day_sfu;
+  in.f107a_sfu = w.f107a_sfu;
+  in.ap_daily = w.ap_daily;
+  // The model takes local solar time as an input of its own (the official check cases set it apart from UT
+  // and longitude); absent, it is the mean solar time from them.
+  if (t.has("local_solar_time_h")) in.local_solar_time_h = t.number(r, "local_solar_time_h", why);
+  return in;
+}
+
+// Harris-Priester's diurnal factor cos^n(ψ/2) at point `r`: ψ the angle from the bulge apex.
+double harris_priester_factor(const PointsTable& t, std::size_t r, const std::string& why, double exponent) {
+  const double u = unix_time(t, r, why);
+  const double lat = degrees(t, r, "latitude_deg", -90, 90, why) * constants::pi / 180;
+  const double lon = degrees(t, r, "longitude_deg", -360, 360, why);
+  const SunDirection sun = sun_direction(u);
+  // Hour angle from the apex: mean local solar time from UT and longitude, the apex at 14 h (30° after noon).
+  const double lst_h = std::fmod(std::fmod((u / 3600.0) + lon / 15.0, 24.0) + 24.0, 24.0);
+  const double hour_angle = (lst_h - 12.0) * constants::pi / 12.0 - kBulgeLag_rad;
+  const double cos_psi = std::sin(sun.declination_rad) * std::sin(lat) +
+                         std::cos(sun.declination_rad) * std::cos(lat) * std::cos(hour_angle);
+  return std::pow(std::max(0.0, (1 + cos_psi) / 2), exponent / 2);
+}
+
+std::vector<std::string> output_header(const PointsTable& t, const std::vector<std::string>& weather_columns,
+                                       bool add_weather, bool msis) {
+  std::vector<std::string> header = t.header;
+  if (add_weather) for (const auto& c : weather_columns) header.push_back(c);
+  header.push_back("density_kg_m3");
+  if (msis) {
+    header.push_back("mass_density_kg_m3");
+    header.push_back("temperature_K");
+    header.push_back("exospheric_temperature_K");
+  }
+  return header;
+}
+
+}  // namespace
+
+int run_density(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  DensityOptions o;
+  CLI::App app("Evaluate an atmosphere of the lifetime module at the points of a CSV file (for checking a model): "
+               "writes the points' columns plus density_kg_m3 (NRLMSISE-00: the drag density, anomalous O "
+               "included; also mass_density_kg_m3 without it, the model's total as its check cases print it, "
+               "temperature_K at the altitude and exospheric_temperature_K).",
+               "dtes density");
+  app.set_help_flag("-h,--help", "Print this command's options and exit.");
+  app.get_formatter()->column_width(30);
+  add_density_options(app, o);
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
   auto usage = [](const std::string& what) { return InputError(fmt::format("dtes density: {}", what)); };
   const auto kind = [&]() -> std::optional<AtmosphereKind> {
@@ -226,44 +304,15 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
     return w;
   };
 
-  // The model for the table kinds (time-independent, or F10.7 given per point).
-  AtmosphereSpec spec;
-  spec.kind = *kind;
-  spec.tables = shipped_atmosphere_tables();
-  if (*kind == AtmosphereKind::activity_table) {
-    int l = -1;
-    for (int i = 0; i < kActivityLevels; ++i) if (o.level == level_name(static_cast<ActivityLevel>(i))) l = i;
-    if (l < 0) throw usage(fmt::format("--level: expected low, moderate, high_long_term or high_short_term; got \"{}\"",
-                                       o.level));
-    spec.level = static_cast<ActivityLevel>(l);
-  }
-  if (*kind == AtmosphereKind::exponential) {
-    if (!o.ref_altitude_km || !o.ref_density || !o.scale_height_km)
-      throw usage("--model exponential needs --reference-altitude-km, --reference-density-kg-m3 and --scale-height-km");
-    if (!(*o.ref_density > 0) || !(*o.scale_height_km > 0) || !(*o.ref_altitude_km >= 0) ||
-        !std::isfinite(*o.ref_density) || !std::isfinite(*o.scale_height_km) || !std::isfinite(*o.ref_altitude_km))
-      throw usage("exponential: expected --reference-density-kg-m3 > 0, --scale-height-km > 0, "
-                  "--reference-altitude-km >= 0, all finite");
-    spec.exponential = single_exponential(*o.ref_altitude_km * 1e3, *o.ref_density, *o.scale_height_km * 1e3,
-                                          o.exp_min_km * 1e3, o.exp_max_km * 1e3);
-  }
-  if (*kind == AtmosphereKind::harris_priester && !(o.hp_exponent >= 1 && o.hp_exponent <= 12))
-    throw usage(fmt::format("--harris-priester-exponent: expected a number in [1, 12], got {}", o.hp_exponent));
+  const AtmosphereSpec spec = density_spec(o, *kind);
   std::unique_ptr<Atmosphere> fixed;
   if (*kind == AtmosphereKind::activity_table || *kind == AtmosphereKind::vallado ||
       *kind == AtmosphereKind::exponential)
     fixed = make_atmosphere(spec);
 
-  std::vector<std::string> header = t.header;
   const bool add_weather = sw.has_value();
-  if (add_weather) for (const auto& c : weather_columns) header.push_back(c);
-  header.push_back("density_kg_m3");
   const bool msis = *kind == AtmosphereKind::nrlmsise00;
-  if (msis) {
-    header.push_back("mass_density_kg_m3");
-    header.push_back("temperature_K");
-    header.push_back("exospheric_temperature_K");
-  }
+  const std::vector<std::string> header = output_header(t, weather_columns, add_weather, msis);
   if (!o.out.empty()) io::check_outputs_distinct({{"--out", o.out}});  // not onto --points or --space-weather
   std::string csv = fmt::format("{}\n", fmt::join(header, ","));
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -280,19 +329,7 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
     if (uses_weather) w = weather_at(r);
     if (msis) {
       const double u = unix_time(t, r, why);
-      const long long day = static_cast<long long>(std::floor(u / 86400.0));
-      nrlmsise00::Inputs in;
-      in.day_of_year = day_of_year(day);
-      in.ut_s = u - 86400.0 * static_cast<double>(day);
-      in.altitude_km = h_km;
-      in.latitude_deg = degrees(t, r, "latitude_deg", -90, 90, why);
-      in.longitude_deg = degrees(t, r, "longitude_deg", -360, 360, why);
-      in.f107_sfu = w.f107_previous_day_sfu;
-      in.f107a_sfu = w.f107a_sfu;
-      in.ap_daily = w.ap_daily;
-      // The model takes local solar time as an input of its own (the official check cases set it apart from UT
-      // and longitude); absent, it is the mean solar time from them.
-      if (t.has("local_solar_time_h")) in.local_solar_time_h = t.number(r, "local_solar_time_h", why);
+      const nrlmsise00::Inputs in = msis_inputs(t, r, why, u, w, h_km);
       const nrlmsise00::Output m = located([&] { return nrlmsise00::evaluate(in); });
       rho = m.drag_mass_density_kg_m3;
       mass_density = m.mass_density_kg_m3;
@@ -304,16 +341,7 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
       f.f107_sfu = w.f107a_sfu;
       rho = located([&] { return make_atmosphere(f)->density_kg_m3(h_km * 1e3, 0); });
     } else if (*kind == AtmosphereKind::harris_priester) {
-      const double u = unix_time(t, r, why);
-      const double lat = degrees(t, r, "latitude_deg", -90, 90, why) * constants::pi / 180;
-      const double lon = degrees(t, r, "longitude_deg", -360, 360, why);
-      const SunDirection sun = sun_direction(u);
-      // Hour angle from the apex: mean local solar time from UT and longitude, the apex at 14 h (30° after noon).
-      const double lst_h = std::fmod(std::fmod((u / 3600.0) + lon / 15.0, 24.0) + 24.0, 24.0);
-      const double hour_angle = (lst_h - 12.0) * constants::pi / 12.0 - kBulgeLag_rad;
-      const double cos_psi = std::sin(sun.declination_rad) * std::sin(lat) +
-                             std::cos(sun.declination_rad) * std::cos(lat) * std::cos(hour_angle);
-      const double f = std::pow(std::max(0.0, (1 + cos_psi) / 2), o.hp_exponent / 2);
+      const double f = harris_priester_factor(t, r, why, o.hp_exponent);
       rho = located([&] {
         return HarrisPriesterAtmosphere(*spec.tables, o.hp_exponent, f).density_kg_m3(h_km * 1e3, 0);
       });

@@ -127,6 +127,187 @@ void add_environment_table(report::Section& sec, const Settings& s, const Result
 }
 }  // namespace
 
+namespace {
+
+// Flux vs size, as the tether sees it (table flux x geometry factor).
+void add_flux_figure(report::Section& sec, const Settings& s, const Result& r) {
+  report::Figure fig;
+  fig.id = "debris_flux";
+  fig.title = "Cumulative flux onto the tether";
+  fig.x_label = "particle diameter d [m]";
+  fig.y_label = "F(≥d) × k_geom [m⁻² yr⁻¹]";
+  fig.log_x = fig.log_y = true;
+  double ymin = 1e300, ymax = 0;
+  for (const auto& src : s.sources) {
+    report::Series se;
+    se.name = src.label;
+    const double k = src.geometry_factor;
+    for (std::size_t i = 0; i < src.table.diameter_m().size(); ++i) {
+      se.x.push_back(src.table.diameter_m()[i]);
+      se.y.push_back(k * src.table.flux_m2_yr()[i]);
+      ymin = std::min(ymin, se.y.back());
+      ymax = std::max(ymax, se.y.back());
+    }
+    fig.series.push_back(std::move(se));
+  }
+  if (ymax > 0)
+    fig.markers.push_back({report::Marker::Axis::x, r.lethal_diameter_m,
+                           fmt::format("lethal diameter d_c = {}", mm(r.lethal_diameter_m))});
+  fig.caption = "Cumulative flux F(≥d) of each source converted to the cross-section flux a vertical tether sees; "
+                "the dashed vertical line is the lethal diameter d_c.";
+  sec.figure(fig);
+}
+
+// The cut rate by source and under each collision-width rule, the environment, the mission's survival.
+void add_rate_tables(report::Section& sec, const Settings& s, const Result& r) {
+  report::Table t;
+  t.caption = "Cut rate on one strand";
+  t.header = {"source", "population", "sizes from", "to", "cuts/day", "cuts/year", "mean days between cuts"};
+  for (const auto& sr : r.sources)
+    t.rows.push_back({sr.label + (sr.rate.extrapolated ? " (extrapolated)" : ""), to_string(sr.population),
+                      mm(sr.rate.lower_m), mm(sr.rate.upper_m), num(sr.rate.cuts_per_day(), 4),
+                      num(sr.rate.cuts_per_year, 4), days(Rates{sr.rate.cuts_per_day()}.mean_days_between_cuts())});
+  if (r.has_debris && r.has_meteoroid) {
+    t.rows.push_back({"all debris", "debris", "", "", num(r.debris.cuts_per_day, 4), num(r.debris.cuts_per_year(), 4),
+                      days(r.debris.mean_days_between_cuts())});
+    t.rows.push_back({"all meteoroids", "meteoroid", "", "", num(r.meteoroid.cuts_per_day, 4),
+                      num(r.meteoroid.cuts_per_year(), 4), days(r.meteoroid.mean_days_between_cuts())});
+  }
+  t.rows.push_back({"total", "", "", "", num(r.total.cuts_per_day, 4), num(r.total.cuts_per_year(), 4),
+                    days(r.total.mean_days_between_cuts())});
+  t.rows.push_back({fmt::format("band (÷ and × {})", num(s.uncertainty_factor, 3)), "", "", "",
+                    num(r.band_low_cuts_per_day, 3) + " – " + num(r.band_high_cuts_per_day, 3), "", ""});
+  sec.table(t);
+  report::Table wt;
+  wt.caption = "Cut rate under each collision-width rule (same sources and sizes; the mission's rule is marked)";
+  wt.header = {"collision width W", "cuts/day", "vs chosen"};
+  for (std::size_t w = 0; w < kCollisionWidthNames.size(); ++w) {
+    const bool chosen = static_cast<CollisionWidth>(w) == s.rule.width;
+    const double c = r.cuts_per_day_by_width[w];
+    wt.rows.push_back({width_words(static_cast<CollisionWidth>(w)) + (chosen ? " (chosen)" : ""), num(c, 4),
+                       r.total.cuts_per_day > 0 ? num(c / r.total.cuts_per_day, 3) + " ×" : "—"});
+  }
+  sec.table(wt);
+  add_environment_table(sec, s, r);
+  if (r.mission_days)
+    sec.paragraph(fmt::format("Over the {}-day mission a single strand expects {} cuts and survives with probability "
+                              "exp(−N) = {} (band {} – {}).",
+                              num(*r.mission_days, 4), num(r.total.cuts_per_day * *r.mission_days, 4),
+                              report::probability(*r.single_strand_survival, 3),
+                              report::probability(std::exp(-r.band_high_cuts_per_day * *r.mission_days), 3),
+                              report::probability(std::exp(-r.band_low_cuts_per_day * *r.mission_days), 3)));
+}
+
+void add_decade_table(report::Section& sec, const Settings& s, const Result& r) {
+  report::Table dt;
+  dt.caption = "Contributions by particle-size decade (cuts per strand per day)";
+  const bool both = r.has_debris && r.has_meteoroid;  // split columns only when both populations are present
+  dt.header = both ? std::vector<std::string>{"sizes", "debris", "meteoroids", "total", "share"}
+                   : std::vector<std::string>{"sizes", "cuts/day", "share"};
+  for (const auto& d : r.decades) {
+    std::vector<std::string> row = {mm(d.from_m) + " - " + mm(d.to_m)};
+    if (both) row.insert(row.end(), {num(d.debris_cuts_per_day, 3), num(d.meteoroid_cuts_per_day, 3)});
+    row.push_back(num(d.total(), 3));
+    row.push_back(r.total.cuts_per_day > 0 ? num(100 * d.total() / r.total.cuts_per_day, 3) + " %" : "-");
+    dt.rows.push_back(row);
+  }
+  sec.table(dt);
+  add_source_contribution_figure(sec, s, r);
+}
+
+// Trades.
+void add_trade_table(report::Section& sec, const Result& r, const std::vector<TradePoint>& v, const std::string& caption,
+                     bool by_diameter) {
+  const bool both = r.has_debris && r.has_meteoroid;
+  report::Table tt;
+  tt.caption = caption;
+  tt.header = {by_diameter ? "tether diameter" : "tether length [m]", "d_c"};
+  if (both) tt.header.insert(tt.header.end(), {"debris cuts/day", "meteoroid cuts/day"});
+  tt.header.insert(tt.header.end(), {"total cuts/day", "mean days between cuts"});
+  for (const auto& p : v) {
+    std::vector<std::string> row = {by_diameter ? mm(p.tether_diameter_m) : num(p.length_m, 6),
+                                    mm(p.lethal_diameter_m)};
+    if (p.computed) {
+      if (both) row.insert(row.end(), {num(p.debris_cuts_per_day, 3), num(p.meteoroid_cuts_per_day, 3)});
+      row.insert(row.end(), {num(p.total(), 4), days(Rates{p.total()}.mean_days_between_cuts())});
+    } else {
+      row.push_back("outside table");
+      row.resize(tt.header.size());
+    }
+    tt.rows.push_back(row);
+  }
+  sec.table(tt);
+}
+
+void add_trade_figure(report::Section& sec, const Result& r, const std::vector<TradePoint>& v, bool by_diameter) {
+  report::Figure f;
+  f.id = by_diameter ? "debris_cuts_vs_diameter" : "debris_cuts_vs_length";
+  f.title = by_diameter ? "Cut rate vs tether diameter" : "Cut rate vs tether length";
+  f.x_label = by_diameter ? "tether diameter D [m]" : "tether length L [m]";
+  f.y_label = "cuts per strand per day";
+  f.log_x = f.log_y = true;
+  report::Series tot{"total", {}, {}, false}, deb{"debris", {}, {}, false}, met{"meteoroids", {}, {}, false};
+  for (const auto& p : v) {
+    if (!p.computed) continue;
+    const double x = by_diameter ? p.tether_diameter_m : p.length_m;
+    if (p.total() > 0) { tot.x.push_back(x); tot.y.push_back(p.total()); }
+    if (p.debris_cuts_per_day > 0) { deb.x.push_back(x); deb.y.push_back(p.debris_cuts_per_day); }
+    if (p.meteoroid_cuts_per_day > 0) { met.x.push_back(x); met.y.push_back(p.meteoroid_cuts_per_day); }
+  }
+  if (tot.x.size() < 2) return;
+  f.series.push_back(tot);
+  // The design point: the mission's own diameter or length.
+  f.markers.push_back({report::Marker::Axis::x, by_diameter ? r.tether_diameter_m : r.length_m,
+                       by_diameter ? "design: D = " + mm(r.tether_diameter_m)
+                                   : fmt::format("design: L = {} m", num(r.length_m, 6))});
+  if (r.has_debris && r.has_meteoroid) {
+    if (deb.x.size() >= 2) f.series.push_back(deb);
+    if (met.x.size() >= 2) f.series.push_back(met);
+  }
+  f.caption = by_diameter ? fmt::format("Cuts per strand per day for L = {} m, d_c = k_c D.", num(r.length_m, 6))
+                          : fmt::format("Cuts per strand per day for D = {}.", mm(r.tether_diameter_m));
+  sec.figure(f);
+}
+
+// The prediction beside a flight, the flight calibration, and the tables generated from flux models.
+void add_flight_and_generated_tables(report::Section& sec, const Settings& s, const Result& r) {
+  if (r.observed) {
+    const auto& o = *r.observed;
+    report::Table ot;
+    ot.caption = "Prediction beside the flight";
+    ot.header = {"what happened", "model mean days between cuts", "band", "model probability of that outcome"};
+    const double f = s.uncertainty_factor, N = r.total.cuts_per_day * o.days;
+    const double p_lo = o.outcome == "cut" ? -std::expm1(-N / f) : std::exp(-N * f);
+    const double p_hi = o.outcome == "cut" ? -std::expm1(-N * f) : std::exp(-N / f);
+    ot.rows.push_back({fmt::format("{} after {} days{}", o.outcome, num(o.days, 4), o.text.empty() ? "" : ": " + o.text),
+                       days(r.total.mean_days_between_cuts()),
+                       days(1 / r.band_high_cuts_per_day) + " - " + days(1 / r.band_low_cuts_per_day),
+                       fmt::format("{} (band {} - {})", num(*r.observed_probability, 3), num(p_lo, 3), num(p_hi, 3))});
+    sec.table(ot);
+  }
+  if (r.flight_calibration) add_calibration_table(sec, *r.flight_calibration);
+  if (r.flight_calibration || (r.environment && r.environment->basis == EnvironmentBasis::flight_calibration)) {
+    const FlightCalibration c = r.flight_calibration ? *r.flight_calibration : calibrate(shipped_flights());
+    try {
+      add_likelihood_figure(sec, c, calibration_posterior(c.flights));
+    } catch (const std::invalid_argument&) {  // no cut or no survival among the flights: no proper posterior
+    }
+  }
+
+  for (const auto& g : r.generated_tables) {
+    report::Table gt;
+    gt.caption = fmt::format("Flux table generated by {} (geometry `{}`; every node is in the JSON output, and `dtes debris` "
+                             "writes it as CSV)", g.label, g.geometry);
+    gt.header = {"diameter [m]", "F(≥d) [m⁻² yr⁻¹]"};
+    const std::size_t n = g.diameter_m.size(), step = std::max<std::size_t>(1, (n + 19) / 20);
+    for (std::size_t i = 0; i < n; i += step) gt.rows.push_back({num(g.diameter_m[i], 4), num(g.cumulative_flux_m2_yr[i], 4)});
+    if ((n - 1) % step != 0) gt.rows.push_back({num(g.diameter_m[n - 1], 4), num(g.cumulative_flux_m2_yr[n - 1], 4)});
+    sec.table(gt);
+  }
+}
+
+}  // namespace
+
 void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r) {
   auto& sec = doc.add_section("Debris and meteoroid cuts on one strand");
   for (const auto& w : r.warnings) sec.paragraph("WARNING: " + w + ".");
@@ -165,173 +346,15 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
     sec.note(fmt::format("Every flux source is multiplied by /debris/flux_scale = {} (so is every cut rate here).",
                          num(s.flux_scale, 4)));
 
-  // Flux vs size, as the tether sees it (table flux x geometry factor).
-  report::Figure fig;
-  fig.id = "debris_flux";
-  fig.title = "Cumulative flux onto the tether";
-  fig.x_label = "particle diameter d [m]";
-  fig.y_label = "F(≥d) × k_geom [m⁻² yr⁻¹]";
-  fig.log_x = fig.log_y = true;
-  double ymin = 1e300, ymax = 0;
-  for (const auto& src : s.sources) {
-    report::Series se;
-    se.name = src.label;
-    const double k = src.geometry_factor;
-    for (std::size_t i = 0; i < src.table.diameter_m().size(); ++i) {
-      se.x.push_back(src.table.diameter_m()[i]);
-      se.y.push_back(k * src.table.flux_m2_yr()[i]);
-      ymin = std::min(ymin, se.y.back());
-      ymax = std::max(ymax, se.y.back());
-    }
-    fig.series.push_back(std::move(se));
-  }
-  if (ymax > 0)
-    fig.markers.push_back({report::Marker::Axis::x, r.lethal_diameter_m,
-                           fmt::format("lethal diameter d_c = {}", mm(r.lethal_diameter_m))});
-  fig.caption = "Cumulative flux F(≥d) of each source converted to the cross-section flux a vertical tether sees; "
-                "the dashed vertical line is the lethal diameter d_c.";
-  sec.figure(fig);
+  add_flux_figure(sec, s, r);
+  add_rate_tables(sec, s, r);
+  add_decade_table(sec, s, r);
+  add_trade_table(sec, r, r.vs_diameter, fmt::format("Trade: cut rate vs tether diameter (L = {} m)", num(r.length_m, 6)), true);
+  add_trade_figure(sec, r, r.vs_diameter, true);
+  add_trade_table(sec, r, r.vs_length, fmt::format("Trade: cut rate vs tether length (D = {})", mm(r.tether_diameter_m)), false);
+  add_trade_figure(sec, r, r.vs_length, false);
 
-  report::Table t;
-  t.caption = "Cut rate on one strand";
-  t.header = {"source", "population", "sizes from", "to", "cuts/day", "cuts/year", "mean days between cuts"};
-  for (const auto& sr : r.sources)
-    t.rows.push_back({sr.label + (sr.rate.extrapolated ? " (extrapolated)" : ""), to_string(sr.population),
-                      mm(sr.rate.lower_m), mm(sr.rate.upper_m), num(sr.rate.cuts_per_day(), 4),
-                      num(sr.rate.cuts_per_year, 4), days(Rates{sr.rate.cuts_per_day()}.mean_days_between_cuts())});
-  if (r.has_debris && r.has_meteoroid) {
-    t.rows.push_back({"all debris", "debris", "", "", num(r.debris.cuts_per_day, 4), num(r.debris.cuts_per_year(), 4),
-                      days(r.debris.mean_days_between_cuts())});
-    t.rows.push_back({"all meteoroids", "meteoroid", "", "", num(r.meteoroid.cuts_per_day, 4),
-                      num(r.meteoroid.cuts_per_year(), 4), days(r.meteoroid.mean_days_between_cuts())});
-  }
-  t.rows.push_back({"total", "", "", "", num(r.total.cuts_per_day, 4), num(r.total.cuts_per_year(), 4),
-                    days(r.total.mean_days_between_cuts())});
-  t.rows.push_back({fmt::format("band (÷ and × {})", num(s.uncertainty_factor, 3)), "", "", "",
-                    num(r.band_low_cuts_per_day, 3) + " – " + num(r.band_high_cuts_per_day, 3), "", ""});
-  sec.table(t);
-  report::Table wt;
-  wt.caption = "Cut rate under each collision-width rule (same sources and sizes; the mission's rule is marked)";
-  wt.header = {"collision width W", "cuts/day", "vs chosen"};
-  for (std::size_t w = 0; w < kCollisionWidthNames.size(); ++w) {
-    const bool chosen = static_cast<CollisionWidth>(w) == s.rule.width;
-    const double c = r.cuts_per_day_by_width[w];
-    wt.rows.push_back({width_words(static_cast<CollisionWidth>(w)) + (chosen ? " (chosen)" : ""), num(c, 4),
-                       r.total.cuts_per_day > 0 ? num(c / r.total.cuts_per_day, 3) + " ×" : "—"});
-  }
-  sec.table(wt);
-  add_environment_table(sec, s, r);
-  if (r.mission_days)
-    sec.paragraph(fmt::format("Over the {}-day mission a single strand expects {} cuts and survives with probability "
-                              "exp(−N) = {} (band {} – {}).",
-                              num(*r.mission_days, 4), num(r.total.cuts_per_day * *r.mission_days, 4),
-                              report::probability(*r.single_strand_survival, 3),
-                              report::probability(std::exp(-r.band_high_cuts_per_day * *r.mission_days), 3),
-                              report::probability(std::exp(-r.band_low_cuts_per_day * *r.mission_days), 3)));
-
-  report::Table dt;
-  dt.caption = "Contributions by particle-size decade (cuts per strand per day)";
-  const bool both = r.has_debris && r.has_meteoroid;  // split columns only when both populations are present
-  dt.header = both ? std::vector<std::string>{"sizes", "debris", "meteoroids", "total", "share"}
-                   : std::vector<std::string>{"sizes", "cuts/day", "share"};
-  for (const auto& d : r.decades) {
-    std::vector<std::string> row = {mm(d.from_m) + " - " + mm(d.to_m)};
-    if (both) row.insert(row.end(), {num(d.debris_cuts_per_day, 3), num(d.meteoroid_cuts_per_day, 3)});
-    row.push_back(num(d.total(), 3));
-    row.push_back(r.total.cuts_per_day > 0 ? num(100 * d.total() / r.total.cuts_per_day, 3) + " %" : "-");
-    dt.rows.push_back(row);
-  }
-  sec.table(dt);
-  add_source_contribution_figure(sec, s, r);
-
-  // Trades.
-  auto trade_table = [&](const std::vector<TradePoint>& v, const std::string& caption, bool by_diameter) {
-    report::Table tt;
-    tt.caption = caption;
-    tt.header = {by_diameter ? "tether diameter" : "tether length [m]", "d_c"};
-    if (both) tt.header.insert(tt.header.end(), {"debris cuts/day", "meteoroid cuts/day"});
-    tt.header.insert(tt.header.end(), {"total cuts/day", "mean days between cuts"});
-    for (const auto& p : v) {
-      std::vector<std::string> row = {by_diameter ? mm(p.tether_diameter_m) : num(p.length_m, 6),
-                                      mm(p.lethal_diameter_m)};
-      if (p.computed) {
-        if (both) row.insert(row.end(), {num(p.debris_cuts_per_day, 3), num(p.meteoroid_cuts_per_day, 3)});
-        row.insert(row.end(), {num(p.total(), 4), days(Rates{p.total()}.mean_days_between_cuts())});
-      } else {
-        row.push_back("outside table");
-        row.resize(tt.header.size());
-      }
-      tt.rows.push_back(row);
-    }
-    sec.table(tt);
-  };
-  auto trade_figure = [&](const std::vector<TradePoint>& v, bool by_diameter) {
-    report::Figure f;
-    f.id = by_diameter ? "debris_cuts_vs_diameter" : "debris_cuts_vs_length";
-    f.title = by_diameter ? "Cut rate vs tether diameter" : "Cut rate vs tether length";
-    f.x_label = by_diameter ? "tether diameter D [m]" : "tether length L [m]";
-    f.y_label = "cuts per strand per day";
-    f.log_x = f.log_y = true;
-    report::Series tot{"total", {}, {}, false}, deb{"debris", {}, {}, false}, met{"meteoroids", {}, {}, false};
-    for (const auto& p : v) {
-      if (!p.computed) continue;
-      const double x = by_diameter ? p.tether_diameter_m : p.length_m;
-      if (p.total() > 0) { tot.x.push_back(x); tot.y.push_back(p.total()); }
-      if (p.debris_cuts_per_day > 0) { deb.x.push_back(x); deb.y.push_back(p.debris_cuts_per_day); }
-      if (p.meteoroid_cuts_per_day > 0) { met.x.push_back(x); met.y.push_back(p.meteoroid_cuts_per_day); }
-    }
-    if (tot.x.size() < 2) return;
-    f.series.push_back(tot);
-    // The design point: the mission's own diameter or length.
-    f.markers.push_back({report::Marker::Axis::x, by_diameter ? r.tether_diameter_m : r.length_m,
-                         by_diameter ? "design: D = " + mm(r.tether_diameter_m)
-                                     : fmt::format("design: L = {} m", num(r.length_m, 6))});
-    if (r.has_debris && r.has_meteoroid) {
-      if (deb.x.size() >= 2) f.series.push_back(deb);
-      if (met.x.size() >= 2) f.series.push_back(met);
-    }
-    f.caption = by_diameter ? fmt::format("Cuts per strand per day for L = {} m, d_c = k_c D.", num(r.length_m, 6))
-                            : fmt::format("Cuts per strand per day for D = {}.", mm(r.tether_diameter_m));
-    sec.figure(f);
-  };
-  trade_table(r.vs_diameter, fmt::format("Trade: cut rate vs tether diameter (L = {} m)", num(r.length_m, 6)), true);
-  trade_figure(r.vs_diameter, true);
-  trade_table(r.vs_length, fmt::format("Trade: cut rate vs tether length (D = {})", mm(r.tether_diameter_m)), false);
-  trade_figure(r.vs_length, false);
-
-  if (r.observed) {
-    const auto& o = *r.observed;
-    report::Table ot;
-    ot.caption = "Prediction beside the flight";
-    ot.header = {"what happened", "model mean days between cuts", "band", "model probability of that outcome"};
-    const double f = s.uncertainty_factor, N = r.total.cuts_per_day * o.days;
-    const double p_lo = o.outcome == "cut" ? -std::expm1(-N / f) : std::exp(-N * f);
-    const double p_hi = o.outcome == "cut" ? -std::expm1(-N * f) : std::exp(-N / f);
-    ot.rows.push_back({fmt::format("{} after {} days{}", o.outcome, num(o.days, 4), o.text.empty() ? "" : ": " + o.text),
-                       days(r.total.mean_days_between_cuts()),
-                       days(1 / r.band_high_cuts_per_day) + " - " + days(1 / r.band_low_cuts_per_day),
-                       fmt::format("{} (band {} - {})", num(*r.observed_probability, 3), num(p_lo, 3), num(p_hi, 3))});
-    sec.table(ot);
-  }
-  if (r.flight_calibration) add_calibration_table(sec, *r.flight_calibration);
-  if (r.flight_calibration || (r.environment && r.environment->basis == EnvironmentBasis::flight_calibration)) {
-    const FlightCalibration c = r.flight_calibration ? *r.flight_calibration : calibrate(shipped_flights());
-    try {
-      add_likelihood_figure(sec, c, calibration_posterior(c.flights));
-    } catch (const std::invalid_argument&) {  // no cut or no survival among the flights: no proper posterior
-    }
-  }
-
-  for (const auto& g : r.generated_tables) {
-    report::Table gt;
-    gt.caption = fmt::format("Flux table generated by {} (geometry `{}`; every node is in the JSON output, and `dtes debris` "
-                             "writes it as CSV)", g.label, g.geometry);
-    gt.header = {"diameter [m]", "F(≥d) [m⁻² yr⁻¹]"};
-    const std::size_t n = g.diameter_m.size(), step = std::max<std::size_t>(1, (n + 19) / 20);
-    for (std::size_t i = 0; i < n; i += step) gt.rows.push_back({num(g.diameter_m[i], 4), num(g.cumulative_flux_m2_yr[i], 4)});
-    if ((n - 1) % step != 0) gt.rows.push_back({num(g.diameter_m[n - 1], 4), num(g.cumulative_flux_m2_yr[n - 1], 4)});
-    sec.table(gt);
-  }
+  add_flight_and_generated_tables(sec, s, r);
   (void)common;
 }
 

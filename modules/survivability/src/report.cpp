@@ -74,18 +74,10 @@ std::string mission_description(const Result& r) {
   return fmt::format("until re-entry ({} days, {})", num(r.mission_days, 4), r.exposure_basis);
 }
 
-void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r) {
-  report::Section& sec = doc.add_section("Tether survivability against debris cuts");
-  const double segments = static_cast<double>(r.knots) + 1;
-  sec.paragraph(fmt::format(
-      "{} knotted together at n = {} points ({} of {} m) over L = {} m. Cut rate {} cuts per strand "
-      "per day ({}); {} in periods of {} day(s), so μ = {} cuts per strand over the mission and the "
-      "per-period model's q = {} cuts per strand per period. Target survival {}.",
-      report::count_of(r.strands, "strand"), r.knots, report::count_of(r.knots + 1, "segment"),
-      num(r.length_m / segments), num(r.length_m, 6),
-      num(r.cuts_per_strand_per_day), r.q_source, mission_description(r), num(r.period_days), num(r.cuts_per_strand_mission),
-      num(r.q_per_period), pct(r.target)));
+namespace {
 
+// The headline table: survival at the design n and the knots each model needs.
+void add_survival_table(report::Section& sec, const Result& r) {
   const auto& mc = r.monte_carlo;
   report::Table t;
   t.caption = fmt::format("Mission survival with n = {} knots, and the smallest n meeting the {} target{}", r.knots,
@@ -110,7 +102,11 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
                            : fmt::format("not run ({} = 0)", mc.settings.trials_path),
                     "—", "—", "—", "—", "—"});
   sec.table(std::move(t));
+}
 
+// Why the per-period and accumulating models differ, with the scaling of their losses.
+void add_model_comparison(report::Section& sec, const Common& common, const Result& r) {
+  const double segments = static_cast<double>(r.knots) + 1;
   std::string ratio;
   if (r.paper.knots_for_target && r.accumulating.knots_for_target && *r.paper.knots_for_target > 0)
     ratio = fmt::format(" Here the accumulating model needs {}× the per-period model's knots.",
@@ -139,7 +135,9 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
     sec.paragraph(fmt::format("With n + 1 = {} ≤ q = {} the per-period formula is outside its validity (n + 1 > q); its "
                               "survival is reported as 0.",
                               num(segments, 6), num(r.q_per_period)));
+}
 
+void add_knots_table(report::Section& sec, const Common& common, const Result& r) {
   // Survival at the mission's n, both sizing answers and, in the paper's case, its Table 3 knot counts (else
   // decades of n).
   std::set<long long> ns = common.is_paper_case() ? std::set<long long>{1000, 4000, 40000}
@@ -165,7 +163,9 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
                        pct(acc)});
   }
   sec.table(std::move(kt));
+}
 
+void add_knots_figure(report::Section& sec, const Result& r) {
   report::Figure fk;
   fk.id = "survivability_vs_knots";
   fk.title = "Mission survival vs number of knots";
@@ -192,7 +192,10 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
     fk.caption += " Shaded: the accumulating model between the environment's 5 % and 95 % points.";
   }
   sec.figure(std::move(fk));
+}
 
+void add_time_figure(report::Section& sec, const Result& r) {
+  const auto& mc = r.monte_carlo;
   report::Figure ft;
   ft.id = "survivability_vs_time";
   ft.title = fmt::format("Survival vs time with n = {} knots", r.knots);
@@ -217,8 +220,11 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
   if (!r.rate_bands.empty())
     ft.caption += " Shaded: the accumulating model between the environment's 5 % and 95 % points.";
   sec.figure(std::move(ft));
+}
 
-  add_band_table(sec, r);
+// The notes under the tables: rates, cut rule, both models' formulas, common cause, unreachable targets.
+void add_model_notes(report::Section& sec, const Common& common, const Result& r) {
+  const auto& mc = r.monte_carlo;
   sec.note(fmt::format("Cut rate q = {} cuts per strand per day from {}{}.", num(r.cuts_per_strand_per_day),
                        r.q_source, r.rate_basis.empty() ? "" : "; " + r.rate_basis));
   sec.note(fmt::format("Cut rule: the tether is severed when {} within one segment between knots; "
@@ -261,6 +267,29 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
   if (mc.run && mc.settings.knot_spacing == KnotSpacing::random)
     sec.note("Monte Carlo knot layout: one realisation of knots placed independently and uniformly along the tether "
              "(from the seed); its closed form is the product over its unequal segments.");
+}
+
+}  // namespace
+
+void add_report_section(report::Document& doc, const Common& common, const Settings& s, const Result& r) {
+  report::Section& sec = doc.add_section("Tether survivability against debris cuts");
+  const double segments = static_cast<double>(r.knots) + 1;
+  sec.paragraph(fmt::format(
+      "{} knotted together at n = {} points ({} of {} m) over L = {} m. Cut rate {} cuts per strand "
+      "per day ({}); {} in periods of {} day(s), so μ = {} cuts per strand over the mission and the "
+      "per-period model's q = {} cuts per strand per period. Target survival {}.",
+      report::count_of(r.strands, "strand"), r.knots, report::count_of(r.knots + 1, "segment"),
+      num(r.length_m / segments), num(r.length_m, 6),
+      num(r.cuts_per_strand_per_day), r.q_source, mission_description(r), num(r.period_days), num(r.cuts_per_strand_mission),
+      num(r.q_per_period), pct(r.target)));
+
+  add_survival_table(sec, r);
+  add_model_comparison(sec, common, r);
+  add_knots_table(sec, common, r);
+  add_knots_figure(sec, r);
+  add_time_figure(sec, r);
+  add_band_table(sec, r);
+  add_model_notes(sec, common, r);
   (void)s;
 }
 
