@@ -1,5 +1,6 @@
 add_library(dtes_core
   src/json_reader.cpp
+  src/json_values.cpp
   src/mission_common.cpp
   src/geodesy.cpp
   src/io.cpp

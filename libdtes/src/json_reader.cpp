@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -69,42 +70,6 @@ bool check_part(const std::function<void()>& part) {
   }
 }
 
-Bound Bound::any() { return {[](double v) { return std::isfinite(v); }, "a finite number"}; }
-Bound Bound::positive() { return {[](double v) { return std::isfinite(v) && v > 0; }, "a number > 0"}; }
-Bound Bound::non_negative() { return {[](double v) { return std::isfinite(v) && v >= 0; }, "a number >= 0"}; }
-Bound Bound::at_least(double lo) {
-  return {[lo](double v) { return std::isfinite(v) && v >= lo; }, fmt::format("a number >= {}", lo)};
-}
-Bound Bound::greater_than(double lo) {
-  return {[lo](double v) { return std::isfinite(v) && v > lo; }, fmt::format("a number > {}", lo)};
-}
-Bound Bound::in_closed(double lo, double hi) {
-  return {[lo, hi](double v) { return v >= lo && v <= hi; }, fmt::format("a number in [{}, {}]", lo, hi)};
-}
-Bound Bound::in_open_closed(double lo, double hi) {
-  return {[lo, hi](double v) { return v > lo && v <= hi; }, fmt::format("a number in ({}, {}]", lo, hi)};
-}
-
-json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-json finite_or_null(const std::vector<double>& v) {
-  json a = json::array();
-  for (double x : v) a.push_back(finite_or_null(x));
-  return a;
-}
-
-std::string describe(const json& v) {
-  switch (v.type()) {
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::null: return "null";
-    default: {
-      std::string s = v.dump();
-      if (s.size() > 40) s = s.substr(0, 37) + "...";
-      return s;
-    }
-  }
-}
-
 namespace {
 std::string escape_pointer_token(std::string_view key) {
   std::string out;
@@ -124,13 +89,27 @@ JsonObject::JsonObject(const json& j, std::string path) : j_(&j), path_(std::mov
 
 std::string JsonObject::path_of(std::string_view key) const { return path_ + "/" + escape_pointer_token(key); }
 
-bool JsonObject::has(std::string_view key) const { return j_->contains(std::string(key)); }
+bool JsonObject::has(std::string_view key) const {
+  asked_.insert(std::string(key));
+  return j_->contains(std::string(key));
+}
 
 void JsonObject::fail(std::string_view key, const std::string& message) const {
-  throw InputError::at_pointer(key.empty() ? (path_.empty() ? "/" : path_) : path_of(key), message);
+  std::string text = message;
+  // A required field that is missing because it is misspelt: name the misspelt key too (it is an unknown key, which
+  // finish() would only report after this error).
+  if (!key.empty() && message.rfind("missing required field", 0) == 0) {
+    std::set<std::string, std::less<>> unread;
+    for (auto it = j_->begin(); it != j_->end(); ++it)
+      if (!used_.count(it.key())) unread.insert(it.key());
+    if (const std::string near = closest_spelling(key, unread); !near.empty())
+      text += fmt::format("; {} is an unknown key: did you mean {}?", path_of(near), key);
+  }
+  throw InputError::at_pointer(key.empty() ? (path_.empty() ? "/" : path_) : path_of(key), text);
 }
 
 const json* JsonObject::find(std::string_view key) {
+  asked_.insert(std::string(key));
   auto it = j_->find(std::string(key));
   if (it == j_->end()) return nullptr;
   used_.insert(std::string(key));
@@ -146,7 +125,10 @@ const json& JsonObject::get(std::string_view key) {
 static double to_number(const JsonObject& o, std::string_view key, const json& v, const Bound& b) {
   if (!v.is_number()) o.fail(key, fmt::format("expected {}, got {}", b.expected, describe(v)));
   double x = v.get<double>();
-  if (!b.ok(x)) o.fail(key, fmt::format("expected {}, got {}", b.expected, describe(v)));
+  if (!b.ok(x))
+    o.fail(key, b.unit.empty() ? fmt::format("expected {}, got {}", b.expected, describe(v))
+                               : fmt::format("expected {}, got {} {}{}", b.expected, x, b.unit,
+                                             b.hint ? b.hint(x) : std::string()));
   return x;
 }
 
@@ -270,7 +252,10 @@ const json& JsonObject::raw(std::string_view key) { return get(key); }
 void JsonObject::finish() const {
   for (auto it = j_->begin(); it != j_->end(); ++it) {
     if (!used_.count(it.key())) {
-      fail(it.key(), "unknown key (check the spelling and the unit suffix; see the README's mission schema)");
+      const std::string near = closest_spelling(it.key(), asked_);
+      fail(it.key(), near.empty() ? "unknown key (check the spelling and the unit suffix; see the README's mission schema)"
+                                  : fmt::format("unknown key: did you mean {}? (check the spelling and the unit "
+                                                "suffix; see the README's mission schema)", near));
     }
   }
 }
@@ -462,10 +447,38 @@ void apply_override(json& doc, const std::string& assignment) {
     v = value;  // not JSON (or a number out of range): taken as a string; validation rejects it where a number is due
   }
   const json::json_pointer parent = p.parent_pointer();
-  if (!doc.contains(parent) || !(doc[parent].is_object() || doc[parent].is_array()))
-    throw InputError(fmt::format("--set {}: {} is not an object or array in the mission", ptr,
-                                 parent.to_string().empty() ? "/" : parent.to_string()));
-  json& target = doc[parent];
+  // Walk to the parent, creating the objects a section leaves out (a defaulted sub-object: the reader fills in its
+  // other fields); never through a number, string or missing array element.
+  json* at = &doc;
+  json::json_pointer walked;
+  std::vector<std::string> steps;
+  for (json::json_pointer q = parent; !q.empty(); q = q.parent_pointer()) steps.push_back(q.back());
+  for (auto step = steps.rbegin(); step != steps.rend(); ++step) {
+    const std::string where = walked.to_string().empty() ? "/" : walked.to_string();
+    walked /= *step;
+    if (at->is_object()) {
+      // A section the mission does not have is not created: that would switch on an analysis the mission leaves out.
+      if (!at->contains(*step) && at == &doc)
+        throw InputError(fmt::format("--set {}: the mission has no section {} (--set fills in objects inside a "
+                                     "section; add the section to the mission file)", ptr, walked.to_string()));
+      if (!at->contains(*step)) (*at)[*step] = json::object();
+      at = &(*at)[*step];
+    } else if (at->is_array()) {
+      std::size_t index = 0;
+      const auto [end, ec] = std::from_chars(step->data(), step->data() + step->size(), index);
+      if (ec != std::errc() || end != step->data() + step->size() || index >= at->size())
+        throw InputError(fmt::format("--set {}: \"{}\" is not an index of the {}-element array {}", ptr, *step,
+                                     at->size(), where));
+      at = &(*at)[index];
+    } else {
+      throw InputError(fmt::format("--set {}: {} is {} in the mission, not an object or array", ptr, where,
+                                   describe(*at)));
+    }
+  }
+  if (!(at->is_object() || at->is_array()))
+    throw InputError(fmt::format("--set {}: {} is {} in the mission, not an object or array", ptr,
+                                 parent.to_string().empty() ? "/" : parent.to_string(), describe(*at)));
+  json& target = *at;
   if (target.is_array()) {
     // An array element must exist already (no silent null padding); "null" removes it.
     const std::string& token = p.back();

@@ -73,9 +73,19 @@ std::string resolve_path(const std::string& dir, const std::string& file) {
 
 std::string Common::resolve(const std::string& file) const { return resolve_path(mission_dir, file); }
 
+// Physical ranges of the inputs (issue #25): a value outside them is a unit slip far more often than a real design,
+// and the message says which reading would fit. An Earth orbit lies above the Kármán line (100 km: nothing stays in
+// orbit below it) and well inside the Moon's distance (100 000 km, 2.8 × GEO's altitude); a tether strand is from
+// 1 µm (a single fibre) to 10 cm thick; a body weighs up to 500 t (the ISS: 420 t).
+constexpr double kMinOrbitAltitude_km = 100, kMaxOrbitAltitude_km = 1e5;
+static Bound orbit_altitude_km() {
+  return Bound::physical(kMinOrbitAltitude_km, kMaxOrbitAltitude_km, "an Earth orbit's altitude", "km",
+                         {{1e-3, "m"}});
+}
+
 static Body parse_body(JsonObject o) {
   Body b;
-  b.mass_kg = o.number("mass_kg", Bound::positive());
+  b.mass_kg = o.number("mass_kg", Bound::physical(1e-3, 5e5, "a body's mass", "kg", {{1e-3, "g"}, {1e-6, "mg"}}));
   b.drag_area_m2 = o.number_or("drag_area_m2", 0.0, Bound::non_negative());
   b.drag_coefficient = o.number_or("drag_coefficient", 2.2, Bound::non_negative());
   o.finish();
@@ -99,8 +109,8 @@ double parse_orbit_radius(JsonObject& orbit, double& eccentricity) {
   eccentricity = 0;
   if (eccentric) {
     // An eccentric orbit by its ends' altitudes above the equatorial radius; R is the semi-major axis.
-    const double hp_km = orbit.number("perigee_altitude_km", Bound::positive());
-    const double ha_km = orbit.number("apogee_altitude_km", Bound::positive());
+    const double hp_km = orbit.number("perigee_altitude_km", orbit_altitude_km());
+    const double ha_km = orbit.number("apogee_altitude_km", orbit_altitude_km());
     if (ha_km < hp_km)
       orbit.fail("apogee_altitude_km", fmt::format("expected ≥ perigee_altitude_km ({:g} km), got {:g} km", hp_km, ha_km));
     const double rp = constants::earth_radius_m + hp_km * 1e3, ra = constants::earth_radius_m + ha_km * 1e3;
@@ -108,9 +118,12 @@ double parse_orbit_radius(JsonObject& orbit, double& eccentricity) {
     return (rp + ra) / 2;
   }
   if (altitude)
-    return constants::earth_radius_m + 1e3 * orbit.number("altitude_km", Bound::in_open_closed(0, 1e6));
+    return constants::earth_radius_m + 1e3 * orbit.number("altitude_km", orbit_altitude_km());
   if (!radius) orbit.fail("radius_m", "missing required field (or give altitude_km)");
-  return orbit.number("radius_m", Bound::greater_than(constants::earth_radius_m));
+  return orbit.number("radius_m", Bound::physical(constants::earth_radius_m + 1e3 * kMinOrbitAltitude_km,
+                                                  constants::earth_radius_m + 1e3 * kMaxOrbitAltitude_km,
+                                                  "an Earth orbit's radius (from the Earth's centre)", "m",
+                                                  {{1e3, "km"}}));
 }
 
 void parse_orbit(JsonObject orbit, Orbit& o) {
@@ -228,7 +241,8 @@ static void parse_tether(JsonObject& root, const std::optional<DeployedLength>& 
     c.tether.diameter_m = std::sqrt(4.0 * tex * 1e-6 / (constants::pi * c.tether.density_kg_m3));
   } else {
     if (!t.has("diameter_m")) t.fail("diameter_m", "missing required field (or give linear_density_tex)");
-    c.tether.diameter_m = t.number("diameter_m", Bound::positive());
+    c.tether.diameter_m =
+        t.number("diameter_m", Bound::physical(1e-6, 0.1, "a tether strand's diameter", "m", {{1e-3, "mm"}, {1e-6, "µm"}}));
   }
   c.tether.strands = static_cast<int>(t.integer_or("strands", 1, 1, 16));
   c.tether.knots = t.integer_or("knots", 0, 0, 1000000000LL);

@@ -12,9 +12,21 @@ def test_error_carries_json_path_and_source(baseline_path):
     assert e.value.path == "/tether/diameter_m"
     # a value that an override wrote is blamed on the override, as the CLI blames --set
     assert e.value.source == "--set /tether/diameter_m=-1"
-    assert "expected a number > 0, got -1" in e.value.message
+    assert "expected a tether strand's diameter in [1e-06, 0.1] m, got -1 m" in e.value.message
     assert str(e.value).startswith("--set /tether/diameter_m=-1: /tether/diameter_m: ")
     assert isinstance(e.value, ValueError)
+
+
+def test_unit_slip_path_is_the_json_pointer_of_the_field(baseline_path):
+    # 700 km written in metres (issue #25 item 2): .path is the field's pointer, never a sentence about another one
+    doc = json.loads(baseline_path.read_text())
+    doc["orbit"].pop("radius_m")
+    doc["orbit"].pop("rate_rad_s", None)
+    doc["orbit"]["altitude_km"] = 700000
+    with pytest.raises(dtes.InputError) as e:
+        dtes.Mission.from_dict(doc, source="my_dict", mission_dir=baseline_path.parent)
+    assert e.value.path == "/orbit/altitude_km"
+    assert e.value.message.endswith("got 700000 km: did you mean 700 km (700000 m)?")
 
 
 def test_dict_errors_name_the_dict(baseline_path):

@@ -92,7 +92,7 @@ TEST(Cli, UnknownKeyNamesPath) {
 
 TEST(Cli, WrongTypeNamesPath) {
   auto p = variant("type", "\"diameter_m\": 1.0e-4", "\"diameter_m\": \"thin\"");
-  expect_input_error(dtes_run({"validate", p}), "/tether/diameter_m: expected a number > 0");
+  expect_input_error(dtes_run({"validate", p}), "/tether/diameter_m: expected a tether strand's diameter in");
 }
 
 TEST(Cli, MissingFieldNamesPath) {

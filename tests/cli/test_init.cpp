@@ -2,6 +2,9 @@
 // lists the materials table with its sources (issue #15).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "cli_run.hpp"
@@ -33,6 +36,34 @@ TEST(Init, CubesatPairIsTheTwoCubesatsTwoKilometreSingleStrandAt500km) {
   EXPECT_TRUE(m.deployment && m.debris && m.survivability && m.lifetime);
   const std::string notes = dtes::io::read_file((dir / "two_cubesats.notes.txt").string());
   EXPECT_NE(notes.find("/orbit/altitude_km 500"), std::string::npos) << notes;
+  // The starter flies from today (issue #25 item 5), not from the lifetime module's assumed 1997, and says so.
+  ASSERT_TRUE(m.common.orbit.epoch_unix_s.has_value());
+  const double now_s = static_cast<double>(
+      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+  EXPECT_LE(std::abs(*m.common.orbit.epoch_unix_s - now_s), 2 * 86400.0);
+  EXPECT_NE(notes.find("/orbit/epoch_utc " + m.common.orbit.epoch_utc + ": ASSUMED, the day dtes init ran"),
+            std::string::npos) << notes;
+}
+
+// Without /orbit/epoch_utc every decay date counts from the assumed 1997-01-01: a warning says so before the numbers.
+TEST(Init, AnAssumedEpochIsAWarning) {
+  const auto dir = dtes::test::fresh_temp_dir("init", "epoch");
+  const std::string file = (dir / "m.json").string();
+  ASSERT_EQ(dtes_run({"init", "--kind", "cubesat-pair", "--out", file, "--quiet"}).code, 0);
+  auto with = [&](bool epoch) {
+    auto m = dtes::cli::load_mission(file, epoch ? std::vector<std::string>{}
+                                                 : std::vector<std::string>{"/orbit/epoch_utc=null"});
+    const auto r = dtes::cli::run_analyses(m, {dtes::cli::Analysis::lifetime});
+    return dtes::cli::mission_warnings(m, r);
+  };
+  auto has_epoch_warning = [](const std::vector<dtes::report::Warning>& w) {
+    return std::any_of(w.begin(), w.end(), [](const dtes::report::Warning& x) {
+      return x.code == "epoch_assumed" && x.path == "/orbit/epoch_utc" &&
+             x.message.find("1997-01-01 assumed") != std::string::npos;
+    });
+  };
+  EXPECT_FALSE(has_epoch_warning(with(true)));
+  EXPECT_TRUE(has_epoch_warning(with(false)));
 }
 
 TEST(Init, PaperBaselineHasThePapersTether) {

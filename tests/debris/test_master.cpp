@@ -261,3 +261,17 @@ TEST(MasterSpectrum, SigmaBasisIsTheLognormalWithTheSigmasCoefficientOfVariation
   EXPECT_NEAR(r.environment->cuts_per_day[0], r.cuts_per_strand_per_day * std::exp(-1.6448536269514722 * sigma),
               1e-9 * r.cuts_per_strand_per_day);
 }
+
+// A spectrum file that is not there (issue #25 item 3): the error names the JSON path of the key and the file as the
+// user wrote it, not only where the shipped tables were looked for.
+TEST(MasterSpectrum, MissingFileNamesItsJsonPathAndTheGivenName) {
+  TempDir dir;
+  const std::string err =
+      error_of([&] { parse_in(dir, R"({"kind":"master","file":"nowhere.dia","geometry":"cross_section"})"); });
+  EXPECT_NE(err.find("/debris/flux/0/file: \"nowhere.dia\": "), std::string::npos) << err;
+  dir.write("run.dia", spectrum(false));
+  const std::string sigma = error_of([&] {
+    parse_in(dir, R"({"kind":"master","file":"run.dia","geometry":"cross_section","sigma_file":"run_sigma.dia"})");
+  });
+  EXPECT_NE(sigma.find("/debris/flux/0/sigma_file: \"run_sigma.dia\": "), std::string::npos) << sigma;
+}

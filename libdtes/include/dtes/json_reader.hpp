@@ -19,6 +19,18 @@ namespace dtes {
 struct Bound {
   std::function<bool(double)> ok;
   std::string expected;  // e.g. "a number > 0"
+  std::string unit = {};  // said after the value given ("got 700000 km"), for a physical bound
+  // For a value out of range, the likely unit slip (": did you mean 700 km (700000 m)?"), or "".
+  std::function<std::string(double)> hint = {};
+  // A value given in `unit` instead of the field's unit: `factor` converts it to the field's unit (1e-3 for metres
+  // written into a km field).
+  struct UnitSlip {
+    double factor;
+    std::string unit;
+  };
+  // A physical range, [lo, hi] in `unit`, of `quantity` ("an Earth orbit's altitude"): a value outside it that a
+  // slip of `slips` would bring inside is named with that reading.
+  static Bound physical(double lo, double hi, std::string quantity, std::string unit, std::vector<UnitSlip> slips = {});
   static Bound any();
   static Bound positive();
   static Bound non_negative();
@@ -55,10 +67,12 @@ class JsonObject {
   // Raw access for structured values (arrays of objects, ...); marks the key consumed.
   const nlohmann::json& raw(std::string_view key);
 
-  // Throws InputError naming the first key that was never consumed.
+  // Throws InputError naming the first key that was never consumed, with the closest key the reader asked for
+  // ("did you mean diameter_m?").
   void finish() const;
 
-  // Throws InputError "PATH/key: MESSAGE" (for cross-field checks).
+  // Throws InputError "PATH/key: MESSAGE" (for cross-field checks). A "missing required field" message also names
+  // a key of the object that was not read and is spelt like the missing one (a misspelling of it).
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
 
  private:
@@ -67,7 +81,11 @@ class JsonObject {
   const nlohmann::json* j_;
   std::string path_;
   std::set<std::string, std::less<>> used_;
+  mutable std::set<std::string, std::less<>> asked_;  // every key looked for, present or not (for suggestions)
 };
+
+// The candidate closest to `word` by edit distance, when close enough to be a misspelling of it; "" otherwise.
+std::string closest_spelling(std::string_view word, const std::set<std::string, std::less<>>& candidates);
 
 // `dtes validate` reports every error, not only the first (issue #15). A reader stops at the first error of the part
 // it reads (its later fields may depend on the bad one); while an ErrorCollector is alive on this thread,
@@ -110,8 +128,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 nlohmann::json read_json_file(const std::string& file);
 
 // Apply "--set /json/pointer=VALUE". VALUE is parsed as JSON when it parses (numbers, true, [..]), else taken
-// as a string; "null" removes the field. The parent of the pointer must exist; unknown leaf keys are caught later
-// by validation.
+// as a string; "null" removes the field. Objects inside a section that the mission leaves out (a defaulted
+// sub-object such as /survivability/monte_carlo) are created empty, so that the reader fills the rest with its
+// defaults; a missing section, a step through a value that is not an object, or an array index that does not exist
+// is an error. Unknown keys are caught later by validation.
 void apply_override(nlohmann::json& doc, const std::string& assignment);
 
 }  // namespace dtes

@@ -6,10 +6,12 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <filesystem>
 
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "dtes/mission_common.hpp"
 
 namespace dtes::cli {
 
@@ -17,12 +19,20 @@ namespace {
 
 using nlohmann::json;
 
+// Today's date (UTC), the starter's epoch: a new mission flies from now on, and every decay date and compliance
+// verdict counts from the epoch (without one the lifetime module assumes the paper's 1997).
+std::string today_utc() {
+  const auto now = std::chrono::system_clock::now();
+  return format_utc_date(static_cast<double>(std::chrono::duration_cast<std::chrono::seconds>(now.time_since_epoch()).count()));
+}
+
 StarterMission cubesat_pair() {
   StarterMission s;
+  const std::string epoch = today_utc();
   s.mission = {
       {"schema", "dtes-mission/1"},
       {"name", "Two CubeSats, 2 km single strand at 500 km"},
-      {"orbit", {{"altitude_km", 500}, {"inclination_deg", 97.4}}},
+      {"orbit", {{"altitude_km", 500}, {"inclination_deg", 97.4}, {"epoch_utc", epoch}}},
       {"bodies",
        {{"main", {{"mass_kg", 4.0}, {"drag_area_m2", 0.03}, {"drag_coefficient", 2.2}}},
         {"sub", {{"mass_kg", 1.33}, {"drag_area_m2", 0.01}, {"drag_coefficient", 2.2}}}}},
@@ -45,6 +55,8 @@ StarterMission cubesat_pair() {
       "/orbit/altitude_km 500: a typical CubeSat rideshare altitude; the radius is a_WGS84 + 500 km and the rate "
       "defaults to the Keplerian sqrt(mu/R^3) (/orbit/rate_rad_s \"from_mu\")",
       "/orbit/inclination_deg 97.4: sun-synchronous at 500 km (the common rideshare orbit)",
+      fmt::format("/orbit/epoch_utc {}: ASSUMED, the day dtes init ran; set the launch (or deployment) date: every "
+                  "decay date and compliance verdict counts from it", epoch),
       "/bodies/main: a 3U CubeSat, 4 kg (CubeSat Design Specification rev. 14 limit for 3U), drag area of its "
       "0.1 m x 0.3 m side face",
       "/bodies/sub: a 1U CubeSat, 1.33 kg (CDS 1U limit), drag area 0.1 m x 0.1 m",

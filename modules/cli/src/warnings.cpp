@@ -65,6 +65,9 @@ std::vector<report::Warning> mission_warnings(const Mission& m, const Results& r
                              num(*m.lifetime->atmosphere.nrlmsise00.unused_raan_deg),
                              num(m.lifetime->atmosphere.nrlmsise00.node_local_time_cycle_days, 3)),
                  "/orbit/raan_deg"});
+  // Every decay date and compliance verdict counts from the epoch: an assumed one is said before the numbers.
+  if (r.lifetime && !r.lifetime->epoch_note.empty())
+    w.push_back({"epoch_assumed", r.lifetime->epoch_note, "/orbit/epoch_utc"});
   if (r.lifetime) {
     const auto& l = *r.lifetime;
     double mission_days = (l.end_of_mission_unix_s - l.epoch_unix_s) / 86400.0;

@@ -218,7 +218,7 @@ FluxSource parse_kessler(JsonObject& o, const Common& common, Settings& s) {
   const bool outside = altitude_km < kKesslerMinAltitude_km || altitude_km > kKesslerMaxAltitude_km;
   if (outside && !s.rule.allow_extrapolation)
     throw InputError::at_pointer(
-        s.altitude_source,
+        s.altitude_source.rfind("/debris/", 0) == 0 ? s.altitude_source : std::string("/orbit"),
         fmt::format("expected an altitude in [{}, {}] km, the Kessler model's range (Kessler 1991; MODEL.md section 8), "
                     "for the source at {}; got {} km. Set /debris/allow_extrapolation to true to extrapolate it",
                     kKesslerMinAltitude_km, kKesslerMaxAltitude_km, o.path(), altitude_km));
@@ -352,12 +352,13 @@ std::vector<FluxSource> detail::parse_flux_sources(JsonObject& sec, std::string_
 
 Settings parse_settings(JsonObject& sec, const Common& common) {
   Settings s;
-  if (auto h = sec.optional_number("altitude_km", Bound::in_open_closed(0, 100000))) {
+  if (auto h = sec.optional_number("altitude_km", Bound::physical(100, 1e5, "an Earth orbit's altitude", "km",
+                                                                  {{1e-3, "m"}}))) {
     s.altitude_km = *h;
     s.altitude_source = sec.path_of("altitude_km");
   } else {
     s.altitude_km = geodesy::orbit_mean_geodetic_height_m(common.orbit.radius_m, common.orbit.inclination_deg * M_PI / 180) / 1e3;
-    s.altitude_source = "/orbit/radius_m and /orbit/inclination_deg: orbit-averaged height above the WGS-84 ellipsoid";
+    s.altitude_source = "the orbit-averaged height of /orbit above the WGS-84 ellipsoid";
     // The debris flux is evaluated on the circle of the semi-major axis: only the lifetime follows the ellipse.
     if (common.orbit.eccentricity > 0.01)
       s.warnings.push_back(fmt::format("eccentric orbit (e = {:.4f}, {:.0f} x {:.0f} km): the debris flux is evaluated "

@@ -81,8 +81,17 @@ void check_total(const MasterSpectrum& m, std::vector<std::string>& warnings) {
 
 std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::vector<std::string>& warnings) {
   const std::string name = o.string("file");
-  const auto path = locate_table(name, common);
-  const std::string text = io::read_file(path);
+  // A file that cannot be found or read is named as the user wrote it, at its JSON path (as the flux tables are).
+  auto read_named = [&](const char* key, const std::string& given, std::filesystem::path& located) {
+    try {
+      located = locate_table(given, common);
+      return io::read_file(located);
+    } catch (const InputError& e) {
+      o.fail(key, fmt::format("\"{}\": {}", given, e.what()));
+    }
+  };
+  std::filesystem::path path;
+  const std::string text = read_named("file", name, path);
   const MasterSpectrum m = parse_master_spectrum(text, path.string());
   const Geometry geometry = choose<Geometry>(o, "geometry", kGeometryNames);
   const SpectrumQuantity quantity = spectrum_quantity(o, m);
@@ -97,9 +106,20 @@ std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::v
   std::optional<MasterSpectrum> sigma;
   const bool want_sigma = o.boolean_or("uncertainty", o.has("sigma_file"));
   if (want_sigma) {
-    const auto sp = o.has("sigma_file") ? locate_table(o.string("sigma_file"), common)
-                                        : std::filesystem::path(master_sigma_path(path.string()));
-    sigma = parse_master_spectrum(io::read_file(sp), sp.string());
+    std::filesystem::path sp;
+    std::string sigma_text;
+    if (o.has("sigma_file")) {
+      sigma_text = read_named("sigma_file", o.string("sigma_file"), sp);
+    } else {
+      sp = master_sigma_path(path.string());
+      try {
+        sigma_text = io::read_file(sp);
+      } catch (const InputError& e) {
+        o.fail("uncertainty", fmt::format("true needs the spectrum's sigma file beside it (or give sigma_file): {}",
+                                          e.what()));
+      }
+    }
+    sigma = parse_master_spectrum(sigma_text, sp.string());
     check_sigma_matches(m, *sigma);
   } else if (o.has("sigma_file")) {
     o.fail("sigma_file", "given with \"uncertainty\": false");

@@ -95,7 +95,10 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
       {"libration amplitude after the stop [rad]", num(r.libration_amplitude_rad, 3), "0.05"},
       {"max libration |θ| over the whole run, deployment included [rad]", num(r.max_libration_rad, 3), ""},
       {"length rate l̇ at the end of deployment [m/s]", num(r.final_length_rate_m_s, 3), ""},
-      {"exit velocity l̇₀ at the end of deployment [m/s]", num(r.final_exit_velocity_m_s, 3), ""},
+      // v₀ − a·t in double precision: a law that brakes to a stop ends at 0 ± a few ε·v₀ (4.4 × 10⁻¹⁶ m/s), which
+      // is 0 at the law's resolution (10⁻¹² m/s).
+      {"exit velocity l̇₀ at the end of deployment [m/s]",
+       num(std::abs(r.final_exit_velocity_m_s) < 1e-12 ? 0.0 : r.final_exit_velocity_m_s, 3), ""},
       {"free length within 0.5 % of its final value (or spool locked) at [s]",
        r.t_deployed_s >= 0 ? num(r.t_deployed_s, 5) : "-", ""},
       {"max swing |x₂ − x_cm| [m]", num(r.max_swing_m, 4), "≤ 1 000"},

@@ -311,7 +311,7 @@ Result run(const Settings& s, const Common& c, const RunContext& ctx, const CutH
   if (!r.bands.empty()) {
     r.worst_case_days = r.bands[static_cast<int>(ActivityLevel::high_short_term)].lifetime_days;
     r.worst_case_basis = "high short-term activity (F10.7 ≈ 300 sfu; ECSS-E-ST-10-04C keeps short-term values for "
-                         "analyses of a week or less): worst case";
+                         "analyses of a week or less)";
   }
   r.epoch_unix_s = s.epoch_unix_s;
   r.epoch_note = s.epoch_note;
