@@ -80,7 +80,12 @@ TEST(ReportSections, MissionOfItsOwnHasNoPaperTextAtAll) {
   for (const std::string& out : {dtes::report::to_markdown(doc), dtes::report::to_text(doc)}) {
     std::smatch hit;
     EXPECT_FALSE(std::regex_search(out, hit, std::regex(".{0,60}[Pp]aper.{0,40}"))) << hit.str(0);
-    EXPECT_NE(out.find("Per-period model, eq. (8)"), std::string::npos);  // the alternative model is still there
+    EXPECT_NE(out.find("Per-period model: α(q, n)^periods"), std::string::npos);  // the alternative is still there
+    // ... with no equation number of the paper in a label (issue #25 item 6), and after the accumulating model.
+    EXPECT_EQ(out.find("eq. (8)"), std::string::npos);
+    EXPECT_LT(out.find("Accumulating cuts, closed form"), out.find("Per-period model: α(q, n)^periods"));
+    // The worst-case lifetime says "worst case" once ("Worst case, high short-term activity (...): 69 days").
+    EXPECT_EQ(out.find("worst case: "), std::string::npos);
   }
   // The paper's case names it as the paper's model.
   const std::string base = dtes::report::to_markdown(baseline_report());

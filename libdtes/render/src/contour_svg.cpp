@@ -337,7 +337,7 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
   begin_svg_page(file, g.page_width, g.page_height);
   plscol0(12, 190, 190, 190);  // cells without a value
   viridis_colour_map();
-  plvpor(0.16 * kPlotWidth / g.page_width, 0.95 * kPlotWidth / g.page_width, 0.14, 0.88);
+  plvpor(0.16 * kPlotWidth / g.page_width, 0.95 * kPlotWidth / g.page_width, kFrameBottom, kFrameTop);
   p.xlo = p.xs.front(), p.xhi = p.xs.back(), p.ylo = p.ys.front(), p.yhi = p.ys.back();
   plwind(p.xlo, p.xhi, p.ylo, p.yhi);
   PLFLT px0, px1, py0, py1;
@@ -352,7 +352,7 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
   plcol0(1);
   plwidth(1.0);
   plbox(("bcnsti" + xopt).c_str(), 0, 0, ("bcnstvi" + yopt).c_str(), 0, 0);
-  pllab(fig.x_label.c_str(), fig.y_label.c_str(), fig.title.c_str());
+  draw_axis_labels(fig.x_label, fig.y_label, fig.title, g);
 
   const char* cross = "×";
   draw_colour_bar_and_legend(p, legend_entry, cross);

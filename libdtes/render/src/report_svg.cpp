@@ -33,6 +33,29 @@ double legend_width(const std::vector<std::string>& labels) {
   return std::min(1200.0, 170.0 + 15.5 * static_cast<double>(chars));
 }
 
+// pllab's places (2.0, 3.2 and 5.0 character heights from the frame), each text shrunk, down to 60 %, to fit the
+// page: a trade study's long title or y label would otherwise run off it. The estimate of a text's width (0.55 of
+// the character height per glyph, 28 units at full size) errs wide for sans-serif.
+void draw_axis_labels(const std::string& x_label, const std::string& y_label, const std::string& title,
+                      const FigureGeometry& g) {
+  const double cx = (g.plot.x0 + g.plot.x1) / 2, cy = (g.plot.y0 + g.plot.y1) / 2;
+  PLFLT default_mm = 0, height_mm = 0;  // the page's character height, to scale from and restore
+  plgchr(&default_mm, &height_mm);
+  const double base = default_mm > 0 ? height_mm / default_mm : 1.0;
+  auto draw = [&](const char* side, double disp, const std::string& text, double room) {
+    std::size_t glyphs = 0;
+    for (unsigned char c : text) glyphs += (c & 0xC0) != 0x80;
+    const double need = 0.55 * 28 * static_cast<double>(glyphs);
+    const double scale = need > room ? std::max(0.6, room / need) : 1.0;
+    plschr(0, base * scale);
+    plmtex(side, disp / scale, 0.5, 0.5, text.c_str());
+  };
+  draw("t", 2.0, title, 0.98 * 2 * std::min(cx, g.page_width - cx));
+  draw("b", 3.2, x_label, 0.98 * 2 * std::min(cx, g.page_width - cx));
+  draw("l", 5.0, y_label, 0.98 * 2 * std::min(cy, g.page_height - cy));
+  plschr(0, base);
+}
+
 void begin_svg_page(const std::string& file, double width, double height) {
   PLINT stream = 0;
   plmkstrm(&stream);
@@ -67,10 +90,18 @@ struct Range {
   void finalize(bool log_axis) {
     if (!std::isfinite(lo)) { lo = 0; hi = 1; return; }
     if (log_axis) {
-      // A log axis is labelled at decades only: widen it to whole decades so at least two labelled ticks show.
-      lo = std::floor(lo + 1e-9);
-      hi = std::ceil(hi - 1e-9);
-      if (hi <= lo) hi = lo + 1;
+      // A log axis is labelled at decades only: one spanning less than a decade is widened to whole decades so at
+      // least two labelled ticks show; a wider one keeps its data's extent (a curve to 2.5 × 10⁴ on an axis to 10⁵
+      // looks cut short) with a margin, so that nothing lies on the frame.
+      if (hi - lo < 1) {
+        lo = std::floor(lo + 1e-9);
+        hi = std::ceil(hi - 1e-9);
+        if (hi <= lo) hi = lo + 1;
+      } else {
+        const double d = 0.03 * (hi - lo);
+        lo -= d;
+        hi += d;
+      }
       return;
     }
     if (hi - lo <= 1e-12 * std::max(1.0, std::abs(hi))) { const double d = std::max(std::abs(hi) * 0.05, 1e-9); lo -= d; hi += d; }
@@ -117,6 +148,86 @@ void find_ranges(LinePlot& p) {
   for (const auto& mk : fig.markers) (mk.axis == Marker::Axis::x ? xr.add(tx(mk.value)) : yr.add(ty(mk.value)));
   xr.finalize(fig.log_x);
   yr.finalize(fig.log_y);
+  // A marker on a range end (a decade the axis was widened to) would be drawn on the frame and hidden by it.
+  for (const auto& mk : fig.markers) {
+    Range& r = mk.axis == Marker::Axis::x ? xr : yr;
+    const double v = mk.axis == Marker::Axis::x ? tx(mk.value) : ty(mk.value);
+    const double margin = 0.03 * (r.hi - r.lo);
+    if (std::isfinite(v) && v - r.lo < 0.5 * margin) r.lo = v - margin;
+    if (std::isfinite(v) && r.hi - v < 0.5 * margin) r.hi = v + margin;
+  }
+}
+
+// Reference lines at the same value (the design point that is also a sizing answer) are one line with both names:
+// two dashed lines on top of each other read as one, with one of the names lost.
+std::vector<Marker> merge_coincident(const std::vector<Marker>& markers) {
+  std::vector<Marker> out;
+  for (const auto& mk : markers) {
+    auto same = std::find_if(out.begin(), out.end(), [&](const Marker& o) {
+      return o.axis == mk.axis && std::abs(o.value - mk.value) <= 1e-9 * std::max(std::abs(o.value), std::abs(mk.value));
+    });
+    if (same == out.end()) out.push_back(mk);
+    else same->label += "; " + mk.label;
+  }
+  return out;
+}
+
+// A linear length axis in metres whose values are all below 10 cm reads in millimetres ("0.5" mm, not 5 × 10⁻⁴
+// m): the values and the label's unit are converted together. Log axes keep metres (their ticks are decades).
+void prefer_millimetres(Figure& f) {
+  auto small_metres = [&](const std::string& label, bool log, auto coord) {
+    const std::string unit = " [m]";
+    if (log || label.size() < unit.size() || label.compare(label.size() - unit.size(), unit.size(), unit) != 0)
+      return false;
+    double most = 0;
+    bool any = false;
+    for (const auto& s : f.series)
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+        if (const double v = coord(s, i); std::isfinite(v)) most = std::max(most, std::abs(v)), any = true;
+    return any && most < 0.1;
+  };
+  const auto x_of = [](const Series& s, std::size_t i) { return s.x[i]; };
+  const auto y_of = [](const Series& s, std::size_t i) { return s.y[i]; };
+  // The label's unit, and the same words in the title ("survival vs tether diameter D [m]"), read millimetres.
+  auto to_mm = [&f](std::string& label) {
+    const std::string metres = label;
+    label.replace(label.size() - 4, 4, " [mm]");
+    if (const auto at = f.title.find(metres); at != std::string::npos) f.title.replace(at, metres.size(), label);
+  };
+  if (f.contour) {  // a map: its grid's axes
+    auto grid_in_metres = [](const std::string& label, bool log, const std::vector<double>& v) {
+      const std::string unit = " [m]";
+      return !log && !v.empty() && label.size() > unit.size() &&
+             label.compare(label.size() - unit.size(), unit.size(), unit) == 0 &&
+             std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x) && std::abs(x) < 0.1; });
+    };
+    ContourField& c = *f.contour;
+    if (grid_in_metres(f.x_label, f.log_x, c.x)) {
+      to_mm(f.x_label);
+      for (double& v : c.x) v *= 1e3;
+      if (c.design) c.design->first *= 1e3;
+    }
+    if (grid_in_metres(f.y_label, f.log_y, c.y)) {
+      to_mm(f.y_label);
+      for (double& v : c.y) v *= 1e3;
+      if (c.design) c.design->second *= 1e3;
+    }
+    return;
+  }
+  const bool x_mm = small_metres(f.x_label, f.log_x, x_of);
+  const bool y_mm = small_metres(f.y_label, f.log_y, y_of);
+  if (x_mm) {
+    to_mm(f.x_label);
+    for (auto& s : f.series) for (double& v : s.x) v *= 1e3;
+    for (auto& b : f.bands) for (double& v : b.x) v *= 1e3;
+    for (auto& mk : f.markers) if (mk.axis == Marker::Axis::x) mk.value *= 1e3;
+  }
+  if (y_mm) {
+    to_mm(f.y_label);
+    for (auto& s : f.series) for (double& v : s.y) v *= 1e3;
+    for (auto& b : f.bands) { for (double& v : b.low) v *= 1e3; for (double& v : b.high) v *= 1e3; }
+    for (auto& mk : f.markers) if (mk.axis == Marker::Axis::y) mk.value *= 1e3;
+  }
 }
 
 // Bands first, under the lines: a polygon along the low curve and back along the high one, in a light tint
@@ -256,9 +367,12 @@ void draw_legend(LinePlot& p) {
 
 }  // namespace
 
-FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
+FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
   std::lock_guard lock(plplot_mutex);
+  Figure fig = given;
+  prefer_millimetres(fig);
   if (fig.contour) return contour_geometry(fig, svg_out);
+  fig.markers = merge_coincident(fig.markers);
   LinePlot p{fig};
   find_ranges(p);
   const Range& xr = p.xr;
@@ -283,7 +397,7 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
   // Margins in page units, whatever the legend adds on the right: room for the y label and a "(x10⁻²)" exponent on
   // the left, the x label below.
   const double vx0 = 0.16 * kPlotWidth / g.page_width, vx1 = 0.95 * kPlotWidth / g.page_width;
-  const double vy0 = 0.14, vy1 = 0.88;
+  const double vy0 = kFrameBottom, vy1 = kFrameTop;
   // Equal scales only where they leave a readable plot (a 14 km x 1 km locus would be a sliver); otherwise the
   // title says the scales differ.
   const double aspect = (yr.hi - yr.lo) / (xr.hi - xr.lo);
@@ -310,7 +424,7 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
   plwidth(1.0);
   plbox(dates ? "bc" : ("bcnst" + xopt).c_str(), 0, 0, ("bcnstv" + yopt).c_str(), 0, 0);
   if (dates) g.x_date_ticks = draw_date_axis(xr.lo, xr.hi, yr.lo, yr.hi);
-  pllab(fig.x_label.c_str(), fig.y_label.c_str(), title.c_str());
+  draw_axis_labels(fig.x_label, fig.y_label, title, g);
 
   draw_bands(p);
   draw_series(p);

@@ -18,7 +18,7 @@ const std::array<std::pair<const char*, const char*>, 25> kNames = {{
     {"deployment.max_tension_N", "maximum tension [N]"},
     {"deployment.libration_amplitude_rad", "libration amplitude after the stop [rad]"},
     {"debris.cuts_per_day", "cuts per strand per day"},
-    {"survivability.paper.mission_survival", "mission survival, per-period model eq. (8)"},
+    {"survivability.paper.mission_survival", "mission survival, per-period model"},
     {"survivability.accumulating.mission_survival", "mission survival, accumulating-cut model"},
     {"survivability.paper.knots_for_target", "knots for the target survival, per-period model"},
     {"survivability.accumulating.knots_for_target", "knots for the target survival, accumulating-cut model"},

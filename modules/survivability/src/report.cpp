@@ -1,6 +1,7 @@
 // Report section of the survivability module: both models side by side, why they differ, curves, assumptions.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -12,6 +13,12 @@ namespace {
 using report::num;
 
 std::string pct(double p) { return num(100 * p, 3) + " %"; }
+// Below this best survival the survival-vs-knots figure uses a logarithmic survival axis.
+constexpr double kLogSurvivalBelow = 0.2;
+// The per-period model by what it computes; only the paper's own case says it is the paper's equation.
+std::string per_period_name(const Common& common) {
+  return common.is_paper_case() ? "per-period model (the paper's eq. (8))" : "per-period model";
+}
 std::string opt_num(const std::optional<double>& v, int sig = 4) { return v ? num(*v, sig) : "—"; }
 std::string knots_str(const std::optional<long long>& k) {
   return k ? fmt::format("{}", *k) : fmt::format("not reached (n ≤ {})", num(static_cast<double>(kMaxKnots), 2));
@@ -46,20 +53,20 @@ void add_band_table(report::Section& sec, const Result& r) {
   t.caption = fmt::format("Survival across the environment (closed forms, n = {} knots; target {})", r.knots,
                           pct(r.target));
   t.header = {"Rates", "Environment percentile", "Cuts per strand per day", "Survival percentile",
-              "Per-period survival", "Accumulating survival", "Knots for target: per-period / accumulating"};
+              "Accumulating survival", "Per-period survival", "Knots for target: accumulating / per-period"};
   auto knots = [](const ModelResult& m) {
     return m.target_reachable ? knots_str(m.knots_for_target) : std::string("not reachable");
   };
   for (const RateBandResult& b : r.rate_bands)
     for (const RateCase& c : b.cases)
       t.rows.push_back({b.name, num(c.point.percentile, 3) + " %", num(c.point.cuts_per_strand_per_day, 4),
-                        num(100 - c.point.percentile, 3) + " %", c.paper.valid ? pct(c.paper.mission_survival) : "0",
-                        pct(c.accumulating.mission_survival),
-                        fmt::format("{} / {}", knots(c.paper), knots(c.accumulating))});
+                        num(100 - c.point.percentile, 3) + " %", pct(c.accumulating.mission_survival),
+                        c.paper.valid ? pct(c.paper.mission_survival) : "0",
+                        fmt::format("{} / {}", knots(c.accumulating), knots(c.paper))});
   t.rows.push_back({r.rate_basis.empty() ? "the mission's rates (model)" : "the mission's rates (" + r.rate_basis + ")",
-                    "—", num(r.cuts_per_strand_per_day, 4), "—", r.paper.valid ? pct(r.paper.mission_survival) : "0",
-                    pct(r.accumulating.mission_survival),
-                    fmt::format("{} / {}", knots(r.paper), knots(r.accumulating))});
+                    "—", num(r.cuts_per_strand_per_day, 4), "—", pct(r.accumulating.mission_survival),
+                    r.paper.valid ? pct(r.paper.mission_survival) : "0",
+                    fmt::format("{} / {}", knots(r.accumulating), knots(r.paper))});
   sec.table(std::move(t));
   sec.paragraph("Survival falls as the cut rate rises, so the environment's p % point (a rate exceeded with probability "
                 "1 − p) gives the (100 − p) % point of survival, and the knots there are the count that meets the "
@@ -94,7 +101,8 @@ void add_survival_table(report::Section& sec, const Result& r) {
                       opt_num(m.knot_spacing_m), opt_num(m.mean_time_to_severing_days),
                       opt_num(m.time_to_target_days)});
   };
-  for (const NamedModel& m : kSurvivalModels) row(std::string(m.label), r.*m.result);
+  // The model a reviewer should use first: the accumulating one (cuts are permanent), then the per-period one.
+  for (auto m = kSurvivalModels.rbegin(); m != kSurvivalModels.rend(); ++m) row(std::string(m->label), r.*m->result);
   t.rows.push_back({fmt::format("Accumulating cuts, Monte Carlo ({} knots)",
                                 name_of(mc.settings.knot_spacing)),
                     mc.run ? tagged(fmt::format("{} ± {} (closed form {})", pct(mc.output.mission_survival),
@@ -150,30 +158,34 @@ void add_knots_table(report::Section& sec, const Common& common, const Result& r
                    ? "Mission survival vs number of knots (1 000, 4 000 and 40 000 are the paper's Table 3 rows)"
                    : "Mission survival vs number of knots";
   if (!r.rate_basis.empty()) kt.caption += " — rates " + r.rate_basis;
-  kt.header = {"Knots n", "Knot spacing [m]", "Per-period, eq. (8)", "Accumulating"};
+  kt.header = {"Knots n", "Knot spacing [m]", "Accumulating", per_period_name(common)};
   for (long long k : ns) {
     const double cc = (r.common_cause_per_day + r.large_particle_cuts_per_day +
                        static_cast<double>(k) * r.knot_hits_per_knot_per_day) * r.rate_factor_mission_days;  // λ_c(k)·∫f
     const double acc = std::exp(accumulating_log_survival(r.cuts_per_strand_mission, k, r.strands) - cc);
     const double paper_cc = std::exp(-cc);  // the same common cause on the per-period model (mission-mean rates)
-    kt.rows.push_back({fmt::format("{}", k), num(r.length_m / (static_cast<double>(k) + 1)),
+    kt.rows.push_back({fmt::format("{}", k), num(r.length_m / (static_cast<double>(k) + 1)), pct(acc),
                        paper_valid(r.q_per_period, k)
                            ? pct(paper_mission_survival(r.q_per_period, k, r.periods, r.strands) * paper_cc)
-                           : "0 (n + 1 ≤ q)",
-                       pct(acc)});
+                           : "0 (n + 1 ≤ q)"});
   }
   sec.table(std::move(kt));
 }
 
-void add_knots_figure(report::Section& sec, const Result& r) {
+void add_knots_figure(report::Section& sec, const Common& common, const Result& r) {
   report::Figure fk;
   fk.id = "survivability_vs_knots";
   fk.title = "Mission survival vs number of knots";
   fk.x_label = "knots n";
   fk.y_label = "mission survival";
   fk.log_x = true;
-  fk.series.push_back({"per-period, eq. (8)", r.curve_knots, r.paper_vs_knots});
   fk.series.push_back({"accumulating cuts", r.curve_knots, r.accumulating_vs_knots});
+  fk.series.push_back({per_period_name(common), r.curve_knots, r.paper_vs_knots});
+  // A best survival of a few percent is a flat line at 0 on a linear axis: then the axis is logarithmic.
+  double best = 0;
+  for (const auto* curve : {&r.accumulating_vs_knots, &r.paper_vs_knots})
+    for (double v : *curve) best = std::isfinite(v) ? std::max(best, v) : best;
+  fk.log_y = best < kLogSurvivalBelow;
   // Target, design point and the two sizing answers as reference lines (the crossings the caption names).
   fk.markers.push_back({report::Marker::Axis::y, r.target, fmt::format("target {} %", num(100 * r.target, 3))});
   if (r.knots > 0) fk.markers.push_back({report::Marker::Axis::x, static_cast<double>(r.knots),
@@ -184,30 +196,33 @@ void add_knots_figure(report::Section& sec, const Result& r) {
   if (r.accumulating.knots_for_target && *r.accumulating.knots_for_target > 0)
     fk.markers.push_back({report::Marker::Axis::x, static_cast<double>(*r.accumulating.knots_for_target),
                           fmt::format("accumulating reaches target: n = {}", *r.accumulating.knots_for_target)});
-  fk.caption = fmt::format("{} cuts per strand over {} days; the per-period curve is 0 where n + 1 ≤ q.",
-                           num(r.cuts_per_strand_mission), num(r.mission_days));
+  fk.caption = fmt::format("{} cuts per strand over {} days; the per-period curve is 0 where n + 1 ≤ q{}.",
+                           num(r.cuts_per_strand_mission), num(r.mission_days),
+                           fk.log_y ? fmt::format(" (not drawn on the logarithmic survival axis, used because the "
+                                                  "best survival is {})", pct(best))
+                                    : "");
   if (!r.rate_bands.empty()) {
-    add_band(fk, r.rate_bands.front(), true, kSurvivalModels[1], 1);
+    add_band(fk, r.rate_bands.front(), true, kSurvivalModels[1], 0);  // the accumulating curve's colour
     for (auto& b : fk.bands) b.x = r.curve_knots;
     fk.caption += " Shaded: the accumulating model between the environment's 5 % and 95 % points.";
   }
   sec.figure(std::move(fk));
 }
 
-void add_time_figure(report::Section& sec, const Result& r) {
+void add_time_figure(report::Section& sec, const Common& common, const Result& r) {
   const auto& mc = r.monte_carlo;
   report::Figure ft;
   ft.id = "survivability_vs_time";
   ft.title = fmt::format("Survival vs time with n = {} knots", r.knots);
   ft.x_label = "time [days]";
   ft.y_label = "survival";
-  ft.series.push_back({"per-period, eq. (8)", r.time_days, r.paper_vs_time});
   ft.series.push_back({"accumulating cuts", r.time_days, r.accumulating_vs_time});
+  ft.series.push_back({per_period_name(common), r.time_days, r.paper_vs_time});
   ft.markers.push_back({report::Marker::Axis::y, r.target, fmt::format("target {} %", num(100 * r.target, 3))});
   if (!r.layout_vs_time.empty())
     ft.series.push_back({"accumulating cuts, random knot layout", r.time_days, r.layout_vs_time});
   if (!r.rate_bands.empty()) {
-    add_band(ft, r.rate_bands.front(), false, kSurvivalModels[1], 1);
+    add_band(ft, r.rate_bands.front(), false, kSurvivalModels[1], 0);
     for (auto& b : ft.bands) b.x = r.time_days;
   }
   if (mc.run) {
@@ -235,7 +250,7 @@ void add_model_notes(report::Section& sec, const Common& common, const Result& r
                 ? std::string("Per-period model, the paper's eq. (8): garbled in the transcription; α = "
                               "[1 − (q/(n+1))²]^(n+1) is the reading that reproduces Table 3 exactly (MODEL.md §9 "
                               "[R]); valid only for n + 1 > q.")
-                : std::string("Per-period model, eq. (8) of MODEL.md §9 [R]: the survival of one period, α = "
+                : std::string("Per-period model (MODEL.md §9 [R]): the survival of one period, α = "
                               "[1 − (q/(n+1))²]^(n+1) with q the cuts per strand per period, raised to the number "
                               "of periods; valid only for n + 1 > q.")) +
            std::string(r.strands != 2 ? fmt::format(" With {} the exponent 2 becomes {} (our extension).",
@@ -248,7 +263,7 @@ void add_model_notes(report::Section& sec, const Common& common, const Result& r
       "strand, λ_k = ℓ_k·q/L = {} per knot per day with knot length ℓ_k = {} mm; particles larger than the strand "
       "separation cut all strands between knots, {} per day ({}); other events {} per day. With n = {} knots λ_c = {} "
       "per day, a factor e^(−Λ) = {} over the mission. Knot hits grow with n, so survival has a maximum over n; the "
-      "per-period model without these terms (ℓ_k = 0, no large particles) is eq. (8) itself.",
+      "per-period model without these terms (ℓ_k = 0, no large particles) is its formula α^periods itself.",
       num(r.knot_hits_per_knot_per_day, 4), num(r.knot_length_m * 1e3, 3), num(r.large_particle_cuts_per_day, 4),
       r.large_particle_source, num(r.common_cause_per_day), r.knots, num(r.common_cause_total_per_day, 4),
       num(std::exp(-r.common_cause_mission), 4)));
@@ -286,8 +301,8 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
   add_survival_table(sec, r);
   add_model_comparison(sec, common, r);
   add_knots_table(sec, common, r);
-  add_knots_figure(sec, r);
-  add_time_figure(sec, r);
+  add_knots_figure(sec, common, r);
+  add_time_figure(sec, common, r);
   add_band_table(sec, r);
   add_model_notes(sec, common, r);
   (void)s;

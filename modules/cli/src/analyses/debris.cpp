@@ -75,8 +75,8 @@ void add_standard_model_row(report::Table& t, const Mission& m, const Results& r
                                                              strands, sv.target);
     const auto acc = survivability::accumulating_knots_for_target(q * sv.mission_days, strands, sv.target);
     auto n = [](const std::optional<long long>& k) { return k ? fmt::format("{}", *k) : std::string("none reach it"); };
-    knots = fmt::format("; knots for {} % survival over {} days: per-period model {}, accumulating-cut model {}",
-                        num(100 * sv.target, 3), num(sv.mission_days, 4), n(paper), n(acc));
+    knots = fmt::format("; knots for {} % survival over {} days: accumulating-cut model {}, per-period model {}",
+                        num(100 * sv.target, 3), num(sv.mission_days, 4), n(acc), n(paper));
   }
   const double ratio = q > 0 ? r.debris->cuts_per_strand_per_day / q : 0;
   t.rows.push_back({"cuts per strand per day, standard models (Kessler + Grün)",

@@ -73,7 +73,7 @@ AnalysisDescriptor survivability_descriptor() {
   d.name = "survivability";
   d.section = "/survivability";
   d.command = "survive";
-  d.summary = "Double-tether survivability over the mission (per-period model of eq. (8), accumulating-cut model, Monte Carlo) "
+  d.summary = "Double-tether survivability over the mission (accumulating-cut model, per-period model, Monte Carlo) "
               "and the knots needed for the target survival.";
   d.parse = [](Mission& m, JsonObject& root) {
     if (auto s = root.optional_object("survivability")) m.survivability = survivability::parse_settings(*s, m.common);
@@ -131,14 +131,14 @@ AnalysisDescriptor survivability_descriptor() {
         num(sv.knot_length_m * 1e3, 3), num(sv.large_particle_cuts_per_day, 3));
     t.rows.push_back({fmt::format("knots for {} % survival{}", num(100 * sv.target),
                                   sv.rate_basis.empty() ? "" : " [" + sv.rate_basis + "]"),
-                      fmt::format("per-period model: {}; accumulating-cut model: {}", knots(sv.paper), knots(sv.accumulating)),
+                      fmt::format("accumulating-cut model: {}; per-period model: {}", knots(sv.accumulating), knots(sv.paper)),
                       fmt::format("{}; q from {}; {}", survivability::mission_description(sv), sv.q_source, cause)});
     auto best = [](const survivability::ModelResult& mr) {
       return mr.best_knots ? fmt::format("{} % at {} knots", num(100 * mr.best_survival, 3), *mr.best_knots)
                            : fmt::format("{} % as n → ∞", num(100 * mr.best_survival, 3));
     };
-    t.rows.push_back({"best survival over n", fmt::format("per-period: {}; accumulating: {}", best(sv.paper),
-                                                          best(sv.accumulating)),
+    t.rows.push_back({"best survival over n", fmt::format("accumulating: {}; per-period: {}", best(sv.accumulating),
+                                                          best(sv.paper)),
                       "knots are a common cause: each adds lethal hits on itself"});
     const std::string basis = sv.rate_basis.empty() ? "" : " [" + sv.rate_basis + "]";
     for (const auto& band : sv.rate_bands) {  // the environment's 5–95 % range beside the headline
@@ -152,8 +152,8 @@ AnalysisDescriptor survivability_descriptor() {
                         band.description});
     }
     t.rows.push_back({fmt::format("survival with {} knots{}", sv.knots, basis),
-                      fmt::format("per-period: {} %; accumulating: {} %; Monte Carlo: {}",
-                                  num(100 * sv.paper.mission_survival, 3), num(100 * sv.accumulating.mission_survival, 3),
+                      fmt::format("accumulating: {} %; per-period: {} %; Monte Carlo: {}",
+                                  num(100 * sv.accumulating.mission_survival, 3), num(100 * sv.paper.mission_survival, 3),
                                   sv.monte_carlo.output.trials > 0
                                       ? fmt::format("{} ± {} %", num(100 * sv.monte_carlo.output.mission_survival, 3),
                                                     num(100 * sv.monte_carlo.output.standard_error, 2))
