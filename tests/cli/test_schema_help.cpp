@@ -52,7 +52,7 @@ TEST(SchemaHelp, PrintsUnitTypeBoundsAndMeaning) {
   const CliRun r = dtes_run({"help", "schema", "/tether/diameter_m"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("unit:     m\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("type:     number > 0; or give `linear_density_tex`"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("type:     number in [1e-6, 0.1]; or give `linear_density_tex`"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("one strand's diameter"), std::string::npos) << r.out;
   const CliRun rate = dtes_run({"help", "schema", "/orbit/rate_rad_s"});
   EXPECT_NE(rate.out.find("unit:     rad/s"), std::string::npos) << rate.out;

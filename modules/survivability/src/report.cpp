@@ -158,7 +158,7 @@ void add_knots_table(report::Section& sec, const Common& common, const Result& r
                    ? "Mission survival vs number of knots (1 000, 4 000 and 40 000 are the paper's Table 3 rows)"
                    : "Mission survival vs number of knots";
   if (!r.rate_basis.empty()) kt.caption += " — rates " + r.rate_basis;
-  kt.header = {"Knots n", "Knot spacing [m]", "Accumulating", per_period_name(common)};
+  kt.header = {"Knots n", "Knot spacing [m]", "Accumulating", "P" + per_period_name(common).substr(1)};
   for (long long k : ns) {
     const double cc = (r.common_cause_per_day + r.large_particle_cuts_per_day +
                        static_cast<double>(k) * r.knot_hits_per_knot_per_day) * r.rate_factor_mission_days;  // λ_c(k)·∫f
