@@ -33,6 +33,29 @@ double legend_width(const std::vector<std::string>& labels) {
   return std::min(1200.0, 170.0 + 15.5 * static_cast<double>(chars));
 }
 
+// pllab's places (2.0, 3.2 and 5.0 character heights from the frame), each text shrunk, down to 60 %, to fit the
+// page: a trade study's long title or y label would otherwise run off it. The estimate of a text's width (0.55 of
+// the character height per glyph, 28 units at full size) errs wide for sans-serif.
+void draw_axis_labels(const std::string& x_label, const std::string& y_label, const std::string& title,
+                      const FigureGeometry& g) {
+  const double cx = (g.plot.x0 + g.plot.x1) / 2, cy = (g.plot.y0 + g.plot.y1) / 2;
+  PLFLT default_mm = 0, height_mm = 0;  // the page's character height, to scale from and restore
+  plgchr(&default_mm, &height_mm);
+  const double base = default_mm > 0 ? height_mm / default_mm : 1.0;
+  auto draw = [&](const char* side, double disp, const std::string& text, double room) {
+    std::size_t glyphs = 0;
+    for (unsigned char c : text) glyphs += (c & 0xC0) != 0x80;
+    const double need = 0.55 * 28 * static_cast<double>(glyphs);
+    const double scale = need > room ? std::max(0.6, room / need) : 1.0;
+    plschr(0, base * scale);
+    plmtex(side, disp / scale, 0.5, 0.5, text.c_str());
+  };
+  draw("t", 2.0, title, 0.98 * 2 * std::min(cx, g.page_width - cx));
+  draw("b", 3.2, x_label, 0.98 * 2 * std::min(cx, g.page_width - cx));
+  draw("l", 5.0, y_label, 0.98 * 2 * std::min(cy, g.page_height - cy));
+  plschr(0, base);
+}
+
 void begin_svg_page(const std::string& file, double width, double height) {
   PLINT stream = 0;
   plmkstrm(&stream);
@@ -67,10 +90,18 @@ struct Range {
   void finalize(bool log_axis) {
     if (!std::isfinite(lo)) { lo = 0; hi = 1; return; }
     if (log_axis) {
-      // A log axis is labelled at decades only: widen it to whole decades so at least two labelled ticks show.
-      lo = std::floor(lo + 1e-9);
-      hi = std::ceil(hi - 1e-9);
-      if (hi <= lo) hi = lo + 1;
+      // A log axis is labelled at decades only: one spanning less than a decade is widened to whole decades so at
+      // least two labelled ticks show; a wider one keeps its data's extent (a curve to 2.5 × 10⁴ on an axis to 10⁵
+      // looks cut short) with a margin, so that nothing lies on the frame.
+      if (hi - lo < 1) {
+        lo = std::floor(lo + 1e-9);
+        hi = std::ceil(hi - 1e-9);
+        if (hi <= lo) hi = lo + 1;
+      } else {
+        const double d = 0.03 * (hi - lo);
+        lo -= d;
+        hi += d;
+      }
       return;
     }
     if (hi - lo <= 1e-12 * std::max(1.0, std::abs(hi))) { const double d = std::max(std::abs(hi) * 0.05, 1e-9); lo -= d; hi += d; }
@@ -78,15 +109,30 @@ struct Range {
   }
 };
 
-}  // namespace
-
-FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
-  std::lock_guard lock(plplot_mutex);
-  if (fig.contour) return contour_geometry(fig, svg_out);
-  // Transform data for log axes (PLplot plots log10 values with log-labelled axes).
-  auto tx = [&](double v) { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; };
-  auto ty = [&](double v) { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; };
+// A line figure being drawn: its axis ranges in plotted units (log10 on a log axis), the page geometry recorded
+// as it is drawn, and the legend's entries in PLplot's parallel arrays (bands, then series, then markers).
+struct LinePlot {
+  const Figure& fig;
   Range xr, yr;
+  FigureGeometry g;
+  std::vector<PLINT> opts, colors, styles, symcolors, symnumbers, text_colors;
+  std::vector<PLFLT> widths, symscales;
+  std::vector<const char*> texts, symbols;
+  double tx(double v) const { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; }
+  double ty(double v) const { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; }
+  std::pair<double, double> to_page(double x, double y) const {
+    return std::pair{g.plot.x0 + (x - xr.lo) / (xr.hi - xr.lo) * (g.plot.x1 - g.plot.x0),
+                     g.plot.y0 + (y - yr.lo) / (yr.hi - yr.lo) * (g.plot.y1 - g.plot.y0)};
+  }
+};
+
+// The axis ranges over every series, band and marker.
+void find_ranges(LinePlot& p) {
+  const Figure& fig = p.fig;
+  auto tx = [&](double v) { return p.tx(v); };
+  auto ty = [&](double v) { return p.ty(v); };
+  Range& xr = p.xr;
+  Range& yr = p.yr;
   for (const auto& s : fig.series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       const double x = tx(s.x[i]), y = ty(s.y[i]);
@@ -102,65 +148,94 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
   for (const auto& mk : fig.markers) (mk.axis == Marker::Axis::x ? xr.add(tx(mk.value)) : yr.add(ty(mk.value)));
   xr.finalize(fig.log_x);
   yr.finalize(fig.log_y);
-
-  std::vector<const Series*> named;
-  for (const auto& s : fig.series) if (!s.name.empty()) named.push_back(&s);
-  const bool has_legend = fig.series.size() > 1 || !named.empty() || !fig.markers.empty() || !fig.bands.empty();
-  FigureGeometry g;
-  std::vector<std::string> labels;
-  for (const auto& se : fig.series) labels.push_back(se.name);
-  for (const auto& mk : fig.markers) labels.push_back(mk.label);
-  for (const auto& b : fig.bands) labels.push_back(b.name);
-  g.page_width = kPlotWidth + (has_legend ? legend_width(labels) : 0);
-  g.page_height = kPageHeight;
-
-  // PLplot's SVG driver writes only to a named file: a scratch file in $TMPDIR, removed however this ends
-  // (io::TemporaryFile: destructor, SIGINT/SIGTERM), not a fixed /tmp name left behind on an interrupt.
-  const io::TemporaryFile scratch("dtes-fig");
-  const std::string file = scratch.path().string();
-
-  begin_svg_page(file, g.page_width, g.page_height);
-  // Margins in page units, whatever the legend adds on the right: room for the y label and a "(x10⁻²)" exponent on
-  // the left, the x label below.
-  const double vx0 = 0.16 * kPlotWidth / g.page_width, vx1 = 0.95 * kPlotWidth / g.page_width;
-  const double vy0 = 0.14, vy1 = 0.88;
-  // Equal scales only where they leave a readable plot (a 14 km x 1 km locus would be a sliver); otherwise the
-  // title says the scales differ.
-  const double aspect = (yr.hi - yr.lo) / (xr.hi - xr.lo);
-  std::string title = fig.title;
-  if (fig.equal_axes && aspect > 0.25 && aspect < 4) {
-    plvpas(vx0, vx1, vy0, vy1, aspect);
-    title += " (equal scales)";
-  } else {
-    plvpor(vx0, vx1, vy0, vy1);
-    if (fig.equal_axes) title += " (scales not equal)";
+  // A marker on a range end (a decade the axis was widened to) would be drawn on the frame and hidden by it.
+  for (const auto& mk : fig.markers) {
+    Range& r = mk.axis == Marker::Axis::x ? xr : yr;
+    const double v = mk.axis == Marker::Axis::x ? tx(mk.value) : ty(mk.value);
+    const double margin = 0.03 * (r.hi - r.lo);
+    if (std::isfinite(v) && v - r.lo < 0.5 * margin) r.lo = v - margin;
+    if (std::isfinite(v) && r.hi - v < 0.5 * margin) r.hi = v + margin;
   }
-  plwind(xr.lo, xr.hi, yr.lo, yr.hi);
-  PLFLT px0, px1, py0, py1;  // the viewport actually used (plvpas may shrink it), normalized page units
-  plgvpd(&px0, &px1, &py0, &py1);
-  g.plot = {px0 * g.page_width, px1 * g.page_width, py0 * g.page_height, py1 * g.page_height};
-  auto to_page = [&](double x, double y) {
-    return std::pair{g.plot.x0 + (x - xr.lo) / (xr.hi - xr.lo) * (g.plot.x1 - g.plot.x0),
-                     g.plot.y0 + (y - yr.lo) / (yr.hi - yr.lo) * (g.plot.y1 - g.plot.y0)};
-  };
-  // Light grid first, then the black frame with ticks and labels ("l": log-labelled axis).
-  // A date axis draws its own grid, ticks and labels on month or year starts (date_axis.cpp).
-  const std::string xopt = fig.log_x ? "l" : "", yopt = fig.log_y ? "l" : "";
-  const bool dates = fig.x_dates && !fig.log_x;
-  plcol0(10);
-  plwidth(0.5);
-  plbox(dates ? "" : ("g" + xopt).c_str(), 0, 0, ("g" + yopt).c_str(), 0, 0);
-  plcol0(1);
-  plwidth(1.0);
-  plbox(dates ? "bc" : ("bcnst" + xopt).c_str(), 0, 0, ("bcnstv" + yopt).c_str(), 0, 0);
-  if (dates) g.x_date_ticks = draw_date_axis(xr.lo, xr.hi, yr.lo, yr.hi);
-  pllab(fig.x_label.c_str(), fig.y_label.c_str(), title.c_str());
+}
 
-  std::vector<PLINT> opts, colors, styles, symcolors, symnumbers, text_colors;
-  std::vector<PLFLT> widths, symscales;
-  std::vector<const char*> texts, symbols;
-  // Bands first, under the lines: a polygon along the low curve and back along the high one, in a light tint
-  // (colour 12 + k: the series colour mixed 3:1 with white), with a thick line of that tint in the legend.
+// Reference lines at the same value (the design point that is also a sizing answer) are one line with both names:
+// two dashed lines on top of each other read as one, with one of the names lost.
+std::vector<Marker> merge_coincident(const std::vector<Marker>& markers) {
+  std::vector<Marker> out;
+  for (const auto& mk : markers) {
+    auto same = std::find_if(out.begin(), out.end(), [&](const Marker& o) {
+      return o.axis == mk.axis && std::abs(o.value - mk.value) <= 1e-9 * std::max(std::abs(o.value), std::abs(mk.value));
+    });
+    if (same == out.end()) out.push_back(mk);
+    else same->label += "; " + mk.label;
+  }
+  return out;
+}
+
+// A linear length axis in metres whose values are all below 10 cm reads in millimetres ("0.5" mm, not 5 × 10⁻⁴
+// m): the values and the label's unit are converted together. Log axes keep metres (their ticks are decades).
+void prefer_millimetres(Figure& f) {
+  auto small_metres = [&](const std::string& label, bool log, auto coord) {
+    const std::string unit = " [m]";
+    if (log || label.size() < unit.size() || label.compare(label.size() - unit.size(), unit.size(), unit) != 0)
+      return false;
+    double most = 0;
+    bool any = false;
+    for (const auto& s : f.series)
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+        if (const double v = coord(s, i); std::isfinite(v)) most = std::max(most, std::abs(v)), any = true;
+    return any && most < 0.1;
+  };
+  const auto x_of = [](const Series& s, std::size_t i) { return s.x[i]; };
+  const auto y_of = [](const Series& s, std::size_t i) { return s.y[i]; };
+  // The label's unit, and the same words in the title ("survival vs tether diameter D [m]"), read millimetres.
+  auto to_mm = [&f](std::string& label) {
+    const std::string metres = label;
+    label.replace(label.size() - 4, 4, " [mm]");
+    if (const auto at = f.title.find(metres); at != std::string::npos) f.title.replace(at, metres.size(), label);
+  };
+  if (f.contour) {  // a map: its grid's axes
+    auto grid_in_metres = [](const std::string& label, bool log, const std::vector<double>& v) {
+      const std::string unit = " [m]";
+      return !log && !v.empty() && label.size() > unit.size() &&
+             label.compare(label.size() - unit.size(), unit.size(), unit) == 0 &&
+             std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x) && std::abs(x) < 0.1; });
+    };
+    ContourField& c = *f.contour;
+    if (grid_in_metres(f.x_label, f.log_x, c.x)) {
+      to_mm(f.x_label);
+      for (double& v : c.x) v *= 1e3;
+      if (c.design) c.design->first *= 1e3;
+    }
+    if (grid_in_metres(f.y_label, f.log_y, c.y)) {
+      to_mm(f.y_label);
+      for (double& v : c.y) v *= 1e3;
+      if (c.design) c.design->second *= 1e3;
+    }
+    return;
+  }
+  const bool x_mm = small_metres(f.x_label, f.log_x, x_of);
+  const bool y_mm = small_metres(f.y_label, f.log_y, y_of);
+  if (x_mm) {
+    to_mm(f.x_label);
+    for (auto& s : f.series) for (double& v : s.x) v *= 1e3;
+    for (auto& b : f.bands) for (double& v : b.x) v *= 1e3;
+    for (auto& mk : f.markers) if (mk.axis == Marker::Axis::x) mk.value *= 1e3;
+  }
+  if (y_mm) {
+    to_mm(f.y_label);
+    for (auto& s : f.series) for (double& v : s.y) v *= 1e3;
+    for (auto& b : f.bands) { for (double& v : b.low) v *= 1e3; for (double& v : b.high) v *= 1e3; }
+    for (auto& mk : f.markers) if (mk.axis == Marker::Axis::y) mk.value *= 1e3;
+  }
+}
+
+// Bands first, under the lines: a polygon along the low curve and back along the high one, in a light tint
+// (colour 12 + k: the series colour mixed 3:1 with white), with a thick line of that tint in the legend.
+void draw_bands(LinePlot& p) {
+  const Figure& fig = p.fig;
+  auto tx = [&](double v) { return p.tx(v); };
+  auto ty = [&](double v) { return p.ty(v); };
   for (std::size_t k = 0; k < fig.bands.size() && k < 4; ++k) {
     const auto& b = fig.bands[k];
     PLINT r, gr, bl;
@@ -176,17 +251,25 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
     if (xs.size() < 3) continue;
     plcol0(tint);
     plfill(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
-    opts.push_back(PL_LEGEND_LINE);
-    colors.push_back(tint);
-    text_colors.push_back(2 + static_cast<PLINT>(b.color % 8));  // the name in the full colour: the tint is too light
-    styles.push_back(1);
-    widths.push_back(6.0);
-    symcolors.push_back(tint);
-    symnumbers.push_back(1);
-    symscales.push_back(1.0);
-    texts.push_back(b.name.c_str());
-    symbols.push_back("#(728)");
+    p.opts.push_back(PL_LEGEND_LINE);
+    p.colors.push_back(tint);
+    p.text_colors.push_back(2 + static_cast<PLINT>(b.color % 8));  // the name in the full colour: the tint is too light
+    p.styles.push_back(1);
+    p.widths.push_back(6.0);
+    p.symcolors.push_back(tint);
+    p.symnumbers.push_back(1);
+    p.symscales.push_back(1.0);
+    p.texts.push_back(b.name.c_str());
+    p.symbols.push_back("#(728)");
   }
+}
+
+void draw_series(LinePlot& p) {
+  const Figure& fig = p.fig;
+  FigureGeometry& g = p.g;
+  auto tx = [&](double v) { return p.tx(v); };
+  auto ty = [&](double v) { return p.ty(v); };
+  auto to_page = [&](double x, double y) { return p.to_page(x, y); };
   for (std::size_t k = 0; k < fig.series.size(); ++k) {
     const auto& s = fig.series[k];
     const PLINT col = s.muted ? 12 : 2 + static_cast<PLINT>(k % 8);
@@ -216,18 +299,28 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
       else flush();
     }
     flush();
-    opts.push_back(s.points ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE);
-    colors.push_back(col);
-    text_colors.push_back(col);
-    styles.push_back(1);
-    widths.push_back(1.5);
-    symcolors.push_back(col);
-    symnumbers.push_back(1);
-    symscales.push_back(1.0);
-    texts.push_back(s.name.c_str());
-    symbols.push_back("#(728)");
+    p.opts.push_back(s.points ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE);
+    p.colors.push_back(col);
+    p.text_colors.push_back(col);
+    p.styles.push_back(1);
+    p.widths.push_back(1.5);
+    p.symcolors.push_back(col);
+    p.symnumbers.push_back(1);
+    p.symscales.push_back(1.0);
+    p.texts.push_back(s.name.c_str());
+    p.symbols.push_back("#(728)");
   }
-  // Markers: dashed reference lines across the whole frame.
+}
+
+// Markers: dashed reference lines across the whole frame.
+void draw_markers(LinePlot& p) {
+  const Figure& fig = p.fig;
+  FigureGeometry& g = p.g;
+  const Range& xr = p.xr;
+  const Range& yr = p.yr;
+  auto tx = [&](double v) { return p.tx(v); };
+  auto ty = [&](double v) { return p.ty(v); };
+  auto to_page = [&](double x, double y) { return p.to_page(x, y); };
   for (std::size_t k = 0; k < fig.markers.size(); ++k) {
     const auto& mk = fig.markers[k];
     const PLINT dash = 2 + static_cast<PLINT>(k % 7);  // PLplot's dash patterns 2–8: each marker its own
@@ -243,31 +336,100 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
     plline(2, xs, ys);
     pllsty(1);
     g.polylines.push_back({to_page(xs[0], ys[0]), to_page(xs[1], ys[1])});
-    opts.push_back(PL_LEGEND_LINE);
-    colors.push_back(11);
-    text_colors.push_back(11);
-    styles.push_back(dash);
-    widths.push_back(1.0);
-    symcolors.push_back(11);
-    symnumbers.push_back(1);
-    symscales.push_back(1.0);
-    texts.push_back(mk.label.c_str());
-    symbols.push_back("#(728)");
+    p.opts.push_back(PL_LEGEND_LINE);
+    p.colors.push_back(11);
+    p.text_colors.push_back(11);
+    p.styles.push_back(dash);
+    p.widths.push_back(1.0);
+    p.symcolors.push_back(11);
+    p.symnumbers.push_back(1);
+    p.symscales.push_back(1.0);
+    p.texts.push_back(mk.label.c_str());
+    p.symbols.push_back("#(728)");
   }
-  if (has_legend) {
-    PLFLT lw = 0, lh = 0;
-    plcol0(1);
-    plwidth(1.0);
-    const PLFLT text_scale = 0.8;
-    pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_TOP | PL_POSITION_INSIDE,
-             1 + kLegendGap, 0.0, 0.1, 0, 1, 1, 0, 0, static_cast<PLINT>(opts.size()), opts.data(), 1.0, text_scale, 2.0,
-             0.0, text_colors.data(), texts.data(), nullptr, nullptr, nullptr, nullptr, colors.data(), styles.data(),
-             widths.data(), symcolors.data(), symscales.data(), symnumbers.data(), symbols.data());
-    // pllegend reports its size in normalized viewport units; "inside, top left" with an x offset of 1 + gap puts
-    // its top left corner at (1 + gap, 1) of the viewport: beside the frame, level with its top.
-    const double w = g.plot.x1 - g.plot.x0, h = g.plot.y1 - g.plot.y0;
-    g.legend = Box{g.plot.x1 + kLegendGap * w, g.plot.x1 + (kLegendGap + lw) * w, g.plot.y1 - lh * h, g.plot.y1};
+}
+
+void draw_legend(LinePlot& p) {
+  FigureGeometry& g = p.g;
+  PLFLT lw = 0, lh = 0;
+  plcol0(1);
+  plwidth(1.0);
+  const PLFLT text_scale = 0.8;
+  pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_TOP | PL_POSITION_INSIDE,
+           1 + kLegendGap, 0.0, 0.1, 0, 1, 1, 0, 0, static_cast<PLINT>(p.opts.size()), p.opts.data(), 1.0, text_scale, 2.0,
+           0.0, p.text_colors.data(), p.texts.data(), nullptr, nullptr, nullptr, nullptr, p.colors.data(), p.styles.data(),
+           p.widths.data(), p.symcolors.data(), p.symscales.data(), p.symnumbers.data(), p.symbols.data());
+  // pllegend reports its size in normalized viewport units; "inside, top left" with an x offset of 1 + gap puts
+  // its top left corner at (1 + gap, 1) of the viewport: beside the frame, level with its top.
+  const double w = g.plot.x1 - g.plot.x0, h = g.plot.y1 - g.plot.y0;
+  g.legend = Box{g.plot.x1 + kLegendGap * w, g.plot.x1 + (kLegendGap + lw) * w, g.plot.y1 - lh * h, g.plot.y1};
+}
+
+}  // namespace
+
+FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
+  std::lock_guard lock(plplot_mutex);
+  Figure fig = given;
+  prefer_millimetres(fig);
+  if (fig.contour) return contour_geometry(fig, svg_out);
+  fig.markers = merge_coincident(fig.markers);
+  LinePlot p{fig};
+  find_ranges(p);
+  const Range& xr = p.xr;
+  const Range& yr = p.yr;
+  std::vector<const Series*> named;
+  for (const auto& s : fig.series) if (!s.name.empty()) named.push_back(&s);
+  const bool has_legend = fig.series.size() > 1 || !named.empty() || !fig.markers.empty() || !fig.bands.empty();
+  FigureGeometry& g = p.g;
+  std::vector<std::string> labels;
+  for (const auto& se : fig.series) labels.push_back(se.name);
+  for (const auto& mk : fig.markers) labels.push_back(mk.label);
+  for (const auto& b : fig.bands) labels.push_back(b.name);
+  g.page_width = kPlotWidth + (has_legend ? legend_width(labels) : 0);
+  g.page_height = kPageHeight;
+
+  // PLplot's SVG driver writes only to a named file: a scratch file in $TMPDIR, removed however this ends
+  // (io::TemporaryFile: destructor, SIGINT/SIGTERM), not a fixed /tmp name left behind on an interrupt.
+  const io::TemporaryFile scratch("dtes-fig");
+  const std::string file = scratch.path().string();
+
+  begin_svg_page(file, g.page_width, g.page_height);
+  // Margins in page units, whatever the legend adds on the right: room for the y label and a "(x10⁻²)" exponent on
+  // the left, the x label below.
+  const double vx0 = 0.16 * kPlotWidth / g.page_width, vx1 = 0.95 * kPlotWidth / g.page_width;
+  const double vy0 = kFrameBottom, vy1 = kFrameTop;
+  // Equal scales only where they leave a readable plot (a 14 km x 1 km locus would be a sliver); otherwise the
+  // title says the scales differ.
+  const double aspect = (yr.hi - yr.lo) / (xr.hi - xr.lo);
+  std::string title = fig.title;
+  if (fig.equal_axes && aspect > 0.25 && aspect < 4) {
+    plvpas(vx0, vx1, vy0, vy1, aspect);
+    title += " (equal scales)";
+  } else {
+    plvpor(vx0, vx1, vy0, vy1);
+    if (fig.equal_axes) title += " (scales not equal)";
   }
+  plwind(xr.lo, xr.hi, yr.lo, yr.hi);
+  PLFLT px0, px1, py0, py1;  // the viewport actually used (plvpas may shrink it), normalized page units
+  plgvpd(&px0, &px1, &py0, &py1);
+  g.plot = {px0 * g.page_width, px1 * g.page_width, py0 * g.page_height, py1 * g.page_height};
+  // Light grid first, then the black frame with ticks and labels ("l": log-labelled axis).
+  // A date axis draws its own grid, ticks and labels on month or year starts (date_axis.cpp).
+  const std::string xopt = fig.log_x ? "l" : "", yopt = fig.log_y ? "l" : "";
+  const bool dates = fig.x_dates && !fig.log_x;
+  plcol0(10);
+  plwidth(0.5);
+  plbox(dates ? "" : ("g" + xopt).c_str(), 0, 0, ("g" + yopt).c_str(), 0, 0);
+  plcol0(1);
+  plwidth(1.0);
+  plbox(dates ? "bc" : ("bcnst" + xopt).c_str(), 0, 0, ("bcnstv" + yopt).c_str(), 0, 0);
+  if (dates) g.x_date_ticks = draw_date_axis(xr.lo, xr.hi, yr.lo, yr.hi);
+  draw_axis_labels(fig.x_label, fig.y_label, title, g);
+
+  draw_bands(p);
+  draw_series(p);
+  draw_markers(p);
+  if (has_legend) draw_legend(p);
   plend1();
   if (svg_out) *svg_out = io::read_scratch_file(file);
   return g;

@@ -279,7 +279,7 @@ void activity_bands(Result& r, const Settings& s, const Common& c, const RunCont
     r.worst_case_days = lifetime_days(s, c, L, activity_level_spec(s.atmosphere, ActivityLevel::high_short_term));
   }
   r.worst_case_basis = "high short-term activity (F10.7 ≈ 300 sfu; ECSS-E-ST-10-04C keeps short-term values for "
-                       "analyses of a week or less): worst case";
+                       "analyses of a week or less)";
 }
 
 // The paper's "450 days with a 20 km tether, 60 days with 100 km" beside each activity level, for the mission's
