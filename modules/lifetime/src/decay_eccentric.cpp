@@ -44,11 +44,13 @@ OrbitAveragedRates orbit_averaged_rates(const TetheredSystem& sys, const Atmosph
   return {k * sa, k * se};
 }
 
-DecayResult decay_eccentric(const TetheredSystem& sys, const Atmosphere& atm, double h0, const DecayOptions& o) {
-  const double a0 = o.earth_radius_m + h0, e0 = o.initial_eccentricity;
+namespace {
+
+// The decay's start and end must lie in the atmosphere's range: the lower end above re-entry at perigee, the upper
+// end inside the model at apogee, the re-entry altitude inside the model.
+void check_eccentric_range(const TetheredSystem& sys, const Atmosphere& atm, double a0, double e0,
+                           const DecayOptions& o) {
   const double L_km = sys.tether_length_m / 1e3;
-  if (!(e0 >= 0 && e0 < 1)) throw InputError(fmt::format("eccentricity {:g} is outside [0, 1)", e0));
-  // The lower end's perigee height and the upper end's apogee height, in the decay's coordinate.
   auto lower_perigee = [&](double a, double e) { return a * (1 - e) - o.earth_radius_m - sys.lower_offset_m(); };
   const double upper_apogee = a0 * (1 + e0) - o.earth_radius_m + sys.upper_offset_m();
   if (lower_perigee(a0, e0) <= o.reentry_altitude_m)
@@ -64,6 +66,17 @@ DecayResult decay_eccentric(const TetheredSystem& sys, const Atmosphere& atm, do
     throw InputError(fmt::format("re-entry altitude {:g} km is below the valid range of {} ({:g}–{:g} km)",
                                  o.reentry_altitude_m / 1e3, atm.name(), atm.min_altitude_m() / 1e3,
                                  atm.max_altitude_m() / 1e3));
+}
+
+}  // namespace
+
+DecayResult decay_eccentric(const TetheredSystem& sys, const Atmosphere& atm, double h0, const DecayOptions& o) {
+  const double a0 = o.earth_radius_m + h0, e0 = o.initial_eccentricity;
+  const double L_km = sys.tether_length_m / 1e3;
+  if (!(e0 >= 0 && e0 < 1)) throw InputError(fmt::format("eccentricity {:g} is outside [0, 1)", e0));
+  // The lower end's perigee height in the decay's coordinate.
+  auto lower_perigee = [&](double a, double e) { return a * (1 - e) - o.earth_radius_m - sys.lower_offset_m(); };
+  check_eccentric_range(sys, atm, a0, e0, o);
 
   // State (t, e) as functions of s = a0 − a, the semi-major axis lost: dt/ds = −1/⟨ȧ⟩, de/ds = −⟨ė⟩/⟨ȧ⟩.
   using State = std::array<double, 2>;

@@ -27,10 +27,8 @@ std::string place(double paper, const PaperComparison& p) {
   return fmt::format("above even the low-activity result ({} d)", num(p.by_level_days[0], 3));
 }
 
-}  // namespace
-
-void add_report_section(report::Document& doc, const Common& c, const Settings& s, const Result& r) {
-  report::Section& sec = doc.add_section("Orbit lifetime (drag)");
+// The model and the headline lifetime, stated.
+void add_model_paragraphs(report::Section& sec, const Common& c, const Settings& s, const Result& r) {
   const Body& low = s.lower_body == LowerBody::sub ? c.sub : c.main;
   const Body& up = s.lower_body == LowerBody::sub ? c.main : c.sub;
   const char* low_name = s.lower_body == LowerBody::sub ? "subsatellite" : "main satellite";
@@ -54,6 +52,10 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
       r.worst_case_days ? fmt::format(" Worst case, {}: {} days.", r.worst_case_basis, num(*r.worst_case_days, 4))
                         : std::string(),
       r.height_reference, r.epoch_note.empty() ? std::string() : " " + r.epoch_note + "."));
+}
+
+// The intact verdicts and the severed configurations over the joint draws.
+void add_compliance_tables(report::Section& sec, const Result& r) {
   if (!r.compliance.empty()) {
     report::Table ct;
     ct.caption = fmt::format("Compliance: orbital lifetime after the end of the mission ({}, {}), conservative basis",
@@ -94,7 +96,10 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
   } else if (!r.severed.basis.empty()) {
     sec.paragraph(r.severed.basis + ".");
   }
+}
 
+// Lifetime vs tether length: the table under every activity band, and its figure.
+void add_lifetime_vs_length(report::Section& sec, const Common& c, const Result& r) {
   // Lifetime vs tether length, chosen atmosphere and every activity band.
   report::Table t;
   t.caption = "Lifetime [days] vs tether length, chosen atmosphere and each solar-activity level of the table";
@@ -147,8 +152,10 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
                             num(c.orbit.altitude_m() / 1e3, 3));
     sec.figure(f);
   }
+}
 
-  {
+// The decay history at the mission's length: figure, table and dated rows.
+void add_decay_history(report::Section& sec, const Result& r) {
     report::Figure f;
     f.id = "lifetime_decay_history";
     f.title = fmt::format("Decay with a {} km tether", num(r.tether_length_m / 1e3, 4));
@@ -182,8 +189,10 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
                         num(r.cm_altitude_km[n - 1], 4), num(r.lower_altitude_km[n - 1], 4)});
     sec.table(h);
     add_decay_history_by_date(sec, r);
-  }
+}
 
+// The paper's 450 d / 60 d beside the toolkit's under each activity level.
+void add_paper_comparison(report::Section& sec, const Common& c, const Result& r) {
   // The paper's 450 d / 60 d only where the mission says it is the paper's case.
   if (!r.paper.empty() && c.is_paper_case()) {
     report::Table p;
@@ -239,7 +248,10 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
         place(a.paper_days, a), place(b.paper_days, b), assumed, num(a.by_level_days[1], 3),
         num(b.by_level_days[1], 3), num(a.paper_days / b.paper_days, 3), num(lo, 3), num(hi, 3)));
   }
+}
 
+// The solar-cycle Monte Carlo: its table and distribution.
+void add_monte_carlo(report::Section& sec, const Result& r) {
   if (r.monte_carlo) {
     const auto& m = *r.monte_carlo;
     report::Table t2;
@@ -280,6 +292,18 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
                 "5 / 50 / 95 % marks and the disposal limits (end of mission + 5 / 25 years) within the plot.";
     sec.figure(f);
   }
+}
+
+}  // namespace
+
+void add_report_section(report::Document& doc, const Common& c, const Settings& s, const Result& r) {
+  report::Section& sec = doc.add_section("Orbit lifetime (drag)");
+  add_model_paragraphs(sec, c, s, r);
+  add_compliance_tables(sec, r);
+  add_lifetime_vs_length(sec, c, r);
+  add_decay_history(sec, r);
+  add_paper_comparison(sec, c, r);
+  add_monte_carlo(sec, r);
 
   if (!r.flux_note.empty()) sec.note(r.flux_note);
   sec.note("Lifetime: straight, vertical, massless tether (gravity-gradient stable); circular orbit-averaged decay of "

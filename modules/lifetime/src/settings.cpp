@@ -184,29 +184,10 @@ SolarCycle parse_solar_cycle(JsonObject o, Bound sfu) {
   return c;
 }
 
-Settings parse_settings(JsonObject& section, const Common& common) {
-  Settings s;
-  // Epoch: the orbit's, else the paper's year (stated in the output).
-  if (common.orbit.epoch_unix_s) {
-    s.epoch_unix_s = *common.orbit.epoch_unix_s;
-  } else {
-    s.epoch_unix_s = *parse_utc(kAssumedEpochUtc);
-    s.epoch_note = fmt::format("/orbit/epoch_utc not given: {} assumed (the paper's year, AAS 97-406); every date "
-                               "and verdict below assumes it",
-                               kAssumedEpochUtc);
-  }
-  JsonObject a = section.object("atmosphere");
-  s.atmosphere = parse_atmosphere(a, common, s.epoch_unix_s);
-  const std::vector<std::string> refs = choices(kHeightReferenceNames);
-  s.height_reference = index_in<HeightReference>(
-      refs, section.choice_or("height_reference", refs, std::string(kHeightReferenceNames[0])));
-  if (s.height_reference == HeightReference::geodetic) {
-    s.height_offsets_m = geodesy::geodetic_height_offsets_m(common.orbit.radius_m,
-                                                            common.orbit.inclination_deg * constants::pi / 180);
-    for (double d : s.height_offsets_m) s.mean_height_offset_m += d / static_cast<double>(s.height_offsets_m.size());
-    s.atmosphere.nrlmsise00.geodetic_heights = true;  // used only by the nrlmsise00 kind (make_orbit_atmosphere)
-  }
-  s.horizon_years = section.number_or("horizon_years", s.horizon_years, Bound::in_closed(30, 100000));
+namespace {
+
+// /lifetime/end_of_mission_utc or mission_duration_days: the end of the mission the disposal rules count from.
+void parse_end_of_mission(JsonObject& section, Settings& s) {
   const double mission_days = section.number_or("mission_duration_days", 0.0, Bound::non_negative());
   if (section.has("end_of_mission_utc")) {
     const std::string eom = section.string("end_of_mission_utc");
@@ -228,67 +209,53 @@ Settings parse_settings(JsonObject& section, const Common& common) {
                                           section.has("mission_duration_days") ? section.path_of("mission_duration_days")
                                                                                : "mission_duration_days default 0");
   }
-  if (auto cp = section.optional_object("compliance")) {
-    const std::vector<std::string> bases = choices(kComplianceBasisNames);
-    s.compliance_basis = index_in<ComplianceBasis>(
-        bases, cp->choice_or("basis", bases, std::string(kComplianceBasisNames[0])));
-    const bool esa = s.compliance_basis == ComplianceBasis::esa_essb;
-    s.compliance_cases = static_cast<int>(cp->integer_or("cases", esa ? 24 : 200, esa ? 4 : 1, 1000000));
-    if (esa && cp->has("percentile"))
-      cp->fail("percentile", "not used with basis \"esa_essb\" (the ESA method keeps the worst case over the start "
-                             "epochs)");
-    if (s.compliance_basis == ComplianceBasis::space_weather) {
-      for (const char* key : {"percentile", "cases"})
-        if (cp->has(key))
-          cp->fail(key, "not used with basis \"space_weather\" (one deterministic decay under the space-weather "
-                        "file; percentile and cases belong to basis \"monte_carlo\")");
-      const AtmosphereSpec& a = s.atmosphere;
-      if (a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) {
-        s.compliance_weather_spec = a;
-      } else {
-        // NRLMSISE-00 with its defaults and the shipped file (its epoch errors name /orbit/epoch_utc).
-        const nlohmann::json none = nlohmann::json::object();
-        JsonObject defaults(none, cp->path_of("basis"));
-        AtmosphereSpec spec;
-        spec.kind = AtmosphereKind::nrlmsise00;
-        spec.tables = a.tables;
-        parse_nrlmsise00(defaults, common, s.epoch_unix_s, spec.nrlmsise00);
-        spec.nrlmsise00.geodetic_heights = s.height_reference == HeightReference::geodetic;
-        s.compliance_weather_spec = spec;
-      }
-    }
-    s.compliance_percentile = cp->number_or("percentile", 0.95, Bound::in_closed(0.5, 1));
-    // Cut draws per atmosphere case; absent (0): the basis's default (compliance.cpp basis_cases).
-    s.severed_cut_positions = static_cast<int>(cp->integer_or("cut_positions", 0, 1, 1000));
-    cp->finish();
-  }
-  s.drag_coefficient_tether = section.number_or("drag_coefficient_tether", 2.2, Bound::non_negative());
-  s.reentry_altitude_m = section.number_or("reentry_altitude_km", 120.0, Bound::positive()) * 1e3;
-  const std::vector<std::string> bodies = choices(kLowerBodyNames);
-  s.lower_body = index_in<LowerBody>(bodies, section.choice_or("lower_body", bodies, std::string(name_of(LowerBody::sub))));
-  s.corotating_atmosphere = section.boolean_or("corotating_atmosphere", false);
-  const bool lengths_given = section.has("tether_lengths_m");
-  const bool lengths_are_list = lengths_given && section.raw("tether_lengths_m").is_array();
-  s.tether_lengths_m = parse_lengths(section, common);
-  if (auto mc = section.optional_object("monte_carlo")) {
-    s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000));
-    s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, (1LL << 53)));
-    if (auto c = mc->optional_object("solar_cycle"))
-      s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
-    else if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle)
-      s.monte_carlo.cycle = s.atmosphere.cycle;
-    mc->finish();
-  }
-  s.relative_tolerance = section.number_or("relative_tolerance", 1e-8, Bound::in_closed(1e-12, 1e-3));
-  section.finish();
+}
 
-  // F10.7 beyond the table's levels is clamped to its end columns; say so rather than hide it.
+// /lifetime/compliance: the basis, its cases and percentile, the cut draws.
+void parse_compliance(JsonObject& cp, const Common& common, Settings& s) {
+  const std::vector<std::string> bases = choices(kComplianceBasisNames);
+  s.compliance_basis = index_in<ComplianceBasis>(
+      bases, cp.choice_or("basis", bases, std::string(kComplianceBasisNames[0])));
+  const bool esa = s.compliance_basis == ComplianceBasis::esa_essb;
+  s.compliance_cases = static_cast<int>(cp.integer_or("cases", esa ? 24 : 200, esa ? 4 : 1, 1000000));
+  if (esa && cp.has("percentile"))
+    cp.fail("percentile", "not used with basis \"esa_essb\" (the ESA method keeps the worst case over the start "
+                          "epochs)");
+  if (s.compliance_basis == ComplianceBasis::space_weather) {
+    for (const char* key : {"percentile", "cases"})
+      if (cp.has(key))
+        cp.fail(key, "not used with basis \"space_weather\" (one deterministic decay under the space-weather "
+                     "file; percentile and cases belong to basis \"monte_carlo\")");
+    const AtmosphereSpec& a = s.atmosphere;
+    if (a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) {
+      s.compliance_weather_spec = a;
+    } else {
+      // NRLMSISE-00 with its defaults and the shipped file (its epoch errors name /orbit/epoch_utc).
+      const nlohmann::json none = nlohmann::json::object();
+      JsonObject defaults(none, cp.path_of("basis"));
+      AtmosphereSpec spec;
+      spec.kind = AtmosphereKind::nrlmsise00;
+      spec.tables = a.tables;
+      parse_nrlmsise00(defaults, common, s.epoch_unix_s, spec.nrlmsise00);
+      spec.nrlmsise00.geodetic_heights = s.height_reference == HeightReference::geodetic;
+      s.compliance_weather_spec = spec;
+    }
+  }
+  s.compliance_percentile = cp.number_or("percentile", 0.95, Bound::in_closed(0.5, 1));
+  // Cut draws per atmosphere case; absent (0): the basis's default (compliance.cpp basis_cases).
+  s.severed_cut_positions = static_cast<int>(cp.integer_or("cut_positions", 0, 1, 1000));
+  cp.finish();
+}
+
+// F10.7 beyond the table's levels is clamped to its end columns: the note that says so rather than hide it.
+std::string flux_notes(const Settings& s) {
+  std::string note;
   const double f_lo = level_f107_sfu(ActivityLevel::low), f_hi = level_f107_sfu(ActivityLevel::high_short_term);
   auto cycle_note = [&](const SolarCycle& c, const char* what) {
     if (c.min_sfu < f_lo || c.max_sfu > f_hi)
-      s.flux_note += fmt::format("{} F10.7 {:g}–{:g} sfu exceeds the activity table's {:g}–{:g} sfu; clamped to its "
-                                 "end columns. ",
-                                 what, c.min_sfu, c.max_sfu, f_lo, f_hi);
+      note += fmt::format("{} F10.7 {:g}–{:g} sfu exceeds the activity table's {:g}–{:g} sfu; clamped to its "
+                          "end columns. ",
+                          what, c.min_sfu, c.max_sfu, f_lo, f_hi);
   };
   if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle)
     cycle_note(s.atmosphere.cycle, "The solar cycle's");
@@ -296,15 +263,19 @@ Settings parse_settings(JsonObject& section, const Common& common) {
     const auto& f = s.atmosphere.series->f107_sfu;
     const auto outside = std::count_if(f.begin(), f.end(), [&](double x) { return x < f_lo || x > f_hi; });
     if (outside > 0)
-      s.flux_note += fmt::format("{} of the {} F10.7 values in {} lie outside the activity table's {:g}–{:g} sfu; "
-                                 "clamped to its end columns. ",
-                                 outside, f.size(), s.atmosphere.series->file, f_lo, f_hi);
+      note += fmt::format("{} of the {} F10.7 values in {} lie outside the activity table's {:g}–{:g} sfu; "
+                          "clamped to its end columns. ",
+                          outside, f.size(), s.atmosphere.series->file, f_lo, f_hi);
   }
   if (s.monte_carlo.cases > 0) cycle_note(s.monte_carlo.cycle, "The Monte Carlo cycle's");
-  if (!s.flux_note.empty()) s.flux_note.pop_back();
+  if (!note.empty()) note.pop_back();
+  return note;
+}
 
-  // Cross-field checks now, so run() meets no input error: something must feel drag, and every tether length's
-  // extent must lie inside the atmosphere's valid range from the start to re-entry.
+// Cross-field checks at parse time, so run() meets no input error: something must feel drag, and every tether
+// length's extent must lie inside the atmosphere's valid range from the start to re-entry.
+void check_ranges(JsonObject& section, const Common& common, const Settings& s, bool lengths_given,
+                  bool lengths_are_list) {
   const TetheredSystem sys0 = make_system(s, common, 0);
   if (sys0.upper_cd_area_m2 + sys0.lower_cd_area_m2 <= 0 && s.drag_coefficient_tether <= 0)
     section.fail("drag_coefficient_tether",
@@ -357,6 +328,58 @@ Settings parse_settings(JsonObject& section, const Common& common) {
                                               tab.min_altitude_m() / 1e3, tab.max_altitude_m / 1e3,
                                               (h_up0 + sys.upper_offset_m()) / 1e3, s.reentry_altitude_m / 1e3));
   }
+}
+
+}  // namespace
+
+Settings parse_settings(JsonObject& section, const Common& common) {
+  Settings s;
+  // Epoch: the orbit's, else the paper's year (stated in the output).
+  if (common.orbit.epoch_unix_s) {
+    s.epoch_unix_s = *common.orbit.epoch_unix_s;
+  } else {
+    s.epoch_unix_s = *parse_utc(kAssumedEpochUtc);
+    s.epoch_note = fmt::format("/orbit/epoch_utc not given: {} assumed (the paper's year, AAS 97-406); every date "
+                               "and verdict below assumes it",
+                               kAssumedEpochUtc);
+  }
+  JsonObject a = section.object("atmosphere");
+  s.atmosphere = parse_atmosphere(a, common, s.epoch_unix_s);
+  const std::vector<std::string> refs = choices(kHeightReferenceNames);
+  s.height_reference = index_in<HeightReference>(
+      refs, section.choice_or("height_reference", refs, std::string(kHeightReferenceNames[0])));
+  if (s.height_reference == HeightReference::geodetic) {
+    s.height_offsets_m = geodesy::geodetic_height_offsets_m(common.orbit.radius_m,
+                                                            common.orbit.inclination_deg * constants::pi / 180);
+    for (double d : s.height_offsets_m) s.mean_height_offset_m += d / static_cast<double>(s.height_offsets_m.size());
+    s.atmosphere.nrlmsise00.geodetic_heights = true;  // used only by the nrlmsise00 kind (make_orbit_atmosphere)
+  }
+  s.horizon_years = section.number_or("horizon_years", s.horizon_years, Bound::in_closed(30, 100000));
+  parse_end_of_mission(section, s);
+  if (auto cp = section.optional_object("compliance")) parse_compliance(*cp, common, s);
+  s.drag_coefficient_tether = section.number_or("drag_coefficient_tether", 2.2, Bound::non_negative());
+  s.reentry_altitude_m = section.number_or("reentry_altitude_km", 120.0, Bound::positive()) * 1e3;
+  const std::vector<std::string> bodies = choices(kLowerBodyNames);
+  s.lower_body = index_in<LowerBody>(bodies, section.choice_or("lower_body", bodies, std::string(name_of(LowerBody::sub))));
+  s.corotating_atmosphere = section.boolean_or("corotating_atmosphere", false);
+  const bool lengths_given = section.has("tether_lengths_m");
+  const bool lengths_are_list = lengths_given && section.raw("tether_lengths_m").is_array();
+  s.tether_lengths_m = parse_lengths(section, common);
+  if (auto mc = section.optional_object("monte_carlo")) {
+    s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000));
+    s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, (1LL << 53)));
+    if (auto c = mc->optional_object("solar_cycle"))
+      s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
+    else if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle)
+      s.monte_carlo.cycle = s.atmosphere.cycle;
+    mc->finish();
+  }
+  s.relative_tolerance = section.number_or("relative_tolerance", 1e-8, Bound::in_closed(1e-12, 1e-3));
+  section.finish();
+
+  s.flux_note = flux_notes(s);
+
+  check_ranges(section, common, s, lengths_given, lengths_are_list);
   return s;
 }
 
