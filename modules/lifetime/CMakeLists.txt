@@ -8,6 +8,8 @@ dtes_add_module(lifetime
   src/compliance_matrix.cpp
   src/large_objects.cpp
   src/solar_activity.cpp
+  src/solar_record.cpp
+  src/msafe.cpp
   src/decay.cpp
   src/decay_eccentric.cpp
   src/settings.cpp

@@ -172,7 +172,7 @@ class CountingFlux final : public SolarFlux {
 }  // namespace
 
 TEST(F107, AtTimeResolvesTheFluxOnceForDensitiesAndColumn) {
-  auto flux = std::make_shared<CountingFlux>(SolarCycle{70, 260, 11, 0.2});
+  auto flux = std::make_shared<CountingFlux>(SolarCycle{70, 260, 11, 0.2, nullptr});
   F107Atmosphere atm(tables(), flux);
   TetheredSystem sys;
   sys.upper_mass_kg = 35;

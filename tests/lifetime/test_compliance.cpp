@@ -121,8 +121,9 @@ TEST(Compliance, SpaceWeatherBasisIsTheAtmospheresNominalDecay) {
     EXPECT_NEAR((e.decay_unix_s - r.epoch_unix_s) / 86400, r.chosen_atmosphere_days, 1e-9);
     EXPECT_TRUE(std::isnan(e.percentile));
     EXPECT_NE(e.basis.find("space-weather forecast"), std::string::npos) << e.basis;
-    EXPECT_NE(e.basis.find("SW-All.csv"), std::string::npos) << e.basis;
   }
+  // The long description, once: the atmosphere and its file.
+  EXPECT_NE(r.compliance_atmosphere.find("SW-All.csv"), std::string::npos) << r.compliance_atmosphere;
   EXPECT_FALSE(r.compliance_monte_carlo.has_value());
 
   // Another atmosphere: the basis is NRLMSISE-00 on the shipped file all the same (not the table's decay).
@@ -138,7 +139,7 @@ TEST(Compliance, BasisErrorsNameTheField) {
     sec["compliance"] = compliance;
     return dtes::test::error_of([&] { lt_test::settings_from(sec, c); });
   };
-  EXPECT_NE(error({{"basis", "forecast"}}).find("/lifetime/compliance/basis"), std::string::npos);
+  EXPECT_NE(error({{"basis", "not_a_basis"}}).find("/lifetime/compliance/basis"), std::string::npos);
   const std::string p = error({{"basis", "space_weather"}, {"percentile", 0.9}});
   EXPECT_NE(p.find("/lifetime/compliance/percentile"), std::string::npos) << p;
   EXPECT_NE(p.find("space_weather"), std::string::npos) << p;

@@ -189,8 +189,8 @@ TEST(Run, ResultBandsMonteCarloAndJson) {
   // density, density rises with F10.7).
   ASSERT_TRUE(r.monte_carlo);
   const auto& m = *r.monte_carlo;
-  const double at_min = lifetime_days(s, c, 20000, cycle_spec(s.atmosphere, {m.cycle.min_sfu, m.cycle.min_sfu, 11, 0}));
-  const double at_max = lifetime_days(s, c, 20000, cycle_spec(s.atmosphere, {m.cycle.max_sfu, m.cycle.max_sfu, 11, 0}));
+  const double at_min = lifetime_days(s, c, 20000, cycle_spec(s.atmosphere, {m.cycle.min_sfu, m.cycle.min_sfu, 11, 0, nullptr}));
+  const double at_max = lifetime_days(s, c, 20000, cycle_spec(s.atmosphere, {m.cycle.max_sfu, m.cycle.max_sfu, 11, 0, nullptr}));
   for (double t : m.lifetime_days) {
     EXPECT_GT(t, at_max);
     EXPECT_LT(t, at_min);

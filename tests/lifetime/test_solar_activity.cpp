@@ -41,7 +41,7 @@ TEST(Dates, DaysSince1970) {
 }
 
 TEST(SolarCycle, MinimumAtPhaseZeroMaximumHalfACycleLater) {
-  SolarCycle c{70, 200, 11, 0};
+  SolarCycle c{70, 200, 11, 0, nullptr};
   CycleFlux f(c);
   const double year = constants::seconds_per_year;
   EXPECT_NEAR(f.f107_sfu(0), 70, 1e-9);

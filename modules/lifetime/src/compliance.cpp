@@ -11,6 +11,7 @@
 #include "dtes/lifetime/model.hpp"
 #include "dtes/mission_common.hpp"
 #include "dtes/lifetime/atmosphere.hpp"
+#include "dtes/random.hpp"
 
 namespace dtes::lifetime {
 
@@ -124,6 +125,28 @@ void fill_severed_bodies(const Settings& s, const Common& c, SeveredResult& out,
 
 namespace {
 
+// Draw i of the forecast basis (MODEL.md §15): the file as it is to its end, the record cycle after it from a start
+// phase drawn uniformly (case i's, from the seed and i alone), and with an MSAFE forecast its quantile position
+// z ~ N(0, 1) for the whole forecast (Box–Muller on two further uniforms of (seed, i)).
+AtmosphereCase forecast_case(const Settings& s, std::size_t i) {
+  AtmosphereCase c{*s.compliance_weather_spec, monte_carlo_phase(s.monte_carlo.seed, i)};
+  if (c.spec.kind == AtmosphereKind::f107) {  // the table on the file's F10.7, then the record cycle
+    c.spec.cycle.start_phase = c.start_phase;
+    return c;
+  }
+  Nrlmsise00Settings& n = c.spec.nrlmsise00;
+  SolarCycle cycle = n.cycle ? *n.cycle : record_cycle();
+  cycle.start_phase = c.start_phase;
+  n.cycle = cycle;
+  if (n.msafe) {
+    const std::uint64_t z = dtes::splitmix64(s.monte_carlo.seed ^ dtes::splitmix64(0xf0ca'5700'0000ULL + i));
+    const double u1 = (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;
+    const double u2 = static_cast<double>(dtes::splitmix64(z) >> 11) * 0x1.0p-53;
+    n.msafe_z = std::sqrt(-2 * std::log(u1)) * std::cos(2 * constants::pi * u2);
+  }
+  return c;
+}
+
 // The basis's atmosphere cases: the solar-cycle Monte Carlo's phases (the mission's own cases, else
 // /lifetime/compliance/cases of them), or the one atmosphere of a deterministic basis, with cut draws per case.
 std::vector<AtmosphereCase> basis_cases(const Result& r, const Settings& s, bool monte_carlo, int& draws_per_case) {
@@ -133,6 +156,8 @@ std::vector<AtmosphereCase> basis_cases(const Result& r, const Settings& s, bool
   draws_per_case = given > 0 ? given : one ? 1 : 20;
   if (s.compliance_basis == ComplianceBasis::space_weather) {
     cases.push_back({*s.compliance_weather_spec, std::numeric_limits<double>::quiet_NaN()});
+  } else if (s.compliance_basis == ComplianceBasis::forecast) {
+    for (int i = 0; i < s.compliance_cases; ++i) cases.push_back(forecast_case(s, static_cast<std::size_t>(i)));
   } else if (monte_carlo && s.compliance_basis == ComplianceBasis::esa_essb) {
     // ESA ESSB-ST-U-007: the start epoch moved through one full cycle, evenly (phase k/N), the cycle as given.
     SolarCycle cycle = s.monte_carlo.cycle;
@@ -162,6 +187,30 @@ void esa_drag_coefficients(Settings& s, Common& c) {
   c.sub.drag_coefficient = kEsaDragCoefficient;
 }
 
+// The verdicts' atmosphere in full, stated once in the report (the entries carry the short basis).
+std::string compliance_atmosphere(const Result& r, const Settings& s, const std::vector<AtmosphereCase>& cases,
+                                  bool forecast, bool monte_carlo) {
+  const std::string first = make_atmosphere(cases[0].spec)->name();
+  if (forecast) {
+    const Nrlmsise00Settings& n = cases[0].spec.nrlmsise00;
+    if (cases[0].spec.kind != AtmosphereKind::nrlmsise00)
+      return fmt::format("{} — over {} draws the record cycle's start phase after the file is drawn uniformly", first,
+                         cases.size());
+    return fmt::format("{} — over {} draws the record cycle's start phase after the files is drawn uniformly{}", first,
+                       cases.size(),
+                       n.msafe ? " and the MSAFE forecast's quantile position z ~ N(0, 1) once per draw (its 5 / 50 / "
+                                 "95 % columns at z = −1.645 / 0 / +1.645, linear in z on each side)"
+                               : "");
+  }
+  if (s.compliance_basis == ComplianceBasis::space_weather) return first;
+  if (monte_carlo) {
+    const SolarCycle& cycle = r.monte_carlo ? r.monte_carlo->cycle : s.monte_carlo.cycle;
+    return fmt::format("activity table driven by F10.7 from the {}, random start phase per draw",
+                       CycleFlux(cycle).describe());
+  }
+  return r.atmosphere_name;
+}
+
 }  // namespace
 
 
@@ -172,9 +221,11 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
   Settings s = mission;
   Common c = mission_common;
   if (esa) esa_drag_coefficients(s, c);
+  const bool forecast = s.compliance_basis == ComplianceBasis::forecast;
   const bool monte_carlo =
-      (s.compliance_basis == ComplianceBasis::monte_carlo || s.compliance_basis == ComplianceBasis::esa_essb) &&
-      covered;
+      forecast ||
+      ((s.compliance_basis == ComplianceBasis::monte_carlo || s.compliance_basis == ComplianceBasis::esa_essb) &&
+       covered);
   int per_case = 1;
   const std::vector<AtmosphereCase> cases = basis_cases(r, s, monte_carlo, per_case);
   const bool nominal = s.compliance_basis == ComplianceBasis::nominal;
@@ -185,7 +236,12 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
                         "cycle", kEsaDragCoefficient, s.monte_carlo.cycle.min_sfu, s.monte_carlo.cycle.max_sfu,
                         cases.size());
   else if (s.compliance_basis == ComplianceBasis::space_weather)
-    basis = fmt::format("space-weather forecast: one decay under {}", make_atmosphere(cases[0].spec)->name());
+    basis = "space-weather forecast: one decay under NRLMSISE-00 from the epoch";
+  else if (forecast)
+    basis = fmt::format("date-aware forecast Monte Carlo ({} on the space weather from the epoch), {:g}th percentile "
+                        "of {} draws",
+                        cases[0].spec.kind == AtmosphereKind::nrlmsise00 ? "NRLMSISE-00" : "activity table",
+                        100 * percentile, cases.size() * static_cast<std::size_t>(per_case));
   else if (monte_carlo)
     basis = fmt::format("solar-cycle Monte Carlo, {:g}th percentile of {} draws", 100 * percentile,
                         cases.size() * static_cast<std::size_t>(per_case));
@@ -193,6 +249,7 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
     basis = fmt::format("nominal: this mission's own decay ({})", r.history_basis);
   else
     basis = r.basis + " (no solar-cycle Monte Carlo: the activity table does not cover this orbit)";
+  r.compliance_atmosphere = compliance_atmosphere(r, s, cases, forecast, monte_carlo);
   SeveredResult sev = run_severed(s, c, cases, per_case, hazard, basis, percentile, ctx);
   const std::size_t n = sev.draws.size();
   sev.basis = n == 1 ? basis + "; the median cut time, at the middle of the tether"
@@ -214,7 +271,7 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
       mc.lifetime_days.push_back(w.intact_days);
     }
     summarise_monte_carlo(mc);
-    if (!r.monte_carlo) r.compliance_monte_carlo = mc;
+    if (!r.monte_carlo || forecast) r.compliance_monte_carlo = mc;
     std::vector<double> sorted = mc.lifetime_days;
     std::sort(sorted.begin(), sorted.end());
     const double p = quantile_sorted(sorted, percentile);

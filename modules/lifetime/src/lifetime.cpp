@@ -46,6 +46,7 @@ std::unique_ptr<Atmosphere> make_atmosphere(const AtmosphereSpec& s) {
         case FluxSource::constant: flux = std::make_shared<ConstantFlux>(s.f107_sfu); break;
         case FluxSource::solar_cycle: flux = std::make_shared<CycleFlux>(s.cycle); break;
         case FluxSource::space_weather_file: flux = std::make_shared<SeriesFlux>(s.series); break;
+        case FluxSource::forecast: flux = std::make_shared<ForecastFlux>(s.series, s.cycle); break;
       }
       return std::make_unique<F107Atmosphere>(*s.tables, flux);
     }

@@ -23,6 +23,13 @@ constexpr std::size_t kPointDaysKept = 32;
 MsisSpaceWeather msis_space_weather(const Nrlmsise00Settings& s, long long day) {
   if (s.source == MsisWeatherSource::constant) return s.constant;
   MsisSpaceWeather w;
+  if (s.source == MsisWeatherSource::file && s.msafe) {
+    double f_prev = 0, ap = 0;
+    if (s.msafe->at(day - 1, s.msafe_z, f_prev, ap) && s.msafe->at(day, s.msafe_z, w.f107a_sfu, w.ap_daily)) {
+      w.f107_previous_day_sfu = f_prev;
+      return w;
+    }
+  }
   if (s.source == MsisWeatherSource::file && s.table->lookup(day, w)) return w;
   if (s.source == MsisWeatherSource::file && day - 1 < s.table->day.front() && !s.cycle_given)
     throw InputError(fmt::format("{}: the space-weather file starts on {}, after the day {} the decay needs (epoch "
@@ -31,11 +38,11 @@ MsisSpaceWeather msis_space_weather(const Nrlmsise00Settings& s, long long day) 
                                  s.table->file, s.table->first_date, format_date(day - 1), s.epoch_text));
   // The synthetic cycle. Given: phase counted from the epoch. After the file without one: the default cycle with
   // its minimum at the file's last date (the shipped file's predictions end at the minimum of cycle 25–26, 2041).
-  SolarCycle c = s.cycle.value_or(SolarCycle{});
+  SolarCycle c = s.cycle ? *s.cycle : record_cycle();
   double t_days = static_cast<double>(day - s.epoch_day);
   if (!s.cycle_given) {
-    c.start_phase = 0;
-    t_days = static_cast<double>(day - s.table->day.back());
+    const long long last = s.msafe ? std::max(s.table->day.back(), s.msafe->last_day()) : s.table->day.back();
+    t_days = static_cast<double>(day - last);
   }
   const CycleFlux flux(c);
   w.f107_previous_day_sfu = flux.f107_sfu((t_days - 1) * constants::seconds_per_day);
@@ -62,13 +69,18 @@ std::string Nrlmsise00Atmosphere::name() const {
       weather = CycleFlux(*s_.cycle).describe() + fmt::format(" (F10.7 = F10.7a), Ap {:g}", kAssumedMeanAp);
       break;
     case MsisWeatherSource::file: {
-      const SolarCycle c = s_.cycle.value_or(SolarCycle{});
-      weather = fmt::format("space weather {} ({} to {}); outside it {}", s_.table_name, s_.table->first_date,
-                            s_.table->last_date,
+      const SolarCycle c = s_.cycle ? *s_.cycle : record_cycle();
+      const std::string msafe =
+          s_.msafe ? fmt::format(", from {} to {} the MSAFE forecast {} at its {} % column{}", s_.msafe->rows.front().month,
+                                 s_.msafe->rows.back().month, s_.msafe->file, s_.msafe_percentile,
+                                 s_.msafe_z == (s_.msafe_percentile - 50) / 45.0 * kMsafeZ95
+                                     ? std::string()
+                                     : fmt::format(" (drawn: z = {:.3f})", s_.msafe_z))
+                   : std::string();
+      weather = fmt::format("space weather {} ({} to {}){}; outside it {}", s_.table_name, s_.table->first_date,
+                            s_.table->last_date, msafe,
                             s_.cycle_given ? CycleFlux(c).describe() + " from the epoch"
-                                           : fmt::format("(after {}) a sinusoidal {:g}-year cycle {:g}–{:g} sfu from "
-                                                         "its minimum there",
-                                                         s_.table->last_date, c.period_years, c.min_sfu, c.max_sfu));
+                                           : "(after the files) the " + CycleFlux(c).describe());
       weather += fmt::format(", Ap {:g} where none is given", kAssumedMeanAp);
       break;
     }

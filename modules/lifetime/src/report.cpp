@@ -141,6 +141,9 @@ void add_lifetime_vs_length(report::Section& sec, const Common& c, const Result&
     f.series.push_back(series("chosen atmosphere", r.by_length));
     for (const auto& b : r.bands) f.series.push_back(series(level_label(b.level), b.by_length));
     // The disposal limits as lifetimes from the epoch: end of mission + 5 and + 25 years.
+    // The design: the mission's own tether length (issue #25 item 8).
+    f.markers.push_back({report::Marker::Axis::x, r.tether_length_m / 1e3,
+                         fmt::format("design: {} km", num(r.tether_length_m / 1e3, 4))});
     const double eom_days = (r.end_of_mission_unix_s - r.epoch_unix_s) / 86400.0;
     for (int k = 0; k < kComplianceRules; ++k)
       f.markers.push_back({report::Marker::Axis::y, eom_days + kComplianceLimitYears[k] * 365.25,
@@ -308,6 +311,10 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
   if (!r.flux_note.empty()) sec.note(r.flux_note);
   sec.note("Lifetime: straight, vertical, massless tether (gravity-gradient stable); circular orbit-averaged decay of "
            "the centre of mass; drag on the tether integrated exactly along its length (MODEL.md §10).");
+  sec.note("Stated bias (issue #22): the tether's drag uses the centre of mass's orbital speed along its whole length; "
+           "a vertical tether moves at ω(a + r), so the dense lower part is slower than assumed and its drag ∝ v² is "
+           "overstated by ≈ 2|r|/a. An independent check measured the lifetime effect as +0.4 % at 20 km of tether "
+           "and ≈ +2 % at 100 km (MODEL.md §15); not modelled.");
   sec.note(fmt::format("Tether Cd {} per projected area (free-molecular thin cylinder: 2.2–2.6 in the literature); "
                        "body Cd from the mission.",
                        num(s.drag_coefficient_tether, 3)));

@@ -23,6 +23,7 @@ namespace {
 // The atmosphere behind the intact verdicts: the solar-cycle Monte Carlo drives the activity table with a cycle of
 // F10.7; without it the verdicts stand on the headline's own atmosphere.
 std::string intact_atmosphere(const Result& r) {
+  if (!r.compliance_atmosphere.empty()) return r.compliance_atmosphere;
   const MonteCarloResult* mc = r.monte_carlo ? &*r.monte_carlo : r.compliance_monte_carlo ? &*r.compliance_monte_carlo
                                                                                           : nullptr;
   if (!mc) return r.atmosphere_name;

@@ -54,6 +54,8 @@ const std::map<std::string, AtmosphereKind, std::less<>> kKindOfKey = {
     {"u_samples", AtmosphereKind::nrlmsise00},
     {"time_node_days", AtmosphereKind::nrlmsise00},
     {"node_time_samples", AtmosphereKind::nrlmsise00},
+    {"msafe_file", AtmosphereKind::nrlmsise00},
+    {"msafe_percentile", AtmosphereKind::nrlmsise00},
 };
 
 // A space-weather series, parsed once per (file, column, start date) and shared (parsed_file_cache.hpp).
@@ -173,6 +175,19 @@ std::vector<double> parse_lengths(JsonObject& s, const Common& common) {
 }  // namespace
 
 SolarCycle parse_solar_cycle(JsonObject o, Bound sfu) {
+  // "model": "record" (the observed-record cycle, MODEL.md §15; the default unless a sinusoid's parameter is given)
+  // or "sinusoid" (the named alternative: min_sfu, max_sfu, period_years, defaults 70, 200, 11).
+  const bool sine_keys = o.has("min_sfu") || o.has("max_sfu") || o.has("period_years");
+  const std::string model = o.choice_or("model", {"record", "sinusoid"}, sine_keys ? "sinusoid" : "record");
+  if (model == "record") {
+    if (sine_keys)
+      o.fail(o.has("min_sfu") ? "min_sfu" : o.has("max_sfu") ? "max_sfu" : "period_years",
+             "only used with \"model\": \"sinusoid\" (the record cycle takes its levels and length from the "
+             "observed cycles)");
+    SolarCycle c = record_cycle(o.number_or("start_phase", 0.0, Bound::in_closed(0, 1)));
+    o.finish();
+    return c;
+  }
   SolarCycle c;
   c.min_sfu = o.number_or("min_sfu", c.min_sfu, sfu);
   c.max_sfu = o.number_or("max_sfu", c.max_sfu, sfu);
@@ -187,7 +202,7 @@ SolarCycle parse_solar_cycle(JsonObject o, Bound sfu) {
 namespace {
 
 // /lifetime/end_of_mission_utc or mission_duration_days: the end of the mission the disposal rules count from.
-void parse_end_of_mission(JsonObject& section, Settings& s) {
+void parse_end_of_mission(JsonObject& section, const std::optional<MissionDays>& elsewhere, Settings& s) {
   const double mission_days = section.number_or("mission_duration_days", 0.0, Bound::non_negative());
   if (section.has("end_of_mission_utc")) {
     const std::string eom = section.string("end_of_mission_utc");
@@ -203,6 +218,10 @@ void parse_end_of_mission(JsonObject& section, Settings& s) {
       section.fail("mission_duration_days", "give end_of_mission_utc or mission_duration_days, not both");
     s.end_of_mission_unix_s = *t;
     s.end_of_mission_source = section.path_of("end_of_mission_utc");
+  } else if (!section.has("mission_duration_days") && elsewhere) {
+    s.end_of_mission_unix_s = s.epoch_unix_s + elsewhere->days * constants::seconds_per_day;
+    s.end_of_mission_source = fmt::format("epoch + {:g} days ({}; /lifetime/mission_duration_days not given)",
+                                          elsewhere->days, elsewhere->path);
   } else {
     s.end_of_mission_unix_s = s.epoch_unix_s + mission_days * constants::seconds_per_day;
     s.end_of_mission_source = fmt::format("epoch + {:g} days ({})", mission_days,
@@ -211,13 +230,87 @@ void parse_end_of_mission(JsonObject& section, Settings& s) {
   }
 }
 
+// The forecast basis's default draws: 200 on the tabulated atmosphere, kForecastCases on NRLMSISE-00 (≈ 100× the
+// cost per decay).
+int forecast_cases(const AtmosphereSpec& spec) { return spec.kind == AtmosphereKind::nrlmsise00 ? kForecastCases : 200; }
+
+// The atmosphere of the space_weather and forecast bases: the mission's own when it is NRLMSISE-00 on a file, else
+// NRLMSISE-00 with its defaults and the shipped file (its epoch errors name /orbit/epoch_utc).
+AtmosphereSpec weather_spec(const std::string& where, const Common& common, const Settings& s) {
+  const AtmosphereSpec& a = s.atmosphere;
+  if (a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) return a;
+  const nlohmann::json none = nlohmann::json::object();
+  JsonObject defaults(none, where);
+  AtmosphereSpec spec;
+  spec.kind = AtmosphereKind::nrlmsise00;
+  spec.tables = a.tables;
+  parse_nrlmsise00(defaults, common, s.epoch_unix_s, spec.nrlmsise00);
+  spec.nrlmsise00.geodetic_heights = s.height_reference == HeightReference::geodetic;
+  return spec;
+}
+
+// The activity table covers the mission's configuration from the start to re-entry (as the Monte Carlo needs).
+bool table_covers(const Common& common, const Settings& s) {
+  const ExponentialBands& tab = s.atmosphere.tables->activity[0];
+  const TetheredSystem sys = make_system(s, common, common.deployed_length_m);
+  const double top = s.height_offsets_m.empty() ? 0.0 : *std::max_element(s.height_offsets_m.begin(),
+                                                                           s.height_offsets_m.end());
+  return common.orbit.apogee_altitude_m() + sys.upper_offset_m() + top <= tab.max_altitude_m &&
+         s.reentry_altitude_m - s.mean_height_offset_m >= tab.min_altitude_m();
+}
+
+// The forecast basis's atmosphere: the mission's NRLMSISE-00 on its file; else, where the activity table covers the
+// orbit, the table driven by the shipped file's 81-day mean F10.7 from the epoch and the record cycle after it (the
+// same table the random-phase Monte Carlo drives); else NRLMSISE-00 with its defaults on the shipped file.
+AtmosphereSpec forecast_spec(const std::string& where, const Common& common, const Settings& s) {
+  const AtmosphereSpec& a = s.atmosphere;
+  if ((a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) ||
+      !table_covers(common, s))
+    return weather_spec(where, common, s);
+  AtmosphereSpec spec;
+  spec.kind = AtmosphereKind::f107;
+  spec.tables = a.tables;
+  spec.flux_source = FluxSource::forecast;
+  spec.series = space_weather_series(io::data_file("lifetime/space_weather/SW-All.csv").string(),
+                                     "F10.7_OBS_CENTER81", format_utc_date(s.epoch_unix_s));
+  spec.cycle = record_cycle();
+  return spec;
+}
+
+// The default basis (issue #21 item 2): "forecast" when the mission gives an epoch inside the space-weather file
+// (the mission's NRLMSISE-00 file, else the shipped one), else the random-phase "monte_carlo".
+void default_compliance_basis(const Common& common, Settings& s) {
+  const AtmosphereSpec& a = s.atmosphere;
+  const bool own = a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file;
+  if (a.kind == AtmosphereKind::nrlmsise00 && !own) {  // constant weather or a stated cycle: nothing dated
+    s.compliance_basis_source = "default (the NRLMSISE-00 atmosphere has no space-weather file)";
+    return;
+  }
+  if (!common.orbit.epoch_unix_s) {
+    s.compliance_basis_source = "default (no /orbit/epoch_utc: the verdicts cannot follow the space weather)";
+    return;
+  }
+  const auto table = own ? a.nrlmsise00.table : shipped_space_weather_table();
+  const auto day = static_cast<long long>(std::floor(s.epoch_unix_s / 86400.0));
+  if (day - 1 < table->day.front() || day > table->day.back()) {
+    s.compliance_basis_source = fmt::format("default (the epoch {} is outside the space-weather file, {} to {})",
+                                            format_utc_date(s.epoch_unix_s), table->first_date, table->last_date);
+    return;
+  }
+  s.compliance_basis = ComplianceBasis::forecast;
+  s.compliance_basis_source = "default (the epoch lies in the space-weather file)";
+  s.compliance_weather_spec = forecast_spec("/orbit/epoch_utc", common, s);
+  s.compliance_cases = forecast_cases(*s.compliance_weather_spec);
+}
+
 // /lifetime/compliance: the basis, its cases and percentile, the cut draws.
 void parse_compliance(JsonObject& cp, const Common& common, Settings& s) {
   const std::vector<std::string> bases = choices(kComplianceBasisNames);
   s.compliance_basis = index_in<ComplianceBasis>(
-      bases, cp.choice_or("basis", bases, std::string(kComplianceBasisNames[0])));
+      bases, cp.choice_or("basis", bases,
+                          std::string(kComplianceBasisNames[static_cast<std::size_t>(s.compliance_basis)])));
   const bool esa = s.compliance_basis == ComplianceBasis::esa_essb;
-  s.compliance_cases = static_cast<int>(cp.integer_or("cases", esa ? 24 : 200, esa ? 4 : 1, 1000000));
+  s.compliance_cases = static_cast<int>(cp.integer_or("cases", esa ? 24 : s.compliance_cases, esa ? 4 : 1, 1000000));
   if (esa && cp.has("percentile"))
     cp.fail("percentile", "not used with basis \"esa_essb\" (the ESA method keeps the worst case over the start "
                           "epochs)");
@@ -226,20 +319,13 @@ void parse_compliance(JsonObject& cp, const Common& common, Settings& s) {
       if (cp.has(key))
         cp.fail(key, "not used with basis \"space_weather\" (one deterministic decay under the space-weather "
                      "file; percentile and cases belong to basis \"monte_carlo\")");
-    const AtmosphereSpec& a = s.atmosphere;
-    if (a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) {
-      s.compliance_weather_spec = a;
-    } else {
-      // NRLMSISE-00 with its defaults and the shipped file (its epoch errors name /orbit/epoch_utc).
-      const nlohmann::json none = nlohmann::json::object();
-      JsonObject defaults(none, cp.path_of("basis"));
-      AtmosphereSpec spec;
-      spec.kind = AtmosphereKind::nrlmsise00;
-      spec.tables = a.tables;
-      parse_nrlmsise00(defaults, common, s.epoch_unix_s, spec.nrlmsise00);
-      spec.nrlmsise00.geodetic_heights = s.height_reference == HeightReference::geodetic;
-      s.compliance_weather_spec = spec;
-    }
+  }
+  if (cp.has("basis")) s.compliance_basis_source = cp.path_of("basis");
+  if (s.compliance_basis == ComplianceBasis::space_weather)
+    s.compliance_weather_spec = weather_spec(cp.path_of("basis"), common, s);
+  if (s.compliance_basis == ComplianceBasis::forecast && cp.has("basis")) {
+    s.compliance_weather_spec = forecast_spec(cp.path_of("basis"), common, s);
+    if (!cp.has("cases")) s.compliance_cases = forecast_cases(*s.compliance_weather_spec);
   }
   s.compliance_percentile = cp.number_or("percentile", 0.95, Bound::in_closed(0.5, 1));
   // Cut draws per atmosphere case; absent (0): the basis's default (compliance.cpp basis_cases).
@@ -332,7 +418,7 @@ void check_ranges(JsonObject& section, const Common& common, const Settings& s, 
 
 }  // namespace
 
-Settings parse_settings(JsonObject& section, const Common& common) {
+Settings parse_settings(JsonObject& section, const Common& common, const std::optional<MissionDays>& mission_days) {
   Settings s;
   // Epoch: the orbit's, else the paper's year (stated in the output).
   if (common.orbit.epoch_unix_s) {
@@ -345,6 +431,10 @@ Settings parse_settings(JsonObject& section, const Common& common) {
   }
   JsonObject a = section.object("atmosphere");
   s.atmosphere = parse_atmosphere(a, common, s.epoch_unix_s);
+  // The long-range cycle of the Monte Carlo and of the compliance basis: the atmosphere's own solar_cycle, else the
+  // observed-record cycle (MODEL.md §15); /lifetime/monte_carlo/solar_cycle overrides it.
+  const bool own_cycle = s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle;
+  s.monte_carlo.cycle = own_cycle ? s.atmosphere.cycle : record_cycle();
   const std::vector<std::string> refs = choices(kHeightReferenceNames);
   s.height_reference = index_in<HeightReference>(
       refs, section.choice_or("height_reference", refs, std::string(kHeightReferenceNames[0])));
@@ -355,8 +445,7 @@ Settings parse_settings(JsonObject& section, const Common& common) {
     s.atmosphere.nrlmsise00.geodetic_heights = true;  // used only by the nrlmsise00 kind (make_orbit_atmosphere)
   }
   s.horizon_years = section.number_or("horizon_years", s.horizon_years, Bound::in_closed(30, 100000));
-  parse_end_of_mission(section, s);
-  if (auto cp = section.optional_object("compliance")) parse_compliance(*cp, common, s);
+  parse_end_of_mission(section, mission_days, s);
   s.drag_coefficient_tether = section.number_or("drag_coefficient_tether", 2.2, Bound::non_negative());
   s.reentry_altitude_m = section.number_or("reentry_altitude_km", 120.0, Bound::positive()) * 1e3;
   const std::vector<std::string> bodies = choices(kLowerBodyNames);
@@ -368,12 +457,13 @@ Settings parse_settings(JsonObject& section, const Common& common) {
   if (auto mc = section.optional_object("monte_carlo")) {
     s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000));
     s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, (1LL << 53)));
-    if (auto c = mc->optional_object("solar_cycle"))
-      s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
-    else if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle)
-      s.monte_carlo.cycle = s.atmosphere.cycle;
+    if (auto c = mc->optional_object("solar_cycle")) s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
     mc->finish();
   }
+  // After the bodies, lengths and re-entry altitude: the default basis checks the activity table's coverage.
+  auto cp = section.optional_object("compliance");
+  if (!cp || !cp->has("basis")) default_compliance_basis(common, s);
+  if (cp) parse_compliance(*cp, common, s);
   s.relative_tolerance = section.number_or("relative_tolerance", 1e-8, Bound::in_closed(1e-12, 1e-3));
   section.finish();
 

@@ -23,7 +23,35 @@ std::shared_ptr<const SpaceWeatherTable> space_weather_table(const std::string& 
   return cache.get(file, "", [&] { return parse_space_weather_table(io::read_file(file), file); });
 }
 
+// msafe_file and msafe_percentile (5, 50 or 95): the forecast's percentile column the decay follows. A file whose
+// last month is before the epoch is out of date: an error naming its last row.
+void parse_msafe_settings(JsonObject& a, const Common& common, Nrlmsise00Settings& s) {
+  if (!a.has("msafe_file")) {
+    if (a.has("msafe_percentile")) a.fail("msafe_percentile", "only used with \"msafe_file\"");
+    return;
+  }
+  const std::string name = a.string("msafe_file");
+  if (!a.has("msafe_percentile"))
+    a.fail("msafe_percentile", "required with \"msafe_file\": 5, 50 or 95 (the 5 % column, low activity, is the "
+                               "conservative one for a lifetime limit)");
+  s.msafe_percentile = static_cast<int>(a.integer("msafe_percentile", 5, 95));
+  if (s.msafe_percentile != 5 && s.msafe_percentile != 50 && s.msafe_percentile != 95)
+    a.fail("msafe_percentile", fmt::format("expected 5, 50 or 95 (the MSAFE columns), got {}", s.msafe_percentile));
+  s.msafe_z = (s.msafe_percentile - 50) / 45.0 * kMsafeZ95;
+  const std::string file = common.resolve(name);
+  s.msafe = std::make_shared<const MsafeTable>(parse_msafe(io::read_file(file), file));
+  const auto& last = s.msafe->rows.back();
+  if (last.day < s.epoch_day)
+    throw_file_error(file, last.line, fmt::format("out of date: its last month {} is before the epoch {} (get the "
+                                                  "current table from NASA MSFC, modules/lifetime/README.md)",
+                                                  last.month, s.epoch_text));
+}
+
 }  // namespace
+
+std::shared_ptr<const SpaceWeatherTable> shipped_space_weather_table() {
+  return space_weather_table(io::data_file(kShippedSpaceWeather).string());
+}
 
 bool nrlmsise00_takes(std::string_view key) {
   return key == "f107_sfu" || key == "space_weather_file" || key == "solar_cycle";
@@ -80,7 +108,20 @@ void parse_nrlmsise00(JsonObject& a, const Common& common, double epoch_unix_s, 
   if (auto c = a.optional_object("solar_cycle")) {
     s.cycle = parse_solar_cycle(*c, Bound::in_closed(1, 1000));  // NRLMSISE-00's F10.7 range
     s.cycle_given = true;
+  } else {
+    s.cycle = record_cycle();  // past the files: the observed-record cycle (MODEL.md §15)
   }
+  parse_msafe_settings(a, common, s);
+  // Past every file the decay may run on the long-range cycle, but the epoch itself must be in a file.
+  const long long last = s.msafe ? std::max(s.table->day.back(), s.msafe->last_day()) : s.table->day.back();
+  if (s.epoch_day > last && !s.cycle_given)
+    throw InputError::at_pointer(
+        "/orbit/epoch_utc",
+        fmt::format("{} is after every space-weather file ({} ends on {}{}): give a file that covers the epoch (a "
+                    "current CelesTrak SW-All.csv, or NASA MSFC's MSAFE forecast as msafe_file), or \"solar_cycle\" "
+                    "for a stated synthetic cycle",
+                    s.epoch_text, s.table_name, s.table->last_date,
+                    s.msafe ? fmt::format(", {} on {}", s.msafe->file, s.msafe->rows.back().month) : std::string()));
   // The first day needs the previous day's F10.7.
   if (s.epoch_day - 1 < s.table->day.front() && !s.cycle_given)
     throw InputError::at_pointer("/orbit/epoch_utc", fmt::format("{} is before the space-weather file's data ({} starts on {}; the first day needs "

@@ -18,10 +18,12 @@ std::string ConstantFlux::describe() const { return fmt::format("constant F10.7 
 
 double CycleFlux::f107_sfu(double t) const {
   const double phase = t / (c_.period_years * constants::seconds_per_year) + c_.start_phase;
+  if (c_.record) return c_.record->f107_sfu(phase);
   return c_.min_sfu + (c_.max_sfu - c_.min_sfu) * 0.5 * (1 - std::cos(2 * constants::pi * phase));
 }
 
 std::string CycleFlux::describe() const {
+  if (c_.record) return fmt::format("{}, start phase {:.3f}", c_.record->describe(), c_.start_phase);
   return fmt::format("sinusoidal {:g}-year solar cycle, F10.7 {:g}–{:g} sfu, start phase {:.3f}", c_.period_years,
                      c_.min_sfu, c_.max_sfu, c_.start_phase);
 }
@@ -83,6 +85,21 @@ double SeriesFlux::f107_sfu(double t) const {
   const std::size_t i = static_cast<std::size_t>(it - ts.begin());
   const double w = (t - ts[i - 1]) / (ts[i] - ts[i - 1]);
   return (1 - w) * s_->f107_sfu[i - 1] + w * s_->f107_sfu[i];
+}
+
+double ForecastFlux::f107_sfu(double t) const {
+  const double end = s_->time_s.back();
+  if (t <= end) return series_.f107_sfu(t);
+  // A cycle drawn at a random phase rarely starts at the file's last value: the step between them relaxes over the
+  // 81-day averaging time of the F10.7 mean (e-folding), so the density stays continuous in time for the decay's
+  // adaptive step.
+  constexpr double kRelax_s = 81 * constants::seconds_per_day;
+  const double step = s_->f107_sfu.back() - after_.f107_sfu(0);
+  return after_.f107_sfu(t - end) + step * std::exp(-(t - end) / kRelax_s);
+}
+
+std::string ForecastFlux::describe() const {
+  return fmt::format("{}; after {} the {}", series_.describe(), s_->last_date, after_.describe());
 }
 
 std::string SeriesFlux::describe() const {

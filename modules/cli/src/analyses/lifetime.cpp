@@ -17,7 +17,15 @@ AnalysisDescriptor lifetime_descriptor() {
   d.summary = "Drag orbit lifetime with the deployed tether, for every solar-activity level, and lifetime vs "
               "tether length.";
   d.parse = [](Mission& m, JsonObject& root) {
-    if (auto s = root.optional_object("lifetime")) m.lifetime = lifetime::parse_settings(*s, m.common);
+    // The mission's duration where another section states it: the end of the mission the disposal rules count from.
+    std::optional<lifetime::MissionDays> days;
+    for (const char* key : {"survivability", "debris"}) {
+      if (days || !root.has(key)) continue;
+      const nlohmann::json& sec = root.raw(key);
+      if (sec.is_object() && sec.contains("mission_days") && sec["mission_days"].is_number())
+        days = lifetime::MissionDays{sec["mission_days"].get<double>(), fmt::format("/{}/mission_days", key)};
+    }
+    if (auto s = root.optional_object("lifetime")) m.lifetime = lifetime::parse_settings(*s, m.common, days);
   };
   d.present = [](const Mission& m) { return m.lifetime.has_value(); };
   d.needs = [](const Mission&) { return std::vector<Analysis>{}; };

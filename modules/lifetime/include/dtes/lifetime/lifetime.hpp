@@ -4,6 +4,9 @@
 // model.hpp; this header adds what reads and writes JSON and the report section.
 #include <nlohmann/json.hpp>
 
+#include <optional>
+#include <string>
+
 #include "dtes/json_reader.hpp"
 #include "dtes/lifetime/model.hpp"
 #include "dtes/mission_common.hpp"
@@ -14,7 +17,15 @@ namespace dtes::lifetime {
 // The mission's /lifetime object. Takes the shipped atmosphere tables and any space-weather file now (each read once
 // per process and shared, see shipped_atmosphere_tables); checks that every tether length's initial extent and the
 // re-entry altitude lie in the atmosphere's valid range, and that every length feels some drag.
-Settings parse_settings(JsonObject& section, const Common& common);
+// `mission_days`: the mission's duration given elsewhere (/survivability/mission_days, else /debris/mission_days,
+// with its JSON path): the end of the mission defaults to the epoch + that when /lifetime gives neither
+// end_of_mission_utc nor mission_duration_days (issue #22 item 5).
+struct MissionDays {
+  double days = 0;
+  std::string path;
+};
+Settings parse_settings(JsonObject& section, const Common& common,
+                        const std::optional<MissionDays>& mission_days = std::nullopt);
 
 // {"lifetime_days", "tether_length_m", "atmosphere", "by_length": [{"length_m","lifetime_days"}], "bands": [...],
 //  "paper_comparison": [...], "monte_carlo": {...} | null, "history": {...}} (modules/lifetime/README.md).

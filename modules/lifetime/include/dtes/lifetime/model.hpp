@@ -27,7 +27,7 @@ namespace dtes::lifetime {
 enum class AtmosphereKind { activity_table, vallado, harris_priester, f107, exponential, nrlmsise00 };
 inline constexpr std::array<std::string_view, 6> kAtmosphereKindNames = {
     "activity_table", "vallado", "harris_priester", "f107", "exponential", "nrlmsise00"};
-enum class FluxSource { constant, space_weather_file, solar_cycle };
+enum class FluxSource { constant, space_weather_file, solar_cycle, forecast };  // forecast: file, then cycle
 enum class LowerBody { sub, main };
 inline constexpr std::array<std::string_view, 2> kLowerBodyNames = {"sub", "main"};
 inline std::string_view name_of(AtmosphereKind k) { return kAtmosphereKindNames[static_cast<std::size_t>(k)]; }
@@ -63,9 +63,14 @@ struct MonteCarloSettings {
 // Post-mission disposal rules (issue #12), one name table: the rule as cited, and its limit on the orbital lifetime
 // after the end of the mission.
 enum class ComplianceRule { fcc_5_year, iso_25_year };
-enum class ComplianceBasis { monte_carlo, space_weather, nominal, esa_essb };
-inline constexpr std::array<std::string_view, 4> kComplianceBasisNames = {"monte_carlo", "space_weather", "nominal",
-                                                                          "esa_essb"};
+enum class ComplianceBasis { monte_carlo, space_weather, nominal, esa_essb, forecast };
+inline constexpr std::array<std::string_view, 5> kComplianceBasisNames = {"monte_carlo", "space_weather", "nominal",
+                                                                          "esa_essb", "forecast"};
+// Basis "forecast" (issue #21 item 2, MODEL.md §15; the default when the epoch lies in the space-weather file):
+// NRLMSISE-00 on the file from the epoch (history, its predictions, an MSAFE forecast when given), then the
+// observed-record cycle; a Monte Carlo over the record cycle's start phase after the files (and, with MSAFE, the
+// forecast's quantile position z ~ N(0, 1), one per draw for the whole forecast). Default cases:
+inline constexpr int kForecastCases = 40;
 // ESA ESSB-ST-U-007's lifetime method (MODEL.md §15): the drag coefficient it prescribes for every surface.
 inline constexpr double kEsaDragCoefficient = 2.2;
 inline constexpr std::array<std::string_view, 2> kComplianceRuleNames = {
@@ -104,7 +109,8 @@ struct Settings {
   // solar-cycle Monte Carlo) — the per-sample basis of a dispersion whose samples carry the activity;
   // cut_positions then defaults to 1 (the middle). nominal_compliance_entries() in compliance.cpp.
   ComplianceBasis compliance_basis = ComplianceBasis::monte_carlo;
-  std::optional<AtmosphereSpec> compliance_weather_spec;  // space_weather: the atmosphere of that decay
+  std::optional<AtmosphereSpec> compliance_weather_spec;  // space_weather, forecast: the atmosphere of that decay
+  std::string compliance_basis_source;  // why this basis (given, or the default from the epoch)
   // /lifetime/compliance/cut_positions: cut draws per atmosphere case of the basis; 0 (absent): 1 per solar-cycle
   // phase (monte_carlo) and for nominal (the median cut), 20 on the one atmosphere of space_weather or of a Monte
   // Carlo basis the activity table cannot cover.
@@ -305,6 +311,7 @@ struct Result {
   std::optional<MonteCarloResult> compliance_monte_carlo;  // when the mission has no monte_carlo of its own
   SeveredResult severed;
   std::vector<MatrixRow> compliance_matrix;
+  std::string compliance_atmosphere;  // the long description of the verdicts' atmosphere, stated once in the report
   bool esa_method = false;  // the verdicts stand on the esa_essb basis (the ESA rows are then the ESA method)
   std::vector<LargeObjectCollision> large_object_collisions;  // intact, main, sub (empty: not assessed)
   std::string large_object_basis;  // compliance_matrix.cpp: FCC, ESA, ISO, NASA 4.5-1 … 4.8-1

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "dtes/lifetime/atmosphere.hpp"
+#include "dtes/lifetime/msafe.hpp"
 #include "dtes/lifetime/nrlmsise00.hpp"
 #include "dtes/lifetime/solar_activity.hpp"
 
@@ -68,8 +69,15 @@ struct Nrlmsise00Settings {
   MsisSpaceWeather constant;                       // source constant
   std::shared_ptr<const SpaceWeatherTable> table;  // source file
   std::string table_name;                          // for the name: "shipped SW-All.csv (CelesTrak, 2026-04)"
-  // The synthetic cycle: the whole decay with source solar_cycle; with a file, the days outside it (given: from the
-  // epoch with its start phase; absent: only after the file, solar minimum at the file's last date).
+  // A NASA MSFC MSAFE forecast (/lifetime/atmosphere/msafe_file): from its first month to its last it replaces the
+  // file's values (F10.7 = F10.7a = its 13-month smoothed value, Ap its Ap) at the quantile position msafe_z (the
+  // chosen percentile's: +kMsafeZ95 for 95 %, 0 for 50 %, −kMsafeZ95 for 5 %; a compliance draw moves it).
+  std::shared_ptr<const MsafeTable> msafe;
+  int msafe_percentile = 50;
+  double msafe_z = 0;
+  // The long-range cycle: the whole decay with source solar_cycle; with a file, the days outside it (given: from the
+  // epoch with its start phase; absent: only after the file and its MSAFE forecast, the observed-record cycle
+  // record_cycle() with its start phase at the last covered day — phase 0 is the record's first cycle's minimum).
   std::optional<SolarCycle> cycle;
   bool cycle_given = false;
 };
