@@ -268,3 +268,18 @@ TEST(EndOfMission, DefaultsToTheMissionDurationGivenElsewhere) {
                        s.epoch_unix_s,
                    3 * 86400.0);
 }
+
+// Issue #28 item 7: a run the machine cannot finish is refused at validate, with the estimate. 10⁶ compliance cases
+// × 1000 cut positions = 2·10⁹ piece decays ≈ 4·10⁷ s at 20 ms each: far above the 12-hour bound; 200 cases pass.
+TEST(RunSize, ComplianceBeyondTheBoundIsRefusedWithTheEstimate) {
+  const Common c = lt_test::baseline_common();
+  nlohmann::json sec = lt_test::level_section("moderate");
+  sec["compliance"] = {{"cases", 1000000}, {"cut_positions", 1000}};
+  const std::string e = error_of([&] { lt_test::settings_from(sec, c); });
+  EXPECT_NE(e.find("/lifetime/compliance"), std::string::npos) << e;
+  EXPECT_NE(e.find("CPU-hours"), std::string::npos) << e;
+  const double hours = 0.02 * 1e6 * (1 + 2 * 1000) / 3600;
+  EXPECT_NE(e.find(fmt::format("≈ {:.0f} CPU-hours", hours)), std::string::npos) << e << " vs " << hours;
+  sec["compliance"] = {{"cases", 200}, {"cut_positions", 1}};
+  EXPECT_NO_THROW(lt_test::settings_from(sec, c));
+}

@@ -15,6 +15,7 @@
 #include "dtes/lifetime/model.hpp"
 #include "dtes/mission_common.hpp"
 #include "dtes/parallel.hpp"
+#include "dtes/progress.hpp"
 #include "dtes/random.hpp"
 
 namespace dtes::lifetime {
@@ -129,9 +130,13 @@ SeveredResult run_severed(const Settings& s, const Common& c, const std::vector<
                                  : hazard.basis;
   // The intact decays, with their histories, one per atmosphere case.
   std::vector<DecayResult> intact(cases.size());
+  // A decay per case and two per draw: 10^6 cases × 1000 cut positions would run for days (issue #28 item 7), so
+  // both loops report through the one progress channel (and validate refuses what cannot finish, settings.cpp).
+  Progress intact_bar("compliance: intact decays", cases.size());
   parallel_for(cases.size(), [&](std::size_t i) {
     auto atm = make_orbit_atmosphere(s, cases[i].spec);
     intact[i] = decay(whole, *atm, c.orbit.altitude_m(), options);
+    intact_bar.advance();
   }, ctx.threads);
   const std::size_t n = cases.size() * static_cast<std::size_t>(draws_per_case);
   out.draws.resize(n);
@@ -163,7 +168,12 @@ SeveredResult run_severed(const Settings& s, const Common& c, const std::vector<
     w.cut_day = curve.time_of_log_survival(std::log1p(-v * -std::expm1(log_s_end)));
   }
   // Each piece of each draw, decayed from its cut.
+  Progress piece_bar("compliance: severed pieces", 2 * n);
   parallel_for(2 * n, [&](std::size_t k) {
+    struct Tick {
+      Progress& bar;
+      ~Tick() { bar.advance(); }
+    } tick{piece_bar};
     JointDraw& w = out.draws[k / 2];
     const int p = static_cast<int>(k % 2);
     const std::size_t i = (k / 2) / static_cast<std::size_t>(draws_per_case);

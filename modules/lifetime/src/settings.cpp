@@ -416,6 +416,31 @@ void check_ranges(JsonObject& section, const Common& common, const Settings& s, 
   }
 }
 
+// Issue #28 item 7: refuse at validate a run the machine cannot finish. The estimate counts the decays the run does
+// (the Monte Carlo's cases, the lengths, the compliance draws' intact decay per case and two pieces per draw) at a
+// measured cost per decay — ≈ 20 ms CPU on the tabulated atmospheres (the baseline lifetime run: ≈ 830 decays in
+// 17.6 s CPU), 100× that on NRLMSISE-00 — and refuses above 12 CPU-hours (the longest a run should take on the
+// 2-core machine, with progress reported through dtes::Progress meanwhile).
+void check_run_size(JsonObject& section, const Settings& s) {
+  constexpr double kTabulatedDecay_s = 0.02, kMsisFactor = 100, kBound_s = 12 * 3600.0;
+  const bool msis = s.atmosphere.kind == AtmosphereKind::nrlmsise00;
+  const bool compliance_msis = s.compliance_weather_spec && s.compliance_weather_spec->kind == AtmosphereKind::nrlmsise00;
+  const double per = kTabulatedDecay_s * (msis ? kMsisFactor : 1);
+  const double cut = s.severed_cut_positions > 0 ? s.severed_cut_positions : 20;
+  const double draws = static_cast<double>(s.compliance_cases) * (1 + 2 * cut);
+  const double cost = per * (static_cast<double>(s.monte_carlo.cases) + static_cast<double>(s.tether_lengths_m.size())) +
+                      kTabulatedDecay_s * (compliance_msis ? kMsisFactor : 1) * draws;
+  if (cost > kBound_s)
+    section.fail(s.severed_cut_positions > 0 || s.compliance_cases > 1000 ? "compliance"
+                 : s.monte_carlo.cases > 0                                ? "monte_carlo"
+                                                                          : "tether_lengths_m",
+                 fmt::format("this run would take ≈ {:.0f} CPU-hours ({:.3g} decays of ≈ {:g} s each: Monte Carlo "
+                             "cases, tether lengths, and the compliance draws' intact decay per case and two pieces "
+                             "per draw), above the 12-hour bound: reduce monte_carlo.cases, compliance.cases, "
+                             "compliance.cut_positions or tether_lengths_m.count",
+                             cost / 3600, cost / per, per));
+}
+
 }  // namespace
 
 Settings parse_settings(JsonObject& section, const Common& common, const std::optional<MissionDays>& mission_days) {
@@ -468,6 +493,7 @@ Settings parse_settings(JsonObject& section, const Common& common, const std::op
   section.finish();
 
   s.flux_note = flux_notes(s);
+  check_run_size(section, s);
 
   check_ranges(section, common, s, lengths_given, lengths_are_list);
   return s;
