@@ -259,9 +259,14 @@ void add_monte_carlo(report::Section& sec, const Result& r) {
     const auto& m = *r.monte_carlo;
     report::Table t2;
     t2.caption = fmt::format(
-        "Solar-cycle Monte Carlo ({} cases, seed {}): random start phase in an {} cycle, {} km tether", m.cases, m.seed,
-        fmt::format("{}-year, F10.7 {}–{} sfu", num(m.cycle.period_years, 3), num(m.cycle.min_sfu, 3),
-                    num(m.cycle.max_sfu, 3)),
+        "Solar-cycle Monte Carlo ({} cases, seed {}): random start phase in {}, {} km tether", m.cases, m.seed,
+        m.cycle.record ? fmt::format("the observed-record cycle (MODEL.md §15: cycles 23–25 of the space-weather file, "
+                                     "{}-year period, F10.7 {}–{} sfu, 5 / 50 / 95 % {} / {} / {} sfu)",
+                                     num(m.cycle.period_years, 3), num(m.cycle.min_sfu, 3), num(m.cycle.max_sfu, 3),
+                                     num(m.cycle.record->model_p05_sfu, 3), num(m.cycle.record->model_p50_sfu, 3),
+                                     num(m.cycle.record->model_p95_sfu, 3))
+                       : fmt::format("a sinusoidal {}-year cycle, F10.7 {}–{} sfu", num(m.cycle.period_years, 3),
+                                     num(m.cycle.min_sfu, 3), num(m.cycle.max_sfu, 3)),
         num(r.tether_length_m / 1e3, 4));
     t2.header = {"median [days]", "5 % [days]", "95 % [days]", "mean [days]", "min [days]", "max [days]"};
     t2.rows.push_back({num(m.median_days, 4), num(m.p05_days, 4), num(m.p95_days, 4), num(m.mean_days, 4),
@@ -291,8 +296,8 @@ void add_monte_carlo(report::Section& sec, const Result& r) {
       if (x <= 2 * v.back())
         f.markers.push_back({report::Marker::Axis::x, x, fmt::format("{}-year limit", num(kComplianceLimitYears[k]))});
     }
-    f.caption = "As NASA's OLMC does: each case starts at a uniformly random phase of the cycle. Vertical lines: the "
-                "5 / 50 / 95 % marks and the disposal limits (end of mission + 5 / 25 years) within the plot.";
+    f.caption = "As NASA's OLMC does (and ISO 27852 with the observed cycles): each case starts at a uniformly random "
+                "phase of the cycle. Vertical lines: the 5 / 50 / 95 % marks and the disposal limits (end of mission + 5 / 25 years) within the plot.";
     sec.figure(f);
   }
 }

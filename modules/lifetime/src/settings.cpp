@@ -271,8 +271,10 @@ AtmosphereSpec forecast_spec(const std::string& where, const Common& common, con
   spec.kind = AtmosphereKind::f107;
   spec.tables = a.tables;
   spec.flux_source = FluxSource::forecast;
-  spec.series = space_weather_series(io::data_file("lifetime/space_weather/SW-All.csv").string(),
-                                     "F10.7_OBS_CENTER81", format_utc_date(s.epoch_unix_s));
+  auto series = std::make_shared<FluxSeries>(*space_weather_series(
+      io::data_file("lifetime/space_weather/SW-All.csv").string(), "F10.7_OBS_CENTER81", format_utc_date(s.epoch_unix_s)));
+  series->file = "the shipped SW-All.csv (CelesTrak, snapshot 2026-04)";  // named, not the install path
+  spec.series = series;
   spec.cycle = record_cycle();
   return spec;
 }

@@ -160,7 +160,11 @@ SolarRecord parse_solar_record(const std::string& text, const std::string& file)
 std::shared_ptr<const SolarRecord> shipped_solar_record() {
   static ParsedFileCache<SolarRecord> cache(2);
   const std::string file = io::data_file(kShippedSpaceWeather).string();
-  return cache.get(file, "record", [&] { return parse_solar_record(io::read_file(file), file); });
+  return cache.get(file, "record", [&] {
+    SolarRecord r = parse_solar_record(io::read_file(file), file);
+    r.file = "the shipped SW-All.csv (CelesTrak, snapshot 2026-04)";  // named, not the install path
+    return r;
+  });
 }
 
 SolarCycle record_cycle(double start_phase) {
