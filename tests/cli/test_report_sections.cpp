@@ -51,7 +51,7 @@ TEST(ReportSections, BaselineOpensWithComplianceVerdictsAndTheirBasis) {
   // One basis for every configuration (issue #21): the percentile and the number of joint draws, the atmosphere
   // and the cut's hazard said once in the section's paragraph.
   EXPECT_NE(c.find("95th percentile of 200 draws"), std::string::npos) << c;
-  EXPECT_NE(c.find("Atmosphere: activity table driven by an F10.7 solar cycle"), std::string::npos) << c;
+  EXPECT_NE(c.find("Atmosphere: activity table driven by F10.7 from the observed-record cycle"), std::string::npos) << c;
   EXPECT_NE(c.find("first cut from the survivability model"), std::string::npos) << c;
   // The matrix opens the section; 4.7-1 is a row that says it is not assessed.
   EXPECT_LT(c.find("Compliance matrix"), c.find("Orbital lifetime verdicts"));
