@@ -230,8 +230,7 @@ void parse_end_of_mission(JsonObject& section, const std::optional<MissionDays>&
   }
 }
 
-// The forecast basis's default draws: 200 on the tabulated atmosphere, kForecastCases on NRLMSISE-00 (≈ 100× the
-// cost per decay).
+// The forecast basis's default draws: 200 on the tabulated atmosphere, kForecastCases on NRLMSISE-00 (≈ 100× dearer).
 int forecast_cases(const AtmosphereSpec& spec) { return spec.kind == AtmosphereKind::nrlmsise00 ? kForecastCases : 200; }
 
 // The atmosphere of the space_weather and forecast bases: the mission's own when it is NRLMSISE-00 on a file, else
@@ -279,8 +278,7 @@ AtmosphereSpec forecast_spec(const std::string& where, const Common& common, con
   return spec;
 }
 
-// The default basis (issue #21 item 2): "forecast" when the mission gives an epoch inside the space-weather file
-// (the mission's NRLMSISE-00 file, else the shipped one), else the random-phase "monte_carlo".
+// The default basis (issue #21 item 2): "forecast" when the epoch lies in the space-weather file, else "monte_carlo".
 void default_compliance_basis(const Common& common, Settings& s) {
   const AtmosphereSpec& a = s.atmosphere;
   const bool own = a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file;
@@ -418,11 +416,9 @@ void check_ranges(JsonObject& section, const Common& common, const Settings& s, 
   }
 }
 
-// Issue #28 item 7: refuse at validate a run the machine cannot finish. The estimate counts the decays the run does
-// (the Monte Carlo's cases, the lengths, the compliance draws' intact decay per case and two pieces per draw) at a
-// measured cost per decay — ≈ 20 ms CPU on the tabulated atmospheres (the baseline lifetime run: ≈ 830 decays in
-// 17.6 s CPU), 100× that on NRLMSISE-00 — and refuses above 12 CPU-hours (the longest a run should take on the
-// 2-core machine, with progress reported through dtes::Progress meanwhile).
+// Issue #28 item 7: refuse at validate a run above 12 CPU-hours. Decays counted (Monte Carlo cases, lengths, the
+// compliance draws' intact decay per case and two pieces per draw) at ≈ 20 ms CPU each on the tabulated atmospheres
+// (measured: the baseline lifetime run, ≈ 830 decays in 17.6 s CPU), 100× that on NRLMSISE-00.
 void check_run_size(JsonObject& section, const Settings& s) {
   constexpr double kTabulatedDecay_s = 0.02, kMsisFactor = 100, kBound_s = 12 * 3600.0;
   const bool msis = s.atmosphere.kind == AtmosphereKind::nrlmsise00;
