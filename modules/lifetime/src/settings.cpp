@@ -54,6 +54,8 @@ const std::map<std::string, AtmosphereKind, std::less<>> kKindOfKey = {
     {"u_samples", AtmosphereKind::nrlmsise00},
     {"time_node_days", AtmosphereKind::nrlmsise00},
     {"node_time_samples", AtmosphereKind::nrlmsise00},
+    {"msafe_file", AtmosphereKind::nrlmsise00},
+    {"msafe_percentile", AtmosphereKind::nrlmsise00},
 };
 
 // A space-weather series, parsed once per (file, column, start date) and shared (parsed_file_cache.hpp).
@@ -173,6 +175,19 @@ std::vector<double> parse_lengths(JsonObject& s, const Common& common) {
 }  // namespace
 
 SolarCycle parse_solar_cycle(JsonObject o, Bound sfu) {
+  // "model": "record" (the observed-record cycle, MODEL.md §15; the default unless a sinusoid's parameter is given)
+  // or "sinusoid" (the named alternative: min_sfu, max_sfu, period_years, defaults 70, 200, 11).
+  const bool sine_keys = o.has("min_sfu") || o.has("max_sfu") || o.has("period_years");
+  const std::string model = o.choice_or("model", {"record", "sinusoid"}, sine_keys ? "sinusoid" : "record");
+  if (model == "record") {
+    if (sine_keys)
+      o.fail(o.has("min_sfu") ? "min_sfu" : o.has("max_sfu") ? "max_sfu" : "period_years",
+             "only used with \"model\": \"sinusoid\" (the record cycle takes its levels and length from the "
+             "observed cycles)");
+    SolarCycle c = record_cycle(o.number_or("start_phase", 0.0, Bound::in_closed(0, 1)));
+    o.finish();
+    return c;
+  }
   SolarCycle c;
   c.min_sfu = o.number_or("min_sfu", c.min_sfu, sfu);
   c.max_sfu = o.number_or("max_sfu", c.max_sfu, sfu);
@@ -184,29 +199,10 @@ SolarCycle parse_solar_cycle(JsonObject o, Bound sfu) {
   return c;
 }
 
-Settings parse_settings(JsonObject& section, const Common& common) {
-  Settings s;
-  // Epoch: the orbit's, else the paper's year (stated in the output).
-  if (common.orbit.epoch_unix_s) {
-    s.epoch_unix_s = *common.orbit.epoch_unix_s;
-  } else {
-    s.epoch_unix_s = *parse_utc(kAssumedEpochUtc);
-    s.epoch_note = fmt::format("/orbit/epoch_utc not given: {} assumed (the paper's year, AAS 97-406); every date "
-                               "and verdict below assumes it",
-                               kAssumedEpochUtc);
-  }
-  JsonObject a = section.object("atmosphere");
-  s.atmosphere = parse_atmosphere(a, common, s.epoch_unix_s);
-  const std::vector<std::string> refs = choices(kHeightReferenceNames);
-  s.height_reference = index_in<HeightReference>(
-      refs, section.choice_or("height_reference", refs, std::string(kHeightReferenceNames[0])));
-  if (s.height_reference == HeightReference::geodetic) {
-    s.height_offsets_m = geodesy::geodetic_height_offsets_m(common.orbit.radius_m,
-                                                            common.orbit.inclination_deg * constants::pi / 180);
-    for (double d : s.height_offsets_m) s.mean_height_offset_m += d / static_cast<double>(s.height_offsets_m.size());
-    s.atmosphere.nrlmsise00.geodetic_heights = true;  // used only by the nrlmsise00 kind (make_orbit_atmosphere)
-  }
-  s.horizon_years = section.number_or("horizon_years", s.horizon_years, Bound::in_closed(30, 100000));
+namespace {
+
+// /lifetime/end_of_mission_utc or mission_duration_days: the end of the mission the disposal rules count from.
+void parse_end_of_mission(JsonObject& section, const std::optional<MissionDays>& elsewhere, Settings& s) {
   const double mission_days = section.number_or("mission_duration_days", 0.0, Bound::non_negative());
   if (section.has("end_of_mission_utc")) {
     const std::string eom = section.string("end_of_mission_utc");
@@ -222,73 +218,130 @@ Settings parse_settings(JsonObject& section, const Common& common) {
       section.fail("mission_duration_days", "give end_of_mission_utc or mission_duration_days, not both");
     s.end_of_mission_unix_s = *t;
     s.end_of_mission_source = section.path_of("end_of_mission_utc");
+  } else if (!section.has("mission_duration_days") && elsewhere) {
+    s.end_of_mission_unix_s = s.epoch_unix_s + elsewhere->days * constants::seconds_per_day;
+    s.end_of_mission_source = fmt::format("epoch + {:g} days ({}; /lifetime/mission_duration_days not given)",
+                                          elsewhere->days, elsewhere->path);
   } else {
     s.end_of_mission_unix_s = s.epoch_unix_s + mission_days * constants::seconds_per_day;
     s.end_of_mission_source = fmt::format("epoch + {:g} days ({})", mission_days,
                                           section.has("mission_duration_days") ? section.path_of("mission_duration_days")
                                                                                : "mission_duration_days default 0");
   }
-  if (auto cp = section.optional_object("compliance")) {
-    const std::vector<std::string> bases = choices(kComplianceBasisNames);
-    s.compliance_basis = index_in<ComplianceBasis>(
-        bases, cp->choice_or("basis", bases, std::string(kComplianceBasisNames[0])));
-    const bool esa = s.compliance_basis == ComplianceBasis::esa_essb;
-    s.compliance_cases = static_cast<int>(cp->integer_or("cases", esa ? 24 : 200, esa ? 4 : 1, 1000000));
-    if (esa && cp->has("percentile"))
-      cp->fail("percentile", "not used with basis \"esa_essb\" (the ESA method keeps the worst case over the start "
-                             "epochs)");
-    if (s.compliance_basis == ComplianceBasis::space_weather) {
-      for (const char* key : {"percentile", "cases"})
-        if (cp->has(key))
-          cp->fail(key, "not used with basis \"space_weather\" (one deterministic decay under the space-weather "
-                        "file; percentile and cases belong to basis \"monte_carlo\")");
-      const AtmosphereSpec& a = s.atmosphere;
-      if (a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) {
-        s.compliance_weather_spec = a;
-      } else {
-        // NRLMSISE-00 with its defaults and the shipped file (its epoch errors name /orbit/epoch_utc).
-        const nlohmann::json none = nlohmann::json::object();
-        JsonObject defaults(none, cp->path_of("basis"));
-        AtmosphereSpec spec;
-        spec.kind = AtmosphereKind::nrlmsise00;
-        spec.tables = a.tables;
-        parse_nrlmsise00(defaults, common, s.epoch_unix_s, spec.nrlmsise00);
-        spec.nrlmsise00.geodetic_heights = s.height_reference == HeightReference::geodetic;
-        s.compliance_weather_spec = spec;
-      }
-    }
-    s.compliance_percentile = cp->number_or("percentile", 0.95, Bound::in_closed(0.5, 1));
-    // Cut draws per atmosphere case; absent (0): the basis's default (compliance.cpp basis_cases).
-    s.severed_cut_positions = static_cast<int>(cp->integer_or("cut_positions", 0, 1, 1000));
-    cp->finish();
-  }
-  s.drag_coefficient_tether = section.number_or("drag_coefficient_tether", 2.2, Bound::non_negative());
-  s.reentry_altitude_m = section.number_or("reentry_altitude_km", 120.0, Bound::positive()) * 1e3;
-  const std::vector<std::string> bodies = choices(kLowerBodyNames);
-  s.lower_body = index_in<LowerBody>(bodies, section.choice_or("lower_body", bodies, std::string(name_of(LowerBody::sub))));
-  s.corotating_atmosphere = section.boolean_or("corotating_atmosphere", false);
-  const bool lengths_given = section.has("tether_lengths_m");
-  const bool lengths_are_list = lengths_given && section.raw("tether_lengths_m").is_array();
-  s.tether_lengths_m = parse_lengths(section, common);
-  if (auto mc = section.optional_object("monte_carlo")) {
-    s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000));
-    s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, (1LL << 53)));
-    if (auto c = mc->optional_object("solar_cycle"))
-      s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
-    else if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle)
-      s.monte_carlo.cycle = s.atmosphere.cycle;
-    mc->finish();
-  }
-  s.relative_tolerance = section.number_or("relative_tolerance", 1e-8, Bound::in_closed(1e-12, 1e-3));
-  section.finish();
+}
 
-  // F10.7 beyond the table's levels is clamped to its end columns; say so rather than hide it.
+// The forecast basis's default draws: 200 on the tabulated atmosphere, kForecastCases on NRLMSISE-00 (≈ 100× dearer).
+int forecast_cases(const AtmosphereSpec& spec) { return spec.kind == AtmosphereKind::nrlmsise00 ? kForecastCases : 200; }
+
+// The atmosphere of the space_weather and forecast bases: the mission's own when it is NRLMSISE-00 on a file, else
+// NRLMSISE-00 with its defaults and the shipped file (its epoch errors name /orbit/epoch_utc).
+AtmosphereSpec weather_spec(const std::string& where, const Common& common, const Settings& s) {
+  const AtmosphereSpec& a = s.atmosphere;
+  if (a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) return a;
+  const nlohmann::json none = nlohmann::json::object();
+  JsonObject defaults(none, where);
+  AtmosphereSpec spec;
+  spec.kind = AtmosphereKind::nrlmsise00;
+  spec.tables = a.tables;
+  parse_nrlmsise00(defaults, common, s.epoch_unix_s, spec.nrlmsise00);
+  spec.nrlmsise00.geodetic_heights = s.height_reference == HeightReference::geodetic;
+  return spec;
+}
+
+// The activity table covers the mission's configuration from the start to re-entry (as the Monte Carlo needs).
+bool table_covers(const Common& common, const Settings& s) {
+  const ExponentialBands& tab = s.atmosphere.tables->activity[0];
+  const TetheredSystem sys = make_system(s, common, common.deployed_length_m);
+  const double top = s.height_offsets_m.empty() ? 0.0 : *std::max_element(s.height_offsets_m.begin(),
+                                                                           s.height_offsets_m.end());
+  return common.orbit.apogee_altitude_m() + sys.upper_offset_m() + top <= tab.max_altitude_m &&
+         s.reentry_altitude_m - s.mean_height_offset_m >= tab.min_altitude_m();
+}
+
+// The forecast basis's atmosphere: the mission's NRLMSISE-00 on its file; else, where the activity table covers the
+// orbit, the table driven by the shipped file's 81-day mean F10.7 from the epoch and the record cycle after it (the
+// same table the random-phase Monte Carlo drives); else NRLMSISE-00 with its defaults on the shipped file.
+AtmosphereSpec forecast_spec(const std::string& where, const Common& common, const Settings& s) {
+  const AtmosphereSpec& a = s.atmosphere;
+  if ((a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) ||
+      !table_covers(common, s))
+    return weather_spec(where, common, s);
+  AtmosphereSpec spec;
+  spec.kind = AtmosphereKind::f107;
+  spec.tables = a.tables;
+  spec.flux_source = FluxSource::forecast;
+  auto series = std::make_shared<FluxSeries>(*space_weather_series(
+      io::data_file("lifetime/space_weather/SW-All.csv").string(), "F10.7_OBS_CENTER81", format_utc_date(s.epoch_unix_s)));
+  series->file = "the shipped SW-All.csv (CelesTrak, snapshot 2026-04)";  // named, not the install path
+  spec.series = series;
+  spec.cycle = record_cycle();
+  return spec;
+}
+
+// The default basis (issue #21 item 2): "forecast" when the epoch lies in the space-weather file, else "monte_carlo".
+void default_compliance_basis(const Common& common, Settings& s) {
+  const AtmosphereSpec& a = s.atmosphere;
+  const bool own = a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file;
+  if (a.kind == AtmosphereKind::nrlmsise00 && !own) {  // constant weather or a stated cycle: nothing dated
+    s.compliance_basis_source = "default (the NRLMSISE-00 atmosphere has no space-weather file)";
+    return;
+  }
+  if (!common.orbit.epoch_unix_s) {
+    s.compliance_basis_source = "default (no /orbit/epoch_utc: the verdicts cannot follow the space weather)";
+    return;
+  }
+  const auto table = own ? a.nrlmsise00.table : shipped_space_weather_table();
+  const auto day = static_cast<long long>(std::floor(s.epoch_unix_s / 86400.0));
+  if (day - 1 < table->day.front() || day > table->day.back()) {
+    s.compliance_basis_source = fmt::format("default (the epoch {} is outside the space-weather file, {} to {})",
+                                            format_utc_date(s.epoch_unix_s), table->first_date, table->last_date);
+    return;
+  }
+  s.compliance_basis = ComplianceBasis::forecast;
+  s.compliance_basis_source = "default (the epoch lies in the space-weather file)";
+  s.compliance_weather_spec = forecast_spec("/orbit/epoch_utc", common, s);
+  s.compliance_cases = forecast_cases(*s.compliance_weather_spec);
+}
+
+// /lifetime/compliance: the basis, its cases and percentile, the cut draws.
+void parse_compliance(JsonObject& cp, const Common& common, Settings& s) {
+  const std::vector<std::string> bases = choices(kComplianceBasisNames);
+  s.compliance_basis = index_in<ComplianceBasis>(
+      bases, cp.choice_or("basis", bases,
+                          std::string(kComplianceBasisNames[static_cast<std::size_t>(s.compliance_basis)])));
+  const bool esa = s.compliance_basis == ComplianceBasis::esa_essb;
+  s.compliance_cases = static_cast<int>(cp.integer_or("cases", esa ? 24 : s.compliance_cases, esa ? 4 : 1, 1000000));
+  if (esa && cp.has("percentile"))
+    cp.fail("percentile", "not used with basis \"esa_essb\" (the ESA method keeps the worst case over the start "
+                          "epochs)");
+  if (s.compliance_basis == ComplianceBasis::space_weather) {
+    for (const char* key : {"percentile", "cases"})
+      if (cp.has(key))
+        cp.fail(key, "not used with basis \"space_weather\" (one deterministic decay under the space-weather "
+                     "file; percentile and cases belong to basis \"monte_carlo\")");
+  }
+  if (cp.has("basis")) s.compliance_basis_source = cp.path_of("basis");
+  if (s.compliance_basis == ComplianceBasis::space_weather)
+    s.compliance_weather_spec = weather_spec(cp.path_of("basis"), common, s);
+  if (s.compliance_basis == ComplianceBasis::forecast && cp.has("basis")) {
+    s.compliance_weather_spec = forecast_spec(cp.path_of("basis"), common, s);
+    if (!cp.has("cases")) s.compliance_cases = forecast_cases(*s.compliance_weather_spec);
+  }
+  s.compliance_percentile = cp.number_or("percentile", 0.95, Bound::in_closed(0.5, 1));
+  // Cut draws per atmosphere case; absent (0): the basis's default (compliance.cpp basis_cases).
+  s.severed_cut_positions = static_cast<int>(cp.integer_or("cut_positions", 0, 1, 1000));
+  cp.finish();
+}
+
+// F10.7 beyond the table's levels is clamped to its end columns: the note that says so rather than hide it.
+std::string flux_notes(const Settings& s) {
+  std::string note;
   const double f_lo = level_f107_sfu(ActivityLevel::low), f_hi = level_f107_sfu(ActivityLevel::high_short_term);
   auto cycle_note = [&](const SolarCycle& c, const char* what) {
     if (c.min_sfu < f_lo || c.max_sfu > f_hi)
-      s.flux_note += fmt::format("{} F10.7 {:g}–{:g} sfu exceeds the activity table's {:g}–{:g} sfu; clamped to its "
-                                 "end columns. ",
-                                 what, c.min_sfu, c.max_sfu, f_lo, f_hi);
+      note += fmt::format("{} F10.7 {:g}–{:g} sfu exceeds the activity table's {:g}–{:g} sfu; clamped to its "
+                          "end columns. ",
+                          what, c.min_sfu, c.max_sfu, f_lo, f_hi);
   };
   if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle)
     cycle_note(s.atmosphere.cycle, "The solar cycle's");
@@ -296,15 +349,19 @@ Settings parse_settings(JsonObject& section, const Common& common) {
     const auto& f = s.atmosphere.series->f107_sfu;
     const auto outside = std::count_if(f.begin(), f.end(), [&](double x) { return x < f_lo || x > f_hi; });
     if (outside > 0)
-      s.flux_note += fmt::format("{} of the {} F10.7 values in {} lie outside the activity table's {:g}–{:g} sfu; "
-                                 "clamped to its end columns. ",
-                                 outside, f.size(), s.atmosphere.series->file, f_lo, f_hi);
+      note += fmt::format("{} of the {} F10.7 values in {} lie outside the activity table's {:g}–{:g} sfu; "
+                          "clamped to its end columns. ",
+                          outside, f.size(), s.atmosphere.series->file, f_lo, f_hi);
   }
   if (s.monte_carlo.cases > 0) cycle_note(s.monte_carlo.cycle, "The Monte Carlo cycle's");
-  if (!s.flux_note.empty()) s.flux_note.pop_back();
+  if (!note.empty()) note.pop_back();
+  return note;
+}
 
-  // Cross-field checks now, so run() meets no input error: something must feel drag, and every tether length's
-  // extent must lie inside the atmosphere's valid range from the start to re-entry.
+// Cross-field checks at parse time, so run() meets no input error: something must feel drag, and every tether
+// length's extent must lie inside the atmosphere's valid range from the start to re-entry.
+void check_ranges(JsonObject& section, const Common& common, const Settings& s, bool lengths_given,
+                  bool lengths_are_list) {
   const TetheredSystem sys0 = make_system(s, common, 0);
   if (sys0.upper_cd_area_m2 + sys0.lower_cd_area_m2 <= 0 && s.drag_coefficient_tether <= 0)
     section.fail("drag_coefficient_tether",
@@ -357,6 +414,86 @@ Settings parse_settings(JsonObject& section, const Common& common) {
                                               tab.min_altitude_m() / 1e3, tab.max_altitude_m / 1e3,
                                               (h_up0 + sys.upper_offset_m()) / 1e3, s.reentry_altitude_m / 1e3));
   }
+}
+
+// Issue #28 item 7: refuse at validate a run above 12 CPU-hours. Decays counted (Monte Carlo cases, lengths, the
+// compliance draws' intact decay per case and two pieces per draw) at ≈ 20 ms CPU each on the tabulated atmospheres
+// (measured: the baseline lifetime run, ≈ 830 decays in 17.6 s CPU), 100× that on NRLMSISE-00.
+void check_run_size(JsonObject& section, const Settings& s) {
+  constexpr double kTabulatedDecay_s = 0.02, kMsisFactor = 100, kBound_s = 12 * 3600.0;
+  const bool msis = s.atmosphere.kind == AtmosphereKind::nrlmsise00;
+  const bool compliance_msis = s.compliance_weather_spec && s.compliance_weather_spec->kind == AtmosphereKind::nrlmsise00;
+  const double per = kTabulatedDecay_s * (msis ? kMsisFactor : 1);
+  const double cut = s.severed_cut_positions > 0 ? s.severed_cut_positions : 20;
+  const double draws = static_cast<double>(s.compliance_cases) * (1 + 2 * cut);
+  const double cost = per * (static_cast<double>(s.monte_carlo.cases) + static_cast<double>(s.tether_lengths_m.size())) +
+                      kTabulatedDecay_s * (compliance_msis ? kMsisFactor : 1) * draws;
+  if (cost > kBound_s)
+    section.fail(s.severed_cut_positions > 0 || s.compliance_cases > 1000 ? "compliance"
+                 : s.monte_carlo.cases > 0                                ? "monte_carlo"
+                                                                          : "tether_lengths_m",
+                 fmt::format("this run would take ≈ {:.0f} CPU-hours ({:.3g} decays of ≈ {:g} s each: Monte Carlo "
+                             "cases, tether lengths, and the compliance draws' intact decay per case and two pieces "
+                             "per draw), above the 12-hour bound: reduce monte_carlo.cases, compliance.cases, "
+                             "compliance.cut_positions or tether_lengths_m.count",
+                             cost / 3600, cost / per, per));
+}
+
+}  // namespace
+
+Settings parse_settings(JsonObject& section, const Common& common, const std::optional<MissionDays>& mission_days) {
+  Settings s;
+  // Epoch: the orbit's, else the paper's year (stated in the output).
+  if (common.orbit.epoch_unix_s) {
+    s.epoch_unix_s = *common.orbit.epoch_unix_s;
+  } else {
+    s.epoch_unix_s = *parse_utc(kAssumedEpochUtc);
+    s.epoch_note = fmt::format("/orbit/epoch_utc not given: {} assumed (the paper's year, AAS 97-406); every date "
+                               "and verdict below assumes it",
+                               kAssumedEpochUtc);
+  }
+  JsonObject a = section.object("atmosphere");
+  s.atmosphere = parse_atmosphere(a, common, s.epoch_unix_s);
+  // The long-range cycle of the Monte Carlo and of the compliance basis: the atmosphere's own solar_cycle, else the
+  // observed-record cycle (MODEL.md §15); /lifetime/monte_carlo/solar_cycle overrides it.
+  const bool own_cycle = s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle;
+  s.monte_carlo.cycle = own_cycle ? s.atmosphere.cycle : record_cycle();
+  const std::vector<std::string> refs = choices(kHeightReferenceNames);
+  s.height_reference = index_in<HeightReference>(
+      refs, section.choice_or("height_reference", refs, std::string(kHeightReferenceNames[0])));
+  if (s.height_reference == HeightReference::geodetic) {
+    s.height_offsets_m = geodesy::geodetic_height_offsets_m(common.orbit.radius_m,
+                                                            common.orbit.inclination_deg * constants::pi / 180);
+    for (double d : s.height_offsets_m) s.mean_height_offset_m += d / static_cast<double>(s.height_offsets_m.size());
+    s.atmosphere.nrlmsise00.geodetic_heights = true;  // used only by the nrlmsise00 kind (make_orbit_atmosphere)
+  }
+  s.horizon_years = section.number_or("horizon_years", s.horizon_years, Bound::in_closed(30, 100000));
+  parse_end_of_mission(section, mission_days, s);
+  s.drag_coefficient_tether = section.number_or("drag_coefficient_tether", 2.2, Bound::non_negative());
+  s.reentry_altitude_m = section.number_or("reentry_altitude_km", 120.0, Bound::positive()) * 1e3;
+  const std::vector<std::string> bodies = choices(kLowerBodyNames);
+  s.lower_body = index_in<LowerBody>(bodies, section.choice_or("lower_body", bodies, std::string(name_of(LowerBody::sub))));
+  s.corotating_atmosphere = section.boolean_or("corotating_atmosphere", false);
+  const bool lengths_given = section.has("tether_lengths_m");
+  const bool lengths_are_list = lengths_given && section.raw("tether_lengths_m").is_array();
+  s.tether_lengths_m = parse_lengths(section, common);
+  if (auto mc = section.optional_object("monte_carlo")) {
+    s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000));
+    s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, (1LL << 53)));
+    if (auto c = mc->optional_object("solar_cycle")) s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
+    mc->finish();
+  }
+  // After the bodies, lengths and re-entry altitude: the default basis checks the activity table's coverage.
+  auto cp = section.optional_object("compliance");
+  if (!cp || !cp->has("basis")) default_compliance_basis(common, s);
+  if (cp) parse_compliance(*cp, common, s);
+  s.relative_tolerance = section.number_or("relative_tolerance", 1e-8, Bound::in_closed(1e-12, 1e-3));
+  section.finish();
+
+  s.flux_note = flux_notes(s);
+  check_run_size(section, s);
+
+  check_ranges(section, common, s, lengths_given, lengths_are_list);
   return s;
 }
 

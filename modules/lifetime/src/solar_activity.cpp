@@ -10,6 +10,7 @@
 #include "dtes/constants.hpp"
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "space_weather_walk.hpp"
 
 namespace dtes::lifetime {
 
@@ -17,10 +18,12 @@ std::string ConstantFlux::describe() const { return fmt::format("constant F10.7 
 
 double CycleFlux::f107_sfu(double t) const {
   const double phase = t / (c_.period_years * constants::seconds_per_year) + c_.start_phase;
+  if (c_.record) return c_.record->f107_sfu(phase);
   return c_.min_sfu + (c_.max_sfu - c_.min_sfu) * 0.5 * (1 - std::cos(2 * constants::pi * phase));
 }
 
 std::string CycleFlux::describe() const {
+  if (c_.record) return fmt::format("{}, start phase {:.3f}", c_.record->describe(), c_.start_phase);
   return fmt::format("sinusoidal {:g}-year solar cycle, F10.7 {:g}–{:g} sfu, start phase {:.3f}", c_.period_years,
                      c_.min_sfu, c_.max_sfu, c_.start_phase);
 }
@@ -38,56 +41,6 @@ bool parse_date(const std::string& s, long long& days) {
   return true;
 }
 
-namespace {
-
-// Walks a file in CelesTrak's SW-All.csv layout: '#' and blank lines skipped, a header that must name DATE and every
-// one of `columns`, then each data row (as many cells as the header) with its DATE parsed and later than the
-// previous row's. `row(cells, date, day, lineno, index)` gets the row (date: its DATE cell); index[k] is the cell of
-// columns[k]. Returns the number of lines read.
-template <class Row>
-std::size_t walk_space_weather(const std::string& text, const std::string& file, const std::vector<std::string>& columns,
-                        Row&& row) {
-  std::istringstream in(text);
-  std::string line;
-  std::size_t lineno = 0, width = 0, date_col = 0;
-  std::vector<std::size_t> index;
-  bool header = false, any_row = false;
-  long long last_day = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
-    auto cells = io::split_csv_line(line);
-    if (!header) {
-      width = cells.size();
-      auto find = [&](const std::string& name) {
-        auto it = std::find(cells.begin(), cells.end(), name);
-        if (it == cells.end())
-          throw_file_error(file, lineno,
-                           fmt::format("header has no column \"{}\" (expected CelesTrak's SW-All.csv layout)", name));
-        return static_cast<std::size_t>(it - cells.begin());
-      };
-      date_col = find("DATE");
-      for (const auto& c : columns) index.push_back(find(c));
-      header = true;
-      continue;
-    }
-    if (cells.size() != width)
-      throw_file_error(file, lineno, fmt::format("expected {} columns, found {}", width, cells.size()));
-    long long day;
-    if (!parse_date(cells[date_col], day))
-      throw_file_error(file, lineno, fmt::format("DATE: expected YYYY-MM-DD, got \"{}\"", cells[date_col]));
-    if (any_row && day <= last_day)
-      throw_file_error(file, lineno, fmt::format("DATE {} does not follow the previous row's date", cells[date_col]));
-    any_row = true;
-    last_day = day;
-    row(cells, cells[date_col], day, lineno, index);
-  }
-  if (!header) throw_file_error(file, lineno, "no header line");
-  return lineno;
-}
-
-}  // namespace
 
 FluxSeries parse_space_weather(const std::string& text, const std::string& file, const std::string& column,
                                const std::string& start_date) {
@@ -132,6 +85,21 @@ double SeriesFlux::f107_sfu(double t) const {
   const std::size_t i = static_cast<std::size_t>(it - ts.begin());
   const double w = (t - ts[i - 1]) / (ts[i] - ts[i - 1]);
   return (1 - w) * s_->f107_sfu[i - 1] + w * s_->f107_sfu[i];
+}
+
+double ForecastFlux::f107_sfu(double t) const {
+  const double end = s_->time_s.back();
+  if (t <= end) return series_.f107_sfu(t);
+  // A cycle drawn at a random phase rarely starts at the file's last value: the step between them relaxes over the
+  // 81-day averaging time of the F10.7 mean (e-folding), so the density stays continuous in time for the decay's
+  // adaptive step.
+  constexpr double kRelax_s = 81 * constants::seconds_per_day;
+  const double step = s_->f107_sfu.back() - after_.f107_sfu(0);
+  return after_.f107_sfu(t - end) + step * std::exp(-(t - end) / kRelax_s);
+}
+
+std::string ForecastFlux::describe() const {
+  return fmt::format("{}; after {} the {}", series_.describe(), s_->last_date, after_.describe());
 }
 
 std::string SeriesFlux::describe() const {
