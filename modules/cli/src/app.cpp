@@ -124,13 +124,24 @@ int command_report(const Options& o, std::ostream& out) {
   return 0;
 }
 
-int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
-  std::string file = mission_file(o);
-  std::vector<std::string> varies, sets;
+// A sweep as the command line and a trade-study file describe it, parsed and checked before any point runs.
+struct PreparedSweep {
+  std::string file, trade_file, dir;  // the mission, the trade-study file (empty: none), the mission's directory
+  nlohmann::json doc;                 // the mission after every --set
+  std::vector<std::string> varies;
+  SweepSpec spec;
+};
+
+PreparedSweep prepare_sweep(const Options& o) {
+  PreparedSweep ps;
+  std::string& file = ps.file;
+  std::vector<std::string>& varies = ps.varies;
+  std::vector<std::string> sets;
   std::optional<std::string> analyses = o.analyses;
-  nlohmann::json doc = read_json_file(file);
+  nlohmann::json& doc = ps.doc;
+  doc = read_json_file(file = mission_file(o));
   // A trade-study file (schema dtes-sweep/1) names its mission and axes; command-line --vary/--set add to them.
-  std::string trade_file;  // the trade-study file, when the axes and overrides come (partly) from one
+  std::string& trade_file = ps.trade_file;  // the trade-study file, when the axes and overrides come (partly) from one
   std::size_t trade_varies = 0, trade_sets = 0, trade_samples = 0;
   std::vector<std::string> samples_of;
   std::optional<std::string> samples = o.samples, seed = o.seed, design = o.design;
@@ -160,7 +171,7 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   samples_of.insert(samples_of.end(), o.samples_of.begin(), o.samples_of.end());
   if (varies.empty() && samples_of.empty())
     throw UsageError("dtes sweep: give at least one --vary PTR=FROM:TO:N (or --sample PTR=DIST --samples N)");
-  SweepSpec spec;
+  SweepSpec& spec = ps.spec;
   for (std::size_t i = 0; i < samples_of.size(); ++i) try {
       spec.dispersion.inputs.push_back(parse_dispersed_input(samples_of[i]));
     } catch (const InputError& e) {
@@ -203,7 +214,7 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
       if (i < trade_sets) throw in_trade_file(e, "set", i);
       throw;
     }
-  const std::string dir = std::filesystem::path(file).parent_path().string();
+  const std::string dir = ps.dir = std::filesystem::path(file).parent_path().string();
   // A bad --set value is blamed on that --set before the grid runs (as the run commands do), unless an axis writes
   // the same field (then the points decide).
   try {
@@ -215,6 +226,15 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
     // A --set of the trade-study file is blamed on that file's /set/i, a command-line one on the --set.
     if (i && !swept) throw *i < trade_sets ? in_trade_file(e, "set", *i) : blame_overrides(e, file, sets);
   }
+  spec.vary_specs = varies;
+  return ps;
+}
+
+int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
+  PreparedSweep ps = prepare_sweep(o);
+  const std::string &file = ps.file, &trade_file = ps.trade_file, &dir = ps.dir;
+  const nlohmann::json& doc = ps.doc;
+  SweepSpec& spec = ps.spec;
   // A bar with elapsed time and ETA on a terminal, a line every ~10 s in a batch log (dtes/progress.hpp); the
   // sweep calls this under its lock, once per finished point.
   std::optional<Progress> bar;
@@ -222,7 +242,6 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
     if (!bar) bar.emplace("sweep", total);
     bar->advance(done - bar->done());
   };
-  spec.vary_specs = varies;
   // A dispersion's summary: beside the CSV (FILE.summary.json), only for a whole sweep (a shard's is written by
   // the merge, from the joined table).
   std::optional<std::filesystem::path> summary_path;
@@ -294,6 +313,29 @@ std::string printable(const std::string& message) {
   return out;
 }
 
+// `dtes validate`: every error found, or the mission's analyses.
+int command_validate(const Options& o, std::ostream& out, std::ostream& err) {
+  // Every error found, not only the first (each part of the mission checked on its own), then exit 2.
+  const MissionCheck check = check_mission(mission_file(o), o.sets);
+  if (!check.errors.empty()) {
+    for (const auto& e : check.errors) err << "dtes: error: " << printable(e.what()) << "\n";
+    if (!check.unchecked_sections.empty()) {
+      std::string list;
+      for (const auto& sec : check.unchecked_sections) list += (list.empty() ? "" : ", ") + sec;
+      err << fmt::format("dtes: not checked until the errors above are fixed (they read the parts in error): {}\n",
+                         list);
+    }
+    err << fmt::format("dtes: {} error{} (exit 2)\n", check.errors.size(),
+                       check.errors.size() == 1 ? "" : "s");
+    return 2;
+  }
+  const Mission& m = *check.mission;
+  std::string sections;
+  for (Analysis a : available_analyses(m)) sections += std::string(sections.empty() ? "" : ", ") + name_of(a);
+  if (!o.quiet) out << fmt::format("{}: valid ({}; analyses: {})\n", mission_file(o), kMissionSchema, sections);
+  return 0;
+}
+
 int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool parse_only) {
   std::string command;
   if (!parse_only) io::forget_inputs_read();  // this run's inputs only (tests run many in one process)
@@ -352,27 +394,7 @@ int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::o
     o.context.quiet = o.quiet;
     if (parse_only) return 0;
     Progress::set_quiet(o.context.quiet);  // the progress display is the process's stderr: one switch
-    if (command == "validate") {
-      // Every error found, not only the first (each part of the mission checked on its own), then exit 2.
-      const MissionCheck check = check_mission(mission_file(o), o.sets);
-      if (!check.errors.empty()) {
-        for (const auto& e : check.errors) err << "dtes: error: " << printable(e.what()) << "\n";
-        if (!check.unchecked_sections.empty()) {
-          std::string list;
-          for (const auto& sec : check.unchecked_sections) list += (list.empty() ? "" : ", ") + sec;
-          err << fmt::format("dtes: not checked until the errors above are fixed (they read the parts in error): {}\n",
-                             list);
-        }
-        err << fmt::format("dtes: {} error{} (exit 2)\n", check.errors.size(),
-                           check.errors.size() == 1 ? "" : "s");
-        return 2;
-      }
-      const Mission& m = *check.mission;
-      std::string sections;
-      for (Analysis a : available_analyses(m)) sections += std::string(sections.empty() ? "" : ", ") + name_of(a);
-      if (!o.quiet) out << fmt::format("{}: valid ({}; analyses: {})\n", mission_file(o), kMissionSchema, sections);
-      return 0;
-    }
+    if (command == "validate") return command_validate(o, out, err);
     if (command == "report") return command_report(o, out);
     if (command == "sweep") return command_sweep(o, out, err);
     if (command == "merge") return merge_files(o.merge_shards, o.merge_out, o.quiet, out);

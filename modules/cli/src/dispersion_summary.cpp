@@ -224,6 +224,89 @@ report::Document study_report(const SweepSpec& spec, const SweepTable& t, const 
   return d;
 }
 
+namespace {
+
+// "x=1, y=2": a grid point by its swept values ("all samples" without a grid).
+std::string grid_point_name(const nlohmann::json& g) {
+  std::string w;
+  for (auto it = g["grid"].begin(); it != g["grid"].end(); ++it)
+    w += fmt::format("{}{}={}", w.empty() ? "" : ", ", it.key(), report::num(it.value().get<double>()));
+  return w.empty() ? std::string("all samples") : w;
+}
+
+// A grid of dispersed studies: the 5/50/95 % quantiles of each headline result against the first --vary axis,
+// one set of lines per combination of the other axes.
+std::vector<report::Figure> quantile_figures(const nlohmann::json& s, const std::vector<std::string>& headline) {
+  std::vector<report::Figure> out;
+  const auto& groups = s["groups"];
+  const std::string x_axis = s["vary"][0].get<std::string>().substr(0, s["vary"][0].get<std::string>().find('='));
+  int fig = 0;
+  for (const auto& c : headline) {
+    std::map<std::string, std::array<report::Series, 3>> lines;
+    std::vector<std::string> order;
+    for (const auto& g : groups) {
+      if (!g["columns"].contains(c) || !g["grid"].contains(x_axis)) continue;
+      std::string others;
+      for (auto it = g["grid"].begin(); it != g["grid"].end(); ++it)
+        if (it.key() != x_axis)
+          others += fmt::format("{}{}={}", others.empty() ? "" : ", ", it.key(), report::num(it.value().get<double>()));
+      if (!lines.count(others)) {
+        order.push_back(others);
+        const char* names[] = {"5 %", "median", "95 %"};
+        for (int q = 0; q < 3; ++q) lines[others][q].name = (others.empty() ? "" : others + ": ") + names[q];
+      }
+      const char* keys[] = {"q05", "q50", "q95"};
+      for (int q = 0; q < 3; ++q) {
+        lines[others][q].x.push_back(g["grid"][x_axis].get<double>());
+        lines[others][q].y.push_back(g["columns"][c][keys[q]]["value"].get<double>());
+      }
+    }
+    if (order.empty()) continue;
+    report::Figure f;
+    f.id = fmt::format("dispersion_{}", ++fig);
+    f.title = c + " (5, 50, 95 %) vs " + x_axis;
+    f.x_label = x_axis;
+    f.y_label = c;
+    f.log_x = s["vary"][0].get<std::string>().find("=log:") != std::string::npos;  // a geometric axis
+    for (const auto& o : order)
+      for (auto& line : lines[o]) f.series.push_back(line);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+// Tornado figures for the first grid point: one bar per input, its Spearman ρ with the result, largest on top.
+std::vector<report::Figure> tornado_figures(const nlohmann::json& s, const std::vector<std::string>& headline) {
+  std::vector<report::Figure> out;
+  const auto& g0 = s["groups"].front();
+  int k = 0;
+  for (const auto& c : headline) {
+    if (!g0["sensitivity"].contains(c)) continue;
+    std::vector<std::pair<std::string, double>> bars;
+    for (auto it = g0["sensitivity"][c].begin(); it != g0["sensitivity"][c].end(); ++it)
+      if (it.value().is_number()) bars.emplace_back(it.key(), it.value().get<double>());
+    std::stable_sort(bars.begin(), bars.end(), [](const auto& a, const auto& b) { return std::abs(a.second) < std::abs(b.second); });
+    report::Figure f;
+    f.id = fmt::format("tornado_{}", ++k);
+    f.title = "Sensitivity of " + c;
+    f.x_label = "Spearman rank correlation with " + c;
+    f.y_label = "dispersed input (largest |rho| on top)";
+    f.caption = "Spearman ρ of each dispersed input with " + c + " (" + grid_point_name(g0) + ")";
+    for (std::size_t i = 0; i < bars.size(); ++i) {
+      const double y = static_cast<double>(i + 1), r = bars[i].second;
+      f.series.push_back({fmt::format("{} (rho {})", bars[i].first, report::num(r, 3)),
+                          {0, r, r, 0, 0}, {y - 0.35, y - 0.35, y + 0.35, y + 0.35, y - 0.35}, false});
+    }
+    // The ρ = 0 line runs up past the bars to leave the legend (one row per bar, top right) its own space.
+    const double rows = static_cast<double>(bars.size() + 1), top = (rows - 0.4) / std::max(0.3, 1 - 0.075 * rows);
+    f.series.push_back({"rho = 0", {0, 0}, {0.4, top}, false});
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace
+
 report::Section dispersion_section(const nlohmann::json& s, const std::vector<std::string>& headline) {
   report::Section sec{"Dispersion", {}};
   std::string inputs;
@@ -241,12 +324,6 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
            readable_criteria(s["success_criteria"].get<std::string>()) + ".");
   if (!s.contains("groups")) return sec;
   const auto& groups = s["groups"];
-  auto where_of = [](const nlohmann::json& g) {
-    std::string w;
-    for (auto it = g["grid"].begin(); it != g["grid"].end(); ++it)
-      w += fmt::format("{}{}={}", w.empty() ? "" : ", ", it.key(), report::num(it.value().get<double>()));
-    return w.empty() ? std::string("all samples") : w;
-  };
   auto pm = [](const nlohmann::json& q) {
     return fmt::format("{} ± {}", report::num(q["value"].get<double>()), report::num(q["error"].get<double>(), 2));
   };
@@ -259,7 +336,7 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
     const auto& g = groups[gi];
     for (auto it = g["success"].begin(); it != g["success"].end(); ++it) {
       const auto& p = it.value();
-      success.rows.push_back({where_of(g), it.key(),
+      success.rows.push_back({grid_point_name(g), it.key(),
                               fmt::format("{} / {}", p["successes"].get<std::size_t>(), p["n"].get<std::size_t>()),
                               report::num(p["probability"].get<double>()),
                               fmt::format("{} – {}", report::num(p["wilson95_low"].get<double>()),
@@ -267,7 +344,7 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
     }
     if (gi >= kTables) continue;
     report::Table tab;
-    tab.caption = "Statistics of the dispersed inputs and headline results (" + where_of(g) + ")";
+    tab.caption = "Statistics of the dispersed inputs and headline results (" + grid_point_name(g) + ")";
     tab.header = {"column", "mean ± error", "sd", "5 %", "50 %", "95 %"};
     std::vector<std::string> cols;  // the dispersed inputs in their order, then the headline results
     for (const auto& i : s["inputs"]) cols.push_back(i.get<std::string>().substr(0, i.get<std::string>().find('=')));
@@ -298,68 +375,9 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
   if (!missing.empty())
     sec.note(fmt::format("Not evaluated (the results carry nothing to test it on): {}; success.all is the AND of "
                          "the criteria evaluated.", missing));
-  // A grid of dispersed studies: the 5/50/95 % quantiles of each headline result against the first --vary axis,
-  // one set of lines per combination of the other axes.
-  if (groups.size() > 1 && !s["vary"].empty()) {
-    const std::string x_axis = s["vary"][0].get<std::string>().substr(0, s["vary"][0].get<std::string>().find('='));
-    int fig = 0;
-    for (const auto& c : headline) {
-      std::map<std::string, std::array<report::Series, 3>> lines;
-      std::vector<std::string> order;
-      for (const auto& g : groups) {
-        if (!g["columns"].contains(c) || !g["grid"].contains(x_axis)) continue;
-        std::string others;
-        for (auto it = g["grid"].begin(); it != g["grid"].end(); ++it)
-          if (it.key() != x_axis)
-            others += fmt::format("{}{}={}", others.empty() ? "" : ", ", it.key(), report::num(it.value().get<double>()));
-        if (!lines.count(others)) {
-          order.push_back(others);
-          const char* names[] = {"5 %", "median", "95 %"};
-          for (int q = 0; q < 3; ++q) lines[others][q].name = (others.empty() ? "" : others + ": ") + names[q];
-        }
-        const char* keys[] = {"q05", "q50", "q95"};
-        for (int q = 0; q < 3; ++q) {
-          lines[others][q].x.push_back(g["grid"][x_axis].get<double>());
-          lines[others][q].y.push_back(g["columns"][c][keys[q]]["value"].get<double>());
-        }
-      }
-      if (order.empty()) continue;
-      report::Figure f;
-      f.id = fmt::format("dispersion_{}", ++fig);
-      f.title = c + " (5, 50, 95 %) vs " + x_axis;
-      f.x_label = x_axis;
-      f.y_label = c;
-      f.log_x = s["vary"][0].get<std::string>().find("=log:") != std::string::npos;  // a geometric axis
-      for (const auto& o : order)
-        for (auto& line : lines[o]) f.series.push_back(line);
-      sec.figure(std::move(f));
-    }
-  }
-  // Tornado figures for the first grid point: one bar per input, its Spearman ρ with the result, largest on top.
-  const auto& g0 = groups.front();
-  int k = 0;
-  for (const auto& c : headline) {
-    if (!g0["sensitivity"].contains(c)) continue;
-    std::vector<std::pair<std::string, double>> bars;
-    for (auto it = g0["sensitivity"][c].begin(); it != g0["sensitivity"][c].end(); ++it)
-      if (it.value().is_number()) bars.emplace_back(it.key(), it.value().get<double>());
-    std::stable_sort(bars.begin(), bars.end(), [](const auto& a, const auto& b) { return std::abs(a.second) < std::abs(b.second); });
-    report::Figure f;
-    f.id = fmt::format("tornado_{}", ++k);
-    f.title = "Sensitivity of " + c;
-    f.x_label = "Spearman rank correlation with " + c;
-    f.y_label = "dispersed input (largest |rho| on top)";
-    f.caption = "Spearman ρ of each dispersed input with " + c + " (" + where_of(g0) + ")";
-    for (std::size_t i = 0; i < bars.size(); ++i) {
-      const double y = static_cast<double>(i + 1), r = bars[i].second;
-      f.series.push_back({fmt::format("{} (rho {})", bars[i].first, report::num(r, 3)),
-                          {0, r, r, 0, 0}, {y - 0.35, y - 0.35, y + 0.35, y + 0.35, y - 0.35}, false});
-    }
-    // The ρ = 0 line runs up past the bars to leave the legend (one row per bar, top right) its own space.
-    const double rows = static_cast<double>(bars.size() + 1), top = (rows - 0.4) / std::max(0.3, 1 - 0.075 * rows);
-    f.series.push_back({"rho = 0", {0, 0}, {0.4, top}, false});
-    sec.figure(std::move(f));
-  }
+  if (groups.size() > 1 && !s["vary"].empty())
+    for (auto& f : quantile_figures(s, headline)) sec.figure(std::move(f));
+  for (auto& f : tornado_figures(s, headline)) sec.figure(std::move(f));
   return sec;
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "dtes/io.hpp"
 #include "dtes/report_svg.hpp"
@@ -51,6 +52,40 @@ std::optional<std::size_t> value_index(const std::vector<double>& values, const 
 constexpr std::size_t kMinMapValues = 3;
 // With a third swept field, one map per result per combination of the further axes' values, up to this many.
 constexpr std::size_t kMaxMapSlices = 4;
+
+// Each row's place in the grid: {slice indices of the further axes..., i, j} -> row; nullopt when a row is off the
+// grid or a grid point appears twice (then no maps).
+std::optional<std::map<std::vector<std::size_t>, std::size_t>> rows_by_grid_place(
+    const SweepSpec& s, const SweepTable& t, const std::vector<std::vector<double>>& values,
+    const std::vector<std::size_t>& axis_col) {
+  std::map<std::vector<std::size_t>, std::size_t> row_of;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    std::vector<std::size_t> key;
+    for (std::size_t a = 2; a < s.axes.size(); ++a) {
+      const auto k = value_index(values[a], t.rows[r][axis_col[a]]);
+      if (!k) return std::nullopt;
+      key.push_back(*k);
+    }
+    const auto i = value_index(values[0], t.rows[r][axis_col[0]]), j = value_index(values[1], t.rows[r][axis_col[1]]);
+    if (!i || !j) return std::nullopt;
+    key.push_back(*i);
+    key.push_back(*j);
+    if (!row_of.emplace(key, r).second) return std::nullopt;
+  }
+  return row_of;
+}
+
+// The caption's sentence on a map's contour levels.
+std::string level_description(const std::vector<double>& finite, bool log_z) {
+  const auto [lo, hi] = std::minmax_element(finite.begin(), finite.end());
+  const auto levels = report::contour_levels(*lo, *hi, log_z);
+  return log_z ? fmt::format("{} log-spaced levels from {} to {} (contours of log₁₀ of the value, interpolated "
+                             "linearly in it between grid points)", levels.size(), report::num(levels.front(), 3),
+                             report::num(levels.back(), 3))
+               : fmt::format("{} levels from {} to {} in steps of {} (interpolated linearly between grid points)",
+                             levels.size(), report::num(levels.front(), 4), report::num(levels.back(), 4),
+                             report::num(levels[1] - levels[0], 4));
+}
 
 }  // namespace
 
@@ -101,21 +136,9 @@ std::vector<report::Figure> contour_figures(const SweepSpec& s, const SweepTable
     axis_col.push_back(*c);
   }
   const std::size_t nx = values[0].size(), ny = values[1].size();
-  // Each row's place in the grid: (slice of the further axes, i, j); a grid point twice or missing: no maps.
-  std::map<std::vector<std::size_t>, std::size_t> row_of;  // {slice indices..., i, j} -> row
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    std::vector<std::size_t> key;
-    for (std::size_t a = 2; a < s.axes.size(); ++a) {
-      const auto k = value_index(values[a], t.rows[r][axis_col[a]]);
-      if (!k) return out;
-      key.push_back(*k);
-    }
-    const auto i = value_index(values[0], t.rows[r][axis_col[0]]), j = value_index(values[1], t.rows[r][axis_col[1]]);
-    if (!i || !j) return out;
-    key.push_back(*i);
-    key.push_back(*j);
-    if (!row_of.emplace(key, r).second) return out;
-  }
+  const auto found = rows_by_grid_place(s, t, values, axis_col);
+  if (!found) return out;
+  const auto& row_of = *found;
   const std::size_t slices = plan_maps(s, t).slices;
   if (row_of.size() != slices * nx * ny) return out;  // an incomplete grid (a shard): the carpets only
 
@@ -169,15 +192,7 @@ std::vector<report::Figure> contour_figures(const SweepSpec& s, const SweepTable
       f.title = "Map: " + c.z_label + (where.empty() ? "" : " at " + where);
       f.log_x = spans_decades(c.x);
       f.log_y = spans_decades(c.y);
-      const auto [lo, hi] = std::minmax_element(finite.begin(), finite.end());
-      const auto levels = report::contour_levels(*lo, *hi, c.log_z);
-      const std::string level_text =
-          c.log_z ? fmt::format("{} log-spaced levels from {} to {} (contours of log₁₀ of the value, interpolated "
-                                "linearly in it between grid points)", levels.size(), report::num(levels.front(), 3),
-                                report::num(levels.back(), 3))
-                  : fmt::format("{} levels from {} to {} in steps of {} (interpolated linearly between grid points)",
-                                levels.size(), report::num(levels.front(), 4), report::num(levels.back(), 4),
-                                report::num(levels[1] - levels[0], 4));
+      const std::string level_text = level_description(finite, c.log_z);
       f.caption = fmt::format(
           "Column `{}` of the sweep CSV over `{}` (x) and `{}` (y){}: {}; the grid points are the corners of the "
           "cells.{}{}", fname, s.axes[0].pointer, s.axes[1].pointer, where.empty() ? "" : " at " + where, level_text,

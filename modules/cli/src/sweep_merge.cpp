@@ -101,6 +101,43 @@ bool read_dispersion_line(const std::string& line, const std::string& name, std:
   return false;
 }
 
+// The grid axes and the dispersion's sample plan of a shard, re-derived from its header lines (so every swept and
+// sampled value can be checked), and checked against the point count of its first line.
+struct SweepLayout {
+  std::vector<Axis> axes;
+  SampleDesign design;
+};
+SweepLayout sweep_layout(const SweepTable& first, const std::string& name) {
+  SweepLayout l;
+  try {
+    for (const auto& v : first.vary) l.axes.push_back(parse_axis(v));
+  } catch (const InputError& e) {
+    throw InputError(name, "", fmt::format("its \"# vary\" line is damaged: {}", e.what()));
+  }
+  // A dispersion: its sample plan re-derived from the header lines, so every sampled value is checked too.
+  SampleDesign& design = l.design;
+  if (first.samples > 0 || !first.sample.empty()) {
+    if (first.samples == 0) throw InputError(name, "", "\"# sample\" lines without a \"# samples N\" line");
+    try {
+      for (const auto& v : first.sample) design.inputs.push_back(parse_dispersed_input(v));
+      design.design = parse_design(first.design);
+    } catch (const InputError& e) {
+      throw InputError(name, "", fmt::format("its \"# sample\"/\"# design\" lines are damaged: {}", e.what()));
+    }
+    design.samples = first.samples;
+    design.seed = first.seed;
+    if (design.inputs.empty()) throw InputError(name, "", "\"# samples\" without any \"# sample\" line");
+  }
+  const std::size_t per_grid_point = design.active() ? design.samples : 1;
+  std::size_t grid = l.axes.empty() && !design.active() ? 0 : 1;
+  for (const auto& a : l.axes) grid = grid > kMaxSweepPoints ? grid : grid * a.values.size();  // no overflow
+  grid = grid > kMaxSweepPoints ? grid : grid * per_grid_point;
+  if (grid == 0 || grid != first.grid_points)
+    throw InputError(name, "", fmt::format("its \"# vary\"/\"# samples\" lines give {} points, its first line "
+                                           "says {}", grid, first.grid_points));
+  return l;
+}
+
 }  // namespace
 
 SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
@@ -166,33 +203,10 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
 SweepTable merge(const std::vector<SweepTable>& shards, const std::vector<std::string>& names) {
   if (shards.empty() || shards.size() != names.size()) throw std::logic_error("merge: one name per shard");
   const SweepTable& first = shards.front();
-  std::vector<Axis> axes;
-  try {
-    for (const auto& v : first.vary) axes.push_back(parse_axis(v));
-  } catch (const InputError& e) {
-    throw InputError(names[0], "", fmt::format("its \"# vary\" line is damaged: {}", e.what()));
-  }
-  // A dispersion: its sample plan re-derived from the header lines, so every sampled value is checked too.
-  SampleDesign design;
-  if (first.samples > 0 || !first.sample.empty()) {
-    if (first.samples == 0) throw InputError(names[0], "", "\"# sample\" lines without a \"# samples N\" line");
-    try {
-      for (const auto& v : first.sample) design.inputs.push_back(parse_dispersed_input(v));
-      design.design = parse_design(first.design);
-    } catch (const InputError& e) {
-      throw InputError(names[0], "", fmt::format("its \"# sample\"/\"# design\" lines are damaged: {}", e.what()));
-    }
-    design.samples = first.samples;
-    design.seed = first.seed;
-    if (design.inputs.empty()) throw InputError(names[0], "", "\"# samples\" without any \"# sample\" line");
-  }
+  const SweepLayout layout = sweep_layout(first, names[0]);
+  const std::vector<Axis>& axes = layout.axes;
+  const SampleDesign& design = layout.design;
   const std::size_t per_grid_point = design.active() ? design.samples : 1;
-  std::size_t grid = axes.empty() && !design.active() ? 0 : 1;
-  for (const auto& a : axes) grid = grid > kMaxSweepPoints ? grid : grid * a.values.size();  // no overflow
-  grid = grid > kMaxSweepPoints ? grid : grid * per_grid_point;
-  if (grid == 0 || grid != first.grid_points)
-    throw InputError(names[0], "", fmt::format("its \"# vary\"/\"# samples\" lines give {} points, its first line "
-                                                "says {}", grid, first.grid_points));
   const std::vector<std::string> inputs = input_columns(axes, design.inputs);
   std::map<unsigned, std::size_t> shard_of_k;  // K -> position in `shards`
   for (std::size_t s = 0; s < shards.size(); ++s) {
