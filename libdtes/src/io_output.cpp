@@ -61,7 +61,7 @@ std::string unique_suffix() {
   return fmt::format("{:016x}", x);
 }
 
-int write_all(int fd, const std::string& s) {  // 0 or the errno of the failing write
+int write_all(int fd, std::string_view s) {  // 0 or the errno of the failing write
   const char* p = s.data();
   std::size_t left = s.size();
   while (left > 0) {
@@ -127,10 +127,17 @@ OutputTarget resolve_output(const fs::path& requested) {
 }
 
 // A regular file behind a /proc fd link is appended to: that is where the shell's `>` or `>>` left its offset.
-void write_direct(const fs::path& requested, mode_t mode, const std::string& content) {
+void write_direct(const fs::path& requested, mode_t mode,
+                  const std::function<void(const PendingFile::ChunkWriter&)>& produce) {
   const int fd = ::open(requested.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | (S_ISREG(mode) ? O_APPEND : 0));
   if (fd < 0) fail(errno, requested, "cannot open for writing");
-  int err = write_all(fd, content);
+  int err = 0;
+  try {
+    produce([&](std::string_view chunk) { if (err == 0) err = write_all(fd, chunk); });
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
   if (::close(fd) != 0 && err == 0 && errno != EINTR) err = errno;
   if (err != 0) fail(err, requested, "write failed");
 }
@@ -196,13 +203,16 @@ std::string without_trailing_slashes(std::string s) {
 
 // ---- PendingFile / write_file_atomic -------------------------------------------------------------------------------
 
-PendingFile::PendingFile(const fs::path& target, std::string content) : requested_(target) {
+PendingFile::PendingFile(const fs::path& target, std::string content)
+    : PendingFile(target, [text = std::move(content)](const ChunkWriter& write) { write(text); }) {}
+
+PendingFile::PendingFile(const fs::path& target, std::function<void(const ChunkWriter&)> produce) : requested_(target) {
   const OutputTarget t = resolve_output(target);
   target_ = t.path;
   if (t.direct) {
     direct_ = true;
     direct_mode_ = t.mode;
-    content_ = std::move(content);
+    produce_ = std::move(produce);
     return;
   }
   const fs::path dir = dir_of(target_);
@@ -220,7 +230,16 @@ PendingFile::PendingFile(const fs::path& target, std::string content) : requeste
     }
   }
   if (t.exists) ::fchmod(fd, t.mode & 07777);  // the replacement keeps the old file's permissions
-  int err = write_all(fd, content);
+  int err = 0;
+  try {
+    produce([&](std::string_view chunk) { if (err == 0) err = write_all(fd, chunk); });
+  } catch (...) {  // the content could not be made (an input refused while streaming): nothing is left behind
+    ::close(fd);
+    ::unlink(temp_.c_str());
+    cleanup::release(slot_);
+    slot_ = -1;
+    throw;
+  }
   if (err == 0 && ::fsync(fd) != 0 && errno != EINVAL) err = errno;
   if (::close(fd) != 0 && err == 0 && errno != EINTR) err = errno;
   if (err != 0) {
@@ -233,7 +252,7 @@ PendingFile::PendingFile(const fs::path& target, std::string content) : requeste
 void PendingFile::commit() {
   if (committed_) return;
   if (direct_) {
-    write_direct(requested_, direct_mode_, content_);
+    write_direct(requested_, direct_mode_, produce_);
   } else if (::rename(temp_.c_str(), target_.c_str()) != 0) {
     const int err = errno;
     fail(err, requested_, "cannot move the new file into place");  // the destructor removes the temporary

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "dtes/error.hpp"
+
 namespace dtes {
 
 namespace {
@@ -80,6 +82,25 @@ void Progress::report(bool final) {
     out << fmt::format("{}: {}/{} ({:.0f} %), {}\n", what_, done, total_, 100 * fraction, times) << std::flush;
   }
   shown_ = true;
+}
+
+std::string describe_duration(double s) {
+  if (!std::isfinite(s)) return "forever";
+  if (s >= 86400) return fmt::format("{} d {} h", static_cast<long long>(s / 86400), static_cast<long long>(s / 3600) % 24);
+  if (s >= 3600) return fmt::format("{} h {} min", static_cast<long long>(s / 3600), static_cast<long long>(s / 60) % 60);
+  if (s >= 60) return fmt::format("{} min {} s", static_cast<long long>(s / 60), static_cast<long long>(s) % 60);
+  if (s >= 1) return fmt::format("{:.3g} s", s);
+  return fmt::format("{:.3g} ms", s * 1e3);
+}
+
+void refuse_beyond_run_time(const std::string& what, double units, double seconds_per_unit, unsigned threads,
+                            double limit_s, const std::string& how_to_lift) {
+  if (!(limit_s > 0)) return;
+  const double total = units * seconds_per_unit / std::max(1u, threads);
+  if (!(total > limit_s)) return;
+  throw InputError(fmt::format("{}: about {:.4g} × {} over {} thread{} ≈ {}, more than the {} limit; {}", what, units,
+                               describe_duration(seconds_per_unit), threads, threads == 1 ? "" : "s",
+                               describe_duration(total), describe_duration(limit_s), how_to_lift));
 }
 
 }  // namespace dtes

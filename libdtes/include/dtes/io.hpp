@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string_view>
 #include <string>
@@ -35,6 +36,10 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
 class PendingFile {
  public:
   PendingFile(const std::filesystem::path& target, std::string content);
+  // The same for content too large to hold (a sweep's CSV, a merge): `produce` hands the text to the writer it is
+  // given, chunk by chunk. It is called once: in the constructor for a file, in commit() for a device.
+  using ChunkWriter = std::function<void(std::string_view)>;
+  PendingFile(const std::filesystem::path& target, std::function<void(const ChunkWriter&)> produce);
   PendingFile(const PendingFile&) = delete;
   PendingFile& operator=(const PendingFile&) = delete;
   ~PendingFile();
@@ -42,7 +47,7 @@ class PendingFile {
 
  private:
   std::filesystem::path requested_, target_, temp_;
-  std::string content_;  // kept only for direct (device) targets
+  std::function<void(const ChunkWriter&)> produce_;  // kept only for direct (device) targets
   unsigned direct_mode_ = 0;
   bool direct_ = false, committed_ = false;
   int slot_ = -1;        // signal-cleanup registration of temp_

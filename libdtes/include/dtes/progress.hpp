@@ -14,6 +14,18 @@
 
 namespace dtes {
 
+// The one rule for work too long to start (issue #28 item 7), shared by every loop that can run for hours (a
+// sweep's points, the lifetime module's Monte Carlo cases, compliance draws, length tables): `units` of work at
+// `seconds_per_unit` each (measured on this machine or modelled), spread over `threads`, against `limit_s`.
+// Refused before any work, with the estimate and how to lift the limit, as an InputError:
+//   "<what>: about <units> × <per unit> over <threads> threads ≈ <total>, more than the <limit> limit; <how_to_lift>"
+// Nothing happens when limit_s <= 0 (no limit) or the estimate is within it.
+inline constexpr double kDefaultRunLimit_s = 24 * 3600.0;  // a day: beyond it, split the work or say so
+void refuse_beyond_run_time(const std::string& what, double units, double seconds_per_unit, unsigned threads,
+                            double limit_s, const std::string& how_to_lift);
+// "3 d 4 h", "5 h 12 min", "4 min 10 s", "2.5 s", "12 ms": a duration for such a message.
+std::string describe_duration(double seconds);
+
 class Progress {
  public:
   // `what` names the work in the line ("sweep", "stability map"); `total` units of it.

@@ -22,6 +22,7 @@
 #include "dtes/cli/sweep.hpp"
 #include "dtes/error.hpp"
 #include "sweep_grid.hpp"
+#include "sweep_stream.hpp"
 #include "dtes/io.hpp"
 #include "dtes/io_error.hpp"
 #include "dtes/json_reader.hpp"
@@ -208,6 +209,7 @@ PreparedSweep prepare_sweep(const Options& o) {
   if (analyses) spec.analyses = analysis_list(*analyses);
   if (o.shard) parse_shard(*o.shard, spec);
   spec.context = o.context;
+  spec.run_limit_s = o.max_hours * 3600;
   for (std::size_t i = 0; i < sets.size(); ++i) try {
       apply_override(doc, sets[i]);
     } catch (const InputError& e) {
@@ -256,38 +258,52 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   std::vector<io::NamedPath> named_inputs{{"the mission", file}};
   if (!trade_file.empty()) named_inputs.push_back({"the trade-study file", trade_file});
   io::check_outputs_distinct(outputs, named_inputs);
-  SweepTable t = run_sweep(doc, file, dir, spec, progress);
+  // Each row goes to a spool as it is run and the CSV is written from it at the end: memory does not grow with the
+  // sweep (issue #28 item 8; sweep_stream.hpp). The text is to_csv's, byte for byte.
+  detail::SweepSpool spool(detail::input_columns(spec.axes, spec.dispersion.inputs));
+  SweepTable t = run_sweep_rows(doc, file, dir, spec, [&](std::size_t, SweepRow&& row) { spool.add(row); }, progress);
   // The fingerprint covers, by content, every other file the run read (flux tables, space weather), so shards
   // computed from an edited table do not merge; the mission and trade files count through `doc` and the axes.
   for (const auto& in : io::inputs_read())
     if (in.file != file && in.file != trade_file) spec.input_hashes.push_back(in.fnv1a64);
   spec.fingerprint = t.fingerprint = sweep_fingerprint(doc, spec, DTES_VERSION);
-  const std::string csv = to_csv(t);
+  t.columns = spool.columns();
   std::optional<nlohmann::json> summary;
-  if (spec.dispersion.active()) summary = dispersion_summary(t);
+  if (spec.dispersion.active()) {  // one pass over the spool, a grid point's rows at a time
+    DispersionSummaryBuilder builder(t);
+    Progress summing("sweep: the dispersion's statistics", spool.rows());  // a line every ~10 s, as the points
+    spool.for_each_row([&](const std::vector<std::string>& row) {
+      builder.add(row);
+      summing.advance();
+    });
+    summary = builder.finish();
+  }
   // The CSV and the report are one output: both are prepared aside and put in place only when both could be
   // written, so `--report R --out BAD` leaves R as it was.
   std::optional<io::StagedDirectory> stage;
   if (o.report_dir) {
     const Mission m = parse_mission(doc, file, dir);
-    const report::Document d = study_report(spec, t, doc, m.common.name, summary ? &*summary : nullptr);
+    // A grid's report reads its table; a dispersion's only its summary.
+    const SweepTable table = summary ? t : spool.table(t);
+    const report::Document d = study_report(spec, table, doc, m.common.name, summary ? &*summary : nullptr);
     stage.emplace(*o.report_dir, kReportExtensions);
     report::write_report(d, stage->path(), stem_of(mission_file(o)));
   }
+  auto csv_text = [&](const io::PendingFile::ChunkWriter& write) { spool.write_csv(t, write); };
   std::optional<io::PendingFile> csv_file;
-  if (o.out) csv_file.emplace(stage ? stage->staged(*o.out) : std::filesystem::path(*o.out), csv);
+  if (o.out) csv_file.emplace(stage ? stage->staged(*o.out) : std::filesystem::path(*o.out), csv_text);
   std::optional<io::PendingFile> summary_file;
   if (summary_path)
     summary_file.emplace(stage ? stage->staged(*summary_path) : *summary_path, summary->dump(1) + "\n");
   if (csv_file) csv_file->commit();  // inside the staging directory (--out R/x.csv --report R), or beside it
   if (summary_file) summary_file->commit();
   if (stage) stage->commit();
-  if (!o.out) out << csv;
+  if (!o.out) spool.write_csv(t, [&](std::string_view chunk) { out << chunk; });
   // What was written, on stderr (stdout may be the CSV itself).
   if (!o.quiet) {
-    const std::size_t points = t.rows.size();
+    const std::size_t points = spool.rows();
     if (o.out) err << fmt::format("dtes: wrote {} ({} point{} × {} columns)\n", io::describe_output(*o.out), points,
-                                  points == 1 ? "" : "s", t.columns.size());
+                                  points == 1 ? "" : "s", spool.columns().size());
     if (summary_path)
       err << fmt::format("dtes: wrote {} (the dispersion's summary)\n", io::describe_output(*summary_path));
     if (o.report_dir) err << fmt::format("dtes: wrote the report into {}\n", *o.report_dir);

@@ -26,6 +26,7 @@ struct Options {
   std::vector<std::string> merge_shards;  // merge: the shards' CSVs
   std::vector<std::string> sets, varies, samples_of;  // samples_of: the --sample specs
   std::optional<std::string> samples, seed, design, summary;
+  double max_hours = 24;                  // sweep: the run-time limit (dtes::refuse_beyond_run_time)
   bool json = false, quiet = false;
   std::optional<std::string> kind;        // init: the starter's kind of design
   bool force = false;                     // init: replace existing files

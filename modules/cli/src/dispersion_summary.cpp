@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -57,7 +58,7 @@ std::vector<double> ranks(const std::vector<double>& v) {
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-nlohmann::json column_statistics(std::vector<double> v) {
+nlohmann::json column_statistics(std::vector<double> v) {  // a copy: sorted here
   std::sort(v.begin(), v.end());
   const double n = static_cast<double>(v.size());
   const double mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
@@ -138,82 +139,151 @@ Proportion wilson_interval(std::size_t k, std::size_t n) {
   return r;
 }
 
-nlohmann::json dispersion_summary(const SweepTable& t) {
+// One column of the current grid point: its values of the first kSummaryExactRows rows, and running moments,
+// extremes and the count of 1s over all of them.
+struct DispersionSummaryBuilder::Column {
+  std::vector<double> kept;
+  std::size_t n = 0, ones = 0;
+  double sum = 0, compensation = 0;  // Neumaier's compensated sum
+  double welford_mean = 0, welford_m2 = 0, min = INFINITY, max = -INFINITY;
+  std::optional<double> first_row;  // an axis's value (the group's first row)
+  void add(double x, bool keep) {
+    if (keep) kept.push_back(x);
+    ++n;
+    ones += x == 1.0;
+    const double t = sum + x;
+    compensation += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
+    sum = t;
+    const double d = x - welford_mean;
+    welford_mean += d / static_cast<double>(n);
+    welford_m2 += d * (x - welford_mean);
+    min = std::min(min, x);
+    max = std::max(max, x);
+  }
+};
+
+DispersionSummaryBuilder::DispersionSummaryBuilder(const SweepTable& t) : columns_(t.columns), samples_(t.samples) {
   std::set<std::string> axes, inputs;
-  std::vector<std::string> input_order;
   for (const auto& v : t.vary) axes.insert(v.substr(0, v.find('=')));
   for (const auto& s : t.sample) {
-    input_order.push_back(s.substr(0, s.find('=')));
-    inputs.insert(input_order.back());
+    input_order_.push_back(s.substr(0, s.find('=')));
+    inputs.insert(input_order_.back());
   }
-  nlohmann::json out = {{"schema", "dtes-dispersion-summary/1"},
-                        {"fingerprint", t.fingerprint},
-                        {"samples", t.samples},
-                        {"design", t.design == "lhs" ? "latin_hypercube" : "monte_carlo"},
-                        {"seed", t.seed},
-                        {"inputs", t.sample},
-                        {"vary", t.vary},
-                        {"success_criteria", t.success},
-                        {"methods",
-                         {{"quantile", "Hyndman-Fan type 7 (linear between order statistics, NumPy's default)"},
-                          {"quantile_interval", "distribution-free 95 % order-statistic interval, ranks n*p -/+ "
-                                                "1.96*sqrt(n*p*(1-p)) rounded outward (Conover 1999, 3.2); "
-                                                "error = half its width; conservative under LHS"},
-                          {"mean_error", "sd / sqrt(n)"},
-                          {"sensitivity", "Spearman rank correlation (average ranks for ties)"},
-                          {"success", "Wilson score 95 % interval"}}}};
-  if (t.samples == 0) return out;
-  // Rows of each grid point (point p belongs to grid point p / N).
-  std::map<std::size_t, std::vector<std::size_t>> groups;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) groups[std::stoull(t.rows[r][0]) / t.samples].push_back(r);
-  nlohmann::json jg = nlohmann::json::array();
-  for (const auto& [g, rows] : groups) {
-    nlohmann::json group = {{"grid_point", g}, {"rows", rows.size()}};
-    nlohmann::json where = nlohmann::json::object(), stats = nlohmann::json::object(),
-                   success = nlohmann::json::object(), sens = nlohmann::json::object();
-    std::map<std::string, std::vector<double>> by_input;  // input pointer -> values, row-aligned
-    for (std::size_t c = 1; c < t.columns.size(); ++c) {
-      const std::string& name = t.columns[c];
-      if (name == "sample") continue;
-      if (axes.count(name)) {
-        double v;
-        if (detail::parse_cell(t.rows[rows.front()][c], v)) where[name] = v;
-        continue;
-      }
-      std::vector<double> v;
-      for (std::size_t i = 0; i < rows.size(); ++i) {
-        double x;
-        if (detail::parse_cell(t.rows[rows[i]][c], x)) v.push_back(x);
-      }
-      if (v.empty()) continue;
-      if (name.rfind("success.", 0) == 0) {
-        const auto k = static_cast<std::size_t>(std::count(v.begin(), v.end(), 1.0));
-        const Proportion p = wilson_interval(k, v.size());
-        success[name] = {{"successes", p.successes}, {"n", p.n}, {"probability", p.p},
-                         {"wilson95_low", p.low}, {"wilson95_high", p.high}};
-        continue;
-      }
-      stats[name] = column_statistics(v);
-      if (inputs.count(name)) {
-        stats[name]["role"] = "input";
-        by_input[name] = v;
-        continue;
-      }
-      // Sensitivities: only for result cells present in every row, against the inputs (all present).
-      if (v.size() != rows.size() || stats[name]["sd"].get<double>() == 0) continue;
-      nlohmann::json rho = nlohmann::json::object();
-      for (const auto& in : input_order)
-        if (by_input.count(in)) rho[in] = finite_or_null(spearman(by_input[in], v));
-      if (!rho.empty()) sens[name] = rho;
+  for (const auto& c : columns_) {
+    is_axis_.push_back(axes.count(c) > 0);
+    is_input_.push_back(inputs.count(c) > 0);
+  }
+  out_ = {{"schema", "dtes-dispersion-summary/1"},
+          {"fingerprint", t.fingerprint},
+          {"samples", t.samples},
+          {"design", t.design == "lhs" ? "latin_hypercube" : "monte_carlo"},
+          {"seed", t.seed},
+          {"inputs", t.sample},
+          {"vary", t.vary},
+          {"success_criteria", t.success},
+          {"methods",
+           {{"quantile", "Hyndman-Fan type 7 (linear between order statistics, NumPy's default)"},
+            {"quantile_interval", "distribution-free 95 % order-statistic interval, ranks n*p -/+ "
+                                  "1.96*sqrt(n*p*(1-p)) rounded outward (Conover 1999, 3.2); "
+                                  "error = half its width; conservative under LHS"},
+            {"mean_error", "sd / sqrt(n)"},
+            {"sensitivity", "Spearman rank correlation (average ranks for ties)"},
+            {"success", "Wilson score 95 % interval"}}}};
+  acc_.resize(columns_.size());
+}
+
+DispersionSummaryBuilder::~DispersionSummaryBuilder() = default;
+
+void DispersionSummaryBuilder::add(const std::vector<std::string>& row) {
+  if (samples_ == 0 || row.empty()) return;
+  const std::size_t g = std::stoull(row[0]) / samples_;  // point p belongs to grid point p / N
+  if (group_rows_ > 0 && g != group_) close_group();
+  group_ = g;
+  const bool keep = group_rows_ < kSummaryExactRows;
+  ++group_rows_;
+  for (std::size_t c = 1; c < columns_.size() && c < row.size(); ++c) {
+    double x;
+    if (!detail::parse_cell(row[c], x)) continue;
+    if (group_rows_ == 1) acc_[c].first_row = x;
+    if (!is_axis_[c]) acc_[c].add(x, keep);
+  }
+}
+
+void DispersionSummaryBuilder::close_group() {
+  const bool exact = group_rows_ <= kSummaryExactRows;
+  beyond_exact_ = beyond_exact_ || !exact;
+  nlohmann::json group = {{"grid_point", group_}, {"rows", group_rows_}};
+  nlohmann::json where = nlohmann::json::object(), stats = nlohmann::json::object(),
+                 success = nlohmann::json::object(), sens = nlohmann::json::object();
+  std::map<std::string, const std::vector<double>*> by_input;  // input pointer -> values, row-aligned
+  const std::size_t kept_rows = std::min(group_rows_, kSummaryExactRows);
+  for (std::size_t c = 1; c < columns_.size(); ++c) {
+    const std::string& name = columns_[c];
+    Column& a = acc_[c];
+    if (name == "sample") continue;
+    if (is_axis_[c]) {
+      if (a.first_row) where[name] = *a.first_row;
+      continue;
     }
-    group["grid"] = where;
-    group["columns"] = stats;
-    group["sensitivity"] = sens;
-    group["success"] = success;
-    jg.push_back(group);
+    if (a.n == 0) continue;
+    if (name.rfind("success.", 0) == 0) {
+      const Proportion p = wilson_interval(exact ? static_cast<std::size_t>(std::count(a.kept.begin(), a.kept.end(), 1.0)) : a.ones, a.n);
+      success[name] = {{"successes", p.successes}, {"n", p.n}, {"probability", p.p},
+                       {"wilson95_low", p.low}, {"wilson95_high", p.high}};
+      continue;
+    }
+    stats[name] = column_statistics(a.kept);
+    if (!exact) {  // the moments and extremes of every sample; the quantiles of the kept ones
+      const double n = static_cast<double>(a.n);
+      const double sd = a.n > 1 ? std::sqrt(a.welford_m2 / (n - 1)) : 0.0;
+      stats[name].update({{"n", a.n}, {"mean", (a.sum + a.compensation) / n}, {"sd", sd},
+                          {"mean_error", sd / std::sqrt(n)}, {"min", a.min}, {"max", a.max},
+                          {"quantile_rows", a.kept.size()}});
+    }
+    if (is_input_[c]) {
+      stats[name]["role"] = "input";
+      by_input[name] = &a.kept;
+      continue;
+    }
+    // Sensitivities: only for result cells present in every row, against the inputs (all present).
+    if (a.n != group_rows_ || a.kept.size() != kept_rows || stats[name]["sd"].get<double>() == 0) continue;
+    nlohmann::json rho = nlohmann::json::object();
+    for (const auto& in : input_order_)
+      if (by_input.count(in)) rho[in] = finite_or_null(spearman(*by_input[in], a.kept));
+    if (!rho.empty()) sens[name] = rho;
   }
-  out["groups"] = jg;
-  return out;
+  group["grid"] = where;
+  group["columns"] = stats;
+  group["sensitivity"] = sens;
+  group["success"] = success;
+  groups_.push_back(group);
+  acc_.assign(columns_.size(), Column{});
+  group_rows_ = 0;
+}
+
+nlohmann::json DispersionSummaryBuilder::finish() {
+  if (samples_ == 0) return out_;
+  if (group_rows_ > 0) close_group();
+  if (beyond_exact_)
+    out_["methods"]["large_samples"] = fmt::format(
+        "beyond {} samples of a grid point: n, mean (compensated sum), sd (Welford), min, max and success counts of "
+        "every sample; quantiles, their intervals and Spearman rho of the first {} samples (quantile_rows)",
+        kSummaryExactRows, kSummaryExactRows);
+  out_["groups"] = groups_;
+  return out_;
+}
+
+nlohmann::json dispersion_summary(const SweepTable& t) {
+  DispersionSummaryBuilder b(t);
+  if (t.samples == 0) return b.finish();
+  // A grid point's rows together (in table order within it), whatever order the table has them in.
+  std::vector<std::size_t> order(t.rows.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::stoull(t.rows[a][0]) / t.samples < std::stoull(t.rows[b][0]) / t.samples;
+  });
+  for (std::size_t r : order) b.add(t.rows[r]);
+  return b.finish();
 }
 
 report::Document study_report(const SweepSpec& spec, const SweepTable& t, const nlohmann::json& mission,

@@ -6,10 +6,12 @@
 #include <cerrno>
 #include <cstdlib>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -46,13 +48,6 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std
     else if (v.is_boolean()) out.emplace_back(key, v.get<bool>() ? "1" : "0");
     else if (v.is_number()) out.emplace_back(key, fmt::format("{:.10g}", v.get<double>()));
   }
-}
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 // The survival a success flag asks for by default: the mission's own /survivability/target (its default 0.9).
@@ -135,6 +130,25 @@ std::vector<std::size_t> grid_index(std::size_t p, const std::vector<Axis>& axes
 
 std::string swept_cell(double v) { return fmt::format("{:.10g}", v); }
 
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string csv_head(const SweepTable& t) {
+  std::string out;
+  if (!t.fingerprint.empty()) {
+    out += fmt::format("# dtes-sweep/1 fingerprint={} shard={}/{} points={}\n", t.fingerprint, t.shard_index,
+                       t.shard_count, t.grid_points);
+    for (const auto& v : t.vary) out += "# vary " + v + "\n";
+    out += dispersion_header(t);
+  }
+  for (std::size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + csv_cell(t.columns[i]);
+  return out + "\n";
+}
+
 std::vector<std::string> split_fields(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::string cur;
@@ -154,6 +168,8 @@ bool parse_count(const std::string& s, std::uint64_t max, std::uint64_t& out) {
   out = v;
   return true;
 }
+
+std::string Fnv1a64::hex() const { return fmt::format("{:016x}", h_); }
 
 std::string end_line(const std::string& text_before, std::size_t rows) {
   return fmt::format("# end rows={} fnv1a64={}\n", rows, io::fnv1a64_hex(text_before));
@@ -286,8 +302,10 @@ PointResults run_point(const Mission& m, const std::vector<Analysis>& analyses, 
   return out;
 }
 
-SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
-                     const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
+namespace {
+
+// The refusals that need no point run: an axis or a dispersed input given twice, or both; a grid beyond the limit.
+std::size_t checked_grid_size(const SweepSpec& s) {
   for (std::size_t a = 0; a < s.axes.size(); ++a)
     for (std::size_t b = a + 1; b < s.axes.size(); ++b)
       if (s.axes[a].pointer == s.axes[b].pointer)
@@ -309,19 +327,20 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
   if (total > kMaxGridPoints)
     throw InputError(fmt::format("--vary: the grid has {} points, more than {}: split it with --shard or a coarser "
                                  "grid", total, kMaxGridPoints));
-  refuse_beyond_memory(total / s.shard_count + 1);
-  std::vector<std::size_t> points;
-  for (std::size_t p = 0; p < total; ++p)
-    if (p % s.shard_count == s.shard_index - 1) points.push_back(p);
-  const SamplePlan plan(ds);
-  const std::size_t per_grid_point = ds.active() ? ds.samples : 1;
-  const double target = survival_target(base);
+  return total;
+}
 
-  // The mission document of point p (grid point p / N, sample p % N), and its input columns.
-  auto point_mission = [&](std::size_t p, std::vector<std::pair<std::string, std::string>>* in) {
-    nlohmann::json doc = base;
+// The mission document of point p (grid point p / N, sample p % N), and its input cells.
+class PointMissions {
+ public:
+  PointMissions(const nlohmann::json& base, const std::string& source, const std::string& dir, const SweepSpec& s)
+      : base_(base), source_(source), dir_(dir), s_(s), plan_(s.dispersion),
+        per_grid_point_(s.dispersion.active() ? s.dispersion.samples : 1) {}
+
+  Mission operator()(std::size_t p, SweepRow* in) const {
+    nlohmann::json doc = base_;
     if (in) in->emplace_back("point", std::to_string(p));
-    const std::vector<std::size_t> idx = grid_index(p / per_grid_point, s.axes);
+    const std::vector<std::size_t> idx = grid_index(p / per_grid_point_, s_.axes);
     std::string where;
     auto set_field = [&](const std::string& ptr, double v) {
       // Integers stay integers so integer fields (knots, strands) validate.
@@ -335,60 +354,103 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
       where += fmt::format("{}{}={:.10g}", where.empty() ? "" : ", ", ptr, v);
       if (in) in->emplace_back(ptr, swept_cell(v));
     };
-    for (std::size_t k = 0; k < s.axes.size(); ++k) set_field(s.axes[k].pointer, s.axes[k].values[idx[k]]);
-    if (ds.active()) {
-      const std::size_t j = p % per_grid_point;
+    for (std::size_t k = 0; k < s_.axes.size(); ++k) set_field(s_.axes[k].pointer, s_.axes[k].values[idx[k]]);
+    if (s_.dispersion.active()) {
+      const std::size_t j = p % per_grid_point_;
       if (in) in->emplace_back("sample", std::to_string(j));
-      for (std::size_t k = 0; k < ds.inputs.size(); ++k) set_field(ds.inputs[k].pointer, plan.value(j, k));
+      for (std::size_t k = 0; k < s_.dispersion.inputs.size(); ++k) set_field(s_.dispersion.inputs[k].pointer, plan_.value(j, k));
     }
     try {
-      return parse_mission(std::move(doc), source, mission_dir);
+      return parse_mission(std::move(doc), source_, dir_);
     } catch (const InputError& e) {
       // A field an axis wrote (or one below it) is that --vary's value, not the mission file's.
-      for (std::size_t k = 0; k < s.axes.size(); ++k) {
-        const std::string& ptr = s.axes[k].pointer;
+      for (std::size_t k = 0; k < s_.axes.size(); ++k) {
+        const std::string& ptr = s_.axes[k].pointer;
         if (e.structured() && (e.location() == ptr || e.location().rfind(ptr + "/", 0) == 0))
-          throw InputError("--vary " + (k < s.vary_specs.size() ? s.vary_specs[k] : ptr), e.location(),
+          throw InputError("--vary " + (k < s_.vary_specs.size() ? s_.vary_specs[k] : ptr), e.location(),
                            fmt::format("sweep point {} ({}): {}", p, where, e.message()));
       }
       throw InputError(fmt::format("sweep point {} ({}): {}", p, where, e.what()));
     }
+  }
+
+ private:
+  const nlohmann::json& base_;
+  const std::string &source_, &dir_;
+  const SweepSpec& s_;
+  const SamplePlan plan_;
+  const std::size_t per_grid_point_;
+};
+
+// Points run a block at a time (all threads on a block, its rows handed on in point order), so a sweep holds one
+// block of rows, whatever its size.
+constexpr std::size_t kPointsPerBlock = 4096;
+
+}  // namespace
+
+SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
+                          const SweepSpec& s, const std::function<void(std::size_t, SweepRow&&)>& sink,
+                          const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::size_t total = checked_grid_size(s);
+  const SampleDesign& ds = s.dispersion;
+  const std::size_t shard_points = total / s.shard_count + (total % s.shard_count >= s.shard_index ? 1 : 0);
+  auto point_at = [&](std::size_t i) { return i * s.shard_count + (s.shard_index - 1); };  // i-th point of the shard
+  const PointMissions point_mission(base, source, mission_dir, s);
+  const double target = survival_target(base);
+  auto run_row = [&](std::size_t p) {
+    SweepRow row;
+    const Mission m = point_mission(p, &row);
+    PointResults point = run_point(m, s.analyses, s.context);
+    row.insert(row.end(), point.cells.begin(), point.cells.end());
+    if (ds.active()) {
+      nlohmann::json figures = std::move(point.results);
+      figures.erase("schema");
+      figures.erase("mission");
+      for (auto& f : success_flags(s.success, target, figures)) row.push_back(std::move(f));
+    }
+    return row;
   };
+  // A sweep the machine cannot finish is refused before any other work (issue #28 item 7): its first point is run
+  // and timed (the row is kept), and points × that time over the threads is held against the limit.
+  std::optional<SweepRow> first_row;
+  if (s.run_limit_s > 0 && shard_points > 1) {
+    const auto start = std::chrono::steady_clock::now();
+    first_row = run_row(point_at(0));
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const unsigned threads = s.context.threads ? s.context.threads : default_threads();
+    refuse_beyond_run_time(fmt::format("sweep: {} points, the first took {}", shard_points, describe_duration(took)),
+                           static_cast<double>(shard_points), took, threads, s.run_limit_s,
+                           "lift it with --max-hours H, or split the sweep with --shard K/N over machines "
+                           "(dtes merge joins them), or run fewer points");
+  }
   // Validate every point first (in parallel; the lowest failing point is reported), so a bad grid fails before any
   // work; the missions are parsed again by the workers so memory does not grow with the grid.
-  std::vector<std::vector<std::pair<std::string, std::string>>> inputs(points.size());
   {
-    Progress checking("sweep: checking every point", points.size());  // 10^7 samples take minutes to check
-    parallel_for(points.size(), [&](std::size_t i) {
-      (void)point_mission(points[i], &inputs[i]);
+    Progress checking("sweep: checking every point", shard_points);  // 10^7 samples take minutes to check
+    parallel_for(shard_points, [&](std::size_t i) {
+      (void)point_mission(point_at(i), nullptr);
       checking.advance();
     }, s.context.threads);
   }
-
-  std::vector<std::vector<std::pair<std::string, std::string>>> rows(points.size());
   std::size_t done = 0;
   std::mutex progress_mutex;
-  parallel_for(
-      points.size(),
-      [&](std::size_t i) {
-        const Mission m = point_mission(points[i], nullptr);
-        PointResults point = run_point(m, s.analyses, s.context);
-        auto row = inputs[i];
-        row.insert(row.end(), point.cells.begin(), point.cells.end());
-        if (ds.active()) {
-          nlohmann::json figures = std::move(point.results);
-          figures.erase("schema");
-          figures.erase("mission");
-          for (auto& f : success_flags(s.success, target, figures)) row.push_back(std::move(f));
-        }
-        rows[i] = std::move(row);
-        if (progress) {
-          std::lock_guard lock(progress_mutex);  // count and print together so the bar never goes backwards
-          progress(++done, points.size());
-        }
-      },
-      s.context.threads);
-  SweepTable t = assemble(rows, input_columns(s.axes, ds.inputs));
+  std::vector<SweepRow> rows;
+  for (std::size_t first = 0; first < shard_points; first += kPointsPerBlock) {
+    rows.assign(std::min(kPointsPerBlock, shard_points - first), {});
+    parallel_for(
+        rows.size(),
+        [&](std::size_t i) {
+          rows[i] = first + i == 0 && first_row ? std::move(*first_row) : run_row(point_at(first + i));
+          if (progress) {
+            std::lock_guard lock(progress_mutex);  // count and print together so the bar never goes backwards
+            progress(++done, shard_points);
+          }
+        },
+        s.context.threads);
+    for (std::size_t i = 0; i < rows.size(); ++i) sink(point_at(first + i), std::move(rows[i]));
+  }
+  SweepTable t;
+  t.columns = input_columns(s.axes, ds.inputs);
   t.fingerprint = s.fingerprint;
   if (ds.active()) {
     for (const auto& in : ds.inputs) t.sample.push_back(in.spec);
@@ -404,16 +466,21 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
   return t;
 }
 
+SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
+                     const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
+  refuse_beyond_memory(checked_grid_size(s) / s.shard_count + 1);
+  std::vector<SweepRow> rows;
+  SweepTable t = run_sweep_rows(base, source, mission_dir, s, [&](std::size_t, SweepRow&& r) {
+    rows.push_back(std::move(r));
+  }, progress);
+  SweepTable table = assemble(rows, t.columns);
+  table.columns.swap(t.columns);
+  table.rows.swap(t.rows);
+  return t;
+}
+
 std::string to_csv(const SweepTable& t) {
-  std::string out;
-  if (!t.fingerprint.empty()) {
-    out += fmt::format("# dtes-sweep/1 fingerprint={} shard={}/{} points={}\n", t.fingerprint, t.shard_index,
-                       t.shard_count, t.grid_points);
-    for (const auto& v : t.vary) out += "# vary " + v + "\n";
-    out += dispersion_header(t);
-  }
-  for (std::size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + csv_cell(t.columns[i]);
-  out += "\n";
+  std::string out = csv_head(t);
   for (const auto& r : t.rows) {
     for (std::size_t i = 0; i < r.size(); ++i) out += (i ? "," : "") + csv_cell(r[i]);
     out += "\n";

@@ -3,6 +3,7 @@
 // the grid's indexing, the text of a swept value, the fixed leading columns and how rows become a table.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -10,7 +11,7 @@
 
 namespace dtes::cli::detail {
 
-using Row = std::vector<std::pair<std::string, std::string>>;  // column -> cell, in the row's order
+using Row = SweepRow;  // column -> cell, in the row's order
 
 // "point", each axis pointer; for a dispersion then "sample" and each dispersed input's pointer.
 std::vector<std::string> input_columns(const std::vector<Axis>& axes, const std::vector<DispersedInput>& sampled = {});
@@ -29,6 +30,20 @@ bool parse_count(const std::string& s, std::uint64_t max, std::uint64_t& out);
 std::string end_line(const std::string& text_before, std::size_t rows);
 // The "# sample/samples/design/seed/success" lines of a table (empty for a plain grid).
 std::string dispersion_header(const SweepTable& t);
+// A CSV cell as to_csv writes it (quoted only when it holds a comma, quote or line end).
+std::string csv_cell(const std::string& s);
+// Everything to_csv writes before the rows: the "# dtes-sweep/1", "# vary" and dispersion lines, the column line.
+std::string csv_head(const SweepTable& t);
+// io::fnv1a64_hex of text handed over in pieces (the "# end" line of a CSV streamed out).
+class Fnv1a64 {
+ public:
+  void add(std::string_view bytes) {
+    for (unsigned char c : bytes) { h_ ^= c; h_ *= 1099511628211ull; }
+  }
+  std::string hex() const;
+ private:
+  std::uint64_t h_ = 14695981039346656037ull;
+};
 SweepTable assemble(const std::vector<Row>& rows, const std::vector<std::string>& first);
 
 }  // namespace dtes::cli::detail

@@ -17,6 +17,7 @@
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
 #include "sweep_grid.hpp"
+#include "sweep_merge.hpp"
 
 namespace dtes::cli {
 
@@ -32,21 +33,6 @@ std::uint64_t count_of(const std::string& s) {  // of a cell is_count accepted
   std::uint64_t v = 0;
   parse_count(s, UINT64_MAX, v);
   return v;
-}
-
-// The last line "# end rows=R fnv1a64=HEX": empty if it matches the text before it and the rows read, else why not.
-std::string integrity_problem(const std::string& text, std::size_t rows) {
-  if (text.empty() || text.back() != '\n') return "the file does not end in a line end (cut short?)";
-  const auto start = text.rfind('\n', text.size() - 2);
-  const std::size_t at = start == std::string::npos ? 0 : start + 1;
-  const std::string last = text.substr(at);
-  if (last.rfind("# end ", 0) != 0)
-    return "no \"# end rows=R fnv1a64=HEX\" last line: the file is cut short, or was not written whole by dtes";
-  if (last != end_line(text.substr(0, at), rows))
-    return fmt::format("its rows do not match their checksum (\"{}\"; the file has {} rows): a cell was edited, or "
-                       "rows added or removed, after dtes wrote it", last.substr(0, last.size() - 1).substr(0, 80),
-                       rows);
-  return "";
 }
 
 // "# dtes-sweep/1 fingerprint=HEX16 shard=K/N points=P"
@@ -101,12 +87,10 @@ bool read_dispersion_line(const std::string& line, const std::string& name, std:
   return false;
 }
 
-// The grid axes and the dispersion's sample plan of a shard, re-derived from its header lines (so every swept and
-// sampled value can be checked), and checked against the point count of its first line.
-struct SweepLayout {
-  std::vector<Axis> axes;
-  SampleDesign design;
-};
+}  // namespace
+
+namespace detail {
+
 SweepLayout sweep_layout(const SweepTable& first, const std::string& name) {
   SweepLayout l;
   try {
@@ -138,65 +122,136 @@ SweepLayout sweep_layout(const SweepTable& first, const std::string& name) {
   return l;
 }
 
-}  // namespace
+
+void check_same_sweep(const SweepTable& sh, const SweepTable& first, const std::string& name,
+                      const std::string& first_name, const std::vector<std::string>& inputs) {
+  if (sh.fingerprint != first.fingerprint || sh.shard_count != first.shard_count ||
+      sh.grid_points != first.grid_points || sh.vary != first.vary || sh.sample != first.sample ||
+      sh.samples != first.samples || sh.design != first.design || sh.seed != first.seed ||
+      sh.success != first.success)
+    throw InputError(name, "", fmt::format(
+        "not a shard of the same sweep as {} (fingerprint {} shard ?/{} of {} points, vs {} ?/{} of {}): the "
+        "mission, --set, --vary, --analyses or the dtes version differ", first_name, sh.fingerprint, sh.shard_count,
+        sh.grid_points, first.fingerprint, first.shard_count, first.grid_points));
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    if (i >= sh.columns.size() || sh.columns[i] != inputs[i])
+      throw InputError(name, "", fmt::format("column {} should be \"{}\" (the shards' input columns differ)",
+                                             i + 1, inputs[i]));
+}
+
+void check_point_of_shard(std::size_t p, const SweepTable& sh, std::size_t grid_points, std::vector<bool>& have,
+                          const std::string& name, std::size_t line) {
+  if (p >= grid_points || p % sh.shard_count != sh.shard_index - 1)
+    throw_file_error(name, line, fmt::format("point {} is not a point of shard {}/{} of a {}-point grid", p,
+                                             sh.shard_index, sh.shard_count, grid_points));
+  if (have[p]) throw_file_error(name, line, fmt::format("point {} appears twice", p));
+  have[p] = true;
+}
+
+std::vector<std::string> expected_inputs(std::size_t p, const SweepLayout& l, const SamplePlan& plan) {
+  const std::size_t per_grid_point = l.design.active() ? l.design.samples : 1;
+  const auto idx = grid_index(p / per_grid_point, l.axes);
+  std::vector<std::string> expected;
+  for (std::size_t k = 0; k < l.axes.size(); ++k) expected.push_back(swept_cell(l.axes[k].values[idx[k]]));
+  if (l.design.active()) {
+    expected.push_back(std::to_string(p % per_grid_point));
+    for (std::size_t k = 0; k < l.design.inputs.size(); ++k)
+      expected.push_back(swept_cell(plan.value(p % per_grid_point, k)));
+  }
+  return expected;
+}
+
+const std::vector<std::string>* ShardLineReader::line(const std::string& line, bool ended) {
+  // The checksum covers every byte before the last line: the state before this line is that, if it is the last.
+  before_last_ = hash_;
+  hash_.add(line);
+  if (ended) hash_.add("\n");
+  last_ = line;
+  ended_ = ended;
+  const std::string& name = name_;
+  SweepTable& t = t_;
+  const std::size_t lineno = ++lineno_;
+  if (!line.empty() && line.back() == '\r')
+    throw_file_error(name, lineno, "the line ends in CR (CRLF line ends: the file was converted on the way; "
+                                   "dtes writes LF only)");
+  if (lineno == 1) {
+    if (!parse_fingerprint_line(line, t))
+      throw_file_error(name, 1, "not a shard of a dtes sweep (expected \"# dtes-sweep/1 fingerprint=... shard=K/N "
+                                "points=P\" as the first line)");
+    return nullptr;
+  }
+  if (!header_seen_ && line.rfind("# vary ", 0) == 0) { t.vary.push_back(line.substr(7)); return nullptr; }
+  if (header_seen_ && line.rfind("# end ", 0) == 0) return nullptr;  // the checksum line (checked in finish)
+  if (!header_seen_ && read_dispersion_line(line, name, lineno, t)) return nullptr;
+  if (line.empty()) return nullptr;
+  cells_ = split_fields(line, ',');
+  if (!header_seen_) {
+    header_seen_ = true;
+    t.columns = cells_;
+    if (t.columns.empty() || t.columns[0] != "point") throw_file_error(name, lineno, "not a dtes sweep CSV (first column must be \"point\")");
+    // dtes names its columns by JSON pointers and dotted output keys: never empty, never quoted. A header cell that
+    // needs CSV quoting was not written by dtes, and would not read back to itself once merged and written again.
+    for (std::size_t i = 0; i < t.columns.size(); ++i) {
+      const std::string& c = t.columns[i];
+      const bool plain = !c.empty() && std::all_of(c.begin(), c.end(), [](unsigned char ch) {
+        return ch > ' ' && ch != '"' && ch < 0x7f;
+      });
+      if (!plain)
+        throw_file_error(name, lineno, fmt::format("column {}: \"{}\" is not a dtes column name (expected a JSON "
+                                                   "pointer or a dotted output key: no blanks, quotes or control "
+                                                   "characters)", i + 1, c.substr(0, 40)));
+    }
+    return nullptr;
+  }
+  const auto& cells = cells_;
+  if (cells.size() != t.columns.size())
+    throw_file_error(name, lineno, fmt::format("expected {} columns, found {}", t.columns.size(), cells.size()));
+  if (!is_count(cells[0], kMaxSweepPoints))
+    throw_file_error(name, lineno, fmt::format("point: expected a point index (digits, no leading zero), got \"{}\"",
+                                               cells[0].substr(0, 40)));
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    double v;
+    if (!cells[i].empty() && !parse_cell(cells[i], v))
+      throw_file_error(name, lineno, fmt::format("{}: expected a number (or nothing), got \"{}\"", t.columns[i],
+                                                 cells[i].substr(0, 40)));
+  }
+  ++rows_;
+  return &cells_;
+}
+
+void ShardLineReader::finish() {
+  if (lineno_ == 0) throw_file_error(name_, 1, "empty file (not a shard of a dtes sweep)");
+  if (!header_seen_) throw_file_error(name_, lineno_, "no column header (the file is cut short)");
+  // Reported by merge() after its own checks.
+  if (!ended_) t_.integrity_problem = "the file does not end in a line end (cut short?)";
+  else if (last_.rfind("# end ", 0) != 0)
+    t_.integrity_problem = "no \"# end rows=R fnv1a64=HEX\" last line: the file is cut short, or was not written whole by dtes";
+  else if (last_ + "\n" != fmt::format("# end rows={} fnv1a64={}\n", rows_, before_last_.hex()))
+    t_.integrity_problem = fmt::format("its rows do not match their checksum (\"{}\"; the file has {} rows): a cell was "
+                                       "edited, or rows added or removed, after dtes wrote it", last_.substr(0, 80),
+                                       rows_);
+}
+
+}  // namespace detail
 
 SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
-  SweepTable t;
-  std::istringstream in(text);
-  std::string line;
-  std::size_t lineno = 0;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (!line.empty() && line.back() == '\r')
-      throw_file_error(name, lineno, "the line ends in CR (CRLF line ends: the file was converted on the way; "
-                                     "dtes writes LF only)");
-    if (lineno == 1) {
-      if (!parse_fingerprint_line(line, t))
-        throw_file_error(name, 1, "not a shard of a dtes sweep (expected \"# dtes-sweep/1 fingerprint=... shard=K/N "
-                                  "points=P\" as the first line)");
-      continue;
+  ShardLineReader reader(name);
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::size_t> lines;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = text.find('\n', at);
+    const bool ended = end != std::string::npos;
+    if (const auto* row = reader.line(text.substr(at, (ended ? end : text.size()) - at), ended)) {
+      rows.push_back(*row);
+      lines.push_back(reader.lineno());
     }
-    if (!header_seen && line.rfind("# vary ", 0) == 0) { t.vary.push_back(line.substr(7)); continue; }
-    if (header_seen && line.rfind("# end ", 0) == 0) continue;  // the checksum line (checked below)
-    if (!header_seen && read_dispersion_line(line, name, lineno, t)) continue;
-    if (line.empty()) continue;
-    auto cells = split_fields(line, ',');
-    if (!header_seen) {
-      header_seen = true;
-      t.columns = cells;
-      if (t.columns.empty() || t.columns[0] != "point") throw_file_error(name, lineno, "not a dtes sweep CSV (first column must be \"point\")");
-      // dtes names its columns by JSON pointers and dotted output keys: never empty, never quoted. A header cell that
-      // needs CSV quoting was not written by dtes, and would not read back to itself once merged and written again.
-      for (std::size_t i = 0; i < t.columns.size(); ++i) {
-        const std::string& c = t.columns[i];
-        const bool plain = !c.empty() && std::all_of(c.begin(), c.end(), [](unsigned char ch) {
-          return ch > ' ' && ch != '"' && ch < 0x7f;
-        });
-        if (!plain)
-          throw_file_error(name, lineno, fmt::format("column {}: \"{}\" is not a dtes column name (expected a JSON "
-                                                     "pointer or a dotted output key: no blanks, quotes or control "
-                                                     "characters)", i + 1, c.substr(0, 40)));
-      }
-      continue;
-    }
-    if (cells.size() != t.columns.size())
-      throw_file_error(name, lineno, fmt::format("expected {} columns, found {}", t.columns.size(), cells.size()));
-    if (!is_count(cells[0], kMaxSweepPoints))
-      throw_file_error(name, lineno, fmt::format("point: expected a point index (digits, no leading zero), got \"{}\"",
-                                                 cells[0].substr(0, 40)));
-    for (std::size_t i = 1; i < cells.size(); ++i) {
-      double v;
-      if (!cells[i].empty() && !parse_cell(cells[i], v))
-        throw_file_error(name, lineno, fmt::format("{}: expected a number (or nothing), got \"{}\"", t.columns[i],
-                                                   cells[i].substr(0, 40)));
-    }
-    t.rows.push_back(std::move(cells));
-    t.line_of_row.push_back(lineno);
+    at = ended ? end + 1 : text.size();
   }
-  if (lineno == 0) throw_file_error(name, 1, "empty file (not a shard of a dtes sweep)");
-  if (!header_seen) throw_file_error(name, lineno, "no column header (the file is cut short)");
-  t.integrity_problem = integrity_problem(text, t.rows.size());  // reported by merge() after its own checks
+  reader.finish();
+  SweepTable t = std::move(reader.table());
+  t.rows = std::move(rows);
+  t.line_of_row = std::move(lines);
   return t;
 }
 
@@ -206,26 +261,14 @@ SweepTable merge(const std::vector<SweepTable>& shards, const std::vector<std::s
   const SweepLayout layout = sweep_layout(first, names[0]);
   const std::vector<Axis>& axes = layout.axes;
   const SampleDesign& design = layout.design;
-  const std::size_t per_grid_point = design.active() ? design.samples : 1;
   const std::vector<std::string> inputs = input_columns(axes, design.inputs);
   std::map<unsigned, std::size_t> shard_of_k;  // K -> position in `shards`
   for (std::size_t s = 0; s < shards.size(); ++s) {
     const SweepTable& sh = shards[s];
-    if (sh.fingerprint != first.fingerprint || sh.shard_count != first.shard_count ||
-        sh.grid_points != first.grid_points || sh.vary != first.vary || sh.sample != first.sample ||
-        sh.samples != first.samples || sh.design != first.design || sh.seed != first.seed ||
-        sh.success != first.success)
-      throw InputError(names[s], "", fmt::format(
-          "not a shard of the same sweep as {} (fingerprint {} shard ?/{} of {} points, vs {} ?/{} of {}): the "
-          "mission, --set, --vary, --analyses or the dtes version differ", names[0], sh.fingerprint, sh.shard_count,
-          sh.grid_points, first.fingerprint, first.shard_count, first.grid_points));
+    check_same_sweep(sh, first, names[s], names[0], inputs);
     if (auto [it, fresh] = shard_of_k.emplace(sh.shard_index, s); !fresh)
       throw InputError(names[s], "", fmt::format("shard {}/{} is given twice (also {})", sh.shard_index,
                                                   sh.shard_count, names[it->second]));
-    for (std::size_t i = 0; i < inputs.size(); ++i)
-      if (i >= sh.columns.size() || sh.columns[i] != inputs[i])
-        throw InputError(names[s], "", fmt::format("column {} should be \"{}\" (the shards' input columns differ)",
-                                                   i + 1, inputs[i]));
   }
   std::string missing;
   for (unsigned k = 1; k <= first.shard_count; ++k)
@@ -243,12 +286,7 @@ SweepTable merge(const std::vector<SweepTable>& shards, const std::vector<std::s
           count_of(shards[s].rows[r][0]), shards[s].rows[r]);  // parse_sweep_csv checked: a plain integer
   };
   each_row([&](std::size_t s, std::size_t line, std::size_t p, const std::vector<std::string>&) {
-    const SweepTable& sh = shards[s];
-    if (p >= first.grid_points || p % sh.shard_count != sh.shard_index - 1)
-      throw_file_error(names[s], line, fmt::format("point {} is not a point of shard {}/{} of a {}-point grid", p,
-                                                   sh.shard_index, sh.shard_count, first.grid_points));
-    if (have[p]) throw_file_error(names[s], line, fmt::format("point {} appears twice", p));
-    have[p] = true;
+    check_point_of_shard(p, shards[s], first.grid_points, have, names[s], line);
   });
   for (std::size_t p = 0; p < first.grid_points; ++p)
     if (!have[p]) {
@@ -259,14 +297,7 @@ SweepTable merge(const std::vector<SweepTable>& shards, const std::vector<std::s
   const SamplePlan plan(design);
   std::vector<Row> rows(first.grid_points);
   each_row([&](std::size_t s, std::size_t line, std::size_t p, const std::vector<std::string>& row) {
-    const auto idx = grid_index(p / per_grid_point, axes);
-    std::vector<std::string> expected;  // the input cells point p must have
-    for (std::size_t k = 0; k < axes.size(); ++k) expected.push_back(swept_cell(axes[k].values[idx[k]]));
-    if (design.active()) {
-      expected.push_back(std::to_string(p % per_grid_point));
-      for (std::size_t k = 0; k < design.inputs.size(); ++k)
-        expected.push_back(swept_cell(plan.value(p % per_grid_point, k)));
-    }
+    const std::vector<std::string> expected = expected_inputs(p, layout, plan);  // the input cells of point p
     for (std::size_t k = 0; k < expected.size(); ++k)
       if (row[k + 1] != expected[k])
         throw_file_error(names[s], line, fmt::format("{} = {}, but point {} of the sweep has {} (edited?)",
@@ -289,8 +320,9 @@ SweepTable merge(const std::vector<SweepTable>& shards, const std::vector<std::s
   return t;  // shard 1/1: exactly the single run's file
 }
 
-int merge_files(const std::vector<std::string>& shard_files, const std::string& out_file, bool quiet,
-                std::ostream& out) {
+// For shards the streaming merge (sweep_merge_stream.cpp) cannot read twice (a pipe) or open side by side.
+int merge_files_in_memory(const std::vector<std::string>& shard_files, const std::string& out_file, bool quiet,
+                          std::ostream& out) {
   // The shards are held in memory while every point is checked against the grid (the cells, the joined table, the
   // merged text): measured 4.13 GB peak for a 301 MB shard of 10^6 points × 25 columns (BENCHMARKS.md), so 14 bytes
   // per byte of CSV. The bound is the machine, not a fixed size: shards beyond half its memory are refused with the

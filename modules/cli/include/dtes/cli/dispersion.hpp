@@ -105,6 +105,31 @@ Proportion wilson_interval(std::size_t k, std::size_t n);
 // summary.json of a dispersion sweep, from the table alone (so a merge of shards writes the same bytes).
 // One group per grid point of --vary (one group without --vary).
 nlohmann::json dispersion_summary(const SweepTable& t);
+// The same summary built a row at a time, rows in point order (a grid point's rows together, as every sweep CSV has
+// them), holding at most kSummaryExactRows rows of one grid point (issue #28 item 8). Up to that many samples per
+// grid point every number is as dispersion_summary computes it from the whole table; beyond, n, mean (compensated
+// sum), sd (Welford), min, max and the success counts are still over every sample, while the quantiles with their
+// intervals and the Spearman ρ are of the first kSummaryExactRows samples ("quantile_rows" says so): an i.i.d.
+// sample of the same distribution under mc, a random subset of the strata under lhs (index order is independent
+// of the values), so the order-statistic intervals remain valid, only wider than the full sample's.
+inline constexpr std::size_t kSummaryExactRows = 100'000;
+class DispersionSummaryBuilder {
+ public:
+  explicit DispersionSummaryBuilder(const SweepTable& header);  // its header fields and columns (rows unused)
+  ~DispersionSummaryBuilder();
+  void add(const std::vector<std::string>& row);                // the cells under header.columns
+  nlohmann::json finish();
+  struct Column;  // one column's accumulators in the current grid point
+
+ private:
+  void close_group();
+  nlohmann::json out_, groups_ = nlohmann::json::array();
+  std::vector<std::string> columns_, input_order_;
+  std::vector<bool> is_axis_, is_input_;
+  std::size_t samples_ = 0, group_ = 0, group_rows_ = 0;
+  bool beyond_exact_ = false;
+  std::vector<Column> acc_;
+};
 // Where the summary of the CSV `csv` goes: FILE.csv -> FILE.summary.json beside it; none when `csv` is a device
 // (--out /dev/null: there is no "beside").
 std::optional<std::filesystem::path> summary_path_for(const std::string& csv);

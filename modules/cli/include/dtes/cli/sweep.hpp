@@ -67,6 +67,9 @@ struct SweepSpec {
   std::vector<std::string> input_hashes;  // content hashes of the other files read (io::inputs_read), fingerprinted
   SampleDesign dispersion;                // samples > 0: N samples of the inputs at every grid point
   SuccessCriteria success;                // per-sample success flags (dispersions only)
+  // > 0: a shard whose first point, timed, says it would take longer than this on its threads is refused before
+  // the others run (dtes::refuse_beyond_run_time; the CLI's --max-hours, default a day). 0: no limit.
+  double run_limit_s = 0;
 };
 // 64-bit FNV-1a of the mission document (after --set), the axes' values, the analyses and the tool version, as 16
 // hex digits: shards of one sweep carry the same one, whatever the thread count or the mission file's name.
@@ -100,6 +103,14 @@ struct PointResults {
 PointResults run_point(const Mission& m, const std::vector<Analysis>& analyses, const RunContext& ctx);
 
 std::size_t grid_size(const SweepSpec& s);  // points: grid points × samples (saturating)
+// One point's cells as run: column -> cell, in the row's order (the input cells first).
+using SweepRow = std::vector<std::pair<std::string, std::string>>;
+// The streaming form (the CLI's, issue #28: memory does not grow with the grid): each point's row handed to `sink`
+// in point order, a block of points at a time; returns the table's header fields with the input columns only (no
+// rows). run_sweep below is this with the rows collected (bounded by half the machine's memory).
+SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
+                          const SweepSpec& s, const std::function<void(std::size_t point, SweepRow&& row)>& sink,
+                          const std::function<void(std::size_t, std::size_t)>& progress = {});
 // Runs the points of this shard. Every point is validated before any runs (InputError names the point and path).
 SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
                      const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress = {});
