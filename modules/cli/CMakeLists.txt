@@ -8,7 +8,7 @@ endif()
 # sweeps and the command line (a library so tests can drive it); dtes: the executable.
 add_library(dtes_cli src/registry.cpp src/analyses/deployment.cpp src/analyses/debris.cpp
             src/analyses/survivability.cpp src/analyses/reentry_exposure.cpp src/analyses/lifetime.cpp
-            src/mission.cpp src/analyses.cpp src/warnings.cpp src/sweep.cpp src/sweep_figures.cpp src/sweep_labels.cpp src/sweep_merge.cpp src/sweep_stream.cpp src/sweep_merge_stream.cpp src/dispersion.cpp
+            src/mission.cpp src/analyses.cpp src/warnings.cpp src/sweep.cpp src/sweep_figures.cpp src/sweep_labels.cpp src/sweep_merge.cpp src/sweep_stream.cpp src/sweep_points.cpp src/sweep_merge_stream.cpp src/dispersion_figures.cpp src/dispersion.cpp
             src/dispersion_summary.cpp src/init.cpp src/schema_help.cpp src/density_command.cpp src/optimize_run.cpp
             src/optimize_command.cpp src/app.cpp src/app_commands.cpp)
 # `dtes help schema` reads the README's schema tables: the README is compiled in (readme_schema.inc), regenerated

@@ -374,7 +374,8 @@ TEST(DispersionCli, GridOfDispersionsReportsQuantilesAgainstTheAxis) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto figures = nlohmann::json::parse(dtes::io::read_file(dir / "rep" / "dtes_baseline.json"))["figures"];
   const auto it = std::find_if(figures.begin(), figures.end(), [](const nlohmann::json& f) {
-    return f["title"] == "survivability.paper.mission_survival (5, 50, 95 %) vs /tether/knots";
+    // Named by the schema, not by the raw key (issue #25 item 7).
+    return f["title"] == dtes::cli::sweep_column_label("survivability.paper.mission_survival") + " (5, 50, 95 %)";
   });
   ASSERT_NE(it, figures.end()) << figures.dump().substr(0, 400);
   ASSERT_EQ((*it)["series"].size(), 3u);
@@ -388,6 +389,34 @@ TEST(DispersionCli, GridOfDispersionsReportsQuantilesAgainstTheAxis) {
     EXPECT_EQ((*it)["series"][2]["y"][g], q["q95"]["value"]);
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "rep" / "figures" / "tornado_1.svg"));
+  // The figures the section promises (issue #25 item 7): each headline result's CDF through its percentiles, the
+  // success probabilities with their Wilson intervals, and tornados with the inputs named on the axis and the 95 %
+  // band of independence, |rho| < 1.96/sqrt(n - 1).
+  auto by_id = [&](const std::string& id) {
+    const auto f = std::find_if(figures.begin(), figures.end(), [&](const nlohmann::json& x) { return x["id"] == id; });
+    return f == figures.end() ? nlohmann::json() : *f;
+  };
+  const auto cdf = by_id("distribution_1");
+  ASSERT_FALSE(cdf.is_null());
+  const auto& pct = summary["groups"][0]["columns"][cdf["caption"].get<std::string>().substr(18, cdf["caption"].get<std::string>().find('`', 18) - 18)]["percentiles"];
+  ASSERT_EQ(pct.size(), 101u);
+  EXPECT_EQ(cdf["series"][0]["x"], pct);
+  EXPECT_EQ(cdf["series"][0]["y"][50], 0.5);
+  const auto success = by_id("success_1");
+  ASSERT_FALSE(success.is_null());
+  const auto& all = summary["groups"][0]["success"]["success.all"];  // the last row, "all criteria"
+  ASSERT_TRUE(success.contains("y_names"));
+  EXPECT_EQ(success["series"][1]["x"].back(), all["probability"]);
+  EXPECT_EQ(success["series"][0]["x"][success["series"][0]["x"].size() - 3], all["wilson95_low"]);
+  const auto tornado = by_id("tornado_1");
+  ASSERT_TRUE(tornado.contains("y_names"));
+  EXPECT_EQ(tornado["y_names"][0]["name"], dtes::cli::sweep_column_label("/debris/flux_scale"));
+  bool named = false;  // "Sensitivity of <the result's name>", not of its raw key
+  for (const auto& c : dtes::cli::headline_sweep_columns())
+    named = named || tornado["title"] == "Sensitivity of " + dtes::cli::sweep_column_label(c);
+  EXPECT_TRUE(named) << tornado["title"];
+  ASSERT_EQ(tornado["bands"].size(), 1u);
+  EXPECT_NEAR(tornado["bands"][0]["x"][1].get<double>(), 1.959963984540054 / std::sqrt(20.0 - 1), 1e-12);
 }
 
 // A file that claims a 10⁷-sample Latin hypercube but holds one row is refused (a point missing) before the merge

@@ -65,6 +65,9 @@ struct Figure {
   // x holds calendar time as decimal years (Julian years of 365.25 days from 1970-01-01T00:00Z): the axis is labelled
   // with dates (month ticks under two years, years above), never with rounded decimal years (issue #25 item 1).
   bool x_dates = false;
+  // Set: the y axis is categorical (a tornado's inputs, a success chart's criteria): each name is written at its y
+  // on the left of the frame instead of numeric ticks (issue #25 item 7).
+  std::vector<std::pair<double, std::string>> y_names;
 };
 
 // Something the reader must see before the numbers (slack while "stable", a mission longer than the orbit lasts, a

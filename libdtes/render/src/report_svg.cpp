@@ -122,7 +122,16 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
   begin_svg_page(file, g.page_width, g.page_height);
   // Margins in page units, whatever the legend adds on the right: room for the y label and a "(x10⁻²)" exponent on
   // the left, the x label below.
-  const double vx0 = 0.16 * kPlotWidth / g.page_width, vx1 = 0.95 * kPlotWidth / g.page_width;
+  // Names on a categorical y axis, at 0.8 of PLplot's default size (about 10.5 page units a character, measured on
+  // the rendered tornado), take the room the numbers and the y label would, up to 0.55 of the plot's width.
+  std::size_t name_chars = 0;
+  for (const auto& [y, name] : fig.y_names) {
+    std::size_t n = 0;
+    for (unsigned char c : name) n += (c & 0xC0) != 0x80;
+    name_chars = std::max(name_chars, n);
+  }
+  const double left = fig.y_names.empty() ? 0.16 : std::min(0.55, 0.05 + 10.5 * static_cast<double>(name_chars) / kPlotWidth);
+  const double vx0 = left * kPlotWidth / g.page_width, vx1 = 0.95 * kPlotWidth / g.page_width;
   const double vy0 = 0.14, vy1 = 0.88;
   // Equal scales only where they leave a readable plot (a 14 km x 1 km locus would be a sliver); otherwise the
   // title says the scales differ.
@@ -152,8 +161,16 @@ FigureGeometry figure_geometry(const Figure& fig, std::string* svg_out) {
   plbox(dates ? "" : ("g" + xopt).c_str(), 0, 0, ("g" + yopt).c_str(), 0, 0);
   plcol0(1);
   plwidth(1.0);
-  plbox(dates ? "bc" : ("bcnst" + xopt).c_str(), 0, 0, ("bcnstv" + yopt).c_str(), 0, 0);
+  plbox(dates ? "bc" : ("bcnst" + xopt).c_str(), 0, 0, fig.y_names.empty() ? ("bcnstv" + yopt).c_str() : "bc", 0, 0);
   if (dates) g.x_date_ticks = draw_date_axis(xr.lo, xr.hi, yr.lo, yr.hi);
+  for (const auto& [y, name] : fig.y_names) {  // right-aligned just left of the frame, level with its category
+    const double at = (ty(y) - yr.lo) / (yr.hi - yr.lo);
+    if (at < 0 || at > 1) continue;
+    plschr(0, 0.8);
+    plmtex("lv", 0.8, at, 1.0, name.c_str());
+    plschr(0, 1.0);
+    g.y_names.emplace_back(y, name);
+  }
   pllab(fig.x_label.c_str(), fig.y_label.c_str(), title.c_str());
 
   std::vector<PLINT> opts, colors, styles, symcolors, symnumbers, text_colors;

@@ -18,6 +18,7 @@
 #include "dtes/cli/registry.hpp"
 #include "dtes/cli/sweep.hpp"
 #include "dtes/io.hpp"
+#include "sweep_figures.hpp"
 #include "sweep_grid.hpp"
 
 namespace dtes::cli {
@@ -190,6 +191,7 @@ DispersionSummaryBuilder::DispersionSummaryBuilder(const SweepTable& t) : column
             {"sensitivity", "Spearman rank correlation (average ranks for ties)"},
             {"success", "Wilson score 95 % interval"}}}};
   acc_.resize(columns_.size());
+  for (const auto& c : headline_sweep_columns()) headline_.insert(c);
 }
 
 DispersionSummaryBuilder::~DispersionSummaryBuilder() = default;
@@ -233,6 +235,13 @@ void DispersionSummaryBuilder::close_group() {
       continue;
     }
     stats[name] = column_statistics(a.kept);
+    if (headline_.count(name)) {  // the distribution figure's CDF: the percentiles 0, 1, ..., 100 %
+      std::vector<double> sorted = a.kept;
+      std::sort(sorted.begin(), sorted.end());
+      nlohmann::json pct = nlohmann::json::array();
+      for (int k = 0; k <= 100; ++k) pct.push_back(quantile_sorted(sorted, k / 100.0));
+      stats[name]["percentiles"] = pct;
+    }
     if (!exact) {  // the moments and extremes of every sample; the quantiles of the kept ones
       const double n = static_cast<double>(a.n);
       const double sd = a.n > 1 ? std::sqrt(a.welford_m2 / (n - 1)) : 0.0;
@@ -296,14 +305,6 @@ report::Document study_report(const SweepSpec& spec, const SweepTable& t, const 
 
 namespace {
 
-// "x=1, y=2": a grid point by its swept values ("all samples" without a grid).
-std::string grid_point_name(const nlohmann::json& g) {
-  std::string w;
-  for (auto it = g["grid"].begin(); it != g["grid"].end(); ++it)
-    w += fmt::format("{}{}={}", w.empty() ? "" : ", ", it.key(), report::num(it.value().get<double>()));
-  return w.empty() ? std::string("all samples") : w;
-}
-
 // A grid of dispersed studies: the 5/50/95 % quantiles of each headline result against the first --vary axis,
 // one set of lines per combination of the other axes.
 std::vector<report::Figure> quantile_figures(const nlohmann::json& s, const std::vector<std::string>& headline) {
@@ -334,42 +335,12 @@ std::vector<report::Figure> quantile_figures(const nlohmann::json& s, const std:
     if (order.empty()) continue;
     report::Figure f;
     f.id = fmt::format("dispersion_{}", ++fig);
-    f.title = c + " (5, 50, 95 %) vs " + x_axis;
-    f.x_label = x_axis;
-    f.y_label = c;
+    f.title = sweep_column_label(c) + " (5, 50, 95 %)";
+    f.x_label = sweep_column_label(x_axis);
+    f.y_label = sweep_column_label(c);
     f.log_x = s["vary"][0].get<std::string>().find("=log:") != std::string::npos;  // a geometric axis
     for (const auto& o : order)
       for (auto& line : lines[o]) f.series.push_back(line);
-    out.push_back(std::move(f));
-  }
-  return out;
-}
-
-// Tornado figures for the first grid point: one bar per input, its Spearman ρ with the result, largest on top.
-std::vector<report::Figure> tornado_figures(const nlohmann::json& s, const std::vector<std::string>& headline) {
-  std::vector<report::Figure> out;
-  const auto& g0 = s["groups"].front();
-  int k = 0;
-  for (const auto& c : headline) {
-    if (!g0["sensitivity"].contains(c)) continue;
-    std::vector<std::pair<std::string, double>> bars;
-    for (auto it = g0["sensitivity"][c].begin(); it != g0["sensitivity"][c].end(); ++it)
-      if (it.value().is_number()) bars.emplace_back(it.key(), it.value().get<double>());
-    std::stable_sort(bars.begin(), bars.end(), [](const auto& a, const auto& b) { return std::abs(a.second) < std::abs(b.second); });
-    report::Figure f;
-    f.id = fmt::format("tornado_{}", ++k);
-    f.title = "Sensitivity of " + c;
-    f.x_label = "Spearman rank correlation with " + c;
-    f.y_label = "dispersed input (largest |rho| on top)";
-    f.caption = "Spearman ρ of each dispersed input with " + c + " (" + grid_point_name(g0) + ")";
-    for (std::size_t i = 0; i < bars.size(); ++i) {
-      const double y = static_cast<double>(i + 1), r = bars[i].second;
-      f.series.push_back({fmt::format("{} (rho {})", bars[i].first, report::num(r, 3)),
-                          {0, r, r, 0, 0}, {y - 0.35, y - 0.35, y + 0.35, y + 0.35, y - 0.35}, false});
-    }
-    // The ρ = 0 line runs up past the bars to leave the legend (one row per bar, top right) its own space.
-    const double rows = static_cast<double>(bars.size() + 1), top = (rows - 0.4) / std::max(0.3, 1 - 0.075 * rows);
-    f.series.push_back({"rho = 0", {0, 0}, {0.4, top}, false});
     out.push_back(std::move(f));
   }
   return out;
@@ -406,7 +377,7 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
     const auto& g = groups[gi];
     for (auto it = g["success"].begin(); it != g["success"].end(); ++it) {
       const auto& p = it.value();
-      success.rows.push_back({grid_point_name(g), it.key(),
+      success.rows.push_back({detail::grid_point_name(g), it.key(),
                               fmt::format("{} / {}", p["successes"].get<std::size_t>(), p["n"].get<std::size_t>()),
                               report::num(p["probability"].get<double>()),
                               fmt::format("{} – {}", report::num(p["wilson95_low"].get<double>()),
@@ -414,7 +385,7 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
     }
     if (gi >= kTables) continue;
     report::Table tab;
-    tab.caption = "Statistics of the dispersed inputs and headline results (" + grid_point_name(g) + ")";
+    tab.caption = "Statistics of the dispersed inputs and headline results (" + detail::grid_point_name(g) + ")";
     tab.header = {"column", "mean ± error", "sd", "5 %", "50 %", "95 %"};
     std::vector<std::string> cols;  // the dispersed inputs in their order, then the headline results
     for (const auto& i : s["inputs"]) cols.push_back(i.get<std::string>().substr(0, i.get<std::string>().find('=')));
@@ -445,9 +416,13 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
   if (!missing.empty())
     sec.note(fmt::format("Not evaluated (the results carry nothing to test it on): {}; success.all is the AND of "
                          "the criteria evaluated.", missing));
+  // The figures: each headline result's distribution with its success threshold, the success probabilities, the
+  // quantiles over a grid, the tornado of sensitivities (dispersion_figures.cpp).
+  for (auto& f : detail::distribution_figures(s, headline)) sec.figure(std::move(f));
+  if (auto f = detail::success_figure(s)) sec.figure(std::move(*f));
   if (groups.size() > 1 && !s["vary"].empty())
     for (auto& f : quantile_figures(s, headline)) sec.figure(std::move(f));
-  for (auto& f : tornado_figures(s, headline)) sec.figure(std::move(f));
+  for (auto& f : detail::tornado_figures(s, headline)) sec.figure(std::move(f));
   return sec;
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "dtes/cli/mission.hpp"
 #include "dtes/cli/sweep.hpp"
 
 namespace dtes::cli::detail {
@@ -45,5 +46,26 @@ class Fnv1a64 {
   std::uint64_t h_ = 14695981039346656037ull;
 };
 SweepTable assemble(const std::vector<Row>& rows, const std::vector<std::string>& first);
+// The points of a sweep (sweep_points.cpp). The refusals that need no point run (an axis or a dispersed input
+// given twice, or both; a grid beyond kMaxSweepPoints); returns the grid's size.
+std::size_t checked_grid_size(const SweepSpec& s);
+// The mission document of point p (grid point p / N, sample p % N), and its input cells.
+class PointMissions {
+ public:
+  PointMissions(const nlohmann::json& base, const std::string& source, const std::string& dir, const SweepSpec& s)
+      : base_(base), source_(source), dir_(dir), s_(s), plan_(s.dispersion),
+        per_grid_point_(s.dispersion.active() ? s.dispersion.samples : 1) {}
+
+  // Point p's mission; its input cells appended to *in (unless null). InputError naming the point (and the --vary).
+  Mission operator()(std::size_t p, SweepRow* in) const;
+
+ private:
+  const nlohmann::json& base_;
+  const std::string &source_, &dir_;
+  const SweepSpec& s_;
+  const SamplePlan plan_;
+  const std::size_t per_grid_point_;
+};
+
 
 }  // namespace dtes::cli::detail

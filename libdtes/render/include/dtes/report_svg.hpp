@@ -32,6 +32,8 @@ struct FigureGeometry {
   std::vector<Box> line_labels;
   // A date axis (Figure::x_dates): each labelled tick, at its x in data units (decimal years), as drawn.
   std::vector<std::pair<double, std::string>> x_date_ticks;
+  // A categorical y axis (Figure::y_names): each name drawn, at its y in data units.
+  std::vector<std::pair<double, std::string>> y_names;
 };
 
 // Calendar ticks for an axis from lo to hi in decimal years (Julian years from 1970, as Figure::x_dates): under two

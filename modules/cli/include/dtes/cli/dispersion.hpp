@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -109,7 +110,7 @@ nlohmann::json dispersion_summary(const SweepTable& t);
 // them), holding at most kSummaryExactRows rows of one grid point (issue #28 item 8). Up to that many samples per
 // grid point every number is as dispersion_summary computes it from the whole table; beyond, n, mean (compensated
 // sum), sd (Welford), min, max and the success counts are still over every sample, while the quantiles with their
-// intervals and the Spearman ρ are of the first kSummaryExactRows samples ("quantile_rows" says so): an i.i.d.
+// intervals, the percentiles and the Spearman ρ are of the first kSummaryExactRows samples ("quantile_rows" says so): an i.i.d.
 // sample of the same distribution under mc, a random subset of the strata under lhs (index order is independent
 // of the values), so the order-statistic intervals remain valid, only wider than the full sample's.
 inline constexpr std::size_t kSummaryExactRows = 100'000;
@@ -125,6 +126,7 @@ class DispersionSummaryBuilder {
   void close_group();
   nlohmann::json out_, groups_ = nlohmann::json::array();
   std::vector<std::string> columns_, input_order_;
+  std::set<std::string> headline_;  // headline_sweep_columns(): their percentiles 0..100 % too (the CDF figures)
   std::vector<bool> is_axis_, is_input_;
   std::size_t samples_ = 0, group_ = 0, group_rows_ = 0;
   bool beyond_exact_ = false;

@@ -1,0 +1,75 @@
+// The points of a sweep: the checks of the grid that need no run, and each point's mission document (the base with
+// its swept and sampled fields written, parsed and validated) with its input cells.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "dtes/error.hpp"
+#include "dtes/json_reader.hpp"
+#include "sweep_grid.hpp"
+
+namespace dtes::cli::detail {
+
+std::size_t checked_grid_size(const SweepSpec& s) {
+  for (std::size_t a = 0; a < s.axes.size(); ++a)
+    for (std::size_t b = a + 1; b < s.axes.size(); ++b)
+      if (s.axes[a].pointer == s.axes[b].pointer)
+        throw InputError(fmt::format("--vary {}: given twice (each field can be one axis of the grid)", s.axes[a].pointer));
+  const SampleDesign& ds = s.dispersion;
+  for (std::size_t a = 0; a < ds.inputs.size(); ++a) {
+    for (std::size_t b = a + 1; b < ds.inputs.size(); ++b)
+      if (ds.inputs[a].pointer == ds.inputs[b].pointer)
+        throw InputError(fmt::format("--sample {}: given twice", ds.inputs[a].pointer));
+    for (const auto& ax : s.axes)
+      if (ax.pointer == ds.inputs[a].pointer)
+        throw InputError(fmt::format("--sample {}: also a --vary axis (a field is swept or dispersed, not both)",
+                                     ax.pointer));
+  }
+  if (ds.active() != !ds.inputs.empty())
+    throw InputError(ds.active() ? "--samples: give the dispersed inputs with --sample PTR=DIST"
+                                 : "--sample: give the number of samples with --samples N");
+  const std::size_t total = grid_size(s);
+  if (total > kMaxSweepPoints)
+    throw InputError(fmt::format("--vary: the grid has {} points, more than {}: split it with --shard or a coarser "
+                                 "grid", total, kMaxSweepPoints));
+  return total;
+}
+
+Mission PointMissions::operator()(std::size_t p, SweepRow* in) const {
+  nlohmann::json doc = base_;
+  if (in) in->emplace_back("point", std::to_string(p));
+  const std::vector<std::size_t> idx = grid_index(p / per_grid_point_, s_.axes);
+  std::string where;
+  auto set_field = [&](const std::string& ptr, double v) {
+    // Integers stay integers so integer fields (knots, strands) validate.
+    const nlohmann::json jv = (std::floor(v) == v && std::abs(v) < 9e15) ? nlohmann::json(static_cast<long long>(v))
+                                                                           : nlohmann::json(v);
+    try {
+      apply_override(doc, fmt::format("{}={}", ptr, jv.dump()));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("sweep point {}: {}", p, e.what()));
+    }
+    where += fmt::format("{}{}={:.10g}", where.empty() ? "" : ", ", ptr, v);
+    if (in) in->emplace_back(ptr, swept_cell(v));
+  };
+  for (std::size_t k = 0; k < s_.axes.size(); ++k) set_field(s_.axes[k].pointer, s_.axes[k].values[idx[k]]);
+  if (s_.dispersion.active()) {
+    const std::size_t j = p % per_grid_point_;
+    if (in) in->emplace_back("sample", std::to_string(j));
+    for (std::size_t k = 0; k < s_.dispersion.inputs.size(); ++k) set_field(s_.dispersion.inputs[k].pointer, plan_.value(j, k));
+  }
+  try {
+    return parse_mission(std::move(doc), source_, dir_);
+  } catch (const InputError& e) {
+    // A field an axis wrote (or one below it) is that --vary's value, not the mission file's.
+    for (std::size_t k = 0; k < s_.axes.size(); ++k) {
+      const std::string& ptr = s_.axes[k].pointer;
+      if (e.structured() && (e.location() == ptr || e.location().rfind(ptr + "/", 0) == 0))
+        throw InputError("--vary " + (k < s_.vary_specs.size() ? s_.vary_specs[k] : ptr), e.location(),
+                         fmt::format("sweep point {} ({}): {}", p, where, e.message()));
+    }
+    throw InputError(fmt::format("sweep point {} ({}): {}", p, where, e.what()));
+  }
+}
+
+}  // namespace dtes::cli::detail
