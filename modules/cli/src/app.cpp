@@ -22,6 +22,7 @@
 #include "dtes/cli/sweep.hpp"
 #include "dtes/error.hpp"
 #include "sweep_grid.hpp"
+#include "sweep_stream.hpp"
 #include "dtes/io.hpp"
 #include "dtes/io_error.hpp"
 #include "dtes/json_reader.hpp"
@@ -124,15 +125,26 @@ int command_report(const Options& o, std::ostream& out) {
   return 0;
 }
 
-int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
-  std::string file = mission_file(o);
-  std::vector<std::string> varies, sets;
+// A sweep as the command line and a trade-study file describe it, parsed and checked before any point runs.
+struct PreparedSweep {
+  std::string file, trade_file, dir;  // the mission, the trade-study file (empty: none), the mission's directory
+  nlohmann::json doc;                 // the mission after every --set
+  std::vector<std::string> varies;
+  SweepSpec spec;
+};
+
+PreparedSweep prepare_sweep(const Options& o) {
+  PreparedSweep ps;
+  std::string& file = ps.file;
+  std::vector<std::string>& varies = ps.varies;
+  std::vector<std::string> sets;
   std::optional<std::string> analyses = o.analyses;
   std::vector<std::string> columns;
   if (o.columns) columns = detail::split_fields(*o.columns, ',');
-  nlohmann::json doc = read_json_file(file);
+  nlohmann::json& doc = ps.doc;
+  doc = read_json_file(file = mission_file(o));
   // A trade-study file (schema dtes-sweep/1) names its mission and axes; command-line --vary/--set add to them.
-  std::string trade_file;  // the trade-study file, when the axes and overrides come (partly) from one
+  std::string& trade_file = ps.trade_file;  // the trade-study file, when the axes and overrides come (partly) from one
   std::size_t trade_varies = 0, trade_sets = 0, trade_samples = 0;
   std::vector<std::string> samples_of;
   std::optional<std::string> samples = o.samples, seed = o.seed, design = o.design;
@@ -163,7 +175,7 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   samples_of.insert(samples_of.end(), o.samples_of.begin(), o.samples_of.end());
   if (varies.empty() && samples_of.empty())
     throw UsageError("dtes sweep: give at least one --vary PTR=FROM:TO:N (or --sample PTR=DIST --samples N)");
-  SweepSpec spec;
+  SweepSpec& spec = ps.spec;
   for (std::size_t i = 0; i < samples_of.size(); ++i) try {
       spec.dispersion.inputs.push_back(parse_dispersed_input(samples_of[i]));
     } catch (const InputError& e) {
@@ -201,13 +213,14 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   spec.columns = columns;
   if (o.shard) parse_shard(*o.shard, spec);
   spec.context = o.context;
+  spec.run_limit_s = o.max_hours * 3600;
   for (std::size_t i = 0; i < sets.size(); ++i) try {
       apply_override(doc, sets[i]);
     } catch (const InputError& e) {
       if (i < trade_sets) throw in_trade_file(e, "set", i);
       throw;
     }
-  const std::string dir = std::filesystem::path(file).parent_path().string();
+  const std::string dir = ps.dir = std::filesystem::path(file).parent_path().string();
   // A bad --set value is blamed on that --set before the grid runs (as the run commands do), unless an axis writes
   // the same field (then the points decide).
   try {
@@ -219,6 +232,15 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
     // A --set of the trade-study file is blamed on that file's /set/i, a command-line one on the --set.
     if (i && !swept) throw *i < trade_sets ? in_trade_file(e, "set", *i) : blame_overrides(e, file, sets);
   }
+  spec.vary_specs = varies;
+  return ps;
+}
+
+int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
+  PreparedSweep ps = prepare_sweep(o);
+  const std::string &file = ps.file, &trade_file = ps.trade_file, &dir = ps.dir;
+  const nlohmann::json& doc = ps.doc;
+  SweepSpec& spec = ps.spec;
   // A bar with elapsed time and ETA on a terminal, a line every ~10 s in a batch log (dtes/progress.hpp); the
   // sweep calls this under its lock, once per finished point.
   std::optional<Progress> bar;
@@ -226,7 +248,6 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
     if (!bar) bar.emplace("sweep", total);
     bar->advance(done - bar->done());
   };
-  spec.vary_specs = varies;
   // A dispersion's summary: beside the CSV (FILE.summary.json), only for a whole sweep (a shard's is written by
   // the merge, from the joined table).
   std::optional<std::filesystem::path> summary_path;
@@ -241,38 +262,52 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   std::vector<io::NamedPath> named_inputs{{"the mission", file}};
   if (!trade_file.empty()) named_inputs.push_back({"the trade-study file", trade_file});
   io::check_outputs_distinct(outputs, named_inputs);
-  SweepTable t = run_sweep(doc, file, dir, spec, progress);
+  // Each row goes to a spool as it is run and the CSV is written from it at the end: memory does not grow with the
+  // sweep (issue #28 item 8; sweep_stream.hpp). The text is to_csv's, byte for byte.
+  detail::SweepSpool spool(detail::input_columns(spec.axes, spec.dispersion.inputs));
+  SweepTable t = run_sweep_rows(doc, file, dir, spec, [&](std::size_t, SweepRow&& row) { spool.add(row); }, progress);
   // The fingerprint covers, by content, every other file the run read (flux tables, space weather), so shards
   // computed from an edited table do not merge; the mission and trade files count through `doc` and the axes.
   for (const auto& in : io::inputs_read())
     if (in.file != file && in.file != trade_file) spec.input_hashes.push_back(in.fnv1a64);
   spec.fingerprint = t.fingerprint = sweep_fingerprint(doc, spec, DTES_VERSION);
-  const std::string csv = to_csv(t);
+  t.columns = spool.columns();
   std::optional<nlohmann::json> summary;
-  if (spec.dispersion.active()) summary = dispersion_summary(t);
+  if (spec.dispersion.active()) {  // one pass over the spool, a grid point's rows at a time
+    DispersionSummaryBuilder builder(t);
+    Progress summing("sweep: the dispersion's statistics", spool.rows());  // a line every ~10 s, as the points
+    spool.for_each_row([&](const std::vector<std::string>& row) {
+      builder.add(row);
+      summing.advance();
+    });
+    summary = builder.finish();
+  }
   // The CSV and the report are one output: both are prepared aside and put in place only when both could be
   // written, so `--report R --out BAD` leaves R as it was.
   std::optional<io::StagedDirectory> stage;
   if (o.report_dir) {
     const Mission m = parse_mission(doc, file, dir);
-    const report::Document d = study_report(spec, t, doc, m.common.name, summary ? &*summary : nullptr);
+    // A grid's report reads its table; a dispersion's only its summary.
+    const SweepTable table = summary ? t : spool.table(t);
+    const report::Document d = study_report(spec, table, doc, m.common.name, summary ? &*summary : nullptr);
     stage.emplace(*o.report_dir, kReportExtensions);
     report::write_report(d, stage->path(), stem_of(mission_file(o)));
   }
+  auto csv_text = [&](const io::PendingFile::ChunkWriter& write) { spool.write_csv(t, write); };
   std::optional<io::PendingFile> csv_file;
-  if (o.out) csv_file.emplace(stage ? stage->staged(*o.out) : std::filesystem::path(*o.out), csv);
+  if (o.out) csv_file.emplace(stage ? stage->staged(*o.out) : std::filesystem::path(*o.out), csv_text);
   std::optional<io::PendingFile> summary_file;
   if (summary_path)
     summary_file.emplace(stage ? stage->staged(*summary_path) : *summary_path, summary->dump(1) + "\n");
   if (csv_file) csv_file->commit();  // inside the staging directory (--out R/x.csv --report R), or beside it
   if (summary_file) summary_file->commit();
   if (stage) stage->commit();
-  if (!o.out) out << csv;
+  if (!o.out) spool.write_csv(t, [&](std::string_view chunk) { out << chunk; });
   // What was written, on stderr (stdout may be the CSV itself).
   if (!o.quiet) {
-    const std::size_t points = t.rows.size();
+    const std::size_t points = spool.rows();
     if (o.out) err << fmt::format("dtes: wrote {} ({} point{} × {} columns)\n", io::describe_output(*o.out), points,
-                                  points == 1 ? "" : "s", t.columns.size());
+                                  points == 1 ? "" : "s", spool.columns().size());
     if (summary_path)
       err << fmt::format("dtes: wrote {} (the dispersion's summary)\n", io::describe_output(*summary_path));
     if (o.report_dir) err << fmt::format("dtes: wrote the report into {}\n", *o.report_dir);
@@ -296,6 +331,29 @@ std::string printable(const std::string& message) {
     else out += static_cast<char>(c);
   }
   return out;
+}
+
+// `dtes validate`: every error found, or the mission's analyses.
+int command_validate(const Options& o, std::ostream& out, std::ostream& err) {
+  // Every error found, not only the first (each part of the mission checked on its own), then exit 2.
+  const MissionCheck check = check_mission(mission_file(o), o.sets);
+  if (!check.errors.empty()) {
+    for (const auto& e : check.errors) err << "dtes: error: " << printable(e.what()) << "\n";
+    if (!check.unchecked_sections.empty()) {
+      std::string list;
+      for (const auto& sec : check.unchecked_sections) list += (list.empty() ? "" : ", ") + sec;
+      err << fmt::format("dtes: not checked until the errors above are fixed (they read the parts in error): {}\n",
+                         list);
+    }
+    err << fmt::format("dtes: {} error{} (exit 2)\n", check.errors.size(),
+                       check.errors.size() == 1 ? "" : "s");
+    return 2;
+  }
+  const Mission& m = *check.mission;
+  std::string sections;
+  for (Analysis a : available_analyses(m)) sections += std::string(sections.empty() ? "" : ", ") + name_of(a);
+  if (!o.quiet) out << fmt::format("{}: valid ({}; analyses: {})\n", mission_file(o), kMissionSchema, sections);
+  return 0;
 }
 
 int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool parse_only) {
@@ -356,27 +414,7 @@ int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::o
     o.context.quiet = o.quiet;
     if (parse_only) return 0;
     Progress::set_quiet(o.context.quiet);  // the progress display is the process's stderr: one switch
-    if (command == "validate") {
-      // Every error found, not only the first (each part of the mission checked on its own), then exit 2.
-      const MissionCheck check = check_mission(mission_file(o), o.sets);
-      if (!check.errors.empty()) {
-        for (const auto& e : check.errors) err << "dtes: error: " << printable(e.what()) << "\n";
-        if (!check.unchecked_sections.empty()) {
-          std::string list;
-          for (const auto& sec : check.unchecked_sections) list += (list.empty() ? "" : ", ") + sec;
-          err << fmt::format("dtes: not checked until the errors above are fixed (they read the parts in error): {}\n",
-                             list);
-        }
-        err << fmt::format("dtes: {} error{} (exit 2)\n", check.errors.size(),
-                           check.errors.size() == 1 ? "" : "s");
-        return 2;
-      }
-      const Mission& m = *check.mission;
-      std::string sections;
-      for (Analysis a : available_analyses(m)) sections += std::string(sections.empty() ? "" : ", ") + name_of(a);
-      if (!o.quiet) out << fmt::format("{}: valid ({}; analyses: {})\n", mission_file(o), kMissionSchema, sections);
-      return 0;
-    }
+    if (command == "validate") return command_validate(o, out, err);
     if (command == "report") return command_report(o, out);
     if (command == "sweep") return command_sweep(o, out, err);
     if (command == "merge") return merge_files(o.merge_shards, o.merge_out, o.quiet, out);

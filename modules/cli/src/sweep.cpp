@@ -6,10 +6,12 @@
 #include <cerrno>
 #include <cstdlib>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -27,8 +29,6 @@ namespace dtes::cli {
 
 namespace {
 
-constexpr std::size_t kMaxGridPoints = kMaxSweepPoints;
-
 // Numeric leaves of a results object, "a.b.c" -> value, in the object's (sorted) key order; arrays are series
 // data and are left out.
 void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
@@ -39,13 +39,6 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std
     else if (v.is_boolean()) out.emplace_back(key, v.get<bool>() ? "1" : "0");
     else if (v.is_number()) out.emplace_back(key, fmt::format("{:.10g}", v.get<double>()));
   }
-}
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 // The survival a success flag asks for by default: the mission's own /survivability/target (its default 0.9).
@@ -128,6 +121,25 @@ std::vector<std::size_t> grid_index(std::size_t p, const std::vector<Axis>& axes
 
 std::string swept_cell(double v) { return fmt::format("{:.10g}", v); }
 
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string csv_head(const SweepTable& t) {
+  std::string out;
+  if (!t.fingerprint.empty()) {
+    out += fmt::format("# dtes-sweep/1 fingerprint={} shard={}/{} points={}\n", t.fingerprint, t.shard_index,
+                       t.shard_count, t.grid_points);
+    for (const auto& v : t.vary) out += "# vary " + v + "\n";
+    out += dispersion_header(t);
+  }
+  for (std::size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + csv_cell(t.columns[i]);
+  return out + "\n";
+}
+
 std::vector<std::string> split_fields(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::string cur;
@@ -147,6 +159,8 @@ bool parse_count(const std::string& s, std::uint64_t max, std::uint64_t& out) {
   out = v;
   return true;
 }
+
+std::string Fnv1a64::hex() const { return fmt::format("{:016x}", h_); }
 
 std::string end_line(const std::string& text_before, std::size_t rows) {
   return fmt::format("# end rows={} fnv1a64={}\n", rows, io::fnv1a64_hex(text_before));
@@ -218,26 +232,9 @@ PointResults run_point(const Mission& m, const std::vector<Analysis>& analyses, 
 
 namespace {
 
-// The same field twice (two axes, two dispersed inputs, an axis and an input), or samples without inputs.
-void check_axes_and_inputs(const SweepSpec& s) {
-  for (std::size_t a = 0; a < s.axes.size(); ++a)
-    for (std::size_t b = a + 1; b < s.axes.size(); ++b)
-      if (s.axes[a].pointer == s.axes[b].pointer)
-        throw InputError(fmt::format("--vary {}: given twice (each field can be one axis of the grid)", s.axes[a].pointer));
-  const SampleDesign& ds = s.dispersion;
-  for (std::size_t a = 0; a < ds.inputs.size(); ++a) {
-    for (std::size_t b = a + 1; b < ds.inputs.size(); ++b)
-      if (ds.inputs[a].pointer == ds.inputs[b].pointer)
-        throw InputError(fmt::format("--sample {}: given twice", ds.inputs[a].pointer));
-    for (const auto& ax : s.axes)
-      if (ax.pointer == ds.inputs[a].pointer)
-        throw InputError(fmt::format("--sample {}: also a --vary axis (a field is swept or dispersed, not both)",
-                                     ax.pointer));
-  }
-  if (ds.active() != !ds.inputs.empty())
-    throw InputError(ds.active() ? "--samples: give the dispersed inputs with --sample PTR=DIST"
-                                 : "--sample: give the number of samples with --samples N");
-}
+// Points run a block at a time (all threads on a block, its rows handed on in point order), so a sweep holds one
+// block of rows, whatever its size.
+constexpr std::size_t kPointsPerBlock = 4096;
 
 // A result cell the CSV keeps: every one without --columns, else those named or below a named prefix.
 bool kept_column(const std::vector<std::string>& columns, const std::string& cell) {
@@ -245,6 +242,33 @@ bool kept_column(const std::vector<std::string>& columns, const std::string& cel
   for (const auto& c : columns)
     if (cell == c || (cell.size() > c.size() && cell.compare(0, c.size(), c) == 0 && cell[c.size()] == '.')) return true;
   return false;
+}
+
+// The CSV's columns (--columns: those named, else every one) and what the success flags read: what the points
+// compute (the analyses' outputs, cli::request_outputs).
+ResultRequest sweep_request(const SweepSpec& s) {
+  ResultRequest request{s.columns, s.columns.empty()};
+  if (s.dispersion.active()) {  // what success_flags() reads
+    const SuccessCriteria& c = s.success;
+    if (c.stable_deployment) request.names.push_back("deployment.stable");
+    if (c.tension_margin_min > 0) request.names.push_back("deployment.tension_margin");
+    if (!c.survival_off) request.names.push_back("survivability." + c.survival_model + ".mission_survival");
+    if (c.compliance) request.names.push_back("lifetime.compliance");
+    if (c.lifetime_min_days) request.names.push_back("lifetime.lifetime_days");
+  }
+  return request;
+}
+
+// A misspelt --columns name is an error, not a silently missing column (checked on the first block's rows).
+void check_columns_named(const std::vector<std::string>& columns, const std::vector<SweepRow>& rows) {
+  for (const auto& c : columns) {
+    bool found = rows.empty();
+    for (const auto& row : rows)
+      for (const auto& cell : row) found = found || kept_column({c}, cell.first);
+    if (!found)
+      throw InputError(fmt::format("--columns {}: no such result column (the CSV of a sweep without --columns lists "
+                                   "them)", c));
+  }
 }
 
 }  // namespace
@@ -260,113 +284,75 @@ std::vector<Analysis> analyses_of_columns(const std::vector<std::string>& column
   return out;
 }
 
-SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
-                     const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
-  check_axes_and_inputs(s);
+SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
+                          const SweepSpec& s, const std::function<void(std::size_t, SweepRow&&)>& sink,
+                          const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::size_t total = checked_grid_size(s);
   const SampleDesign& ds = s.dispersion;
-  const std::size_t total = grid_size(s);
-  if (total > kMaxGridPoints)
-    throw InputError(fmt::format("--vary: the grid has {} points, more than {}: split it with --shard or a coarser "
-                                 "grid", total, kMaxGridPoints));
-  refuse_beyond_memory(total / s.shard_count + 1);
-  std::vector<std::size_t> points;
-  for (std::size_t p = 0; p < total; ++p)
-    if (p % s.shard_count == s.shard_index - 1) points.push_back(p);
-  const SamplePlan plan(ds);
-  const std::size_t per_grid_point = ds.active() ? ds.samples : 1;
+  const std::size_t shard_points = total / s.shard_count + (total % s.shard_count >= s.shard_index ? 1 : 0);
+  auto point_at = [&](std::size_t i) { return i * s.shard_count + (s.shard_index - 1); };  // i-th point of the shard
+  const PointMissions point_mission(base, source, mission_dir, s);
   const double target = survival_target(base);
-
-  // The mission document of point p (grid point p / N, sample p % N), and its input columns.
-  auto point_mission = [&](std::size_t p, std::vector<std::pair<std::string, std::string>>* in) {
-    nlohmann::json doc = base;
-    if (in) in->emplace_back("point", std::to_string(p));
-    const std::vector<std::size_t> idx = grid_index(p / per_grid_point, s.axes);
-    std::string where;
-    auto set_field = [&](const std::string& ptr, double v) {
-      // Integers stay integers so integer fields (knots, strands) validate.
-      const nlohmann::json jv = (std::floor(v) == v && std::abs(v) < 9e15) ? nlohmann::json(static_cast<long long>(v))
-                                                                             : nlohmann::json(v);
-      try {
-        apply_override(doc, fmt::format("{}={}", ptr, jv.dump()));
-      } catch (const InputError& e) {
-        throw InputError(fmt::format("sweep point {}: {}", p, e.what()));
-      }
-      where += fmt::format("{}{}={:.10g}", where.empty() ? "" : ", ", ptr, v);
-      if (in) in->emplace_back(ptr, swept_cell(v));
-    };
-    for (std::size_t k = 0; k < s.axes.size(); ++k) set_field(s.axes[k].pointer, s.axes[k].values[idx[k]]);
+  const ResultRequest request = sweep_request(s);
+  const std::vector<Analysis> analyses =
+      s.analyses.empty() && !s.columns.empty() ? analyses_of_columns(request.names) : s.analyses;
+  auto run_row = [&](std::size_t p) {
+    SweepRow row;
+    Mission m = point_mission(p, &row);
+    request_outputs(m, request);  // only what the CSV's columns and the success flags read
+    PointResults point = run_point(m, analyses, s.context);
+    for (auto& cell : point.cells)
+      if (kept_column(s.columns, cell.first)) row.push_back(std::move(cell));
     if (ds.active()) {
-      const std::size_t j = p % per_grid_point;
-      if (in) in->emplace_back("sample", std::to_string(j));
-      for (std::size_t k = 0; k < ds.inputs.size(); ++k) set_field(ds.inputs[k].pointer, plan.value(j, k));
+      nlohmann::json figures = std::move(point.results);
+      figures.erase("schema");
+      figures.erase("mission");
+      for (auto& f : success_flags(s.success, target, figures)) row.push_back(std::move(f));
     }
-    try {
-      return parse_mission(std::move(doc), source, mission_dir);
-    } catch (const InputError& e) {
-      // A field an axis wrote (or one below it) is that --vary's value, not the mission file's.
-      for (std::size_t k = 0; k < s.axes.size(); ++k) {
-        const std::string& ptr = s.axes[k].pointer;
-        if (e.structured() && (e.location() == ptr || e.location().rfind(ptr + "/", 0) == 0))
-          throw InputError("--vary " + (k < s.vary_specs.size() ? s.vary_specs[k] : ptr), e.location(),
-                           fmt::format("sweep point {} ({}): {}", p, where, e.message()));
-      }
-      throw InputError(fmt::format("sweep point {} ({}): {}", p, where, e.what()));
-    }
+    return row;
   };
+  // A sweep the machine cannot finish is refused before any other work (issue #28 item 7): its first point is run
+  // and timed (the row is kept), and points × that time over the threads is held against the limit.
+  std::optional<SweepRow> first_row;
+  if (s.run_limit_s > 0 && shard_points > 1) {
+    const auto start = std::chrono::steady_clock::now();
+    first_row = run_row(point_at(0));
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const unsigned threads = s.context.threads ? s.context.threads : default_threads();
+    refuse_beyond_run_time(fmt::format("sweep: {} points, the first took {}", shard_points, describe_duration(took)),
+                           static_cast<double>(shard_points), took, threads, s.run_limit_s,
+                           "lift it with --max-hours H, or split the sweep with --shard K/N over machines "
+                           "(dtes merge joins them), or run fewer points");
+  }
   // Validate every point first (in parallel; the lowest failing point is reported), so a bad grid fails before any
   // work; the missions are parsed again by the workers so memory does not grow with the grid.
-  std::vector<std::vector<std::pair<std::string, std::string>>> inputs(points.size());
   {
-    Progress checking("sweep: checking every point", points.size());  // 10^7 samples take minutes to check
-    parallel_for(points.size(), [&](std::size_t i) {
-      (void)point_mission(points[i], &inputs[i]);
+    Progress checking("sweep: checking every point", shard_points);  // 10^7 samples take minutes to check
+    parallel_for(shard_points, [&](std::size_t i) {
+      (void)point_mission(point_at(i), nullptr);
       checking.advance();
     }, s.context.threads);
   }
-
-  // The CSV's columns (--columns: those named, else every one) and the success flags are what the points compute.
-  ResultRequest request{s.columns, s.columns.empty()};
-  if (ds.active()) {  // what success_flags() reads
-    const SuccessCriteria& c = s.success;
-    if (c.stable_deployment) request.names.push_back("deployment.stable");
-    if (c.tension_margin_min > 0) request.names.push_back("deployment.tension_margin");
-    if (!c.survival_off) request.names.push_back("survivability." + c.survival_model + ".mission_survival");
-    if (c.compliance) request.names.push_back("lifetime.compliance");
-    if (c.lifetime_min_days) request.names.push_back("lifetime.lifetime_days");
-  }
-  const std::vector<Analysis> analyses =
-      s.analyses.empty() && !s.columns.empty() ? analyses_of_columns(request.names) : s.analyses;
-  std::vector<std::vector<std::pair<std::string, std::string>>> rows(points.size());
   std::size_t done = 0;
   std::mutex progress_mutex;
-  parallel_for(
-      points.size(),
-      [&](std::size_t i) {
-        Mission m = point_mission(points[i], nullptr);
-        request_outputs(m, request);  // only what the CSV's columns and the success flags read
-        PointResults point = run_point(m, analyses, s.context);
-        auto row = inputs[i];
-        for (auto& cell : point.cells)
-          if (kept_column(s.columns, cell.first)) row.push_back(std::move(cell));
-        if (ds.active()) {
-          nlohmann::json figures = std::move(point.results);
-          figures.erase("schema");
-          figures.erase("mission");
-          for (auto& f : success_flags(s.success, target, figures)) row.push_back(std::move(f));
-        }
-        rows[i] = std::move(row);
-        if (progress) {
-          std::lock_guard lock(progress_mutex);  // count and print together so the bar never goes backwards
-          progress(++done, points.size());
-        }
-      },
-      s.context.threads);
-  SweepTable t = assemble(rows, input_columns(s.axes, ds.inputs));
-  for (const auto& c : s.columns)  // a misspelt --columns name is an error, not a silently missing column
-    if (!points.empty() && std::none_of(t.columns.begin(), t.columns.end(),
-                                        [&](const std::string& k) { return kept_column({c}, k); }))
-      throw InputError(fmt::format("--columns {}: no such result column (the CSV of a sweep without --columns lists "
-                                   "them)", c));
+  std::vector<SweepRow> rows;
+  for (std::size_t first = 0; first < shard_points; first += kPointsPerBlock) {
+    rows.assign(std::min(kPointsPerBlock, shard_points - first), {});
+    parallel_for(
+        rows.size(),
+        [&](std::size_t i) {
+          rows[i] = first + i == 0 && first_row ? std::move(*first_row) : run_row(point_at(first + i));
+          if (progress) {
+            std::lock_guard lock(progress_mutex);  // count and print together so the bar never goes backwards
+            progress(++done, shard_points);
+          }
+        },
+        s.context.threads);
+    if (first == 0) check_columns_named(s.columns, rows);
+    for (std::size_t i = 0; i < rows.size(); ++i) sink(point_at(first + i), std::move(rows[i]));
+  }
+  SweepTable t;
+  t.columns = input_columns(s.axes, ds.inputs);
   t.fingerprint = s.fingerprint;
   if (ds.active()) {
     for (const auto& in : ds.inputs) t.sample.push_back(in.spec);
@@ -382,16 +368,21 @@ SweepTable run_sweep(const nlohmann::json& base, const std::string& source, cons
   return t;
 }
 
+SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
+                     const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
+  refuse_beyond_memory(checked_grid_size(s) / s.shard_count + 1);
+  std::vector<SweepRow> rows;
+  SweepTable t = run_sweep_rows(base, source, mission_dir, s, [&](std::size_t, SweepRow&& r) {
+    rows.push_back(std::move(r));
+  }, progress);
+  SweepTable table = assemble(rows, t.columns);
+  table.columns.swap(t.columns);
+  table.rows.swap(t.rows);
+  return t;
+}
+
 std::string to_csv(const SweepTable& t) {
-  std::string out;
-  if (!t.fingerprint.empty()) {
-    out += fmt::format("# dtes-sweep/1 fingerprint={} shard={}/{} points={}\n", t.fingerprint, t.shard_index,
-                       t.shard_count, t.grid_points);
-    for (const auto& v : t.vary) out += "# vary " + v + "\n";
-    out += dispersion_header(t);
-  }
-  for (std::size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + csv_cell(t.columns[i]);
-  out += "\n";
+  std::string out = csv_head(t);
   for (const auto& r : t.rows) {
     for (std::size_t i = 0; i < r.size(); ++i) out += (i ? "," : "") + csv_cell(r[i]);
     out += "\n";

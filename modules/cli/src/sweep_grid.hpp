@@ -3,14 +3,16 @@
 // the grid's indexing, the text of a swept value, the fixed leading columns and how rows become a table.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "dtes/cli/mission.hpp"
 #include "dtes/cli/sweep.hpp"
 
 namespace dtes::cli::detail {
 
-using Row = std::vector<std::pair<std::string, std::string>>;  // column -> cell, in the row's order
+using Row = SweepRow;  // column -> cell, in the row's order
 
 // "point", each axis pointer; for a dispersion then "sample" and each dispersed input's pointer.
 std::vector<std::string> input_columns(const std::vector<Axis>& axes, const std::vector<DispersedInput>& sampled = {});
@@ -29,6 +31,41 @@ bool parse_count(const std::string& s, std::uint64_t max, std::uint64_t& out);
 std::string end_line(const std::string& text_before, std::size_t rows);
 // The "# sample/samples/design/seed/success" lines of a table (empty for a plain grid).
 std::string dispersion_header(const SweepTable& t);
+// A CSV cell as to_csv writes it (quoted only when it holds a comma, quote or line end).
+std::string csv_cell(const std::string& s);
+// Everything to_csv writes before the rows: the "# dtes-sweep/1", "# vary" and dispersion lines, the column line.
+std::string csv_head(const SweepTable& t);
+// io::fnv1a64_hex of text handed over in pieces (the "# end" line of a CSV streamed out).
+class Fnv1a64 {
+ public:
+  void add(std::string_view bytes) {
+    for (unsigned char c : bytes) { h_ ^= c; h_ *= 1099511628211ull; }
+  }
+  std::string hex() const;
+ private:
+  std::uint64_t h_ = 14695981039346656037ull;
+};
 SweepTable assemble(const std::vector<Row>& rows, const std::vector<std::string>& first);
+// The points of a sweep (sweep_points.cpp). The refusals that need no point run (an axis or a dispersed input
+// given twice, or both; a grid beyond kMaxSweepPoints); returns the grid's size.
+std::size_t checked_grid_size(const SweepSpec& s);
+// The mission document of point p (grid point p / N, sample p % N), and its input cells.
+class PointMissions {
+ public:
+  PointMissions(const nlohmann::json& base, const std::string& source, const std::string& dir, const SweepSpec& s)
+      : base_(base), source_(source), dir_(dir), s_(s), plan_(s.dispersion),
+        per_grid_point_(s.dispersion.active() ? s.dispersion.samples : 1) {}
+
+  // Point p's mission; its input cells appended to *in (unless null). InputError naming the point (and the --vary).
+  Mission operator()(std::size_t p, SweepRow* in) const;
+
+ private:
+  const nlohmann::json& base_;
+  const std::string &source_, &dir_;
+  const SweepSpec& s_;
+  const SamplePlan plan_;
+  const std::size_t per_grid_point_;
+};
+
 
 }  // namespace dtes::cli::detail
