@@ -120,6 +120,20 @@ struct LinePlot {
   std::vector<const char*> texts, symbols;
   double tx(double v) const { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; }
   double ty(double v) const { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; }
+  // One legend entry in PLplot's parallel arrays: a line (or symbol) sample of colour `color`, its text in
+  // `text_color`.
+  void add_legend_entry(PLINT opt, PLINT color, PLINT text_color, PLINT style, PLFLT width, const char* text) {
+    opts.push_back(opt);
+    colors.push_back(color);
+    text_colors.push_back(text_color);
+    styles.push_back(style);
+    widths.push_back(width);
+    symcolors.push_back(color);
+    symnumbers.push_back(1);
+    symscales.push_back(1.0);
+    texts.push_back(text);
+    symbols.push_back("#(728)");
+  }
   std::pair<double, double> to_page(double x, double y) const {
     return std::pair{g.plot.x0 + (x - xr.lo) / (xr.hi - xr.lo) * (g.plot.x1 - g.plot.x0),
                      g.plot.y0 + (y - yr.lo) / (yr.hi - yr.lo) * (g.plot.y1 - g.plot.y0)};
@@ -251,16 +265,8 @@ void draw_bands(LinePlot& p) {
     if (xs.size() < 3) continue;
     plcol0(tint);
     plfill(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
-    p.opts.push_back(PL_LEGEND_LINE);
-    p.colors.push_back(tint);
-    p.text_colors.push_back(2 + static_cast<PLINT>(b.color % 8));  // the name in the full colour: the tint is too light
-    p.styles.push_back(1);
-    p.widths.push_back(6.0);
-    p.symcolors.push_back(tint);
-    p.symnumbers.push_back(1);
-    p.symscales.push_back(1.0);
-    p.texts.push_back(b.name.c_str());
-    p.symbols.push_back("#(728)");
+    // the name in the full colour: the tint is too light
+    p.add_legend_entry(PL_LEGEND_LINE, tint, 2 + static_cast<PLINT>(b.color % 8), 1, 6.0, b.name.c_str());
   }
 }
 
@@ -299,16 +305,7 @@ void draw_series(LinePlot& p) {
       else flush();
     }
     flush();
-    p.opts.push_back(s.points ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE);
-    p.colors.push_back(col);
-    p.text_colors.push_back(col);
-    p.styles.push_back(1);
-    p.widths.push_back(1.5);
-    p.symcolors.push_back(col);
-    p.symnumbers.push_back(1);
-    p.symscales.push_back(1.0);
-    p.texts.push_back(s.name.c_str());
-    p.symbols.push_back("#(728)");
+    p.add_legend_entry(s.points ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE, col, col, 1, 1.5, s.name.c_str());
   }
 }
 
@@ -336,16 +333,7 @@ void draw_markers(LinePlot& p) {
     plline(2, xs, ys);
     pllsty(1);
     g.polylines.push_back({to_page(xs[0], ys[0]), to_page(xs[1], ys[1])});
-    p.opts.push_back(PL_LEGEND_LINE);
-    p.colors.push_back(11);
-    p.text_colors.push_back(11);
-    p.styles.push_back(dash);
-    p.widths.push_back(1.0);
-    p.symcolors.push_back(11);
-    p.symnumbers.push_back(1);
-    p.symscales.push_back(1.0);
-    p.texts.push_back(mk.label.c_str());
-    p.symbols.push_back("#(728)");
+    p.add_legend_entry(PL_LEGEND_LINE, 11, 11, dash, 1.0, mk.label.c_str());
   }
 }
 
