@@ -152,9 +152,8 @@ std::vector<RateBandResult> run_rate_bands(const Settings& s, const Common& comm
   }
   return out;
 }
-}  // namespace
-
-Result run(const Settings& s, const Common& common, const RunContext& ctx) {
+// The run's inputs as the result states them (checked: a rate to work with), before any model runs.
+Result stated_inputs(const Settings& s, const Common& common) {
   if (s.until_reentry && !(s.mission_days > 0))
     throw InputError(fmt::format("/survivability/mission_days: \"{}\" needs the orbital lifetime (the CLI fills it "
                                  "from the lifetime analysis)", kUntilReentry));
@@ -190,6 +189,69 @@ Result run(const Settings& s, const Common& common, const RunContext& ctx) {
                                                                    : s.large_particle_source)
                                 : "not given (no /debris section and no /survivability/large_particle_cuts_per_day):"
                                   " 0 assumed";
+  return r;
+}
+
+// The Monte Carlo of the accumulating process (not run with trials = 0), against its closed form: the mission's
+// (uniform knots) or the drawn layout's; q_day and cc_per_day the rates the profile f(t) scales.
+void run_accumulating_monte_carlo(Result& r, const Settings& s, const RunContext& ctx,
+                                  const CutRateIntegral& rate_integral, double q_day, double cc_per_day) {
+  if (s.monte_carlo.trials <= 0) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    MonteCarloResult& mc = r.monte_carlo;
+    mc.settings = s.monte_carlo;
+    mc.run = false;
+    MonteCarloInput none;
+    none.trials = 0;
+    mc.output = simulate(none);
+    mc.closed_form_mission_survival = mc.z_score = nan;
+  } else {
+    MonteCarloInput in;
+    in.mu_per_strand = r.cuts_per_strand_mission;
+    in.common_cause_events = r.common_cause_mission;
+    in.strands = s.strands;
+    in.knots = s.knots;
+    if (s.monte_carlo.knot_spacing == KnotSpacing::random) in.knot_positions = random_knot_layout(s.knots, s.monte_carlo.seed);
+    const double total = rate_integral(s.mission_days);
+    for (double t : r.time_days) in.tally_fractions.push_back(total > 0 ? rate_integral(t) / total : 1.0);
+    in.tally_fractions.back() = 1.0;  // exactly the mission end
+    in.trials = s.monte_carlo.trials;
+    in.seed = s.monte_carlo.seed;
+    in.threads = ctx.threads;
+    MonteCarloResult& mc = r.monte_carlo;
+    mc.settings = s.monte_carlo;
+    mc.run = true;
+    mc.output = simulate(in);
+    r.monte_carlo_vs_time = mc.output.survival;
+    r.monte_carlo_se_vs_time = mc.output.standard_errors;
+    if (in.knot_positions.empty()) {
+      mc.closed_form_mission_survival = r.accumulating.mission_survival;
+    } else {
+      const auto l = segment_fractions(in.knot_positions);
+      mc.closed_form_mission_survival =
+          std::exp(accumulating_log_survival_layout(in.mu_per_strand, l, s.strands) - in.common_cause_events);
+      for (double t : r.time_days)
+        r.layout_vs_time.push_back(std::exp(accumulating_log_survival_layout(q_day * rate_integral(t), l, s.strands) -
+                                                  cc_per_day * rate_integral(t)));
+    }
+    const double se = mc.output.standard_error;
+    mc.z_score = se > 0 ? (mc.output.mission_survival - mc.closed_form_mission_survival) / se : 0.0;
+  }
+}
+
+// The knot axis of the survival-vs-knots curves: to 10 × the design, the sizings and the optima (at least 100).
+long long knot_curve_top(const Result& r, long long n) {
+    long long hi = std::max<long long>(100, 10 * std::max(n, 1LL));
+    for (const auto& k : {r.paper.knots_for_target, r.accumulating.knots_for_target, r.paper.best_knots,
+                          r.accumulating.best_knots})
+      if (k) hi = std::max(hi, std::min(kMaxKnots, 10 * std::max(*k, 1LL)));
+  return hi;
+}
+
+}  // namespace
+
+Result run(const Settings& s, const Common& common, const RunContext& ctx) {
+  Result r = stated_inputs(s, common);
 
   const auto& prof = s.cut_rate_profile;
   const int m = s.strands;
@@ -275,11 +337,7 @@ Result run(const Settings& s, const Common& common, const RunContext& ctx) {
     r.accumulating_vs_time.push_back(acc_at_time(t));
   }
   {
-    long long hi = std::max<long long>(100, 10 * std::max(n, 1LL));
-    for (const auto& k : {r.paper.knots_for_target, r.accumulating.knots_for_target, r.paper.best_knots,
-                          r.accumulating.best_knots})
-      if (k) hi = std::max(hi, std::min(kMaxKnots, 10 * std::max(*k, 1LL)));
-    r.curve_knots = s.curve_knots.empty() ? log_grid(1, hi, kKnotPoints) : s.curve_knots;
+    r.curve_knots = s.curve_knots.empty() ? log_grid(1, knot_curve_top(r, n), kKnotPoints) : s.curve_knots;
     for (double kd : r.curve_knots) {
       const auto k = static_cast<long long>(kd);
       r.paper_vs_knots.push_back(paper_at(k, s.mission_days));
@@ -287,47 +345,7 @@ Result run(const Settings& s, const Common& common, const RunContext& ctx) {
     }
   }
 
-  // ---- Monte Carlo of the accumulating process (not run with trials = 0) ----
-  if (s.monte_carlo.trials <= 0) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    MonteCarloResult& mc = r.monte_carlo;
-    mc.settings = s.monte_carlo;
-    mc.run = false;
-    MonteCarloInput none;
-    none.trials = 0;
-    mc.output = simulate(none);
-    mc.closed_form_mission_survival = mc.z_score = nan;
-  } else {
-    MonteCarloInput in;
-    in.mu_per_strand = r.cuts_per_strand_mission;
-    in.common_cause_events = r.common_cause_mission;
-    in.strands = m;
-    in.knots = n;
-    if (s.monte_carlo.knot_spacing == KnotSpacing::random) in.knot_positions = random_knot_layout(n, s.monte_carlo.seed);
-    const double total = rate_integral(s.mission_days);
-    for (double t : r.time_days) in.tally_fractions.push_back(total > 0 ? rate_integral(t) / total : 1.0);
-    in.tally_fractions.back() = 1.0;  // exactly the mission end
-    in.trials = s.monte_carlo.trials;
-    in.seed = s.monte_carlo.seed;
-    in.threads = ctx.threads;
-    MonteCarloResult& mc = r.monte_carlo;
-    mc.settings = s.monte_carlo;
-    mc.run = true;
-    mc.output = simulate(in);
-    r.monte_carlo_vs_time = mc.output.survival;
-    r.monte_carlo_se_vs_time = mc.output.standard_errors;
-    if (in.knot_positions.empty()) {
-      mc.closed_form_mission_survival = r.accumulating.mission_survival;
-    } else {
-      const auto l = segment_fractions(in.knot_positions);
-      mc.closed_form_mission_survival =
-          std::exp(accumulating_log_survival_layout(in.mu_per_strand, l, m) - in.common_cause_events);
-      for (double t : r.time_days)
-        r.layout_vs_time.push_back(std::exp(accumulating_log_survival_layout(mu_at(t), l, m) - cc_at(t)));
-    }
-    const double se = mc.output.standard_error;
-    mc.z_score = se > 0 ? (mc.output.mission_survival - mc.closed_form_mission_survival) / se : 0.0;
-  }
+  run_accumulating_monte_carlo(r, s, ctx, rate_integral, q_day, cc_rate(n));
   r.rate_basis = s.rate_basis;
   r.rate_bands = run_rate_bands(s, common, ctx, r);
   return r;
