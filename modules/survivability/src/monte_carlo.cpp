@@ -124,6 +124,70 @@ struct Workspace {
   std::vector<std::size_t> severed_slots;
 };
 
+// One trial's cuts on every strand in the segment table (any strand count, any layout): strand 1's segments, then
+// those of strand j only where strands 1..j−1 all cut, into `sev`.
+template <class SegmentOfCut>
+void table_trial(Xoshiro256& rng, long long k1, double mu, int m, SegmentOfCut&& segment_of_cut, SegmentTable& table,
+                 std::vector<std::size_t>& severed_slots, Severed& sev) {
+  severed_slots.clear();
+  table.start(k1);
+  Xoshiro256 g = rng;
+  for (long long i = 0; i < k1; ++i) {
+    bool inserted;
+    const std::size_t s = table.insert(segment_of_cut(g), inserted);
+    ++table.cuts[s * m];
+    if (inserted && m == 1) severed_slots.push_back(s);
+  }
+  rng = g;
+  // Strand j only matters in segments strands 1..j−1 all cut; stop drawing once no such segment is left.
+  long long candidates = k1;
+  for (int j = 1; j < m && candidates > 0; ++j) {
+    const long long kj = poisson(rng, mu);
+    long long next_candidates = 0;
+    g = rng;
+    for (long long i = 0; i < kj; ++i) {
+      const std::size_t s = table.find(segment_of_cut(g));
+      if (s == SegmentTable::npos) continue;
+      auto& slot = table.slots[s];
+      if (slot.strands_hit == static_cast<std::uint32_t>(j)) {
+        slot.strands_hit = static_cast<std::uint32_t>(j + 1);
+        ++next_candidates;
+        if (j + 1 == m) severed_slots.push_back(s);
+      }
+      if (slot.strands_hit == static_cast<std::uint32_t>(j + 1)) ++table.cuts[s * m + j];
+    }
+    rng = g;
+    candidates = next_candidates;
+  }
+  for (std::size_t s : severed_slots)
+    sev.cuts.insert(sev.cuts.end(), table.cuts.begin() + static_cast<std::ptrdiff_t>(s * m),
+                    table.cuts.begin() + static_cast<std::ptrdiff_t>((s + 1) * m));
+  sev.count = severed_slots.size();
+}
+
+// The trial's severing time (as a fraction of the cumulative rate), counted in its tally bin or as a survivor.
+void tally_severing(Xoshiro256& rng, const Severed& sev, int m, const MonteCarloInput& in, Tally& out) {
+  // Severing time (as a fraction of the cumulative rate): a segment goes when the last of its strands takes its
+  // first cut; the tether goes with the first such segment or the first common-cause event.
+  double severed_at = 2.0;  // > 1: not severed within the mission
+  for (std::size_t i = 0; i < sev.count; ++i) {
+    double seg_at = 0.0;
+    for (int j = 0; j < m; ++j) seg_at = std::max(seg_at, first_of(rng, sev.cuts[i * m + j]));
+    severed_at = std::min(severed_at, seg_at);
+}
+if (in.common_cause_events > 0) {
+  const long long kc = poisson(rng, in.common_cause_events);
+  if (kc > 0) severed_at = std::min(severed_at, first_of(rng, kc));
+}
+if (severed_at > 1.0) {
+  ++out.survivors;
+} else {
+  const auto bin = std::lower_bound(in.tally_fractions.begin(), in.tally_fractions.end(), severed_at) -
+                   in.tally_fractions.begin();
+  ++out.severed_in_bin[static_cast<std::size_t>(bin)];
+}
+}
+
 void run_block(const MonteCarloInput& in, const LayoutIndex& layout, long long first_trial, long long n_trials,
                Workspace& ws, Tally& out) {
   Xoshiro256 rng(in.seed, static_cast<std::uint64_t>(first_trial / kBlockTrials));
@@ -207,60 +271,9 @@ void run_block(const MonteCarloInput& in, const LayoutIndex& layout, long long f
         for (std::uint64_t seg : severed_segments) done[seg >> 6] = 0;
       }
     } else {
-      severed_slots.clear();
-      table.start(k1);
-      Xoshiro256 g = rng;
-      for (long long i = 0; i < k1; ++i) {
-        bool inserted;
-        const std::size_t s = table.insert(segment_of_cut(g), inserted);
-        ++table.cuts[s * m];
-        if (inserted && m == 1) severed_slots.push_back(s);
-      }
-      rng = g;
-      // Strand j only matters in segments strands 1..j−1 all cut; stop drawing once no such segment is left.
-      long long candidates = k1;
-      for (int j = 1; j < m && candidates > 0; ++j) {
-        const long long kj = poisson(rng, mu);
-        long long next_candidates = 0;
-        g = rng;
-        for (long long i = 0; i < kj; ++i) {
-          const std::size_t s = table.find(segment_of_cut(g));
-          if (s == SegmentTable::npos) continue;
-          auto& slot = table.slots[s];
-          if (slot.strands_hit == static_cast<std::uint32_t>(j)) {
-            slot.strands_hit = static_cast<std::uint32_t>(j + 1);
-            ++next_candidates;
-            if (j + 1 == m) severed_slots.push_back(s);
-          }
-          if (slot.strands_hit == static_cast<std::uint32_t>(j + 1)) ++table.cuts[s * m + j];
-        }
-        rng = g;
-        candidates = next_candidates;
-      }
-      for (std::size_t s : severed_slots)
-        sev.cuts.insert(sev.cuts.end(), table.cuts.begin() + static_cast<std::ptrdiff_t>(s * m),
-                        table.cuts.begin() + static_cast<std::ptrdiff_t>((s + 1) * m));
-      sev.count = severed_slots.size();
+      table_trial(rng, k1, mu, m, segment_of_cut, table, severed_slots, sev);
     }
-    // Severing time (as a fraction of the cumulative rate): a segment goes when the last of its strands takes its
-    // first cut; the tether goes with the first such segment or the first common-cause event.
-    double severed_at = 2.0;  // > 1: not severed within the mission
-    for (std::size_t i = 0; i < sev.count; ++i) {
-      double seg_at = 0.0;
-      for (int j = 0; j < m; ++j) seg_at = std::max(seg_at, first_of(rng, sev.cuts[i * m + j]));
-      severed_at = std::min(severed_at, seg_at);
-    }
-    if (in.common_cause_events > 0) {
-      const long long kc = poisson(rng, in.common_cause_events);
-      if (kc > 0) severed_at = std::min(severed_at, first_of(rng, kc));
-    }
-    if (severed_at > 1.0) {
-      ++out.survivors;
-    } else {
-      const auto bin = std::lower_bound(in.tally_fractions.begin(), in.tally_fractions.end(), severed_at) -
-                       in.tally_fractions.begin();
-      ++out.severed_in_bin[static_cast<std::size_t>(bin)];
-    }
+    tally_severing(rng, sev, m, in, out);
   }
   out.trials += n_trials;
 }
