@@ -50,6 +50,7 @@ add_subdirectory(modules/debris)
 add_subdirectory(modules/survivability)
 add_subdirectory(modules/lifetime)
 add_subdirectory(modules/optimize)
+add_subdirectory(modules/coupling)
 add_subdirectory(modules/cli)
 # install(EXPORT ...) and dtesConfig.cmake: `cmake --install build --prefix P`, then find_package(dtes) (tests/install).
 include(DtesPackage)

@@ -1,5 +1,5 @@
 # Built once every analysis module exists (modules are developed in parallel).
-if(NOT (TARGET dtes_deployment AND TARGET dtes_debris AND TARGET dtes_survivability AND TARGET dtes_lifetime AND TARGET dtes_optimize
+if(NOT (TARGET dtes_deployment AND TARGET dtes_debris AND TARGET dtes_survivability AND TARGET dtes_lifetime AND TARGET dtes_optimize AND TARGET dtes_coupling
         AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/registry.cpp))
   message(STATUS "dtes CLI not built: a module library is missing")
   return()
@@ -7,7 +7,7 @@ endif()
 # dtes_cli: the analysis registry (one descriptor per analysis in src/analyses/), mission loading, combined report,
 # sweeps and the command line (a library so tests can drive it); dtes: the executable.
 add_library(dtes_cli src/registry.cpp src/analyses/deployment.cpp src/analyses/debris.cpp
-            src/analyses/survivability.cpp src/analyses/reentry_exposure.cpp src/analyses/lifetime.cpp
+            src/analyses/survivability.cpp src/analyses/lifetime.cpp
             src/mission.cpp src/analyses.cpp src/warnings.cpp src/sweep.cpp src/sweep_inputs.cpp src/sweep_figures.cpp src/sweep_labels.cpp src/sweep_merge.cpp src/sweep_stream.cpp src/sweep_points.cpp src/sweep_merge_stream.cpp src/dispersion_figures.cpp src/dispersion.cpp
             src/dispersion_summary.cpp src/init.cpp src/schema_help.cpp src/density_command.cpp src/optimize_run.cpp
             src/optimize_command.cpp src/app.cpp src/app_commands.cpp)
@@ -23,7 +23,7 @@ add_library(dtes::cli ALIAS dtes_cli)
 target_include_directories(dtes_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dtes_cli PUBLIC dtes::core dtes::deployment dtes::debris dtes::survivability dtes::lifetime
-                      dtes::optimize
+                      dtes::optimize dtes::coupling
                       PRIVATE CLI11::CLI11)
 target_compile_definitions(dtes_cli PRIVATE DTES_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dtes_cli PUBLIC dtes::render)  # report figures (PLplot): only the CLI links the renderer

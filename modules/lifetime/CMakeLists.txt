@@ -6,6 +6,7 @@ dtes_add_module(lifetime
   src/compliance.cpp
   src/compliance_draws.cpp
   src/compliance_matrix.cpp
+  src/median_case.cpp
   src/large_objects.cpp
   src/solar_activity.cpp
   src/solar_record.cpp

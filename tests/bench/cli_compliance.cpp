@@ -6,7 +6,7 @@
 // build/tests/bench/bench_cli --benchmark_filter=Compliance
 #include <benchmark/benchmark.h>
 
-#include "../../modules/cli/src/analyses/reentry_exposure.hpp"  // the CLI's hazard and flux builders (internal)
+#include "../../modules/cli/src/analyses/coupled_models.hpp"  // the mission as the coupling layer reads it
 #include "dtes/cli/mission.hpp"
 #include "dtes/cli/registry.hpp"
 #include "dtes/constants.hpp"
@@ -57,8 +57,9 @@ static void BM_Compliance_DispersionSampleComplianceOnly(benchmark::State& state
   const double history_days = base.lifetime->time_days.back();
   for (auto _ : state) {
     lifetime::Result r = *base.lifetime;
-    lifetime::run_compliance(r, *m.lifetime, m.common, true, history_days, cli::cut_hazard(m),
-                             cli::large_object_flux(m), ctx);
+    const coupling::MissionModels models = cli::coupled_models(m);
+    lifetime::run_compliance(r, *m.lifetime, m.common, true, history_days, coupling::cut_hazard(models),
+                             coupling::large_object_flux(models), ctx);
     benchmark::DoNotOptimize(r.compliance_matrix.size());
   }
 }

@@ -2,7 +2,7 @@
 #include <fmt/format.h>
 
 #include "dtes/cli/registry.hpp"
-#include "reentry_exposure.hpp"
+#include "coupled_models.hpp"
 
 namespace dtes::cli {
 
@@ -32,7 +32,9 @@ AnalysisDescriptor lifetime_descriptor() {
   d.run = [](const Mission& m, const RunContext& ctx, Results& r) {
     require_section(m.lifetime.has_value(), m, "/lifetime");
     // The compliance draws cut the tether with the survivability model's hazard when the mission has one.
-    r.lifetime = lifetime::run(*m.lifetime, m.common, ctx, cut_hazard(m), large_object_flux(m));
+    const coupling::MissionModels models = coupled_models(m);
+    r.lifetime = lifetime::run(*m.lifetime, m.common, ctx, coupling::cut_hazard(models),
+                               coupling::large_object_flux(models));
   };
   d.has_result = [](const Results& r) { return r.lifetime.has_value(); };
   // Which lifetime outputs a result name needs is the lifetime module's (lifetime::outputs_for).

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "dtes/cli/registry.hpp"
-#include "reentry_exposure.hpp"
+#include "coupled_models.hpp"
 
 namespace dtes::cli {
 
@@ -110,7 +110,7 @@ AnalysisDescriptor survivability_descriptor() {
     r.survivability_settings = survivability_inputs(m, r.debris);
     if (until_reentry(m)) {
       if (!r.lifetime) throw std::logic_error("survival until re-entry needs the lifetime result");
-      fill_until_reentry(*r.survivability_settings, m, *r.lifetime);
+      coupling::fill_until_reentry(*r.survivability_settings, coupled_models(m), *r.lifetime);
     }
     r.survivability = survivability::run(*r.survivability_settings, m.common, ctx);
   };

@@ -1,5 +1,7 @@
-// Survival until re-entry: the exposure Λ = ∫₀^T λ(h(t)) dt along the lifetime's decay history (issue #12).
-#include "reentry_exposure.hpp"
+// Couplings of the analyses along the decay (issues #12, #21; MODEL.md §9, §15): survival until re-entry (the
+// exposure Λ = ∫₀^T λ(h(t)) dt along the lifetime's decay history), the cut hazard and the large-object flux the
+// lifetime's compliance draws integrate.
+#include "dtes/coupling/reentry_exposure.hpp"
 
 #include <fmt/format.h>
 
@@ -10,10 +12,11 @@
 #include "dtes/constants.hpp"
 #include "dtes/error.hpp"
 #include "dtes/debris/debris.hpp"
+#include "dtes/lifetime/median_case.hpp"
 #include "dtes/report.hpp"
 #include "dtes/survivability/models.hpp"
 
-namespace dtes::cli {
+namespace dtes::coupling {
 
 using report::num;
 
@@ -31,33 +34,20 @@ constexpr int kSubdivisions = 4;
 }
 }  // namespace
 
-ReentryHistory reentry_history(const Mission& m, const lifetime::Result& l) {
+ReentryHistory reentry_history(const MissionModels& m, const lifetime::Result& l) {
   const lifetime::Settings& ls = *m.lifetime;
-  const Common& c = m.common;
   ReentryHistory h;
   if (l.monte_carlo && l.monte_carlo->cases > 0) {
-    // The headline is the Monte Carlo median: follow the median case (the upper of the two middle cases for an even
-    // count: the longer exposure, the conservative side), rerun with its history.
+    // The headline is the Monte Carlo median: follow the median case, re-run by the lifetime module with its history.
     const auto& mc = *l.monte_carlo;
-    std::vector<std::size_t> order(mc.lifetime_days.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return mc.lifetime_days[a] < mc.lifetime_days[b]; });
-    const std::size_t k = order[order.size() / 2];
-    lifetime::SolarCycle cycle = mc.cycle;
-    cycle.start_phase = mc.start_phase[k];
-    const auto atm = lifetime::make_orbit_atmosphere(ls, lifetime::cycle_spec(ls.atmosphere, cycle));
-    const lifetime::DecayResult d = lifetime::decay(lifetime::make_system(ls, c, c.deployed_length_m), *atm,
-                                                    c.orbit.altitude_m(), lifetime::decay_options(ls, c));
+    lifetime::CaseHistory d = lifetime::median_case_history(ls, m.common, mc);
     if (d.beyond_horizon) beyond_horizon(ls);
-    for (std::size_t i = 0; i < d.time_s.size(); ++i) {
-      h.time_days.push_back(d.time_s[i] / constants::seconds_per_day);
-      h.cm_altitude_km.push_back(d.cm_altitude_m[i] / 1e3);
-    }
-    h.lifetime_days = d.lifetime_s / constants::seconds_per_day;
+    h.time_days = std::move(d.time_days);
+    h.cm_altitude_km = std::move(d.cm_altitude_km);
+    h.lifetime_days = d.lifetime_days;
     h.basis = fmt::format("lifetime basis: the solar-cycle Monte Carlo's median case (case {} of {}, start phase "
                           "{:.4f}, {} days; the Findings' median {} days)",
-                          k, mc.cases, cycle.start_phase, num(h.lifetime_days, 4), num(l.lifetime_days, 4));
+                          d.case_index, mc.cases, d.start_phase, num(h.lifetime_days, 4), num(l.lifetime_days, 4));
     return h;
   }
   if (l.beyond_horizon) beyond_horizon(ls);
@@ -68,7 +58,7 @@ ReentryHistory reentry_history(const Mission& m, const lifetime::Result& l) {
   return h;
 }
 
-void fill_until_reentry(survivability::Settings& s, const Mission& m, const lifetime::Result& l) {
+void fill_until_reentry(survivability::Settings& s, const MissionModels& m, const lifetime::Result& l) {
   const ReentryHistory h = reentry_history(m, l);
   s.mission_days = h.lifetime_days;
   if (!m.debris) {
@@ -117,7 +107,7 @@ void fill_until_reentry(survivability::Settings& s, const Mission& m, const life
       num(*s.cuts_per_strand_per_day * f_total, 4));
 }
 
-lifetime::CutHazard cut_hazard(const Mission& m) {
+lifetime::CutHazard cut_hazard(const MissionModels& m) {
   lifetime::CutHazard h;
   if (!m.survivability || !m.lifetime || (!m.survivability->cuts_per_strand_per_day && !m.debris)) return h;
   const survivability::Settings& sv = *m.survivability;
@@ -172,7 +162,7 @@ lifetime::CutHazard cut_hazard(const Mission& m) {
   return h;
 }
 
-lifetime::LargeObjectFlux large_object_flux(const Mission& m) {
+lifetime::LargeObjectFlux large_object_flux(const MissionModels& m) {
   lifetime::LargeObjectFlux f;
   if (!m.debris || !m.lifetime) return f;
   const Common& c = m.common;
@@ -226,4 +216,4 @@ lifetime::LargeObjectFlux large_object_flux(const Mission& m) {
   return f;
 }
 
-}  // namespace dtes::cli
+}  // namespace dtes::coupling
