@@ -37,7 +37,7 @@
 
 namespace dtes::cli {
 namespace {
-using text::kUsage;
+
 using text::kVarySyntax;
 using text::materials_help;
 
@@ -372,7 +372,7 @@ int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::o
         Options o;
         out << make_command(args[1], o).app->help();
       } else {
-        out << kUsage;
+        out << text::usage();
       }
       return 0;
     }

@@ -4,22 +4,20 @@
 
 #include <string>
 
+#include "dtes/cli/registry.hpp"
 #include "dtes/materials.hpp"
 
 namespace dtes::cli::text {
 
-inline constexpr const char* kUsage = R"(dtes — mission analysis for small tethered satellites (AAS 97-406 and beyond)
+// `dtes --help`. The analysis commands' lines and the analyses' names are the registry's (AnalysisDescriptor::usage).
+inline constexpr const char* kUsageHead = R"(dtes — mission analysis for small tethered satellites (AAS 97-406 and beyond)
 
 usage: dtes <command> MISSION.json [options]      (dtes <command> --help: that command's options)
 
 commands:
   validate  MISSION.json                      check the mission description only
-  deploy    MISSION.json [--json] [--csv FILE] deployment dynamics; --csv writes the time series
-  stability MISSION.json [--json]             minimum exit velocity vs initial swing rate; brake-length scan
-  debris    MISSION.json [--json] [--flux-out DIR]  cut rate per strand; --flux-out writes generated flux tables
-  survive   MISSION.json [--json]             double-tether survivability and knots for the target
-  lifetime  MISSION.json [--json]             drag lifetime, and lifetime vs tether length
-  report    MISSION.json [--out DIR] [--only A,B]  combined report: DIR/NAME.md, .txt, .json, figures/*.svg
+)";
+inline constexpr const char* kUsageCommands = R"(  report    MISSION.json [--out DIR] [--only A,B]  combined report: DIR/NAME.md, .txt, .json, figures/*.svg
   sweep     MISSION.json --vary PTR=FROM:TO:N [--vary ...] [--analyses A,B] [--out FILE.csv]
             [--shard K/N] [--report DIR]      trade study over any numeric fields, CSV out, all cores
             [--sample PTR=DIST --samples N]   dispersion: N samples of uncertain fields, FILE.summary.json
@@ -39,10 +37,18 @@ common options (every command but merge, which takes only --quiet):
   --quiet           no progress or summary on stderr
   --help            the command's options; dtes --version
 
-analyses: deployment, stability, debris, survivability, lifetime
-exit codes: 0 done, 2 bad input or usage (the message names the field or file:line), 3 I/O failure (disk full,
+)";
+inline constexpr const char* kUsageTail = R"(exit codes: 0 done, 2 bad input or usage (the message names the field or file:line), 3 I/O failure (disk full,
             device error: nothing half-written is left), 1 internal failure
 )";
+
+inline std::string usage() {
+  std::string out = kUsageHead;
+  for (const auto& d : analysis_registry()) out += fmt::format("  {:<9} MISSION.json {}\n", d.command, d.usage);
+  out += kUsageCommands;
+  out += "analyses: " + analysis_names(", ") + "\n";
+  return out + kUsageTail;
+}
 
 inline constexpr const char* kVarySyntax = R"(--vary forms (repeatable; the grid is the cartesian product, the first axis varying slowest):
   PTR=FROM:TO:N       N points, linearly spaced from FROM to TO

@@ -2,6 +2,8 @@
 // and unit a reader expects ("tether diameter [m]", "orbit lifetime [days]"), never the raw key.
 #include "dtes/cli/sweep.hpp"
 
+#include "dtes/cli/registry.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -13,16 +15,8 @@ namespace dtes::cli {
 
 namespace {
 
-// Result columns the analyses plot by default, and fields commonly swept.
-const std::array<std::pair<const char*, const char*>, 25> kNames = {{
-    {"deployment.max_tension_N", "maximum tension [N]"},
-    {"deployment.libration_amplitude_rad", "libration amplitude after the stop [rad]"},
-    {"debris.cuts_per_day", "cuts per strand per day"},
-    {"survivability.paper.mission_survival", "mission survival, per-period model"},
-    {"survivability.accumulating.mission_survival", "mission survival, accumulating-cut model"},
-    {"survivability.paper.knots_for_target", "knots for the target survival, per-period model"},
-    {"survivability.accumulating.knots_for_target", "knots for the target survival, accumulating-cut model"},
-    {"lifetime.lifetime_days", "orbit lifetime [days]"},
+// Fields commonly swept (the result columns' names are the analyses', AnalysisDescriptor::column_labels).
+const std::array<std::pair<const char*, const char*>, 17> kNames = {{
     {"/tether/diameter_m", "tether diameter D [m]"},
     {"/tether/knots", "knots n"},
     {"/tether/strands", "strands"},
@@ -56,6 +50,9 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }  // namespace
 
 std::string sweep_column_label(const std::string& column) {
+  for (const auto& d : analysis_registry())
+    for (const auto& [key, name] : d.column_labels)
+      if (column == key) return name;
   for (const auto& [key, name] : kNames)
     if (column == key) return name;
   // Otherwise from the key itself: the last part, its unit suffix as "[unit]", the part before it as context.

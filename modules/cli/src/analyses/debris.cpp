@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -15,6 +16,10 @@ namespace dtes::cli {
 using report::num;
 
 namespace {
+// A debris altitude further than this from the orbit's height is a different flux environment (Kessler's flux
+// changes by tens of percent per 50 km near 800 km).
+constexpr double kDebrisAltitudeToleranceKm = 10;
+
 // File-name-safe first word of a description ("Kessler model: h = ..." -> "kessler").
 std::string slug(const std::string& text) {
   std::string out;
@@ -95,6 +100,20 @@ AnalysisDescriptor debris_descriptor() {
   d.section = "/debris";
   d.command = "debris";
   d.summary = "Debris and meteoroid cuts per strand per day, from the mission's flux tables or analytic models.";
+  d.usage = "[--json] [--flux-out DIR]  cut rate per strand; --flux-out writes generated flux tables";
+  d.column_labels = {{"debris.cuts_per_day", "cuts per strand per day"}};
+  d.warnings = [](const Mission& m, const Results& r, std::vector<report::Warning>& w) {
+    if (!r.debris) return;
+    for (const auto& text : r.debris->warnings) w.push_back({"debris_model_outside_fit", text, "/debris/flux"});
+    if (m.debris && m.debris->altitude_source == "/debris/altitude_km") {
+      const double orbit_km = m.common.orbit.altitude_m() / 1e3;
+      if (std::abs(m.debris->altitude_km - orbit_km) > kDebrisAltitudeToleranceKm)
+        w.push_back({"debris_altitude_differs",
+                     fmt::format("the debris flux is taken at {} km but the orbit is at {} km",
+                                 num(m.debris->altitude_km, 4), num(orbit_km, 4)),
+                     "/debris/altitude_km"});
+    }
+  };
   d.outputs.push_back({"--flux-out", "DIR",
                        "Write the flux tables the analytic models generated to DIR, one CSV each "
                        "(an error when every source is a table the mission reads).",

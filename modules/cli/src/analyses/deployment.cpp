@@ -11,6 +11,12 @@ namespace dtes::cli {
 
 using report::num;
 
+namespace {
+// Libration beyond this during deployment is no longer the small-angle swing the deployment law assumes, and the
+// subsatellite's track departs visibly from the local vertical (a review threshold, stated in the message).
+constexpr double kLibrationWarningDeg = 30;
+}  // namespace
+
 AnalysisDescriptor deployment_descriptor() {
   AnalysisDescriptor d;
   d.id = Analysis::deployment;
@@ -19,6 +25,26 @@ AnalysisDescriptor deployment_descriptor() {
   d.command = "deploy";
   d.summary = "Deployment dynamics under the mission's exit-velocity law: phase times, tension, libration, "
               "the deployment verdict (nominal / marginal / fails, with its reasons).";
+  d.usage = "[--json] [--csv FILE] deployment dynamics; --csv writes the time series";
+  d.column_labels = {{"deployment.max_tension_N", "maximum tension [N]"},
+                     {"deployment.libration_amplitude_rad", "libration amplitude after the stop [rad]"}};
+  d.warnings = [](const Mission&, const Results& r, std::vector<report::Warning>& w) {
+    if (!r.deployment) return;
+    const auto& dr = *r.deployment;
+    // Every criterion the deployment verdict finds not met (MODEL.md §6.1), each a warning of its own.
+    for (const auto& reason : dr.verdict.reasons)
+      w.push_back({std::string("deployment_") + deployment::verdict_level_name(reason.level),
+                   fmt::format("the deployment {} on {}: {}",
+                               reason.level == deployment::VerdictLevel::fails ? "fails" : "is marginal",
+                               deployment::verdict_criterion_prose(reason.criterion), reason.text),
+                   "/deployment/verdict"});
+    const double max_deg = dr.max_libration_rad * 180 / constants::pi;
+    if (max_deg > kLibrationWarningDeg)
+      w.push_back({"large_libration",
+                   fmt::format("libration reaches {}° during the run (more than {}°)", num(max_deg, 3),
+                               num(kLibrationWarningDeg)),
+                   "/deployment"});
+  };
   d.outputs.push_back({"--csv", "FILE", "Write the time series (paper's frame) to FILE as CSV.",
                        [](const std::string& file, const Mission&, const Results& r) {
                          const std::string csv = deployment::time_series_csv(*r.deployment);
@@ -88,6 +114,7 @@ AnalysisDescriptor stability_descriptor() {
   d.command = "stability";
   d.summary = "Stability maps of the deployment: minimum exit velocity vs initial swing rate (the paper's Fig. 4) "
               "and the brake-length scan (Fig. 6).";
+  d.usage = "[--json]             minimum exit velocity vs initial swing rate; brake-length scan";
   // Its settings are part of /deployment (parsed there); present means the mission asks for the maps.
   d.parse = [](Mission& m, JsonObject& root) {
     m.stability = m.deployment && root.has("deployment") && m.document.at("deployment").contains("stability");

@@ -8,6 +8,36 @@ namespace dtes::cli {
 
 using report::num;
 
+namespace {
+void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::Warning>& w) {
+  if (!r.lifetime) return;
+  const auto& l = *r.lifetime;
+  if (m.lifetime && m.lifetime->atmosphere.kind == lifetime::AtmosphereKind::nrlmsise00 &&
+      m.lifetime->atmosphere.nrlmsise00.unused_raan_deg)
+    w.push_back({"raan_not_used",
+                 fmt::format("/orbit/raan_deg {}° is not used by the NRLMSISE-00 lifetime: J2 precession sweeps the "
+                             "node through every local time every {} days, so the node's local time is averaged "
+                             "(give /orbit/ltan_h for a sun-synchronous orbit; MODEL.md §11)",
+                             num(*m.lifetime->atmosphere.nrlmsise00.unused_raan_deg),
+                             num(m.lifetime->atmosphere.nrlmsise00.node_local_time_cycle_days, 3)),
+                 "/orbit/raan_deg"});
+  // Every decay date and compliance verdict counts from the epoch: an assumed one is said before the numbers.
+  if (!l.epoch_note.empty()) w.push_back({"epoch_assumed", l.epoch_note, "/orbit/epoch_utc"});
+  double mission_days = (l.end_of_mission_unix_s - l.epoch_unix_s) / 86400.0;
+  std::string path = "/lifetime";
+  if (r.survivability_settings && !r.survivability_settings->until_reentry &&
+      r.survivability_settings->mission_days > mission_days) {
+    mission_days = r.survivability_settings->mission_days;
+    path = "/survivability/mission_days";
+  }
+  if (mission_days > l.lifetime_days)
+    w.push_back({"mission_outlives_orbit",
+                 fmt::format("the mission lasts {} days but the orbit decays after {} days ({})", num(mission_days, 4),
+                             num(l.lifetime_days, 4), l.basis),
+                 path});
+}
+}  // namespace
+
 AnalysisDescriptor lifetime_descriptor() {
   AnalysisDescriptor d;
   d.id = Analysis::lifetime;
@@ -16,6 +46,9 @@ AnalysisDescriptor lifetime_descriptor() {
   d.command = "lifetime";
   d.summary = "Drag orbit lifetime with the deployed tether, for every solar-activity level, and lifetime vs "
               "tether length.";
+  d.usage = "[--json]             drag lifetime, and lifetime vs tether length";
+  d.column_labels = {{"lifetime.lifetime_days", "orbit lifetime [days]"}};
+  d.warnings = lifetime_warnings;
   d.parse = [](Mission& m, JsonObject& root) {
     // The mission's duration where another section states it: the end of the mission the disposal rules count from.
     std::optional<lifetime::MissionDays> days;

@@ -75,6 +75,12 @@ AnalysisDescriptor survivability_descriptor() {
   d.command = "survive";
   d.summary = "Double-tether survivability over the mission (accumulating-cut model, per-period model, Monte Carlo) "
               "and the knots needed for the target survival.";
+  d.usage = "[--json]             double-tether survivability and knots for the target";
+  d.column_labels = {
+      {"survivability.paper.mission_survival", "mission survival, per-period model"},
+      {"survivability.accumulating.mission_survival", "mission survival, accumulating-cut model"},
+      {"survivability.paper.knots_for_target", "knots for the target survival, per-period model"},
+      {"survivability.accumulating.knots_for_target", "knots for the target survival, accumulating-cut model"}};
   d.parse = [](Mission& m, JsonObject& root) {
     if (auto s = root.optional_object("survivability")) m.survivability = survivability::parse_settings(*s, m.common);
   };

@@ -2,12 +2,14 @@
 // The CLI's one list of analyses. Each descriptor adapts one module's public functions (parse_settings, run,
 // to_json, report section builders) to the mission, so parsing, running, JSON, the combined report, the findings
 // table, sweep figures and the single-analysis commands all loop over this list: a new analysis is one new entry
-// (one file in src/analyses/, one line in src/registry.cpp).
+// (one file in src/analyses/, one line in src/registry.cpp). The command-line help's command lines, the figures'
+// column names and the report's Warnings are read from the descriptors too.
 #include <nlohmann/json.hpp>
 
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dtes/cli/mission.hpp"
@@ -30,6 +32,7 @@ struct AnalysisDescriptor {
   std::string section;  // the mission section it reads ("/deployment")
   std::string command;  // its own command (`dtes deploy`)
   std::string summary;  // one line for the command's help
+  std::string usage;    // its line in `dtes --help`, after "COMMAND MISSION.json ": options, then a short summary
   std::vector<OutputOption> outputs;  // options of its command besides --json
 
   // Parsing. Analyses with `parse_before_common` are parsed first, because one of them may fix the deployed length
@@ -59,6 +62,11 @@ struct AnalysisDescriptor {
   // Compliance verdicts, issue #12); may be empty.
   std::function<void(report::Document&, const Mission&, const Results&)> opening;
   std::vector<std::string> sweep_columns;  // CSV columns the trade-study report plots ("lifetime.lifetime_days")
+  // The axis and legend names of its result columns in figures and tables ("orbit lifetime [days]"); a column not
+  // listed is named from its key (sweep_column_label).
+  std::vector<std::pair<std::string, std::string>> column_labels;
+  // The report's Warnings about this analysis's results (code, sentence with the numbers, JSON path); may be empty.
+  std::function<void(const Mission&, const Results&, std::vector<report::Warning>&)> warnings;
   bool in_sweep_by_default = true;         // false: runs in a sweep only when named (the stability maps)
 };
 
