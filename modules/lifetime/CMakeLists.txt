@@ -17,6 +17,7 @@ dtes_add_module(lifetime
   src/nrlmsise00_atmosphere.cpp
   src/lifetime.cpp
   src/outputs.cpp
+  src/verdict_censoring.cpp
   src/output.cpp
   src/report.cpp
   src/report_compliance.cpp

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 #include "dtes/cli/mission.hpp"
 #include "dtes/cli/optimize.hpp"
@@ -109,6 +111,83 @@ std::vector<Analysis> analyses_of(const optimize::Problem& p) {
   return out;
 }
 
+// Whether an analysis besides the lifetime takes the lifetime's result (survival until re-entry): then the lifetime
+// runs whole, as that analysis reads it.
+bool lifetime_feeds_another(const Mission& m, const std::vector<Analysis>& analyses) {
+  for (Analysis a : analyses)
+    if (a != Analysis::lifetime)
+      for (Analysis n : descriptor(a).needs(m))
+        if (n == Analysis::lifetime) return true;
+  return false;
+}
+
+// The compliance rules whose verdicts are all the problem reads of the lifetime (/lifetime/compliance/K/verdict, K a
+// rule index or *): the lifetime's Monte Carlo may then stop its decays a month past the latest of those limits
+// (lifetime::Settings::verdict_censoring_rules, issue #26 item 5). 0 when any lifetime result is read otherwise.
+int verdict_rules_read(const optimize::Problem& p) {
+  const std::string prefix = "/lifetime/compliance/", suffix = "/verdict";
+  int rules = 0;
+  for (const auto& name : names_read(p)) {
+    const auto hit = result_member(name);
+    if (!hit || hit->first != Analysis::lifetime) continue;
+    if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      return 0;
+    const std::string k = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    if (k == "*") rules = lifetime::kComplianceRules;
+    else if (k.size() == 1 && k[0] >= '0' && k[0] <= '9') rules = std::max(rules, k[0] - '0' + 1);
+    else return 0;
+  }
+  return std::min(rules, lifetime::kComplianceRules);
+}
+
+// Lifetime results of the designs run so far, keyed by the mission as the lifetime reads it: it reads the knots only
+// through the severed configurations' cut hazard (lifetime::Outputs::severed), so designs that differ in the knots
+// alone share one lifetime run, the same result to the bit (issue #26 item 5). Empty key: not shared.
+class LifetimeMemo {
+ public:
+  std::string key(const nlohmann::json& mission, const Mission& m) const {
+    if (!m.lifetime || m.lifetime->outputs.severed) return {};
+    nlohmann::json doc = mission;
+    const nlohmann::json::json_pointer knots("/tether/knots");
+    if (doc.contains(knots)) doc.at(knots) = nullptr;
+    return doc.dump();
+  }
+  std::optional<lifetime::Result> find(const std::string& key) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = results_.find(key);
+    return it == results_.end() ? std::nullopt : std::optional<lifetime::Result>(it->second);
+  }
+  void store(const std::string& key, const lifetime::Result& r) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    results_.emplace(key, r);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, lifetime::Result> results_;
+};
+
+// One design run as a sweep point, the lifetime's result taken from the memo when a design the lifetime cannot tell
+// apart from this one has run (the problem varies the knots, and only this design's analyses read the lifetime).
+PointResults run_design(const Mission& m, const nlohmann::json& mission, const std::vector<Analysis>& analyses,
+                        bool share_lifetime, LifetimeMemo& memo, const RunContext& ctx) {
+  const bool has_lifetime = std::find(analyses.begin(), analyses.end(), Analysis::lifetime) != analyses.end();
+  const std::string key = share_lifetime && has_lifetime && !lifetime_feeds_another(m, analyses) ? memo.key(mission, m) : "";
+  if (key.empty()) return run_point(m, analyses, ctx);
+  std::vector<Analysis> others;
+  for (Analysis a : analyses)
+    if (a != Analysis::lifetime) others.push_back(a);
+  Results r = run_analyses(m, others, ctx);
+  if (auto known = memo.find(key)) {
+    r.lifetime = std::move(*known);
+  } else {
+    r.lifetime = run_analyses(m, {Analysis::lifetime}, ctx).lifetime;
+    memo.store(key, *r.lifetime);
+  }
+  return point_results(m, r);
+}
+
 // The CSV cell of a design value: the number, or a choice's index when the choice is not a number.
 std::string design_cell(const Variable& v, double design) {
   const nlohmann::json j = optimize::design_value(v, design);
@@ -138,15 +217,23 @@ Optimization run_optimization(const nlohmann::json& doc, const std::string& file
   const std::vector<double> own = mission_design(o);
   check_bounds(o, own);
 
+  // Each design computes only what the objectives and constraints read (#24 item 1), its lifetime Monte Carlo
+  // censored when they read its verdicts alone, its lifetime shared by designs differing in the knots alone (#26).
+  const int verdict_rules = analyses.empty() ? 0 : verdict_rules_read(p);
+  const bool share_lifetime = std::any_of(p.variables.begin(), p.variables.end(),
+                                          [](const Variable& v) { return v.pointer == "/tether/knots"; });
+  LifetimeMemo memo;
   const optimize::Evaluator evaluate = [&](std::vector<Evaluation>& batch) {
     parallel_for(
         batch.size(),
         [&](std::size_t i) {
           Evaluation& e = batch[i];
           try {
-            Mission m = parse_mission(with_design(o, e.design), p.mission_file, o.mission_dir);
+            const nlohmann::json mission = with_design(o, e.design);
+            Mission m = parse_mission(mission, p.mission_file, o.mission_dir);
             request_outputs(m, {names_read(p), false});
-            PointResults r = run_point(m, analyses, ctx);
+            if (m.lifetime && !lifetime_feeds_another(m, analyses)) m.lifetime->verdict_censoring_rules = verdict_rules;
+            PointResults r = run_design(m, mission, analyses, share_lifetime, memo, ctx);
             e.results = std::move(r.results);
             e.cells = std::move(r.cells);
             e.ran = true;

@@ -221,8 +221,12 @@ PointResults run_point(const Mission& m, const std::vector<Analysis>& analyses, 
   if (which.empty())
     for (Analysis a : available_analyses(m))
       if (descriptor(a).in_sweep_by_default) which.push_back(a);
+  return point_results(m, run_analyses(m, which, ctx));
+}
+
+PointResults point_results(const Mission& m, const Results& r) {
   PointResults out;
-  out.results = results_json(m, run_analyses(m, which, ctx));
+  out.results = results_json(m, r);
   nlohmann::json figures = out.results;
   figures.erase("schema");
   figures.erase("mission");

@@ -379,6 +379,8 @@ Result run(const Settings& given, const Common& c, const RunContext& ctx, const 
     activity_bands(r, s, c, ctx);
   }
   if (r.computed.paper_comparison && covered(20000) && covered(100000)) paper_comparison(r, s, c, ctx);
+  // A caller reading only the verdicts may have the Monte Carlo's decays censored (verdict_censoring.cpp).
+  if (want.compliance && run_censored_verdicts(r, s, c, covered(L), history_days, ctx)) return r;
   headline(r, s, c, long_term, history_days, ctx);
   // Every compliance verdict, intact and severed, on one basis (compliance.cpp), as far as asked for.
   if (want.compliance) run_compliance(r, s, c, covered(L), history_days, hazard, large, ctx);

@@ -1,6 +1,8 @@
 // JSON output of the lifetime result (modules/lifetime/README.md "JSON output").
 #include "dtes/lifetime/lifetime.hpp"
 
+#include <cmath>
+
 #include "dtes/constants.hpp"
 
 namespace dtes::lifetime {
@@ -61,7 +63,7 @@ namespace {
 
 nlohmann::json verdicts_json(const std::vector<ComplianceEntry>& v) {
   nlohmann::json a = nlohmann::json::array();
-  for (const auto& e : v)
+  for (const auto& e : v) {
     a.push_back({{"rule", kComplianceRuleNames[static_cast<std::size_t>(e.rule)]},
                  {"limit_years", e.limit_years},
                  {"lifetime_years", e.lifetime_years},
@@ -71,6 +73,8 @@ nlohmann::json verdicts_json(const std::vector<ComplianceEntry>& v) {
                  {"verdict", e.pass ? "PASS" : "FAIL"},
                  {"margin_years", e.margin_years},
                  {"down_before_end_of_mission", e.down_before_end_of_mission}});
+    if (e.lower_bound) a.back()["lower_bound"] = true;  // censored for the verdicts (verdict_censoring.cpp)
+  }
   return a;
 }
 
@@ -142,18 +146,22 @@ void tables_json(nlohmann::json& j, const Result& r) {
 void monte_carlo_and_history_json(nlohmann::json& j, const Result& r) {
   if (r.monte_carlo) {
     const auto& m = *r.monte_carlo;
+    // NaN only where the verdicts' censoring hides a value (verdict_censoring.cpp): null, not a number.
+    auto known = [](double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); };
+    nlohmann::json days = nlohmann::json::array();
+    for (double d : m.lifetime_days) days.push_back(known(d));
     j["monte_carlo"] = {{"cases", m.cases},
                         {"seed", m.seed},
                         {"cycle", {{"min_sfu", m.cycle.min_sfu}, {"max_sfu", m.cycle.max_sfu},
                                    {"period_years", m.cycle.period_years}}},
-                        {"median_days", m.median_days},
-                        {"p05_days", m.p05_days},
-                        {"p95_days", m.p95_days},
-                        {"mean_days", m.mean_days},
-                        {"min_days", m.min_days},
-                        {"max_days", m.max_days},
+                        {"median_days", known(m.median_days)},
+                        {"p05_days", known(m.p05_days)},
+                        {"p95_days", known(m.p95_days)},
+                        {"mean_days", known(m.mean_days)},
+                        {"min_days", known(m.min_days)},
+                        {"max_days", known(m.max_days)},
                         {"start_phase", m.start_phase},
-                        {"lifetime_days", m.lifetime_days}};
+                        {"lifetime_days", days}};
   } else {
     j["monte_carlo"] = nullptr;
   }
@@ -178,7 +186,7 @@ nlohmann::json to_json(const Result& r) {
   nlohmann::json j;
   j["atmosphere"] = r.atmosphere_name;
   j["tether_length_m"] = r.tether_length_m;
-  j["lifetime_days"] = r.lifetime_days;
+  j["lifetime_days"] = std::isnan(r.lifetime_days) ? nlohmann::json() : nlohmann::json(r.lifetime_days);
   j["beyond_horizon"] = r.beyond_horizon;
   j["basis"] = r.basis;
   j["chosen_atmosphere_days"] = r.chosen_atmosphere_days;
@@ -189,7 +197,12 @@ nlohmann::json to_json(const Result& r) {
   j["mean_geodetic_offset_km"] = r.mean_height_offset_m / 1e3;
   j["epoch_utc"] = format_utc_date(r.epoch_unix_s);
   if (!r.epoch_note.empty()) j["epoch_note"] = r.epoch_note;
-  j["decay_date"] = format_utc_date(r.decay_unix_s);
+  // NaN only when the verdicts' censoring hides the median (verdict_censoring.cpp): no date, not a wrong one.
+  j["decay_date"] = std::isfinite(r.decay_unix_s) ? nlohmann::json(format_utc_date(r.decay_unix_s)) : nlohmann::json();
+  if (r.verdict_censoring)
+    j["verdict_censoring"] = {{"after_days", r.verdict_censoring->after_days},
+                              {"censored_cases", r.verdict_censoring->censored_cases},
+                              {"note", r.verdict_censoring->note}};
   j["end_of_mission_utc"] = format_utc_date(r.end_of_mission_unix_s);
   j["end_of_mission_source"] = r.end_of_mission_source;
   compliance_json(j, r);

@@ -108,6 +108,9 @@ struct PointResults {
   std::vector<std::pair<std::string, std::string>> cells;
 };
 PointResults run_point(const Mission& m, const std::vector<Analysis>& analyses, const RunContext& ctx);
+// The same from results already run (dtes optimize reuses a design's lifetime result for designs differing only in
+// what the lifetime does not read).
+PointResults point_results(const Mission& m, const Results& r);
 
 std::size_t grid_size(const SweepSpec& s);  // points: grid points × samples (saturating)
 // One point's cells as run: column -> cell, in the row's order (the input cells first).

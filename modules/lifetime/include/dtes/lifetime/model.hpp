@@ -153,6 +153,10 @@ struct Settings {
   // Set when the F10.7 of the atmosphere or the Monte Carlo cycle leaves the table's 65–300 sfu (then clamped).
   std::string flux_note;
   Outputs outputs;  // what run() computes besides the headline (not read from the mission file: set by the caller)
+  // Set by a caller that reads nothing of the result but the verdicts of the first `verdict_censoring_rules`
+  // compliance rules (dtes optimize, issue #26 item 5): the Monte Carlo's decays stop a month past the latest of
+  // those limit dates, and r.compliance holds those rules alone (verdict_censoring.cpp, MODEL.md §15). 0: off.
+  int verdict_censoring_rules = 0;
 };
 
 
@@ -207,6 +211,9 @@ struct ComplianceEntry {
   bool pass = false;
   double margin_years = 0;     // limit − lifetime_years
   bool down_before_end_of_mission = false;  // re-enters before the end of the mission: said so, not "0 years"
+  // Censored for the verdicts (Settings::verdict_censoring_rules): lifetime_years and the decay date are lower
+  // bounds, margin_years an upper bound; the verdict (FAIL) is exact.
+  bool lower_bound = false;
 };
 
 // The tether's severing hazard along a decay (NASA-STD-8719.14 4.8-1, MODEL.md §15), filled by the caller that knows
@@ -360,6 +367,14 @@ struct Result {
   // What this run computed (Settings::outputs, with paper_comparison false outside the paper's case): to_json
   // leaves out the members that were not computed rather than writing empty ones.
   Outputs computed;
+  // The Monte Carlo's decays censored for the verdicts (Settings::verdict_censoring_rules): where they stopped and
+  // how many had not re-entered by then. Statistics above that point are NaN (JSON null): only known to exceed it.
+  struct VerdictCensoring {
+    double after_days = 0;  // from the epoch
+    int censored_cases = 0;
+    std::string note;
+  };
+  std::optional<VerdictCensoring> verdict_censoring;
 };
 
 // The atmosphere of `spec` as the decay reads it: wrapped in GeodeticAtmosphere unless the settings say equatorial.
@@ -412,6 +427,12 @@ void fill_severed_bodies(const Settings& s, const Common& common, SeveredResult&
 // The long-term atmosphere of the headline's deterministic basis: the high long-term level when the chosen
 // atmosphere is the activity table at the short-term level, else the chosen atmosphere.
 AtmosphereSpec long_term_spec(const Settings& s);
+
+// verdict_censoring.cpp: the headline Monte Carlo and the verdicts with its decays censored at the latest limit date
+// read (Settings::verdict_censoring_rules). False, r untouched, when that does not apply (another basis, the severed
+// configurations asked for, the horizon first) or a PASS would rest on a censored decay: then run the full analysis.
+bool run_censored_verdicts(Result& r, const Settings& s, const Common& common, bool covered, double history_days,
+                           const RunContext& ctx);
 
 // Deterministic; the bands, paper comparison and Monte Carlo cases run in parallel (dtes::parallel_for, on
 // ctx.threads workers).
