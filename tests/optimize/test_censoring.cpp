@@ -18,13 +18,13 @@ namespace {
 
 constexpr double kStraddlingDiameter_m = 3.4e-4;
 
-Mission baseline(double diameter_m) {
+Mission baseline(double diameter_m, int cases = 20) {
   nlohmann::json doc = test::baseline_mission_json();
   doc.erase("deployment");
   doc["tether"]["diameter_m"] = diameter_m;
   doc["tether"]["length_m"] = 20000;
   doc["lifetime"]["tether_lengths_m"] = {20000};
-  doc["lifetime"]["monte_carlo"]["cases"] = 20;
+  doc["lifetime"]["monte_carlo"]["cases"] = cases;
   Mission m = parse_mission(doc, "baseline", test::source_path("mission_configs").string());
   lifetime::Outputs verdicts = lifetime::Outputs::headline();
   verdicts.compliance = true;
@@ -74,6 +74,7 @@ TEST(VerdictCensoring, FailingDesignSameVerdictWithBoundsOnTheRightSide) {
   }
   EXPECT_GT(stopped, 10);  // most of the 20 cases outlive the limit: the censoring saves most of the decays
   EXPECT_EQ(stopped, cut.verdict_censoring->censored_cases);
+  EXPECT_EQ(cut.verdict_censoring->cases_run, 20);  // one block: 20 cases, all of them
   // Statistics past the censoring time are unknown (NaN, null in the JSON), not the stopping time.
   EXPECT_TRUE(std::isnan(cut.monte_carlo->p95_days));
   EXPECT_TRUE(std::isnan(cut.monte_carlo->max_days));
@@ -85,6 +86,33 @@ TEST(VerdictCensoring, FailingDesignSameVerdictWithBoundsOnTheRightSide) {
   // Those it leaves are the full analysis's.
   if (!std::isnan(cut.monte_carlo->min_days)) EXPECT_EQ(cut.monte_carlo->min_days, full.monte_carlo->min_days);
   if (!std::isnan(cut.monte_carlo->p05_days)) EXPECT_EQ(cut.monte_carlo->p05_days, full.monte_carlo->p05_days);
+}
+
+TEST(VerdictCensoring, CasesStopOnceThePercentileIsPastTheCensoringTime) {
+  // 60 cases, run 20 at a time: the 95th percentile reads order statistics 56 and 57 (⌊0.95 · 59⌋ = 56), so 4 cases
+  // past the censoring time settle it; of the baseline's first 20 most are, and the other 40 are not run.
+  const Mission m = baseline(1e-4, 60);
+  const lifetime::Result full = run(m, 0), cut = run(m, 1);
+  ASSERT_TRUE(cut.verdict_censoring);
+  EXPECT_EQ(cut.verdict_censoring->cases_run, 20);
+  EXPECT_EQ(full.compliance[0].pass, false);
+  EXPECT_EQ(cut.compliance[0].pass, false);
+  EXPECT_TRUE(cut.compliance[0].lower_bound);
+  EXPECT_LE(cut.compliance[0].lifetime_years, full.compliance[0].lifetime_years);
+  int past = 0;
+  for (std::size_t i = 0; i < 60; ++i) {
+    const double f = full.monte_carlo->lifetime_days[i], c = cut.monte_carlo->lifetime_days[i];
+    if (i >= 20) EXPECT_TRUE(std::isnan(c)) << "case " << i << " was not needed";
+    else if (std::isnan(c)) EXPECT_GT(f, cut.verdict_censoring->after_days) << "case " << i;
+    else EXPECT_EQ(c, f) << "case " << i;
+    past += i < 20 && f > cut.verdict_censoring->after_days;
+  }
+  EXPECT_GE(past, 4);
+  // The full analysis's 95th percentile is past the censoring time, as the 20 cases said it must be.
+  EXPECT_GT(full.monte_carlo->p95_days, cut.verdict_censoring->after_days);
+  // With cases not run nothing of the distribution is known exactly, not even its minimum.
+  for (double x : {cut.monte_carlo->min_days, cut.monte_carlo->p05_days, cut.monte_carlo->median_days})
+    EXPECT_TRUE(std::isnan(x));
 }
 
 TEST(VerdictCensoring, DesignDownBeforeTheLimitIsTheFullAnalysisToTheBit) {

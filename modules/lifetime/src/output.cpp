@@ -202,6 +202,7 @@ nlohmann::json to_json(const Result& r) {
   if (r.verdict_censoring)
     j["verdict_censoring"] = {{"after_days", r.verdict_censoring->after_days},
                               {"censored_cases", r.verdict_censoring->censored_cases},
+                              {"cases_run", r.verdict_censoring->cases_run},
                               {"note", r.verdict_censoring->note}};
   j["end_of_mission_utc"] = format_utc_date(r.end_of_mission_unix_s);
   j["end_of_mission_source"] = r.end_of_mission_source;

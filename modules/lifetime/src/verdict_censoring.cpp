@@ -26,18 +26,23 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // then past the limit by at least this much (a FAIL for certain), not equal to it.
 constexpr double kCensoringMarginDays = 30;
 
+// The cases run in blocks of this many (a fixed size: which cases run never depends on the thread count).
+constexpr std::size_t kCaseBlock = 20;
+
 // The Monte Carlo's lifetimes as far as the censoring lets them be known.
 struct CensoredCases {
   std::size_t n = 0;
+  std::size_t run = 0;             // cases decayed (the first `run`; the rest were not needed for the verdicts)
   double at_days = 0;              // the censoring time, from the epoch
-  std::vector<double> days;        // per case: its lifetime, NaN when its decay was stopped
+  std::vector<double> days;        // per case: its lifetime, NaN when its decay was stopped or not run
   std::vector<double> resolved;    // ascending: the lifetimes ending before the censoring time
   int stopped = 0;                 // cases whose decay was stopped
 };
 
-// Every case ending before the censoring time lies below every other (a stopped case, or one ending after it), so the
-// sorted resolved lifetimes are the lowest order statistics of all n exactly.
+// Every case ending before the censoring time lies below every other (a stopped case, or one ending after it), so
+// when every case ran the sorted resolved lifetimes are the lowest order statistics of all n exactly.
 std::optional<double> exact_quantile(const CensoredCases& c, double p) {
+  if (c.run < c.n) return std::nullopt;  // a case not run could lie anywhere
   const std::vector<double>& v = c.resolved;
   const double x = p * static_cast<double>(c.n - 1);
   const auto i = static_cast<std::size_t>(std::floor(x));
@@ -51,30 +56,39 @@ std::optional<double> exact_quantile(const CensoredCases& c, double p) {
 double or_nan(const std::optional<double>& x) { return x ? *x : kNaN; }
 
 // The solar-cycle cases as run_monte_carlo draws them (case i's phase from the seed and i alone), each decay stopped
-// at `at_s` after the epoch.
+// at `at_s` after the epoch, a block at a time until n − ⌊p(n − 1)⌋ cases are past that time: then the order
+// statistics the percentile p reads are past it too, whatever the cases not run, and every verdict read is FAIL.
 CensoredCases decay_cases(const Settings& s, const Common& c, double at_s, const RunContext& ctx) {
   CensoredCases out;
   out.n = static_cast<std::size_t>(s.monte_carlo.cases);
   out.at_days = at_s / constants::seconds_per_day;
-  out.days.resize(out.n);
+  out.days.assign(out.n, kNaN);
   std::vector<char> resolved(out.n);
+  const auto rank = static_cast<std::size_t>(std::floor(s.compliance_percentile * static_cast<double>(out.n - 1)));
+  std::size_t past = 0;  // cases run that are not down before the censoring time
   DecayOptions o = decay_options(s, c);
   o.record_history = false;
   o.horizon_s = at_s;  // the decay checks it after each step: up to there, the steps are the full decay's
   const TetheredSystem sys = make_system(s, c, c.deployed_length_m);
   Progress bar("lifetime Monte Carlo (censored for the verdicts)", out.n);
-  parallel_for(out.n, [&](std::size_t i) {
-    SolarCycle cyc = s.monte_carlo.cycle;
-    cyc.start_phase = monte_carlo_phase(s.monte_carlo.seed, i);
-    const auto atm = make_orbit_atmosphere(s, cycle_spec(s.atmosphere, cyc));
-    const DecayResult d = decay(sys, *atm, c.orbit.altitude_m(), o);
-    out.days[i] = d.beyond_horizon ? kNaN : d.lifetime_s / constants::seconds_per_day;
-    resolved[i] = !d.beyond_horizon && d.lifetime_s < at_s;
-    bar.advance();
-  }, ctx.threads);
-  for (std::size_t i = 0; i < out.n; ++i) {
-    if (resolved[i]) out.resolved.push_back(out.days[i]);
-    out.stopped += std::isnan(out.days[i]);
+  while (out.run < out.n && past < out.n - rank) {
+    const std::size_t from = out.run, to = std::min(out.n, from + kCaseBlock);
+    parallel_for(to - from, [&](std::size_t k) {
+      const std::size_t i = from + k;
+      SolarCycle cyc = s.monte_carlo.cycle;
+      cyc.start_phase = monte_carlo_phase(s.monte_carlo.seed, i);
+      const auto atm = make_orbit_atmosphere(s, cycle_spec(s.atmosphere, cyc));
+      const DecayResult d = decay(sys, *atm, c.orbit.altitude_m(), o);
+      out.days[i] = d.beyond_horizon ? kNaN : d.lifetime_s / constants::seconds_per_day;
+      resolved[i] = !d.beyond_horizon && d.lifetime_s < at_s;
+      bar.advance();
+    }, ctx.threads);
+    for (std::size_t i = from; i < to; ++i) {
+      if (resolved[i]) out.resolved.push_back(out.days[i]);
+      else ++past;
+      out.stopped += !resolved[i] && std::isnan(out.days[i]);
+    }
+    out.run = to;
   }
   std::sort(out.resolved.begin(), out.resolved.end());
   return out;
@@ -93,7 +107,7 @@ MonteCarloResult censored_monte_carlo(const Settings& s, const CensoredCases& cc
   mc.p95_days = or_nan(exact_quantile(cc, 0.95));
   const bool all = cc.resolved.size() == cc.n;
   mc.mean_days = all ? std::accumulate(cc.resolved.begin(), cc.resolved.end(), 0.0) / static_cast<double>(cc.n) : kNaN;
-  mc.min_days = cc.resolved.empty() ? kNaN : cc.resolved.front();
+  mc.min_days = cc.resolved.empty() || cc.run < cc.n ? kNaN : cc.resolved.front();
   mc.max_days = all ? cc.resolved.back() : kNaN;
   return mc;
 }
@@ -148,20 +162,26 @@ bool run_censored_verdicts(Result& r, const Settings& s, const Common& c, bool c
     if (exact) continue;
     if (e.pass) return false;  // a PASS resting on a stopped decay is not known: the full analysis decides
     e.lower_bound = true;
-    e.basis += fmt::format("; a lower bound: {} of the {} decays were stopped {:.4g} days after the epoch, a month "
-                           "past the {:g}-year limit date, so the {:g}th percentile is past the limit (the verdict is "
-                           "the full analysis's)",
-                           cc.stopped, cc.n, cc.at_days, limit_years, 100 * s.compliance_percentile);
+    e.basis += fmt::format("; a lower bound: {} of the {} cases run were past {:.4g} days after the epoch (their "
+                           "decays stopped there, a month past the {:g}-year limit date), so the {:g}th percentile is "
+                           "past the limit (the verdict is the full analysis's)",
+                           cc.run - cc.resolved.size(), cc.run, cc.at_days, limit_years,
+                           100 * s.compliance_percentile);
   }
   t.monte_carlo = censored_monte_carlo(s, cc);
   censored_headline(t, s, cc);
+  const std::string unrun =
+      cc.run < cc.n ? fmt::format("; the other {} cases were not run: {} of those run were past that point, which puts "
+                                  "the {:g}th percentile past it whatever the rest, so every statistic is null",
+                                  cc.n - cc.run, cc.run - cc.resolved.size(), 100 * s.compliance_percentile)
+                    : std::string();
   t.verdict_censoring = Result::VerdictCensoring{
-      cc.at_days, cc.stopped,
-      fmt::format("verdicts only (issue #26): the {} solar-cycle decays were stopped {:.4g} days after the epoch, a "
-                  "month past the latest limit date read ({:g} years after the end of the mission); {} had not "
-                  "re-entered by then. Statistics past that point are null (only known to exceed it); the verdicts "
-                  "of the first {} rule(s) are the full analysis's",
-                  cc.n, cc.at_days, limit_years, cc.stopped, rules)};
+      cc.at_days, cc.stopped, static_cast<int>(cc.run),
+      fmt::format("verdicts only (issue #26): the solar-cycle decays were stopped {:.4g} days after the epoch, a "
+                  "month past the latest limit date read ({:g} years after the end of the mission); {} of the {} "
+                  "cases run had not re-entered by then{}. Statistics past that point are null (only known to exceed "
+                  "it); the verdicts of the first {} rule(s) are the full analysis's",
+                  cc.at_days, limit_years, cc.stopped, cc.run, unrun, rules)};
   r = std::move(t);
   return true;
 }

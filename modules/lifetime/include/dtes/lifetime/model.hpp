@@ -371,7 +371,8 @@ struct Result {
   // how many had not re-entered by then. Statistics above that point are NaN (JSON null): only known to exceed it.
   struct VerdictCensoring {
     double after_days = 0;  // from the epoch
-    int censored_cases = 0;
+    int censored_cases = 0;  // decays stopped there
+    int cases_run = 0;       // of the Monte Carlo's cases: the rest were not needed for the verdicts
     std::string note;
   };
   std::optional<VerdictCensoring> verdict_censoring;
