@@ -5,6 +5,7 @@
 // never leaves one end of the bracket fixed), to 1e-12 relative in time.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dtes::deployment::detail {
 
@@ -33,6 +34,42 @@ double locate_sign_change(EventFunction&& g, double a, double ga, double b, doub
       side = +1;
     }
     if (gc == 0 && !(gb < 0)) break;  // exactly on the root, and that is b's side: b == c
+  }
+  return b;
+}
+
+// The time of a local maximum of f inside a step, from three points a < b < c with f(b) >= f(a), f(c) (an interior
+// peak between the step's observations): successive parabolic interpolation on the dense output, to 1e-9 of the
+// bracket. The run's maxima (tension, libration, swing) are then the peaks' values, not whichever observation
+// fell nearest: sampling a peak of curvature f'' at spacing Δ misses it by up to f''Δ²/8, which grows with the
+// step (1.6e-6 rad of libration at 20 s steps).
+// The vertex of the parabola through (a, fa), (b, fb), (c, fc) if it is a maximum (concave), else NaN.
+inline double parabola_vertex(double a, double fa, double b, double fb, double c, double fc) {
+  const double p = (b - a) * (fb - fc), q = (b - c) * (fb - fa);
+  const double curvature = (fc - fb) / (c - b) - (fb - fa) / (b - a);
+  if (!(curvature < 0) || p == q) return std::numeric_limits<double>::quiet_NaN();
+  return b - ((b - a) * p - (b - c) * q) / (2.0 * (p - q));
+}
+
+template <class Function>
+double refine_maximum(Function&& f, double a, double fa, double b, double fb, double c, double fc) {
+  for (int it = 0; it < 8 && c - a > 1e-9 * std::max(1.0, std::abs(b)); ++it) {
+    const double p = (b - a) * (fb - fc), q = (b - c) * (fb - fa);
+    const double den = 2.0 * (p - q);
+    if (den == 0) break;
+    double u = b - ((b - a) * p - (b - c) * q) / den;
+    u = std::clamp(u, a + 0.01 * (c - a), c - 0.01 * (c - a));  // stay inside, off the ends
+    if (std::abs(u - b) < 1e-9 * (c - a)) break;
+    const double fu = f(u);
+    if (fu >= fb) {
+      (u < b ? c : a) = b;
+      (u < b ? fc : fa) = fb;
+      b = u;
+      fb = fu;
+    } else {
+      (u < b ? a : c) = u;
+      (u < b ? fa : fc) = fu;
+    }
   }
   return b;
 }

@@ -1,4 +1,5 @@
-// Two-body massless-tether integration (MODEL.md §2–5) with Dormand–Prince 5(4) dense output (Boost.Odeint).
+// Two-body massless-tether integration (MODEL.md §2–5) with Dormand–Prince 5(4) dense output (Boost.Odeint), in
+// centre-of-mass and tether-frame coordinates (two_body.hpp: why, and the error norm).
 // The right-hand side is smooth only between events, so the run is cut into segments:
 //  * the reel's breakpoints (an open-loop law's knots) are integration end points (reel.hpp begin_segment);
 //  * the tether is integrated in a fixed mode (taut: T = EAξ + cAξ̇ unclamped; slack: T = 0); the switching
@@ -18,6 +19,7 @@
 #include "diagnostics.hpp"
 #include "dynamics.hpp"
 #include "events.hpp"
+#include "two_body.hpp"
 
 namespace dtes::deployment {
 
@@ -34,119 +36,7 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 
-// State layout: r1, r2, v1, v2, each D components: (x, z) in 2-D, (x, y, z) in 3-D; then the end damper's
-// extension d (MODEL.md §7), 0 without a damper; then R reel states (0, or kMaxReelStates slots for a reel that
-// declares any: unused slots stay 0 and do not affect the max-norm error control).
-template <int D, int R>
-using State = std::array<double, 4 * D + 1 + R>;
-
-template <int D, int R>
-inline ReelInput reel_input(const State<D, R>& s, double t) {
-  ReelInput in;
-  in.t_s = t;
-  in.dimensions = D;
-  in.r1 = &s[0];
-  in.r2 = &s[D];
-  in.v1 = &s[2 * D];
-  in.v2 = &s[3 * D];
-  if constexpr (R > 0) in.reel_state = &s[4 * D + 1];
-  return in;
-}
-
-struct Params {
-  detail::FrameGravity g;  // rotating-frame gravity (MODEL.md §2)
-  double M1, M2, EA;
-  detail::MaterialDamping damping;  // cA at the free length l0
-  double k_d = 0, c_d = 0;  // end damper spring and dashpot (series with the tether, massless junction)
-};
-
-template <int D>
-struct TetherKinematics {
-  double l, ldot, l0, l0dot, xi, xidot;
-  std::array<double, D> e;
-};
-
-// Body geometry, the reel's l0 and l̇0 (its extra states' rates to reel_rate if not null) and the tether strain.
-template <int D, int R, class Reel>
-inline TetherKinematics<D> kinematics(const State<D, R>& s, const Reel& reel, double t,
-                                      double* reel_rate = nullptr) {
-  TetherKinematics<D> k;
-  double l2 = 0;
-  std::array<double, D> dr, dv;
-  for (int c = 0; c < D; ++c) {
-    dr[c] = s[D + c] - s[c];
-    dv[c] = s[3 * D + c] - s[2 * D + c];
-    l2 += dr[c] * dr[c];
-  }
-  k.l = std::sqrt(l2);
-  const double inv_l = 1.0 / k.l;
-  k.ldot = 0;
-  for (int c = 0; c < D; ++c) {
-    k.e[c] = dr[c] * inv_l;
-    k.ldot += k.e[c] * dv[c];
-  }
-  const ReelOutput o = reel.evaluate(reel_input<D, R>(s, t), reel_rate);
-  k.l0 = o.free_length_m;
-  k.l0dot = o.exit_velocity_m_s;
-  const double lt = k.l - s[4 * D];  // tether length: body distance − damper
-  const detail::Strain sn = detail::tether_strain(lt, k.ldot, k.l0, k.l0dot);  // eq. 12, ξ̇ at ḋ = 0
-  k.xi = sn.xi;
-  k.xidot = sn.xidot;
-  return k;
-}
-
-// Tether tension if taut, and the damper rate. Without a damper T = EAξ + cAξ̇. With the damper (spring k_d,
-// dashpot c_d in parallel, in series with the tether): k_d d + c_d ḋ = T = a − (cA/l0) ḋ, a = EAξ + cAξ̇|ḋ=0.
-struct TetherForce {
-  double T_taut, ddot_taut, ddot_slack;
-};
-template <int D>
-inline TetherForce tether_force(const Params& p, const TetherKinematics<D>& k, double d, bool damper_on) {
-  const double cA = p.damping.cA(k.l0);
-  const double a = detail::viscoelastic_force(p.EA, cA, {k.xi, k.xidot});
-  if (!damper_on) return {a, 0.0, 0.0};
-  const double b = cA / k.l0;
-  const double ddot = (a - p.k_d * d) / (p.c_d + b);
-  return {a - b * ddot, ddot, -p.k_d * d / p.c_d};
-}
-// Switching function: > 0 taut, <= 0 slack (MODEL.md §3 clamp: ξ > 0 and T > 0).
-template <int D>
-inline double switching(const Params& p, const TetherKinematics<D>& k, const TetherForce& f) {
-  return std::min(k.xi, f.T_taut / p.EA);
-}
-
-template <int D, int R, class Reel>
-struct TwoBody {
-  const Params* p;
-  const Reel* reel;
-  bool taut;
-  bool damper_on;
-  long* evals;
-
-  void operator()(const State<D, R>& s, State<D, R>& ds, double t) const {
-    ++*evals;
-    double* reel_rate = nullptr;
-    if constexpr (R > 0) {
-      std::fill(ds.begin() + 4 * D + 1, ds.end(), 0.0);
-      reel_rate = &ds[4 * D + 1];
-    }
-    const auto k = kinematics<D, R, Reel>(s, *reel, t, reel_rate);
-    const TetherForce tf = tether_force<D>(*p, k, s[4 * D], damper_on);
-    const double T = taut ? tf.T_taut : 0.0;  // unclamped inside a taut segment
-    ds[4 * D] = taut ? tf.ddot_taut : tf.ddot_slack;
-    for (int b = 0; b < 2; ++b) {
-      const double* r = &s[b * D];
-      const double* v = &s[2 * D + b * D];
-      const double f = (b == 0 ? T : -T) / (b == 0 ? p->M1 : p->M2);  // +Tê on body 1, −Tê on body 2
-      double* dr = &ds[b * D];
-      double* dv = &ds[2 * D + b * D];
-      for (int c = 0; c < D; ++c) dr[c] = v[c];
-      p->g.accel<D>(r, v, dv);
-      for (int c = 0; c < D; ++c) dv[c] += f * k.e[c];
-    }
-  }
-};
-
+using namespace detail::two_body;
 
 // One massless run. Reel is OpenLoopReel (final: the compiler calls its evaluate() directly on this hot path) or
 // ReelModel. run() integrates segment by segment (the reel's breakpoints), each step in integrate_step().
@@ -161,6 +51,9 @@ class TwoBodyRun {
     p_.EA = detail::axial_stiffness_N(cm.tether);  // n strands sharing the load (tether_strands.hpp)
     p_.damping = detail::MaterialDamping(cm.tether, cm.reduced_mass_kg());
     M_ = p_.M1 + p_.M2;
+    p_.share1 = p_.M2 / M_;
+    p_.share2 = p_.M1 / M_;
+    p_.inv_mr = 1.0 / cm.reduced_mass_kg();
     if (st.damper.enabled) {
       p_.k_d = st.damper.stiffness_N_m;
       p_.c_d = st.damper.damping_N_s_m;
@@ -176,16 +69,18 @@ class TwoBodyRun {
     res_.breaking_load_N = detail::tether_breaking_load_N(cm.tether);
 
     // Initial conditions (MODEL.md §5): centre of mass at rest at O.
-    if constexpr (R > 0) reel.initial_state(&x_[4 * D + 1]);
     {
       const auto bodies = detail::initial_bodies(st, p_.M1, p_.M2);
+      std::array<std::array<double, D>, 4> rv;  // r1, r2, v1, v2
       for (int b = 0; b < 2; ++b)
         for (int c = 0; c < D; ++c) {
-          x_[b * D + c] = bodies[b].r[detail::xyz_index(D, c)];
-          x_[2 * D + b * D + c] = bodies[b].v[detail::xyz_index(D, c)];
+          rv[b][c] = bodies[b].r[detail::xyz_index(D, c)];
+          rv[2 + b][c] = bodies[b].v[detail::xyz_index(D, c)];
         }
+      x_ = detail::two_body_state<D, R>(p_, rv[0], rv[1], rv[2], rv[3]);
     }
-    const double z2_initial = x_[D + D - 1];
+    if constexpr (R > 0) reel.initial_state(&x_[Lay<D>::reel]);
+    const double z2_initial = detail::two_body_frame<D, R>(x_, p_).r2[D - 1];
     l_collide_ = 1e-3 * st.law.initial_length_m();
 
     // --- diagnostics at one time point ---
@@ -205,8 +100,7 @@ class TwoBodyRun {
 
   Result run() {
     reel_.begin_segment(0);
-    const auto k0 = kinematics<D, R, Reel>(x_, reel_, 0);
-    taut_ = switching<D>(p_, k0, tether_force<D>(p_, k0, 0.0, damper_on_)) >= 0;
+    taut_ = g_of(x_, 0) >= 0;
     // Start state diagnostics.
     const Sample q0 = sample_at(0, x_);
     observe(q0);
@@ -222,7 +116,7 @@ class TwoBodyRun {
       if (stop_) break;
       reel_.begin_segment(t_);
       TwoBody<D, R, Reel> sys{&p_, &reel_, taut_, damper_on_, &evals_};
-      dense_.initialize(x_, t_, dt_);
+      restart();
       while (t_ < t_seg_end && !stop_) integrate_step(sys, t_seg_end);
     }
     // Sample at the final time from the final state.
@@ -232,8 +126,8 @@ class TwoBodyRun {
       res_.samples.push_back(qe);
     res_.final_length_m = qe.length_m;
     res_.taut_at_end = qe.tension_N > 0;
-    res_.final_damper_extension_m = x_[4 * D];
-    if constexpr (R > 0) reel_.on_finish(t_, &x_[4 * D + 1]);
+    res_.final_damper_extension_m = x_[Lay<D>::damper];
+    if constexpr (R > 0) reel_.on_finish(t_, &x_[Lay<D>::reel]);
     else reel_.on_finish(t_, nullptr);
     reel_.report(res_);
     station_->finish();
@@ -244,30 +138,64 @@ class TwoBodyRun {
 
  private:
   Sample sample_at(double t, const StateT& s) const {
-    const auto k = kinematics<D, R, Reel>(s, reel_, t);
-    const TetherForce tf = tether_force<D>(p_, k, s[4 * D], damper_on_);
+    const auto f = detail::two_body_frame<D, R>(s, p_);
+    const TetherKinematics k = kinematics<D, R, Reel>(f, s, reel_, t);
+    const TetherForce tf = tether_force(p_, k, s[Lay<D>::damper], damper_on_);
     Sample q{};
     q.t_s = t;
-    q.x1_m = s[0]; q.z1_m = s[D - 1]; q.x2_m = s[D]; q.z2_m = s[2 * D - 1];
-    q.vx1_m_s = s[2 * D]; q.vz1_m_s = s[3 * D - 1]; q.vx2_m_s = s[3 * D]; q.vz2_m_s = s[4 * D - 1];
+    q.x1_m = f.r1[0]; q.z1_m = f.r1[D - 1]; q.x2_m = f.r2[0]; q.z2_m = f.r2[D - 1];
+    q.vx1_m_s = f.v1[0]; q.vz1_m_s = f.v1[D - 1]; q.vx2_m_s = f.v2[0]; q.vz2_m_s = f.v2[D - 1];
     if constexpr (D == 3) {
-      q.y1_m = s[1]; q.y2_m = s[D + 1]; q.vy1_m_s = s[2 * D + 1]; q.vy2_m_s = s[3 * D + 1];
+      q.y1_m = f.r1[1]; q.y2_m = f.r2[1]; q.vy1_m_s = f.v1[1]; q.vy2_m_s = f.v2[1];
     }
     q.free_length_m = k.l0;
     q.exit_velocity_m_s = k.l0dot;
     q.length_m = k.l;
-    q.tension_N = switching<D>(p_, k, tf) > 0 ? tf.T_taut : 0.0;  // physical tension: exactly 0 when slack
-    q.damper_extension_m = s[4 * D];
-    q.theta_rad = std::atan2(q.x2_m - q.x1_m, q.z2_m - q.z1_m);
-    if constexpr (D == 3) q.phi_rad = std::asin(std::clamp((q.y2_m - q.y1_m) / k.l, -1.0, 1.0));
+    q.tension_N = switching(p_, k, tf) > 0 ? tf.T_taut : 0.0;  // physical tension: exactly 0 when slack
+    q.damper_extension_m = s[Lay<D>::damper];
+    q.theta_rad = std::atan2(f.e[0], f.e[D - 1]);  // atan2(x₂ − x₁, z₂ − z₁)
+    if constexpr (D == 3) q.phi_rad = std::asin(std::clamp(f.e[1], -1.0, 1.0));
     return q;
   }
   void observe(const Sample& q) {
+    last_observed_ = q;
     if (diag_->observe(q, (p_.M1 * q.x1_m + p_.M2 * q.x2_m) / M_)) stop_ = true;
     if (q.length_m < l_collide_) {
       diag_->collision(q.t_s);
       stop_ = true;
     }
+  }
+  // The quantities whose run maxima are reported: tension, |θ|, swing |x₂ − x_cm|, |φ|.
+  double peak_metric(const Sample& q, int m) const {
+    if (m == 0) return q.tension_N;
+    if (m == 1) return std::abs(q.theta_rad);
+    if (m == 2) return std::abs(q.x2_m - (p_.M1 * q.x1_m + p_.M2 * q.x2_m) / M_);
+    return std::abs(q.phi_rad);
+  }
+  // Observations of the step (t0, t1]: its middle, each reported quantity's interior peak located on the dense
+  // output (events.hpp refine_maximum) and the end, in time order (the diagnostics integrate over them).
+  void observe_step(double t0, double t1, const StateT& x1) {
+    const double tm = 0.5 * (t0 + t1);
+    const Sample qa = last_observed_, qm = sample_at(tm, state_at(tm)), qc = sample_at(t1, x1);
+    std::array<double, 5> at{tm};
+    int n = 1;
+    for (int m = 0; m < (D == 3 ? 4 : 3) && t1 > t0; ++m) {
+      auto f = [&](double t) { return peak_metric(sample_at(t, state_at(t)), m); };
+      const double fa = peak_metric(qa, m), fm = peak_metric(qm, m), fc = peak_metric(qc, m);
+      if (fm > fa && fm > fc) {
+        at[n++] = detail::refine_maximum(f, t0, fa, tm, fm, t1, fc);
+        continue;
+      }
+      // A peak beside the middle (rising to it past an end's value): the parabola's vertex brackets it.
+      const double u = detail::parabola_vertex(t0, fa, tm, fm, t1, fc);
+      if (!(u > t0 && u < t1)) continue;
+      const double fu = f(u);
+      if (u > tm && fu > fc && fu > fm) at[n++] = detail::refine_maximum(f, tm, fm, u, fu, t1, fc);
+      else if (u < tm && fu > fa && fu > fm) at[n++] = detail::refine_maximum(f, t0, fa, u, fu, tm, fm);
+    }
+    std::sort(at.begin(), at.begin() + n);
+    for (int i = 0; i < n; ++i) observe(at[i] == tm ? qm : sample_at(at[i], state_at(at[i])));
+    observe(qc);
   }
   template <class StateAt>
   void emit_outputs_until(double t_hi, StateAt&& state_at, bool inclusive) {
@@ -281,18 +209,22 @@ class TwoBodyRun {
     while (true) {
       const double tr = station_->next_time();
       if (!due(tr)) break;
-      const auto xr = state_at(tr);
-      double l2 = 0;
-      for (int c = 0; c < D; ++c) l2 += (xr[D + c] - xr[c]) * (xr[D + c] - xr[c]);
-      station_->add(tr, std::sqrt(l2));
+      station_->add(tr, state_at(tr)[Lay<D>::l]);
     }
   }
   void reel_events_at(const StateT& xs, double tt, std::vector<double>& out) const {
-    for (int i = 0; i < n_events_; ++i) out[static_cast<std::size_t>(i)] = reel_.event(i, reel_input<D, R>(xs, tt));
+    const auto f = detail::two_body_frame<D, R>(xs, p_);
+    for (int i = 0; i < n_events_; ++i) out[static_cast<std::size_t>(i)] = reel_.event(i, reel_input<D, R>(f, xs, tt));
   }
   double g_of(const StateT& xs, double tt) const {
-    const auto kk = kinematics<D, R, Reel>(xs, reel_, tt);
-    return switching<D>(p_, kk, tether_force<D>(p_, kk, xs[4 * D], damper_on_));
+    const auto f = detail::two_body_frame<D, R>(xs, p_);
+    const TetherKinematics kk = kinematics<D, R, Reel>(f, xs, reel_, tt);
+    return switching(p_, kk, tether_force(p_, kk, xs[Lay<D>::damper], damper_on_));
+  }
+  // The stepper (re)starts from x_ at t_ (the frame renormalised: two_body.hpp).
+  void restart() {
+    detail::renormalise_frame<D, R>(x_);
+    dense_.initialize(x_, t_, dt_);
   }
   StateT state_at(double tt) const {
     StateT out;
@@ -337,7 +269,11 @@ class TwoBodyRun {
         const double g0 = ev_prev_[static_cast<std::size_t>(i)], g1 = ev_hi_[static_cast<std::size_t>(i)];
         if ((g0 < 0) == (g1 < 0)) continue;
         const double te = detail::locate_sign_change(
-            [&](double c) { return reel_.event(i, reel_input<D, R>(state_at(c), c)); }, tp, g0, t_hi, g1);
+            [&](double c) {
+              const StateT xc = state_at(c);
+              return reel_.event(i, reel_input<D, R>(detail::two_body_frame<D, R>(xc, p_), xc, c));
+            },
+            tp, g0, t_hi, g1);
         if (te < t_stop || (reel_event < 0 && te <= t_stop && !switched)) {
           t_stop = te;
           reel_event = i;
@@ -348,11 +284,9 @@ class TwoBodyRun {
         switched = false;
       }
     }
-    // Diagnostics at the step's middle and end, outputs up to t_stop.
-    const double t_mid = 0.5 * (tp + t_stop);
-    observe(sample_at(t_mid, state_at(t_mid)));
+    // Diagnostics over the step (its middle, the peaks, the end), outputs up to t_stop.
+    observe_step(tp, t_stop, x_stop);
     emit_outputs_until(t_stop, at, false);
-    observe(sample_at(t_stop, x_stop));
     t_ = t_stop;
     x_ = x_stop;
     if (reel_event >= 0) {
@@ -360,16 +294,16 @@ class TwoBodyRun {
       reel_events_at(x_, t_, ev_hi_);
       for (int i = 0; i < n_events_; ++i) {
         if ((ev_prev_[static_cast<std::size_t>(i)] < 0) == (ev_hi_[static_cast<std::size_t>(i)] < 0)) continue;
-        if constexpr (R > 0) reel_.on_event(i, t_, &x_[4 * D + 1]);
+        if constexpr (R > 0) reel_.on_event(i, t_, &x_[Lay<D>::reel]);
         else reel_.on_event(i, t_, nullptr);
       }
-      if (!past_end || t_stop < t_seg_end) dense_.initialize(x_, t_, dt_);
+      if (!past_end || t_stop < t_seg_end) restart();
       else t_ = t_seg_end;
     } else if (switched) {
       if (taut_) ++res_.slack_events;
       taut_ = !taut_;
       armed_ = false;
-      if (!past_end || t_stop < t_seg_end) dense_.initialize(x_, t_, dt_);
+      if (!past_end || t_stop < t_seg_end) restart();
     } else if (past_end) {
       t_ = t_seg_end;  // exact knot time
     }
@@ -385,15 +319,18 @@ class TwoBodyRun {
   bool damper_on_ = false, stop_ = false, taut_ = false;
   bool armed_ = false;  // the switching function has been seen strictly on the current mode's side
   Result res_;
+  Sample last_observed_{};  // the diagnostics' latest sample (the start of the next step)
   StateT x_{}, tmp_;
   std::optional<detail::Diagnostics> diag_;
   std::optional<detail::AxialRecord> station_;
   std::vector<double> ends_, ev_prev_, ev_hi_;
   long next_out_ = 0, evals_ = 0;
   int n_events_ = 0;
-  decltype(odeint::make_dense_output(1.0, 1.0, odeint::runge_kutta_dopri5<StateT>())) dense_ =
-      odeint::make_dense_output(st_.absolute_tolerance, st_.relative_tolerance,
-                                odeint::runge_kutta_dopri5<StateT>());
+  // Dormand–Prince 5(4) with dense output, the error norm of two_body.hpp.
+  using Checker = detail::TwoBodyErrorChecker<D, R>;
+  using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<StateT>, Checker>;
+  odeint::dense_output_runge_kutta<Controlled> dense_{
+      Controlled(Checker{st_.absolute_tolerance, st_.relative_tolerance})};
 };
 
 template <int D, int R, class Reel>
