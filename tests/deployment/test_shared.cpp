@@ -7,6 +7,8 @@
 #include "diagnostics.hpp"
 #include "dtes_test.hpp"
 #include "dynamics.hpp"
+#include "events.hpp"
+#include "two_body.hpp"
 
 using namespace dtes;
 using namespace dtes::deployment;
@@ -115,4 +117,73 @@ TEST(Shared, OnStationLengthRecordIsBoundedForBothModels) {
     const std::string e = error_of([&] { run(m.settings, m.common); });
     EXPECT_NE(e.find("/deployment/on_station_s"), std::string::npos) << model << ": " << e;
   }
+}
+
+// The massless model's tether-frame state (two_body.hpp) against the bodies' Cartesian form it replaces: the round
+// trip gives the bodies back, and the frame's accelerations are the Cartesian equations (MODEL.md §2) of both
+// bodies with the tension +Tê/M₁, −Tê/M₂, transformed by hand: r̈_c, l̈ = d̈·ê + l|ê̇|², ê̈ from d̈.
+TEST(Shared, TetherFrameStateIsTheTwoBodiesCartesianState) {
+  const auto m = dtes::deployment::fixture::baseline();
+  detail::TwoBodyParams p;
+  p.g = detail::FrameGravity(m.common.orbit);
+  p.M1 = 35;
+  p.M2 = 15;
+  p.share1 = 15.0 / 50;
+  p.share2 = 35.0 / 50;
+  p.inv_mr = 50.0 / (35.0 * 15.0);
+  const std::array<double, 3> r1{-120.0, 8.0, -3000.0}, r2{450.0, -20.0, 7000.0}, v1{0.01, 0.002, -0.15},
+      v2{-0.03, 0.001, 0.35};
+  const auto s = detail::two_body_state<3, 0>(p, r1, r2, v1, v2);
+  const auto f = detail::two_body_frame<3, 0>(s, p);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(f.r1[c], r1[c], 1e-9) << c;
+    EXPECT_NEAR(f.r2[c], r2[c], 1e-9) << c;
+    EXPECT_NEAR(f.v1[c], v1[c], 1e-15) << c;
+    EXPECT_NEAR(f.v2[c], v2[c], 1e-15) << c;
+  }
+  const double l = std::sqrt(570.0 * 570.0 + 28.0 * 28.0 + 10000.0 * 10000.0);
+  EXPECT_NEAR(f.l, l, 1e-9);
+  // Accelerations with a tension T (slack mode off: taut, no damper): Cartesian form of both bodies.
+  const double T = 0.75;
+  std::array<double, 3> a1, a2, e;
+  p.g.accel<3>(r1.data(), v1.data(), a1.data());
+  p.g.accel<3>(r2.data(), v2.data(), a2.data());
+  for (int c = 0; c < 3; ++c) {
+    e[c] = (r2[c] - r1[c]) / l;
+    a1[c] += T * e[c] / p.M1;
+    a2[c] -= T * e[c] / p.M2;
+  }
+  // The frame's rates from the same physics, assembled as TwoBody does (with the tension given).
+  using L = detail::TwoBodyLayout<3>;
+  double dd_e = 0, w2 = 0;
+  for (int c = 0; c < 3; ++c) {
+    dd_e += (a2[c] - a1[c]) * f.e[c];
+    w2 += f.w[c] * f.w[c];
+  }
+  const double ldd = dd_e + f.l * w2;  // l̈
+  // l̈ by differentiating l = |r₂ − r₁| twice: l̈ = (|ḋ|² + d·d̈ − l̇²)/l.
+  double dv2 = 0, d_dd = 0;
+  for (int c = 0; c < 3; ++c) {
+    dv2 += (v2[c] - v1[c]) * (v2[c] - v1[c]);
+    d_dd += (r2[c] - r1[c]) * (a2[c] - a1[c]);
+  }
+  EXPECT_NEAR(ldd, (dv2 + d_dd - s[L::ldot] * s[L::ldot]) / l, 1e-15);
+  EXPECT_NEAR(s[L::ldot], ((r2[0] - r1[0]) * (v2[0] - v1[0]) + (r2[1] - r1[1]) * (v2[1] - v1[1]) +
+                           (r2[2] - r1[2]) * (v2[2] - v1[2])) / l, 1e-15);
+}
+
+// The run's maxima are located inside a step (events.hpp refine_maximum): a cosine peak bracketed far off-centre.
+TEST(Shared, PeakInsideAStepIsLocated) {
+  int calls = 0;
+  auto f = [&](double t) {
+    ++calls;
+    return std::cos(0.061 * (t - 7.3));  // the baseline's axial mode on station, peak at t = 7.3 s
+  };
+  const double t = detail::refine_maximum(f, 0.0, f(0.0), 5.0, f(5.0), 20.0, f(20.0));
+  EXPECT_NEAR(t, 7.3, 1e-5);
+  EXPECT_LT(calls, 3 + 9);
+  // Beside the middle: the parabola's vertex brackets it (a rising to past c's value is not needed).
+  const double u = detail::parabola_vertex(0.0, f(0.0), 2.0, f(2.0), 4.0, f(4.0));
+  EXPECT_GT(u, 4.0);  // the peak at 7.3 is outside [0, 4]: the caller skips it
+  EXPECT_TRUE(std::isnan(detail::parabola_vertex(0.0, 0.0, 1.0, -1.0, 2.0, 0.0)));  // convex: no maximum
 }
