@@ -1,4 +1,4 @@
-// Full baseline run (AAS 97-406 law, deployment 40 998 s + 20 000 s on station), default tolerances (1e-9), with
+// Full baseline run (AAS 97-406 law, deployment 40 998 s + 20 000 s on station), the module's tolerance 1e-8, with
 // the 10 s time series. Target: <= 10 ms on the project machine.
 #include <benchmark/benchmark.h>
 
