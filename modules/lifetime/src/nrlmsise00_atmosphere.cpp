@@ -5,7 +5,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "dtes/constants.hpp"
 #include "dtes/geodesy.hpp"
@@ -18,6 +21,7 @@ namespace {
 constexpr double kNodeSpacing_m = 10e3;
 constexpr double kInverseGolden = 0.6180339887498949;
 constexpr std::size_t kPointDaysKept = 32;
+std::atomic<std::uint64_t> g_next_instance{1};
 }  // namespace
 
 MsisSpaceWeather msis_space_weather(const Nrlmsise00Settings& s, long long day) {
@@ -52,8 +56,9 @@ MsisSpaceWeather msis_space_weather(const Nrlmsise00Settings& s, long long day) 
 }
 
 Nrlmsise00Atmosphere::Nrlmsise00Atmosphere(Nrlmsise00Settings settings)
-    : Atmosphere(true), s_(std::move(settings)) {  // time-varying always: the day of year moves the density
+    : Atmosphere(true), s_(std::move(settings)), instance_(g_next_instance.fetch_add(1)) {  // time-varying always: the day of year moves the density
   if (s_.ltan_h) s_.node_time_samples = 1;
+  places_ = sample_places();
 }
 
 double Nrlmsise00Atmosphere::max_altitude_m() const { return nrlmsise00::kMaxAltitudeKm * 1e3; }
@@ -119,17 +124,14 @@ MsisSpaceWeather Nrlmsise00Atmosphere::node_weather(long long day) const {
   return mean;
 }
 
-std::shared_ptr<const Nrlmsise00Atmosphere::OrbitPoints> Nrlmsise00Atmosphere::orbit_points(long long day) const {
-  const MsisSpaceWeather w = node_weather(day);
-  nrlmsise00::Inputs in;
-  in.day_of_year = day_of_year(day);  // of the civil date (the model ignores the year)
-  in.f107_sfu = w.f107_previous_day_sfu;
-  in.f107a_sfu = w.f107a_sfu;
-  in.ap_daily = w.ap_daily;
+// The orbit's sample points (nrlmsise00.hpp's Place: what of the model depends on the place alone), the same
+// every day: point j·nu + k has u_k's latitude and the node local time j's.
+std::vector<Nrlmsise00Atmosphere::SamplePlace> Nrlmsise00Atmosphere::sample_places() const {
   const double inc = s_.inclination_deg * constants::pi / 180;
   const int nu = s_.u_samples, nl = s_.node_time_samples;
-  auto points = std::make_shared<OrbitPoints>();
-  points->reserve(static_cast<std::size_t>(nu * nl));
+  std::vector<SamplePlace> places;
+  places.reserve(static_cast<std::size_t>(nu * nl));
+  nrlmsise00::Inputs in;
   for (int j = 0; j < nl; ++j) {
     const double node_lt_h = s_.ltan_h ? *s_.ltan_h : 24.0 * (j + 0.5) / nl;
     for (int k = 0; k < nu; ++k) {
@@ -144,9 +146,21 @@ std::shared_ptr<const Nrlmsise00Atmosphere::OrbitPoints> Nrlmsise00Atmosphere::o
       double lon = 15.0 * (lt - in.ut_s / 3600.0);
       lon = std::fmod(std::fmod(lon + 180.0, 360.0) + 360.0, 360.0) - 180.0;
       in.longitude_deg = lon;
-      points->push_back(OrbitPoint{nrlmsise00::Column(in), latitude_rad});
+      places.push_back(SamplePlace{nrlmsise00::Place(in), latitude_rad});
     }
   }
+  return places;
+}
+
+// A time node's points: the day's seasonal part and the node's weather computed once, combined with each place's.
+std::shared_ptr<const Nrlmsise00Atmosphere::OrbitPoints> Nrlmsise00Atmosphere::orbit_points(long long day) const {
+  const MsisSpaceWeather w = node_weather(day);
+  const nrlmsise00::Day season(day_of_year(day));  // of the civil date (the model ignores the year)
+  const nrlmsise00::Weather weather(w.f107_previous_day_sfu, w.f107a_sfu, w.ap_daily);
+  auto points = std::make_shared<OrbitPoints>();
+  points->reserve(places_.size());
+  for (const SamplePlace& p : places_)
+    points->push_back(OrbitPoint{nrlmsise00::Column(p.place, season, weather), p.latitude_rad});
   return points;
 }
 
@@ -181,12 +195,42 @@ double Nrlmsise00Atmosphere::orbit_average_density_kg_m3(double h, long long day
   return average_over(*orbit_points(day), h);
 }
 
-double Nrlmsise00Atmosphere::log_node(long long day, long long node) const {
-  const long long key = day * 1024 + node;
+Nrlmsise00Atmosphere::NodeRow& Nrlmsise00Atmosphere::node_row(long long day) const {
+  // Each density reads the rows of the two time nodes around t, many times per step: the last two rows this thread
+  // used are remembered without the lock (an uncontended lock per read was 15 % of a decay). Keyed by the
+  // atmosphere's instance number, never reused, so a remembered row can only be this atmosphere's (it lives, as
+  // the caller is its member function, and its rows are never erased).
+  struct Recent {
+    std::uint64_t instance = 0;
+    long long day = 0;
+    NodeRow* row = nullptr;
+  };
+  thread_local std::array<Recent, 2> recent{};
+  thread_local std::size_t next = 0;
+  for (const Recent& r : recent)
+    if (r.instance == instance_ && r.day == day) return *r.row;
+  NodeRow* found = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    auto& row = cache_[day];
+    if (!row) {
+      row = std::make_unique<NodeRow>();
+      for (auto& v : *row) v.store(std::numeric_limits<double>::quiet_NaN(), std::memory_order_relaxed);
+    }
+    found = row.get();
+  }
+  recent[next] = Recent{instance_, day, found};
+  next = 1 - next;
+  return *found;
+}
+
+double Nrlmsise00Atmosphere::log_node(NodeRow& row, long long day, long long node) const {
+  // A value is written once (two threads racing on one node compute the same value), so relaxed order suffices.
+  const double cached = row[static_cast<std::size_t>(node)].load(std::memory_order_relaxed);
+  if (!std::isnan(cached)) return cached;
   std::shared_ptr<const OrbitPoints> points;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
     if (auto it = points_.find(day); it != points_.end()) points = it->second;
   }
   if (!points) {
@@ -203,8 +247,7 @@ double Nrlmsise00Atmosphere::log_node(long long day, long long node) const {
     points_.emplace(day, points);
   }
   const double v = std::log(average_over(*points, static_cast<double>(node) * kNodeSpacing_m));
-  const std::lock_guard<std::mutex> lock(mutex_);
-  cache_.emplace(key, v);
+  row[static_cast<std::size_t>(node)].store(v, std::memory_order_relaxed);
   return v;
 }
 
@@ -226,7 +269,10 @@ double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st) co
   const long long top = static_cast<long long>(max_altitude_m() / kNodeSpacing_m);
   const long long n = std::min(static_cast<long long>(std::floor(x)), top - 1);
   const double f = x - static_cast<double>(n);
-  auto at_day = [&](long long d) { return (1 - f) * log_node(d, n) + f * log_node(d, n + 1); };
+  auto at_day = [&](long long d) {
+    NodeRow& row = node_row(d);
+    return (1 - f) * log_node(row, d, n) + f * log_node(row, d, n + 1);
+  };
   const double now = at_day(st.day);
   return st.weight > 0 ? (1 - st.weight) * now + st.weight * at_day(st.day + s_.time_node_days) : now;
 }

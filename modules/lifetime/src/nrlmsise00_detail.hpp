@@ -53,12 +53,61 @@ struct ApActivity {
   double history = 0;
 };
 
+// The expansions' parts by what they depend on (issue #24). Every cosine of G(L) depends on the day of year alone
+// (the annual and semiannual phases) or on the place alone (local time, UT, longitude), and the daily-Ap response
+// on the weather alone: an orbit average evaluates many places on one day with one weather, and the same places
+// every day, so these are computed once per day, per place or per weather and shared. The combination that remains
+// (expansion_*) evaluates the published formula's arithmetic in the reference's order, so a shared part gives the
+// same bits as one computed on the spot.
+struct SeasonCosines {
+  double annual_asym = 0, annual_sym = 0, semi_sym = 0, semi_asym = 0;
+  std::array<double, 4> longitude_seasonal{};  // lower atmosphere only: its longitude terms' seasonal modulation
+};
+struct PlaceCosines {
+  double local_time = 0;  // the geomagnetic term's diurnal phase
+  double ut = 0, ut_longitude = 0;
+  double longitude = 0, longitude_annual = 0, ut_activity = 0;  // the mixed ap/UT/longitude terms
+};
+SeasonCosines thermosphere_season(const Coefficients::Row150& p, double day_of_year);
+SeasonCosines lower_atmosphere_season(const Coefficients::Row100& p, double day_of_year);
+// `history`: the phases of the 3-hourly-ap terms (switch 9 = −1), else the daily-Ap terms'.
+PlaceCosines thermosphere_place(const Coefficients::Row150& p, const Situation& at, bool history);
+// The nonlinear response to the daily Ap (Hedin 1987, eq. A24e), which the thermosphere's expansions leave in
+// ApActivity::daily.
+double daily_ap_activity(const Coefficients::Row150& p, double ap_daily);
+
+// The coefficient sets in a fixed order, so the shared parts can be tabulated: the thermosphere's pt, ps, pd[0..8]
+// and the lower atmosphere's ptl[0..3], pma[0..9].
+inline constexpr int kThermosphereSets = 11, kLowerSets = 14;
+inline constexpr int kSetPt = 0, kSetPs = 1, kSetPd0 = 2, kSetPtl0 = 0, kSetPma0 = 4;
+const Coefficients::Row150& thermosphere_set(const Coefficients& c, int k);
+const Coefficients::Row100& lower_set(const Coefficients& c, int k);
+
+// A day's seasonal cosines of every set (the middle-atmosphere sets pma[0..7] only when asked: they serve
+// altitudes below 72.5 km).
+struct DayPhases {
+  std::array<SeasonCosines, kThermosphereSets> thermosphere{};
+  std::array<SeasonCosines, kLowerSets> lower{};
+};
+DayPhases day_phases(const Coefficients& c, double day_of_year, bool middle_atmosphere);
+// A place's cosines of every thermosphere set.
+std::array<PlaceCosines, kThermosphereSets> place_phases(const Coefficients& c, const Situation& at, bool history);
+// One weather's daily-Ap responses of every thermosphere set.
+std::array<double, kThermosphereSets> weather_phases(const Coefficients& c, double ap_daily);
+
+// Everything shared that one expansion of set k needs.
+struct SetPhases {
+  const SeasonCosines& season;
+  const PlaceCosines& place;
+  double daily_activity;
+};
+
 // G(L) of the thermosphere (the reference's GLOBE7): the relative variation given by one 150-coefficient set.
 double thermosphere_expansion(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
-                              ApActivity& activity);
+                              const SetPhases& phases, ApActivity& activity);
 // G(L) of the lower atmosphere (GLOB7S): one 100-coefficient set, no longitude/UT cross terms of its own.
 double lower_atmosphere_expansion(const Coefficients::Row100& p, const Situation& at, const SwitchFactors& sw,
-                                  const ApActivity& activity);
+                                  const SeasonCosines& season, const ApActivity& activity);
 
 // Gravity at the surface and the effective Earth radius that makes g(z) = g_s / (1 + z/R)² fit the latitude
 // (the reference's GLATF).
@@ -108,9 +157,11 @@ class NodeProfile {
 class ThermosphereProfile {
  public:
   // node_altitude_km[0] is za; node_temperature_K[0] is ignored (the Bates temperature at za is used).
+  // with_spline false: only altitudes at or above za will be asked for, and the spline below za (a third of an
+  // evaluation's cost above the turbopause) is not built; asking below za is then a logic_error.
   ThermosphereProfile(const Gravity& g, double t_inf, double t_lb, double z_lb, double s,
                       const std::array<double, 5>& node_altitude_km, const std::array<double, 5>& node_temperature_K,
-                      double bottom_gradient_K_km);
+                      double bottom_gradient_K_km, bool with_spline = true);
   // What every species' density at one altitude shares: computed once per altitude, then used for each species.
   struct Level {
     double z_km, temperature_K;
@@ -132,6 +183,7 @@ class ThermosphereProfile {
   Gravity g_;
   double t_inf_, t_lb_, z_lb_, s_, z_a_, t_a_, zeta_a_, log_tlb_over_ta_, g_lb_;
   double bottom_km_;
+  bool with_spline_;
   NodeProfile lower_;
 };
 
@@ -163,8 +215,14 @@ struct ThermosphereDrivers {
   double turbopause = 0;
   std::array<double, 8> lower_boundary{};  // N₂, He, O, O₂, Ar, H, N, anomalous O at zlb
 };
+// The shared parts the drivers use: the day's, the place's and the weather's (see SeasonCosines).
+struct Phases {
+  const DayPhases& day;
+  const std::array<PlaceCosines, kThermosphereSets>& place;
+  const std::array<double, kThermosphereSets>& weather;
+};
 ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactors& sw, const Coefficients& c,
-                                         ApActivity& activity, const DriverNeeds& need);
+                                         const Phases& phases, ApActivity& activity, const DriverNeeds& need);
 Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drivers, const Situation& at,
                           const SwitchFactors& sw, const Coefficients& c, const Gravity& g);
 

@@ -100,20 +100,13 @@ double ap_history_activity(const std::array<double, 7>& ap, double ex, double p2
   return (g(1) + (g(2) * ex + g(3) * ex2 + g(4) * ex3 + (g(5) * ex4 + g(6) * ex12) * block)) / weights;
 }
 
-}  // namespace
+using Terms = std::array<double, 14>;  // the term groups, t[i] weighted by switch i + 1
 
-double thermosphere_expansion(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
-                              ApActivity& activity) {
+// F10.7, time-independent, annual and semiannual terms (t[0]..t[5]); returns the solar modulation of the tides.
+double solar_and_seasonal_terms(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
+                                const SeasonCosines& cs, Terms& t) {
   const auto& plg = at.legendre;
   const auto& swc = sw.cross;
-  std::array<double, 14> t{};  // the term groups, t[i] weighted by switch i + 1
-
-  const double doy = at.day_of_year;
-  const double cos_annual_asym = std::cos(kDayAngle * (doy - p[13]));  // asymmetric annual phase
-  const double cos_annual_sym = p[18] != 0 ? std::cos(kDayAngle * (doy - p[31])) : 0.0;
-  const double cos_semi_sym = any_nonzero(p, {15, 16}) ? std::cos(2.0 * kDayAngle * (doy - p[17])) : 0.0;
-  const double cos_semi_asym = p[37] != 0 ? std::cos(2.0 * kDayAngle * (doy - p[38])) : 0.0;
-
   // Solar activity: linear and quadratic in the short-term and long-term F10.7 departures.
   const double df = at.f107_minus_mean, dfa = at.mean_minus_150;
   t[0] = p[19] * df * (1.0 + p[59] * dfa) + p[20] * df * df + p[21] * dfa + p[29] * dfa * dfa;
@@ -123,12 +116,18 @@ double thermosphere_expansion(const Coefficients::Row150& p, const Situation& at
   // Time independent: the zonal mean latitude structure.
   t[1] = (p[1] * plg[0][2] + p[2] * plg[0][4] + p[22] * plg[0][6]) + p[14] * plg[0][2] * dfa * swc[1] +
          p[26] * plg[0][1];
-  t[2] = p[18] * cos_annual_sym;
-  t[3] = (p[15] + p[16] * plg[0][2]) * cos_semi_sym;
-  t[4] = solar_annual * (p[9] * plg[0][1] + p[10] * plg[0][3]) * cos_annual_asym;
-  t[5] = p[37] * plg[0][1] * cos_semi_asym;
+  t[2] = p[18] * cs.annual_sym;
+  t[3] = (p[15] + p[16] * plg[0][2]) * cs.semi_sym;
+  t[4] = solar_annual * (p[9] * plg[0][1] + p[10] * plg[0][3]) * cs.annual_asym;
+  t[5] = p[37] * plg[0][1] * cs.semi_asym;
+  return solar_tides;
+}
 
-  // Tides in local time, with their own seasonal (asymmetric annual) modulation.
+// Tides in local time (t[6], t[7], t[13]), with their own seasonal (asymmetric annual) modulation.
+void tide_terms(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw, double cos_annual_asym,
+                double solar_tides, Terms& t) {
+  const auto& plg = at.legendre;
+  const auto& swc = sw.cross;
   if (sw.main[7] != 0) {
     const double seasonal_c = p[11] * plg[1][2] * cos_annual_asym * swc[5];
     const double seasonal_s = p[12] * plg[1][2] * cos_annual_asym * swc[5];
@@ -146,8 +145,14 @@ double thermosphere_expansion(const Coefficients::Row150& p, const Situation& at
             ((p[39] * plg[3][3] + (p[93] * plg[3][4] + p[46] * plg[3][6]) * cos_annual_asym * swc[5]) * at.sin_lst[3] +
              (p[40] * plg[3][3] + (p[94] * plg[3][4] + p[48] * plg[3][6]) * cos_annual_asym * swc[5]) * at.cos_lst[3]);
   }
+}
 
-  // Geomagnetic activity: from the 3-hourly history (switch 9 = −1) or the daily Ap.
+// Geomagnetic activity (t[8]): from the 3-hourly history (switch 9 = −1) or the daily Ap; sets `activity`.
+void geomagnetic_term(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
+                      const SetPhases& ph, ApActivity& activity, Terms& t) {
+  const auto& plg = at.legendre;
+  const auto& swc = sw.cross;
+  const double cos_annual_asym = ph.season.annual_asym;
   if (sw.main[9] == -1) {
     if (p[51] != 0) {
       // Decay per 3 hours of the history's weight, faster at high latitude.
@@ -159,99 +164,162 @@ double thermosphere_expansion(const Coefficients::Row150& p, const Situation& at
              (p[50] + p[96] * plg[0][2] + p[54] * plg[0][4] +
               (p[125] * plg[0][1] + p[126] * plg[0][3] + p[127] * plg[0][5]) * cos_annual_asym * swc[5] +
               (any_nonzero(p, {128, 129, 130})
-                   ? (p[128] * plg[1][1] + p[129] * plg[1][3] + p[130] * plg[1][5]) * swc[7] *
-                         std::cos(kHourAngle * (at.lst_h - p[131]))
+                   ? (p[128] * plg[1][1] + p[129] * plg[1][3] + p[130] * plg[1][5]) * swc[7] * ph.place.local_time
                    : 0.0));
     }
   } else {
-    const double apd = at.ap_daily - 4.0;
-    const double rate = p[43] < 0 ? 1.0e-5 : p[43];
-    activity.daily = apd + (p[44] - 1.0) * (apd + (std::exp(-rate * apd) - 1.0) / rate);
+    activity.daily = ph.daily_activity;
     if (sw.main[9] != 0) {
       t[8] = activity.daily *
              (p[32] + p[45] * plg[0][2] + p[34] * plg[0][4] +
               (p[100] * plg[0][1] + p[101] * plg[0][3] + p[102] * plg[0][5]) * cos_annual_asym * swc[5] +
               (any_nonzero(p, {121, 122, 123})
-                   ? (p[121] * plg[1][1] + p[122] * plg[1][3] + p[123] * plg[1][5]) * swc[7] *
-                         std::cos(kHourAngle * (at.lst_h - p[124]))
+                   ? (p[121] * plg[1][1] + p[122] * plg[1][3] + p[123] * plg[1][5]) * swc[7] * ph.place.local_time
                    : 0.0));
     }
   }
+}
 
-  // Longitude and UT terms (switch 10 gates them all).
-  if (sw.main[10] != 0) {
-    if (sw.main[11] != 0) {
-      t[10] = (1.0 + p[80] * dfa * swc[1]) *
-              ((p[64] * plg[1][2] + p[65] * plg[1][4] + p[66] * plg[1][6] + p[103] * plg[1][1] +
-                p[104] * plg[1][3] + p[105] * plg[1][5] +
-                swc[5] * (p[109] * plg[1][1] + p[110] * plg[1][3] + p[111] * plg[1][5]) * cos_annual_asym) *
-                   at.cos_lon +
-               (p[90] * plg[1][2] + p[91] * plg[1][4] + p[92] * plg[1][6] + p[106] * plg[1][1] +
-                p[107] * plg[1][3] + p[108] * plg[1][5] +
-                swc[5] * (p[112] * plg[1][1] + p[113] * plg[1][3] + p[114] * plg[1][5]) * cos_annual_asym) *
-                   at.sin_lon);
+// The mixed geomagnetic/longitude/UT terms (t[12]).
+double mixed_activity_term(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
+                           const SetPhases& ph, const ApActivity& activity) {
+  const auto& plg = at.legendre;
+  const auto& swc = sw.cross;
+  const double cos_annual_asym = ph.season.annual_asym;
+  const PlaceCosines& pc = ph.place;
+  double term = 0;
+  if (sw.main[9] == -1) {
+    if (p[51] != 0) {
+      const double a = activity.history;
+      term = a * swc[11] * (1.0 + p[132] * plg[0][1]) *
+                 ((p[52] * plg[1][2] + p[98] * plg[1][4] + p[67] * plg[1][6]) * pc.longitude) +
+             a * swc[11] * swc[5] * (p[133] * plg[1][1] + p[134] * plg[1][3] + p[135] * plg[1][5]) *
+                 cos_annual_asym * pc.longitude_annual +
+             a * swc[12] * (p[55] * plg[0][1] + p[56] * plg[0][3] + p[57] * plg[0][5]) * pc.ut_activity;
     }
-    if (sw.main[12] != 0 && any_nonzero(p, {68, 69, 70})) {
-      t[11] = (1.0 + p[95] * plg[0][1]) * (1.0 + p[81] * dfa * swc[1]) *
-              (1.0 + p[119] * plg[0][1] * swc[5] * cos_annual_asym) *
-              ((p[68] * plg[0][1] + p[69] * plg[0][3] + p[70] * plg[0][5]) *
-               std::cos(kSecondAngle * (at.ut_s - p[71])));
-    }
-    if (sw.main[12] != 0 && any_nonzero(p, {76, 77, 78})) {
-      t[11] += swc[11] * (p[76] * plg[2][3] + p[77] * plg[2][5] + p[78] * plg[2][7]) *
-               std::cos(kSecondAngle * (at.ut_s - p[79]) + 2.0 * kDegree * at.longitude_deg) *
-               (1.0 + p[137] * dfa * swc[1]);
-    }
-    if (sw.main[13] != 0) {
-      if (sw.main[9] == -1) {
-        if (p[51] != 0) {
-          const double a = activity.history;
-          t[12] = a * swc[11] * (1.0 + p[132] * plg[0][1]) *
-                      ((p[52] * plg[1][2] + p[98] * plg[1][4] + p[67] * plg[1][6]) *
-                       std::cos(kDegree * (at.longitude_deg - p[97]))) +
-                  a * swc[11] * swc[5] * (p[133] * plg[1][1] + p[134] * plg[1][3] + p[135] * plg[1][5]) *
-                      cos_annual_asym * std::cos(kDegree * (at.longitude_deg - p[136])) +
-                  a * swc[12] * (p[55] * plg[0][1] + p[56] * plg[0][3] + p[57] * plg[0][5]) *
-                      std::cos(kSecondAngle * (at.ut_s - p[58]));
-        }
-      } else {
-        const double a = activity.daily;
-        if (any_nonzero(p, {60, 61, 62}))
-          t[12] += a * swc[11] * (1.0 + p[120] * plg[0][1]) *
-                   ((p[60] * plg[1][2] + p[61] * plg[1][4] + p[62] * plg[1][6]) *
-                    std::cos(kDegree * (at.longitude_deg - p[63])));
-        if (any_nonzero(p, {115, 116, 117}))
-          t[12] += a * swc[11] * swc[5] * (p[115] * plg[1][1] + p[116] * plg[1][3] + p[117] * plg[1][5]) *
-                   cos_annual_asym * std::cos(kDegree * (at.longitude_deg - p[118]));
-        if (any_nonzero(p, {83, 84, 85}))
-          t[12] += a * swc[12] * (p[83] * plg[0][1] + p[84] * plg[0][3] + p[85] * plg[0][5]) *
-                   std::cos(kSecondAngle * (at.ut_s - p[75]));
-      }
-    }
+  } else {
+    const double a = activity.daily;
+    if (any_nonzero(p, {60, 61, 62}))
+      term += a * swc[11] * (1.0 + p[120] * plg[0][1]) *
+              ((p[60] * plg[1][2] + p[61] * plg[1][4] + p[62] * plg[1][6]) * pc.longitude);
+    if (any_nonzero(p, {115, 116, 117}))
+      term += a * swc[11] * swc[5] * (p[115] * plg[1][1] + p[116] * plg[1][3] + p[117] * plg[1][5]) *
+              cos_annual_asym * pc.longitude_annual;
+    if (any_nonzero(p, {83, 84, 85}))
+      term += a * swc[12] * (p[83] * plg[0][1] + p[84] * plg[0][3] + p[85] * plg[0][5]) * pc.ut_activity;
   }
+  return term;
+}
 
+// Longitude and UT terms (t[10]..t[12]; switch 10 gates them all).
+void longitude_ut_terms(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
+                        const SetPhases& ph, const ApActivity& activity, Terms& t) {
+  const auto& plg = at.legendre;
+  const auto& swc = sw.cross;
+  const double cos_annual_asym = ph.season.annual_asym;
+  const double dfa = at.mean_minus_150;
+  if (sw.main[10] == 0) return;
+  if (sw.main[11] != 0) {
+    t[10] = (1.0 + p[80] * dfa * swc[1]) *
+            ((p[64] * plg[1][2] + p[65] * plg[1][4] + p[66] * plg[1][6] + p[103] * plg[1][1] + p[104] * plg[1][3] +
+              p[105] * plg[1][5] +
+              swc[5] * (p[109] * plg[1][1] + p[110] * plg[1][3] + p[111] * plg[1][5]) * cos_annual_asym) *
+                 at.cos_lon +
+             (p[90] * plg[1][2] + p[91] * plg[1][4] + p[92] * plg[1][6] + p[106] * plg[1][1] + p[107] * plg[1][3] +
+              p[108] * plg[1][5] +
+              swc[5] * (p[112] * plg[1][1] + p[113] * plg[1][3] + p[114] * plg[1][5]) * cos_annual_asym) *
+                 at.sin_lon);
+  }
+  if (sw.main[12] != 0 && any_nonzero(p, {68, 69, 70})) {
+    t[11] = (1.0 + p[95] * plg[0][1]) * (1.0 + p[81] * dfa * swc[1]) *
+            (1.0 + p[119] * plg[0][1] * swc[5] * cos_annual_asym) *
+            ((p[68] * plg[0][1] + p[69] * plg[0][3] + p[70] * plg[0][5]) * ph.place.ut);
+  }
+  if (sw.main[12] != 0 && any_nonzero(p, {76, 77, 78})) {
+    t[11] += swc[11] * (p[76] * plg[2][3] + p[77] * plg[2][5] + p[78] * plg[2][7]) * ph.place.ut_longitude *
+             (1.0 + p[137] * dfa * swc[1]);
+  }
+  if (sw.main[13] != 0) t[12] = mixed_activity_term(p, at, sw, ph, activity);
+}
+
+}  // namespace
+
+SeasonCosines thermosphere_season(const Coefficients::Row150& p, double doy) {
+  SeasonCosines cs;
+  cs.annual_asym = std::cos(kDayAngle * (doy - p[13]));
+  cs.annual_sym = p[18] != 0 ? std::cos(kDayAngle * (doy - p[31])) : 0.0;
+  cs.semi_sym = any_nonzero(p, {15, 16}) ? std::cos(2.0 * kDayAngle * (doy - p[17])) : 0.0;
+  cs.semi_asym = p[37] != 0 ? std::cos(2.0 * kDayAngle * (doy - p[38])) : 0.0;
+  return cs;
+}
+
+PlaceCosines thermosphere_place(const Coefficients::Row150& p, const Situation& at, bool history) {
+  PlaceCosines pc;
+  // The cosines are evaluated only where their coefficients are not all zero (as the reference's terms are).
+  if (history) {
+    if (any_nonzero(p, {128, 129, 130})) pc.local_time = std::cos(kHourAngle * (at.lst_h - p[131]));
+    pc.longitude = std::cos(kDegree * (at.longitude_deg - p[97]));
+    pc.longitude_annual = std::cos(kDegree * (at.longitude_deg - p[136]));
+    pc.ut_activity = std::cos(kSecondAngle * (at.ut_s - p[58]));
+  } else {
+    if (any_nonzero(p, {121, 122, 123})) pc.local_time = std::cos(kHourAngle * (at.lst_h - p[124]));
+    if (any_nonzero(p, {60, 61, 62})) pc.longitude = std::cos(kDegree * (at.longitude_deg - p[63]));
+    if (any_nonzero(p, {115, 116, 117})) pc.longitude_annual = std::cos(kDegree * (at.longitude_deg - p[118]));
+    if (any_nonzero(p, {83, 84, 85})) pc.ut_activity = std::cos(kSecondAngle * (at.ut_s - p[75]));
+  }
+  if (any_nonzero(p, {68, 69, 70})) pc.ut = std::cos(kSecondAngle * (at.ut_s - p[71]));
+  if (any_nonzero(p, {76, 77, 78}))
+    pc.ut_longitude = std::cos(kSecondAngle * (at.ut_s - p[79]) + 2.0 * kDegree * at.longitude_deg);
+  return pc;
+}
+
+double daily_ap_activity(const Coefficients::Row150& p, double ap_daily) {
+  const double apd = ap_daily - 4.0;
+  const double rate = p[43] < 0 ? 1.0e-5 : p[43];
+  return apd + (p[44] - 1.0) * (apd + (std::exp(-rate * apd) - 1.0) / rate);
+}
+
+double thermosphere_expansion(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
+                              const SetPhases& phases, ApActivity& activity) {
+  Terms t{};
+  const double solar_tides = solar_and_seasonal_terms(p, at, sw, phases.season, t);
+  tide_terms(p, at, sw, phases.season.annual_asym, solar_tides, t);
+  geomagnetic_term(p, at, sw, phases, activity, t);
+  longitude_ut_terms(p, at, sw, phases, activity, t);
   double g = p[30];
   for (int i = 0; i < 14; ++i) g += std::abs(sw.main[i + 1]) * t[i];
   return g;
 }
 
+SeasonCosines lower_atmosphere_season(const Coefficients::Row100& p, double doy) {
+  SeasonCosines cs;
+  cs.annual_asym = std::cos(kDayAngle * (doy - p[13]));
+  if (any_nonzero(p, {18, 47, 29})) cs.annual_sym = std::cos(kDayAngle * (doy - p[31]));
+  if (any_nonzero(p, {15, 16, 30})) cs.semi_sym = std::cos(2.0 * kDayAngle * (doy - p[17]));
+  if (p[37] != 0) cs.semi_asym = std::cos(2.0 * kDayAngle * (doy - p[38]));
+  // The longitude terms' seasonal modulation: (amplitude, frequency, phase) of each of the four.
+  constexpr int kAmplitude[4] = {80, 85, 83, 87}, kPhase[4] = {81, 86, 84, 88};
+  constexpr double kFrequency[4] = {1, 2, 1, 2};
+  for (int k = 0; k < 4; ++k)
+    if (p[kAmplitude[k]] != 0)
+      cs.longitude_seasonal[k] = std::cos(kFrequency[k] * kDayAngle * (doy - p[kPhase[k]]));
+  return cs;
+}
+
 double lower_atmosphere_expansion(const Coefficients::Row100& p, const Situation& at, const SwitchFactors& sw,
-                                  const ApActivity& activity) {
+                                  const SeasonCosines& cs, const ApActivity& activity) {
   const auto& plg = at.legendre;
   const auto& swc = sw.cross;
   std::array<double, 14> t{};
-  const double doy = at.day_of_year;
-  const double cos_annual_asym = std::cos(kDayAngle * (doy - p[13]));
+  const double cos_annual_asym = cs.annual_asym;
 
   t[0] = p[21] * at.mean_minus_150;
   t[1] = p[1] * plg[0][2] + p[2] * plg[0][4] + p[22] * plg[0][6] + p[26] * plg[0][1] + p[14] * plg[0][3] +
          p[59] * plg[0][5];
-  if (any_nonzero(p, {18, 47, 29}))
-    t[2] = (p[18] + p[47] * plg[0][2] + p[29] * plg[0][4]) * std::cos(kDayAngle * (doy - p[31]));
-  if (any_nonzero(p, {15, 16, 30}))
-    t[3] = (p[15] + p[16] * plg[0][2] + p[30] * plg[0][4]) * std::cos(2.0 * kDayAngle * (doy - p[17]));
+  if (any_nonzero(p, {18, 47, 29})) t[2] = (p[18] + p[47] * plg[0][2] + p[29] * plg[0][4]) * cs.annual_sym;
+  if (any_nonzero(p, {15, 16, 30})) t[3] = (p[15] + p[16] * plg[0][2] + p[30] * plg[0][4]) * cs.semi_sym;
   t[4] = (p[9] * plg[0][1] + p[10] * plg[0][3] + p[20] * plg[0][5]) * cos_annual_asym;
-  if (p[37] != 0) t[5] = p[37] * plg[0][1] * std::cos(2.0 * kDayAngle * (doy - p[38]));
+  if (p[37] != 0) t[5] = p[37] * plg[0][1] * cs.semi_asym;
 
   if (sw.main[7] != 0) {
     const double seasonal_c = p[11] * plg[1][2] * cos_annual_asym * swc[5];
@@ -271,11 +339,11 @@ double lower_atmosphere_expansion(const Coefficients::Row100& p, const Situation
   if (sw.main[9] == -1) t[8] = p[50] * activity.history + p[96] * plg[0][2] * activity.history * swc[2];
 
   if (sw.main[10] != 0 && sw.main[11] != 0 && any_nonzero(p, {64, 65, 66, 74, 75, 76, 90, 91, 92, 77, 78, 79})) {
-    auto seasonal_term = [&](int amplitude, double frequency, int phase, double gate) {
-      return p[amplitude] != 0 ? p[amplitude] * gate * std::cos(frequency * kDayAngle * (doy - p[phase])) : 0.0;
+    auto seasonal_term = [&](int amplitude, int k, double gate) {
+      return p[amplitude] != 0 ? p[amplitude] * gate * cs.longitude_seasonal[k] : 0.0;
     };
-    const double seasonal = 1.0 + plg[0][1] * (seasonal_term(80, 1, 81, swc[5]) + seasonal_term(85, 2, 86, swc[6])) +
-                            seasonal_term(83, 1, 84, swc[3]) + seasonal_term(87, 2, 88, swc[4]);
+    const double seasonal = 1.0 + plg[0][1] * (seasonal_term(80, 0, swc[5]) + seasonal_term(85, 1, swc[6])) +
+                            seasonal_term(83, 2, swc[3]) + seasonal_term(87, 3, swc[4]);
     t[10] = seasonal * ((p[64] * plg[1][2] + p[65] * plg[1][4] + p[66] * plg[1][6] + p[74] * plg[1][1] +
                          p[75] * plg[1][3] + p[76] * plg[1][5]) *
                             at.cos_lon +
@@ -286,6 +354,36 @@ double lower_atmosphere_expansion(const Coefficients::Row100& p, const Situation
   double g = 0;
   for (int i = 0; i < 14; ++i) g += std::abs(sw.main[i + 1]) * t[i];
   return g;
+}
+
+const Coefficients::Row150& thermosphere_set(const Coefficients& c, int k) {
+  return k == kSetPt ? c.pt : k == kSetPs ? c.ps : c.pd[static_cast<std::size_t>(k - kSetPd0)];
+}
+
+const Coefficients::Row100& lower_set(const Coefficients& c, int k) {
+  return k < kSetPma0 ? c.ptl[static_cast<std::size_t>(k)] : c.pma[static_cast<std::size_t>(k - kSetPma0)];
+}
+
+DayPhases day_phases(const Coefficients& c, double day_of_year, bool middle_atmosphere) {
+  DayPhases d;
+  for (int k = 0; k < kThermosphereSets; ++k) d.thermosphere[k] = thermosphere_season(thermosphere_set(c, k), day_of_year);
+  // The lower thermosphere's nodes and the 72.5 km gradient (pma[8]) serve every altitude; the rest only below 72.5 km.
+  for (int k = 0; k < kLowerSets; ++k)
+    if (middle_atmosphere || k < kSetPma0 || k == kSetPma0 + 8)
+      d.lower[k] = lower_atmosphere_season(lower_set(c, k), day_of_year);
+  return d;
+}
+
+std::array<PlaceCosines, kThermosphereSets> place_phases(const Coefficients& c, const Situation& at, bool history) {
+  std::array<PlaceCosines, kThermosphereSets> p;
+  for (int k = 0; k < kThermosphereSets; ++k) p[k] = thermosphere_place(thermosphere_set(c, k), at, history);
+  return p;
+}
+
+std::array<double, kThermosphereSets> weather_phases(const Coefficients& c, double ap_daily) {
+  std::array<double, kThermosphereSets> w;
+  for (int k = 0; k < kThermosphereSets; ++k) w[k] = daily_ap_activity(thermosphere_set(c, k), ap_daily);
+  return w;
 }
 
 }  // namespace dtes::lifetime::nrlmsise00::detail

@@ -94,23 +94,49 @@ struct Column::Impl {
   Gravity g;
   ThermosphereDrivers drivers;
   ApActivity activity;  // after the last thermosphere expansion: what the lower atmosphere's expansions use
+  const DayPhases* day = nullptr;           // the seasonal cosines (the middle atmosphere's below 72.5 km)
+  std::shared_ptr<const DayPhases> day_owned;  // holds *day when this column owns it
+};
+
+// The bulk path's shared parts (nrlmsise00.hpp): a place, a day, a weather.
+struct Place::Impl {
+  Inputs in;  // its day and weather are not used
+  Situation at;
+  Gravity g;
+  std::array<PlaceCosines, kThermosphereSets> cosines;
+};
+struct Day::Impl {
+  int day_of_year;
+  DayPhases phases;
+};
+struct Weather::Impl {
+  double f107_sfu, f107a_sfu, ap_daily;
+  std::array<double, kThermosphereSets> activity;
 };
 
 namespace {
 
+// The reference's switches as used with inputs `in`: the history is used unless switch 9 turns geomagnetic activity
+// off.
+const std::array<double, 7>* history_used(const Inputs& in, const Switches& switches) {
+  return in.ap_history && switches[9] != 0 ? &*in.ap_history : nullptr;
+}
+
 void prepare(Column::Impl& p, const Inputs& in, const Switches& switches, const Coefficients& c,
-             const DriverNeeds& need) {
+             const DriverNeeds& need, const DayPhases& day) {
   p.in = in;
   p.c = &c;
-  // The history is used unless switch 9 turns geomagnetic activity off.
-  const std::array<double, 7>* history = p.in.ap_history && switches[9] != 0 ? &*p.in.ap_history : nullptr;
+  p.day = &day;
+  const std::array<double, 7>* history = history_used(p.in, switches);
   Switches effective = switches;
   if (history) effective[9] = -1;
   p.sw = switch_factors(effective);
   const double lst = in.local_solar_time_h ? *in.local_solar_time_h : local_solar_time_h(in.ut_s, in.longitude_deg);
   p.at = make_situation(p.in, lst, history);
   p.g = gravity_at_latitude(p.sw.main[2] == 0 ? 45.0 : in.latitude_deg);  // switch 2 off: no latitude
-  p.drivers = thermosphere_drivers(p.at, p.sw, c, p.activity, need);
+  const auto place = place_phases(c, p.at, history != nullptr);
+  const auto weather = weather_phases(c, in.ap_daily);
+  p.drivers = thermosphere_drivers(p.at, p.sw, c, Phases{day, place, weather}, p.activity, need);
 }
 
 // The regime of one altitude (as the reference evaluates it: only the variations that matter there).
@@ -133,17 +159,19 @@ Output model_output_at(const Column::Impl& p, double z) {
     const auto& pma = c.pma;
     const auto& avg = c.pavgm;
     const auto& s = sw.main;
-    auto variation = [&](const Coefficients::Row100& p) { return lower_atmosphere_expansion(p, at, sw, activity); };
+    auto variation = [&](int k) {
+      return lower_atmosphere_expansion(pma[static_cast<std::size_t>(k)], at, sw, p.day->lower[kSetPma0 + k], activity);
+    };
     // Middle-atmosphere nodes: 1/T is linear in the spherical-harmonic expansion; the top joins the thermosphere.
     const double zn2[4] = {72.5, 55.0, 45.0, 32.5};
     double tn2[4];
     tn2[0] = th.bottom_node_temperature_K;
-    tn2[1] = pma[0][0] * avg[0] / (1.0 - s[20] * variation(pma[0]));
-    tn2[2] = pma[1][0] * avg[1] / (1.0 - s[20] * variation(pma[1]));
-    tn2[3] = pma[2][0] * avg[2] / (1.0 - s[20] * s[22] * variation(pma[2]));
+    tn2[1] = pma[0][0] * avg[0] / (1.0 - s[20] * variation(0));
+    tn2[2] = pma[1][0] * avg[1] / (1.0 - s[20] * variation(1));
+    tn2[3] = pma[2][0] * avg[2] / (1.0 - s[20] * s[22] * variation(2));
     const double mean3 = pma[2][0] * avg[2];
     const double gradient_32 =
-        avg[8] * pma[9][0] * (1.0 + s[20] * s[22] * variation(pma[9])) * tn2[3] * tn2[3] / (mean3 * mean3);
+        avg[8] * pma[9][0] * (1.0 + s[20] * s[22] * variation(9)) * tn2[3] * tn2[3] / (mean3 * mean3);
     const NodeProfile middle(g, zn2, tn2, 4, th.bottom_node_gradient_K_km, gradient_32);
 
     NodeProfile lower;
@@ -151,10 +179,10 @@ Output model_output_at(const Column::Impl& p, double z) {
       const double zn3[5] = {32.5, 20.0, 15.0, 10.0, 0.0};
       double tn3[5];
       tn3[0] = tn2[3];
-      for (int k = 1; k <= 4; ++k) tn3[k] = pma[k + 2][0] * avg[k + 2] / (1.0 - s[22] * variation(pma[k + 2]));
+      for (int k = 1; k <= 4; ++k) tn3[k] = pma[k + 2][0] * avg[k + 2] / (1.0 - s[22] * variation(k + 2));
       const double mean0 = pma[6][0] * avg[6];
       const double gradient_0 =
-          pma[7][0] * avg[7] * (1.0 + s[22] * variation(pma[7])) * tn3[4] * tn3[4] / (mean0 * mean0);
+          pma[7][0] * avg[7] * (1.0 + s[22] * variation(7)) * tn3[4] * tn3[4] / (mean0 * mean0);
       lower = NodeProfile(g, zn3, tn3, 5, gradient_32, gradient_0);
     }
 
@@ -268,7 +296,8 @@ Output output_at(const Column::Impl& p, double z) {
 Output evaluate(const Inputs& in, const Switches& switches, const Coefficients& c) {
   validate(in, switches);
   Column::Impl p;
-  prepare(p, in, switches, c, needs_at(in.altitude_km, c));
+  const DayPhases day = day_phases(c, in.day_of_year, in.altitude_km < kThermosphereBottom);
+  prepare(p, in, switches, c, needs_at(in.altitude_km, c), day);
   return output_at(p, in.altitude_km);
 }
 
@@ -277,7 +306,76 @@ Column::Column(const Inputs& in, const Switches& switches, const Coefficients& c
   checked.altitude_km = 0;  // any altitude: at() checks each
   validate(checked, switches);
   auto p = std::make_shared<Impl>();
-  prepare(*p, in, switches, c, DriverNeeds{});  // every variation: any altitude's regime can be served
+  p->day_owned = std::make_shared<const DayPhases>(day_phases(c, in.day_of_year, true));
+  prepare(*p, in, switches, c, DriverNeeds{}, *p->day_owned);  // every variation: any altitude's regime can be served
+  impl_ = std::move(p);
+}
+
+namespace {
+const SwitchFactors& default_switch_factors() {
+  static const SwitchFactors f = switch_factors(default_switches());
+  return f;
+}
+}  // namespace
+
+Place::Place(const Inputs& in) {
+  Inputs checked = in;
+  checked.altitude_km = 0;
+  checked.day_of_year = 1;
+  checked.f107_sfu = checked.f107a_sfu = 150;
+  checked.ap_daily = 4;
+  checked.ap_history.reset();
+  validate(checked, default_switches());
+  auto p = std::make_shared<Impl>();
+  p->in = checked;
+  const double lst = in.local_solar_time_h ? *in.local_solar_time_h : local_solar_time_h(in.ut_s, in.longitude_deg);
+  p->at = make_situation(checked, lst, nullptr);
+  p->g = gravity_at_latitude(in.latitude_deg);
+  p->cosines = place_phases(Coefficients::shipped(), p->at, false);
+  impl_ = std::move(p);
+}
+
+Day::Day(int day_of_year) {
+  Inputs checked;
+  checked.day_of_year = day_of_year;
+  validate(checked, default_switches());
+  impl_ = std::make_shared<const Impl>(Impl{day_of_year, day_phases(Coefficients::shipped(), day_of_year, true)});
+}
+
+Weather::Weather(double f107_sfu, double f107a_sfu, double ap_daily) {
+  Inputs checked;
+  checked.f107_sfu = f107_sfu;
+  checked.f107a_sfu = f107a_sfu;
+  checked.ap_daily = ap_daily;
+  validate(checked, default_switches());
+  impl_ = std::make_shared<const Impl>(
+      Impl{f107_sfu, f107a_sfu, ap_daily, weather_phases(Coefficients::shipped(), ap_daily)});
+}
+
+// The same steps as prepare(), each shared part taken from where it was computed once: make_situation's weather
+// fields, then the drivers.
+Column::Column(const Place& place, const Day& day, const Weather& weather) {
+  const Place::Impl& where = *place.impl_;
+  const Weather::Impl& w = *weather.impl_;
+  const Coefficients& c = Coefficients::shipped();
+  auto p = std::make_shared<Impl>();
+  p->in = where.in;
+  p->in.day_of_year = day.impl_->day_of_year;
+  p->in.f107_sfu = w.f107_sfu;
+  p->in.f107a_sfu = w.f107a_sfu;
+  p->in.ap_daily = w.ap_daily;
+  p->c = &c;
+  p->sw = default_switch_factors();
+  p->at = where.at;
+  p->at.day_of_year = p->in.day_of_year;
+  p->at.f107_minus_mean = p->in.f107_sfu - p->in.f107a_sfu;
+  p->at.mean_minus_150 = p->in.f107a_sfu - 150.0;
+  p->at.ap_daily = p->in.ap_daily;
+  p->g = where.g;
+  p->day_owned = std::shared_ptr<const DayPhases>(day.impl_, &day.impl_->phases);  // shares the day's
+  p->day = p->day_owned.get();
+  p->drivers = thermosphere_drivers(p->at, p->sw, c, Phases{*p->day, where.cosines, w.activity}, p->activity,
+                                    DriverNeeds{});
   impl_ = std::move(p);
 }
 

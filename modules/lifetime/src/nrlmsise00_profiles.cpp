@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "nrlmsise00_detail.hpp"
 
@@ -94,14 +95,15 @@ NodeProfile::Point NodeProfile::at(double z_km) const {
 ThermosphereProfile::ThermosphereProfile(const Gravity& g, double t_inf, double t_lb, double z_lb, double s,
                                          const std::array<double, 5>& node_altitude_km,
                                          const std::array<double, 5>& node_temperature_K,
-                                         double bottom_gradient_K_km)
+                                         double bottom_gradient_K_km, bool with_spline)
     : g_(g), t_inf_(t_inf), t_lb_(t_lb), z_lb_(z_lb), s_(s), z_a_(node_altitude_km[0]),
-      bottom_km_(node_altitude_km[4]) {
+      bottom_km_(node_altitude_km[4]), with_spline_(with_spline) {
   // The spline joins the Bates profile at za in temperature and gradient.
   zeta_a_ = geopotential_km(g_, z_a_, z_lb_);
   t_a_ = t_inf_ - (t_inf_ - t_lb_) * std::exp(-s_ * zeta_a_);
   log_tlb_over_ta_ = std::log(t_lb_ / t_a_);
   g_lb_ = gravity_cm_s2(g_, z_lb_);
+  if (!with_spline_) return;
   const double ratio = (g_.radius_km + z_lb_) / (g_.radius_km + z_a_);
   const double gradient_a = (t_inf_ - t_a_) * s_ * ratio * ratio;
   std::array<double, 5> t = node_temperature_K;
@@ -117,6 +119,7 @@ ThermosphereProfile::Level ThermosphereProfile::level(double z_km) const {
     l.temperature_K = t_inf_ - (t_inf_ - t_lb_) * std::exp(-s_ * l.zeta);
     l.log_tlb_over_t = std::log(t_lb_ / l.temperature_K);
   } else {
+    if (!with_spline_) throw std::logic_error("NRLMSISE-00: thermosphere profile built without its spline used below za");
     l.zeta = zeta_a_;
     l.log_tlb_over_t = log_tlb_over_ta_;
     const NodeProfile::Point p = lower_.at(std::max(z_km, bottom_km_));

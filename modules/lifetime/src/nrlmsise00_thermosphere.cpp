@@ -12,29 +12,36 @@ namespace {
 // Above these altitudes [km] the turbopause blending and mixing-ratio corrections no longer matter, per species:
 // He, O, N₂, O₂, Ar, (unused), H, N.
 constexpr double kMixingTop[8] = {200.0, 300.0, 160.0, 250.0, 240.0, 450.0, 320.0, 450.0};
+// Above the highest of them no density below za is needed (the mixed profiles start at the turbopause heights).
+constexpr double kMixingTopHighest = 450.0;
 // Thermal-diffusion coefficients α: He, O, N₂, O₂, Ar, (mass slot), H, N, anomalous O.
 constexpr double kThermalDiffusion[9] = {-0.38, 0.0, 0.0, 0.0, 0.17, 0.0, -0.38, 0.0, 0.0};
 
 }  // namespace
 
 ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactors& sw, const Coefficients& c,
-                                         ApActivity& activity, const DriverNeeds& need) {
+                                         const Phases& phases, ApActivity& activity, const DriverNeeds& need) {
   const auto& pdl = c.pdl;
   const auto& pdm = c.pdm;
   const auto& ptm = c.ptm;
   const auto& s = sw.main;
-  auto variation = [&](const Coefficients::Row150& p) { return thermosphere_expansion(p, at, sw, activity); };
-  auto lower_variation = [&](const Coefficients::Row100& p) {
-    return lower_atmosphere_expansion(p, at, sw, activity);
+  // G(L) of thermosphere set k (kSetPt, kSetPs, kSetPd0 + row) and of lower-atmosphere set k (kSetPtl0 + row,
+  // kSetPma0 + row), with the day's, place's and weather's shared parts.
+  auto variation = [&](int k) {
+    const SetPhases ph{phases.day.thermosphere[k], phases.place[k], phases.weather[k]};
+    return thermosphere_expansion(thermosphere_set(c, k), at, sw, ph, activity);
+  };
+  auto lower_variation = [&](int k) {
+    return lower_atmosphere_expansion(lower_set(c, k), at, sw, phases.day.lower[k], activity);
   };
   ThermosphereDrivers d;
   // The order of these calls matters: the lower-thermosphere nodes use the ap activity of the last call (TLB's
   // coefficients), and the caller's activity afterwards is that of the last species (anomalous O).
   d.t_inf_mean = ptm[0] * c.pt[0];
-  d.t_inf_varied = need.t_inf ? ptm[0] * c.pt[0] * (1.0 + s[16] * variation(c.pt)) : d.t_inf_mean;
+  d.t_inf_varied = need.t_inf ? ptm[0] * c.pt[0] * (1.0 + s[16] * variation(kSetPt)) : d.t_inf_mean;
   d.gradient_mean = ptm[3] * c.ps[0];
-  d.gradient_varied = need.gradient ? ptm[3] * c.ps[0] * (1.0 + s[19] * variation(c.ps)) : d.gradient_mean;
-  d.t_lb = ptm[1] * (1.0 + s[17] * variation(c.pd[3])) * c.pd[3][0];
+  d.gradient_varied = need.gradient ? ptm[3] * c.ps[0] * (1.0 + s[19] * variation(kSetPs)) : d.gradient_mean;
+  d.t_lb = ptm[1] * (1.0 + s[17] * variation(kSetPd0 + 3)) * c.pd[3][0];
 
   // Node temperatures of the lower thermosphere (110, 100, 90, 72.5 km) and the gradient at 72.5 km: their
   // variations are insignificant for densities above 300 km, so only the means are used there.
@@ -45,21 +52,22 @@ ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactor
   d.bottom_gradient_varied = d.bottom_gradient_mean;
   if (need.lower_nodes) {
     auto& t = d.node_t_varied;
-    t[1] = ptm[6] * c.ptl[0][0] / (1.0 - s[18] * lower_variation(c.ptl[0]));
-    t[2] = ptm[2] * c.ptl[1][0] / (1.0 - s[18] * lower_variation(c.ptl[1]));
-    t[3] = ptm[7] * c.ptl[2][0] / (1.0 - s[18] * lower_variation(c.ptl[2]));
-    t[4] = bottom_mean / (1.0 - s[18] * s[20] * lower_variation(c.ptl[3]));
-    d.bottom_gradient_varied = ptm[8] * c.pma[8][0] * (1.0 + s[18] * s[20] * lower_variation(c.pma[8])) * t[4] *
+    t[1] = ptm[6] * c.ptl[0][0] / (1.0 - s[18] * lower_variation(kSetPtl0));
+    t[2] = ptm[2] * c.ptl[1][0] / (1.0 - s[18] * lower_variation(kSetPtl0 + 1));
+    t[3] = ptm[7] * c.ptl[2][0] / (1.0 - s[18] * lower_variation(kSetPtl0 + 2));
+    t[4] = bottom_mean / (1.0 - s[18] * s[20] * lower_variation(kSetPtl0 + 3));
+    d.bottom_gradient_varied = ptm[8] * c.pma[8][0] * (1.0 + s[18] * s[20] * lower_variation(kSetPma0 + 8)) * t[4] *
                                t[4] / (bottom_mean * bottom_mean);
   }
   // Turbopause height, with its seasonal-latitudinal (asymmetric annual) variation.
-  d.turbopause = pdl[1][24] * (1.0 + s[5] * pdl[0][24] * std::sin(kDegree * at.latitude_deg) *
-                                         std::cos(kDayAngle * (at.day_of_year - c.pt[13])));
+  // (sin(latitude) is P_1^0; cos(…) is T∞'s asymmetric annual phase, the same expression as in its expansion.)
+  d.turbopause =
+      pdl[1][24] * (1.0 + s[5] * pdl[0][24] * at.legendre[0][1] * phases.day.thermosphere[kSetPt].annual_asym);
   // Lower-boundary densities, in the reference's order: N₂, He, O, O₂, Ar, H, N, anomalous O.
   constexpr int kRow[8] = {2, 0, 1, 4, 5, 6, 7, 8};  // c.pd row of each
   constexpr int kPdm[8] = {2, 0, 1, 3, 4, 5, 6, 7};  // c.pdm row of each
   for (int k = 0; k < 8; ++k)
-    d.lower_boundary[k] = pdm[kPdm[k]][0] * std::exp(s[21] * variation(c.pd[kRow[k]])) * c.pd[kRow[k]][0];
+    d.lower_boundary[k] = pdm[kPdm[k]][0] * std::exp(s[21] * variation(kSetPd0 + kRow[k])) * c.pd[kRow[k]][0];
   return d;
 }
 
@@ -86,7 +94,9 @@ Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, co
   out.bottom_node_gradient_K_km = bottom_gradient;
 
   const double z_lb = ptm[5];
-  const ThermosphereProfile profile(g, t_inf, t_lb, z_lb, shape, node_z, node_t, bottom_gradient);
+  const bool mixing_region = z <= kMixingTopHighest;
+  const ThermosphereProfile profile(g, t_inf, t_lb, z_lb, shape, node_z, node_t, bottom_gradient,
+                                    mixing_region || z < z_a);
   const ThermosphereProfile::Level here = profile.level(z);  // shared by every species' density at z
   const bool mixing = sw.main[15] != 0;
   const double xmm = pdm[2][4];  // mean molecular mass of the mixed atmosphere [amu]
@@ -97,7 +107,9 @@ Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, co
   // N₂: diffusive; the mixed profile anchored at its turbopause; the mixed density also anchors the others.
   const double db28 = drv.lower_boundary[0];
   d[2] = profile.density(here, db28, 28.0, kThermalDiffusion[2]);
-  const double b28 = profile.density(pdm[2][2] * turbopause, db28, 28.0 - xmm, kThermalDiffusion[2] - 1.0);
+  // N₂'s mixed density at its turbopause: the anchor of every mixing correction, all of them below 450 km.
+  const double b28 =
+      mixing_region ? profile.density(pdm[2][2] * turbopause, db28, 28.0 - xmm, kThermalDiffusion[2] - 1.0) : 0.0;
   if (z <= kMixingTop[2]) {
     out.mixed_n2_cm3 = profile.density(here, b28, xmm, kThermalDiffusion[2]);
     if (mixing) d[2] = turbopause_blend(d[2], out.mixed_n2_cm3, zhm, xmm, 28.0);
@@ -183,7 +195,7 @@ Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, co
   // below its reference altitude zmho with scale length zsht.
   const double db16h = drv.lower_boundary[7];
   const double t_hot = pdm[7][9] * pdl[0][6];
-  const ThermosphereProfile hot(g, t_hot, t_hot, z_lb, shape, node_z, node_t, bottom_gradient);
+  const ThermosphereProfile hot(g, t_hot, t_hot, z_lb, shape, node_z, node_t, bottom_gradient, z < z_a);
   const double hot_diffusive = hot.density(z, db16h, 16.0, kThermalDiffusion[8]);
   const double zsht = pdm[7][5], zmho = pdm[7][4];
   const double zsho = scale_height_km(g, zmho, 16.0, t_hot);

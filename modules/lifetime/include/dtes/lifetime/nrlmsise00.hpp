@@ -102,16 +102,19 @@ struct Output {
 Output evaluate(const Inputs& in, const Switches& switches = default_switches(),
                 const Coefficients& coefficients = Coefficients::shipped());
 
-// Local solar time [h] in [0, 24) from UT and longitude, ignoring the equation of time (the model's own advice:
-// LST = UT/3600 + longitude/15).
 // One time, place and weather (Inputs without its altitude) at many altitudes: the model's expansions G(L) depend
 // on everything but the altitude and are most of an evaluation's cost above 72.5 km, so they are computed once here
 // (all of them, whatever the altitude's regime) and each at() evaluates only the vertical profiles. at(z) equals
 // evaluate() with altitude_km = z, to the last bit (tested on the check cases). Cheap to copy (shared, immutable).
+class Place;
+class Day;
+class Weather;
 class Column {
  public:
   explicit Column(const Inputs& in, const Switches& switches = default_switches(),
                   const Coefficients& coefficients = Coefficients::shipped());
+  // From parts shared by many columns (below): equals Column(Inputs) with the same values to the last bit.
+  Column(const Place& place, const Day& day, const Weather& weather);
   Output at(double altitude_km) const;  // InputError outside [0, kMaxAltitudeKm]
   struct Impl;
 
@@ -119,6 +122,43 @@ class Column {
   std::shared_ptr<const Impl> impl_;
 };
 
+// Many columns at the same places, days and weathers (the lifetime atmosphere's orbit average, issue #24). Each
+// expansion G(L) is a combination of cosines that depend on the place alone (local time, UT, longitude, with the
+// Legendre functions of latitude), on the day of year alone (the annual and semiannual phases), and of a daily-Ap
+// response that depends on the weather alone; these are most of a column's cost. A Place, a Day and a Weather each
+// compute their part once, and Column(place, day, weather) does the rest, in the reference's order of operations.
+// Standard switches, shipped coefficients and the daily Ap only (no 3-hourly history). Same input checks as
+// evaluate(), each for its own fields. Cheap to copy (shared, immutable).
+class Place {
+ public:
+  explicit Place(const Inputs& in);  // uses ut_s, latitude_deg, longitude_deg and local_solar_time_h only
+  struct Impl;
+
+ private:
+  friend class Column;
+  std::shared_ptr<const Impl> impl_;
+};
+class Day {
+ public:
+  explicit Day(int day_of_year);
+  struct Impl;
+
+ private:
+  friend class Column;
+  std::shared_ptr<const Impl> impl_;
+};
+class Weather {
+ public:
+  Weather(double f107_sfu, double f107a_sfu, double ap_daily);  // as Inputs' fields of these names
+  struct Impl;
+
+ private:
+  friend class Column;
+  std::shared_ptr<const Impl> impl_;
+};
+
+// Local solar time [h] in [0, 24) from UT and longitude, ignoring the equation of time (the model's own advice:
+// LST = UT/3600 + longitude/15).
 double local_solar_time_h(double ut_s, double longitude_deg);
 
 // Adapter for drag (lifetime decay): the total mass density including anomalous oxygen [kg/m³], the one to use

@@ -24,6 +24,9 @@
 // file; outside it the synthetic cycle (F10.7 = F10.7a = the sinusoid of SolarCycle, Ap = kAssumedMeanAp); or
 // constants. Altitude: above the WGS-84 equatorial radius, as everywhere in the lifetime module (MSIS takes geodetic
 // altitude; the difference is up to 21 km at the poles and is neglected here). Range 0–2500 km.
+#include <array>
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -107,15 +110,27 @@ class Nrlmsise00Atmosphere final : public Atmosphere {
     double latitude_rad;
   };
   using OrbitPoints = std::vector<OrbitPoint>;
+  struct SamplePlace {
+    nrlmsise00::Place place;
+    double latitude_rad;
+  };
+  std::vector<SamplePlace> sample_places() const;
   std::shared_ptr<const OrbitPoints> orbit_points(long long day) const;
   double average_over(const OrbitPoints& points, double h) const;
   std::shared_ptr<const std::vector<double>> point_heights_km(const OrbitPoints& points, double h) const;
-  double log_node(long long day, long long node) const;  // cached
+  // One time node's ln ρ at every altitude node, NaN until computed: the decay reads a few nodes of two rows per
+  // density, so a row is found once (under the lock) and its entries are read lock-free.
+  static constexpr std::size_t kAltitudeNodes = 251;  // 0–2500 km every 10 km
+  using NodeRow = std::array<std::atomic<double>, kAltitudeNodes>;
+  NodeRow& node_row(long long day) const;
+  double log_node(NodeRow& row, long long day, long long node) const;  // cached in the row
   MsisSpaceWeather node_weather(long long day) const;     // the day's, or the time node's window mean
   double log_density(double h, const AtmosphereState& st) const;
   Nrlmsise00Settings s_;
+  std::vector<SamplePlace> places_;  // the orbit's sample points, the same on every time node
+  std::uint64_t instance_;           // unique per atmosphere in the process (node_row's lock-free path)
   mutable std::mutex mutex_;
-  mutable std::unordered_map<long long, double> cache_;  // key day·1024 + node
+  mutable std::unordered_map<long long, std::unique_ptr<NodeRow>> cache_;  // key: the time node's day
   mutable std::unordered_map<long long, std::shared_ptr<const OrbitPoints>> points_;  // the last few time nodes
   mutable std::unordered_map<long long, std::shared_ptr<const std::vector<double>>> heights_;  // per node [m]
 };
