@@ -386,3 +386,40 @@ TEST(Nrlmsise00, ColumnEqualsEvaluateAtEveryAltitude) {
   }
   EXPECT_THROW(Column(inputs_of(kCases[0])).at(2600), dtes::InputError);
 }
+
+// Columns from shared parts (a Place, a Day and a Weather, issue #24) equal Column(Inputs) bit for bit at the daily-Ap
+// check cases, in every altitude regime, also when one Place and one Day serve other days' and weathers' columns
+// (the parts are combined, not cached per column); and the bulk path checks each part's inputs by name.
+TEST(Nrlmsise00, ColumnFromSharedPartsEqualsColumnBitForBit) {
+  const double altitudes[] = {0.0, 30.0, 72.5, 100.0, 125.0, 200.0, 299.0, 300.0, 449.0, 451.0, 700.0, 2500.0};
+  for (int i = 0; i < 15; ++i) {  // cases 16 and 17 use the 3-hourly history, which the bulk path does not take
+    const Inputs in = inputs_of(kCases[i]);
+    const Place place(in);
+    for (const int day : {in.day_of_year, 1, 366}) {
+      const Day season(day);
+      for (const double f107 : {in.f107_sfu, 72.0, 240.0}) {
+        Inputs each = in;
+        each.day_of_year = day;
+        each.f107_sfu = f107;
+        const Column want(each), got(place, season, Weather(f107, in.f107a_sfu, in.ap_daily));
+        for (const double z : altitudes) {
+          const Output a = want.at(z), b = got.at(z);
+          EXPECT_EQ(b.drag_mass_density_kg_m3, a.drag_mass_density_kg_m3) << "case " << i + 1 << " day " << day << " at " << z;
+          EXPECT_EQ(b.temperature_K, a.temperature_K) << "case " << i + 1 << " day " << day << " at " << z;
+          EXPECT_EQ(b.o_m3, a.o_m3) << "case " << i + 1 << " day " << day << " at " << z;
+          EXPECT_EQ(b.n2_m3, a.n2_m3) << "case " << i + 1 << " day " << day << " at " << z;
+        }
+      }
+    }
+  }
+  // The first check case's printed total mass density (4.074714e-15 g/cm³ at 400 km) through the bulk path.
+  const Inputs first = inputs_of(kCases[0]);
+  EXPECT_NEAR(Column(Place(first), Day(172), Weather(150, 150, 4)).at(400).mass_density_kg_m3 * 1e-3, 4.074714e-15,
+              0.5e-21);
+  Inputs bad = first;
+  bad.latitude_deg = 95;
+  EXPECT_NE(input_error_of([&] { Place p(bad); }).find("latitude_deg"), std::string::npos);
+  EXPECT_NE(input_error_of([] { Day d(0); }).find("day_of_year"), std::string::npos);
+  EXPECT_NE(input_error_of([] { Weather w(0, 150, 4); }).find("f107_sfu"), std::string::npos);
+  EXPECT_NE(input_error_of([] { Weather w(150, 150, 500); }).find("ap_daily"), std::string::npos);
+}

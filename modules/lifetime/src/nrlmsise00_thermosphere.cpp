@@ -71,12 +71,118 @@ ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactor
   return d;
 }
 
+namespace {
+
+// What every species' density at one altitude shares: the profile, the level, and the mixing anchors.
+struct SpeciesAt {
+  const ThermosphereProfile& profile;
+  const ThermosphereProfile::Level& here;
+  const Coefficients& c;
+  const ThermosphereDrivers& drv;
+  double z;
+  bool mixing;   // switch 15: departures from diffusive equilibrium
+  double xmm;    // mean molecular mass of the mixed atmosphere [amu]
+  double zhm;    // blending scale length, shared by every species
+  double b28;    // N₂'s mixed density at its turbopause (below 450 km; the ratio corrections' anchor)
+  double solar;  // 1 + s₁·pdl[0][23]·(F10.7A − 150): the O and O₂ corrections' solar factor
+
+  // A species with its own mixed profile: the mixed density at its turbopause zh, carried up with the mean mass.
+  struct Mixed {
+    double at_turbopause, at_altitude;
+  };
+  Mixed mixed_profile(double db, double zh, double mass, double alpha) const {
+    const double b = profile.density(zh, db, mass - xmm, alpha - 1.0);
+    return Mixed{b, profile.density(here, b, xmm, 0.0)};
+  }
+  // The diffusive density of lower-boundary species `k` (ThermosphereDrivers::lower_boundary) of mass m.
+  double diffusive(int k, double mass, double alpha) const {
+    return profile.density(here, drv.lower_boundary[k], mass, alpha);
+  }
+  // Blended with its mixed profile and corrected to its ground mixing ratio (He, O₂, Ar, H, N below their tops);
+  // the correction's scale height and height are pdm[row][5]·pdl and pdm[row][4]·pdl at pdl[i / 100][i % 100] for
+  // i = h_index, zh_index.
+  double blend_to_mixing_ratio(double n, int k, int pdm_row, double mass, double alpha, double ratio_scale,
+                               int h_index, int zh_index) const {
+    const auto& pdm = c.pdm;
+    const auto& pdl = c.pdl;
+    const Mixed m = mixed_profile(drv.lower_boundary[k], pdm[pdm_row][2], mass, alpha);
+    n = turbopause_blend(n, m.at_altitude, zhm, xmm, mass);
+    const double rl = std::log(b28 * pdm[pdm_row][1] * ratio_scale / m.at_turbopause);
+    return n * chemistry_correction(z, rl, pdm[pdm_row][5] * pdl[h_index / 100][h_index % 100],
+                                    pdm[pdm_row][4] * pdl[zh_index / 100][zh_index % 100]);
+  }
+};
+
+// He, O, O₂, Ar, H, N: each diffusive, then below its mixing top blended with its mixed profile and corrected for
+// its ground mixing ratio and chemistry; `d` in GTS7's order (He, O, N₂, O₂, Ar, mass, H, N, anomalous O).
+void minor_species(const SpeciesAt& a, std::array<double, 9>& d) {
+  const auto& pdl = a.c.pdl;
+  const auto& pdm = a.c.pdm;
+  const double z = a.z;
+  // He: diffusive, blended, and corrected to the specified mixing ratio at the ground.
+  d[0] = a.diffusive(1, 4.0, kThermalDiffusion[0]);
+  if (a.mixing && z < kMixingTop[0]) d[0] = a.blend_to_mixing_ratio(d[0], 1, 0, 4.0, kThermalDiffusion[0], 1.0, 101, 100);
+
+  // O: blended; a solar-activity-dependent ratio correction and a chemistry (photochemical loss) correction.
+  d[1] = a.diffusive(2, 16.0, kThermalDiffusion[1]);
+  if (a.mixing && z <= kMixingTop[1]) {
+    const SpeciesAt::Mixed m = a.mixed_profile(a.drv.lower_boundary[2], pdm[1][2], 16.0, kThermalDiffusion[1]);
+    d[1] = turbopause_blend(d[1], m.at_altitude, a.zhm, a.xmm, 16.0);
+    const double rl = pdm[1][1] * pdl[1][16] * a.solar;
+    d[1] *= chemistry_correction2(z, rl, pdm[1][5] * pdl[1][3], pdm[1][4] * pdl[1][2], pdm[1][5] * pdl[1][4]);
+    d[1] *= chemistry_correction(z, pdm[1][3] * pdl[1][14], pdm[1][7] * pdl[1][13], pdm[1][6] * pdl[1][12]);
+  }
+
+  // O₂: blended below 250 km; a departure from diffusive equilibrium above zlb at every altitude.
+  d[3] = a.diffusive(3, 32.0, kThermalDiffusion[3]);
+  if (a.mixing) {
+    if (z <= kMixingTop[3]) d[3] = a.blend_to_mixing_ratio(d[3], 3, 3, 32.0, kThermalDiffusion[3], 1.0, 107, 106);
+    const double rc32 = pdm[3][3] * pdl[1][23] * a.solar;
+    d[3] *= chemistry_correction2(z, rc32, pdm[3][7] * pdl[1][22], pdm[3][6] * pdl[1][21], pdm[3][7] * pdl[0][22]);
+  }
+
+  // Ar.
+  d[4] = a.diffusive(4, 40.0, kThermalDiffusion[4]);
+  if (a.mixing && z <= kMixingTop[4]) d[4] = a.blend_to_mixing_ratio(d[4], 4, 4, 40.0, kThermalDiffusion[4], 1.0, 109, 108);
+
+  // H and N: blended, ratio and chemistry corrections.
+  d[6] = a.diffusive(5, 1.0, kThermalDiffusion[6]);
+  if (a.mixing && z <= kMixingTop[6]) {
+    d[6] = a.blend_to_mixing_ratio(d[6], 5, 5, 1.0, kThermalDiffusion[6], std::abs(pdl[1][17]), 111, 110);
+    d[6] *= chemistry_correction(z, pdm[5][3] * pdl[1][20], pdm[5][7] * pdl[1][19], pdm[5][6] * pdl[1][18]);
+  }
+  d[7] = a.diffusive(6, 14.0, kThermalDiffusion[7]);
+  if (a.mixing && z <= kMixingTop[7]) {
+    d[7] = a.blend_to_mixing_ratio(d[7], 6, 6, 14.0, kThermalDiffusion[7], std::abs(pdl[0][2]), 1, 0);
+    d[7] *= chemistry_correction(z, pdm[6][3] * pdl[0][5], pdm[6][7] * pdl[0][4], pdm[6][6] * pdl[0][3]);
+  }
+}
+
+// Anomalous O: diffusive in an isothermal profile at its own temperature, times a factor that removes it below its
+// reference altitude zmho with scale length zsht.
+double anomalous_oxygen(double z, const Coefficients& c, const Gravity& g, const ThermosphereDrivers& drv, double shape,
+                        const std::array<double, 5>& node_z, const std::array<double, 5>& node_t,
+                        double bottom_gradient) {
+  const auto& pdm = c.pdm;
+  const double t_hot = pdm[7][9] * c.pdl[0][6];
+  const ThermosphereProfile hot(g, t_hot, t_hot, c.ptm[5], shape, node_z, node_t, bottom_gradient, z < node_z[0]);
+  const double hot_diffusive = hot.density(z, drv.lower_boundary[7], 16.0, kThermalDiffusion[8]);
+  const double zsht = pdm[7][5], zmho = pdm[7][4];
+  const double zsho = scale_height_km(g, zmho, 16.0, t_hot);
+  const double n = hot_diffusive * std::exp(-zsht / zsho * (std::exp(-(z - zmho) / zsht) - 1.0));
+  // Below za the hot profile's spline runs from T_hot (zero gradient) at za to the thermosphere's nodes; at storm
+  // time its 1/T can cross zero there (MODEL.md §11). The reference release then returns (T(za)/T)·e^(−50), a
+  // vanishing negative density (it adds < 1e-20 of the total); anomalous O is taken as 0 there, which agrees with
+  // the release's total density to round-off.
+  return std::isfinite(n) ? n : 0.0;
+}
+
+}  // namespace
+
 Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, const Situation& at,
                           const SwitchFactors& sw, const Coefficients& c, const Gravity& g) {
   const auto& pdl = c.pdl;
   const auto& pdm = c.pdm;
-  const auto& ptm = c.ptm;
-  const auto& s = sw.main;
   const double z = altitude_km;
   const double z_a = pdl[1][15];  // junction of the Bates profile and the lower-thermosphere spline
   std::array<double, 5> node_z = {z_a, 110.0, 100.0, 90.0, 72.5};
@@ -93,119 +199,30 @@ Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, co
   out.bottom_node_temperature_K = node_t[4];
   out.bottom_node_gradient_K_km = bottom_gradient;
 
-  const double z_lb = ptm[5];
   const bool mixing_region = z <= kMixingTopHighest;
-  const ThermosphereProfile profile(g, t_inf, t_lb, z_lb, shape, node_z, node_t, bottom_gradient,
+  const ThermosphereProfile profile(g, t_inf, t_lb, c.ptm[5], shape, node_z, node_t, bottom_gradient,
                                     mixing_region || z < z_a);
   const ThermosphereProfile::Level here = profile.level(z);  // shared by every species' density at z
   const bool mixing = sw.main[15] != 0;
-  const double xmm = pdm[2][4];  // mean molecular mass of the mixed atmosphere [amu]
-  const double turbopause = drv.turbopause;
-  const double zhm = pdm[2][3] * pdl[1][5];  // blending scale length, shared by every species
+  const double xmm = pdm[2][4];
   auto& d = out.d;
 
   // N₂: diffusive; the mixed profile anchored at its turbopause; the mixed density also anchors the others.
   const double db28 = drv.lower_boundary[0];
   d[2] = profile.density(here, db28, 28.0, kThermalDiffusion[2]);
-  // N₂'s mixed density at its turbopause: the anchor of every mixing correction, all of them below 450 km.
-  const double b28 =
-      mixing_region ? profile.density(pdm[2][2] * turbopause, db28, 28.0 - xmm, kThermalDiffusion[2] - 1.0) : 0.0;
+  const double b28 = mixing_region
+                         ? profile.density(pdm[2][2] * drv.turbopause, db28, 28.0 - xmm, kThermalDiffusion[2] - 1.0)
+                         : 0.0;
+  const double zhm = pdm[2][3] * pdl[1][5];
   if (z <= kMixingTop[2]) {
     out.mixed_n2_cm3 = profile.density(here, b28, xmm, kThermalDiffusion[2]);
     if (mixing) d[2] = turbopause_blend(d[2], out.mixed_n2_cm3, zhm, xmm, 28.0);
   }
 
-  // A species with its own mixed profile: the mixed density at its turbopause zh, carried up with the mean mass.
-  struct Mixed {
-    double at_turbopause, at_altitude;
-  };
-  auto mixed_profile = [&](double db, double zh, double mass, double alpha) {
-    const double b = profile.density(zh, db, mass - xmm, alpha - 1.0);
-    return Mixed{b, profile.density(here, b, xmm, 0.0)};
-  };
-
-  // He: diffusive, blended, and corrected to the specified mixing ratio at the ground.
-  const double db04 = drv.lower_boundary[1];
-  d[0] = profile.density(here, db04, 4.0, kThermalDiffusion[0]);
-  if (mixing && z < kMixingTop[0]) {
-    const Mixed m = mixed_profile(db04, pdm[0][2], 4.0, kThermalDiffusion[0]);
-    d[0] = turbopause_blend(d[0], m.at_altitude, zhm, xmm, 4.0);
-    const double rl = std::log(b28 * pdm[0][1] / m.at_turbopause);
-    d[0] *= chemistry_correction(z, rl, pdm[0][5] * pdl[1][1], pdm[0][4] * pdl[1][0]);
-  }
-
-  // O: blended; a solar-activity-dependent ratio correction and a chemistry (photochemical loss) correction.
-  const double db16 = drv.lower_boundary[2];
-  d[1] = profile.density(here, db16, 16.0, kThermalDiffusion[1]);
-  if (mixing && z <= kMixingTop[1]) {
-    const Mixed m = mixed_profile(db16, pdm[1][2], 16.0, kThermalDiffusion[1]);
-    d[1] = turbopause_blend(d[1], m.at_altitude, zhm, xmm, 16.0);
-    const double rl = pdm[1][1] * pdl[1][16] * (1.0 + s[1] * pdl[0][23] * at.mean_minus_150);
-    d[1] *= chemistry_correction2(z, rl, pdm[1][5] * pdl[1][3], pdm[1][4] * pdl[1][2], pdm[1][5] * pdl[1][4]);
-    d[1] *= chemistry_correction(z, pdm[1][3] * pdl[1][14], pdm[1][7] * pdl[1][13], pdm[1][6] * pdl[1][12]);
-  }
-
-  // O₂: blended below 250 km; a departure from diffusive equilibrium above zlb at every altitude.
-  const double db32 = drv.lower_boundary[3];
-  d[3] = profile.density(here, db32, 32.0, kThermalDiffusion[3]);
-  if (mixing) {
-    if (z <= kMixingTop[3]) {
-      const Mixed m = mixed_profile(db32, pdm[3][2], 32.0, kThermalDiffusion[3]);
-      d[3] = turbopause_blend(d[3], m.at_altitude, zhm, xmm, 32.0);
-      const double rl = std::log(b28 * pdm[3][1] / m.at_turbopause);
-      d[3] *= chemistry_correction(z, rl, pdm[3][5] * pdl[1][7], pdm[3][4] * pdl[1][6]);
-    }
-    const double rc32 = pdm[3][3] * pdl[1][23] * (1.0 + s[1] * pdl[0][23] * at.mean_minus_150);
-    d[3] *= chemistry_correction2(z, rc32, pdm[3][7] * pdl[1][22], pdm[3][6] * pdl[1][21], pdm[3][7] * pdl[0][22]);
-  }
-
-  // Ar.
-  const double db40 = drv.lower_boundary[4];
-  d[4] = profile.density(here, db40, 40.0, kThermalDiffusion[4]);
-  if (mixing && z <= kMixingTop[4]) {
-    const Mixed m = mixed_profile(db40, pdm[4][2], 40.0, kThermalDiffusion[4]);
-    d[4] = turbopause_blend(d[4], m.at_altitude, zhm, xmm, 40.0);
-    const double rl = std::log(b28 * pdm[4][1] / m.at_turbopause);
-    d[4] *= chemistry_correction(z, rl, pdm[4][5] * pdl[1][9], pdm[4][4] * pdl[1][8]);
-  }
-
-  // H: blended, ratio and chemistry corrections.
-  const double db01 = drv.lower_boundary[5];
-  d[6] = profile.density(here, db01, 1.0, kThermalDiffusion[6]);
-  if (mixing && z <= kMixingTop[6]) {
-    const Mixed m = mixed_profile(db01, pdm[5][2], 1.0, kThermalDiffusion[6]);
-    d[6] = turbopause_blend(d[6], m.at_altitude, zhm, xmm, 1.0);
-    const double rl = std::log(b28 * pdm[5][1] * std::abs(pdl[1][17]) / m.at_turbopause);
-    d[6] *= chemistry_correction(z, rl, pdm[5][5] * pdl[1][11], pdm[5][4] * pdl[1][10]);
-    d[6] *= chemistry_correction(z, pdm[5][3] * pdl[1][20], pdm[5][7] * pdl[1][19], pdm[5][6] * pdl[1][18]);
-  }
-
-  // N: blended, ratio and chemistry corrections.
-  const double db14 = drv.lower_boundary[6];
-  d[7] = profile.density(here, db14, 14.0, kThermalDiffusion[7]);
-  if (mixing && z <= kMixingTop[7]) {
-    const Mixed m = mixed_profile(db14, pdm[6][2], 14.0, kThermalDiffusion[7]);
-    d[7] = turbopause_blend(d[7], m.at_altitude, zhm, xmm, 14.0);
-    const double rl = std::log(b28 * pdm[6][1] * std::abs(pdl[0][2]) / m.at_turbopause);
-    d[7] *= chemistry_correction(z, rl, pdm[6][5] * pdl[0][1], pdm[6][4] * pdl[0][0]);
-    d[7] *= chemistry_correction(z, pdm[6][3] * pdl[0][5], pdm[6][7] * pdl[0][4], pdm[6][6] * pdl[0][3]);
-  }
-
-  // Anomalous O: diffusive in an isothermal profile at its own temperature, times a factor that removes it
-  // below its reference altitude zmho with scale length zsht.
-  const double db16h = drv.lower_boundary[7];
-  const double t_hot = pdm[7][9] * pdl[0][6];
-  const ThermosphereProfile hot(g, t_hot, t_hot, z_lb, shape, node_z, node_t, bottom_gradient, z < z_a);
-  const double hot_diffusive = hot.density(z, db16h, 16.0, kThermalDiffusion[8]);
-  const double zsht = pdm[7][5], zmho = pdm[7][4];
-  const double zsho = scale_height_km(g, zmho, 16.0, t_hot);
-  d[8] = hot_diffusive * std::exp(-zsht / zsho * (std::exp(-(z - zmho) / zsht) - 1.0));
-  // Below za the hot profile's spline runs from T_hot (zero gradient) at za to the thermosphere's nodes; at storm
-  // time its 1/T can cross zero there (MODEL.md §11). The reference release then returns (T(za)/T)·e^(−50), a
-  // vanishing negative density (it adds < 1e-20 of the total); anomalous O is taken as 0 there, which agrees with
-  // the release's total density to round-off.
-  if (!std::isfinite(d[8])) d[8] = 0.0;
-
+  const SpeciesAt species{profile, here, c, drv, z, mixing, xmm, zhm, b28,
+                          1.0 + sw.main[1] * pdl[0][23] * at.mean_minus_150};
+  minor_species(species, d);
+  d[8] = anomalous_oxygen(z, c, g, drv, shape, node_z, node_t, bottom_gradient);
   d[5] = kAtomicMassGram * (4.0 * d[0] + 16.0 * d[1] + 28.0 * d[2] + 32.0 * d[3] + 40.0 * d[4] + d[6] + 14.0 * d[7]);
   out.temperature_K = here.temperature_K;
   return out;
