@@ -283,14 +283,19 @@ double Nrlmsise00Atmosphere::density_unchecked(double h, const AtmosphereState& 
 
 // ∫ρ dh exactly for the interpolant: within a node interval ln ρ is linear in h, ρ = ρ_a exp(β (h − a)).
 double Nrlmsise00Atmosphere::column_unchecked(double a, double b, const AtmosphereState& st) const {
+  if (!(a < b)) return 0;
   double sum = 0;
+  // Each interval's top is the next one's bottom: its ln ρ and ρ are carried over, not evaluated again.
+  double la = log_density(a, st), rho_a = std::exp(la);
   while (a < b) {
     const double next = std::min(b, (std::floor(a / kNodeSpacing_m + 1e-12) + 1) * kNodeSpacing_m);
     const double end = next > a ? next : b;
-    const double la = log_density(a, st), lb = log_density(end, st);
+    const double lb = log_density(end, st), rho_b = std::exp(lb);
     const double dh = end - a, beta = (lb - la) / dh;
-    sum += std::abs(beta * dh) < 1e-9 ? std::exp(la) * dh : (std::exp(lb) - std::exp(la)) / beta;
+    sum += std::abs(beta * dh) < 1e-9 ? rho_a * dh : (rho_b - rho_a) / beta;
     a = end;
+    la = lb;
+    rho_a = rho_b;
   }
   return sum;
 }

@@ -223,7 +223,28 @@ struct Phases {
 };
 ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactors& sw, const Coefficients& c,
                                          const Phases& phases, ApActivity& activity, const DriverNeeds& need);
+// The vertical profile's parameters at one altitude (its regime: which drivers vary there, whether the spline below
+// za is needed).
+struct ThermosphereRegime {
+  double t_inf = 0, gradient = 0, shape = 0, bottom_gradient = 0;
+  std::array<double, 5> node_z{}, node_t{};
+  bool spline = true, hot_spline = true;
+};
+ThermosphereRegime thermosphere_regime(double z_km, const ThermosphereDrivers& drivers, const Coefficients& c);
+ThermosphereProfile thermosphere_profile(const ThermosphereRegime& r, const ThermosphereDrivers& drivers,
+                                         const Coefficients& c, const Gravity& g);
+// Anomalous oxygen's isothermal profile at its own temperature.
+inline double hot_oxygen_temperature_K(const Coefficients& c) { return c.pdm[7][9] * c.pdl[0][6]; }
+ThermosphereProfile hot_oxygen_profile(const ThermosphereRegime& r, const Coefficients& c, const Gravity& g);
+// Above every mixing top (450 km) and za all altitudes share one regime, so a column builds its two profiles there
+// once (their construction is a third of an evaluation's transcendental functions) instead of at every altitude.
+struct UpperProfiles {
+  double bottom_km;
+  ThermosphereProfile profile, hot;
+};
+UpperProfiles upper_profiles(const ThermosphereDrivers& drivers, const Coefficients& c, const Gravity& g);
 Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drivers, const Situation& at,
-                          const SwitchFactors& sw, const Coefficients& c, const Gravity& g);
+                          const SwitchFactors& sw, const Coefficients& c, const Gravity& g,
+                          const UpperProfiles* upper = nullptr);
 
 }  // namespace dtes::lifetime::nrlmsise00::detail

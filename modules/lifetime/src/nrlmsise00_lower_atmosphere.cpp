@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 
 #include "dtes/error.hpp"
@@ -96,6 +97,7 @@ struct Column::Impl {
   ApActivity activity;  // after the last thermosphere expansion: what the lower atmosphere's expansions use
   const DayPhases* day = nullptr;           // the seasonal cosines (the middle atmosphere's below 72.5 km)
   std::shared_ptr<const DayPhases> day_owned;  // holds *day when this column owns it
+  std::optional<UpperProfiles> upper;          // a column's: the profiles above 450 km, built once
 };
 
 // The bulk path's shared parts (nrlmsise00.hpp): a place, a day, a weather.
@@ -151,7 +153,8 @@ Output model_output_at(const Column::Impl& p, double z) {
   const Situation& at = p.at;
   const Gravity& g = p.g;
   const ApActivity& activity = p.activity;
-  const Thermosphere th = thermosphere(std::max(z, kThermosphereBottom), p.drivers, at, sw, c, g);
+  const Thermosphere th =
+      thermosphere(std::max(z, kThermosphereBottom), p.drivers, at, sw, c, g, p.upper ? &*p.upper : nullptr);
   std::array<double, 9> d = th.d;  // He, O, N₂, O₂, Ar, mass, H, N, anomalous O [cm⁻³, g/cm³]
   double temperature = th.temperature_K;
 
@@ -308,6 +311,7 @@ Column::Column(const Inputs& in, const Switches& switches, const Coefficients& c
   auto p = std::make_shared<Impl>();
   p->day_owned = std::make_shared<const DayPhases>(day_phases(c, in.day_of_year, true));
   prepare(*p, in, switches, c, DriverNeeds{}, *p->day_owned);  // every variation: any altitude's regime can be served
+  p->upper = upper_profiles(p->drivers, c, p->g);
   impl_ = std::move(p);
 }
 
@@ -376,6 +380,7 @@ Column::Column(const Place& place, const Day& day, const Weather& weather) {
   p->day = p->day_owned.get();
   p->drivers = thermosphere_drivers(p->at, p->sw, c, Phases{*p->day, where.cosines, w.activity}, p->activity,
                                     DriverNeeds{});
+  p->upper = upper_profiles(p->drivers, c, p->g);
   impl_ = std::move(p);
 }
 

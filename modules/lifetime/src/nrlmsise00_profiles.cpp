@@ -100,8 +100,9 @@ ThermosphereProfile::ThermosphereProfile(const Gravity& g, double t_inf, double 
       bottom_km_(node_altitude_km[4]), with_spline_(with_spline) {
   // The spline joins the Bates profile at za in temperature and gradient.
   zeta_a_ = geopotential_km(g_, z_a_, z_lb_);
-  t_a_ = t_inf_ - (t_inf_ - t_lb_) * std::exp(-s_ * zeta_a_);
-  log_tlb_over_ta_ = std::log(t_lb_ / t_a_);
+  // Isothermal (anomalous O's profile): T = T∞ and ln(Tlb/T) = 0 exactly, what the general form gives too.
+  t_a_ = t_inf_ == t_lb_ ? t_inf_ : t_inf_ - (t_inf_ - t_lb_) * std::exp(-s_ * zeta_a_);
+  log_tlb_over_ta_ = t_inf_ == t_lb_ ? 0.0 : std::log(t_lb_ / t_a_);
   g_lb_ = gravity_cm_s2(g_, z_lb_);
   if (!with_spline_) return;
   const double ratio = (g_.radius_km + z_lb_) / (g_.radius_km + z_a_);
@@ -116,8 +117,13 @@ ThermosphereProfile::Level ThermosphereProfile::level(double z_km) const {
   l.z_km = z_km;
   if (z_km >= z_a_) {
     l.zeta = geopotential_km(g_, z_km, z_lb_);
-    l.temperature_K = t_inf_ - (t_inf_ - t_lb_) * std::exp(-s_ * l.zeta);
-    l.log_tlb_over_t = std::log(t_lb_ / l.temperature_K);
+    if (t_inf_ == t_lb_) {  // isothermal, as in the constructor
+      l.temperature_K = t_inf_;
+      l.log_tlb_over_t = 0.0;
+    } else {
+      l.temperature_K = t_inf_ - (t_inf_ - t_lb_) * std::exp(-s_ * l.zeta);
+      l.log_tlb_over_t = std::log(t_lb_ / l.temperature_K);
+    }
   } else {
     if (!with_spline_) throw std::logic_error("NRLMSISE-00: thermosphere profile built without its spline used below za");
     l.zeta = zeta_a_;

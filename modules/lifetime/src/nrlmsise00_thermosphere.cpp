@@ -2,7 +2,9 @@
 // temperature TLB and gradient S (each a global mean times 1 + G(L)), and for each species its diffusive density
 // from its lower-boundary density at zlb = 120 km, blended below its turbopause with the fully mixed density and
 // corrected for chemistry. Anomalous oxygen is a separate hot, isothermal component.
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "nrlmsise00_detail.hpp"
 
@@ -160,12 +162,10 @@ void minor_species(const SpeciesAt& a, std::array<double, 9>& d) {
 
 // Anomalous O: diffusive in an isothermal profile at its own temperature, times a factor that removes it below its
 // reference altitude zmho with scale length zsht.
-double anomalous_oxygen(double z, const Coefficients& c, const Gravity& g, const ThermosphereDrivers& drv, double shape,
-                        const std::array<double, 5>& node_z, const std::array<double, 5>& node_t,
-                        double bottom_gradient) {
+double anomalous_oxygen(double z, const Coefficients& c, const Gravity& g, const ThermosphereDrivers& drv,
+                        const ThermosphereProfile& hot) {
   const auto& pdm = c.pdm;
-  const double t_hot = pdm[7][9] * c.pdl[0][6];
-  const ThermosphereProfile hot(g, t_hot, t_hot, c.ptm[5], shape, node_z, node_t, bottom_gradient, z < node_z[0]);
+  const double t_hot = hot_oxygen_temperature_K(c);
   const double hot_diffusive = hot.density(z, drv.lower_boundary[7], 16.0, kThermalDiffusion[8]);
   const double zsht = pdm[7][5], zmho = pdm[7][4];
   const double zsho = scale_height_km(g, zmho, 16.0, t_hot);
@@ -179,29 +179,53 @@ double anomalous_oxygen(double z, const Coefficients& c, const Gravity& g, const
 
 }  // namespace
 
+ThermosphereRegime thermosphere_regime(double z, const ThermosphereDrivers& drv, const Coefficients& c) {
+  const double z_a = c.pdl[1][15];
+  ThermosphereRegime r;
+  r.node_z = {z_a, 110.0, 100.0, 90.0, 72.5};
+  // T∞ varies only where it matters (above za); the gradient only above 72.5 km; the lower nodes below 300 km.
+  r.t_inf = z > z_a ? drv.t_inf_varied : drv.t_inf_mean;
+  r.gradient = z > r.node_z[4] ? drv.gradient_varied : drv.gradient_mean;
+  r.shape = r.gradient / (r.t_inf - drv.t_lb);  // the Bates shape factor s
+  r.node_t = z < 300.0 ? drv.node_t_varied : drv.node_t_mean;
+  r.bottom_gradient = z < 300.0 ? drv.bottom_gradient_varied : drv.bottom_gradient_mean;
+  r.spline = z <= kMixingTopHighest || z < z_a;  // the mixed profiles start at the turbopause heights, below za
+  r.hot_spline = z < z_a;
+  return r;
+}
+
+ThermosphereProfile thermosphere_profile(const ThermosphereRegime& r, const ThermosphereDrivers& drv,
+                                         const Coefficients& c, const Gravity& g) {
+  return ThermosphereProfile(g, r.t_inf, drv.t_lb, c.ptm[5], r.shape, r.node_z, r.node_t, r.bottom_gradient, r.spline);
+}
+
+ThermosphereProfile hot_oxygen_profile(const ThermosphereRegime& r, const Coefficients& c, const Gravity& g) {
+  const double t_hot = hot_oxygen_temperature_K(c);
+  return ThermosphereProfile(g, t_hot, t_hot, c.ptm[5], r.shape, r.node_z, r.node_t, r.bottom_gradient, r.hot_spline);
+}
+
+UpperProfiles upper_profiles(const ThermosphereDrivers& drv, const Coefficients& c, const Gravity& g) {
+  const double bottom = std::max(kMixingTopHighest, c.pdl[1][15]);
+  const ThermosphereRegime r = thermosphere_regime(std::nextafter(bottom, 1e300), drv, c);
+  return UpperProfiles{bottom, thermosphere_profile(r, drv, c, g), hot_oxygen_profile(r, c, g)};
+}
+
 Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, const Situation& at,
-                          const SwitchFactors& sw, const Coefficients& c, const Gravity& g) {
+                          const SwitchFactors& sw, const Coefficients& c, const Gravity& g, const UpperProfiles* upper) {
   const auto& pdl = c.pdl;
   const auto& pdm = c.pdm;
   const double z = altitude_km;
-  const double z_a = pdl[1][15];  // junction of the Bates profile and the lower-thermosphere spline
-  std::array<double, 5> node_z = {z_a, 110.0, 100.0, 90.0, 72.5};
-
+  const ThermosphereRegime r = thermosphere_regime(z, drv, c);
   Thermosphere out;
-  // T∞ varies only where it matters (above za); the gradient only above 72.5 km; the lower nodes below 300 km.
-  const double t_inf = z > z_a ? drv.t_inf_varied : drv.t_inf_mean;
-  const double gradient = z > node_z[4] ? drv.gradient_varied : drv.gradient_mean;
-  const double t_lb = drv.t_lb;
-  const double shape = gradient / (t_inf - t_lb);  // the Bates shape factor s
-  std::array<double, 5> node_t = z < 300.0 ? drv.node_t_varied : drv.node_t_mean;
-  const double bottom_gradient = z < 300.0 ? drv.bottom_gradient_varied : drv.bottom_gradient_mean;
-  out.exospheric_temperature_K = t_inf;
-  out.bottom_node_temperature_K = node_t[4];
-  out.bottom_node_gradient_K_km = bottom_gradient;
+  out.exospheric_temperature_K = r.t_inf;
+  out.bottom_node_temperature_K = r.node_t[4];
+  out.bottom_node_gradient_K_km = r.bottom_gradient;
 
   const bool mixing_region = z <= kMixingTopHighest;
-  const ThermosphereProfile profile(g, t_inf, t_lb, c.ptm[5], shape, node_z, node_t, bottom_gradient,
-                                    mixing_region || z < z_a);
+  // Above every mixing top and za the column's prebuilt profiles serve (the same regime, so the same values).
+  const bool prebuilt = upper != nullptr && z > upper->bottom_km;
+  std::optional<ThermosphereProfile> own;
+  const ThermosphereProfile& profile = prebuilt ? upper->profile : own.emplace(thermosphere_profile(r, drv, c, g));
   const ThermosphereProfile::Level here = profile.level(z);  // shared by every species' density at z
   const bool mixing = sw.main[15] != 0;
   const double xmm = pdm[2][4];
@@ -222,7 +246,8 @@ Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, co
   const SpeciesAt species{profile, here, c, drv, z, mixing, xmm, zhm, b28,
                           1.0 + sw.main[1] * pdl[0][23] * at.mean_minus_150};
   minor_species(species, d);
-  d[8] = anomalous_oxygen(z, c, g, drv, shape, node_z, node_t, bottom_gradient);
+  std::optional<ThermosphereProfile> own_hot;
+  d[8] = anomalous_oxygen(z, c, g, drv, prebuilt ? upper->hot : own_hot.emplace(hot_oxygen_profile(r, c, g)));
   d[5] = kAtomicMassGram * (4.0 * d[0] + 16.0 * d[1] + 28.0 * d[2] + 32.0 * d[3] + 40.0 * d[4] + d[6] + 14.0 * d[7]);
   out.temperature_K = here.temperature_K;
   return out;
