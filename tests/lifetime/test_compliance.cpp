@@ -1,6 +1,8 @@
 // The headline basis, dates, compliance verdicts and severed configurations (issue #11 item 1, issue #12).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "baseline_mission.hpp"
 #include "dtes/constants.hpp"
 
@@ -8,23 +10,35 @@ using namespace dtes;
 using namespace dtes::lifetime;
 
 namespace {
-Result baseline_run(nlohmann::json sec, const std::string& epoch = "") {
+// The baseline with 20 km of tether, computing only `outputs` (what the test reads: each decay of the 700 km
+// baseline costs tens of milliseconds, and every output asked for needs its own decays).
+Result baseline_run(nlohmann::json sec, const std::string& epoch, const Outputs& outputs, int compliance_cases = 10,
+                    Settings* settings = nullptr, Common* common = nullptr) {
   nlohmann::json j = lt_test::baseline_json();
   j["tether"]["length_m"] = 20000;
   if (!epoch.empty()) j["orbit"]["epoch_utc"] = epoch;
   JsonObject root(j, "");
   const Common c = parse_common(root);
-  sec["compliance"] = {{"cases", 40}, {"cut_positions", 4}};
-  return run(lt_test::settings_from(sec, c), c);
+  sec["compliance"] = {{"cases", compliance_cases}, {"cut_positions", 4}};
+  Settings s = lt_test::settings_from(sec, c);
+  s.outputs = outputs;
+  if (settings) *settings = s;
+  if (common) *common = c;
+  return run(s, c);
 }
 }  // namespace
 
 // ECSS-E-ST-10-04C: short-term activity only for a week or less. The baseline's high short-term atmosphere no
 // longer sets the headline: the high long-term level does, and the short-term one is the worst case.
 TEST(LifetimeBasis, ShortTermLevelIsTheWorstCaseNotTheHeadline) {
-  const Result r = baseline_run(lt_test::level_section("high_short_term"), "2025-01-01");
+  Settings s;
+  Common c;
+  const Result r = baseline_run(lt_test::level_section("high_short_term"), "2025-01-01",
+                                outputs_for({"worst_case"}), 10, &s, &c);
   ASSERT_TRUE(r.worst_case_days.has_value());
-  EXPECT_NEAR(r.lifetime_days, r.bands[static_cast<int>(ActivityLevel::high_long_term)].lifetime_days, 1e-9);
+  // The headline is the high long-term level's decay, computed here on its own.
+  EXPECT_NEAR(r.lifetime_days,
+              lifetime_days(s, c, 20000, activity_level_spec(s.atmosphere, ActivityLevel::high_long_term)), 1e-9);
   EXPECT_NEAR(*r.worst_case_days, r.chosen_atmosphere_days, 1e-9);
   EXPECT_GT(r.lifetime_days, 1.5 * *r.worst_case_days);
   EXPECT_NE(r.basis.find("high long-term"), std::string::npos) << r.basis;
@@ -32,18 +46,22 @@ TEST(LifetimeBasis, ShortTermLevelIsTheWorstCaseNotTheHeadline) {
 
 TEST(LifetimeBasis, MonteCarloMedianIsTheHeadlineWhenGiven) {
   nlohmann::json sec = lt_test::level_section("high_short_term");
-  sec["monte_carlo"] = {{"cases", 30}, {"seed", 3}};
-  const Result r = baseline_run(sec, "2025-01-01");
+  sec["monte_carlo"] = {{"cases", 9}, {"seed", 3}};
+  const Result r = baseline_run(sec, "2025-01-01", Outputs::headline());
   ASSERT_TRUE(r.monte_carlo.has_value());
   EXPECT_EQ(r.lifetime_days, r.monte_carlo->median_days);
-  EXPECT_NE(r.basis.find("Monte Carlo median (30 cases"), std::string::npos) << r.basis;
+  // An odd number of cases: the median is the middle case's lifetime itself.
+  std::vector<double> sorted = r.monte_carlo->lifetime_days;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(r.lifetime_days, sorted[4]);
+  EXPECT_NE(r.basis.find("Monte Carlo median (9 cases"), std::string::npos) << r.basis;
 }
 
 // Dates: decay = epoch + lifetime; compliance lifetime is measured from the end of the mission.
 TEST(Compliance, VerdictsFollowTheLimitsFromTheEndOfMission) {
   nlohmann::json sec = lt_test::level_section("high_long_term");
   sec["mission_duration_days"] = 365.25;
-  const Result r = baseline_run(sec, "2025-01-01");
+  const Result r = baseline_run(sec, "2025-01-01", outputs_for({"compliance"}));
   EXPECT_NEAR(r.decay_unix_s - r.epoch_unix_s, r.lifetime_days * 86400, 1e-3);
   ASSERT_EQ(r.compliance.size(), 2u);
   for (const auto& e : r.compliance) {
@@ -55,16 +73,16 @@ TEST(Compliance, VerdictsFollowTheLimitsFromTheEndOfMission) {
   EXPECT_EQ(r.compliance[0].limit_years, 5);
   EXPECT_EQ(r.compliance[1].limit_years, 25);
   ASSERT_TRUE(r.compliance_monte_carlo.has_value());
-  EXPECT_EQ(r.compliance_monte_carlo->cases, 40);
+  EXPECT_EQ(r.compliance_monte_carlo->cases, 10);
 }
 
 TEST(Compliance, EndOfMissionBeforeTheEpochIsAnInputError) {
   nlohmann::json sec = lt_test::level_section("high_long_term");
   sec["end_of_mission_utc"] = "2024-01-01";
-  EXPECT_THROW(baseline_run(sec, "2025-01-01"), InputError);
+  EXPECT_THROW(baseline_run(sec, "2025-01-01", Outputs::headline()), InputError);
   sec["end_of_mission_utc"] = "2025-1-1";
   try {
-    baseline_run(sec, "2025-01-01");
+    baseline_run(sec, "2025-01-01", Outputs::headline());
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/lifetime/end_of_mission_utc"), std::string::npos) << e.what();
@@ -81,10 +99,12 @@ TEST(Severed, EachBodyKeepsHalfTheTetherAndDecaysAlone) {
   JsonObject root(j, "");
   const Common c = parse_common(root);
   nlohmann::json sec = lt_test::level_section("high_long_term");
-  sec["compliance"] = {{"cases", 40}, {"cut_positions", 1}};
-  const Result r = run(lt_test::settings_from(sec, c), c);
+  sec["compliance"] = {{"cases", 4}, {"cut_positions", 1}};
+  Settings s = lt_test::settings_from(sec, c);
+  s.outputs = outputs_for({"severed"});
+  const Result r = run(s, c);
   ASSERT_EQ(r.severed.bodies.size(), 2u);
-  ASSERT_EQ(r.severed.draws.size(), 40u);  // one cut per solar-cycle phase: joint draws
+  ASSERT_EQ(r.severed.draws.size(), 4u);  // one cut per solar-cycle phase: joint draws
   const auto& main = r.severed.bodies[0];
   const auto& sub = r.severed.bodies[1];
   EXPECT_NE(r.severed.cut_basis.find("at the epoch"), std::string::npos) << r.severed.cut_basis;
@@ -98,7 +118,7 @@ TEST(Severed, EachBodyKeepsHalfTheTetherAndDecaysAlone) {
 }
 
 TEST(Epoch, AbsentEpochIsTheStatedPaperYear) {
-  const Result r = baseline_run(lt_test::level_section("high_long_term"));
+  const Result r = baseline_run(lt_test::level_section("high_long_term"), "", outputs_for({"epoch_note"}));
   EXPECT_EQ(format_utc_date(r.epoch_unix_s), "1997-01-01");
   EXPECT_NE(r.epoch_note.find("assumed"), std::string::npos);
 }

@@ -3,6 +3,8 @@
 // disposal reliability with its interval.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -106,7 +108,8 @@ TEST(JointDraws, SeveredRowsStandOnTheIntactBasis) {
   const Common c = parse_common(root);
   nlohmann::json sec = lt_test::level_section("high_short_term");
   sec["compliance"] = {{"cases", 24}};
-  const Settings s = lt_test::settings_from(sec, c);
+  Settings s = lt_test::settings_from(sec, c);
+  s.outputs = outputs_for({"severed"});
   const Result r = run(s, c, {}, constant_hazard(1.0));  // cut within days: the baseline is cut long before re-entry
   ASSERT_TRUE(r.compliance_monte_carlo.has_value());
   ASSERT_EQ(r.severed.draws.size(), 24u);
@@ -217,6 +220,45 @@ TEST(ComplianceMatrix, EveryRequirementOnceWithItsVerdict) {
   ASSERT_NE(iso, r.compliance_matrix.end());
   EXPECT_NEAR(*iso->value_number, r.severed.reliability[1].probability, 1e-12);
   EXPECT_EQ(iso->verdict, r.severed.reliability[1].probability >= 0.9 ? "PASS" : "FAIL");
+}
+
+// Each configuration's matrix rows name that configuration's own basis (one basis, each with its own numbers): the
+// intact rows end with the intact percentile's days from the epoch; a severed row never repeats them (the two-CubeSat
+// report gave its severed pieces, down years later, the intact draw's "(233.7 days from the epoch)"), nor does the
+// 4.8-1 row that spans every configuration.
+TEST(ComplianceMatrix, EachConfigurationNamesItsOwnBasis) {
+  nlohmann::json j = lt_test::baseline_json();
+  j["tether"]["length_m"] = 20000;
+  j["orbit"]["epoch_utc"] = "2025-01-01";  // inside the space-weather file: the forecast basis
+  JsonObject root(j, "");
+  Common c = parse_common(root);
+  c.orbit.radius_m = 6378137.0 + 450e3;  // decays of months
+  nlohmann::json sec = lt_test::level_section("moderate");
+  sec["compliance"] = {{"basis", "forecast"}, {"cases", 6}, {"cut_positions", 1}};
+  Settings s = lt_test::settings_from(sec, c);
+  s.outputs = outputs_for({"compliance_matrix"});
+  const Result r = run(s, c, {}, constant_hazard(1.0 / 30));
+  ASSERT_FALSE(r.compliance_matrix.empty());
+  ASSERT_EQ(r.severed.bodies.size(), 2u);
+  const double intact_days = (r.compliance[0].decay_unix_s - r.epoch_unix_s) / 86400;
+  const std::string intact_number = fmt::format("({:.4g} days from the epoch)", intact_days);
+  EXPECT_NE(r.compliance[0].basis.find(intact_number), std::string::npos) << r.compliance[0].basis;
+  int intact_rows = 0, severed_rows = 0;
+  for (const auto& m : r.compliance_matrix) {
+    if (m.configuration == "intact") {
+      ++intact_rows;
+      EXPECT_NE(m.basis.find(intact_number), std::string::npos) << m.clause << ": " << m.basis;
+      continue;
+    }
+    EXPECT_EQ(m.basis.find(intact_number), std::string::npos) << m.configuration << ", " << m.clause << ": " << m.basis;
+    for (const auto& b : r.severed.bodies)
+      if (m.configuration == "severed: " + b.body + " body + remnant") {
+        ++severed_rows;
+        EXPECT_EQ(m.basis.rfind(b.compliance[0].basis, 0), 0u) << m.basis;  // its own entry's phrase
+      }
+  }
+  EXPECT_EQ(intact_rows, 4);   // FCC, ESA, ISO, NASA 4.6-1 (4.5-1: no flux given, one "not assessed" row)
+  EXPECT_EQ(severed_rows, 8);  // the same four for each piece
 }
 
 // The ESA method as a basis (issue #21 item 4): Cd 2.2 on every surface whatever the mission gives, the start epoch

@@ -170,9 +170,9 @@ TEST(Run, ResultBandsMonteCarloAndJson) {
   const Common c = lt_test::baseline_common(20000);
   json j = lt_test::level_section("high_short_term");
   j["tether_lengths_m"] = {20000, 50000, 100000};
-  j["monte_carlo"] = {{"cases", 40}, {"seed", 3}};
+  j["monte_carlo"] = {{"cases", 12}, {"seed", 3}};
   const Settings s = lt_test::settings_from(j, c);
-  const Result r = run(s, c);
+  const Result r = run(s, c);  // every output: the JSON and the report section below read them all
   EXPECT_DOUBLE_EQ(r.chosen_atmosphere_days, lifetime_days(s, c, 20000));
   ASSERT_EQ(r.by_length.size(), 3u);
   EXPECT_DOUBLE_EQ(r.by_length[0].lifetime_days, r.chosen_atmosphere_days);
@@ -199,8 +199,10 @@ TEST(Run, ResultBandsMonteCarloAndJson) {
   EXPECT_LE(m.median_days, m.p95_days);
   EXPECT_GT(m.p95_days / m.p05_days, 1.2);  // the start phase matters
 
-  // Deterministic whatever the thread count.
-  const Result serial = run(s, c, dtes::RunContext{.threads = 1});
+  // Deterministic whatever the thread count (the Monte Carlo is part of the headline: nothing else asked for).
+  Settings headline = s;
+  headline.outputs = Outputs::headline();
+  const Result serial = run(headline, c, dtes::RunContext{.threads = 1});
   EXPECT_EQ(serial.monte_carlo->lifetime_days, m.lifetime_days);
 
   const json out = to_json(r);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -212,14 +213,16 @@ std::string write_msafe(const std::string& name, const std::string& text) {
   std::ofstream(p) << text;
   return p.string();
 }
-Settings msafe_settings(const std::string& epoch, const std::string& file, int percentile) {
+Settings msafe_settings(const std::string& epoch, const std::string& file, int percentile,
+                        const nlohmann::json& compliance = {{"basis", "space_weather"}}, Common* common = nullptr) {
   nlohmann::json j = lt_test::baseline_json();
   j["orbit"]["epoch_utc"] = epoch;
   j["tether"]["length_m"] = 20000;
   JsonObject root(j, "");
   Common c = parse_common(root);
   c.orbit.radius_m = 6378137.0 + 500e3;
-  nlohmann::json sec = {{"atmosphere", {{"kind", "nrlmsise00"}}}, {"compliance", {{"basis", "space_weather"}}}};
+  if (common) *common = c;
+  nlohmann::json sec = {{"atmosphere", {{"kind", "nrlmsise00"}}}, {"compliance", compliance}};
   if (!file.empty()) {  // empty: the shipped SW-All.csv alone
     sec["atmosphere"]["msafe_file"] = file;
     sec["atmosphere"]["msafe_percentile"] = percentile;
@@ -253,6 +256,100 @@ TEST(Msafe, OutOfDateFileAndEpochAfterEveryFileAreErrors) {
   EXPECT_NE(none.find("/orbit/epoch_utc"), std::string::npos) << none;
   const std::string pct = error_of([&] { msafe_settings("2026-12-10", f, 20); });
   EXPECT_NE(pct.find("msafe_percentile"), std::string::npos) << pct;
+}
+
+namespace {
+// An MSAFE table of 25 months from DEC 2026, every month with the same columns: F10.7 95/50/5 % = f, Ap 95/50/5 % = ap
+// (full precision: a value computed here is read back exactly).
+std::string constant_msafe(const std::array<double, 3>& f, const std::array<double, 3>& ap) {
+  static const char* const months[] = {"JAN", "FEB", "MAR", "APR", "MAY", "JUN",
+                                       "JUL", "AUG", "SEP", "OCT", "NOV", "DEC"};
+  std::string t = "TABLE 3   ESTIMATES OF 13-MONTH SMOOTH SOLAR ACTIVITY (CONSTANT TEST FILE WRITTEN FOR DTES)\n";
+  for (int k = 0; k < 25; ++k) {
+    const int m = (11 + k) % 12, y = 2026 + (11 + k) / 12;
+    t += fmt::format("  {:.4f}  {}  {:.17g} {:.17g} {:.17g}  {:.17g} {:.17g} {:.17g}\n", y + m / 12.0, months[m], f[0],
+                     f[1], f[2], ap[0], ap[1], ap[2]);
+  }
+  return t;
+}
+std::array<double, 3> all_three(double v) { return {v, v, v}; }
+}  // namespace
+
+// The MSAFE percentile draw of the forecast basis (MODEL.md §15): draw i reads every column at its quantile position
+// z_i ~ N(0, 1), as v₅₀ + (z/1.645)(v₉₅ − v₅₀) above the median and v₅₀ + (z/1.645)(v₅₀ − v₅) below it. On a table
+// constant in time that spans the whole decay (500 km, re-entry within months: the record cycle after the table never
+// enters), draw i's intact lifetime must equal the lifetime under a table holding that one value in every column,
+// computed here by hand; z = 0 and ±1.645 are the 50 % and 95 % / 5 % columns themselves; and more activity (the
+// 95 % column, a larger z) decays sooner.
+TEST(Msafe, ForecastDrawsReadTheColumnsAtTheirQuantilePosition) {
+  const std::array<double, 3> f = {190, 140, 110}, ap = {20, 12, 8};  // 95, 50, 5 %: unequal sides
+  const std::string epoch = "2026-12-10";
+  Common c;
+  Settings s = msafe_settings(epoch, write_msafe("dtes_test_msafe_draws.txt", constant_msafe(f, ap)), 50,
+                              {{"basis", "forecast"}, {"cases", 4}}, &c);
+  s.outputs = outputs_for({"compliance"});  // the intact draws alone
+  const Result r = run(s, c);
+  ASSERT_TRUE(r.compliance_monte_carlo.has_value());
+  ASSERT_EQ(r.compliance_monte_carlo->lifetime_days.size(), 4u);
+  // The lifetime with one value v in every column (z then does not matter).
+  int files = 0;
+  auto constant_lifetime = [&](double f107, double ap_value) {
+    const std::string file = write_msafe(fmt::format("dtes_test_msafe_const{}.txt", files++),
+                                         constant_msafe(all_three(f107), all_three(ap_value)));
+    return lifetime_days(msafe_settings(epoch, file, 50), c, 20000);
+  };
+  const double l95 = constant_lifetime(f[0], ap[0]), l50 = constant_lifetime(f[1], ap[1]),
+               l5 = constant_lifetime(f[2], ap[2]);
+  EXPECT_LT(l95, l50);  // higher-percentile activity: denser air, shorter lifetime
+  EXPECT_LT(l50, l5);
+  long long epoch_day, table_end;
+  ASSERT_TRUE(parse_date(epoch, epoch_day));
+  ASSERT_TRUE(parse_date("2028-12-01", table_end));
+  ASSERT_LT(l5, static_cast<double>(table_end - epoch_day));  // every decay ends inside the table
+  // z = 0 and ±1.645: the columns themselves.
+  auto at_z = [&](double z) {
+    Settings sz = s;
+    sz.atmosphere.nrlmsise00.msafe_z = z;
+    return lifetime_days(sz, c, 20000);
+  };
+  EXPECT_NEAR(at_z(0), l50, 1e-6 * l50);
+  EXPECT_NEAR(at_z(kMsafeZ95), l95, 1e-6 * l95);
+  EXPECT_NEAR(at_z(-kMsafeZ95), l5, 1e-6 * l5);
+  // Each draw at its own z, by the documented two-piece mapping.
+  std::vector<std::pair<double, double>> z_and_days;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double z = forecast_quantile_position(s.monte_carlo.seed, i);
+    auto value = [&](const std::array<double, 3>& v) {
+      return v[1] + z / 1.6448536269514722 * (z >= 0 ? v[0] - v[1] : v[1] - v[2]);  // Φ⁻¹(0.95)
+    };
+    const double days = r.compliance_monte_carlo->lifetime_days[i];
+    EXPECT_NEAR(days, constant_lifetime(value(f), value(ap)), 1e-6 * days) << "draw " << i << ", z = " << z;
+    z_and_days.emplace_back(z, days);
+  }
+  // Ordered by z, the lifetimes fall.
+  std::sort(z_and_days.begin(), z_and_days.end());
+  for (std::size_t i = 1; i < z_and_days.size(); ++i) EXPECT_LT(z_and_days[i].second, z_and_days[i - 1].second);
+}
+
+// The drawn positions are standard normal: mean 0 and variance 1 within 4 standard errors over 4000 draws, and 5 %
+// of them beyond each of ±1.645 (binomial standard error √(0.05·0.95/4000) = 0.0034).
+TEST(Msafe, ForecastQuantilePositionsAreStandardNormal) {
+  const int n = 4000;
+  double sum = 0, sum2 = 0;
+  int below = 0, above = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = forecast_quantile_position(1, static_cast<std::size_t>(i));
+    sum += z;
+    sum2 += z * z;
+    below += z < -kMsafeZ95;
+    above += z > kMsafeZ95;
+  }
+  EXPECT_NEAR(sum / n, 0, 4 / std::sqrt(n));
+  EXPECT_NEAR(sum2 / n, 1, 4 * std::sqrt(2.0 / n));  // Var(z²) = 2
+  const double se = std::sqrt(0.05 * 0.95 / n);
+  EXPECT_NEAR(static_cast<double>(below) / n, 0.05, 4 * se);
+  EXPECT_NEAR(static_cast<double>(above) / n, 0.05, 4 * se);
+  EXPECT_NE(forecast_quantile_position(1, 0), forecast_quantile_position(2, 0));  // the seed enters
 }
 
 TEST(EndOfMission, DefaultsToTheMissionDurationGivenElsewhere) {

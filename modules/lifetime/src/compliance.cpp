@@ -123,11 +123,18 @@ void fill_severed_bodies(const Settings& s, const Common& c, SeveredResult& out,
   for (int r = 0; r < kComplianceRules; ++r) out.reliability[r] = disposal_reliability(s, out.draws, r);
 }
 
+double forecast_quantile_position(std::uint64_t seed, std::size_t i) {
+  const std::uint64_t z = dtes::splitmix64(seed ^ dtes::splitmix64(0xf0ca'5700'0000ULL + i));
+  const double u1 = (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;
+  const double u2 = static_cast<double>(dtes::splitmix64(z) >> 11) * 0x1.0p-53;
+  return std::sqrt(-2 * std::log(u1)) * std::cos(2 * constants::pi * u2);
+}
+
 namespace {
 
 // Draw i of the forecast basis (MODEL.md §15): the file as it is to its end, the record cycle after it from a start
 // phase drawn uniformly (case i's, from the seed and i alone), and with an MSAFE forecast its quantile position
-// z ~ N(0, 1) for the whole forecast (Box–Muller on two further uniforms of (seed, i)).
+// z ~ N(0, 1) for the whole forecast (forecast_quantile_position).
 AtmosphereCase forecast_case(const Settings& s, std::size_t i) {
   AtmosphereCase c{*s.compliance_weather_spec, monte_carlo_phase(s.monte_carlo.seed, i)};
   if (c.spec.kind == AtmosphereKind::f107) {  // the table on the file's F10.7, then the record cycle
@@ -138,12 +145,7 @@ AtmosphereCase forecast_case(const Settings& s, std::size_t i) {
   SolarCycle cycle = n.cycle ? *n.cycle : record_cycle();
   cycle.start_phase = c.start_phase;
   n.cycle = cycle;
-  if (n.msafe) {
-    const std::uint64_t z = dtes::splitmix64(s.monte_carlo.seed ^ dtes::splitmix64(0xf0ca'5700'0000ULL + i));
-    const double u1 = (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;
-    const double u2 = static_cast<double>(dtes::splitmix64(z) >> 11) * 0x1.0p-53;
-    n.msafe_z = std::sqrt(-2 * std::log(u1)) * std::cos(2 * constants::pi * u2);
-  }
+  if (n.msafe) n.msafe_z = forecast_quantile_position(s.monte_carlo.seed, i);
   return c;
 }
 

@@ -31,8 +31,11 @@ std::vector<Config> configurations(const Result& r) {
   return out;
 }
 
+// The row's basis is its configuration's own entry's: every configuration stands on the same basis, but the intact
+// entry's phrase ends with its own percentile's days from the epoch, which are not a severed piece's (`note` is
+// appended, e.g. that the ESA rows are not on the ESA method).
 MatrixRow lifetime_row(const char* requirement, const std::string& clause, const Config& c, int rule,
-                       const std::string& basis) {
+                       const std::string& note = "") {
   const ComplianceEntry& e = (*c.entries)[static_cast<std::size_t>(rule)];
   MatrixRow m;
   m.requirement = requirement;
@@ -52,7 +55,7 @@ MatrixRow lifetime_row(const char* requirement, const std::string& clause, const
   m.limit = fmt::format("≤ {} years", num(e.limit_years));
   m.limit_number = e.limit_years;
   m.verdict = e.pass ? "PASS" : "FAIL";
-  m.basis = basis;
+  m.basis = e.basis + note;
   return m;
 }
 
@@ -99,20 +102,19 @@ std::vector<MatrixRow> compliance_matrix(const Result& r) {
   std::vector<MatrixRow> out;
   if (r.compliance.empty() || r.severed.bodies.empty()) return out;
   const std::vector<Config> configs = configurations(r);
-  // The short basis phrase of each configuration: the intact and severed rows share it (one basis).
-  const std::string basis = r.compliance[0].basis;
+  // The basis phrase every configuration shares, without any one configuration's number (the severed entries carry
+  // it as it is; the intact entry adds its own days from the epoch): the rows spanning configurations use it.
+  const std::string shared_basis = r.severed.bodies.front().compliance[0].basis;
   const int fcc = static_cast<int>(ComplianceRule::fcc_5_year), iso = static_cast<int>(ComplianceRule::iso_25_year);
   for (const Config& c : configs)
-    out.push_back(lifetime_row(kFcc, "5-year rule: LEO disposal within 5 years of the end of the mission", c, fcc,
-                               basis));
+    out.push_back(lifetime_row(kFcc, "5-year rule: LEO disposal within 5 years of the end of the mission", c, fcc));
   for (const Config& c : configs)
     out.push_back(lifetime_row(kEsa, "LEO disposal: orbital lifetime ≤ 5 years after the end of the mission", c, fcc,
-                               r.esa_method ? basis
-                                            : basis + " (not the ESA method: /lifetime/compliance/basis \"esa_essb\" "
-                                                      "runs it)"));
+                               r.esa_method ? ""
+                                            : " (not the ESA method: /lifetime/compliance/basis \"esa_essb\" runs it)"));
   out.push_back(reliability_row(kEsa, "probability of successful disposal > 0.9", r, fcc, true));
   for (const Config& c : configs)
-    out.push_back(lifetime_row(kIso, "LEO orbital lifetime ≤ 25 years after the end of the mission", c, iso, basis));
+    out.push_back(lifetime_row(kIso, "LEO orbital lifetime ≤ 25 years after the end of the mission", c, iso));
   out.push_back(reliability_row(kIso, "probability of successful disposal ≥ 0.9", r, iso, false));
   const std::string collision_clause = "4.5-1: probability of collision with objects ≥ 10 cm over the orbital "
                                        "lifetime < 0.001";
@@ -139,7 +141,7 @@ std::vector<MatrixRow> compliance_matrix(const Result& r) {
   }
   for (const Config& c : configs)
     out.push_back(lifetime_row(kNasa, "4.6-1: disposal by atmospheric re-entry within 25 years after the end of the "
-                               "mission", c, iso, basis));
+                               "mission", c, iso));
   {
     // 4.8-1: the 4.6 verdicts intact and severed together, then the reliability counting the cut.
     MatrixRow m;
@@ -156,7 +158,7 @@ std::vector<MatrixRow> compliance_matrix(const Result& r) {
     m.value += r.large_object_collisions.empty() ? " (4.6-1; 4.5-1 not assessed)" : " (4.5-1 and 4.6-1)";
     m.limit = "every configuration PASS";
     m.verdict = all ? "PASS" : "FAIL";
-    m.basis = basis;
+    m.basis = shared_basis;
     m.margin = "—";
     out.push_back(m);
   }

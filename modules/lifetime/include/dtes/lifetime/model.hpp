@@ -369,6 +369,9 @@ MonteCarloResult run_monte_carlo(const Settings& s, const Common& common, const 
                                  const RunContext& ctx = {});
 // Case i's random start phase in [0, 1) from (seed, i) alone; the summary statistics of mc.lifetime_days.
 double monte_carlo_phase(std::uint64_t seed, std::size_t i);
+// Draw i's quantile position z ~ N(0, 1) in an MSAFE forecast on the forecast basis (MODEL.md §15), from (seed, i)
+// alone: Box–Muller on two uniforms of its own stream, one z for the whole forecast.
+double forecast_quantile_position(std::uint64_t seed, std::size_t i);
 void summarise_monte_carlo(MonteCarloResult& mc);
 // compliance.cpp: r.compliance, r.compliance_monte_carlo and r.severed on one basis (/lifetime/compliance/basis):
 // the joint draws over the basis's atmosphere cases, the cut from `hazard`. `covered`: the activity table covers
