@@ -8,6 +8,7 @@ add_library(dtes_core
   src/io_inputs.cpp
   src/io_cleanup.cpp
   src/parallel.cpp
+  src/integers.cpp
   src/progress.cpp
   src/materials.cpp
   src/report.cpp

@@ -1,10 +1,9 @@
 #include "dtes/parallel.hpp"
 
 #include "dtes/error.hpp"
+#include "dtes/integers.hpp"
 
 #include <atomic>
-#include <charconv>
-#include <system_error>
 #include <cstdlib>
 #include <exception>
 #include <mutex>
@@ -16,13 +15,9 @@ namespace dtes {
 
 unsigned default_threads() {
   if (const char* env = std::getenv("DTES_THREADS"); env && *env) {
-    // Same rule as --threads: an integer in [1, 1024]; anything else is an input error, not silently ignored.
-    const std::string v = env;
-    unsigned n = 0;
-    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-    if (ec != std::errc() || end != v.data() + v.size() || n < 1 || n > 1024)
-      throw InputError("DTES_THREADS=" + v + ": expected an integer in [1, 1024]");
-    return n;
+    // Same rule as --threads; anything else is an input error, not silently ignored.
+    if (const auto n = parse_threads(env)) return *n;
+    throw InputError(std::string("DTES_THREADS=") + env + ": expected an integer in [1, 1024]");
   }
   unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : hw;

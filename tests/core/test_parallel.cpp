@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <vector>
 
 #include "dtes/error.hpp"
+#include "dtes/integers.hpp"
 #include "dtes/parallel.hpp"
 #include "dtes/run_context.hpp"
 
@@ -47,4 +49,21 @@ TEST(Parallel, BadThreadEnvironmentIsAnInputError) {
   setenv("DTES_THREADS", "3", 1);
   EXPECT_EQ(dtes::default_threads(), 3u);
   unsetenv("DTES_THREADS");
+}
+
+// The one thread rule and the integer rule under it (dtes/integers.hpp, issue #23 item 5): what --threads,
+// $DTES_THREADS and dtes optimize --threads accept, and the counts a sweep reads.
+TEST(Integers, ThreadCountsAreDigitsInOneTo1024) {
+  EXPECT_EQ(dtes::parse_threads("1"), 1u);
+  EXPECT_EQ(dtes::parse_threads("1024"), 1024u);
+  for (const char* bad : {"", "0", "1025", "-1", "+4", " 4", "4 ", "04", "4.0", "0x10", "99999999999999999999999"})
+    EXPECT_FALSE(dtes::parse_threads(bad).has_value()) << '"' << bad << '"';
+  std::uint64_t n = 7;
+  EXPECT_TRUE(dtes::io::parse_count("18446744073709551615", UINT64_MAX, n));  // 2^64 - 1, the largest count
+  EXPECT_EQ(n, UINT64_MAX);
+  EXPECT_FALSE(dtes::io::parse_count("18446744073709551616", UINT64_MAX, n));  // one more: out of range
+  EXPECT_FALSE(dtes::io::parse_count("11", 10, n));
+  EXPECT_EQ(n, UINT64_MAX);  // untouched by a refusal
+  EXPECT_TRUE(dtes::io::parse_count("0", 10, n));
+  EXPECT_EQ(n, 0u);
 }

@@ -27,6 +27,7 @@
 #include "dtes/io_error.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/materials.hpp"
+#include "dtes/integers.hpp"
 #include "dtes/progress.hpp"
 #include "dtes/report.hpp"
 #include "dtes/report_svg.hpp"
@@ -44,14 +45,8 @@ using text::materials_help;
 using namespace app;  // Options, Command, make_command (app_options.hpp)
 
 unsigned parse_threads(const std::string& v) {
-  try {
-    std::size_t pos;
-    int n = std::stoi(v, &pos);
-    if (pos != v.size() || n < 1 || n > 1024) throw std::invalid_argument("");
-    return static_cast<unsigned>(n);
-  } catch (const std::exception&) {
-    throw UsageError(fmt::format("--threads {}: expected an integer in [1, 1024]", v));
-  }
+  if (const auto n = dtes::parse_threads(v)) return *n;
+  throw UsageError(fmt::format("--threads {}: expected an integer in [1, {}]", v, kMaxThreads));
 }
 
 std::vector<Analysis> analysis_list(const std::string& csv) {
@@ -133,6 +128,25 @@ struct PreparedSweep {
   SweepSpec spec;
 };
 
+// --samples, --seed, --design (the command line's, else the trade-study file's) into the dispersion's design; a
+// seed, design or --summary without samples is a usage error.
+void set_sample_design(SampleDesign& ds, const std::optional<std::string>& samples,
+                       const std::optional<std::string>& seed, const std::optional<std::string>& design, bool summary) {
+  auto count = [](const std::string& flag, const std::string& v, std::uint64_t hi) {
+    std::uint64_t n = 0;
+    if (!io::parse_count(v, hi, n)) throw UsageError(fmt::format("{} {}: expected an integer in [0, {}]", flag, v, hi));
+    return n;
+  };
+  if (samples) {
+    ds.samples = count("--samples", *samples, kMaxSamples);
+    if (ds.samples == 0) throw UsageError("--samples 0: expected at least 1");
+  }
+  if (seed) ds.seed = count("--seed", *seed, kMaxSeed);
+  if (design) ds.design = parse_design(*design);
+  if (!ds.active() && (seed || design || summary))
+    throw UsageError("--seed, --design and --summary belong to a dispersion: give --sample PTR=DIST --samples N");
+}
+
 PreparedSweep prepare_sweep(const Options& o) {
   PreparedSweep ps;
   std::string& file = ps.file;
@@ -182,22 +196,7 @@ PreparedSweep prepare_sweep(const Options& o) {
       if (i < trade_samples) throw InputError(trade_file, fmt::format("/sample/{}", i), e.what());
       throw;
     }
-  auto count = [](const std::string& flag, const std::string& v, unsigned long long hi) {
-    std::size_t pos = 0;
-    unsigned long long n = 0;
-    try { n = std::stoull(v, &pos); } catch (const std::exception&) { pos = 0; }
-    if (pos == 0 || pos != v.size() || v[0] == '-' || n > hi)
-      throw UsageError(fmt::format("{} {}: expected an integer in [0, {}]", flag, v, hi));
-    return n;
-  };
-  if (samples) {
-    spec.dispersion.samples = count("--samples", *samples, kMaxSamples);
-    if (spec.dispersion.samples == 0) throw UsageError("--samples 0: expected at least 1");
-  }
-  if (seed) spec.dispersion.seed = count("--seed", *seed, kMaxSeed);
-  if (design) spec.dispersion.design = parse_design(*design);
-  if (!spec.dispersion.active() && (seed || design || o.summary))
-    throw UsageError("--seed, --design and --summary belong to a dispersion: give --sample PTR=DIST --samples N");
+  set_sample_design(spec.dispersion, samples, seed, design, o.summary.has_value());
   spec.success = success;
   // An entry of the trade-study file that is wrong is blamed on that file and its JSON path, not on --vary/--set.
   auto in_trade_file = [&](const InputError& e, const char* key, std::size_t i) {

@@ -233,6 +233,49 @@ std::vector<std::string> output_header(const PointsTable& t, const std::vector<s
   return header;
 }
 
+InputError usage(const std::string& what) { return InputError(fmt::format("dtes density: {}", what)); }
+
+// --model as an atmosphere kind, and the options only some kinds take checked against it.
+std::optional<AtmosphereKind> checked_model(const DensityOptions& o) {
+  const auto kind = [&]() -> std::optional<AtmosphereKind> {
+    for (std::size_t i = 0; i < kAtmosphereKindNames.size(); ++i)
+      if (kAtmosphereKindNames[i] == o.model) return static_cast<AtmosphereKind>(i);
+    return std::nullopt;
+  }();
+  if (!kind) throw usage(fmt::format("--model: expected one of nrlmsise00, activity_table, vallado, harris_priester, "
+                                     "f107, exponential; got \"{}\"", o.model));
+  const bool uses_weather = *kind == AtmosphereKind::nrlmsise00 || *kind == AtmosphereKind::f107;
+  if (!o.space_weather.empty() && !uses_weather)
+    throw usage(fmt::format("--space-weather: not used by the {} model", o.model));
+  if (!o.level.empty() && *kind != AtmosphereKind::activity_table)
+    throw usage("--level: only for --model activity_table");
+  return kind;
+}
+
+// The columns this command adds: an input column of the same name would appear twice in the output.
+void check_no_added_column(const PointsTable& t, AtmosphereKind kind, const std::string& points) {
+  std::vector<std::string> added{"density_kg_m3"};
+  if (kind == AtmosphereKind::nrlmsise00)
+    added.insert(added.end(), {"mass_density_kg_m3", "temperature_K", "exospheric_temperature_K"});
+  for (const auto& c : added)
+    if (t.has(c))
+      throw InputError(fmt::format("{}: has a column {}, which dtes density writes (rename or remove it)", points, c));
+}
+
+// A model that reads space weather: the --space-weather file, or the shipped one when the points have none of its
+// columns; nullopt when the points' columns give it. Both at once is an error.
+std::optional<SpaceWeatherTable> space_weather_file(const DensityOptions& o, const PointsTable& t,
+                                                    const std::vector<std::string>& weather_columns) {
+  bool any_column = false;
+  for (const auto& c : weather_columns) any_column = any_column || t.has(c);
+  if (o.space_weather.empty() && any_column) return std::nullopt;
+  if (!o.space_weather.empty() && any_column)
+    throw usage(fmt::format("--space-weather and the points' {} columns: give one source of space weather",
+                            fmt::join(weather_columns, "/")));
+  const std::string file = o.space_weather.empty() ? io::data_file(kShippedSpaceWeather).string() : o.space_weather;
+  return parse_space_weather_table(io::read_file(file), file);
+}
+
 }  // namespace
 
 int run_density(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -246,46 +289,17 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
   app.get_formatter()->column_width(30);
   add_density_options(app, o);
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
-  auto usage = [](const std::string& what) { return InputError(fmt::format("dtes density: {}", what)); };
-  const auto kind = [&]() -> std::optional<AtmosphereKind> {
-    for (std::size_t i = 0; i < kAtmosphereKindNames.size(); ++i)
-      if (kAtmosphereKindNames[i] == o.model) return static_cast<AtmosphereKind>(i);
-    return std::nullopt;
-  }();
-  if (!kind) throw usage(fmt::format("--model: expected one of nrlmsise00, activity_table, vallado, harris_priester, "
-                                     "f107, exponential; got \"{}\"", o.model));
+  const std::optional<AtmosphereKind> kind = checked_model(o);
   const bool uses_weather = *kind == AtmosphereKind::nrlmsise00 || *kind == AtmosphereKind::f107;
-  if (!o.space_weather.empty() && !uses_weather)
-    throw usage(fmt::format("--space-weather: not used by the {} model", o.model));
-  if (!o.level.empty() && *kind != AtmosphereKind::activity_table)
-    throw usage("--level: only for --model activity_table");
-
   const PointsTable t = read_points(o.points);
   const std::string why = "--model " + o.model;
-  // The columns this command adds: an input column of the same name would appear twice in the output.
-  {
-    std::vector<std::string> added{"density_kg_m3"};
-    if (*kind == AtmosphereKind::nrlmsise00)
-      added.insert(added.end(), {"mass_density_kg_m3", "temperature_K", "exospheric_temperature_K"});
-    for (const auto& c : added)
-      if (t.has(c))
-        throw InputError(fmt::format("{}: has a column {}, which dtes density writes (rename or remove it)",
-                                     o.points, c));
-  }
+  check_no_added_column(t, *kind, o.points);
   // Space weather: the file (given, or the shipped one when the columns are absent), or the columns.
   const std::vector<std::string> weather_columns =
       *kind == AtmosphereKind::f107 ? std::vector<std::string>{"f107a_sfu"}
                                     : std::vector<std::string>{"f107_sfu", "f107a_sfu", "ap"};
-  bool any_column = false;
-  for (const auto& c : weather_columns) any_column = any_column || t.has(c);
-  std::optional<SpaceWeatherTable> sw;
-  if (uses_weather && (!o.space_weather.empty() || !any_column)) {
-    if (!o.space_weather.empty() && any_column)
-      throw usage(fmt::format("--space-weather and the points' {} columns: give one source of space weather",
-                              fmt::join(weather_columns, "/")));
-    const std::string file = o.space_weather.empty() ? io::data_file(kShippedSpaceWeather).string() : o.space_weather;
-    sw = parse_space_weather_table(io::read_file(file), file);
-  }
+  const std::optional<SpaceWeatherTable> sw =
+      uses_weather ? space_weather_file(o, t, weather_columns) : std::nullopt;
   auto weather_at = [&](std::size_t r) {
     MsisSpaceWeather w;
     if (sw) {
@@ -305,10 +319,10 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
   };
 
   const AtmosphereSpec spec = density_spec(o, *kind);
-  std::unique_ptr<Atmosphere> fixed;
-  if (*kind == AtmosphereKind::activity_table || *kind == AtmosphereKind::vallado ||
-      *kind == AtmosphereKind::exponential)
-    fixed = make_atmosphere(spec);
+  // The models whose density depends on the altitude alone are built once.
+  const bool fixed_model = *kind == AtmosphereKind::activity_table || *kind == AtmosphereKind::vallado ||
+                           *kind == AtmosphereKind::exponential;
+  const std::unique_ptr<Atmosphere> fixed = fixed_model ? make_atmosphere(spec) : nullptr;
 
   const bool add_weather = sw.has_value();
   const bool msis = *kind == AtmosphereKind::nrlmsise00;
@@ -354,18 +368,11 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
       if (msis) cells.push_back(cell(w.ap_daily));
     }
     cells.push_back(cell(rho));
-    if (msis) {
-      cells.push_back(cell(mass_density));
-      cells.push_back(cell(temperature));
-      cells.push_back(cell(exospheric));
-    }
+    if (msis) cells.insert(cells.end(), {cell(mass_density), cell(temperature), cell(exospheric)});
     csv += fmt::format("{}\n", fmt::join(cells, ","));
   }
-  if (o.out.empty()) {
-    out << csv;
-  } else {
-    io::write_file_atomic(o.out, csv);
-  }
+  if (o.out.empty()) out << csv;
+  else io::write_file_atomic(o.out, csv);
   return 0;
 }
 

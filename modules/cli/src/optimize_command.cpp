@@ -11,6 +11,7 @@
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
 #include "dtes/json_reader.hpp"
+#include "dtes/integers.hpp"
 #include "dtes/progress.hpp"
 #include "dtes/report_svg.hpp"
 
@@ -76,13 +77,10 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
   RunContext ctx;
   ctx.quiet = quiet;
-  if (!threads.empty()) {
-    std::size_t pos = 0;
-    int n = 0;
-    try { n = std::stoi(threads, &pos); } catch (const std::exception&) { pos = 0; }
-    if (pos != threads.size() || n < 1 || n > 1024)
-      throw InputError(fmt::format("--threads {}: expected an integer in [1, 1024]", threads));
-    ctx.threads = static_cast<unsigned>(n);
+  if (!threads.empty()) {  // the one thread rule (dtes::parse_threads)
+    const auto n = dtes::parse_threads(threads);
+    if (!n) throw InputError(fmt::format("--threads {}: expected an integer in [1, {}]", threads, kMaxThreads));
+    ctx.threads = *n;
   }
   Progress::set_quiet(quiet);
   const std::string stem = std::filesystem::path(file).stem().string();

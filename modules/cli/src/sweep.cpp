@@ -149,17 +149,6 @@ std::vector<std::string> split_fields(const std::string& s, char sep) {
   return out;
 }
 
-bool parse_count(const std::string& s, std::uint64_t max, std::uint64_t& out) {
-  // Digits only, no sign, no leading zero (so "01" is not the point 1 a merge would accept), at most `max`.
-  if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-  if (s.size() > 1 && s[0] == '0') return false;
-  errno = 0;
-  const unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
-  if (errno == ERANGE || v > max) return false;
-  out = v;
-  return true;
-}
-
 std::string Fnv1a64::hex() const { return fmt::format("{:016x}", h_); }
 
 std::string end_line(const std::string& text_before, std::size_t rows) {

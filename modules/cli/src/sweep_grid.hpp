@@ -9,6 +9,7 @@
 
 #include "dtes/cli/mission.hpp"
 #include "dtes/cli/sweep.hpp"
+#include "dtes/integers.hpp"
 
 namespace dtes::cli::detail {
 
@@ -24,9 +25,9 @@ std::vector<std::string> split_fields(const std::string& s, char sep);
 // A result cell read back: a finite number, subnormals included (a survival of 1e-319 is a value dtes writes;
 // io::parse_number, for tables, refuses strtod's underflow).
 bool parse_cell(const std::string& cell, double& v);
-// A count as dtes writes it (shard K and N, points, seed, samples, a point index): digits, no sign, no leading zero,
-// at most `max`. The writer's limits are the reader's (kMaxSeed, kMaxShardCount, kMaxSweepPoints, kMaxSamples).
-bool parse_count(const std::string& s, std::uint64_t max, std::uint64_t& out);
+// A count as dtes writes it (shard K and N, points, seed, samples, a point index): io::parse_count, the one integer
+// rule. The writer's limits are the reader's (kMaxSeed, kMaxShardCount, kMaxSweepPoints, kMaxSamples).
+using io::parse_count;
 // The last line of every sweep CSV dtes writes: "# end rows=R fnv1a64=HEX", HEX the hash of every byte before it.
 std::string end_line(const std::string& text_before, std::size_t rows);
 // The "# sample/samples/design/seed/success" lines of a table (empty for a plain grid).

@@ -81,6 +81,48 @@ bool covered(const std::vector<FluxSource>& sources, const CutRule& rule, double
   return true;
 }
 
+namespace {
+
+// Contributions by size decade [10^k, 10^(k+1)) over the sizes [lo, hi] the sources' rates cover.
+std::vector<DecadeRow> size_decades(const Settings& s, const std::vector<SourceResult>& rates, double D, double L,
+                                    double lo, double hi) {
+  std::vector<DecadeRow> out;
+  const int k0 = static_cast<int>(std::floor(std::log10(lo) + 1e-12));
+  const int k1 = static_cast<int>(std::ceil(std::log10(hi) - 1e-12));
+  for (int k = k0; k < k1; ++k) {
+    DecadeRow row;
+    row.from_m = std::pow(10.0, k);
+    row.to_m = std::pow(10.0, k + 1);
+    for (std::size_t i = 0; i < s.sources.size(); ++i) {
+      const auto& sr = rates[i];
+      const double a = std::max(row.from_m, sr.rate.lower_m), b = std::min(row.to_m, sr.rate.upper_m);
+      const double c = rate_between(s.sources[i], s.rule, D, L, a, b) / kDaysPerYear;
+      (sr.population == Population::debris ? row.debris_cuts_per_day : row.meteoroid_cuts_per_day) += c;
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
+// The flux tables a source generated from a model (the report shows what was used).
+std::vector<GeneratedTable> generated_tables(const std::vector<FluxSource>& sources) {
+  std::vector<GeneratedTable> out;
+  for (const auto& src : sources) {
+    if (!src.generated) continue;
+    GeneratedTable g;
+    g.label = src.label;
+    g.model = src.origin;
+    g.geometry = to_string(src.geometry);
+    g.diameter_m = src.table.diameter_m();
+    g.cumulative_flux_m2_yr = src.table.flux_m2_yr();
+    g.notes = src.notes;
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+}  // namespace
+
 Result run(const Settings& s, const Common& common) {
   Result r;
   const double D = common.tether.diameter_m, L = common.deployed_length_m;
@@ -130,23 +172,7 @@ Result run(const Settings& s, const Common& common) {
     r.single_strand_survival = std::exp(-r.total.cuts_per_day * *s.mission_days);
   }
 
-  // Contributions by size decade [10^k, 10^(k+1)).
-  if (hi_all > lo_all) {
-    const int k0 = static_cast<int>(std::floor(std::log10(lo_all) + 1e-12));
-    const int k1 = static_cast<int>(std::ceil(std::log10(hi_all) - 1e-12));
-    for (int k = k0; k < k1; ++k) {
-      DecadeRow row;
-      row.from_m = std::pow(10.0, k);
-      row.to_m = std::pow(10.0, k + 1);
-      for (std::size_t i = 0; i < s.sources.size(); ++i) {
-        const auto& sr = r.sources[i];
-        const double a = std::max(row.from_m, sr.rate.lower_m), b = std::min(row.to_m, sr.rate.upper_m);
-        const double c = rate_between(s.sources[i], s.rule, D, L, a, b) / kDaysPerYear;
-        (sr.population == Population::debris ? row.debris_cuts_per_day : row.meteoroid_cuts_per_day) += c;
-      }
-      r.decades.push_back(row);
-    }
-  }
+  if (hi_all > lo_all) r.decades = size_decades(s, r.sources, D, L, lo_all, hi_all);
 
   // Trades: cut rate vs tether diameter (mission length) and vs length (mission diameter).
   auto point = [&](double d, double len) {
@@ -165,17 +191,7 @@ Result run(const Settings& s, const Common& common) {
   for (double d : s.trade_diameters_m) r.vs_diameter.push_back(point(d, L));
   for (double len : s.trade_lengths_m) r.vs_length.push_back(point(D, len));
 
-  for (const auto& src : s.sources) {
-    if (!src.generated) continue;
-    GeneratedTable g;
-    g.label = src.label;
-    g.model = src.origin;
-    g.geometry = to_string(src.geometry);
-    g.diameter_m = src.table.diameter_m();
-    g.cumulative_flux_m2_yr = src.table.flux_m2_yr();
-    g.notes = src.notes;
-    r.generated_tables.push_back(std::move(g));
-  }
+  r.generated_tables = generated_tables(s.sources);
 
   if (s.observed) {
     r.observed = s.observed;

@@ -77,6 +77,26 @@ void check_total(const MasterSpectrum& m, std::vector<std::string>& warnings) {
   }
 }
 
+// The spectrum's columns of the picked sources: each a source column (not the diameter), picked once, the total
+// not beside the sources it sums; every named meteoroid column exists (file:line of the header otherwise).
+std::vector<std::size_t> picked_columns(JsonObject& o, const MasterSpectrum& m, const std::vector<std::string>& picked,
+                                        const std::vector<std::string>& meteoroids) {
+  std::vector<std::size_t> columns;
+  for (const auto& p : picked) {
+    const std::size_t k = m.column(p);  // file:line of the header when there is no such column
+    if (k == 0) o.fail("sources", fmt::format("\"{}\" is the diameter column, not a source", p));
+    if (std::find(columns.begin(), columns.end(), k) != columns.end())
+      o.fail("sources", fmt::format("\"{}\" is picked twice", p));
+    columns.push_back(k);
+  }
+  const std::size_t total = m.columns.size() - 1;
+  if (columns.size() > 1 && std::find(columns.begin(), columns.end(), total) != columns.end())
+    o.fail("sources", fmt::format("\"{}\" is the total of the others: picking it with them counts them twice",
+                                  m.columns[total]));
+  for (const auto& name_m : meteoroids) m.column(name_m);  // a meteoroid name that is not a column is an error
+  return columns;
+}
+
 }  // namespace
 
 std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::vector<std::string>& warnings) {
@@ -125,19 +145,7 @@ std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::v
     o.fail("sigma_file", "given with \"uncertainty\": false");
   }
 
-  std::vector<std::size_t> columns;
-  for (const auto& p : picked) {
-    const std::size_t k = m.column(p);  // file:line of the header when there is no such column
-    if (k == 0) o.fail("sources", fmt::format("\"{}\" is the diameter column, not a source", p));
-    if (std::find(columns.begin(), columns.end(), k) != columns.end())
-      o.fail("sources", fmt::format("\"{}\" is picked twice", p));
-    columns.push_back(k);
-  }
-  const std::size_t total = m.columns.size() - 1;
-  if (columns.size() > 1 && std::find(columns.begin(), columns.end(), total) != columns.end())
-    o.fail("sources", fmt::format("\"{}\" is the total of the others: picking it with them counts them twice",
-                                  m.columns[total]));
-  for (const auto& name_m : meteoroids) m.column(name_m);  // a meteoroid name that is not a column is an error
+  const std::vector<std::size_t> columns = picked_columns(o, m, picked, meteoroids);
   if (!o.has("sources")) check_total(m, warnings);
 
   std::vector<FluxSource> out;
