@@ -9,3 +9,7 @@ target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/modules/cli/sr
 target_compile_definitions(test_cli PRIVATE DTES_BINARY="$<TARGET_FILE:dtes>")
 add_dependencies(test_cli dtes)
 gtest_discover_tests(test_cli)
+# The committed reports against their manifests (scripts/report-manifest: the inputs they were made from, their
+# files' bytes; milliseconds). test_reports.cpp regenerates what is cheap of them; scripts/regenerate-reports
+# --check the rest.
+add_test(NAME reports.manifests COMMAND ${PROJECT_SOURCE_DIR}/scripts/report-manifest check)

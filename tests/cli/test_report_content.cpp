@@ -1,4 +1,5 @@
-// Issue #15: what a design review needs from a report. Legends never on the data (for every figure of the shipped
+// Issue #15: what a design review needs from a report. Legends never on the data (here for the mission written from
+// scratch, every figure of its report; test_reports.cpp checks every figure it regenerates of the committed
 // reports); a mission written from scratch carries no paper text and has its Warnings; the HTML report is
 // self-contained.
 #include <gtest/gtest.h>
@@ -16,62 +17,16 @@
 namespace fs = std::filesystem;
 using dtes::report::Box;
 using dtes::report::Figure;
-using nlohmann::json;
 
 namespace {
 
 const fs::path kSource = DTES_SOURCE_DIR;
 
-Figure figure_from_json(const json& j) {
-  Figure f;
-  f.id = j.at("id");
-  f.title = j.at("title");
-  f.x_label = j.at("x_label");
-  f.y_label = j.at("y_label");
-  f.log_x = j.at("log_x");
-  f.log_y = j.at("log_y");
-  f.equal_axes = j.value("equal_axes", false);
-  for (const auto& s : j.at("series")) {
-    dtes::report::Series se;
-    se.name = s.at("name");
-    se.points = s.value("points", false);
-    for (const auto& v : s.at("x")) se.x.push_back(v.is_number() ? v.get<double>() : NAN);
-    for (const auto& v : s.at("y")) se.y.push_back(v.is_number() ? v.get<double>() : NAN);
-    f.series.push_back(std::move(se));
-  }
-  for (const auto& m : j.value("markers", json::array()))
-    f.markers.push_back({m.at("axis") == "x" ? dtes::report::Marker::Axis::x : dtes::report::Marker::Axis::y,
-                         m.at("value").is_number() ? m.at("value").get<double>() : NAN, m.at("label")});
-  return f;
-}
-
-
 void expect_legend_clear(const Figure& f, const std::string& where) {
-  const auto g = dtes::report::figure_geometry(f);
-  if (!g.legend) return;
-  EXPECT_LE(g.legend->x1, g.page_width + 1) << where << ": legend off the page";
-  for (const auto& line : g.polylines)
-    for (std::size_t i = 0; i < line.size(); ++i)
-      ASSERT_FALSE(dtes::test::touches(*g.legend, line[i], line[std::min(i + 1, line.size() - 1)]))
-          << where << ": data at (" << line[i].first << ", " << line[i].second << ") under the legend";
+  for (const auto& p : dtes::test::legend_problems(f, where)) ADD_FAILURE() << p;
 }
 
 }  // namespace
-
-TEST(ReportFigures, NoShippedFigureHasDataUnderItsLegend) {
-  int figures = 0;
-  for (const auto& dir : fs::directory_iterator(kSource / "reports")) {
-    const fs::path file = dir.path() / (dir.path().filename().string() + ".json");
-    if (!fs::exists(file)) continue;
-    const json j = json::parse(dtes::io::read_file(file));
-    if (!j.contains("figures")) continue;
-    for (const auto& fj : j["figures"]) {
-      expect_legend_clear(figure_from_json(fj), file.filename().string() + " " + fj["id"].get<std::string>());
-      ++figures;
-    }
-  }
-  EXPECT_GT(figures, 40);
-}
 
 TEST(ReportContent, MissionWrittenFromScratchHasNoPaperTextAndItsWarnings) {
   auto m = dtes::cli::load_mission((kSource / "mission_configs" / "two_cubesats.json").string(), {});

@@ -137,8 +137,9 @@ TEST(SweepContour, WorkedTradeStudyMapsEveryHeadlineResultOverLengthAndDiameter)
 TEST(SweepContour, SweepCommandWritesTheMapsIntoTheReport) {
   const auto dir = dtes::test::fresh_temp_dir("sweep_contour", "report");
   const std::string trade = (kSource / "mission_configs" / "trade_length_diameter.json").string();
-  // The same grid over the debris analysis alone (a second: no deployments), so the report has one headline result.
-  const auto r = dtes::test::dtes_run({"sweep", trade, "--analyses", "debris", "--quiet", "--out",
+  // The same grid over the debris analysis alone (a second: no deployments), so the report has one headline result
+  // (--columns replaces the file's own, which names the other analyses' headline results).
+  const auto r = dtes::test::dtes_run({"sweep", trade, "--analyses", "debris", "--columns", "debris", "--quiet", "--out",
                                        (dir / "t.csv").string(), "--report", dir.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_TRUE(fs::exists(dir / "figures" / "sweep_map_1.svg"));

@@ -1,6 +1,8 @@
 #pragma once
 // Geometry checks on a rendered figure (dtes::report::figure_geometry): does a legend cover any of the data? Does a
 // contour map's colour bar stay off the frame and on the page?
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <string>
 #include <utility>
@@ -64,6 +66,21 @@ inline std::vector<std::string> svg_texts(const std::string& svg) {
     }
     out.push_back(text);
   }
+  return out;
+}
+// Issue #15: a legend never on the data, never off the page. Empty when the figure is clear; else what is wrong,
+// prefixed by `where`.
+inline std::vector<std::string> legend_problems(const report::Figure& f, const std::string& where) {
+  const auto g = report::figure_geometry(f);
+  std::vector<std::string> out;
+  if (!g.legend) return out;
+  if (g.legend->x1 > g.page_width + 1) out.push_back(where + ": legend off the page");
+  for (const auto& line : g.polylines)
+    for (std::size_t i = 0; i < line.size(); ++i)
+      if (touches(*g.legend, line[i], line[std::min(i + 1, line.size() - 1)])) {
+        out.push_back(fmt::format("{}: data at ({}, {}) under the legend", where, line[i].first, line[i].second));
+        return out;
+      }
   return out;
 }
 }  // namespace dtes::test
