@@ -2,5 +2,7 @@
 # analysis libraries (and whoever builds on them) carry no plotting dependency; only the CLI links it.
 add_library(dtes_render src/report_svg.cpp src/contour_svg.cpp src/date_axis.cpp)
 add_library(dtes::render ALIAS dtes_render)
-target_include_directories(dtes_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(dtes_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dtes_render PUBLIC dtes::core PRIVATE PkgConfig::PLPLOT)
+dtes_install_library(dtes_render render)

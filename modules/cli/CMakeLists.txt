@@ -20,13 +20,15 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/readme_schema.inc.tmp
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/generated/readme_schema.inc.tmp
                ${CMAKE_CURRENT_BINARY_DIR}/generated/readme_schema.inc COPYONLY)
 add_library(dtes::cli ALIAS dtes_cli)
-target_include_directories(dtes_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(dtes_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dtes_cli PUBLIC dtes::core dtes::deployment dtes::debris dtes::survivability dtes::lifetime
                       dtes::optimize
                       PRIVATE CLI11::CLI11)
 target_compile_definitions(dtes_cli PRIVATE DTES_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dtes_cli PUBLIC dtes::render)  # report figures (PLplot): only the CLI links the renderer
+dtes_install_library(dtes_cli cli)  # find_package(dtes): dtes::cli, the missions, reports and sweeps as a library
 
 add_executable(dtes src/main.cpp)
 target_link_libraries(dtes PRIVATE dtes_cli)
