@@ -11,4 +11,5 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/dtesConfig.cmake.in ${PR
 # 0.y releases change their interfaces: only the same minor version is compatible.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/dtesConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/dtesConfig.cmake ${PROJECT_BINARY_DIR}/dtesConfigVersion.cmake
+              ${CMAKE_CURRENT_LIST_DIR}/dtes_installed_data_dir.cpp
         DESTINATION ${DTES_INSTALL_CMAKEDIR})

@@ -124,6 +124,11 @@ static std::vector<std::filesystem::path> running_binaries() {
   return out;
 }
 
+// The install's share/dtes as a program built on an installed DTES knows it: dtesConfig.cmake compiles
+// cmake/dtes_installed_data_dir.cpp into every program that links dtes::core from an install, defining this with
+// the install's dtes_DATA_DIR. Weak: undefined (null) in the build tree and in the install's own bin/dtes.
+extern "C" const char* dtes_installed_data_dir() __attribute__((weak));
+
 std::filesystem::path data_file(const std::string& name) {
   if (const char* env = std::getenv("DTES_DATA_DIR"); env && *env) {
     const auto p = std::filesystem::path(env) / name;
@@ -142,6 +147,11 @@ std::filesystem::path data_file(const std::string& name) {
     const auto p = root / name;
     if (std::filesystem::exists(p)) return p;
     looked += fmt::format("{}{} (from {})", looked.empty() ? "" : "; ", p.string(), binary.string());
+  }
+  if (dtes_installed_data_dir && dtes_installed_data_dir()) {  // a program of one's own, outside the install
+    const auto p = std::filesystem::path(dtes_installed_data_dir()) / name;
+    if (std::filesystem::exists(p)) return p;
+    looked += fmt::format("{}{} (the install it was built against)", looked.empty() ? "" : "; ", p.string());
   }
   throw InputError(fmt::format("shipped data table \"{}\" not found: looked for {}; set DTES_DATA_DIR to an "
                                "installed <prefix>/share/dtes", name, looked.empty() ? "nothing" : looked));

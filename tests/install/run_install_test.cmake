@@ -1,5 +1,6 @@
 # ctest install.consumer: cmake --install the build tree into a fresh prefix, configure and build the consumer
-# project (find_package(dtes): dtes::deployment, and dtes::cli validating a mission) against it and run it; then move the install tree and check that
+# project (find_package(dtes): dtes::deployment, and dtes::cli validating a mission with the install's shipped
+# tables and no DTES_DATA_DIR) against it and run it; then move the install tree and check that
 # the installed dtes still finds its shipped tables (<prefix>/share/dtes, found relative to bin/dtes), and that a
 # missing table is an input error naming it.
 # Inputs (-D): BUILD_DIR, SOURCE_DIR, WORK_DIR, GENERATOR, CXX_COMPILER, CXX_FLAGS, LAUNCHER.
@@ -31,10 +32,15 @@ if(NOT out MATCHES "brake starts at 38998.000 s, deployment ends at 40998.000 s"
   message(FATAL_ERROR "consumer printed: ${out}")
 endif()
 
-# dtes::cli: the mission loader, as the dtes command runs it, in a program of one's own (outside the prefix, so the
-# shipped tables come through dtes_DATA_DIR, as dtesConfig.cmake says).
-set(ENV{DTES_DATA_DIR} ${prefix}/share/dtes)
-run(${WORK_DIR}/consumer/mission_check ${SOURCE_DIR}/mission_configs/dtes_baseline.json)
+# dtes::cli: the mission loader, as the dtes command runs it, in a program of one's own outside the prefix: the
+# shipped tables (the baseline's flux table) found from the install it was built against, no DTES_DATA_DIR.
+# Run from a directory outside the build tree (whose build/share/dtes an ancestor search would find instead).
+set(ENV{DTES_DATA_DIR} "")
+string(RANDOM LENGTH 12 tag)
+set(outside /tmp/dtes-install-consumer-${tag})
+file(COPY ${WORK_DIR}/consumer/mission_check DESTINATION ${outside})
+run(${outside}/mission_check ${SOURCE_DIR}/mission_configs/dtes_baseline.json)
+file(REMOVE_RECURSE ${outside})
 message(STATUS "consumer (dtes::cli): ${out}")
 if(NOT out MATCHES "valid")
   message(FATAL_ERROR "consumer of dtes::cli printed: ${out}")
