@@ -1,5 +1,6 @@
 # find_package(dtes) for projects built on DTES: <prefix>/lib/cmake/dtes/dtesConfig.cmake, its version file and the
-# exported targets dtes::core, dtes::deployment, dtes::debris, dtes::survivability, dtes::lifetime. Every path in
+# exported targets dtes::core, dtes::deployment, dtes::debris, dtes::survivability, dtes::lifetime, dtes::optimize,
+# dtes::render and dtes::cli. Every path in
 # them is relative to the installed config file, so an install tree can be moved.
 include(CMakePackageConfigHelpers)
 set(DTES_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/dtes)
@@ -10,4 +11,5 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/dtesConfig.cmake.in ${PR
 # 0.y releases change their interfaces: only the same minor version is compatible.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/dtesConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/dtesConfig.cmake ${PROJECT_BINARY_DIR}/dtesConfigVersion.cmake
+              ${CMAKE_CURRENT_LIST_DIR}/dtes_installed_data_dir.cpp
         DESTINATION ${DTES_INSTALL_CMAKEDIR})
