@@ -9,6 +9,7 @@
 
 #include "cli_run.hpp"
 #include "dtes/cli/mission.hpp"
+#include "dtes/cli/registry.hpp"
 #include "dtes/constants.hpp"
 #include "dtes/io.hpp"
 
@@ -53,6 +54,7 @@ TEST(Init, AnAssumedEpochIsAWarning) {
   auto with = [&](bool epoch) {
     auto m = dtes::cli::load_mission(file, epoch ? std::vector<std::string>{}
                                                  : std::vector<std::string>{"/orbit/epoch_utc=null"});
+    dtes::cli::request_outputs(m, {{"lifetime.epoch_note"}, false});  // the headline's decay alone
     const auto r = dtes::cli::run_analyses(m, {dtes::cli::Analysis::lifetime});
     return dtes::cli::mission_warnings(m, r);
   };

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dtes/cli/mission.hpp"
+#include "dtes/cli/registry.hpp"
 #include "dtes/io.hpp"
 #include "dtes/report_svg.hpp"
 #include "report_typography.hpp"
@@ -16,13 +17,15 @@ namespace {
 
 const std::string kSource = DTES_SOURCE_DIR;
 
-// The baseline's combined report, computed once for the tests below (its lifetime Monte Carlo takes seconds).
-const dtes::report::Document& baseline_report() {
-  static const dtes::report::Document doc = [] {
-    auto m = dtes::cli::load_mission(kSource + "/mission_configs/dtes_baseline.json", {});
-    return dtes::cli::mission_report(m, dtes::cli::run_analyses(m, dtes::cli::available_analyses(m)));
-  }();
-  return doc;
+// The baseline's combined report with the given analyses only, `overrides` applied, and only the lifetime outputs
+// `lifetime_members` name (every one when empty): each test computes what it reads (ctest runs every test in its own
+// process, so nothing computed is shared; the full baseline report takes tens of seconds).
+dtes::report::Document baseline_report(const std::vector<dtes::cli::Analysis>& analyses,
+                                       const std::vector<std::string>& overrides = {},
+                                       const std::vector<std::string>& lifetime_members = {}) {
+  auto m = dtes::cli::load_mission(kSource + "/mission_configs/dtes_baseline.json", overrides);
+  if (!lifetime_members.empty()) dtes::cli::request_outputs(m, {lifetime_members, false});
+  return dtes::cli::mission_report(m, dtes::cli::run_analyses(m, analyses));
 }
 
 // The text of the Markdown section titled `title` ("## title" up to the next "## ").
@@ -35,8 +38,13 @@ std::string md_section(const std::string& md, const std::string& title) {
 
 }  // namespace
 
+// The compliance section is the lifetime analysis's (the survivability model's hazard is read from the mission, not
+// from its results): the lifetime alone, with its compliance outputs and 10 solar-cycle cases (the baseline's 200
+// give the same section with "200 draws").
 TEST(ReportSections, BaselineOpensWithComplianceVerdictsAndTheirBasis) {
-  const std::string md = dtes::report::to_markdown(baseline_report());
+  const dtes::report::Document doc = baseline_report({dtes::cli::Analysis::lifetime}, {"/lifetime/monte_carlo/cases=10"},
+                                                     {"lifetime.compliance_matrix"});
+  const std::string md = dtes::report::to_markdown(doc);
   // The first section after the Warnings is Compliance.
   const auto warnings = md.find("\n## Warnings\n");
   ASSERT_NE(warnings, std::string::npos);
@@ -50,7 +58,7 @@ TEST(ReportSections, BaselineOpensWithComplianceVerdictsAndTheirBasis) {
         std::regex(R"([()/.])"), R"(\$&)") + R"( +\| (PASS|FAIL) +\|)"))) << rule << "\n" << c;
   // One basis for every configuration (issue #21): the percentile and the number of joint draws, the atmosphere
   // and the cut's hazard said once in the section's paragraph.
-  EXPECT_NE(c.find("95th percentile of 200 draws"), std::string::npos) << c;
+  EXPECT_NE(c.find("95th percentile of 10 draws"), std::string::npos) << c;
   EXPECT_NE(c.find("Atmosphere: activity table driven by F10.7 from the observed-record cycle"), std::string::npos) << c;
   EXPECT_NE(c.find("first cut from the survivability model"), std::string::npos) << c;
   // The matrix opens the section; 4.7-1 is a row that says it is not assessed.
@@ -66,15 +74,18 @@ TEST(ReportSections, BaselineOpensWithComplianceVerdictsAndTheirBasis) {
   // The verdicts are no longer rows of the Findings table (one place for them).
   EXPECT_EQ(md_section(md, "Findings").find("compliance: FCC"), std::string::npos);
   // Same order in the plain text.
-  const std::string txt = dtes::report::to_text(baseline_report());
+  const std::string txt = dtes::report::to_text(doc);
   EXPECT_LT(txt.find("WARNINGS"), txt.find("1. Compliance"));
   EXPECT_LT(txt.find("1. Compliance"), txt.find("2. Mission summary"));
 }
 
 // The eq. (8) model is a real alternative and is shown for every mission, named by what it computes (the
 // per-period model); only the paper's own case (/reference_case "AAS 97-406") calls it the paper's.
+// Every analysis's text is scanned; the solar-cycle cases and compliance draws (20 each here, 100 and 200 in the
+// mission) change numbers only.
 TEST(ReportSections, MissionOfItsOwnHasNoPaperTextAtAll) {
-  auto m = dtes::cli::load_mission(kSource + "/mission_configs/two_cubesats.json", {});
+  auto m = dtes::cli::load_mission(kSource + "/mission_configs/two_cubesats.json",
+                                   {"/lifetime/monte_carlo/cases=20", "/lifetime/compliance/cases=20"});
   ASSERT_FALSE(m.common.is_paper_case());
   const auto doc = dtes::cli::mission_report(m, dtes::cli::run_analyses(m, dtes::cli::available_analyses(m)));
   for (const std::string& out : {dtes::report::to_markdown(doc), dtes::report::to_text(doc)}) {
@@ -87,8 +98,8 @@ TEST(ReportSections, MissionOfItsOwnHasNoPaperTextAtAll) {
     // The worst-case lifetime says "worst case" once ("Worst case, high short-term activity (...): 69 days").
     EXPECT_EQ(out.find("worst case: "), std::string::npos);
   }
-  // The paper's case names it as the paper's model.
-  const std::string base = dtes::report::to_markdown(baseline_report());
+  // The paper's case names it as the paper's model (the survivability section's).
+  const std::string base = dtes::report::to_markdown(baseline_report({dtes::cli::Analysis::survivability}));
   EXPECT_NE(base.find("the paper's eq. (8)"), std::string::npos);
 }
 
