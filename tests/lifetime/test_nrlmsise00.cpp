@@ -389,7 +389,8 @@ TEST(Nrlmsise00, ColumnEqualsEvaluateAtEveryAltitude) {
 
 // Columns from shared parts (a Place, a Day and a Weather, issue #24) equal Column(Inputs) bit for bit at the daily-Ap
 // check cases, in every altitude regime, also when one Place and one Day serve other days' and weathers' columns
-// (the parts are combined, not cached per column); and the bulk path checks each part's inputs by name.
+// (the parts are combined, not cached per column), whichever altitude a column is first asked for; and the bulk
+// path checks each part's inputs by name.
 TEST(Nrlmsise00, ColumnFromSharedPartsEqualsColumnBitForBit) {
   const double altitudes[] = {0.0, 30.0, 72.5, 100.0, 125.0, 200.0, 299.0, 300.0, 449.0, 451.0, 700.0, 2500.0};
   for (int i = 0; i < 15; ++i) {  // cases 16 and 17 use the 3-hourly history, which the bulk path does not take
@@ -408,6 +409,13 @@ TEST(Nrlmsise00, ColumnFromSharedPartsEqualsColumnBitForBit) {
           EXPECT_EQ(b.temperature_K, a.temperature_K) << "case " << i + 1 << " day " << day << " at " << z;
           EXPECT_EQ(b.o_m3, a.o_m3) << "case " << i + 1 << " day " << day << " at " << z;
           EXPECT_EQ(b.n2_m3, a.n2_m3) << "case " << i + 1 << " day " << day << " at " << z;
+        }
+        // A column builds each altitude regime's profiles on first use: from the top down (other first altitudes
+        // in each regime) the values are the same.
+        const Column down(place, season, Weather(f107, in.f107a_sfu, in.ap_daily));
+        for (int k = static_cast<int>(std::size(altitudes)) - 1; k >= 0; --k) {
+          const double z = std::min(altitudes[k] + 0.3, 2500.0);
+          EXPECT_EQ(down.at(z).drag_mass_density_kg_m3, want.at(z).drag_mass_density_kg_m3) << "case " << i + 1 << " at " << z;
         }
       }
     }

@@ -224,27 +224,33 @@ struct Phases {
 ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactors& sw, const Coefficients& c,
                                          const Phases& phases, ApActivity& activity, const DriverNeeds& need);
 // The vertical profile's parameters at one altitude (its regime: which drivers vary there, whether the spline below
-// za is needed).
+// za is needed). Altitudes in one regime share them.
 struct ThermosphereRegime {
   double t_inf = 0, gradient = 0, shape = 0, bottom_gradient = 0;
   std::array<double, 5> node_z{}, node_t{};
   bool spline = true, hot_spline = true;
+  bool operator==(const ThermosphereRegime&) const = default;
 };
 ThermosphereRegime thermosphere_regime(double z_km, const ThermosphereDrivers& drivers, const Coefficients& c);
-ThermosphereProfile thermosphere_profile(const ThermosphereRegime& r, const ThermosphereDrivers& drivers,
-                                         const Coefficients& c, const Gravity& g);
 // Anomalous oxygen's isothermal profile at its own temperature.
 inline double hot_oxygen_temperature_K(const Coefficients& c) { return c.pdm[7][9] * c.pdl[0][6]; }
-ThermosphereProfile hot_oxygen_profile(const ThermosphereRegime& r, const Coefficients& c, const Gravity& g);
-// Above every mixing top (450 km) and za all altitudes share one regime, so a column builds its two profiles there
-// once (their construction is a third of an evaluation's transcendental functions) instead of at every altitude.
-struct UpperProfiles {
-  double bottom_km;
+// What of the thermosphere's vertical structure depends on the regime and not on the altitude: the Bates profiles
+// (the thermosphere's and anomalous O's), N₂'s mixed density at its turbopause (b28) and each minor species' mixed
+// density at its own turbopause with the log ratio of its mixing-ratio correction. A column builds these once per
+// regime (nrlmsise00::Column); they are a third to a half of an evaluation's transcendental functions.
+struct RegimeProfiles {
+  ThermosphereRegime regime;
   ThermosphereProfile profile, hot;
+  double b28 = 0;
+  std::array<double, 6> anchor{};     // He, O, O₂, Ar, H, N
+  std::array<double, 6> ratio_log{};  // ln(b28·pdm[row][1]·scale / anchor) (not for O, whose correction is solar)
 };
-UpperProfiles upper_profiles(const ThermosphereDrivers& drivers, const Coefficients& c, const Gravity& g);
+// For altitudes z ≥ lowest_km of regime r: the anchors of the species mixed at lowest_km (mixing: switch 15).
+RegimeProfiles regime_profiles(const ThermosphereRegime& r, const ThermosphereDrivers& drivers, const Coefficients& c,
+                               const Gravity& g, double lowest_km, bool mixing);
+// `shared`: a column's profiles for the regime of altitude_km, used if it is that regime (else built here).
 Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drivers, const Situation& at,
                           const SwitchFactors& sw, const Coefficients& c, const Gravity& g,
-                          const UpperProfiles* upper = nullptr);
+                          const RegimeProfiles* shared = nullptr);
 
 }  // namespace dtes::lifetime::nrlmsise00::detail

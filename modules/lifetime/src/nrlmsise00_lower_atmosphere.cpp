@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <atomic>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -97,7 +99,17 @@ struct Column::Impl {
   ApActivity activity;  // after the last thermosphere expansion: what the lower atmosphere's expansions use
   const DayPhases* day = nullptr;           // the seasonal cosines (the middle atmosphere's below 72.5 km)
   std::shared_ptr<const DayPhases> day_owned;  // holds *day when this column owns it
-  std::optional<UpperProfiles> upper;          // a column's: the profiles above 450 km, built once
+  // A column's (not evaluate()'s): the thermosphere's regime profiles, each built on first use and published
+  // lock-free (two threads racing build the same values; one copy is kept). On the heap: most columns use one or
+  // two of the five.
+  bool shares_regimes = false;
+  mutable std::array<std::atomic<const RegimeProfiles*>, 5> regimes{};
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() {
+    for (auto& r : regimes) delete r.load(std::memory_order_acquire);
+  }
 };
 
 // The bulk path's shared parts (nrlmsise00.hpp): a place, a day, a weather.
@@ -147,14 +159,30 @@ DriverNeeds needs_at(double z, const Coefficients& c) {
   return DriverNeeds{zt > c.pdl[1][15], zt > kThermosphereBottom, zt < 300.0};
 }
 
+// The column's regime profiles for the thermosphere at z (72.5 km and above): the regimes are 72.5 km itself,
+// up to za, up to 300 km, up to 450 km (the highest mixing top) and above; each is built for the lowest altitude of
+// its range, so it serves every altitude in it (thermosphere() checks the regime and builds its own otherwise).
+const RegimeProfiles* column_regime(const Column::Impl& p, double z) {
+  if (!p.shares_regimes) return nullptr;
+  const double z_a = p.c->pdl[1][15];
+  const double lowest[5] = {kThermosphereBottom, kThermosphereBottom, z_a, 300.0, std::nextafter(450.0, 1e300)};
+  const int i = z <= kThermosphereBottom ? 0 : z <= z_a ? 1 : z < 300.0 ? 2 : z <= 450.0 ? 3 : 4;
+  if (const RegimeProfiles* built = p.regimes[i].load(std::memory_order_acquire)) return built;
+  auto mine = std::make_unique<const RegimeProfiles>(regime_profiles(
+      thermosphere_regime(z, p.drivers, *p.c), p.drivers, *p.c, p.g, std::min(lowest[i], z), p.sw.main[15] != 0));
+  const RegimeProfiles* expected = nullptr;
+  if (p.regimes[i].compare_exchange_strong(expected, mine.get(), std::memory_order_acq_rel)) return mine.release();
+  return expected;  // another thread's, equal to ours
+}
+
 Output model_output_at(const Column::Impl& p, double z) {
   const Coefficients& c = *p.c;
   const SwitchFactors& sw = p.sw;
   const Situation& at = p.at;
   const Gravity& g = p.g;
   const ApActivity& activity = p.activity;
-  const Thermosphere th =
-      thermosphere(std::max(z, kThermosphereBottom), p.drivers, at, sw, c, g, p.upper ? &*p.upper : nullptr);
+  const double zt = std::max(z, kThermosphereBottom);
+  const Thermosphere th = thermosphere(zt, p.drivers, at, sw, c, g, column_regime(p, zt));
   std::array<double, 9> d = th.d;  // He, O, N₂, O₂, Ar, mass, H, N, anomalous O [cm⁻³, g/cm³]
   double temperature = th.temperature_K;
 
@@ -311,7 +339,7 @@ Column::Column(const Inputs& in, const Switches& switches, const Coefficients& c
   auto p = std::make_shared<Impl>();
   p->day_owned = std::make_shared<const DayPhases>(day_phases(c, in.day_of_year, true));
   prepare(*p, in, switches, c, DriverNeeds{}, *p->day_owned);  // every variation: any altitude's regime can be served
-  p->upper = upper_profiles(p->drivers, c, p->g);
+  p->shares_regimes = true;
   impl_ = std::move(p);
 }
 
@@ -380,7 +408,7 @@ Column::Column(const Place& place, const Day& day, const Weather& weather) {
   p->day = p->day_owned.get();
   p->drivers = thermosphere_drivers(p->at, p->sw, c, Phases{*p->day, where.cosines, w.activity}, p->activity,
                                     DriverNeeds{});
-  p->upper = upper_profiles(p->drivers, c, p->g);
+  p->shares_regimes = true;
   impl_ = std::move(p);
 }
 

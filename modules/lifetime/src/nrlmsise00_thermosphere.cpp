@@ -75,9 +75,9 @@ ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactor
 
 namespace {
 
-// What every species' density at one altitude shares: the profile, the level, and the mixing anchors.
+// What every species' density at one altitude shares: the regime's profiles and anchors, the level, the blending.
 struct SpeciesAt {
-  const ThermosphereProfile& profile;
+  const RegimeProfiles& rp;
   const ThermosphereProfile::Level& here;
   const Coefficients& c;
   const ThermosphereDrivers& drv;
@@ -85,35 +85,45 @@ struct SpeciesAt {
   bool mixing;   // switch 15: departures from diffusive equilibrium
   double xmm;    // mean molecular mass of the mixed atmosphere [amu]
   double zhm;    // blending scale length, shared by every species
-  double b28;    // N₂'s mixed density at its turbopause (below 450 km; the ratio corrections' anchor)
   double solar;  // 1 + s₁·pdl[0][23]·(F10.7A − 150): the O and O₂ corrections' solar factor
 
-  // A species with its own mixed profile: the mixed density at its turbopause zh, carried up with the mean mass.
-  struct Mixed {
-    double at_turbopause, at_altitude;
-  };
-  Mixed mixed_profile(double db, double zh, double mass, double alpha) const {
-    const double b = profile.density(zh, db, mass - xmm, alpha - 1.0);
-    return Mixed{b, profile.density(here, b, xmm, 0.0)};
-  }
   // The diffusive density of lower-boundary species `k` (ThermosphereDrivers::lower_boundary) of mass m.
   double diffusive(int k, double mass, double alpha) const {
-    return profile.density(here, drv.lower_boundary[k], mass, alpha);
+    return rp.profile.density(here, drv.lower_boundary[k], mass, alpha);
   }
-  // Blended with its mixed profile and corrected to its ground mixing ratio (He, O₂, Ar, H, N below their tops);
-  // the correction's scale height and height are pdm[row][5]·pdl and pdm[row][4]·pdl at pdl[i / 100][i % 100] for
-  // i = h_index, zh_index.
-  double blend_to_mixing_ratio(double n, int k, int pdm_row, double mass, double alpha, double ratio_scale,
-                               int h_index, int zh_index) const {
+  // Blended with its mixed profile (the mixed density at its turbopause, anchor i, carried up with the mean mass).
+  double blend(double n, int i, double mass) const {
+    const double mixed = rp.profile.density(here, rp.anchor[i], xmm, 0.0);
+    return turbopause_blend(n, mixed, zhm, xmm, mass);
+  }
+  // ... and corrected to its ground mixing ratio (He, O₂, Ar, H, N below their tops); the correction's scale height
+  // and height are pdm[row][5]·pdl and pdm[row][4]·pdl at pdl[j / 100][j % 100] for j = h_index, zh_index.
+  double blend_to_mixing_ratio(double n, int i, int pdm_row, double mass, int h_index, int zh_index) const {
     const auto& pdm = c.pdm;
     const auto& pdl = c.pdl;
-    const Mixed m = mixed_profile(drv.lower_boundary[k], pdm[pdm_row][2], mass, alpha);
-    n = turbopause_blend(n, m.at_altitude, zhm, xmm, mass);
-    const double rl = std::log(b28 * pdm[pdm_row][1] * ratio_scale / m.at_turbopause);
-    return n * chemistry_correction(z, rl, pdm[pdm_row][5] * pdl[h_index / 100][h_index % 100],
-                                    pdm[pdm_row][4] * pdl[zh_index / 100][zh_index % 100]);
+    return blend(n, i, mass) * chemistry_correction(z, rp.ratio_log[i],
+                                                    pdm[pdm_row][5] * pdl[h_index / 100][h_index % 100],
+                                                    pdm[pdm_row][4] * pdl[zh_index / 100][zh_index % 100]);
   }
 };
+
+// The minor species in the order of RegimeProfiles::anchor: lower-boundary index, pdm row, mass, thermal
+// diffusion, mixing top, and the scale of the ground mixing ratio (H's and N's carry a pdl factor).
+struct MinorSpecies {
+  int boundary, pdm_row;
+  double mass, alpha, top;
+};
+constexpr MinorSpecies kMinor[6] = {{1, 0, 4.0, kThermalDiffusion[0], kMixingTop[0]},
+                                    {2, 1, 16.0, kThermalDiffusion[1], kMixingTop[1]},
+                                    {3, 3, 32.0, kThermalDiffusion[3], kMixingTop[3]},
+                                    {4, 4, 40.0, kThermalDiffusion[4], kMixingTop[4]},
+                                    {5, 5, 1.0, kThermalDiffusion[6], kMixingTop[6]},
+                                    {6, 6, 14.0, kThermalDiffusion[7], kMixingTop[7]}};
+double mixing_ratio_scale(const Coefficients& c, int i) {
+  return i == 4 ? std::abs(c.pdl[1][17]) : i == 5 ? std::abs(c.pdl[0][2]) : 1.0;
+}
+// Whether minor species i is blended at altitude z (He below its top, the others at or below).
+bool blended_at(int i, double z) { return i == 0 ? z < kMinor[i].top : z <= kMinor[i].top; }
 
 // He, O, O₂, Ar, H, N: each diffusive, then below its mixing top blended with its mixed profile and corrected for
 // its ground mixing ratio and chemistry; `d` in GTS7's order (He, O, N₂, O₂, Ar, mass, H, N, anomalous O).
@@ -121,15 +131,16 @@ void minor_species(const SpeciesAt& a, std::array<double, 9>& d) {
   const auto& pdl = a.c.pdl;
   const auto& pdm = a.c.pdm;
   const double z = a.z;
+  const bool he = a.mixing && blended_at(0, z), o = a.mixing && blended_at(1, z), o2 = a.mixing && blended_at(2, z);
+  const bool ar = a.mixing && blended_at(3, z), h = a.mixing && blended_at(4, z), n = a.mixing && blended_at(5, z);
   // He: diffusive, blended, and corrected to the specified mixing ratio at the ground.
   d[0] = a.diffusive(1, 4.0, kThermalDiffusion[0]);
-  if (a.mixing && z < kMixingTop[0]) d[0] = a.blend_to_mixing_ratio(d[0], 1, 0, 4.0, kThermalDiffusion[0], 1.0, 101, 100);
+  if (he) d[0] = a.blend_to_mixing_ratio(d[0], 0, 0, 4.0, 101, 100);
 
   // O: blended; a solar-activity-dependent ratio correction and a chemistry (photochemical loss) correction.
   d[1] = a.diffusive(2, 16.0, kThermalDiffusion[1]);
-  if (a.mixing && z <= kMixingTop[1]) {
-    const SpeciesAt::Mixed m = a.mixed_profile(a.drv.lower_boundary[2], pdm[1][2], 16.0, kThermalDiffusion[1]);
-    d[1] = turbopause_blend(d[1], m.at_altitude, a.zhm, a.xmm, 16.0);
+  if (o) {
+    d[1] = a.blend(d[1], 1, 16.0);
     const double rl = pdm[1][1] * pdl[1][16] * a.solar;
     d[1] *= chemistry_correction2(z, rl, pdm[1][5] * pdl[1][3], pdm[1][4] * pdl[1][2], pdm[1][5] * pdl[1][4]);
     d[1] *= chemistry_correction(z, pdm[1][3] * pdl[1][14], pdm[1][7] * pdl[1][13], pdm[1][6] * pdl[1][12]);
@@ -138,24 +149,24 @@ void minor_species(const SpeciesAt& a, std::array<double, 9>& d) {
   // O₂: blended below 250 km; a departure from diffusive equilibrium above zlb at every altitude.
   d[3] = a.diffusive(3, 32.0, kThermalDiffusion[3]);
   if (a.mixing) {
-    if (z <= kMixingTop[3]) d[3] = a.blend_to_mixing_ratio(d[3], 3, 3, 32.0, kThermalDiffusion[3], 1.0, 107, 106);
+    if (o2) d[3] = a.blend_to_mixing_ratio(d[3], 2, 3, 32.0, 107, 106);
     const double rc32 = pdm[3][3] * pdl[1][23] * a.solar;
     d[3] *= chemistry_correction2(z, rc32, pdm[3][7] * pdl[1][22], pdm[3][6] * pdl[1][21], pdm[3][7] * pdl[0][22]);
   }
 
   // Ar.
   d[4] = a.diffusive(4, 40.0, kThermalDiffusion[4]);
-  if (a.mixing && z <= kMixingTop[4]) d[4] = a.blend_to_mixing_ratio(d[4], 4, 4, 40.0, kThermalDiffusion[4], 1.0, 109, 108);
+  if (ar) d[4] = a.blend_to_mixing_ratio(d[4], 3, 4, 40.0, 109, 108);
 
   // H and N: blended, ratio and chemistry corrections.
   d[6] = a.diffusive(5, 1.0, kThermalDiffusion[6]);
-  if (a.mixing && z <= kMixingTop[6]) {
-    d[6] = a.blend_to_mixing_ratio(d[6], 5, 5, 1.0, kThermalDiffusion[6], std::abs(pdl[1][17]), 111, 110);
+  if (h) {
+    d[6] = a.blend_to_mixing_ratio(d[6], 4, 5, 1.0, 111, 110);
     d[6] *= chemistry_correction(z, pdm[5][3] * pdl[1][20], pdm[5][7] * pdl[1][19], pdm[5][6] * pdl[1][18]);
   }
   d[7] = a.diffusive(6, 14.0, kThermalDiffusion[7]);
-  if (a.mixing && z <= kMixingTop[7]) {
-    d[7] = a.blend_to_mixing_ratio(d[7], 6, 6, 14.0, kThermalDiffusion[7], std::abs(pdl[0][2]), 1, 0);
+  if (n) {
+    d[7] = a.blend_to_mixing_ratio(d[7], 5, 6, 14.0, 1, 0);
     d[7] *= chemistry_correction(z, pdm[6][3] * pdl[0][5], pdm[6][7] * pdl[0][4], pdm[6][6] * pdl[0][3]);
   }
 }
@@ -194,60 +205,60 @@ ThermosphereRegime thermosphere_regime(double z, const ThermosphereDrivers& drv,
   return r;
 }
 
-ThermosphereProfile thermosphere_profile(const ThermosphereRegime& r, const ThermosphereDrivers& drv,
-                                         const Coefficients& c, const Gravity& g) {
-  return ThermosphereProfile(g, r.t_inf, drv.t_lb, c.ptm[5], r.shape, r.node_z, r.node_t, r.bottom_gradient, r.spline);
-}
-
-ThermosphereProfile hot_oxygen_profile(const ThermosphereRegime& r, const Coefficients& c, const Gravity& g) {
+RegimeProfiles regime_profiles(const ThermosphereRegime& r, const ThermosphereDrivers& drv, const Coefficients& c,
+                               const Gravity& g, double lowest_km, bool mixing) {
+  const auto& pdm = c.pdm;
   const double t_hot = hot_oxygen_temperature_K(c);
-  return ThermosphereProfile(g, t_hot, t_hot, c.ptm[5], r.shape, r.node_z, r.node_t, r.bottom_gradient, r.hot_spline);
-}
-
-UpperProfiles upper_profiles(const ThermosphereDrivers& drv, const Coefficients& c, const Gravity& g) {
-  const double bottom = std::max(kMixingTopHighest, c.pdl[1][15]);
-  const ThermosphereRegime r = thermosphere_regime(std::nextafter(bottom, 1e300), drv, c);
-  return UpperProfiles{bottom, thermosphere_profile(r, drv, c, g), hot_oxygen_profile(r, c, g)};
+  RegimeProfiles rp{r,
+                    ThermosphereProfile(g, r.t_inf, drv.t_lb, c.ptm[5], r.shape, r.node_z, r.node_t, r.bottom_gradient,
+                                        r.spline),
+                    ThermosphereProfile(g, t_hot, t_hot, c.ptm[5], r.shape, r.node_z, r.node_t, r.bottom_gradient,
+                                        r.hot_spline)};
+  const double xmm = pdm[2][4];
+  // N₂'s mixed density at its turbopause: the anchor of every mixing correction, all of them below 450 km.
+  if (lowest_km <= kMixingTopHighest)
+    rp.b28 = rp.profile.density(pdm[2][2] * drv.turbopause, drv.lower_boundary[0], 28.0 - xmm,
+                                kThermalDiffusion[2] - 1.0);
+  for (int i = 0; i < 6; ++i) {
+    const MinorSpecies& m = kMinor[i];
+    if (!mixing || !blended_at(i, lowest_km)) continue;
+    rp.anchor[i] = rp.profile.density(pdm[m.pdm_row][2], drv.lower_boundary[m.boundary], m.mass - xmm, m.alpha - 1.0);
+    if (i != 1) rp.ratio_log[i] = std::log(rp.b28 * pdm[m.pdm_row][1] * mixing_ratio_scale(c, i) / rp.anchor[i]);
+  }
+  return rp;
 }
 
 Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, const Situation& at,
-                          const SwitchFactors& sw, const Coefficients& c, const Gravity& g, const UpperProfiles* upper) {
+                          const SwitchFactors& sw, const Coefficients& c, const Gravity& g,
+                          const RegimeProfiles* shared) {
   const auto& pdl = c.pdl;
   const auto& pdm = c.pdm;
   const double z = altitude_km;
+  const bool mixing = sw.main[15] != 0;
   const ThermosphereRegime r = thermosphere_regime(z, drv, c);
+  std::optional<RegimeProfiles> own;
+  const RegimeProfiles& rp =
+      shared != nullptr && shared->regime == r ? *shared : own.emplace(regime_profiles(r, drv, c, g, z, mixing));
   Thermosphere out;
   out.exospheric_temperature_K = r.t_inf;
   out.bottom_node_temperature_K = r.node_t[4];
   out.bottom_node_gradient_K_km = r.bottom_gradient;
 
-  const bool mixing_region = z <= kMixingTopHighest;
-  // Above every mixing top and za the column's prebuilt profiles serve (the same regime, so the same values).
-  const bool prebuilt = upper != nullptr && z > upper->bottom_km;
-  std::optional<ThermosphereProfile> own;
-  const ThermosphereProfile& profile = prebuilt ? upper->profile : own.emplace(thermosphere_profile(r, drv, c, g));
-  const ThermosphereProfile::Level here = profile.level(z);  // shared by every species' density at z
-  const bool mixing = sw.main[15] != 0;
+  const ThermosphereProfile::Level here = rp.profile.level(z);  // shared by every species' density at z
   const double xmm = pdm[2][4];
   auto& d = out.d;
 
   // N₂: diffusive; the mixed profile anchored at its turbopause; the mixed density also anchors the others.
-  const double db28 = drv.lower_boundary[0];
-  d[2] = profile.density(here, db28, 28.0, kThermalDiffusion[2]);
-  const double b28 = mixing_region
-                         ? profile.density(pdm[2][2] * drv.turbopause, db28, 28.0 - xmm, kThermalDiffusion[2] - 1.0)
-                         : 0.0;
+  d[2] = rp.profile.density(here, drv.lower_boundary[0], 28.0, kThermalDiffusion[2]);
   const double zhm = pdm[2][3] * pdl[1][5];
   if (z <= kMixingTop[2]) {
-    out.mixed_n2_cm3 = profile.density(here, b28, xmm, kThermalDiffusion[2]);
+    out.mixed_n2_cm3 = rp.profile.density(here, rp.b28, xmm, kThermalDiffusion[2]);
     if (mixing) d[2] = turbopause_blend(d[2], out.mixed_n2_cm3, zhm, xmm, 28.0);
   }
 
-  const SpeciesAt species{profile, here, c, drv, z, mixing, xmm, zhm, b28,
-                          1.0 + sw.main[1] * pdl[0][23] * at.mean_minus_150};
+  const SpeciesAt species{rp, here, c, drv, z, mixing, xmm, zhm, 1.0 + sw.main[1] * pdl[0][23] * at.mean_minus_150};
   minor_species(species, d);
-  std::optional<ThermosphereProfile> own_hot;
-  d[8] = anomalous_oxygen(z, c, g, drv, prebuilt ? upper->hot : own_hot.emplace(hot_oxygen_profile(r, c, g)));
+  d[8] = anomalous_oxygen(z, c, g, drv, rp.hot);
   d[5] = kAtomicMassGram * (4.0 * d[0] + 16.0 * d[1] + 28.0 * d[2] + 32.0 * d[3] + 40.0 * d[4] + d[6] + 14.0 * d[7]);
   out.temperature_K = here.temperature_K;
   return out;
