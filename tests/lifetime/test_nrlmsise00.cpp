@@ -405,7 +405,8 @@ TEST(Nrlmsise00, ColumnFromSharedPartsEqualsColumnBitForBit) {
         const Column want(each), got(place, season, Weather(f107, in.f107a_sfu, in.ap_daily));
         for (const double z : altitudes) {
           const Output a = want.at(z), b = got.at(z);
-          EXPECT_EQ(b.drag_mass_density_kg_m3, a.drag_mass_density_kg_m3) << "case " << i + 1 << " day " << day << " at " << z;
+          EXPECT_EQ(b.drag_mass_density_kg_m3, a.drag_mass_density_kg_m3)
+              << "case " << i + 1 << " day " << day << " at " << z;
           EXPECT_EQ(b.temperature_K, a.temperature_K) << "case " << i + 1 << " day " << day << " at " << z;
           EXPECT_EQ(b.o_m3, a.o_m3) << "case " << i + 1 << " day " << day << " at " << z;
           EXPECT_EQ(b.n2_m3, a.n2_m3) << "case " << i + 1 << " day " << day << " at " << z;
@@ -415,7 +416,8 @@ TEST(Nrlmsise00, ColumnFromSharedPartsEqualsColumnBitForBit) {
         const Column down(place, season, Weather(f107, in.f107a_sfu, in.ap_daily));
         for (int k = static_cast<int>(std::size(altitudes)) - 1; k >= 0; --k) {
           const double z = std::min(altitudes[k] + 0.3, 2500.0);
-          EXPECT_EQ(down.at(z).drag_mass_density_kg_m3, want.at(z).drag_mass_density_kg_m3) << "case " << i + 1 << " at " << z;
+          EXPECT_EQ(down.at(z).drag_mass_density_kg_m3, want.at(z).drag_mass_density_kg_m3)
+              << "case " << i + 1 << " at " << z;
         }
       }
     }

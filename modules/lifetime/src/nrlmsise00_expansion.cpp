@@ -366,7 +366,8 @@ const Coefficients::Row100& lower_set(const Coefficients& c, int k) {
 
 DayPhases day_phases(const Coefficients& c, double day_of_year, bool middle_atmosphere) {
   DayPhases d;
-  for (int k = 0; k < kThermosphereSets; ++k) d.thermosphere[k] = thermosphere_season(thermosphere_set(c, k), day_of_year);
+  for (int k = 0; k < kThermosphereSets; ++k)
+    d.thermosphere[k] = thermosphere_season(thermosphere_set(c, k), day_of_year);
   // The lower thermosphere's nodes and the 72.5 km gradient (pma[8]) serve every altitude; the rest only below 72.5 km.
   for (int k = 0; k < kLowerSets; ++k)
     if (middle_atmosphere || k < kSetPma0 || k == kSetPma0 + 8)

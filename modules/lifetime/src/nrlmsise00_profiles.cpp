@@ -125,7 +125,8 @@ ThermosphereProfile::Level ThermosphereProfile::level(double z_km) const {
       l.log_tlb_over_t = std::log(t_lb_ / l.temperature_K);
     }
   } else {
-    if (!with_spline_) throw std::logic_error("NRLMSISE-00: thermosphere profile built without its spline used below za");
+    if (!with_spline_)
+      throw std::logic_error("NRLMSISE-00: thermosphere profile built without its spline used below za");
     l.zeta = zeta_a_;
     l.log_tlb_over_t = log_tlb_over_ta_;
     const NodeProfile::Point p = lower_.at(std::max(z_km, bottom_km_));
