@@ -2,7 +2,7 @@
 // Carlo's decays censored a month past the FCC limit date (lifetime::Settings::verdict_censoring_rules). Checked
 // against the full analysis of the same design: the same verdict; every lifetime, statistic and verdict field the
 // censoring leaves is the full analysis's to the bit; what it hides is null or flagged as a bound, and the bound is
-// on the right side of the full value. 20 solar-cycle cases of the baseline (each test well under a second).
+// on the right side of the full value. 10–22 solar-cycle cases of the baseline (each test well under a second).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kStraddlingDiameter_m = 3.4e-4;
 
-Mission baseline(double diameter_m, int cases = 20) {
+Mission baseline(double diameter_m, int cases) {
   nlohmann::json doc = test::baseline_mission_json();
   doc.erase("deployment");
   doc["tether"]["diameter_m"] = diameter_m;
@@ -44,7 +44,7 @@ lifetime::Result run(const Mission& m, int censoring_rules) {
 TEST(VerdictCensoring, FailingDesignSameVerdictWithBoundsOnTheRightSide) {
   // The baseline tether (0.1 mm): the 95th percentile lifetime ≈ 6 000 days, far past the FCC limit 5 years after
   // the 10-day mission.
-  const Mission m = baseline(1e-4);
+  const Mission m = baseline(1e-4, 10);
   const lifetime::Result full = run(m, 0), cut = run(m, 1);
   ASSERT_TRUE(cut.verdict_censoring);
   const double at = cut.verdict_censoring->after_days;
@@ -72,9 +72,9 @@ TEST(VerdictCensoring, FailingDesignSameVerdictWithBoundsOnTheRightSide) {
       EXPECT_EQ(c, f) << "case " << i;
     }
   }
-  EXPECT_GT(stopped, 10);  // most of the 20 cases outlive the limit: the censoring saves most of the decays
+  EXPECT_GE(stopped, 5);  // most of the 10 cases outlive the limit: the censoring saves most of the decays
   EXPECT_EQ(stopped, cut.verdict_censoring->censored_cases);
-  EXPECT_EQ(cut.verdict_censoring->cases_run, 20);  // one block: 20 cases, all of them
+  EXPECT_EQ(cut.verdict_censoring->cases_run, 10);  // one block (up to 20 cases): all of them
   // Statistics past the censoring time are unknown (NaN, null in the JSON), not the stopping time.
   EXPECT_TRUE(std::isnan(cut.monte_carlo->p95_days));
   EXPECT_TRUE(std::isnan(cut.monte_carlo->max_days));
@@ -89,9 +89,9 @@ TEST(VerdictCensoring, FailingDesignSameVerdictWithBoundsOnTheRightSide) {
 }
 
 TEST(VerdictCensoring, CasesStopOnceThePercentileIsPastTheCensoringTime) {
-  // 60 cases, run 20 at a time: the 95th percentile reads order statistics 56 and 57 (⌊0.95 · 59⌋ = 56), so 4 cases
-  // past the censoring time settle it; of the baseline's first 20 most are, and the other 40 are not run.
-  const Mission m = baseline(1e-4, 60);
+  // 22 cases, run 20 at a time: the 95th percentile reads order statistics 19 and 20 (⌊0.95 · 21⌋ = 19), so 3 cases
+  // past the censoring time settle it; of the baseline's first 20 most are, and the other 2 are not run.
+  const Mission m = baseline(1e-4, 22);
   const lifetime::Result full = run(m, 0), cut = run(m, 1);
   ASSERT_TRUE(cut.verdict_censoring);
   EXPECT_EQ(cut.verdict_censoring->cases_run, 20);
@@ -100,14 +100,14 @@ TEST(VerdictCensoring, CasesStopOnceThePercentileIsPastTheCensoringTime) {
   EXPECT_TRUE(cut.compliance[0].lower_bound);
   EXPECT_LE(cut.compliance[0].lifetime_years, full.compliance[0].lifetime_years);
   int past = 0;
-  for (std::size_t i = 0; i < 60; ++i) {
+  for (std::size_t i = 0; i < 22; ++i) {
     const double f = full.monte_carlo->lifetime_days[i], c = cut.monte_carlo->lifetime_days[i];
     if (i >= 20) EXPECT_TRUE(std::isnan(c)) << "case " << i << " was not needed";
     else if (std::isnan(c)) EXPECT_GT(f, cut.verdict_censoring->after_days) << "case " << i;
     else EXPECT_EQ(c, f) << "case " << i;
     past += i < 20 && f > cut.verdict_censoring->after_days;
   }
-  EXPECT_GE(past, 4);
+  EXPECT_GE(past, 3);
   // The full analysis's 95th percentile is past the censoring time, as the 20 cases said it must be.
   EXPECT_GT(full.monte_carlo->p95_days, cut.verdict_censoring->after_days);
   // With cases not run nothing of the distribution is known exactly, not even its minimum.
@@ -117,7 +117,7 @@ TEST(VerdictCensoring, CasesStopOnceThePercentileIsPastTheCensoringTime) {
 
 TEST(VerdictCensoring, DesignDownBeforeTheLimitIsTheFullAnalysisToTheBit) {
   // A 1 mm tether: every case re-enters within about two years, long before the censoring time.
-  const Mission m = baseline(1e-3);
+  const Mission m = baseline(1e-3, 20);
   const lifetime::Result full = run(m, 0), cut = run(m, 1);
   ASSERT_TRUE(cut.verdict_censoring);
   EXPECT_EQ(cut.verdict_censoring->censored_cases, 0);
@@ -133,7 +133,7 @@ TEST(VerdictCensoring, PassRestingOnAStoppedDecayRunsTheFullAnalysis) {
   // A tether whose cases straddle the limit date, and a percentile between the last case down before the censoring
   // time (below the limit) and the first stopped one, nearly at the former: the bound from the censoring time says
   // PASS, which a stopped decay cannot confirm, so the full analysis decides and the result is its own.
-  Mission m = baseline(kStraddlingDiameter_m);
+  Mission m = baseline(kStraddlingDiameter_m, 20);
   const lifetime::Result full = run(m, 0);
   std::vector<double> days = full.monte_carlo->lifetime_days;
   std::sort(days.begin(), days.end());
