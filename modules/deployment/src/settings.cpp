@@ -33,6 +33,23 @@ const char* tether_model_name(TetherModel m) {
 
 namespace detail {
 
+namespace {
+// A tabulated law's rows: times from 0, increasing; exit velocities finite, ≥ 0, ending at 0. `where` names each row
+// (its JSON path, or its file:line).
+void check_law_rows(const std::vector<double>& t, const std::vector<double>& v, const std::vector<std::string>& where) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (i == 0 && t[0] != 0.0) throw InputError(where[0] + ": the first time must be 0 (start of deployment)");
+    if (i > 0 && !(t[i] > t[i - 1]))
+      throw InputError(fmt::format("{}: time {} s is not after the previous row's {} s (times must increase)",
+                                   where[i], t[i], t[i - 1]));
+    if (!(v[i] >= 0) || !std::isfinite(v[i]))
+      throw InputError(fmt::format("{}: exit velocity {} m/s must be >= 0", where[i], v[i]));
+  }
+  if (v.back() != 0.0)
+    throw InputError(fmt::format("{}: the last exit velocity must be 0 (the deployment must stop)", where.back()));
+}
+}  // namespace
+
 DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir) {
   const LawKind kind = *law_kind_from_name(o.choice("kind", open_loop_law_kind_names()));  // (reference: open-loop only)
   const double l_init = o.number("initial_length_m", Bound::positive());
@@ -71,10 +88,10 @@ DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir)
     }
   } else {
     std::vector<double> t, v;
-    std::vector<std::string> where;  // message location of each row
     if (o.has("table") == o.has("file"))
       o.fail(o.has("table") ? "file" : "table", "give exactly one of \"table\" (inline [[t_s, v_m_s], ...]) or \"file\"");
     if (o.has("table")) {
+      std::vector<std::string> where;  // each row's JSON path
       const nlohmann::json& tab = o.raw("table");
       if (!tab.is_array() || tab.size() < 2)
         o.fail("table", fmt::format("expected an array of at least 2 [t_s, exit_velocity_m_s] pairs, got {}",
@@ -87,27 +104,24 @@ DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir)
         t.push_back(row[0].get<double>());
         v.push_back(row[1].get<double>());
       }
+      check_law_rows(t, v, where);
     } else {
+      // Every error in the file names the field that points at it and the file's line ("/deployment/law/file:
+      // law.csv:4: ..."), as the flux tables' errors do.
       const std::string file = o.string("file");
-      const std::string full = resolve_path(mission_dir, file);
-      const io::NumericTable tab = io::read_csv_table(full);
-      const auto ct = tab.column(tab.column_index("t_s"));
-      const auto cv = tab.column(tab.column_index("exit_velocity_m_s"));
-      t = ct;
-      v = cv;
-      for (std::size_t i = 0; i < t.size(); ++i) where.push_back(fmt::format("{}:{}", full, tab.line_of_row[i]));
-      if (t.size() < 2) throw InputError(fmt::format("{}: expected at least 2 rows", full));
+      try {
+        const std::string full = resolve_path(mission_dir, file);
+        const io::NumericTable tab = io::read_csv_table(full);
+        t = tab.column(tab.column_index("t_s"));
+        v = tab.column(tab.column_index("exit_velocity_m_s"));
+        std::vector<std::string> where;  // each row's file:line
+        for (std::size_t i = 0; i < t.size(); ++i) where.push_back(fmt::format("{}:{}", full, tab.line_of_row[i]));
+        if (t.size() < 2) throw InputError(fmt::format("{}: expected at least 2 rows, found {}", full, t.size()));
+        check_law_rows(t, v, where);
+      } catch (const InputError& e) {
+        o.fail("file", fmt::format("\"{}\": {}", file, e.what()));
+      }
     }
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      if (i == 0 && t[0] != 0.0) throw InputError(where[0] + ": the first time must be 0 (start of deployment)");
-      if (i > 0 && !(t[i] > t[i - 1]))
-        throw InputError(fmt::format("{}: time {} s is not after the previous row's {} s (times must increase)",
-                                     where[i], t[i], t[i - 1]));
-      if (!(v[i] >= 0) || !std::isfinite(v[i]))
-        throw InputError(fmt::format("{}: exit velocity {} m/s must be >= 0", where[i], v[i]));
-    }
-    if (v.back() != 0.0)
-      throw InputError(fmt::format("{}: the last exit velocity must be 0 (the deployment must stop)", where.back()));
     law = DeploymentLaw::from_table(l_init, t, v);
   }
   o.finish();

@@ -116,12 +116,12 @@ AtmosphereSpec parse_atmosphere(JsonObject& a, const Common& common, double epoc
         spec.cycle = parse_solar_cycle(a.object("solar_cycle"), Bound::positive());
       } else {
         spec.flux_source = FluxSource::space_weather_file;
-        const std::string file = common.resolve(a.string("space_weather_file"));
-        const std::string column = a.string_or("f107_column", "F10.7_OBS_CENTER81");
+        const std::string name = a.string("space_weather_file"), column = a.string_or("f107_column", "F10.7_OBS_CENTER81");
         const std::string start = a.string("start_date");
-        long long day;
-        if (!parse_date(start, day)) a.fail("start_date", fmt::format("expected YYYY-MM-DD, got \"{}\"", start));
-        spec.series = space_weather_series(file, column, start);
+        if (long long day; !parse_date(start, day)) a.fail("start_date", fmt::format("expected YYYY-MM-DD, got \"{}\"", start));
+        try {  // an unreadable or malformed file: the field that names it, then the file's line
+          spec.series = space_weather_series(common.resolve(name), column, start);
+        } catch (const InputError& e) { a.fail("space_weather_file", fmt::format("\"{}\": {}", name, e.what())); }
       }
       if (!a.has("space_weather_file") && (a.has("start_date") || a.has("f107_column")))
         a.fail(a.has("start_date") ? "start_date" : "f107_column", "only used with \"space_weather_file\"");

@@ -39,12 +39,16 @@ void parse_msafe_settings(JsonObject& a, const Common& common, Nrlmsise00Setting
     a.fail("msafe_percentile", fmt::format("expected 5, 50 or 95 (the MSAFE columns), got {}", s.msafe_percentile));
   s.msafe_z = (s.msafe_percentile - 50) / 45.0 * kMsafeZ95;
   const std::string file = common.resolve(name);
-  s.msafe = std::make_shared<const MsafeTable>(parse_msafe(io::read_file(file), file));
-  const auto& last = s.msafe->rows.back();
-  if (last.day < s.epoch_day)
-    throw_file_error(file, last.line, fmt::format("out of date: its last month {} is before the epoch {} (get the "
-                                                  "current table from NASA MSFC, modules/lifetime/README.md)",
-                                                  last.month, s.epoch_text));
+  try {  // a file that cannot be read, parsed or is out of date: the field that names it, then the file's line
+    s.msafe = std::make_shared<const MsafeTable>(parse_msafe(io::read_file(file), file));
+    const auto& last = s.msafe->rows.back();
+    if (last.day < s.epoch_day)
+      throw_file_error(file, last.line, fmt::format("out of date: its last month {} is before the epoch {} (get the "
+                                                    "current table from NASA MSFC, modules/lifetime/README.md)",
+                                                    last.month, s.epoch_text));
+  } catch (const InputError& e) {
+    a.fail("msafe_file", fmt::format("\"{}\": {}", name, e.what()));
+  }
 }
 
 }  // namespace
@@ -100,7 +104,11 @@ void parse_nrlmsise00(JsonObject& a, const Common& common, double epoch_unix_s, 
   s.source = MsisWeatherSource::file;
   if (a.has("space_weather_file")) {
     s.table_name = a.string("space_weather_file");
-    s.table = space_weather_table(common.resolve(s.table_name));
+    try {  // a file that cannot be read or parsed: the field that names it, then the file's line
+      s.table = space_weather_table(common.resolve(s.table_name));
+    } catch (const InputError& e) {
+      a.fail("space_weather_file", fmt::format("\"{}\": {}", s.table_name, e.what()));
+    }
   } else {
     s.table_name = "shipped SW-All.csv (CelesTrak, snapshot 2026-04)";
     s.table = space_weather_table(io::data_file(kShippedSpaceWeather).string());

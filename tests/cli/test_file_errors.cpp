@@ -1,0 +1,140 @@
+// A file the mission points at that cannot be read, or holds a bad row, is an input error naming both the JSON
+// field that points at it and the file's line (issue #25 item 3), with exit code 2 and nothing written: the
+// deployment law's `file`, the f107 atmosphere's `space_weather_file`, NRLMSISE-00's `space_weather_file` and
+// `msafe_file`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "cli_run.hpp"
+#include "dtes/io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using dtes::test::CliRun;
+using dtes::test::dtes_run;
+
+// The CelesTrak SW-All.csv header (the columns both space-weather readers look for).
+const char* const kSpaceWeatherHeader = "DATE,AP_AVG,F10.7_OBS,F10.7_OBS_CENTER81\n";
+
+struct Case {
+  fs::path dir, mission;
+};
+
+// The baseline with `edit` applied, written as DIR/m.json beside the files `files` ({name, text}).
+Case mission_with(const std::string& name, const std::function<void(nlohmann::json&)>& edit,
+                  const std::vector<std::pair<std::string, std::string>>& files) {
+  Case c;
+  c.dir = dtes::test::fresh_temp_dir("file_errors", name);
+  nlohmann::json m = nlohmann::json::parse(dtes::io::read_file(dtes::test::kBaselineMission));
+  // The baseline's flux table is a shipped one, found by its bare name from any directory.
+  edit(m);
+  c.mission = c.dir / "m.json";
+  std::ofstream(c.mission) << m.dump(2);
+  for (const auto& [file, text] : files) std::ofstream(c.dir / file) << text;
+  return c;
+}
+
+void table_law(nlohmann::json& m) {
+  m["deployment"]["law"] = {{"kind", "table"}, {"initial_length_m", 1}, {"file", "law.csv"}};
+}
+
+void f107_weather(nlohmann::json& m) {
+  m["lifetime"]["atmosphere"] = {{"kind", "f107"}, {"space_weather_file", "sw.csv"}, {"start_date", "2025-01-01"}};
+}
+
+void msis_weather(nlohmann::json& m) {
+  m["orbit"]["epoch_utc"] = "2025-01-02";
+  m["lifetime"]["atmosphere"] = {{"kind", "nrlmsise00"}, {"space_weather_file", "sw.csv"}};
+}
+
+// Exit code 2 and a message holding every one of `needles`.
+void expect_named(const CliRun& r, const std::vector<std::string>& needles) {
+  EXPECT_EQ(r.code, 2) << r.err;
+  for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << "no \"" << n << "\" in: " << r.err;
+}
+
+}  // namespace
+
+TEST(FileErrors, DeploymentLawFileNamesItsFieldAndLine) {
+  const std::string ptr = "/deployment/law/file: \"law.csv\": ";
+  {  // missing file
+    const Case c = mission_with("law_missing", table_law, {});
+    expect_named(dtes_run({"validate", c.mission.string()}), {ptr, "cannot open"});
+  }
+  {  // a cell that is not a number, on the file's line 3
+    const Case c = mission_with("law_cell", table_law, {{"law.csv", "t_s,exit_velocity_m_s\n0,0.5\nten,0.2\n20,0\n"}});
+    expect_named(dtes_run({"validate", c.mission.string()}), {ptr, (c.dir / "law.csv").string() + ":3:"});
+  }
+  {  // times that do not increase (line 4) and a law that does not stop (last row, line 5)
+    Case c = mission_with("law_order", table_law, {{"law.csv", "t_s,exit_velocity_m_s\n0,0.5\n100,0.5\n50,0.2\n200,0\n"}});
+    expect_named(dtes_run({"validate", c.mission.string()}),
+                 {ptr, (c.dir / "law.csv").string() + ":4: time 50 s is not after the previous row's 100 s"});
+    std::ofstream(c.dir / "law.csv") << "t_s,exit_velocity_m_s\n0,0.5\n100,0.5\n200,0.1\n";
+    expect_named(dtes_run({"validate", c.mission.string()}),
+                 {ptr, (c.dir / "law.csv").string() + ":4: the last exit velocity must be 0"});
+  }
+  {  // a missing column: the header line
+    const Case c = mission_with("law_column", table_law, {{"law.csv", "t_s,v\n0,0.5\n20,0\n"}});
+    expect_named(dtes_run({"validate", c.mission.string()}),
+                 {ptr, (c.dir / "law.csv").string() + ":1: no column \"exit_velocity_m_s\""});
+  }
+  {  // nothing written: a report run stops before any output exists
+    const Case c = mission_with("law_report", table_law, {{"law.csv", "t_s,exit_velocity_m_s\n0,0.5\nten,0.2\n"}});
+    const fs::path out = c.dir / "rep";
+    expect_named(dtes_run({"report", c.mission.string(), "--out", out.string()}), {ptr, ":3:"});
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(FileErrors, F107SpaceWeatherFileNamesItsFieldAndLine) {
+  const std::string ptr = "/lifetime/atmosphere/space_weather_file: \"sw.csv\": ";
+  {
+    const Case c = mission_with("f107_missing", f107_weather, {});
+    expect_named(dtes_run({"validate", c.mission.string()}), {ptr, "cannot open"});
+  }
+  {  // F10.7 not a number on line 3
+    const Case c = mission_with("f107_cell", f107_weather,
+                                {{"sw.csv", std::string(kSpaceWeatherHeader) + "2025-01-01,10,150,150\n"
+                                                                               "2025-01-02,10,150,abc\n"}});
+    expect_named(dtes_run({"validate", c.mission.string()}),
+                 {ptr, (c.dir / "sw.csv").string() + ":3: F10.7_OBS_CENTER81: expected a number"});
+  }
+  {  // not a table at all; nothing written by a report run
+    const Case c = mission_with("f107_out", f107_weather, {{"sw.csv", "not a table\n"}});
+    const fs::path out = c.dir / "rep";
+    expect_named(dtes_run({"report", c.mission.string(), "--out", out.string()}), {ptr, (c.dir / "sw.csv").string()});
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(FileErrors, NrlmsiseSpaceWeatherAndMsafeFilesNameTheirFieldAndLine) {
+  const std::string ptr = "/lifetime/atmosphere/space_weather_file: \"sw.csv\": ";
+  {
+    const Case c = mission_with("msis_missing", msis_weather, {});
+    expect_named(dtes_run({"validate", c.mission.string()}), {ptr, "cannot open"});
+  }
+  {  // Ap out of its range on line 2
+    const Case c = mission_with("msis_cell", msis_weather,
+                                {{"sw.csv", std::string(kSpaceWeatherHeader) + "2025-01-01,900,150,150\n"
+                                                                               "2025-01-02,10,150,150\n"}});
+    expect_named(dtes_run({"validate", c.mission.string()}),
+                 {ptr, (c.dir / "sw.csv").string() + ":2: AP_AVG: expected a number in [0, 400]"});
+  }
+  {  // an MSAFE forecast with text after its first row (line 3), beside the shipped SW-All.csv
+    auto msafe = [](nlohmann::json& m) {
+      m["orbit"]["epoch_utc"] = "2026-12-10";
+      m["lifetime"]["atmosphere"] = {{"kind", "nrlmsise00"}, {"msafe_file", "msafe.txt"}, {"msafe_percentile", 50}};
+    };
+    const Case c = mission_with("msafe", msafe,
+                                {{"msafe.txt", "TABLE 3 (TEST)\n  2027.0000  JAN   138.0  118.0  108.0  21.0  15.0  11.0\n"
+                                               "end of table\n"}});
+    expect_named(dtes_run({"validate", c.mission.string()}),
+                 {"/lifetime/atmosphere/msafe_file: \"msafe.txt\": ", (c.dir / "msafe.txt").string() + ":3: expected a row"});
+  }
+}
