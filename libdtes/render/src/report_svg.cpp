@@ -170,6 +170,13 @@ void find_ranges(LinePlot& p) {
     if (std::isfinite(v) && v - r.lo < 0.5 * margin) r.lo = v - margin;
     if (std::isfinite(v) && r.hi - v < 0.5 * margin) r.hi = v + margin;
   }
+  // A categorical y axis: the first and last categories half a row from the bottom and top edges (a success chart's
+  // point on its row, not under the frame).
+  if (!fig.y_names.empty() && !fig.log_y)
+    for (const auto& [y, name] : fig.y_names) {
+      yr.lo = std::min(yr.lo, y - 0.5);
+      yr.hi = std::max(yr.hi, y + 0.5);
+    }
 }
 
 // Reference lines at the same value (the design point that is also a sizing answer) are one line with both names:

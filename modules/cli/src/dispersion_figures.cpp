@@ -119,6 +119,11 @@ std::optional<report::Figure> success_figure(const nlohmann::json& s) {
   f.id = "success_1";
   f.title = "Probability of mission success by criterion";
   f.x_label = "probability of success";
+  // The whole probability axis whatever the data, its ends drawn: a probability of 0 or 1 (a criterion none or every
+  // sample meets) and its Wilson interval lie on a reference line inside the frame (the axis's margin), not on the
+  // frame; the renderer keeps each criterion half a row from the top and bottom edges.
+  f.markers.push_back({report::Marker::Axis::x, 0.0, "none succeed: P = 0"});
+  f.markers.push_back({report::Marker::Axis::x, 1.0, "all succeed: P = 1"});
   report::Series interval{"Wilson 95 % interval", {}, {}, false}, point{"observed fraction", {}, {}, true};
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const double y = static_cast<double>(rows.size() - i);  // the first criterion on top

@@ -1,0 +1,68 @@
+// The dispersion report's success figure (issue #25 items 7-8): a probability of exactly 0 or 1 (a criterion every
+// sample meets, or none does) and its Wilson interval stand off the frame, on an axis spanning 0 to 1 whatever the
+// data (its ends drawn as reference lines) and with each criterion half a row from the top and bottom edges; the
+// drawn figure passes the figure checks (tests/support/svg_figure_check.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "dtes/report_svg.hpp"
+#include "svg_figure_check.hpp"
+#include "sweep_figures.hpp"
+
+namespace {
+
+// Wilson's 95 % score interval for k successes in n (the summary's wilson95_low/high).
+std::pair<double, double> wilson95(double k, double n) {
+  const double z = 1.959963984540054, p = k / n, d = 1 + z * z / n;
+  const double mid = (p + z * z / (2 * n)) / d, half = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d;
+  return {std::max(0.0, mid - half), std::min(1.0, mid + half)};
+}
+
+nlohmann::json success_of(double k, double n) {
+  const auto [lo, hi] = wilson95(k, n);
+  return {{"probability", k / n}, {"wilson95_low", lo}, {"wilson95_high", hi},
+          {"successes", static_cast<std::size_t>(k)}, {"n", static_cast<std::size_t>(n)}};
+}
+
+}  // namespace
+
+TEST(SuccessFigure, ProbabilitiesOfZeroAndOneStandOffTheFrame) {
+  // 400 samples: every deployment stable (P = 1, interval 0.9905–1), no sample survives (P = 0, 0–0.0095).
+  nlohmann::json s = {{"success_criteria", "stable_deployment survival.accumulating>=0.9"}};
+  s["groups"] = nlohmann::json::array({{{"grid", nlohmann::json::object()},
+                                        {"success",
+                                         {{"success.stable_deployment", success_of(400, 400)},
+                                          {"success.survival", success_of(0, 400)},
+                                          {"success.all", success_of(0, 400)}}}}});
+  const auto f = dtes::cli::detail::success_figure(s);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_NEAR(s["groups"][0]["success"]["success.stable_deployment"]["wilson95_low"].get<double>(), 0.990488, 1e-6);
+  // The probability axis's ends are drawn (so the axis spans 0 to 1 whatever the data, with the renderer's margin).
+  ASSERT_EQ(f->markers.size(), 2u);
+  EXPECT_EQ(f->markers[0].value, 0.0);
+  EXPECT_EQ(f->markers[1].value, 1.0);
+
+  std::string svg;
+  const dtes::report::FigureGeometry g = dtes::report::figure_geometry(*f, &svg);
+  const double width = g.plot.x1 - g.plot.x0, height = g.plot.y1 - g.plot.y0;
+  // The series' points and interval ends come first, the two reference lines (frame top to bottom) last.
+  ASSERT_GT(g.polylines.size(), f->markers.size());
+  const std::size_t data_lines = g.polylines.size() - f->markers.size();
+  for (std::size_t k = data_lines; k < g.polylines.size(); ++k)
+    for (const auto& [x, y] : g.polylines[k]) EXPECT_GT(std::min(x - g.plot.x0, g.plot.x1 - x), 0.035 * width) << x;
+  std::size_t points = 0;
+  for (std::size_t k = 0; k < data_lines; ++k)
+    for (const auto& [x, y] : g.polylines[k]) {
+      ++points;
+      // The axis's 4 % margin beyond 0 and 1 (0.04 of −0.04…1.04) from the left and right edges; half a row of
+      // three (1/6 of the height) from the top and bottom.
+      EXPECT_GT(x - g.plot.x0, 0.035 * width) << x;
+      EXPECT_GT(g.plot.x1 - x, 0.035 * width) << x;
+      EXPECT_GT(y - g.plot.y0, 0.15 * height) << y;
+      EXPECT_GT(g.plot.y1 - y, 0.15 * height) << y;
+    }
+  EXPECT_GE(points, 3u);
+  EXPECT_EQ(dtes::test::figure_problems(dtes::test::parse_svg_figure(svg), "success_1.svg"), std::vector<std::string>{});
+}
