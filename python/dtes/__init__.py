@@ -131,11 +131,13 @@ def _cell(column, text):
     return int(text) if column in ("point", "sample") else float(text)
 
 
-def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_table=False):
+def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_table=False, columns=None):
     """A trade study with the CLI's sweep engine (``dtes sweep``): the cartesian grid of `vary`, first axis slowest.
 
     vary: {pointer: [values]} or {pointer: "FROM:TO:N" / "log:FROM:TO:N"} (the --vary forms).
     analyses: names (default: those the mission describes; stability only when named). set: --set overrides.
+    columns: the result columns to keep, as ``--columns`` (a prefix keeps those below it; the points compute only
+    what they need); default every one.
     Returns one dict per grid point (columns as in the CSV: "point", the swept fields, "deployment.max_tension_N",
     …; numbers as the CSV writes them, 10 significant digits), with as_array=True a NumPy structured array, or with
     as_table=True a :class:`Table` (columns in the CSV's order; ``table[column]`` a NumPy array; ``to_dataframe()``)."""
@@ -147,27 +149,28 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_
             axes.append(_dtes._parse_axis(f"{ptr}={values}"))
         else:
             axes.append((ptr, [float(v) for v in values]))
-    columns, rows = _dtes._sweep(mission._core, axes, list(analyses or []), int(threads))
-    records = [{c: _cell(c, v) for c, v in zip(columns, row)} for row in rows]
+    header, rows = _dtes._sweep(mission._core, axes, list(analyses or []), list(columns or []), int(threads))
+    records = [{c: _cell(c, v) for c, v in zip(header, row)} for row in rows]
     if as_table:
-        return Table(records, columns)
+        return Table(records, header)
     if not as_array:
         return records
     import numpy as np  # only here and in deployment_series: `import dtes` itself needs no NumPy
 
-    dtype = [(c, np.int64 if c == "point" else np.float64) for c in columns]
-    return np.array([tuple(r[c] for c in columns) for r in records], dtype=dtype)
+    dtype = [(c, np.int64 if c == "point" else np.float64) for c in header]
+    return np.array([tuple(r[c] for c in header) for r in records], dtype=dtype)
 
 
 def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success=None, analyses=None, set=None,
-               threads=0, as_array=False, as_table=False):
+               threads=0, as_array=False, as_table=False, columns=None):
     """A dispersion study with the CLI's sweep engine (``dtes sweep --sample``): `samples` draws of the inputs
     `sample` ({pointer: "normal:MU:SIGMA" | "lognormal:MEDIAN:FACTOR" | "uniform:A:B" | "triangular:A:MODE:B" |
     "choice:[a,b,c]"}) at every grid point of `vary` (optional, as for sweep). design "mc" or "lhs"; success: the
     trade file's "success" object as a dict. Returns (rows, summary): the rows as sweep() returns them (columns
     "point", the swept fields, "sample", the dispersed fields, the results, the "success.*" flags) and the dict
     `dtes sweep` writes to FILE.summary.json (same bytes for the same seed, whatever the threads). as_array and
-    as_table give the rows as sweep() does."""
+    as_table give the rows as sweep() does; columns keeps only those result columns, as for sweep() (the success
+    flags are kept whatever it names)."""
     if set:
         mission = mission.with_set(set)
     axes = []
@@ -177,17 +180,17 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
         else:
             axes.append((ptr, [float(v) for v in values]))
     specs = [f"{ptr}={dist}" for ptr, dist in sample.items()]
-    columns, rows, summary = _dtes._dispersion(mission._core, axes, specs, int(samples), int(seed), design,
-                                               _dtes._json_text(success, "success") if success is not None else "",
-                                               list(analyses or []), int(threads))
-    records = [{c: _cell(c, v) for c, v in zip(columns, row)} for row in rows]
+    header, rows, summary = _dtes._dispersion(mission._core, axes, specs, int(samples), int(seed), design,
+                                              _dtes._json_text(success, "success") if success is not None else "",
+                                              list(analyses or []), list(columns or []), int(threads))
+    records = [{c: _cell(c, v) for c, v in zip(header, row)} for row in rows]
     if as_table:
-        return Table(records, columns), json.loads(summary)
+        return Table(records, header), json.loads(summary)
     if as_array:
         import numpy as np
 
-        dtype = [(c, np.int64 if c in ("point", "sample") else np.float64) for c in columns]
-        records = np.array([tuple(r[c] for c in columns) for r in records], dtype=dtype)
+        dtype = [(c, np.int64 if c in ("point", "sample") else np.float64) for c in header]
+        records = np.array([tuple(r[c] for c in header) for r in records], dtype=dtype)
     return records, json.loads(summary)
 
 

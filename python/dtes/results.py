@@ -48,6 +48,15 @@ def _convert(value):
     return value
 
 
+def _renamed_column(name):
+    """The new name of a renamed result column (issue #25 item 6: the per-period model's results were
+    ``survivability.paper.*``), else None (dtes/renamed_results.hpp for the CLI)."""
+    old = "survivability.paper"
+    if name == old or name.startswith(old + "."):
+        return "survivability.per_period" + name[len(old):]
+    return None
+
+
 def _attribute(key):
     """A JSON key as a Python attribute name ("class" -> "class_"; keys are otherwise identifiers already)."""
     return key + "_" if keyword.iskeyword(key) else key
@@ -120,6 +129,9 @@ class Table:
 
     def _column(self, name):
         if name not in self._columns:
+            renamed = _renamed_column(name)
+            if renamed is not None and renamed in self._columns:  # no alias: the old name says the new one
+                raise KeyError(f"{name!r} was renamed: did you mean {renamed!r}?")
             raise KeyError(f"no column {name!r} (columns: {', '.join(self._columns)})")
         values = [r.get(name) for r in self._rows]
         array = _numeric_array(values)

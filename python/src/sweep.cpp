@@ -19,8 +19,10 @@ namespace dtes::python {
 namespace {
 using Axes = std::vector<std::pair<std::string, std::vector<double>>>;
 
-// The grid, analyses and threads of a sweep, as `dtes sweep --vary ... --analyses ... --threads` gives them.
-cli::SweepSpec grid_spec(const Axes& axes, const std::vector<std::string>& analyses, unsigned threads) {
+// The grid, analyses, columns and threads of a sweep, as `dtes sweep --vary ... --analyses ... --columns ...
+// --threads` gives them (columns: those kept, and all the points compute; none: every one).
+cli::SweepSpec grid_spec(const Axes& axes, const std::vector<std::string>& analyses,
+                         const std::vector<std::string>& columns, unsigned threads) {
   cli::SweepSpec spec;
   // As `dtes sweep --vary` refuses them: an axis without values, a value that is not a finite number.
   for (const auto& [pointer, values] : axes) {
@@ -34,6 +36,7 @@ cli::SweepSpec grid_spec(const Axes& axes, const std::vector<std::string>& analy
     if (!a) throw InputError("sweep: unknown analysis \"" + n + "\" (expected " + cli::analysis_names() + ")");
     spec.analyses.push_back(*a);
   }
+  spec.columns = columns;
   spec.context.threads = threads;
   return spec;
 }
@@ -47,9 +50,9 @@ void bind_sweep(py::module_& m) {
   });
   m.def(
       "_sweep",
-      [](const PyMission& pm, const Axes& axes,
-         const std::vector<std::string>& analyses, unsigned threads) {
-        cli::SweepSpec spec = grid_spec(axes, analyses, threads);
+      [](const PyMission& pm, const Axes& axes, const std::vector<std::string>& analyses,
+         const std::vector<std::string>& columns, unsigned threads) {
+        cli::SweepSpec spec = grid_spec(axes, analyses, columns, threads);
         cli::SweepTable t;
         {
           py::gil_scoped_release nogil;
@@ -57,15 +60,15 @@ void bind_sweep(py::module_& m) {
         }
         return std::make_pair(t.columns, t.rows);
       },
-      py::arg("mission"), py::arg("axes"), py::arg("analyses"), py::arg("threads") = 0);
+      py::arg("mission"), py::arg("axes"), py::arg("analyses"), py::arg("columns"), py::arg("threads") = 0);
   // A dispersion: the same engine with --sample inputs; returns the rows and summary.json's text.
   m.def(
       "_dispersion",
       [](const PyMission& pm, const Axes& axes,
          const std::vector<std::string>& samples_of, std::size_t samples, std::uint64_t seed,
          const std::string& design, const std::string& success_json, const std::vector<std::string>& analyses,
-         unsigned threads) {
-        cli::SweepSpec spec = grid_spec(axes, analyses, threads);
+         const std::vector<std::string>& columns, unsigned threads) {
+        cli::SweepSpec spec = grid_spec(axes, analyses, columns, threads);
         for (const auto& d : samples_of) spec.dispersion.inputs.push_back(cli::parse_dispersed_input(d));
         if (samples < 1 || samples > cli::kMaxSamples) throw InputError("dispersion: samples must be in [1, 10000000]");
         spec.dispersion.samples = samples;
@@ -85,7 +88,7 @@ void bind_sweep(py::module_& m) {
         return std::make_tuple(t.columns, t.rows, summary);
       },
       py::arg("mission"), py::arg("axes"), py::arg("sample"), py::arg("samples"), py::arg("seed"), py::arg("design"),
-      py::arg("success"), py::arg("analyses"), py::arg("threads") = 0);
+      py::arg("success"), py::arg("analyses"), py::arg("columns"), py::arg("threads") = 0);
 }
 
 }  // namespace dtes::python

@@ -38,7 +38,7 @@ def test_summary_quantiles_are_a_plain_recount(baseline_path):
     m = dtes.Mission.load(baseline_path, set=SET)
     a, summary = dtes.dispersion(m, SAMPLE, 200, seed=5, analyses=["debris", "survivability"], as_array=True)
     columns = summary["groups"][0]["columns"]
-    for name in ["debris.cuts_per_day", "survivability.paper.mission_survival", "/debris/flux_scale"]:
+    for name in ["debris.cuts_per_day", "survivability.per_period.mission_survival", "/debris/flux_scale"]:
         for p, key in [(0.05, "q05"), (0.5, "q50"), (0.95, "q95")]:
             assert columns[name][key]["value"] == pytest.approx(np.quantile(a[name], p), rel=1e-12)
         assert columns[name]["mean"] == pytest.approx(a[name].mean(), rel=1e-12)

@@ -59,7 +59,7 @@ def test_survivability_table3_from_python(baseline_path):
     m = dtes.Mission.load(baseline_path, set={"/survivability/monte_carlo/trials": 0, "/tether/knot_length_m": 0,
                                               "/survivability/large_particle_cuts_per_day": 0})
     s = m.run("survivability")["survivability"]
-    assert s["paper"]["mission_survival"] == pytest.approx(0.905, abs=0.001)
+    assert s["per_period"]["mission_survival"] == pytest.approx(0.905, abs=0.001)
     assert s["inputs"]["q_source"] and s["inputs"]["knots"] == 40000
     assert "debris" not in m.run("survivability")  # ran only as survivability's input, as in the CLI
 
@@ -83,8 +83,11 @@ def test_deployment_series_arrays(baseline_path):
 
 
 def test_run_without_names_runs_every_section(baseline_path):
-    m = dtes.Mission.load(baseline_path, set={"/survivability/monte_carlo/trials": 0,
-                                              "/lifetime/monte_carlo": None, "/deployment/stability": None})
+    # every section, each cheaply: no nested Monte Carlo, and compliance on the mission's own decay (its default
+    # basis here, without an epoch, decays 600 solar-cycle draws: a minute of CPU this test does not look at)
+    m = dtes.Mission.load(baseline_path, set={"/survivability/monte_carlo/trials": 0, "/lifetime/monte_carlo": None,
+                                              "/lifetime/compliance": {"basis": "nominal"},
+                                              "/deployment/stability": None})
     r = m.run()
     assert set(r) == {"schema", "mission", "warnings", "deployment", "debris", "survivability", "lifetime"}
     assert r["schema"] == "dtes-results/1"

@@ -16,8 +16,10 @@ import dtes
 def baseline_results():
     import conftest
 
+    # the solar-cycle Monte Carlo cut to 16 cases (the baseline's 200, with the compliance decays drawn on them, cost
+    # over a minute of CPU; the typed arrays are the same code for 16)
     m = dtes.Mission.load(conftest.SOURCE_DIR / "mission_configs" / "dtes_baseline.json",
-                          set={"/deployment/output_interval_s": 5})
+                          set={"/deployment/output_interval_s": 5, "/lifetime/monte_carlo/cases": 16})
     return m.results("deployment", "debris", "survivability", "lifetime")
 
 

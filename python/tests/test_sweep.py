@@ -43,3 +43,17 @@ def test_sweep_bad_point_is_input_error(baseline_path):
     m = dtes.Mission.load(baseline_path)
     with pytest.raises(dtes.InputError, match="/tether/diameter_m"):
         dtes.sweep(m, {"/tether/diameter_m": [1e-4, -1]}, analyses=["debris"])
+
+
+def test_columns_keep_only_the_named_results_and_the_old_name_says_the_new(baseline_path):
+    # issue #25 item 6: the per-period model's results are survivability.per_period.*; the old paper.* is no alias
+    m = dtes.Mission.load(baseline_path, set={"/survivability/monte_carlo/trials": 0})
+    col = "survivability.per_period.mission_survival"
+    full = dtes.sweep(m, VARY, analyses=["debris", "survivability"], as_table=True)
+    kept = dtes.sweep(m, VARY, as_table=True, columns=[col])
+    assert kept.columns == ["point", "/tether/diameter_m", "/tether/knots", col]
+    np.testing.assert_array_equal(kept[col], full[col])
+    with pytest.raises(KeyError, match="did you mean 'survivability.per_period.mission_survival'"):
+        full["survivability.paper.mission_survival"]
+    with pytest.raises(dtes.InputError, match="did you mean survivability.per_period.mission_survival"):
+        dtes.sweep(m, VARY, columns=["survivability.paper.mission_survival"])

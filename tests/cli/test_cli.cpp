@@ -233,7 +233,7 @@ TEST(Cli, SurvivabilityTakesItsCutRateFromDebrisUnlessGiven) {
           .out)["survivability"];
   EXPECT_EQ(given["inputs"]["cuts_per_strand_per_day"].get<double>(), 20.0);
   // The paper's Table 3 value at q = 20/day, 10 days, 40 000 knots, with the paper's assumption of no common cause.
-  EXPECT_NEAR(given["paper"]["mission_survival"].get<double>(), 0.905, 0.0005);
+  EXPECT_NEAR(given["per_period"]["mission_survival"].get<double>(), 0.905, 0.0005);
   // Without /debris and without q, validation names the missing field.
   expect_input_error(dtes_run({"validate", kBaseline, "--set", "/debris=null"}), "/survivability/cuts_per_strand_per_day");
 }

@@ -375,7 +375,7 @@ TEST(DispersionCli, GridOfDispersionsReportsQuantilesAgainstTheAxis) {
   const auto figures = nlohmann::json::parse(dtes::io::read_file(dir / "rep" / "dtes_baseline.json"))["figures"];
   const auto it = std::find_if(figures.begin(), figures.end(), [](const nlohmann::json& f) {
     // Named by the schema, not by the raw key (issue #25 item 7).
-    return f["title"] == dtes::cli::sweep_column_label("survivability.paper.mission_survival") + " (5, 50, 95 %)";
+    return f["title"] == dtes::cli::sweep_column_label("survivability.per_period.mission_survival") + " (5, 50, 95 %)";
   });
   ASSERT_NE(it, figures.end()) << figures.dump().substr(0, 400);
   ASSERT_EQ((*it)["series"].size(), 3u);
@@ -383,7 +383,7 @@ TEST(DispersionCli, GridOfDispersionsReportsQuantilesAgainstTheAxis) {
   // The lines are the summary's quantiles of each grid point (knots is the slow index: grid point g = point / 20).
   const auto summary = nlohmann::json::parse(dtes::io::read_file(dir / "g.summary.json"));
   for (std::size_t g = 0; g < 3; ++g) {
-    const auto& q = summary["groups"][g]["columns"]["survivability.paper.mission_survival"];
+    const auto& q = summary["groups"][g]["columns"]["survivability.per_period.mission_survival"];
     EXPECT_EQ((*it)["series"][0]["y"][g], q["q05"]["value"]);
     EXPECT_EQ((*it)["series"][1]["y"][g], q["q50"]["value"]);
     EXPECT_EQ((*it)["series"][2]["y"][g], q["q95"]["value"]);

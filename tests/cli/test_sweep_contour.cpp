@@ -80,7 +80,7 @@ TEST(SweepContour, WorkedTradeStudyMapsEveryHeadlineResultOverLengthAndDiameter)
   // One map per headline result the CSV has (the registry's sweep columns), all before the first carpet.
   const std::vector<std::string> headline = {
       "deployment.max_tension_N", "deployment.libration_amplitude_rad", "debris.cuts_per_day",
-      "survivability.paper.mission_survival", "survivability.accumulating.mission_survival", "lifetime.lifetime_days"};
+      "survivability.per_period.mission_survival", "survivability.accumulating.mission_survival", "lifetime.lifetime_days"};
   ASSERT_EQ(maps.size(), headline.size());
   for (std::size_t k = 0; k < maps.size(); ++k) EXPECT_TRUE(figs[k].contour.has_value()) << "maps come first";
   EXPECT_EQ(figs.size(), maps.size() + 2 * headline.size());  // and every carpet is still there

@@ -12,13 +12,15 @@ function(run)
   set(out "${out}" PARENT_SCOPE)
 endfunction()
 
-# Imports dtes from `site` only and runs the baseline's lifetime (the shipped atmosphere table) and debris (the
-# shipped flux table): prints where the module came from and the two headline numbers.
+# Imports dtes from `site` only and runs the baseline's lifetime (the shipped atmosphere table, and the shipped solar
+# record behind its solar-cycle Monte Carlo, cut to 8 cases: the 200 the baseline asks for, with the compliance decays
+# on them, took ~20 s CPU a run and prove nothing more about where the data are) and debris (the shipped flux table):
+# prints where the module came from and the two headline numbers.
 function(check_import site)
   set(ENV{PYTHONPATH} ${site})
   set(ENV{DTES_DATA_DIR} "")
   run(${PYTHON} -c "import dtes, json, sys
-m = dtes.Mission.load(sys.argv[1])
+m = dtes.Mission.load(sys.argv[1], set={'/lifetime/monte_carlo/cases': 8})
 r = m.run('lifetime', 'debris')
 print(dtes.__file__)
 print('lifetime_days', r['lifetime']['lifetime_days'])

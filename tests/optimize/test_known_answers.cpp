@@ -90,7 +90,7 @@ TEST(KnownAnswer, FewestKnotsMeetingASurvivalTarget) {
       {{{"pointer", "/tether/knots"}, {"kind", "integer"}, {"min", 1000}, {"max", 100000}}},
       {{{"minimize", "survivability.inputs.knots"}}},
       {{"algorithm", "LN_COBYLA"}, {"max_evaluations", 300}, {"xtol_rel", 1e-8}, {"ftol_rel", 1e-12}},
-      {{{"result", "survivability.paper.mission_survival"}, {"at_least", 0.9}}},
+      {{{"result", "survivability.per_period.mission_survival"}, {"at_least", 0.9}}},
       {"/survivability/monte_carlo/trials=0", "/survivability/cuts_per_strand_per_day=20",
        "/survivability/large_particle_cuts_per_day=0", "/tether/knot_length_m=0"}));
   ASSERT_TRUE(o.outcome.best) << o.outcome.closest_constraint;

@@ -17,7 +17,7 @@ nlohmann::json minimal() {
     "schema": "dtes-optimize/1", "mission": "m.json",
     "variables": [{"pointer": "/tether/knots", "kind": "integer", "min": 1000, "max": 100000}],
     "objectives": [{"maximize": "survivability.accumulating.mission_survival"}],
-    "constraints": [{"result": "survivability.paper.mission_survival", "at_least": 0.9}],
+    "constraints": [{"result": "survivability.per_period.mission_survival", "at_least": 0.9}],
     "solver": {"algorithm": "LN_COBYLA", "max_evaluations": 50}
   })");
 }
@@ -96,7 +96,7 @@ TEST(Scoring, ConstraintsAndVerdictsFromTheResults) {
   Evaluation e;
   e.ran = true;
   e.results = nlohmann::json::parse(R"({
-    "survivability": {"accumulating": {"mission_survival": 0.3}, "paper": {"mission_survival": 0.81}},
+    "survivability": {"accumulating": {"mission_survival": 0.3}, "per_period": {"mission_survival": 0.81}},
     "lifetime": {"compliance": [{"verdict": "PASS"}, {"verdict": "FAIL"}, {"verdict": "PASS"}, {"verdict": "PASS"}]},
     "deployment": {"max_tension_N": 1.5}})");
   score(p, e);
@@ -108,7 +108,7 @@ TEST(Scoring, ConstraintsAndVerdictsFromTheResults) {
   EXPECT_DOUBLE_EQ(e.violations[2], 0.0);                   // 1.5 N ≤ 2 N
   EXPECT_FALSE(e.feasible);
   e.results["lifetime"]["compliance"][1]["verdict"] = "PASS";
-  e.results["survivability"]["paper"]["mission_survival"] = 0.95;
+  e.results["survivability"]["per_period"]["mission_survival"] = 0.95;
   score(p, e);
   EXPECT_TRUE(e.feasible);
   EXPECT_DOUBLE_EQ(e.total_violation(), 0.0);

@@ -104,8 +104,8 @@ TEST(Run, BaselineDefaultsReportTheMaximumAndThatTheTargetIsNotReachable) {
   const auto j = to_json(r);
   EXPECT_FALSE(j["accumulating"]["target_reachable"].get<bool>());
   EXPECT_TRUE(j["accumulating"]["knots_for_target"].is_null());
-  EXPECT_TRUE(j["paper"]["best_knots"].is_number_integer());
-  EXPECT_TRUE(j["paper"]["best_survival"].is_number());
+  EXPECT_TRUE(j["per_period"]["best_knots"].is_number_integer());
+  EXPECT_TRUE(j["per_period"]["best_survival"].is_number());
 }
 
 TEST(Run, LargeParticleRateFromTheSectionMultipliesSurvival) {

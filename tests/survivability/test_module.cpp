@@ -178,7 +178,7 @@ TEST(Run, BaselineNumbersAndJsonMembers) {
   EXPECT_NEAR(r.monte_carlo_vs_time.back(), r.monte_carlo.output.mission_survival, 1e-15);
 
   const auto j = to_json(r);
-  for (const char* model : {"paper", "accumulating"}) {
+  for (const char* model : {"per_period", "accumulating"}) {
     EXPECT_TRUE(j[model]["mission_survival"].is_number()) << model;
     EXPECT_TRUE(j[model]["knots_for_target"].is_number_integer()) << model;
   }
@@ -196,11 +196,11 @@ TEST(Run, PaperOutsideValidityIsMarked) {
   EXPECT_EQ(r.paper.mission_survival, 0.0);
   EXPECT_FALSE(r.paper.mean_time_to_severing_days.has_value());
   const auto j = to_json(r);
-  EXPECT_EQ(j["paper"]["valid"], false);
-  EXPECT_EQ(j["paper"]["mission_survival"], 0.0);
-  EXPECT_TRUE(j["paper"]["mean_time_to_severing_days"].is_null());
+  EXPECT_EQ(j["per_period"]["valid"], false);
+  EXPECT_EQ(j["per_period"]["mission_survival"], 0.0);
+  EXPECT_TRUE(j["per_period"]["mean_time_to_severing_days"].is_null());
   // Sizing still answers (it searches n with n + 1 > q).
-  EXPECT_TRUE(j["paper"]["knots_for_target"].is_number_integer());
+  EXPECT_TRUE(j["per_period"]["knots_for_target"].is_number_integer());
 }
 
 TEST(Run, NoCutsMeansCertainSurvival) {

@@ -203,7 +203,9 @@ SuccessCriteria parse_success(const nlohmann::json& j, const std::string& file) 
     else c.tension_margin_min = o.number_or("tension_margin_min", 2.0, Bound::positive());
     if (is_off("survival_min")) c.survival_off = true;
     else c.survival_min = o.optional_number("survival_min", Bound::in_open_closed(0, 1));
-    c.survival_model = o.choice_or("survival_model", {"accumulating", "paper", "monte_carlo"}, "accumulating");
+    if (o.has("survival_model") && o.raw("survival_model") == "paper")  // renamed (issue #25 item 6): no alias
+      o.fail("survival_model", "\"paper\" was renamed: did you mean \"per_period\" (the per-period model)?");
+    c.survival_model = o.choice_or("survival_model", {"accumulating", "per_period", "monte_carlo"}, "accumulating");
     c.compliance = o.boolean_or("compliance", true);
     c.lifetime_min_days = o.optional_number("lifetime_min_days", Bound::positive());
     o.finish();

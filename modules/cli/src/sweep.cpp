@@ -21,6 +21,7 @@
 #include "sweep_grid.hpp"
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "dtes/renamed_results.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/parallel.hpp"
 #include "dtes/progress.hpp"
@@ -265,6 +266,8 @@ void check_columns_named(const std::vector<std::string>& columns, const std::vec
     bool found = rows.empty();
     for (const auto& row : rows)
       for (const auto& cell : row) found = found || kept_column({c}, cell.first);
+    if (const auto renamed = renamed_result(c); renamed && !found)
+      throw InputError("--columns " + renamed_result_message(c, *renamed));
     if (!found)
       throw InputError(fmt::format("--columns {}: no such result column (the CSV of a sweep without --columns lists "
                                    "them)", c));
@@ -276,6 +279,7 @@ void check_columns_named(const std::vector<std::string>& columns, const std::vec
 std::vector<Analysis> analyses_of_columns(const std::vector<std::string>& columns) {
   std::vector<Analysis> out;
   for (const auto& c : columns) {
+    if (const auto renamed = renamed_result(c)) throw InputError("--columns " + renamed_result_message(c, *renamed));
     const auto hit = result_member(c);
     if (!hit) throw InputError(fmt::format("--columns {}: not a result column (it starts with an analysis name: {})",
                                            c, analysis_names()));

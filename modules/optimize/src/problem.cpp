@@ -9,6 +9,7 @@
 
 #include "dtes/error.hpp"
 #include "dtes/json_reader.hpp"
+#include "dtes/renamed_results.hpp"
 
 namespace dtes::optimize {
 
@@ -22,14 +23,17 @@ std::string join(const std::vector<std::string>& v) {
   return out;
 }
 
-// A result name: a sweep column ("survivability.paper.mission_survival") or a JSON pointer into the results.
+// A result name: a sweep column ("survivability.per_period.mission_survival") or a JSON pointer into the results.
 std::string result_name(JsonObject& o, const char* key) {
   const std::string r = o.string(key);
   if (r.empty() || r.find_first_of(" ,\"\n") != std::string::npos)
-    throw InputError::at_pointer(o.path_of(key), fmt::format("\"{}\" is not a result name (a sweep column such as "
-                                                             "survivability.paper.mission_survival, or a JSON pointer "
-                                                             "into the results such as /lifetime/compliance/*/verdict)",
-                                                             r));
+    throw InputError::at_pointer(o.path_of(key),
+                                 fmt::format("\"{}\" is not a result name (a sweep column such as "
+                                             "survivability.per_period.mission_survival, or a JSON pointer into the "
+                                             "results such as /lifetime/compliance/*/verdict)",
+                                             r));
+  if (const auto renamed = renamed_result(r))
+    throw InputError::at_pointer(o.path_of(key), renamed_result_message(r, *renamed));
   return r;
 }
 

@@ -150,7 +150,7 @@ void check_result_names(const Problem& p, const Evaluation& e) {
   auto check = [&](const std::string& name, const std::string& path) {
     if (result_values(e.results, name).empty())
       throw InputError(p.file, path, fmt::format("\"{}\" is not a result of the analyses run (they give the sweep "
-                                                 "CSV's columns, e.g. survivability.paper.mission_survival; run the "
+                                                 "CSV's columns, e.g. survivability.per_period.mission_survival; run the "
                                                  "mission with --json to see them)", name));
   };
   for (const auto& o : p.objectives) check(o.result, o.path + (o.sense == Sense::minimize ? "/minimize" : "/maximize"));

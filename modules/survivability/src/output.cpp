@@ -49,7 +49,7 @@ nlohmann::json to_json(const Result& r) {
                  {"common_cause_total_per_day", r.common_cause_total_per_day},
                  {"common_cause_mission", r.common_cause_mission}};
   for (const NamedModel& m : kSurvivalModels) j[std::string(m.key)] = model_json(r.*m.result);
-  j["paper"]["alpha_per_period"] = r.paper_alpha_per_period;
+  j["per_period"]["alpha_per_period"] = r.paper_alpha_per_period;
   const auto& mc = r.monte_carlo;
   auto if_run = [&](double v) { return mc.run ? nlohmann::json(v) : nlohmann::json(nullptr); };
   j["monte_carlo"] = {{"run", mc.run},
@@ -62,9 +62,9 @@ nlohmann::json to_json(const Result& r) {
                       {"z_score", if_run(mc.z_score)},
                       {"mean_cuts_per_strand", if_run(mc.output.mean_cuts_per_strand)}};
   j["survival_vs_knots"] = {
-      {"knots", r.curve_knots}, {"paper", r.paper_vs_knots}, {"accumulating", r.accumulating_vs_knots}};
+      {"knots", r.curve_knots}, {"per_period", r.paper_vs_knots}, {"accumulating", r.accumulating_vs_knots}};
   j["survival_vs_time"] = {{"time_days", r.time_days},
-                           {"paper", r.paper_vs_time},
+                           {"per_period", r.paper_vs_time},
                            {"accumulating", r.accumulating_vs_time},
                            {"monte_carlo", mc.run ? nlohmann::json(r.monte_carlo_vs_time) : nlohmann::json(nullptr)},
                            {"monte_carlo_standard_error",

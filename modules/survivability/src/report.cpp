@@ -36,7 +36,7 @@ std::string power(const std::string& base, int e) {
 void add_band(report::Figure& f, const RateBandResult& b, bool vs_knots, const NamedModel& m, std::size_t color) {
   if (b.cases.size() < 2) return;
   const RateCase &hi_rate = b.cases.back(), &lo_rate = b.cases.front();  // points in increasing percentile
-  const bool paper = m.key == "paper";
+  const bool paper = m.key == "per_period";
   const auto& low = vs_knots ? (paper ? hi_rate.paper_vs_knots : hi_rate.accumulating_vs_knots)
                              : (paper ? hi_rate.paper_vs_time : hi_rate.accumulating_vs_time);
   const auto& high = vs_knots ? (paper ? lo_rate.paper_vs_knots : lo_rate.accumulating_vs_knots)

@@ -160,7 +160,7 @@ AnalysisDescriptor survivability_descriptor() {
                                       : std::string("not run")),
                       fmt::format("{} strand{}", sv.strands, sv.strands == 1 ? "" : "s")});
   };
-  d.sweep_columns = {"survivability.paper.mission_survival", "survivability.accumulating.mission_survival",
+  d.sweep_columns = {"survivability.per_period.mission_survival", "survivability.accumulating.mission_survival",
                      "survivability.accumulating.knots_for_target"};
   return d;
 }

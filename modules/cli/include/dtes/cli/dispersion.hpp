@@ -77,7 +77,7 @@ struct SuccessCriteria {
   double tension_margin_min = 2;          // deployment.tension_margin ≥ this (breaking load / max tension); 0: off
   std::optional<double> survival_min;     // ≥ this; none → the mission's /survivability/target
   bool survival_off = false;              // "survival_min": null
-  std::string survival_model = "accumulating";  // survivability.<model>.mission_survival: accumulating | paper
+  std::string survival_model = "accumulating";  // survivability.<model>.mission_survival: accumulating | per_period | monte_carlo
   bool compliance = true;                 // every lifetime.compliance rule PASS (when the lifetime module gives it)
   std::optional<double> lifetime_min_days;  // lifetime.lifetime_days ≥ this (the orbit outlives the mission)
 };

@@ -41,7 +41,7 @@ struct Constraint {
   double bound = 0;          // at_least / at_most
   std::string text;          // equals: the string every matching result must be ("PASS", "nominal")
   std::string path;
-  std::string describe() const;  // "survivability.paper.mission_survival ≥ 0.9", "… = \"PASS\""
+  std::string describe() const;  // "survivability.per_period.mission_survival ≥ 0.9", "… = \"PASS\""
 };
 
 // The solver and its settings. One objective: an NLopt algorithm by its NLopt name (LN_COBYLA, LN_BOBYQA, LN_SBPLX,

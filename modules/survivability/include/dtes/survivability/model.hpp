@@ -195,7 +195,7 @@ struct NamedModel {
 inline constexpr std::array<NamedModel, 2> kSurvivalModels = {{
     // The eq. (8) model is a real alternative for any mission (one period's survival raised to the number of
     // periods), so it is named by what it computes; only the paper's own case says it is the paper's (report.cpp).
-    {"paper", "Per-period model: α(q, n)^periods", &Result::paper, &RateCase::paper},
+    {"per_period", "Per-period model: α(q, n)^periods", &Result::paper, &RateCase::paper},
     {"accumulating", "Accumulating cuts, closed form", &Result::accumulating, &RateCase::accumulating},
 }};
 
