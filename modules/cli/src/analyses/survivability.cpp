@@ -77,9 +77,9 @@ AnalysisDescriptor survivability_descriptor() {
               "and the knots needed for the target survival.";
   d.usage = "[--json]             double-tether survivability and knots for the target";
   d.column_labels = {
-      {"survivability.paper.mission_survival", "mission survival, per-period model"},
+      {"survivability.per_period.mission_survival", "mission survival, per-period model"},
       {"survivability.accumulating.mission_survival", "mission survival, accumulating-cut model"},
-      {"survivability.paper.knots_for_target", "knots for the target survival, per-period model"},
+      {"survivability.per_period.knots_for_target", "knots for the target survival, per-period model"},
       {"survivability.accumulating.knots_for_target", "knots for the target survival, accumulating-cut model"}};
   d.parse = [](Mission& m, JsonObject& root) {
     if (auto s = root.optional_object("survivability")) m.survivability = survivability::parse_settings(*s, m.common);
@@ -166,7 +166,7 @@ AnalysisDescriptor survivability_descriptor() {
                                       : std::string("not run")),
                       fmt::format("{} strand{}", sv.strands, sv.strands == 1 ? "" : "s")});
   };
-  d.sweep_columns = {"survivability.paper.mission_survival", "survivability.accumulating.mission_survival",
+  d.sweep_columns = {"survivability.per_period.mission_survival", "survivability.accumulating.mission_survival",
                      "survivability.accumulating.knots_for_target"};
   return d;
 }
