@@ -60,8 +60,9 @@ TEST(Verdict, PaperBaselineIsNominal) {
   EXPECT_GE(r.verdict.checks.size(), 5u);
 }
 
-// Issue #22: the paper's criterion calls this deployment stable, yet it librates far beyond 30° after the stop and
-// goes slack again and again.
+// Issue #22: the paper's criterion calls this deployment stable, yet it librates far beyond 30° after the stop. (At
+// the default tolerance 1e-8 it also counted 177 slack events, a 0.2 s longest: an integrator artefact — 0 from 1e-9
+// to 1e-11 with the same libration to 1e-9 rad; two_cubesats.json now sets 1e-10, so the run here is converged.)
 TEST(Verdict, CubeSatOneKilometreWithShortBrakeIsNotNominal) {
   const auto m = cubesat_1km();
   const Result r = run(m.settings, m.common);
@@ -70,10 +71,10 @@ TEST(Verdict, CubeSatOneKilometreWithShortBrakeIsNotNominal) {
   EXPECT_EQ(r.verdict.level, VerdictLevel::fails) << verdict_summary(r.verdict);
   EXPECT_GT(r.libration_amplitude_rad * 180 / constants::pi, 30.0);
   EXPECT_TRUE(has_reason(r.verdict, "final_libration", VerdictLevel::fails)) << verdict_summary(r.verdict);
-  EXPECT_GT(r.slack_events, 10);
-  EXPECT_TRUE(has_reason(r.verdict, "slack_events", VerdictLevel::fails)) << verdict_summary(r.verdict);
-  EXPECT_GT(r.longest_slack_s, 0.0);
-  EXPECT_GT(r.snap_load_N, 0.0);
+  EXPECT_NEAR(r.libration_amplitude_rad * 180 / constants::pi, 64.84, 0.01);
+  EXPECT_EQ(r.slack_events, 0);
+  EXPECT_FALSE(has_reason(r.verdict, "slack_events", VerdictLevel::fails)) << verdict_summary(r.verdict);
+  EXPECT_EQ(r.longest_slack_s, 0.0);
   std::printf("1 km CubeSat case: libration %.1f deg, %d slack events, longest slack %.1f s, snap load %.4g N: %s\n",
               r.libration_amplitude_rad * 180 / constants::pi, r.slack_events, r.longest_slack_s, r.snap_load_N,
               verdict_summary(r.verdict).c_str());

@@ -23,7 +23,8 @@ inline InputError integration_failed(const Settings& st, const char* what, doubl
   return InputError::at_pointer("/deployment/relative_tolerance",
                                 fmt::format("the deployment could not be integrated: {} at t = {:.6g} s with "
                                             "relative_tolerance {:g} and absolute_tolerance {:g}; loosen them (the "
-                                            "default 1e-8 is converged for the shipped missions)",
+                                            "default 1e-8 suits most missions: check that slack events and "
+                                            "libration do not change ten times tighter)",
                                             what, t_s, st.relative_tolerance, st.absolute_tolerance));
 }
 
