@@ -65,6 +65,29 @@ survivability::Settings survivability_inputs(const Mission& m, const std::option
   if (!m.survivability->cuts_per_strand_per_day && debris_result) add_rate_bands(s, *debris_result, large_given);
   return s;
 }
+
+// Cross-section checks once everything is parsed (what run() would refuse, found by validate).
+void check_survivability(const Mission& m) {
+  if (until_reentry(m) && !m.lifetime)
+    throw InputError::at_pointer("/survivability/mission_days",
+                                 fmt::format("\"{}\" needs the orbital lifetime: add a /lifetime section (or give "
+                                             "a number of days)", survivability::kUntilReentry));
+  if (needs_debris(m) && !m.debris)
+    throw InputError::at_pointer("/survivability/cuts_per_strand_per_day",
+                                 "missing required field (the mission has no /debris section to compute it from)");
+  // With q from the debris module the Monte Carlo's work (trials × expected cuts over mission_days) is known only
+  // with the debris cut rate: computed here (cheap) so validate refuses what run() would.
+  // (A flux table that does not cover the size range is the debris check's error, reported once, there.)
+  if (needs_debris(m) && (m.debris->rule.allow_extrapolation ||
+                          debris::covered(m.debris->sources, m.debris->rule, m.common.tether.diameter_m))) {
+    const auto& s = *m.survivability;
+    const double q = debris::cuts_per_strand_per_day(m.debris->sources, m.debris->rule, m.common.tether.diameter_m,
+                                                     m.common.deployed_length_m);
+    survivability::check_monte_carlo_work(s.monte_carlo.trials, q * s.cut_rate_profile.integral(s.mission_days),
+                                          s.strands, s.monte_carlo.trials_path);
+  }
+}
+
 }  // namespace
 
 AnalysisDescriptor survivability_descriptor() {
@@ -84,26 +107,7 @@ AnalysisDescriptor survivability_descriptor() {
   d.parse = [](Mission& m, JsonObject& root) {
     if (auto s = root.optional_object("survivability")) m.survivability = survivability::parse_settings(*s, m.common);
   };
-  d.validate = [](const Mission& m) {
-    if (until_reentry(m) && !m.lifetime)
-      throw InputError::at_pointer("/survivability/mission_days",
-                                   fmt::format("\"{}\" needs the orbital lifetime: add a /lifetime section (or give "
-                                               "a number of days)", survivability::kUntilReentry));
-    if (needs_debris(m) && !m.debris)
-      throw InputError::at_pointer("/survivability/cuts_per_strand_per_day",
-                                   "missing required field (the mission has no /debris section to compute it from)");
-    // With q from the debris module the Monte Carlo's work (trials × expected cuts over mission_days) is known only
-    // with the debris cut rate: computed here (cheap) so validate refuses what run() would.
-    // (A flux table that does not cover the size range is the debris check's error, reported once, there.)
-    if (needs_debris(m) && (m.debris->rule.allow_extrapolation ||
-                            debris::covered(m.debris->sources, m.debris->rule, m.common.tether.diameter_m))) {
-      const auto& s = *m.survivability;
-      const double q = debris::cuts_per_strand_per_day(m.debris->sources, m.debris->rule, m.common.tether.diameter_m,
-                                                       m.common.deployed_length_m);
-      survivability::check_monte_carlo_work(s.monte_carlo.trials, q * s.cut_rate_profile.integral(s.mission_days),
-                                            s.strands, s.monte_carlo.trials_path);
-    }
-  };
+  d.validate = check_survivability;
   d.present = [](const Mission& m) { return m.survivability.has_value(); };
   d.needs = [](const Mission& m) {
     std::vector<Analysis> n;
