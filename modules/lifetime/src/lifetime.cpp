@@ -14,6 +14,7 @@
 #include "dtes/mission_common.hpp"
 #include "dtes/parallel.hpp"
 #include "dtes/random.hpp"
+#include "headline_basis.hpp"
 
 namespace dtes::lifetime {
 
@@ -315,9 +316,7 @@ void headline(Result& r, const Settings& s, const Common& c, const AtmosphereSpe
     r.monte_carlo = run_monte_carlo(s, c, s.monte_carlo, ctx);  // the compliance draws rerun its cases with history
     const auto& m = *r.monte_carlo;
     r.lifetime_days = m.median_days;
-    r.basis = fmt::format("solar-cycle Monte Carlo median ({} cases, F10.7 {:g}–{:g} sfu over {:g} years), 5–95 %: "
-                          "{:.4g}–{:.4g} days",
-                          m.cases, m.cycle.min_sfu, m.cycle.max_sfu, m.cycle.period_years, m.p05_days, m.p95_days);
+    r.basis = detail::monte_carlo_basis(m);
   } else if (long_term.kind == AtmosphereKind::activity_table) {
     r.lifetime_days = history_days;
     r.basis = fmt::format("{} activity (activity table, F10.7 ≈ {:g} sfu), long-term", level_label(long_term.level),
@@ -326,9 +325,7 @@ void headline(Result& r, const Settings& s, const Common& c, const AtmosphereSpe
     r.lifetime_days = history_days;
     r.basis = r.atmosphere_name + " (the model's own long-term value)";
   }
-  if (r.beyond_horizon)
-    r.basis += fmt::format("; the decay was stopped at the {:g}-year horizon (/lifetime/horizon_years) before "
-                           "re-entry: the lifetime is at least that", s.horizon_years);
+  if (r.beyond_horizon) r.basis += detail::horizon_note(s);
   r.decay_unix_s = s.epoch_unix_s + r.lifetime_days * constants::seconds_per_day;
 }
 

@@ -16,6 +16,7 @@
 #include "dtes/mission_common.hpp"
 #include "dtes/parallel.hpp"
 #include "dtes/progress.hpp"
+#include "headline_basis.hpp"
 
 namespace dtes::lifetime {
 
@@ -112,23 +113,14 @@ MonteCarloResult censored_monte_carlo(const Settings& s, const CensoredCases& cc
   return mc;
 }
 
-// A statistic as the basis states it: its value, or "> T" when it lies past the censoring time T.
-std::string stated(double days, double at_days) {
-  return std::isnan(days) ? fmt::format("> {:.4g}", at_days) : fmt::format("{:.4g}", days);
-}
-
 // headline() in lifetime.cpp on the censored Monte Carlo: the same text when nothing it states was censored.
 void censored_headline(Result& r, const Settings& s, const CensoredCases& cc) {
   const MonteCarloResult& m = *r.monte_carlo;
   r.lifetime_days = m.median_days;
-  r.basis = fmt::format("solar-cycle Monte Carlo median ({} cases, F10.7 {:g}–{:g} sfu over {:g} years), 5–95 %: "
-                        "{}–{} days",
-                        m.cases, m.cycle.min_sfu, m.cycle.max_sfu, m.cycle.period_years, stated(m.p05_days, cc.at_days),
-                        stated(m.p95_days, cc.at_days));
-  if (std::isnan(m.median_days)) r.basis = fmt::format("{} (median {} days)", r.basis, stated(m.median_days, cc.at_days));
-  if (r.beyond_horizon)
-    r.basis += fmt::format("; the decay was stopped at the {:g}-year horizon (/lifetime/horizon_years) before "
-                           "re-entry: the lifetime is at least that", s.horizon_years);
+  r.basis = detail::monte_carlo_basis(m, cc.at_days);
+  if (std::isnan(m.median_days))
+    r.basis = fmt::format("{} (median {} days)", r.basis, detail::stated_days(m.median_days, cc.at_days));
+  if (r.beyond_horizon) r.basis += detail::horizon_note(s);
   r.decay_unix_s = s.epoch_unix_s + r.lifetime_days * constants::seconds_per_day;  // NaN with the median
 }
 
