@@ -45,13 +45,22 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DtesModule)
 
 add_subdirectory(libdtes)
-add_subdirectory(modules/deployment)
-add_subdirectory(modules/debris)
-add_subdirectory(modules/survivability)
-add_subdirectory(modules/lifetime)
-add_subdirectory(modules/optimize)
-add_subdirectory(modules/coupling)
-add_subdirectory(modules/cli)
+# Every module is a folder modules/NAME with its CMakeLists.txt (modules/README.md), found here so that a new module
+# needs no line in this file; the CLI comes last (it is built once every module library it links exists).
+# DTES_MODULES also drives tests/ (tests/NAME, validation/NAME_*.cpp, bench/NAME_*.cpp) and python/.
+file(GLOB DTES_MODULE_LISTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/modules/*/CMakeLists.txt)
+set(DTES_MODULES "")
+foreach(list_file IN LISTS DTES_MODULE_LISTS)
+  get_filename_component(module_dir ${list_file} DIRECTORY)
+  get_filename_component(module ${module_dir} NAME)
+  if(NOT module STREQUAL "cli")
+    list(APPEND DTES_MODULES ${module})
+  endif()
+endforeach()
+list(APPEND DTES_MODULES cli)
+foreach(module IN LISTS DTES_MODULES)
+  add_subdirectory(modules/${module})
+endforeach()
 # install(EXPORT ...) and dtesConfig.cmake: `cmake --install build --prefix P`, then find_package(dtes) (tests/install).
 include(DtesPackage)
 

@@ -12,6 +12,13 @@ function(dtes_install_library target export_name)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
+# dtes_compile_checks(TARGET): the project's own warnings made errors on TARGET (every dtes library and program; not
+# third-party code): a switch on an enum that misses an enumerator (-Wswitch, issue #23 item 3), so a kind added to an
+# enum cannot be silently unhandled.
+function(dtes_compile_checks target)
+  target_compile_options(${target} PRIVATE -Werror=switch)
+endfunction()
+
 # dtes_module_data(MODULE DIR): the module's shipped tables. io::data_file("MODULE/NAME") finds them in the
 # share/dtes/ nearest above the running binary: installed as <prefix>/share/dtes/MODULE, and in the build tree as
 # build/share/dtes/MODULE, a link to the source directory (so an edited table needs no re-configure).
@@ -33,6 +40,7 @@ function(dtes_add_module name)
   target_include_directories(dtes_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(dtes_${name} PUBLIC dtes::core)
+  dtes_compile_checks(dtes_${name})
   dtes_install_library(dtes_${name} ${name})
   dtes_module_data(${name} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 endfunction()

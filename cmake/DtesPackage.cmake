@@ -1,6 +1,5 @@
 # find_package(dtes) for projects built on DTES: <prefix>/lib/cmake/dtes/dtesConfig.cmake, its version file and the
-# exported targets dtes::core, dtes::deployment, dtes::debris, dtes::survivability, dtes::lifetime, dtes::optimize,
-# dtes::render and dtes::cli. Every path in
+# exported targets dtes::core, dtes::render and one dtes::NAME per module (dtes::cli among them). Every path in
 # them is relative to the installed config file, so an install tree can be moved.
 include(CMakePackageConfigHelpers)
 set(DTES_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/dtes)

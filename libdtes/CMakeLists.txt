@@ -19,6 +19,7 @@ target_include_directories(dtes_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
 target_link_libraries(dtes_core PUBLIC nlohmann_json::nlohmann_json fmt::fmt Boost::headers Threads::Threads)
 # Shipped data tables live with their modules (modules/<module>/data); io::data_file finds them at run time
 # relative to the running binary (cmake/DtesModule.cmake), so no object depends on the checkout's path.
+dtes_compile_checks(dtes_core)
 dtes_install_library(dtes_core core)
 
 # The PLplot figure renderer: presentation, linked by the CLI only.

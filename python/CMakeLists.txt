@@ -7,13 +7,13 @@ if(NOT pybind11_json_FOUND)
 endif()
 
 # A shared object takes only position-independent code: the static libraries it links are built with -fPIC.
-set_target_properties(dtes_core dtes_render dtes_deployment dtes_debris dtes_survivability dtes_lifetime dtes_optimize
-                      dtes_cli
-                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+list(TRANSFORM DTES_MODULES PREPEND dtes_ OUTPUT_VARIABLE dtes_module_targets)  # every module (the top CMakeLists)
+set_target_properties(dtes_core dtes_render ${dtes_module_targets} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(DTES_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 pybind11_add_module(_dtes MODULE src/module.cpp src/mission.cpp src/sweep.cpp src/optimize.cpp)
 target_link_libraries(_dtes PRIVATE dtes::cli pybind11_json)
+dtes_compile_checks(_dtes)
 set_target_properties(_dtes PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DTES_PYTHON_DIR}/dtes)
 # The pure-Python part of the package, next to the extension (a configure-time copy: an edit re-configures).
 set(DTES_PYTHON_SOURCES dtes/__init__.py dtes/results.py)

@@ -6,7 +6,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)  # shared test helpers 
 # Tests find mission_configs/ and their data through dtes::test::source_path().
 add_compile_definitions(DTES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(core)
-foreach(m deployment debris survivability lifetime cli optimize)
+foreach(m IN LISTS DTES_MODULES)  # the top CMakeLists.txt finds the modules
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})
   endif()

@@ -5,4 +5,5 @@ add_library(dtes::render ALIAS dtes_render)
 target_include_directories(dtes_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dtes_render PUBLIC dtes::core PRIVATE PkgConfig::PLPLOT)
+dtes_compile_checks(dtes_render)
 dtes_install_library(dtes_render render)

@@ -1,9 +1,13 @@
-# Built once every analysis module exists (modules are developed in parallel).
-if(NOT (TARGET dtes_deployment AND TARGET dtes_debris AND TARGET dtes_survivability AND TARGET dtes_lifetime AND TARGET dtes_optimize AND TARGET dtes_coupling
-        AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/registry.cpp))
-  message(STATUS "dtes CLI not built: a module library is missing")
-  return()
-endif()
+# The module libraries the CLI links: the analyses its registry adapts (src/analyses/, listed in
+# include/dtes/cli/analysis_list.hpp) and the layers above them. Built once every one exists (modules are developed in
+# parallel).
+set(DTES_CLI_MODULES deployment debris survivability lifetime optimize coupling)
+foreach(m IN LISTS DTES_CLI_MODULES)
+  if(NOT TARGET dtes_${m})
+    message(STATUS "dtes CLI not built: the module library dtes_${m} is missing")
+    return()
+  endif()
+endforeach()
 # dtes_cli: the analysis registry (one descriptor per analysis in src/analyses/), mission loading, combined report,
 # sweeps and the command line (a library so tests can drive it); dtes: the executable.
 add_library(dtes_cli src/registry.cpp src/analyses/deployment.cpp src/analyses/debris.cpp
@@ -23,15 +27,16 @@ add_library(dtes::cli ALIAS dtes_cli)
 target_include_directories(dtes_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(dtes_cli PUBLIC dtes::core dtes::deployment dtes::debris dtes::survivability dtes::lifetime
-                      dtes::optimize dtes::coupling
-                      PRIVATE CLI11::CLI11)
+list(TRANSFORM DTES_CLI_MODULES PREPEND dtes:: OUTPUT_VARIABLE dtes_cli_module_targets)
+target_link_libraries(dtes_cli PUBLIC dtes::core ${dtes_cli_module_targets} PRIVATE CLI11::CLI11)
+dtes_compile_checks(dtes_cli)
 target_compile_definitions(dtes_cli PRIVATE DTES_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dtes_cli PUBLIC dtes::render)  # report figures (PLplot): only the CLI links the renderer
 dtes_install_library(dtes_cli cli)  # find_package(dtes): dtes::cli, the missions, reports and sweeps as a library
 
 add_executable(dtes src/main.cpp)
 target_link_libraries(dtes PRIVATE dtes_cli)
+dtes_compile_checks(dtes)
 # The executable sits at the top of the build tree: build/dtes.
 set_target_properties(dtes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS dtes RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})  # <prefix>/bin/dtes finds <prefix>/share/dtes

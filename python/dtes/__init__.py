@@ -55,8 +55,8 @@ class Mission:
     Make one with ``Mission.load(path)`` or ``Mission.from_dict(d)``; ``with_set({pointer: value})`` gives a changed
     copy (validated again). Run analyses with ``run(*names)`` (the ``--json`` dict) or ``results(*names)`` (typed:
     ``results().deployment.max_tension_N``); ``deployment_series()`` gives the time series as NumPy arrays. The
-    analyses are those of ``dtes``: deployment, stability, debris, survivability, lifetime (``analyses`` lists the
-    ones this mission describes)."""
+    analyses are those of ``dtes`` (its registry: ``dtes --help`` names them; ``analyses`` lists the ones this
+    mission describes)."""
 
     def __init__(self, core):
         self._core = core

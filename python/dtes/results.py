@@ -174,9 +174,9 @@ class Table:
 
 
 class Results:
-    """Every analysis a run computed: ``results.deployment``, ``.debris``, ``.survivability``, ``.lifetime``,
-    ``.stability`` (each a :class:`Section`; an analysis not run raises AttributeError naming those that were),
-    ``.mission`` (its name), ``.analyses`` (the names run), ``.warnings`` (the report's warnings, as dicts) and
+    """Every analysis a run computed, an attribute named as its JSON member (``results.deployment``,
+    ``results.lifetime``, ...; each a :class:`Section`; an analysis not run raises AttributeError naming those that
+    were), ``.mission`` (its name), ``.analyses`` (the names run), ``.warnings`` (the report's warnings, as dicts) and
     ``.json`` (the dict ``Mission.run`` returns)."""
 
     _NOT_ANALYSES = ("schema", "mission", "warnings", "inputs_read")

@@ -1,5 +1,5 @@
 # One Google Benchmark program per module: tests/bench/<module>_*.cpp -> bench_<module>.
-foreach(m deployment debris survivability lifetime cli)
+foreach(m IN LISTS DTES_MODULES)  # the top CMakeLists.txt finds the modules
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}_*.cpp)
   if(srcs AND TARGET dtes_${m})
     add_executable(bench_${m} ${srcs})

@@ -1,16 +1,24 @@
-// The list of analyses the CLI knows. Adding an analysis: write its descriptor (src/analyses/NAME.cpp), add the
-// Analysis enumerator, and add it here.
+// The registry: one descriptor per analysis of dtes/cli/analysis_list.hpp, in its order. Adding an analysis:
+// modules/cli/README.md, "Adding an analysis" (nothing here).
 #include "dtes/cli/registry.hpp"
 
 #include <fmt/format.h>
 
 namespace dtes::cli {
 
+namespace {
+AnalysisDescriptor registered(AnalysisDescriptor d, Analysis id, const char* name) {
+  d.id = id;
+  d.name = name;
+  return d;
+}
+}  // namespace
+
 const std::vector<AnalysisDescriptor>& analysis_registry() {
   // Report order: deployment first (it fixes the deployed length), survivability after debris (its input).
-  static const std::vector<AnalysisDescriptor> registry = {deployment_descriptor(), stability_descriptor(),
-                                                           debris_descriptor(), survivability_descriptor(),
-                                                           lifetime_descriptor()};
+#define DTES_CLI_REGISTERED(name, section_type, result_type) registered(name##_descriptor(), Analysis::name, #name),
+  static const std::vector<AnalysisDescriptor> registry = {DTES_CLI_ANALYSES(DTES_CLI_REGISTERED)};
+#undef DTES_CLI_REGISTERED
   return registry;
 }
 

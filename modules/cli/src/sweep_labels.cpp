@@ -15,8 +15,9 @@ namespace dtes::cli {
 
 namespace {
 
-// Fields commonly swept (the result columns' names are the analyses', AnalysisDescriptor::column_labels).
-const std::array<std::pair<const char*, const char*>, 17> kNames = {{
+// The mission's common fields commonly swept (the names of the analyses' result columns and section fields are
+// their descriptors', AnalysisDescriptor::column_labels).
+const std::array<std::pair<const char*, const char*>, 11> kNames = {{
     {"/tether/diameter_m", "tether diameter D [m]"},
     {"/tether/knots", "knots n"},
     {"/tether/strands", "strands"},
@@ -25,15 +26,9 @@ const std::array<std::pair<const char*, const char*>, 17> kNames = {{
     {"/tether/damping_Pa_s", "tether damping c [Pa·s]"},
     {"/tether/loss_factor", "tether loss factor η"},
     {"/tether/breaking_stress_Pa", "breaking stress [Pa]"},
-    {"/deployment/law/final_length_m", "deployed tether length [m]"},
-    {"/deployment/law/exit_velocity_m_s", "exit velocity v₀ [m/s]"},
-    {"/deployment/law/brake_length_m", "brake length l₁ [m]"},
-    {"/deployment/initial_swing_rate_rad_s", "initial swing rate W [rad/s]"},
     {"/bodies/main/mass_kg", "main satellite mass [kg]"},
     {"/bodies/sub/mass_kg", "subsatellite mass [kg]"},
     {"/orbit/radius_m", "orbit radius R [m]"},
-    {"/debris/lethal_ratio", "lethal ratio k_c"},
-    {"/survivability/mission_days", "mission duration [days]"},
 }};
 
 // Unit suffixes of the schema's key names (the unit is part of every key), longest first.

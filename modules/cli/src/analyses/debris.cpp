@@ -95,13 +95,11 @@ void add_standard_model_row(report::Table& t, const Mission& m, const Results& r
 
 AnalysisDescriptor debris_descriptor() {
   AnalysisDescriptor d;
-  d.id = Analysis::debris;
-  d.name = "debris";
   d.section = "/debris";
   d.command = "debris";
   d.summary = "Debris and meteoroid cuts per strand per day, from the mission's flux tables or analytic models.";
   d.usage = "[--json] [--flux-out DIR]  cut rate per strand; --flux-out writes generated flux tables";
-  d.column_labels = {{"debris.cuts_per_day", "cuts per strand per day"}};
+  d.column_labels = {{"debris.cuts_per_day", "cuts per strand per day"}, {"/debris/lethal_ratio", "lethal ratio k_c"}};
   d.warnings = [](const Mission& m, const Results& r, std::vector<report::Warning>& w) {
     if (!r.debris) return;
     for (const auto& text : r.debris->warnings) w.push_back({"debris_model_outside_fit", text, "/debris/flux"});

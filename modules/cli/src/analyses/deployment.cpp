@@ -19,15 +19,17 @@ constexpr double kLibrationWarningDeg = 30;
 
 AnalysisDescriptor deployment_descriptor() {
   AnalysisDescriptor d;
-  d.id = Analysis::deployment;
-  d.name = "deployment";
   d.section = "/deployment";
   d.command = "deploy";
   d.summary = "Deployment dynamics under the mission's exit-velocity law: phase times, tension, libration, "
               "the deployment verdict (nominal / marginal / fails, with its reasons).";
   d.usage = "[--json] [--csv FILE] deployment dynamics; --csv writes the time series";
   d.column_labels = {{"deployment.max_tension_N", "maximum tension [N]"},
-                     {"deployment.libration_amplitude_rad", "libration amplitude after the stop [rad]"}};
+                     {"deployment.libration_amplitude_rad", "libration amplitude after the stop [rad]"},
+                     {"/deployment/law/final_length_m", "deployed tether length [m]"},
+                     {"/deployment/law/exit_velocity_m_s", "exit velocity v₀ [m/s]"},
+                     {"/deployment/law/brake_length_m", "brake length l₁ [m]"},
+                     {"/deployment/initial_swing_rate_rad_s", "initial swing rate W [rad/s]"}};
   d.warnings = [](const Mission&, const Results& r, std::vector<report::Warning>& w) {
     if (!r.deployment) return;
     const auto& dr = *r.deployment;
@@ -108,8 +110,6 @@ AnalysisDescriptor deployment_descriptor() {
 
 AnalysisDescriptor stability_descriptor() {
   AnalysisDescriptor d;
-  d.id = Analysis::stability;
-  d.name = "stability";
   d.section = "/deployment/stability";
   d.command = "stability";
   d.summary = "Stability maps of the deployment: minimum exit velocity vs initial swing rate (the paper's Fig. 4) "

@@ -25,9 +25,9 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
   if (!l.epoch_note.empty()) w.push_back({"epoch_assumed", l.epoch_note, "/orbit/epoch_utc"});
   double mission_days = (l.end_of_mission_unix_s - l.epoch_unix_s) / 86400.0;
   std::string path = "/lifetime";
-  if (r.survivability_settings && !r.survivability_settings->until_reentry &&
-      r.survivability_settings->mission_days > mission_days) {
-    mission_days = r.survivability_settings->mission_days;
+  if (r.survivability && !r.survivability->settings.until_reentry &&
+      r.survivability->settings.mission_days > mission_days) {
+    mission_days = r.survivability->settings.mission_days;
     path = "/survivability/mission_days";
   }
   if (mission_days > l.lifetime_days)
@@ -40,8 +40,6 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
 
 AnalysisDescriptor lifetime_descriptor() {
   AnalysisDescriptor d;
-  d.id = Analysis::lifetime;
-  d.name = "lifetime";
   d.section = "/lifetime";
   d.command = "lifetime";
   d.summary = "Drag orbit lifetime with the deployed tether, for every solar-activity level, and lifetime vs "

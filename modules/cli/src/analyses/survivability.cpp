@@ -92,8 +92,6 @@ void check_survivability(const Mission& m) {
 
 AnalysisDescriptor survivability_descriptor() {
   AnalysisDescriptor d;
-  d.id = Analysis::survivability;
-  d.name = "survivability";
   d.section = "/survivability";
   d.command = "survive";
   d.summary = "Double-tether survivability over the mission (accumulating-cut model, per-period model, Monte Carlo) "
@@ -103,7 +101,8 @@ AnalysisDescriptor survivability_descriptor() {
       {"survivability.per_period.mission_survival", "mission survival, per-period model"},
       {"survivability.accumulating.mission_survival", "mission survival, accumulating-cut model"},
       {"survivability.per_period.knots_for_target", "knots for the target survival, per-period model"},
-      {"survivability.accumulating.knots_for_target", "knots for the target survival, accumulating-cut model"}};
+      {"survivability.accumulating.knots_for_target", "knots for the target survival, accumulating-cut model"},
+      {"/survivability/mission_days", "mission duration [days]"}};
   d.parse = [](Mission& m, JsonObject& root) {
     if (auto s = root.optional_object("survivability")) m.survivability = survivability::parse_settings(*s, m.common);
   };
@@ -117,17 +116,18 @@ AnalysisDescriptor survivability_descriptor() {
   };
   d.run = [](const Mission& m, const RunContext& ctx, Results& r) {
     require_section(m.survivability.has_value(), m, "/survivability");
-    r.survivability_settings = survivability_inputs(m, r.debris);
+    survivability::Settings s = survivability_inputs(m, r.debris);
     if (until_reentry(m)) {
       if (!r.lifetime) throw std::logic_error("survival until re-entry needs the lifetime result");
-      coupling::fill_until_reentry(*r.survivability_settings, coupled_models(m), *r.lifetime);
+      coupling::fill_until_reentry(s, coupled_models(m), *r.lifetime);
     }
-    r.survivability = survivability::run(*r.survivability_settings, m.common, ctx);
+    survivability::Result result = survivability::run(s, m.common, ctx);
+    r.survivability = SurvivabilityRun{std::move(result), std::move(s)};
   };
   d.has_result = [](const Results& r) { return r.survivability.has_value(); };
   d.to_json = [](const Results& r) { return survivability::to_json(*r.survivability); };
   d.report = [](report::Document& doc, const Mission& m, const Results& r) {
-    survivability::add_report_section(doc, m.common, *r.survivability_settings, *r.survivability);
+    survivability::add_report_section(doc, m.common, r.survivability->settings, *r.survivability);
   };
   d.findings = [](report::Table& t, const Mission&, const Results& r) {
     const auto& sv = *r.survivability;

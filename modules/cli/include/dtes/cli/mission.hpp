@@ -7,13 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "dtes/debris/debris.hpp"
-#include "dtes/deployment/deployment.hpp"
-#include "dtes/lifetime/lifetime.hpp"
+#include "dtes/cli/analysis_list.hpp"
 #include "dtes/mission_common.hpp"
 #include "dtes/report.hpp"
 #include "dtes/run_context.hpp"
-#include "dtes/survivability/survivability.hpp"
 
 namespace dtes::cli {
 
@@ -21,11 +18,11 @@ struct Mission {
   std::string source;         // file name (for messages)
   nlohmann::json document;    // after --set overrides
   Common common;
-  std::optional<deployment::Settings> deployment;
-  bool stability = false;     // the mission has /deployment/stability (maps run only when asked for)
-  std::optional<debris::Settings> debris;
-  std::optional<survivability::Settings> survivability;
-  std::optional<lifetime::Settings> lifetime;
+  // Per analysis of dtes/cli/analysis_list.hpp, its section as parsed (m.deployment: std::optional of the
+  // deployment module's Settings; m.stability: whether the mission has /deployment/stability).
+#define DTES_CLI_MISSION_MEMBER(name, section_type, result_type) section_type name{};
+  DTES_CLI_ANALYSES(DTES_CLI_MISSION_MEMBER)
+#undef DTES_CLI_MISSION_MEMBER
   // Under an ErrorCollector (dtes validate): sections not checked because an error in a part they read came first.
   std::vector<std::string> unchecked_sections;
 };
@@ -51,17 +48,19 @@ InputError blame_overrides(const InputError& e, const std::string& file, const s
 std::optional<std::size_t> blamed_override(const InputError& e, const std::string& file,
                                            const std::vector<std::string>& overrides);
 
-enum class Analysis { deployment, stability, debris, survivability, lifetime };
+// One enumerator per analysis, in report order (dtes/cli/analysis_list.hpp).
+#define DTES_CLI_ENUMERATOR(name, section_type, result_type) name,
+enum class Analysis { DTES_CLI_ANALYSES(DTES_CLI_ENUMERATOR) };
+#undef DTES_CLI_ENUMERATOR
 const char* name_of(Analysis a);
 std::optional<Analysis> analysis_from_name(const std::string& name);
 
 struct Results {
-  std::optional<deployment::Result> deployment;
-  std::optional<deployment::StabilityResult> stability;
-  std::optional<debris::Result> debris;
-  std::optional<survivability::Settings> survivability_settings;  // as run (q filled from debris when needed)
-  std::optional<survivability::Result> survivability;
-  std::optional<lifetime::Result> lifetime;
+  // Per analysis of dtes/cli/analysis_list.hpp, its result when it ran (r.lifetime: std::optional of the lifetime
+  // module's Result; r.survivability also holds the settings it ran with).
+#define DTES_CLI_RESULT_MEMBER(name, section_type, result_type) std::optional<result_type> name;
+  DTES_CLI_ANALYSES(DTES_CLI_RESULT_MEMBER)
+#undef DTES_CLI_RESULT_MEMBER
   std::vector<Analysis> supporting;  // ran only as another analysis's input (debris for survivability): not reported
 };
 

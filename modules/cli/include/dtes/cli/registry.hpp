@@ -1,9 +1,10 @@
 #pragma once
-// The CLI's one list of analyses. Each descriptor adapts one module's public functions (parse_settings, run,
-// to_json, report section builders) to the mission, so parsing, running, JSON, the combined report, the findings
-// table, sweep figures and the single-analysis commands all loop over this list: a new analysis is one new entry
-// (one file in src/analyses/, one line in src/registry.cpp). The command-line help's command lines, the figures'
-// column names and the report's Warnings are read from the descriptors too.
+// The CLI's analyses, one descriptor per entry of dtes/cli/analysis_list.hpp. Each descriptor adapts one module's
+// public functions (parse_settings, run, to_json, report section builders) to the mission, so parsing, running,
+// JSON, the combined report, the findings table, sweep figures and the single-analysis commands all loop over the
+// registry: a new analysis is one new file in src/analyses/ and one line in analysis_list.hpp (modules/cli/README.md,
+// "Adding an analysis"). The command-line help's command lines, the figures' column and field names and the
+// report's Warnings are read from the descriptors too.
 #include <nlohmann/json.hpp>
 
 #include <functional>
@@ -27,8 +28,9 @@ struct OutputOption {
 };
 
 struct AnalysisDescriptor {
-  Analysis id;
-  std::string name;     // in --analyses/--only, the JSON results member and the sweep column prefix
+  Analysis id{};         // set by the registry, from analysis_list.hpp
+  std::string name;     // set by the registry, from analysis_list.hpp: in --analyses/--only, the JSON results
+                        // member and the sweep column prefix
   std::string section;  // the mission section it reads ("/deployment")
   std::string command;  // its own command (`dtes deploy`)
   std::string summary;  // one line for the command's help
@@ -62,8 +64,9 @@ struct AnalysisDescriptor {
   // Compliance verdicts, issue #12); may be empty.
   std::function<void(report::Document&, const Mission&, const Results&)> opening;
   std::vector<std::string> sweep_columns;  // CSV columns the trade-study report plots ("lifetime.lifetime_days")
-  // The axis and legend names of its result columns in figures and tables ("orbit lifetime [days]"); a column not
-  // listed is named from its key (sweep_column_label).
+  // The axis and legend names of its result columns ("orbit lifetime [days]") and of its section's fields commonly
+  // swept ("/debris/lethal_ratio": "lethal ratio k_c") in figures and tables; a column or field not listed is named
+  // from its key (sweep_column_label).
   std::vector<std::pair<std::string, std::string>> column_labels;
   // The report's Warnings about this analysis's results (code, sentence with the numbers, JSON path); may be empty.
   std::function<void(const Mission&, const Results&, std::vector<report::Warning>&)> warnings;
@@ -87,17 +90,17 @@ std::optional<std::pair<Analysis, std::string>> result_member(const std::string&
 const std::vector<AnalysisDescriptor>& analysis_registry();
 const AnalysisDescriptor& descriptor(Analysis a);
 const AnalysisDescriptor* descriptor_by_name(const std::string& name);
-// "deployment, stability, debris, survivability or lifetime", for messages and help.
+// The analyses' names in registry order ("deployment, stability, …, survivability or lifetime"), for messages and
+// help.
 std::string analysis_names(const char* last_separator = " or ");
 
 // For run(): an InputError "SOURCE: SECTION: missing (this analysis needs that section)" unless `present`.
 void require_section(bool present, const Mission& m, const std::string& section);
 
-// The descriptors, one per file in src/analyses/.
-AnalysisDescriptor deployment_descriptor();
-AnalysisDescriptor stability_descriptor();
-AnalysisDescriptor debris_descriptor();
-AnalysisDescriptor survivability_descriptor();
-AnalysisDescriptor lifetime_descriptor();
+// The descriptors, NAME_descriptor() for each analysis of dtes/cli/analysis_list.hpp, defined in src/analyses/. The
+// registry sets each one's `id` and `name` from the list.
+#define DTES_CLI_DESCRIPTOR(name, section_type, result_type) AnalysisDescriptor name##_descriptor();
+DTES_CLI_ANALYSES(DTES_CLI_DESCRIPTOR)
+#undef DTES_CLI_DESCRIPTOR
 
 }  // namespace dtes::cli
