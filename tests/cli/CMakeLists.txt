@@ -16,4 +16,5 @@ gtest_discover_tests(test_cli)
 add_test(NAME reports.manifests COMMAND ${PROJECT_SOURCE_DIR}/scripts/report-manifest check)
 # Adding an analysis edits only the files modules/cli/README.md names (issue #23 item 2): no other build file or source
 # keeps a list of the analyses (milliseconds).
-add_test(NAME cli.adding_an_analysis COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_adding_an_analysis.py ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.adding_an_analysis
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_adding_an_analysis.py ${PROJECT_SOURCE_DIR})

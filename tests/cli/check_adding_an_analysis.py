@@ -7,10 +7,15 @@ the analysis modules) named together within a few lines, as identifiers, strings
 (modules/cli/include/dtes/cli/analysis_list.hpp) is where they are named; each analysis's own files (its module
 modules/NAME/, its tests tests/NAME/, its descriptor modules/cli/src/analyses/NAME.cpp) may name it freely. Test
 sources are not read (a test of the starter mission may well check every section it has); build files are.
+A self-test runs first: on small trees with and without such a list, the check must pass and fail as it should.
 Usage: check_adding_an_analysis.py [SOURCE_DIR]   (exit 1 and the offending lines when it fails)
 """
+import contextlib
+import io
 import os
 import pathlib
+import shutil
+import tempfile
 import re
 import sys
 
@@ -86,14 +91,15 @@ def hand_kept_lists(path, groups):
     return hits
 
 
-def main():
+def check():
     analyses = registered_analyses()
     modules = [a for a in analyses if (ROOT / "modules" / a / "CMakeLists.txt").is_file()]
     groups = [analyses, modules]
     allowed = set(documented_files())
     ok = True
     if len(allowed) > 3 or LIST not in allowed:
-        print(f'{README} "Adding an analysis": expected at most 3 existing files including {LIST}, got {sorted(allowed)}')
+        print(f'{README} "Adding an analysis": expected at most 3 existing files including {LIST}, '
+              f"got {sorted(allowed)}")
         ok = False
     needing_edits = {}
     for rel, p in scanned_files():
@@ -112,5 +118,39 @@ def main():
     return 0 if ok else 1
 
 
+def self_test():
+    """The check fails where it should: a tree of the list, the README and the module folders alone passes; with one
+    hand-kept list added (an enum of the analyses, a CMake loop over the modules, members one a line) it fails; a
+    mission's JSON pointers to every section are not a list."""
+    global ROOT
+    source = ROOT
+    names = re.findall(r"^\s*ENTRY\((\w+),", (source / LIST).read_text(), re.M)
+    modules = [n for n in names if (source / "modules" / n / "CMakeLists.txt").is_file()]
+    cases = [(None, 0),
+             (("modules/cli/src/kinds.hpp", f"enum class Kind {{ {', '.join(names)} }};\n"), 1),
+             (("tests/CMakeLists.txt", f"foreach(m {' '.join(modules)})\n"), 1),
+             (("modules/cli/src/members.hpp", "".join(f"  std::optional<int> {n};\n" for n in names)), 1),
+             (("modules/cli/src/notes.cpp", ", ".join(f'"/{n}/x: y"' for n in names) + "\n"), 0)]
+    failures = []
+    for case, expected in cases:
+        with tempfile.TemporaryDirectory() as tmp:
+            root = pathlib.Path(tmp)
+            for rel in [LIST, README] + [f"modules/{m}/CMakeLists.txt" for m in modules]:
+                (root / rel).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy(source / rel, root / rel)
+            if case:
+                (root / case[0]).parent.mkdir(parents=True, exist_ok=True)
+                (root / case[0]).write_text(case[1])
+            ROOT = root
+            with contextlib.redirect_stdout(io.StringIO()):
+                got = check()
+            if got != expected:
+                failures.append(f"self-test: {case[0] if case else 'the bare tree'}: exit {got}, expected {expected}")
+    ROOT = source
+    for f in failures:
+        print(f)
+    return not failures
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(check() if self_test() else 1)
