@@ -19,3 +19,6 @@ add_subdirectory(install)
 if(DTES_FUZZ AND TARGET dtes_cli)
   add_subdirectory(fuzz)
 endif()
+# Issue #23 item 2: adding an atmosphere or a closed-loop law touches only its module's registration, CMakeLists
+# and README (the script names any other file that names a kind).
+add_test(NAME extension_points.files COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-extension-points ${PROJECT_SOURCE_DIR})

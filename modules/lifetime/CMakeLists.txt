@@ -1,6 +1,7 @@
 # Drag lifetime of the tethered system (MODEL.md §10).
 dtes_add_module(lifetime
   src/atmosphere.cpp
+  src/atmosphere_spec.cpp
   src/geodetic_atmosphere.cpp
   src/sso_geometry.cpp
   src/compliance.cpp
@@ -23,5 +24,13 @@ dtes_add_module(lifetime
   src/report.cpp
   src/report_compliance.cpp
   src/report_history.cpp)
+# The atmosphere kinds (include/dtes/lifetime/atmosphere_kinds.hpp registers them): one source each.
+target_sources(dtes_lifetime PRIVATE
+  src/atmospheres/activity_table.cpp
+  src/atmospheres/vallado.cpp
+  src/atmospheres/harris_priester.cpp
+  src/atmospheres/f107.cpp
+  src/atmospheres/exponential.cpp
+  src/atmospheres/nrlmsise00.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/nrlmsise00.cmake)  # NRLMSISE-00: sources and the embedded coefficients
 

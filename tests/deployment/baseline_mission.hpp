@@ -34,7 +34,7 @@ inline Mission baseline(const std::vector<std::string>& overrides = {}) {
   JsonObject root(doc, "");
   JsonObject dep = root.object("deployment");
   Mission m;
-  m.settings = parse_settings(dep);
+  m.settings = parse_settings(dep, Common{});  // only its mission_dir is read
   m.common = parse_common(root, deployed_length(m.settings));
   root.finish();
   return m;

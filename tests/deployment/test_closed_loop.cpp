@@ -55,9 +55,10 @@ std::string input_error(const std::vector<std::string>& o) {
 
 TEST(ClosedLoop, LinearTheoryRootsSolveTheCharacteristicPolynomial) {
   ClosedLoopSettings s;
-  s.kind = ReelKind::tension_control;
-  s.gain_length = 4;
-  s.gain_rate = 2;
+  TensionControlLaw tc;
+  tc.tension.gain_length = 4;
+  tc.tension.gain_rate = 2;
+  s.law = tc;
   s.tension_loop_time_s = 0;  // the ideal actuator of the literature: the quartic (the lag: TensionLoopLag… below)
   const double w = 0.00106;
   const auto lt = linear_theory(s, w);
@@ -73,14 +74,15 @@ TEST(ClosedLoop, LinearTheoryRootsSolveTheCharacteristicPolynomial) {
   }
   EXPECT_TRUE(lt->stable);
   // Routh's boundary: a = 3 puts a root at s = 0 (the constant term 3(a − 3) vanishes).
-  s.gain_length = 3;
+  std::get<TensionControlLaw>(s.law).tension.gain_length = 3;
   EXPECT_FALSE(linear_theory(s, w)->stable);
   // Length-rate control, k_l = 1, k_θ = 0, k_θ̇ = −1: s³ + 3s² + 3s + 3 = (s + 1)³ + 2, roots −1 + ∛2·e^{iπ(2k+1)/3}.
   ClosedLoopSettings q;
-  q.kind = ReelKind::length_rate_control;
-  q.gain_length = 1;
-  q.gain_angle = 0;
-  q.gain_angle_rate = -1;
+  LengthRateControlLaw lr;
+  lr.gain_length = 1;
+  lr.gain_angle = 0;
+  lr.gain_angle_rate = -1;
+  q.law = lr;
   const auto lq = linear_theory(q, w);
   ASSERT_TRUE(lq && lq->slowest_decay_time_s);
   EXPECT_NEAR(*lq->slowest_decay_time_s, 1.0 / (w * (1.0 - std::cbrt(2.0) * 0.5)), 1e-6);
@@ -299,12 +301,14 @@ TEST(ClosedLoop, DeployerAndObservedInputErrorsNameThePath) {
 
 TEST(ClosedLoop, LawKindsAreEnumsWithOneNameTable) {
   // /deployment/law/kind end to end as enums (issue #10): the open-loop kinds (LawKind) and the closed-loop ones
-  // (ReelKind) each have one name table; the mission's kind is the closed-loop one when there is a feedback law,
+  // (the registered variant, controllers.hpp) each have one name table; the mission's kind is the closed-loop one when there is a feedback law,
   // while the law it holds keeps its own (the reference of reference_tracking).
   for (LawKind k : {LawKind::constant_then_brake, LawKind::three_phase, LawKind::table})
     EXPECT_EQ(law_kind_from_name(law_kind_name(k)), k);
   EXPECT_FALSE(law_kind_from_name("fixed_length"));     // not a JSON kind
-  EXPECT_FALSE(law_kind_from_name("tension_control"));  // a ReelKind
+  EXPECT_FALSE(law_kind_from_name("tension_control"));  // a closed-loop kind
+  EXPECT_EQ(controller_kind_names(), (std::vector<std::string>{"tension_control", "length_rate_control",
+                                                               "passive_deployer", "reference_tracking"}));
   EXPECT_EQ(open_loop_law_kind_names(), (std::vector<std::string>{"constant_then_brake", "three_phase", "table"}));
   const auto m = baseline({law(R"({"kind":"reference_tracking","initial_length_m":1,"gain_length":4,"gain_rate":2,
       "reference":{"kind":"three_phase","initial_length_m":1,"exit_velocity_m_s":0.5,"acceleration_time_s":100,
@@ -332,9 +336,10 @@ TEST(ClosedLoop, LawKindsAreEnumsWithOneNameTable) {
 TEST(ClosedLoop, TensionLoopLagInTheLinearTheoryAndTheSettlingOffset) {
   const double w = 0.00106;
   ClosedLoopSettings s;
-  s.kind = ReelKind::tension_control;
-  s.gain_length = 4;
-  s.gain_rate = 2;
+  TensionControlLaw tc;
+  tc.tension.gain_length = 4;
+  tc.tension.gain_rate = 2;
+  s.law = tc;
   s.tension_loop_time_s = 10;
   const auto lt = linear_theory(s, w);
   ASSERT_TRUE(lt && lt->slowest_decay_time_s && lt->ideal_slowest_decay_time_s);
@@ -355,7 +360,7 @@ TEST(ClosedLoop, TensionLoopLagInTheLinearTheoryAndTheSettlingOffset) {
 
   // The issue's case, a = 4, b = 1.5, τ = 10 s: an independent simulation (issue #22) found the slowest decay at
   // 3 329 s where the quartic says 3 231.75 s; the quintic gives 3 321.8 s (0.2 % from it).
-  s.gain_rate = 1.5;
+  std::get<TensionControlLaw>(s.law).tension.gain_rate = 1.5;
   s.tension_loop_time_s = 10;
   const auto l15 = linear_theory(s, w);
   EXPECT_NEAR(*l15->ideal_slowest_decay_time_s, 3231.75, 0.01);

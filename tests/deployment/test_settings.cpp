@@ -99,12 +99,14 @@ TEST(Settings, TableLawFromCsvFileReportsFileAndLine) {
   nlohmann::json doc = fixture::baseline_json();
   doc["deployment"]["law"] = {{"kind", "table"}, {"initial_length_m", 1}, {"file", "good.csv"}};
   JsonObject dep(doc["deployment"], "/deployment");
-  const Settings s = parse_settings(dep, dir.string());
+  Common in_dir;
+  in_dir.mission_dir = dir.string();
+  const Settings s = parse_settings(dep, in_dir);
   EXPECT_EQ(final_length_m(s), 751.0);
   doc["deployment"]["law"]["file"] = "bad.csv";
   JsonObject dep2(doc["deployment"], "/deployment");
   try {
-    parse_settings(dep2, dir.string());
+    parse_settings(dep2, in_dir);
     ADD_FAILURE() << "accepted a table with decreasing times";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.csv:4"), std::string::npos) << e.what();

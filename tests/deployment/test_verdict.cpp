@@ -24,7 +24,7 @@ fixture::Mission cubesat_1km() {
   JsonObject root(doc, "");
   JsonObject dep = root.object("deployment");
   fixture::Mission m;
-  m.settings = parse_settings(dep);
+  m.settings = parse_settings(dep, Common{});  // only its mission_dir is read
   m.common = parse_common(root, deployed_length(m.settings));
   root.finish();
   return m;

@@ -106,8 +106,8 @@ TEST(SsoGeometry, HarrisPriesterWithLtanUsesAFixedBeta) {
   const Common sso = parse_common(r2);
   const nlohmann::json sec = {{"atmosphere", {{"kind", "harris_priester"}}}};
   const Settings s_avg = lt_test::settings_from(sec, avg), s_sso = lt_test::settings_from(sec, sso);
-  EXPECT_FALSE(s_avg.atmosphere.harris_priester_beta_rad.has_value());
-  ASSERT_TRUE(s_sso.atmosphere.harris_priester_beta_rad.has_value());
+  EXPECT_FALSE(std::get<HarrisPriesterSpec>(s_avg.atmosphere.model).beta_rad.has_value());
+  ASSERT_TRUE(std::get<HarrisPriesterSpec>(s_sso.atmosphere.model).beta_rad.has_value());
   EXPECT_NE(lifetime_days(s_avg, avg, 20000), lifetime_days(s_sso, sso, 20000));
 }
 

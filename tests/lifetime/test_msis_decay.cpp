@@ -125,9 +125,9 @@ TEST(MsisSettings, KeysAndErrors) {
   const Common c = lt_test::baseline_common();
   const Settings s =
       lt_test::settings_from(msis_section({{"kind", "nrlmsise00"}, {"f107_sfu", 120}}), at_epoch(c, "2020-01-01"));
-  EXPECT_EQ(s.atmosphere.nrlmsise00.source, MsisWeatherSource::constant);
-  EXPECT_DOUBLE_EQ(s.atmosphere.nrlmsise00.constant.f107a_sfu, 120);
-  EXPECT_DOUBLE_EQ(s.atmosphere.nrlmsise00.constant.ap_daily, 15);
+  EXPECT_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).source, MsisWeatherSource::constant);
+  EXPECT_DOUBLE_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).constant.f107a_sfu, 120);
+  EXPECT_DOUBLE_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).constant.ap_daily, 15);
   auto error = [&](const json& atm, const Common& cc) {
     return dtes::test::error_of([&] { lt_test::settings_from(msis_section(atm), cc); });
   };
@@ -195,14 +195,14 @@ TEST(MsisTimeNodes, TenDayNodesAgreeWithTheDailyCache) {
     auto days = [&](int node_days) {
       const Settings s = lt_test::settings_from(
           msis_section({{"kind", "nrlmsise00"}, {"time_node_days", node_days}}), at_epoch(c, epoch));
-      EXPECT_EQ(s.atmosphere.nrlmsise00.time_node_days, node_days);
+      EXPECT_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).time_node_days, node_days);
       return lifetime_days(s, c, 20000);
     };
     const double daily = days(1), ten = days(kDefaultMsisTimeNodeDays);
     EXPECT_NEAR(ten / daily, 1.0, 1.5e-2) << epoch << ": " << ten << " d vs " << daily << " d daily";
   }
   const Settings s = lt_test::settings_from(msis_section({{"kind", "nrlmsise00"}}), at_epoch(c, "2024-06-01"));
-  EXPECT_EQ(s.atmosphere.nrlmsise00.time_node_days, 10);
+  EXPECT_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).time_node_days, 10);
 }
 
 // An eccentric 300 × 1 500 km orbit under NRLMSISE-00 (0–2500 km): e falls monotonically to re-entry.
@@ -237,10 +237,10 @@ TEST(MsisMonteCarlo, CasesRunNrlmsise00UnderTheirCycle) {
     SolarCycle cyc = m.cycle;
     cyc.start_phase = r.start_phase[i];
     const AtmosphereSpec spec = cycle_spec(s.atmosphere, cyc);
-    ASSERT_EQ(spec.kind, AtmosphereKind::nrlmsise00);
+    ASSERT_TRUE(std::holds_alternative<Nrlmsise00Spec>(spec.model));
     EXPECT_EQ(r.lifetime_days[i], lifetime_days(s, c, 20000, spec));
     AtmosphereSpec table = cycle_spec(activity_level_spec(s.atmosphere, ActivityLevel::moderate), cyc);
-    ASSERT_EQ(table.kind, AtmosphereKind::f107);
+    ASSERT_TRUE(std::holds_alternative<F107Spec>(table.model));
     EXPECT_NE(r.lifetime_days[i], lifetime_days(s, c, 20000, table));  // (they agree to ≈ 1 %: 0.3 % and 0.8 % here)
   }
 }

@@ -40,8 +40,8 @@ TEST(Settings, BaselineSection) {
                   {"tether_lengths_m", {{"from", 10000}, {"to", 100000}, {"count", 10}}},
                   {"monte_carlo", {{"cases", 20}, {"seed", 7}, {"solar_cycle", {{"min_sfu", 75}, {"max_sfu", 180}}}}}};
   const Settings s = lt_test::settings_from(j, c);
-  EXPECT_EQ(s.atmosphere.kind, AtmosphereKind::activity_table);
-  EXPECT_EQ(s.atmosphere.level, ActivityLevel::high_short_term);
+  ASSERT_TRUE(std::holds_alternative<ActivityTableSpec>(s.atmosphere.model));
+  EXPECT_EQ(std::get<ActivityTableSpec>(s.atmosphere.model).level, ActivityLevel::high_short_term);
   EXPECT_DOUBLE_EQ(s.drag_coefficient_tether, 2.4);
   EXPECT_DOUBLE_EQ(s.reentry_altitude_m, 150e3);
   ASSERT_EQ(s.tether_lengths_m.size(), 10u);
@@ -55,7 +55,7 @@ TEST(Settings, BaselineSection) {
   ASSERT_EQ(d.tether_lengths_m.size(), 1u);
   EXPECT_DOUBLE_EQ(d.tether_lengths_m[0], 20000);
   EXPECT_DOUBLE_EQ(d.reentry_altitude_m, 120e3);
-  EXPECT_NEAR(d.atmosphere.harris_priester_exponent, 2 + 4 * 81.82 / 90, 1e-12);
+  EXPECT_NEAR(std::get<HarrisPriesterSpec>(d.atmosphere.model).exponent, 2 + 4 * 81.82 / 90, 1e-12);
 }
 
 // Each bad /lifetime section is its own test case (the baseline level section with one member set), so one failure
@@ -256,14 +256,14 @@ TEST(Settings, TablesAndSpaceWeatherAreReadOncePerFile) {
   const Settings a = lt_test::settings_from(j, c);
   const Settings b = lt_test::settings_from(j, c);
   EXPECT_EQ(a.atmosphere.tables.get(), b.atmosphere.tables.get());
-  EXPECT_EQ(a.atmosphere.series.get(), b.atmosphere.series.get());
+  EXPECT_EQ(std::get<F107Spec>(a.atmosphere.model).series.get(), std::get<F107Spec>(b.atmosphere.model).series.get());
   EXPECT_EQ(a.atmosphere.tables.get(), lt_test::settings_from(lt_test::level_section("low"), c).atmosphere.tables.get());
   // Another start date or column is another series.
   json k = j;
   k["atmosphere"]["start_date"] = "2025-01-03";
   const Settings d = lt_test::settings_from(k, c);
-  EXPECT_NE(d.atmosphere.series.get(), a.atmosphere.series.get());
-  EXPECT_EQ(d.atmosphere.series->start_date, "2025-01-03");
+  EXPECT_NE(std::get<F107Spec>(d.atmosphere.model).series.get(), std::get<F107Spec>(a.atmosphere.model).series.get());
+  EXPECT_EQ(std::get<F107Spec>(d.atmosphere.model).series->start_date, "2025-01-03");
   // A rewritten file is read again.
   std::string text = io::read_file(dir / "sw.csv");
   {
@@ -273,7 +273,7 @@ TEST(Settings, TablesAndSpaceWeatherAreReadOncePerFile) {
   std::filesystem::last_write_time(dir / "sw.csv", std::filesystem::last_write_time(dir / "sw.csv") +
                                                        std::chrono::seconds(5));
   const Settings e = lt_test::settings_from(j, c);
-  EXPECT_NE(e.atmosphere.series.get(), a.atmosphere.series.get());
-  EXPECT_EQ(e.atmosphere.series->f107_sfu.size() + 1, a.atmosphere.series->f107_sfu.size());
+  EXPECT_NE(std::get<F107Spec>(e.atmosphere.model).series.get(), std::get<F107Spec>(a.atmosphere.model).series.get());
+  EXPECT_EQ(std::get<F107Spec>(e.atmosphere.model).series->f107_sfu.size() + 1, std::get<F107Spec>(a.atmosphere.model).series->f107_sfu.size());
   std::filesystem::remove_all(dir);
 }

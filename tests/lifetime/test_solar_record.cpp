@@ -236,15 +236,15 @@ TEST(Msafe, ForecastReplacesTheFileAndItsPercentileIsChosen) {
   const Settings s = msafe_settings("2026-12-10", f, 5);
   long long jan1;
   ASSERT_TRUE(parse_date("2027-01-01", jan1));
-  const MsisSpaceWeather w = msis_space_weather(s.atmosphere.nrlmsise00, jan1);
+  const MsisSpaceWeather w = msis_space_weather(std::get<Nrlmsise00Spec>(s.atmosphere.model), jan1);
   EXPECT_DOUBLE_EQ(w.f107a_sfu, 108.0);  // the 5 % column on 1 January
   EXPECT_DOUBLE_EQ(w.ap_daily, 11.0);
   // Before the table's first month the SW-All.csv file (its own predictions) holds.
   long long nov1;
   ASSERT_TRUE(parse_date("2026-11-01", nov1));
   MsisSpaceWeather from_file;
-  ASSERT_TRUE(s.atmosphere.nrlmsise00.table->lookup(nov1, from_file));
-  EXPECT_DOUBLE_EQ(msis_space_weather(s.atmosphere.nrlmsise00, nov1).f107a_sfu, from_file.f107a_sfu);
+  ASSERT_TRUE(std::get<Nrlmsise00Spec>(s.atmosphere.model).table->lookup(nov1, from_file));
+  EXPECT_DOUBLE_EQ(msis_space_weather(std::get<Nrlmsise00Spec>(s.atmosphere.model), nov1).f107a_sfu, from_file.f107a_sfu);
 }
 
 TEST(Msafe, OutOfDateFileAndEpochAfterEveryFileAreErrors) {
@@ -309,7 +309,7 @@ TEST(Msafe, ForecastDrawsReadTheColumnsAtTheirQuantilePosition) {
   // z = 0 and ±1.645: the columns themselves.
   auto at_z = [&](double z) {
     Settings sz = s;
-    sz.atmosphere.nrlmsise00.msafe_z = z;
+    std::get<Nrlmsise00Spec>(sz.atmosphere.model).msafe_z = z;
     return lifetime_days(sz, c, 20000);
   };
   EXPECT_NEAR(at_z(0), l50, 1e-6 * l50);

@@ -25,7 +25,7 @@ Flight fly(const std::string& name) {
   dtes::JsonObject root(doc, "");
   dtes::JsonObject dep = root.object("deployment");
   Flight f;
-  f.s = parse_settings(dep);
+  f.s = parse_settings(dep, dtes::Common{});
   f.c = dtes::parse_common(root, deployed_length(f.s));
   f.r = run(f.s, f.c);
   return f;
@@ -44,7 +44,7 @@ TEST(DeploymentFlights, Seds2ReachesItsLengthInOneHour48WithSmallLibrationAndSpe
   const Flight f = fly("seds2.json");
   const Result& r = f.r;
   ASSERT_TRUE(f.s.observed);
-  EXPECT_EQ(f.s.closed_loop->kind, ReelKind::reference_tracking);
+  EXPECT_TRUE(std::holds_alternative<ReferenceTrackingLaw>(f.s.closed_loop->law));
   const auto& t = row(r, "deployment time");
   const auto& l = row(r, "final length");
   std::printf("SEDS-2: %.0f s (flight %.0f), %.0f m (flight %.0f), libration after %.2f deg (whole run %.1f), "
@@ -59,7 +59,7 @@ TEST(DeploymentFlights, Seds2ReachesItsLengthInOneHour48WithSmallLibrationAndSpe
   EXPECT_EQ(r.slack_events, 0);
   ASSERT_TRUE(r.closed_loop && r.closed_loop->linear);
   EXPECT_TRUE(r.closed_loop->linear->stable);
-  EXPECT_LE(r.closed_loop->max_brake_turns, f.s.closed_loop->deployer.brake_turns_max);
+  EXPECT_LE(r.closed_loop->max_brake_turns, deployer_of(*f.s.closed_loop)->brake_turns_max);
 }
 
 TEST(DeploymentFlights, TipsDeploysFourKilometresIn42Minutes) {

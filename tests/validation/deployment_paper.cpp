@@ -69,7 +69,7 @@ TEST(AAS97406, FiftyKilometreVariantDeploysStably) {
   nlohmann::json doc = dtes::read_json_file(file);
   dtes::JsonObject root(doc, "");
   dtes::JsonObject dep = root.object("deployment");
-  const Settings s = parse_settings(dep);
+  const Settings s = parse_settings(dep, dtes::Common{});
   const dtes::Common c = dtes::parse_common(root, deployed_length(s));
   const Result r = run(s, c);
   EXPECT_EQ(r.t_decel_start_s, 98998.0);  // (49 500 − 1)/0.5

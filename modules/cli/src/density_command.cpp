@@ -1,7 +1,10 @@
 // dtes density: evaluate one of the lifetime module's atmospheres at the points of a CSV file (density.hpp).
-// The models are the lifetime module's own objects (make_atmosphere / nrlmsise00::evaluate), so what this prints is
-// what a decay sees at that altitude; only Harris-Priester is evaluated at the point (the decay uses its orbit
-// average): cos^n(ψ/2) with ψ the angle from the bulge apex (the Sun's declination, 2 h of local time after noon).
+// The options are the mission's /lifetime/atmosphere object ("kind" = --model, each option its key, --set any key),
+// read by the mission's own parser (lifetime::parse_atmosphere), and the models are the lifetime module's own objects
+// (make_atmosphere), so what this prints is what a decay sees at that altitude. Three kinds are evaluated at the
+// point instead of on the orbit average a decay uses: Harris-Priester, cos^n(ψ/2) with ψ the angle from the bulge
+// apex (the Sun's declination, 2 h of local time after noon); NRLMSISE-00 (nrlmsise00::evaluate) and the F10.7 table
+// on each point's space weather (its columns or a space-weather file).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -15,6 +18,7 @@
 #include "dtes/constants.hpp"
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "dtes/json_reader.hpp"
 #include "dtes/lifetime/model.hpp"
 #include "dtes/lifetime/nrlmsise00.hpp"
 #include "dtes/lifetime/sso_geometry.hpp"
@@ -31,8 +35,13 @@ struct DensityOptions {
   std::string model, points, level, space_weather, out;
   double hp_exponent = 2;  // Montenbruck & Gill §3.5.2: 2 for low inclinations, up to 6 for polar orbits
   std::optional<double> ref_altitude_km, ref_density, scale_height_km;
-  double exp_min_km = 0, exp_max_km = 2000;
+  std::vector<std::string> set;  // KEY=VALUE: any key of the kind (/lifetime/atmosphere)
 };
+
+// The point models of density_command.cpp's header: named here because this command evaluates them at a point.
+bool is_kind(const DensityOptions& o, std::string_view kind) { return o.model == kind; }
+bool msis_model(const DensityOptions& o) { return is_kind(o, Nrlmsise00Spec::kName); }
+bool f107_model(const DensityOptions& o) { return is_kind(o, F107Spec::kName); }
 
 // The points file: header, then one row per point; cells looked up by column name.
 struct PointsTable {
@@ -137,7 +146,8 @@ double unix_time(const PointsTable& t, std::size_t r, const std::string& why) {
 std::string cell(double v) { return fmt::format("{:.10g}", v); }
 
 void add_density_options(CLI::App& app, DensityOptions& o) {
-  app.add_option("--model", o.model, "nrlmsise00, activity_table, vallado, harris_priester, f107 or exponential.")
+  app.add_option("--model", o.model, fmt::format("The atmosphere kind (/lifetime/atmosphere/kind): {}.",
+                                                 fmt::join(atmosphere_kind_names(), ", ")))
       ->required()->type_name("KIND");
   app.add_option("--points", o.points, "CSV with a header: altitude_km always; nrlmsise00 also date_utc (ISO 8601), "
                                        "latitude_deg, longitude_deg, optionally local_solar_time_h and f107_sfu (previous day), f107a_sfu (81-day), ap "
@@ -156,35 +166,39 @@ void add_density_options(CLI::App& app, DensityOptions& o) {
   app.add_option("--reference-altitude-km", o.ref_altitude_km, "exponential: h0 [km].")->type_name("KM");
   app.add_option("--reference-density-kg-m3", o.ref_density, "exponential: rho0 [kg/m3].")->type_name("RHO");
   app.add_option("--scale-height-km", o.scale_height_km, "exponential: H [km].")->type_name("KM");
+  app.add_option("--set", o.set, "KEY=VALUE: any other key of the kind's /lifetime/atmosphere object (VALUE as JSON, "
+                                 "else a string), e.g. --set min_altitude_km=100. Repeatable.")
+      ->type_name("KEY=VALUE");
   app.add_option("-o,--out", o.out, "Write the CSV to FILE (atomically; default: standard output).")->type_name("FILE");
 }
 
-// The model for the table kinds (time-independent, or F10.7 given per point), its options checked.
-AtmosphereSpec density_spec(const DensityOptions& o, AtmosphereKind kind) {
-  auto usage = [](const std::string& what) { return InputError(fmt::format("dtes density: {}", what)); };
-  AtmosphereSpec spec;
-  spec.kind = kind;
-  spec.tables = shipped_atmosphere_tables();
-  if (kind == AtmosphereKind::activity_table) {
-    int l = -1;
-    for (int i = 0; i < kActivityLevels; ++i) if (o.level == level_name(static_cast<ActivityLevel>(i))) l = i;
-    if (l < 0) throw usage(fmt::format("--level: expected low, moderate, high_long_term or high_short_term; got \"{}\"",
-                                       o.level));
-    spec.level = static_cast<ActivityLevel>(l);
+// The options as the mission's /lifetime/atmosphere object, read by the mission's parser (errors name the key under
+// "dtes density"): the F10.7 and NRLMSISE-00 models take their space weather from each point instead.
+AtmosphereSpec density_spec(const DensityOptions& o) {
+  nlohmann::json a = {{"kind", o.model}};
+  if (!o.level.empty()) a["level"] = o.level;
+  if (is_kind(o, HarrisPriesterSpec::kName)) a["harris_priester_exponent"] = o.hp_exponent;
+  if (o.ref_altitude_km) a["reference_altitude_km"] = *o.ref_altitude_km;
+  if (o.ref_density) a["reference_density_kg_m3"] = *o.ref_density;
+  if (o.scale_height_km) a["scale_height_km"] = *o.scale_height_km;
+  for (const auto& kv : o.set) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError(fmt::format("dtes density: --set: expected KEY=VALUE, got \"{}\"", kv));
+    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+    if (a.contains(key)) throw InputError(fmt::format("dtes density: --set {}: given twice (or by its own option)", key));
+    a[key] = nlohmann::json::accept(value) ? nlohmann::json::parse(value) : nlohmann::json(value);
   }
-  if (kind == AtmosphereKind::exponential) {
-    if (!o.ref_altitude_km || !o.ref_density || !o.scale_height_km)
-      throw usage("--model exponential needs --reference-altitude-km, --reference-density-kg-m3 and --scale-height-km");
-    if (!(*o.ref_density > 0) || !(*o.scale_height_km > 0) || !(*o.ref_altitude_km >= 0) ||
-        !std::isfinite(*o.ref_density) || !std::isfinite(*o.scale_height_km) || !std::isfinite(*o.ref_altitude_km))
-      throw usage("exponential: expected --reference-density-kg-m3 > 0, --scale-height-km > 0, "
-                  "--reference-altitude-km >= 0, all finite");
-    spec.exponential = single_exponential(*o.ref_altitude_km * 1e3, *o.ref_density, *o.scale_height_km * 1e3,
-                                          o.exp_min_km * 1e3, o.exp_max_km * 1e3);
+  if (msis_model(o)) {  // nrlmsise00::evaluate at each point, on the point's space weather: nothing to parse
+    if (a.size() > 1)
+      throw InputError("dtes density: --model nrlmsise00 takes no model options (its inputs are each point's columns "
+                       "and space weather)");
+    return {Nrlmsise00Spec{}, shipped_atmosphere_tables()};
   }
-  if (kind == AtmosphereKind::harris_priester && !(o.hp_exponent >= 1 && o.hp_exponent <= 12))
-    throw usage(fmt::format("--harris-priester-exponent: expected a number in [1, 12], got {}", o.hp_exponent));
-  return spec;
+  if (f107_model(o) && !a.contains("f107_sfu")) a["f107_sfu"] = 140;  // replaced at each point by its F10.7a
+  Common common;  // no orbit: Harris-Priester's exponent is the option's, its bulge geometry the point's
+  JsonObject reader(a, "dtes density");
+  return parse_atmosphere(reader, {common, 0.0});
 }
 
 // The NRLMSISE-00 inputs of point `r` at time `u` (unix seconds) and altitude `h_km`.
@@ -235,27 +249,19 @@ std::vector<std::string> output_header(const PointsTable& t, const std::vector<s
 
 InputError usage(const std::string& what) { return InputError(fmt::format("dtes density: {}", what)); }
 
-// --model as an atmosphere kind, and the options only some kinds take checked against it.
-std::optional<AtmosphereKind> checked_model(const DensityOptions& o) {
-  const auto kind = [&]() -> std::optional<AtmosphereKind> {
-    for (std::size_t i = 0; i < kAtmosphereKindNames.size(); ++i)
-      if (kAtmosphereKindNames[i] == o.model) return static_cast<AtmosphereKind>(i);
-    return std::nullopt;
-  }();
-  if (!kind) throw usage(fmt::format("--model: expected one of nrlmsise00, activity_table, vallado, harris_priester, "
-                                     "f107, exponential; got \"{}\"", o.model));
-  const bool uses_weather = *kind == AtmosphereKind::nrlmsise00 || *kind == AtmosphereKind::f107;
-  if (!o.space_weather.empty() && !uses_weather)
+// --model as an atmosphere kind, and the options only the weather-driven kinds take checked against it.
+void checked_model(const DensityOptions& o) {
+  const std::vector<std::string> kinds = atmosphere_kind_names();
+  if (std::find(kinds.begin(), kinds.end(), o.model) == kinds.end())
+    throw usage(fmt::format("--model: expected one of {}; got \"{}\"", fmt::join(kinds, ", "), o.model));
+  if (!o.space_weather.empty() && !msis_model(o) && !f107_model(o))
     throw usage(fmt::format("--space-weather: not used by the {} model", o.model));
-  if (!o.level.empty() && *kind != AtmosphereKind::activity_table)
-    throw usage("--level: only for --model activity_table");
-  return kind;
 }
 
 // The columns this command adds: an input column of the same name would appear twice in the output.
-void check_no_added_column(const PointsTable& t, AtmosphereKind kind, const std::string& points) {
+void check_no_added_column(const PointsTable& t, bool msis, const std::string& points) {
   std::vector<std::string> added{"density_kg_m3"};
-  if (kind == AtmosphereKind::nrlmsise00)
+  if (msis)
     added.insert(added.end(), {"mass_density_kg_m3", "temperature_K", "exospheric_temperature_K"});
   for (const auto& c : added)
     if (t.has(c))
@@ -289,15 +295,16 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
   app.get_formatter()->column_width(30);
   add_density_options(app, o);
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
-  const std::optional<AtmosphereKind> kind = checked_model(o);
-  const bool uses_weather = *kind == AtmosphereKind::nrlmsise00 || *kind == AtmosphereKind::f107;
+  checked_model(o);
+  const bool msis = msis_model(o);
+  const bool uses_weather = msis || f107_model(o);
+  const AtmosphereSpec spec = density_spec(o);
   const PointsTable t = read_points(o.points);
   const std::string why = "--model " + o.model;
-  check_no_added_column(t, *kind, o.points);
+  check_no_added_column(t, msis, o.points);
   // Space weather: the file (given, or the shipped one when the columns are absent), or the columns.
   const std::vector<std::string> weather_columns =
-      *kind == AtmosphereKind::f107 ? std::vector<std::string>{"f107a_sfu"}
-                                    : std::vector<std::string>{"f107_sfu", "f107a_sfu", "ap"};
+      msis ? std::vector<std::string>{"f107_sfu", "f107a_sfu", "ap"} : std::vector<std::string>{"f107a_sfu"};
   const std::optional<SpaceWeatherTable> sw =
       uses_weather ? space_weather_file(o, t, weather_columns) : std::nullopt;
   auto weather_at = [&](std::size_t r) {
@@ -311,21 +318,18 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
       return w;
     }
     w.f107a_sfu = t.number(r, "f107a_sfu", why);
-    if (*kind == AtmosphereKind::nrlmsise00) {
+    if (msis) {
       w.f107_previous_day_sfu = t.number(r, "f107_sfu", why);
       w.ap_daily = t.number(r, "ap", why);
     }
     return w;
   };
 
-  const AtmosphereSpec spec = density_spec(o, *kind);
-  // The models whose density depends on the altitude alone are built once.
-  const bool fixed_model = *kind == AtmosphereKind::activity_table || *kind == AtmosphereKind::vallado ||
-                           *kind == AtmosphereKind::exponential;
-  const std::unique_ptr<Atmosphere> fixed = fixed_model ? make_atmosphere(spec) : nullptr;
+  // Every other model is built once, evaluated at the altitude (at t = 0: its time dependence is its flux, fixed).
+  const auto* harris_priester = std::get_if<HarrisPriesterSpec>(&spec.model);
+  const std::unique_ptr<Atmosphere> fixed = uses_weather || harris_priester ? nullptr : make_atmosphere(spec);
 
   const bool add_weather = sw.has_value();
-  const bool msis = *kind == AtmosphereKind::nrlmsise00;
   const std::vector<std::string> header = output_header(t, weather_columns, add_weather, msis);
   if (!o.out.empty()) io::check_outputs_distinct({{"--out", o.out}});  // not onto --points or --space-weather
   std::string csv = fmt::format("{}\n", fmt::join(header, ","));
@@ -349,16 +353,15 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
       mass_density = m.mass_density_kg_m3;
       temperature = m.temperature_K;
       exospheric = m.exospheric_temperature_K;
-    } else if (*kind == AtmosphereKind::f107) {
-      AtmosphereSpec f = spec;
-      f.flux_source = FluxSource::constant;
+    } else if (uses_weather) {  // the F10.7 table on the point's F10.7a
+      F107Spec f = std::get<F107Spec>(spec.model);
+      f.source = FluxSource::constant;
       f.f107_sfu = w.f107a_sfu;
-      rho = located([&] { return make_atmosphere(f)->density_kg_m3(h_km * 1e3, 0); });
-    } else if (*kind == AtmosphereKind::harris_priester) {
-      const double f = harris_priester_factor(t, r, why, o.hp_exponent);
-      rho = located([&] {
-        return HarrisPriesterAtmosphere(*spec.tables, o.hp_exponent, f).density_kg_m3(h_km * 1e3, 0);
-      });
+      rho = located([&] { return f.make(*spec.tables)->density_kg_m3(h_km * 1e3, 0); });
+    } else if (harris_priester) {
+      const double n = harris_priester->exponent;
+      const double f = harris_priester_factor(t, r, why, n);
+      rho = located([&] { return HarrisPriesterAtmosphere(*spec.tables, n, f).density_kg_m3(h_km * 1e3, 0); });
     } else {
       rho = located([&] { return fixed->density_kg_m3(h_km * 1e3, 0); });
     }

@@ -75,33 +75,27 @@ double gravity_gradient_settling_offset_m(double a, double l_r, double R, double
   return 3 * l_r * delta / (a - 3);
 }
 
-std::optional<LinearTheory> linear_theory(const ClosedLoopSettings& s, double w) {
+LinearTheory tension_linear_theory(const TensionGains& g, double tau, double w) {
   LinearTheory lt;
-  if (s.kind == ReelKind::tension_control || s.kind == ReelKind::reference_tracking) {
-    const double a = s.gain_length, b = s.gain_rate;
-    LinearTheory ideal;
-    ideal.polynomial = {1, b, a + 4, 3 * b, 3 * (a - 3)};
-    solve(ideal, w);
-    lt.ideal_slowest_decay_time_s = ideal.slowest_decay_time_s;
-    lt.condition = "a > 3 and b > 0 (Routh, tension control about l_r)";
-    const double eps = w * s.tension_loop_time_s;
-    if (eps > 0) {
-      lt.loop_lag_s = s.tension_loop_time_s;
-      lt.polynomial = {1, 1 / eps, (b + 4 * eps) / eps, (a + 4) / eps, (3 * b - 9 * eps) / eps, 3 * (a - 3) / eps};
-      lt.condition += fmt::format("; with the tension loop's lag τ = {:g} s the quintic's roots", s.tension_loop_time_s);
-    } else {
-      lt.polynomial = ideal.polynomial;
-    }
-  } else if (s.kind == ReelKind::length_rate_control) {
-    const double kl = s.gain_length, kt = s.gain_angle, kd = s.gain_angle_rate;
-    lt.polynomial = {1, kl - 2 * kd, 3 - 2 * kt, 3 * kl};
-    lt.condition = "k_l > 0, k_l - 2 k_thetadot > 0, 3 - 2 k_theta > 0, (k_l - 2 k_thetadot)(3 - 2 k_theta) > 3 k_l (Routh)";
+  const double a = g.gain_length, b = g.gain_rate;
+  LinearTheory ideal;
+  ideal.polynomial = {1, b, a + 4, 3 * b, 3 * (a - 3)};
+  solve(ideal, w);
+  lt.ideal_slowest_decay_time_s = ideal.slowest_decay_time_s;
+  lt.condition = "a > 3 and b > 0 (Routh, tension control about l_r)";
+  const double eps = w * tau;
+  if (eps > 0) {
+    lt.loop_lag_s = tau;
+    lt.polynomial = {1, 1 / eps, (b + 4 * eps) / eps, (a + 4) / eps, (3 * b - 9 * eps) / eps, 3 * (a - 3) / eps};
+    lt.condition += fmt::format("; with the tension loop's lag τ = {:g} s the quintic's roots", tau);
   } else {
-    return std::nullopt;
+    lt.polynomial = ideal.polynomial;
   }
   solve(lt, w);
   return lt;
 }
+
+void solve_linear_theory(LinearTheory& lt, double w) { solve(lt, w); }
 
 namespace {
 void solve(LinearTheory& lt, double w) {

@@ -1,4 +1,5 @@
-// The reel seam's shared pieces (reel.hpp): the body separation a closed-loop law measures, and the choice of reel.
+// The reel seam's shared pieces (reel.hpp): the body separation a closed-loop law measures, the choice of reel, and
+// the closed-loop kinds' dispatch (controllers.hpp: every question asked of a kind answered by std::visit).
 #include "dtes/deployment/reel.hpp"
 
 #include <cmath>
@@ -21,16 +22,66 @@ Separation separation(const ReelInput& in) {
 
 std::unique_ptr<ReelModel> make_reel(const Settings& s, const Common& c) {
   if (s.reel_factory) return s.reel_factory(s);
-  if (s.closed_loop) {
-    switch (s.closed_loop->kind) {
-      case ReelKind::tension_control: return detail::make_tension_control_reel(*s.closed_loop, c);
-      case ReelKind::length_rate_control: return detail::make_length_rate_reel(*s.closed_loop, c);
-      case ReelKind::passive_deployer: return detail::make_deployer_reel(*s.closed_loop, c);
-      case ReelKind::reference_tracking: return detail::make_tracking_reel(*s.closed_loop, c);
-      case ReelKind::open_loop: break;
-    }
-  }
+  if (s.closed_loop) return std::visit([&](const auto& m) { return m.make_reel(*s.closed_loop, c); }, s.closed_loop->law);
   return std::make_unique<OpenLoopReel>(s.law);
+}
+
+std::vector<std::string> controller_kind_names() {
+  std::vector<std::string> names;
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (names.emplace_back(std::variant_alternative_t<I, ControllerLaw>::kName), ...);
+  }(std::make_index_sequence<std::variant_size_v<ControllerLaw>>{});
+  return names;
+}
+
+std::string_view controller_kind_name(const ClosedLoopSettings& s) {
+  return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::kName; }, s.law);
+}
+
+const TensionGains* tension_gains(const ClosedLoopSettings& s) {
+  return std::visit(
+      [](const auto& m) -> const TensionGains* {
+        if constexpr (requires { m.tension; }) return &m.tension;
+        else return nullptr;
+      },
+      s.law);
+}
+
+bool is_passive(const ClosedLoopSettings& s) {
+  return std::visit(
+      [](const auto& m) {
+        using Law = std::decay_t<decltype(m)>;
+        if constexpr (requires { Law::kPassive; }) return Law::kPassive;
+        else return false;
+      },
+      s.law);
+}
+
+const DeployerSettings* deployer_of(const ClosedLoopSettings& s) {
+  return std::visit(
+      [](const auto& m) -> const DeployerSettings* {
+        if constexpr (requires { m.deployer(); }) return m.deployer();
+        else return nullptr;
+      },
+      s.law);
+}
+
+const DeploymentLaw* reference_law(const ClosedLoopSettings& s) {
+  return std::visit(
+      [](const auto& m) -> const DeploymentLaw* {
+        if constexpr (requires { m.reference; }) return m.reference ? &*m.reference : nullptr;
+        else return nullptr;
+      },
+      s.law);
+}
+
+std::optional<LinearTheory> linear_theory(const ClosedLoopSettings& s, double orbit_rate_rad_s) {
+  return std::visit(
+      [&](const auto& m) -> std::optional<LinearTheory> {
+        if constexpr (requires { m.linear_theory(s, orbit_rate_rad_s); }) return m.linear_theory(s, orbit_rate_rad_s);
+        else return std::nullopt;
+      },
+      s.law);
 }
 
 }  // namespace dtes::deployment

@@ -6,15 +6,18 @@
 // k_θ̇ < 0 pays out while the subsatellite swings back and damps it. Extra states: l₀, time at the speed limit.
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "dtes/report.hpp"
+#include "settings_detail.hpp"
 #include "tension_servo.hpp"
 
 namespace dtes::deployment::detail {
 
-namespace {
-
 class LengthRateReel final : public ClosedLoopReel {
  public:
-  LengthRateReel(const ClosedLoopSettings& s, const Common& c) : ClosedLoopReel(s, c) {}
+  LengthRateReel(const ClosedLoopSettings& s, const Common& c, const LengthRateControlLaw& law)
+      : ClosedLoopReel(s, c), k_(law) {}
   ReelOutput evaluate(const ReelInput& in, double* rate) const override {
     const double v_raw = commanded(in) + yield(in);
     const double v = std::clamp(v_raw, -s_.max_reel_speed_m_s, s_.max_reel_speed_m_s);
@@ -43,8 +46,8 @@ class LengthRateReel final : public ClosedLoopReel {
     // fed back through the elastic tether, a speed actuator drives the undamped axial mode unstable
     // (m s³ + (k − 3mω²) s + k ω k_l has no s² term: Routh fails for any k_l > 0).
     const double l = in.reel_state[0];
-    return w_ * s_.reference_length_m * s_.gain_length * (1.0 - l / s_.reference_length_m) +
-           s_.gain_angle * w_ * l * theta + s_.gain_angle_rate * l * theta_dot;
+    return w_ * s_.reference_length_m * k_.gain_length * (1.0 - l / s_.reference_length_m) +
+           k_.gain_angle * w_ * l * theta + k_.gain_angle_rate * l * theta_dot;
   }
   // The speed loop yields to the tension's departure from the gravity-gradient value 3 m_r ω² l₀ with time
   // constant τ (a series compliance at the reel, like the end damper): without it a stiff speed actuator drives
@@ -55,12 +58,48 @@ class LengthRateReel final : public ClosedLoopReel {
     const double T_el = EA_ * (separation(in).length_m - l0) / l0;
     return l0 * (T_el - 3 * m_r_ * w_ * w_ * l0) / (EA_ * s_.tension_loop_time_s);
   }
+  const LengthRateControlLaw& k_;
 };
 
-}  // namespace
+}  // namespace dtes::deployment::detail
 
-std::unique_ptr<ReelModel> make_length_rate_reel(const ClosedLoopSettings& s, const Common& c) {
-  return std::make_unique<LengthRateReel>(s, c);
+namespace dtes::deployment {
+
+void LengthRateControlLaw::parse(JsonObject& o, ClosedLoopSettings& c, const std::string&) {
+  c.reference_length_m = o.number("reference_length_m", Bound::positive());
+  gain_length = o.number_or("gain_length", 1.0, Bound::positive());
+  gain_angle = o.number_or("gain_angle", 0.0);
+  gain_angle_rate = o.number_or("gain_angle_rate", -1.0);
+  const double c2 = gain_length - 2 * gain_angle_rate, c1 = 3 - 2 * gain_angle, c0 = 3 * gain_length;
+  if (!(c1 > 0)) o.fail("gain_angle", fmt::format("k_theta = {} must be < 1.5 (3 - 2 k_theta > 0, Routh)", gain_angle));
+  if (!(c2 > 0 && c2 * c1 > c0))
+    o.fail("gain_angle_rate",
+           fmt::format("k_thetadot = {} leaves s^3 + {} s^2 + {} s + {} unstable (Routh needs (k_l - 2 k_thetadot)"
+                       "(3 - 2 k_theta) > 3 k_l): use k_thetadot < 0", gain_angle_rate, c2, c1, c0));
+  c.deployment_time_s = o.number("deployment_time_s", Bound::positive());
 }
 
-}  // namespace dtes::deployment::detail
+std::unique_ptr<ReelModel> LengthRateControlLaw::make_reel(const ClosedLoopSettings& c, const Common& common) const {
+  return std::make_unique<detail::LengthRateReel>(c, common, *this);
+}
+
+// u' = −k_l u + k_θ θ + k_θ̇ θ',  θ'' = −2 u' − 3 θ  →  s³ + (k_l + 2k_θ̇) s² + (3 + 2k_θ) s + 3 k_l = 0 (closed_loop.hpp).
+std::optional<LinearTheory> LengthRateControlLaw::linear_theory(const ClosedLoopSettings&, double w) const {
+  LinearTheory lt;
+  const double kl = gain_length, kt = gain_angle, kd = gain_angle_rate;
+  lt.polynomial = {1, kl - 2 * kd, 3 - 2 * kt, 3 * kl};
+  lt.condition = "k_l > 0, k_l - 2 k_thetadot > 0, 3 - 2 k_theta > 0, (k_l - 2 k_thetadot)(3 - 2 k_theta) > 3 k_l (Routh)";
+  solve_linear_theory(lt, w);
+  return lt;
+}
+
+std::string LengthRateControlLaw::describe(const ClosedLoopSettings& c) const {
+  using report::num;
+  return fmt::format("length-rate control l̇ = ω l_r k_l (1 − l/l_r) + k_θ ω l θ + k_θ̇ l θ̇, k_l = {}, k_θ = {}, "
+                     "k_θ̇ = {}, l_r = {} m", num(gain_length), num(gain_angle), num(gain_angle_rate),
+                     num(c.reference_length_m));
+}
+
+void LengthRateControlLaw::report_rows(const ClosedLoopReport&, std::vector<std::vector<std::string>>&) const {}
+
+}  // namespace dtes::deployment

@@ -6,17 +6,20 @@
 // tension is realised by the barberpole brake as SEDS-2 flew: n = ln(T_c / (T₀ + Cρ l̇² g(L)))/(2π μ), clamped to
 // the brake range [0, brake_turns_max] (the achieved tension is the deployer's at that n; pay-out only). Without a
 // deployer an ideal tension actuator (T_c ≥ min_tension_N, |l̇₀| ≤ max_reel_speed_m_s).
+#include <fmt/format.h>
+
+#include "dtes/report.hpp"
+#include "settings_detail.hpp"
 #include "tension_servo.hpp"
 
 namespace dtes::deployment::detail {
 
-namespace {
-
 class ReferenceTrackingReel final : public TensionServoReel {
  public:
-  ReferenceTrackingReel(const ClosedLoopSettings& s, const Common& c, bool brake)
-      : TensionServoReel(s, c), law_(*s.reference), piece_(&law_.piece_at(0)), use_brake_(brake),
-        brake_{&s.deployer, deployer_linear_density(s.deployer, c)} {}
+  ReferenceTrackingReel(const ClosedLoopSettings& s, const Common& c, const ReferenceTrackingLaw& law)
+      : TensionServoReel(s, c, &law.tension), law_(*law.reference), piece_(&law_.piece_at(0)),
+        use_brake_(law.brake.has_value()), d_(law.brake ? *law.brake : DeployerSettings{}),
+        brake_{&d_, deployer_linear_density(d_, c)} {}
   std::vector<double> breakpoints_s() const override {
     std::vector<double> k = law_.knot_times_s();
     if (s_.deployment_time_s != law_.t_deploy_end_s()) k.push_back(s_.deployment_time_s);
@@ -37,14 +40,14 @@ class ReferenceTrackingReel final : public TensionServoReel {
     if (!use_brake_) return {std::max(T, t_min_), T < t_min_, T};
     const double base = brake_.base_N(in.reel_state[0], sep.rate_m_s);
     const double n_raw = brake_.turns_for(T, base);
-    const double n = std::clamp(n_raw, 0.0, s_.deployer.brake_turns_max);
+    const double n = std::clamp(n_raw, 0.0, d_.brake_turns_max);
     note_turns(n);
     return {brake_.factor(n) * base, n != n_raw, n_raw};
   }
   int law_event_count() const override { return use_brake_ ? 2 : 1; }
   double law_event(int i, const ReelInput& in, const Tension& T) const override {
     if (!use_brake_) return TensionServoReel::law_event(i, in, T);
-    return i == 0 ? T.raw - s_.deployer.brake_turns_max : -T.raw;  // brake range ends
+    return i == 0 ? T.raw - d_.brake_turns_max : -T.raw;  // brake range ends
   }
   double speed_lo() const override { return use_brake_ ? 0.0 : -s_.max_reel_speed_m_s; }
   void law_report(ClosedLoopReport& q) const override {
@@ -61,14 +64,56 @@ class ReferenceTrackingReel final : public TensionServoReel {
   const DeploymentLaw& law_;
   const LawPiece* piece_;
   bool use_brake_;
+  DeployerSettings d_;
   Brake brake_;
   mutable double n_max_seen_ = 0, n_min_seen_ = 1e300;
 };
 
-}  // namespace
+}  // namespace dtes::deployment::detail
 
-std::unique_ptr<ReelModel> make_tracking_reel(const ClosedLoopSettings& s, const Common& c) {
-  return std::make_unique<ReferenceTrackingReel>(s, c, s.deployer.spool_length_m > 0);
+namespace dtes::deployment {
+
+void ReferenceTrackingLaw::parse(JsonObject& o, ClosedLoopSettings& c, const std::string& mission_dir) {
+  detail::parse_tension_gains(o, tension);
+  if (o.has("deployer")) {
+    brake = detail::parse_deployer(o.object("deployer"));
+    c.reference_length_m = brake->spool_length_m;
+  }
+  JsonObject r = o.object("reference");
+  reference = detail::parse_open_loop_law(r, mission_dir);
+  if (reference->initial_length_m() != c.initial_length_m)
+    o.fail("initial_length_m", fmt::format("{} m differs from the reference's initial length {} m",
+                                           c.initial_length_m, reference->initial_length_m()));
+  c.reference_length_m = reference->final_length_m();
+  if (brake && !(c.reference_length_m <= brake->spool_length_m))
+    o.fail("deployer", fmt::format("the spool's {} m is shorter than the reference's final length {} m",
+                                   brake->spool_length_m, c.reference_length_m));
+  c.deployment_time_s = o.number_or("deployment_time_s", reference->t_deploy_end_s(), Bound::positive());
 }
 
-}  // namespace dtes::deployment::detail
+std::unique_ptr<ReelModel> ReferenceTrackingLaw::make_reel(const ClosedLoopSettings& c, const Common& common) const {
+  return std::make_unique<detail::ReferenceTrackingReel>(c, common, *this);
+}
+
+// On station (l_ref = l_r constant) the law is tension control about l_r: its linear theory.
+std::optional<LinearTheory> ReferenceTrackingLaw::linear_theory(const ClosedLoopSettings& c, double w) const {
+  return tension_linear_theory(tension, c.tension_loop_time_s, w);
+}
+
+std::string ReferenceTrackingLaw::describe(const ClosedLoopSettings&) const {
+  using report::num;
+  return fmt::format("reference tracking with feedback gains a = {}, b = {} on the {}", num(tension.gain_length),
+                     num(tension.gain_rate),
+                     brake ? fmt::format("barberpole brake (μ = {}, T₀ = {} N, C = {}, n in [0, {}])",
+                                         num(brake->friction_coefficient), num(brake->static_tension_N),
+                                         num(brake->dynamic_coefficient), num(brake->brake_turns_max))
+                           : std::string("tension (ideal actuator)"));
+}
+
+void ReferenceTrackingLaw::report_rows(const ClosedLoopReport& q, std::vector<std::vector<std::string>>& rows) const {
+  using report::num;
+  if (!brake) rows.push_back({"tension floor [N]", num(q.min_tension_N, 3)});
+  else rows.push_back({"brake turns used (range)", num(q.min_brake_turns, 3) + " … " + num(q.max_brake_turns, 3)});
+}
+
+}  // namespace dtes::deployment

@@ -79,7 +79,7 @@ void add_deployment_intro(report::Section& sec, const Settings& s, const Result&
   phases.header = {"phase", "start [s]", "free length at start [m]", "exit velocity at start [m/s]"};
   for (const LawPiece& p : law.pieces())
     phases.rows.push_back({p.phase, num(p.t_start_s, 6), num(p.free_length_m, 6), num(p.exit_velocity_m_s, 4)});
-  if (!s.closed_loop || s.closed_loop->reference) sec.table(phases);
+  if (!s.closed_loop || reference_law(*s.closed_loop)) sec.table(phases);
 }
 
 // The results table, with the paper's column beside the paper's case only.
@@ -165,7 +165,7 @@ void add_deployment_figures(report::Section& sec, const Common& common, const Se
                  fmt::format("t₁ brake starts, {} {}", num(r.t_decel_start_s / time_unit_s, 4), hours ? "h" : "s")},
                 {report::Marker::Axis::x, r.t_deploy_end_s / time_unit_s,
                  fmt::format("t₂ reel stops, {} {}", num(r.t_deploy_end_s / time_unit_s, 4), hours ? "h" : "s")}};
-  if (s.closed_loop && !s.closed_loop->reference) ft.markers.clear();  // no law phases to mark
+  if (s.closed_loop && !reference_law(*s.closed_loop)) ft.markers.clear();  // no law phases to mark
   report::Figure fa{"deployment_libration", "Libration angle", time_label, "θ [rad]", {}, false, false, false,
                     std::string("In-plane angle θ = atan2(x₂ − x₁, z₂ − z₁), positive with the subsatellite ahead") +
                         (paper ? " (the paper's Fig. 5)." : "."), {}};

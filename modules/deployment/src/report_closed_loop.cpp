@@ -38,34 +38,7 @@ void add_closed_loop_report(report::Section& sec, const Settings& s, const Resul
   if (s.closed_loop && r.closed_loop) {
     const ClosedLoopSettings& c = *s.closed_loop;
     const ClosedLoopReport& q = *r.closed_loop;
-    std::string law;
-    switch (c.kind) {
-      case ReelKind::tension_control:
-        law = fmt::format("tension control T = m_r ω² [a (l − l_r) + b l̇/ω + 3 l_r], a = {}, b = {}, l_r = {} m",
-                          num(c.gain_length), num(c.gain_rate), num(c.reference_length_m));
-        break;
-      case ReelKind::length_rate_control:
-        law = fmt::format("length-rate control l̇ = ω l_r k_l (1 − l/l_r) + k_θ ω l θ + k_θ̇ l θ̇, k_l = {}, k_θ = {}, "
-                          "k_θ̇ = {}, l_r = {} m", num(c.gain_length), num(c.gain_angle), num(c.gain_angle_rate),
-                          num(c.reference_length_m));
-        break;
-      case ReelKind::passive_deployer:
-        law = fmt::format("passive deployer, open-loop brake schedule: T = e^(2π μ n)(T₀ + C ρ l̇² g(L)), μ = {}, "
-                          "T₀ = {} N, C = {}, spool {} m", num(c.deployer.friction_coefficient),
-                          num(c.deployer.static_tension_N), num(c.deployer.dynamic_coefficient),
-                          num(c.deployer.spool_length_m));
-        break;
-      case ReelKind::reference_tracking:
-        law = fmt::format("reference tracking with feedback gains a = {}, b = {} on the {}", num(c.gain_length),
-                          num(c.gain_rate),
-                          c.deployer.spool_length_m > 0
-                              ? fmt::format("barberpole brake (μ = {}, T₀ = {} N, C = {}, n in [0, {}])",
-                                            num(c.deployer.friction_coefficient), num(c.deployer.static_tension_N),
-                                            num(c.deployer.dynamic_coefficient), num(c.deployer.brake_turns_max))
-                              : std::string("tension (ideal actuator)"));
-        break;
-      case ReelKind::open_loop: break;
-    }
+    const std::string law = std::visit([&](const auto& m) { return m.describe(c); }, c.law);  // its own words
     report::Table t;
     t.caption = "Closed-loop law and actuator limits (MODEL.md §14)";
     t.header = {"quantity", "value"};
@@ -75,12 +48,7 @@ void add_closed_loop_report(report::Section& sec, const Settings& s, const Resul
               {"time at an actuator limit (tension floor, reel speed, brake range, spool stuck) [s]",
                num(q.saturated_time_s, 4)},
               {"limit crossings (entries and exits)", std::to_string(q.saturation_events)}};
-    if (c.kind == ReelKind::tension_control || (c.kind == ReelKind::reference_tracking && c.deployer.spool_length_m <= 0))
-      t.rows.push_back({"tension floor [N]", num(q.min_tension_N, 3)});
-    if (c.deployer.spool_length_m > 0)
-      t.rows.push_back({"brake turns used (range)", num(q.min_brake_turns, 3) + " … " + num(q.max_brake_turns, 3)});
-    if (c.kind == ReelKind::passive_deployer)
-      t.rows.push_back({"spool emptied (locked) at [s]", q.spool_locked ? num(q.t_spool_locked_s, 5) : "no"});
+    std::visit([&](const auto& m) { m.report_rows(q, t.rows); }, c.law);  // its limits (floor, brake, spool)
     sec.table(t);
     if (q.linear) {
       report::Table lt;

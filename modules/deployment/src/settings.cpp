@@ -130,12 +130,13 @@ DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir)
 
 }  // namespace detail
 
-Settings parse_settings(JsonObject& d, const std::string& mission_dir) {
+Settings parse_settings(JsonObject& d, const Common& common) {
+  const std::string& mission_dir = common.mission_dir;
   Settings s;
   {
     JsonObject lo = d.object("law");
     std::vector<std::string> kinds = open_loop_law_kind_names();
-    for (const auto& [name, k] : closed_loop_kind_names()) kinds.push_back(name);
+    for (const auto& name : controller_kind_names()) kinds.push_back(name);
     const std::string kind = lo.choice("kind", kinds);
     if (detail::is_closed_loop_kind(kind)) detail::parse_closed_loop_law(lo, kind, s, mission_dir);
     else s.law = detail::parse_open_loop_law(lo, mission_dir);
@@ -248,7 +249,7 @@ StabilitySettings parse_stability_settings(JsonObject& o, double l_init, double 
 
 
 const char* law_kind_name(const Settings& s) {
-  return s.closed_loop ? reel_kind_name(s.closed_loop->kind) : law_kind_name(s.law.kind);
+  return s.closed_loop ? controller_kind_name(*s.closed_loop).data() : law_kind_name(s.law.kind);
 }
 
 DeployedLength deployed_length(const Settings& s) { return {final_length_m(s), "/deployment/law/final_length_m"}; }

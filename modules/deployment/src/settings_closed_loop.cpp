@@ -3,15 +3,16 @@
 // loop is checked here (an unstable gain set is an input error naming the gain).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <variant>
 
 #include "dtes/deployment/deployment.hpp"
 #include "dtes/io.hpp"
 #include "settings_detail.hpp"
 
 namespace dtes::deployment::detail {
-
-namespace {
 
 DeployerSettings parse_deployer(JsonObject o) {
   DeployerSettings d;
@@ -55,77 +56,72 @@ void parse_schedule(JsonObject& o, DeployerSettings& d) {
                                    d.brake_turns_max));
 }
 
+void parse_tension_gains(JsonObject& o, TensionGains& g) {
+  // Linear theory (linear_theory.cpp): stable iff a > 3 and b > 0.
+  g.gain_length = o.number("gain_length");
+  if (!(g.gain_length > 3))
+    o.fail("gain_length", fmt::format("a = {} must be > 3: the linearised in-plane closed loop "
+                                      "s^4 + b s^3 + (a+4) s^2 + 3b s + 3(a-3) is unstable otherwise", g.gain_length));
+  g.gain_rate = o.number("gain_rate");
+  if (!(g.gain_rate > 0))
+    o.fail("gain_rate", fmt::format("b = {} must be > 0: without rate feedback the closed loop does not damp "
+                                    "(Routh, s^4 + b s^3 + (a+4) s^2 + 3b s + 3(a-3))", g.gain_rate));
+  g.min_tension_N = o.number_or("min_tension_N", -1.0, Bound::non_negative());
+}
+
+namespace {
+
+// The registered kind named `kind`, default-constructed (its parse fills it).
+template <std::size_t I = 0>
+ControllerLaw law_named(const std::string& kind) {
+  if constexpr (I == std::variant_size_v<ControllerLaw>) {
+    throw std::logic_error("unregistered closed-loop kind " + kind);
+  } else {
+    using Law = std::variant_alternative_t<I, ControllerLaw>;
+    if (kind == Law::kName) return ControllerLaw(std::in_place_index<I>);
+    return law_named<I + 1>(kind);
+  }
+}
+
+template <class Law>
+constexpr bool takes_deployer() {
+  return requires(const Law& m) { m.deployer(); };
+}
+
+// "\"passive_deployer\" or \"reference_tracking\"": the kinds that run on a deployer.
+std::string deployer_kinds() {
+  std::vector<std::string> names;
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (..., [&] {
+      using Law = std::variant_alternative_t<I, ControllerLaw>;
+      if constexpr (takes_deployer<Law>()) names.push_back(fmt::format("\"{}\"", Law::kName));
+    }());
+  }(std::make_index_sequence<std::variant_size_v<ControllerLaw>>{});
+  return fmt::format("{}", fmt::join(names, " or "));
+}
+
 }  // namespace
 
 bool is_closed_loop_kind(const std::string& kind) {
-  for (const auto& [name, k] : closed_loop_kind_names())
-    if (kind == name) return true;
-  return false;
+  const std::vector<std::string> kinds = controller_kind_names();
+  return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
 }
 
 void parse_closed_loop_law(JsonObject& o, const std::string& kind, Settings& s, const std::string& mission_dir) {
   ClosedLoopSettings c;
-  for (const auto& [name, k] : closed_loop_kind_names())
-    if (kind == name) c.kind = k;
+  c.law = law_named(kind);
   c.initial_length_m = o.number("initial_length_m", Bound::positive());
   c.max_reel_speed_m_s = o.number_or("max_reel_speed_m_s", 10.0, Bound::positive());
-  // The reel's tension loop (tension_servo.hpp) or, for the length-rate law, its speed loop's yield time.
-  c.tension_loop_time_s =
-      o.number_or("tension_loop_time_s", c.kind == ReelKind::length_rate_control ? 100.0 : 10.0, Bound::positive());
+  // The reel's tension loop (tension_servo.hpp) or, for a speed actuator, its speed loop's yield time.
+  const double loop_default = std::visit([](const auto& m) { return m.kDefaultLoopTime_s; }, c.law);
+  c.tension_loop_time_s = o.number_or("tension_loop_time_s", loop_default, Bound::positive());
   c.note = o.string_or("note", "");
-  if (c.kind == ReelKind::tension_control || c.kind == ReelKind::reference_tracking) {
-    // Linear theory (linear_theory.cpp): stable iff a > 3 and b > 0.
-    c.gain_length = o.number("gain_length");
-    if (!(c.gain_length > 3))
-      o.fail("gain_length", fmt::format("a = {} must be > 3: the linearised in-plane closed loop "
-                                        "s^4 + b s^3 + (a+4) s^2 + 3b s + 3(a-3) is unstable otherwise", c.gain_length));
-    c.gain_rate = o.number("gain_rate");
-    if (!(c.gain_rate > 0))
-      o.fail("gain_rate", fmt::format("b = {} must be > 0: without rate feedback the closed loop does not damp "
-                                      "(Routh, s^4 + b s^3 + (a+4) s^2 + 3b s + 3(a-3))", c.gain_rate));
-    c.min_tension_N = o.number_or("min_tension_N", -1.0, Bound::non_negative());
-  }
-  if (c.kind == ReelKind::tension_control || c.kind == ReelKind::length_rate_control)
-    c.reference_length_m = o.number("reference_length_m", Bound::positive());
-  if (c.kind == ReelKind::length_rate_control) {
-    c.gain_length = o.number_or("gain_length", 1.0, Bound::positive());
-    c.gain_angle = o.number_or("gain_angle", 0.0);
-    c.gain_angle_rate = o.number_or("gain_angle_rate", -1.0);
-    const double c2 = c.gain_length - 2 * c.gain_angle_rate, c1 = 3 - 2 * c.gain_angle, c0 = 3 * c.gain_length;
-    if (!(c1 > 0)) o.fail("gain_angle", fmt::format("k_theta = {} must be < 1.5 (3 - 2 k_theta > 0, Routh)", c.gain_angle));
-    if (!(c2 > 0 && c2 * c1 > c0))
-      o.fail("gain_angle_rate",
-             fmt::format("k_thetadot = {} leaves s^3 + {} s^2 + {} s + {} unstable (Routh needs (k_l - 2 k_thetadot)"
-                         "(3 - 2 k_theta) > 3 k_l): use k_thetadot < 0", c.gain_angle_rate, c2, c1, c0));
-  }
-  if (c.kind == ReelKind::passive_deployer || o.has("deployer")) {
-    if (c.kind == ReelKind::tension_control || c.kind == ReelKind::length_rate_control)
-      o.fail("deployer", "a passive deployer goes with kind \"passive_deployer\" or \"reference_tracking\"");
-    c.deployer = parse_deployer(o.object("deployer"));
-    c.reference_length_m = c.deployer.spool_length_m;
-  }
-  if (c.kind == ReelKind::passive_deployer) {
-    parse_schedule(o, c.deployer);
-    if (!(c.initial_length_m < c.deployer.spool_length_m))
-      o.fail("initial_length_m", fmt::format("{} m must be less than the spool's {} m", c.initial_length_m,
-                                             c.deployer.spool_length_m));
-  }
-  if (c.kind == ReelKind::reference_tracking) {
-    JsonObject r = o.object("reference");
-    c.reference = parse_open_loop_law(r, mission_dir);
-    if (c.reference->initial_length_m() != c.initial_length_m)
-      o.fail("initial_length_m", fmt::format("{} m differs from the reference's initial length {} m",
-                                             c.initial_length_m, c.reference->initial_length_m()));
-    c.reference_length_m = c.reference->final_length_m();
-    if (c.deployer.spool_length_m > 0 && !(c.reference_length_m <= c.deployer.spool_length_m))
-      o.fail("deployer", fmt::format("the spool's {} m is shorter than the reference's final length {} m",
-                                     c.deployer.spool_length_m, c.reference_length_m));
-    c.deployment_time_s = o.number_or("deployment_time_s", c.reference->t_deploy_end_s(), Bound::positive());
-  } else {
-    c.deployment_time_s = o.number("deployment_time_s", Bound::positive());
-  }
+  std::visit([&](auto& m) { m.parse(o, c, mission_dir); }, c.law);  // its keys (src/reel_<kind>.cpp)
+  const bool deployer = std::visit([](const auto& m) { return takes_deployer<std::decay_t<decltype(m)>>(); }, c.law);
+  if (!deployer && o.has("deployer")) o.fail("deployer", "a passive deployer goes with kind " + deployer_kinds());
   o.finish();
-  s.law = c.reference ? *c.reference : DeploymentLaw::fixed_length(c.initial_length_m);
+  const DeploymentLaw* reference = reference_law(c);
+  s.law = reference ? *reference : DeploymentLaw::fixed_length(c.initial_length_m);
   s.closed_loop = c;
 }
 

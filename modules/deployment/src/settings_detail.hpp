@@ -11,6 +11,10 @@ DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir)
 bool is_closed_loop_kind(const std::string& kind);
 void parse_closed_loop_law(JsonObject& o, const std::string& kind, Settings& s, const std::string& mission_dir);
 ObservedDeployment parse_observed(JsonObject o);
+// The kinds' shared pieces (settings_closed_loop.cpp): the deployer object, its brake_schedule, the tension gains.
+DeployerSettings parse_deployer(JsonObject o);
+void parse_schedule(JsonObject& o, DeployerSettings& d);
+void parse_tension_gains(JsonObject& o, TensionGains& g);
 VerdictCriteria parse_verdict_criteria(JsonObject o);  // verdict.cpp
 
 }  // namespace dtes::deployment::detail

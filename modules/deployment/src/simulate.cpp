@@ -373,7 +373,7 @@ Result run(const Settings& s, const Common& common) {
   if (s.closed_loop && s.tether_model == TetherModel::beads)
     throw InputError("/deployment/tether_model: the closed-loop laws and the deployer run with the massless tether "
                      "only (they measure the end-body distance)");
-  const bool deployer = s.closed_loop && s.closed_loop->kind == ReelKind::passive_deployer;
+  const bool deployer = s.closed_loop && is_passive(*s.closed_loop);
   if (s.tether_model == TetherModel::beads) {
     Result rb = run_beads(s, common);
     measure_deployment_end(rb);

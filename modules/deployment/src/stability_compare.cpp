@@ -14,14 +14,15 @@ std::vector<LawComparisonPoint> compare_laws(const Settings& s, const Common& c,
   const StabilitySettings& ss = s.stability;
   const auto& W = ss.comparison_swing_rates_rad_s;
   std::vector<LawComparisonPoint> out(2 * W.size());
+  ReferenceTrackingLaw tracking;
+  tracking.reference = s.law;
+  tracking.tension.gain_length = ss.comparison_gain_length;
+  tracking.tension.gain_rate = ss.comparison_gain_rate;
   ClosedLoopSettings cl;
-  cl.kind = ReelKind::reference_tracking;
+  cl.law = tracking;
   cl.initial_length_m = s.law.initial_length_m();
-  cl.reference = s.law;
   cl.reference_length_m = s.law.final_length_m();
   cl.deployment_time_s = s.law.t_deploy_end_s();
-  cl.gain_length = ss.comparison_gain_length;
-  cl.gain_rate = ss.comparison_gain_rate;
   parallel_for(
       out.size(),
       [&](std::size_t i) {

@@ -47,14 +47,14 @@ class ClosedLoopReel : public ReelModel {
   // The report's closed-loop block with the shared fields filled; the law adds its own.
   ClosedLoopReport& report_saturation(Result& r) const {
     ClosedLoopReport& q = r.closed_loop.emplace();
-    q.kind = reel_kind_name(s_.kind);
+    q.kind = controller_kind_name(s_);
     r.final_free_length_m = final_free_length_m_;
     q.saturated_time_s = saturated_s_;
     q.saturation_events = crossings_;
     q.max_reel_speed_m_s = s_.max_reel_speed_m_s;
     q.linear = linear_theory(s_, w_);
-    if (q.linear && (s_.kind == ReelKind::tension_control || s_.kind == ReelKind::reference_tracking))
-      q.linear->settling_offset_m = gravity_gradient_settling_offset_m(s_.gain_length, s_.reference_length_m,
+    if (const TensionGains* g = tension_gains(s_); q.linear && g)
+      q.linear->settling_offset_m = gravity_gradient_settling_offset_m(g->gain_length, s_.reference_length_m,
                                                                        orbit_radius_m_, main_mass_kg_, sub_mass_kg_);
     return q;
   }
@@ -68,8 +68,10 @@ class ClosedLoopReel : public ReelModel {
 
 class TensionServoReel : public ClosedLoopReel {
  public:
-  TensionServoReel(const ClosedLoopSettings& s, const Common& c) : ClosedLoopReel(s, c) {
-    t_min_ = s.min_tension_N >= 0 ? s.min_tension_N : 1e-3 * 3 * w_ * w_ * m_r_ * s.reference_length_m;
+  // `gains`: the law's Rupp gains and tension floor (rupp_tension); null for the deployer (the default floor).
+  TensionServoReel(const ClosedLoopSettings& s, const Common& c, const TensionGains* gains)
+      : ClosedLoopReel(s, c), g_(gains ? *gains : TensionGains{}) {
+    t_min_ = g_.min_tension_N >= 0 ? g_.min_tension_N : 1e-3 * 3 * w_ * w_ * m_r_ * s.reference_length_m;
   }
   ReelOutput evaluate(const ReelInput& in, double* rate) const override {
     const Command c = command(in);
@@ -124,10 +126,11 @@ class TensionServoReel : public ClosedLoopReel {
   }
   // The Rupp/Kissel tension about a reference: m_r ω² [a (l − l_ref) + b (l̇ − l̇_ref)/ω + 3 l_ref] − m_r l̈_ref.
   double rupp_tension(const Separation& sep, double l_ref, double ldot_ref, double lddot_ref) const {
-    return m_r_ * (w_ * w_ * (s_.gain_length * (sep.length_m - l_ref) + 3 * l_ref) +
-                   w_ * s_.gain_rate * (sep.rate_m_s - ldot_ref) - lddot_ref);
+    return m_r_ * (w_ * w_ * (g_.gain_length * (sep.length_m - l_ref) + 3 * l_ref) +
+                   w_ * g_.gain_rate * (sep.rate_m_s - ldot_ref) - lddot_ref);
   }
 
+  TensionGains g_;
   double t_min_ = 0;
 };
 
@@ -169,11 +172,5 @@ inline double deployer_linear_density(const DeployerSettings& d, const Common& c
   return d.linear_density_kg_m > 0 ? d.linear_density_kg_m
                                    : c.tether.density_kg_m3 * c.tether.area_m2() * c.tether.strands;
 }
-
-// Factories (one per source file).
-std::unique_ptr<ReelModel> make_tension_control_reel(const ClosedLoopSettings& s, const Common& c);
-std::unique_ptr<ReelModel> make_deployer_reel(const ClosedLoopSettings& s, const Common& c);
-std::unique_ptr<ReelModel> make_tracking_reel(const ClosedLoopSettings& s, const Common& c);
-std::unique_ptr<ReelModel> make_length_rate_reel(const ClosedLoopSettings& s, const Common& c);
 
 }  // namespace dtes::deployment::detail

@@ -137,15 +137,7 @@ namespace {
 // z ~ N(0, 1) for the whole forecast (forecast_quantile_position).
 AtmosphereCase forecast_case(const Settings& s, std::size_t i) {
   AtmosphereCase c{*s.compliance_weather_spec, monte_carlo_phase(s.monte_carlo.seed, i)};
-  if (c.spec.kind == AtmosphereKind::f107) {  // the table on the file's F10.7, then the record cycle
-    c.spec.cycle.start_phase = c.start_phase;
-    return c;
-  }
-  Nrlmsise00Settings& n = c.spec.nrlmsise00;
-  SolarCycle cycle = n.cycle ? *n.cycle : record_cycle();
-  cycle.start_phase = c.start_phase;
-  n.cycle = cycle;
-  if (n.msafe) n.msafe_z = forecast_quantile_position(s.monte_carlo.seed, i);
+  forecast_draw(c.spec, c.start_phase, s.monte_carlo.seed, i);  // the kind's own draw (atmosphere_kind.hpp)
   return c;
 }
 
@@ -193,17 +185,7 @@ void esa_drag_coefficients(Settings& s, Common& c) {
 std::string compliance_atmosphere(const Result& r, const Settings& s, const std::vector<AtmosphereCase>& cases,
                                   bool forecast, bool monte_carlo) {
   const std::string first = make_atmosphere(cases[0].spec)->name();
-  if (forecast) {
-    const Nrlmsise00Settings& n = cases[0].spec.nrlmsise00;
-    if (cases[0].spec.kind != AtmosphereKind::nrlmsise00)
-      return fmt::format("{} — over {} draws the record cycle's start phase after the file is drawn uniformly", first,
-                         cases.size());
-    return fmt::format("{} — over {} draws the record cycle's start phase after the files is drawn uniformly{}", first,
-                       cases.size(),
-                       n.msafe ? " and the MSAFE forecast's quantile position z ~ N(0, 1) once per draw (its 5 / 50 / "
-                                 "95 % columns at z = −1.645 / 0 / +1.645, linear in z on each side)"
-                               : "");
-  }
+  if (forecast) return forecast_draws_text(cases[0].spec, first, cases.size());
   if (s.compliance_basis == ComplianceBasis::space_weather) return first;
   if (monte_carlo) {
     const SolarCycle& cycle = r.monte_carlo ? r.monte_carlo->cycle : s.monte_carlo.cycle;
@@ -242,7 +224,7 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
   else if (forecast)
     basis = fmt::format("date-aware forecast Monte Carlo ({} on the space weather from the epoch), {:g}th percentile "
                         "of {} draws",
-                        cases[0].spec.kind == AtmosphereKind::nrlmsise00 ? "NRLMSISE-00" : "activity table",
+                        forecast_model(cases[0].spec),
                         100 * percentile, cases.size() * static_cast<std::size_t>(per_case));
   else if (monte_carlo)
     basis = fmt::format("solar-cycle Monte Carlo, {:g}th percentile of {} draws", 100 * percentile,

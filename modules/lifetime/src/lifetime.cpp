@@ -24,83 +24,16 @@ constexpr double kEarthRotation_rad_s = 7.2921159e-5;  // IERS mean angular velo
 
 }  // namespace
 
-std::unique_ptr<Atmosphere> make_atmosphere(const AtmosphereSpec& s) {
-  switch (s.kind) {
-    case AtmosphereKind::activity_table:
-      return std::make_unique<BandedAtmosphere>(
-          s.tables->activity[static_cast<int>(s.level)],
-          fmt::format("density-by-activity table (CIRA-2012-style, provenance unconfirmed), {} activity (F10.7 ≈ {:g})",
-                      level_label(s.level), level_f107_sfu(s.level)));
-    case AtmosphereKind::vallado:
-      return std::make_unique<BandedAtmosphere>(s.tables->vallado,
-                                                "Vallado exponential table (Table 8-4, ≈ mean activity)");
-    case AtmosphereKind::harris_priester: {
-      const double n = s.harris_priester_exponent;
-      const double f = s.harris_priester_beta_rad
-                           ? HarrisPriesterAtmosphere::orbit_average_fraction(n, *s.harris_priester_beta_rad)
-                           : HarrisPriesterAtmosphere::sphere_average_fraction(n);
-      return std::make_unique<HarrisPriesterAtmosphere>(*s.tables, n, f);
-    }
-    case AtmosphereKind::f107: {
-      std::shared_ptr<const SolarFlux> flux;
-      switch (s.flux_source) {
-        case FluxSource::constant: flux = std::make_shared<ConstantFlux>(s.f107_sfu); break;
-        case FluxSource::solar_cycle: flux = std::make_shared<CycleFlux>(s.cycle); break;
-        case FluxSource::space_weather_file: flux = std::make_shared<SeriesFlux>(s.series); break;
-        case FluxSource::forecast: flux = std::make_shared<ForecastFlux>(s.series, s.cycle); break;
-      }
-      return std::make_unique<F107Atmosphere>(*s.tables, flux);
-    }
-    case AtmosphereKind::exponential: {
-      const auto& b = s.exponential;
-      return std::make_unique<BandedAtmosphere>(
-          b, fmt::format("single exponential atmosphere, scale height {:g} km", b.scale_height_m[0] / 1e3));
-    }
-    case AtmosphereKind::nrlmsise00: return std::make_unique<Nrlmsise00Atmosphere>(s.nrlmsise00);
-  }
-  throw std::logic_error("unknown atmosphere kind");
-}
-
 std::unique_ptr<Atmosphere> make_orbit_atmosphere(const Settings& s, const AtmosphereSpec& spec) {
   auto atm = make_atmosphere(spec);
-  // NRLMSISE-00 averages over the orbit's latitudes itself, each point at its own geodetic height (the flag set by
-  // the settings): wrapping it would average twice and lose the pairing of a point's latitude with its height.
-  if (s.height_offsets_m.empty() || spec.kind == AtmosphereKind::nrlmsise00) return atm;
+  // A kind that averages over the orbit's latitudes itself (NRLMSISE-00), each point at its own geodetic height (the
+  // flag set by the settings): wrapping it would average twice and lose the pairing of a point's latitude with its
+  // height.
+  if (s.height_offsets_m.empty() || averages_orbit_latitudes(spec)) return atm;
   return std::make_unique<GeodeticAtmosphere>(std::move(atm), s.height_offsets_m);
 }
 
-AtmosphereSpec long_term_spec(const Settings& s) {
-  if (s.atmosphere.kind == AtmosphereKind::activity_table && s.atmosphere.level == ActivityLevel::high_short_term)
-    return activity_level_spec(s.atmosphere, ActivityLevel::high_long_term);
-  return s.atmosphere;
-}
-
-AtmosphereSpec activity_level_spec(const AtmosphereSpec& base, ActivityLevel level) {
-  AtmosphereSpec s;
-  s.kind = AtmosphereKind::activity_table;
-  s.level = level;
-  s.tables = base.tables;
-  return s;
-}
-
-AtmosphereSpec cycle_spec(const AtmosphereSpec& base, const SolarCycle& cycle) {
-  if (base.kind == AtmosphereKind::nrlmsise00) {
-    // NRLMSISE-00 driven by the case's cycle (F10.7 = F10.7a = the sinusoid, Ap 15, phase at the epoch): the same
-    // orbit average, sampling and time nodes as the mission's own NRLMSISE-00 atmosphere.
-    AtmosphereSpec s = base;
-    s.nrlmsise00.source = MsisWeatherSource::solar_cycle;
-    s.nrlmsise00.cycle = cycle;
-    s.nrlmsise00.cycle_given = true;
-    s.nrlmsise00.table.reset();
-    return s;
-  }
-  AtmosphereSpec s;
-  s.kind = AtmosphereKind::f107;
-  s.flux_source = FluxSource::solar_cycle;
-  s.cycle = cycle;
-  s.tables = base.tables;
-  return s;
-}
+AtmosphereSpec long_term_spec(const Settings& s) { return long_term_counterpart(s.atmosphere); }
 
 TetheredSystem make_system(const Settings& s, const Common& c, double L) {
   const Body& low = s.lower_body == LowerBody::sub ? c.sub : c.main;
@@ -317,10 +250,9 @@ void headline(Result& r, const Settings& s, const Common& c, const AtmosphereSpe
     const auto& m = *r.monte_carlo;
     r.lifetime_days = m.median_days;
     r.basis = detail::monte_carlo_basis(m);
-  } else if (long_term.kind == AtmosphereKind::activity_table) {
+  } else if (auto basis = long_term_basis(long_term)) {
     r.lifetime_days = history_days;
-    r.basis = fmt::format("{} activity (activity table, F10.7 ≈ {:g} sfu), long-term", level_label(long_term.level),
-                          level_f107_sfu(long_term.level));
+    r.basis = *basis;
   } else {
     r.lifetime_days = history_days;
     r.basis = r.atmosphere_name + " (the model's own long-term value)";
@@ -358,8 +290,7 @@ Result run(const Settings& given, const Common& c, const RunContext& ctx, const 
   const double history_days = decay_history(r, s, c, long_term);
   // The chosen atmosphere is the long-term one unless it is the short-term activity level: then its decay is the
   // history's (the same decay; recording the history does not change its steps).
-  const bool chosen_is_long_term =
-      !(s.atmosphere.kind == AtmosphereKind::activity_table && s.atmosphere.level == ActivityLevel::high_short_term);
+  const bool chosen_is_long_term = !has_long_term_counterpart(s.atmosphere);
   r.chosen_atmosphere_days = chosen_is_long_term ? history_days : lifetime_days(s, c, L);
   if (want.by_length) lifetimes_by_length(r, s, c, ctx);
 

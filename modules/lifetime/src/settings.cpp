@@ -10,9 +10,8 @@
 #include "dtes/geodesy.hpp"
 #include "dtes/io.hpp"
 #include "dtes/lifetime/lifetime.hpp"
-#include "dtes/lifetime/sso_geometry.hpp"
 #include "parsed_file_cache.hpp"
-#include "settings_nrlmsise00.hpp"
+#include "atmosphere_parsing.hpp"
 
 namespace dtes::lifetime {
 
@@ -23,124 +22,9 @@ template <std::size_t N>
 std::vector<std::string> choices(const std::array<std::string_view, N>& names) {
   return {names.begin(), names.end()};
 }
-std::vector<std::string> level_choices() {
-  std::vector<std::string> v;
-  for (int l = 0; l < kActivityLevels; ++l) v.emplace_back(level_name(static_cast<ActivityLevel>(l)));
-  return v;
-}
 template <class Enum>
 Enum index_in(const std::vector<std::string>& options, const std::string& chosen) {
   return static_cast<Enum>(std::find(options.begin(), options.end(), chosen) - options.begin());
-}
-
-// Keys of /lifetime/atmosphere and the kind each belongs to: a key given with another kind is an error that says so.
-const std::map<std::string, AtmosphereKind, std::less<>> kKindOfKey = {
-    {"level", AtmosphereKind::activity_table},
-    {"harris_priester_exponent", AtmosphereKind::harris_priester},
-    {"harris_priester_beta_deg", AtmosphereKind::harris_priester},
-    {"f107_sfu", AtmosphereKind::f107},
-    {"space_weather_file", AtmosphereKind::f107},
-    {"start_date", AtmosphereKind::f107},
-    {"f107_column", AtmosphereKind::f107},
-    {"solar_cycle", AtmosphereKind::f107},
-    {"reference_altitude_km", AtmosphereKind::exponential},
-    {"reference_density_kg_m3", AtmosphereKind::exponential},
-    {"scale_height_km", AtmosphereKind::exponential},
-    {"min_altitude_km", AtmosphereKind::exponential},
-    {"max_altitude_km", AtmosphereKind::exponential},
-    // nrlmsise00 (issue 12): its own keys; it also takes f107_sfu, space_weather_file and solar_cycle (below).
-    {"f107a_sfu", AtmosphereKind::nrlmsise00},
-    {"ap", AtmosphereKind::nrlmsise00},
-    {"u_samples", AtmosphereKind::nrlmsise00},
-    {"time_node_days", AtmosphereKind::nrlmsise00},
-    {"node_time_samples", AtmosphereKind::nrlmsise00},
-    {"msafe_file", AtmosphereKind::nrlmsise00},
-    {"msafe_percentile", AtmosphereKind::nrlmsise00},
-};
-
-// A space-weather series, parsed once per (file, column, start date) and shared (parsed_file_cache.hpp).
-std::shared_ptr<const FluxSeries> space_weather_series(const std::string& file, const std::string& column,
-                                                       const std::string& start) {
-  static ParsedFileCache<FluxSeries> cache(8);
-  return cache.get(file, column + '\n' + start,
-                   [&] { return parse_space_weather(io::read_file(file), file, column, start); });
-}
-
-AtmosphereSpec parse_atmosphere(JsonObject& a, const Common& common, double epoch_unix_s) {
-  AtmosphereSpec spec;
-  const std::vector<std::string> kinds = choices(kAtmosphereKindNames);
-  const std::string kind = a.choice("kind", kinds);
-  spec.kind = index_in<AtmosphereKind>(kinds, kind);
-  for (const auto& [key, owner] : kKindOfKey)
-    if (owner != spec.kind && a.has(key) && !(spec.kind == AtmosphereKind::nrlmsise00 && nrlmsise00_takes(key)))
-      a.fail(key, fmt::format("only used with \"kind\": \"{}\"", name_of(owner)));
-  spec.tables = shipped_atmosphere_tables();
-
-  switch (spec.kind) {
-    case AtmosphereKind::activity_table: {
-      const std::vector<std::string> levels = level_choices();
-      spec.level = index_in<ActivityLevel>(levels, a.choice("level", levels));
-      break;
-    }
-    case AtmosphereKind::vallado: break;
-    case AtmosphereKind::harris_priester: {
-      auto n = a.optional_number("harris_priester_exponent", Bound::in_closed(1, 12));
-      spec.harris_priester_exponent =
-          n ? *n : HarrisPriesterAtmosphere::exponent_from_inclination(common.orbit.inclination_deg);
-      if (auto beta = a.optional_number("harris_priester_beta_deg", Bound::in_closed(-90, 90))) {
-        spec.harris_priester_beta_rad = *beta * constants::pi / 180;
-        spec.harris_priester_beta_source = a.path_of("harris_priester_beta_deg");
-      } else if (common.orbit.ltan_h || common.orbit.raan_deg) {
-        // A fixed node (sun-synchronous: /orbit/ltan_h) fixes β at the epoch instead of averaging orientations.
-        const double raan = common.orbit.ltan_h ? raan_from_ltan_rad(*common.orbit.ltan_h, epoch_unix_s)
-                                                : *common.orbit.raan_deg * constants::pi / 180;
-        spec.harris_priester_beta_rad =
-            bulge_beta_rad(common.orbit.inclination_deg * constants::pi / 180, raan, epoch_unix_s);
-        spec.harris_priester_beta_source =
-            fmt::format("{} at the epoch {} (Sun: Astronomical Almanac low-precision formula; bulge apex 30° east of "
-                        "the Sun): β = {:.2f}°",
-                        common.orbit.ltan_h ? "/orbit/ltan_h" : "/orbit/raan_deg", format_utc_date(epoch_unix_s),
-                        *spec.harris_priester_beta_rad * 180 / constants::pi);
-      }
-      break;
-    }
-    case AtmosphereKind::f107: {
-      const int given = a.has("f107_sfu") + a.has("space_weather_file") + a.has("solar_cycle");
-      if (given != 1)
-        a.fail("f107_sfu", "give exactly one of \"f107_sfu\", \"space_weather_file\" or \"solar_cycle\"");
-      if (a.has("f107_sfu")) {
-        spec.flux_source = FluxSource::constant;
-        spec.f107_sfu = a.number("f107_sfu", Bound::in_closed(65, 300));
-      } else if (a.has("solar_cycle")) {
-        spec.flux_source = FluxSource::solar_cycle;
-        spec.cycle = parse_solar_cycle(a.object("solar_cycle"), Bound::positive());
-      } else {
-        spec.flux_source = FluxSource::space_weather_file;
-        const std::string name = a.string("space_weather_file"), column = a.string_or("f107_column", "F10.7_OBS_CENTER81");
-        const std::string start = a.string("start_date");
-        if (long long day; !parse_date(start, day)) a.fail("start_date", fmt::format("expected YYYY-MM-DD, got \"{}\"", start));
-        try {  // an unreadable or malformed file: the field that names it, then the file's line
-          spec.series = space_weather_series(common.resolve(name), column, start);
-        } catch (const InputError& e) { a.fail("space_weather_file", fmt::format("\"{}\": {}", name, e.what())); }
-      }
-      if (!a.has("space_weather_file") && (a.has("start_date") || a.has("f107_column")))
-        a.fail(a.has("start_date") ? "start_date" : "f107_column", "only used with \"space_weather_file\"");
-      break;
-    }
-    case AtmosphereKind::nrlmsise00: parse_nrlmsise00(a, common, epoch_unix_s, spec.nrlmsise00); break;  // settings_nrlmsise00.cpp
-    case AtmosphereKind::exponential: {
-      const double h0 = a.number("reference_altitude_km", Bound::non_negative()) * 1e3;
-      const double rho0 = a.number("reference_density_kg_m3", Bound::positive());
-      const double H = a.number("scale_height_km", Bound::positive()) * 1e3;
-      const double lo = a.number_or("min_altitude_km", 0.0, Bound::non_negative()) * 1e3;
-      const double hi = a.number_or("max_altitude_km", 2000.0, Bound::positive()) * 1e3;
-      if (hi <= lo) a.fail("max_altitude_km", "must exceed min_altitude_km");
-      spec.exponential = single_exponential(h0, rho0, H, lo, hi);
-      break;
-    }
-  }
-  a.finish();
-  return spec;
 }
 
 std::vector<double> parse_lengths(JsonObject& s, const Common& common) {
@@ -173,6 +57,13 @@ std::vector<double> parse_lengths(JsonObject& s, const Common& common) {
 }
 
 }  // namespace
+
+std::shared_ptr<const FluxSeries> space_weather_series(const std::string& file, const std::string& column,
+                                                       const std::string& start) {
+  static ParsedFileCache<FluxSeries> cache(8);
+  return cache.get(file, column + '\n' + start,
+                   [&] { return parse_space_weather(io::read_file(file), file, column, start); });
+}
 
 SolarCycle parse_solar_cycle(JsonObject o, Bound sfu) {
   // "model": "record" (the observed-record cycle, MODEL.md §15; the default unless a sinusoid's parameter is given)
@@ -230,21 +121,20 @@ void parse_end_of_mission(JsonObject& section, const std::optional<MissionDays>&
   }
 }
 
-// The forecast basis's default draws: 200 on the tabulated atmosphere, kForecastCases on NRLMSISE-00 (≈ 100× dearer).
-int forecast_cases(const AtmosphereSpec& spec) { return spec.kind == AtmosphereKind::nrlmsise00 ? kForecastCases : 200; }
+// The forecast basis's default draws: 200 on the tabulated atmosphere, kForecastCases on a dearer model (NRLMSISE-00,
+// ≈ 100× a tabulated decay).
+int forecast_cases(const AtmosphereSpec& spec) { return relative_decay_cost(spec) > 1 ? kForecastCases : 200; }
 
-// The atmosphere of the space_weather and forecast bases: the mission's own when it is NRLMSISE-00 on a file, else
-// NRLMSISE-00 with its defaults and the shipped file (its epoch errors name /orbit/epoch_utc).
+// The atmosphere of the space_weather and forecast bases: the mission's own when it follows a dated space-weather
+// file, else the basis's model, NRLMSISE-00, with its defaults and the shipped file (its epoch errors name
+// /orbit/epoch_utc).
 AtmosphereSpec weather_spec(const std::string& where, const Common& common, const Settings& s) {
   const AtmosphereSpec& a = s.atmosphere;
-  if (a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) return a;
+  if (space_weather_file(a)) return a;
   const nlohmann::json none = nlohmann::json::object();
   JsonObject defaults(none, where);
-  AtmosphereSpec spec;
-  spec.kind = AtmosphereKind::nrlmsise00;
-  spec.tables = a.tables;
-  parse_nrlmsise00(defaults, common, s.epoch_unix_s, spec.nrlmsise00);
-  spec.nrlmsise00.geodetic_heights = s.height_reference == HeightReference::geodetic;
+  AtmosphereSpec spec{Nrlmsise00Spec::parse(defaults, {common, s.epoch_unix_s}), a.tables};
+  use_geodetic_heights(spec, s.height_reference == HeightReference::geodetic);
   return spec;
 }
 
@@ -258,39 +148,35 @@ bool table_covers(const Common& common, const Settings& s) {
          s.reentry_altitude_m - s.mean_height_offset_m >= tab.min_altitude_m();
 }
 
-// The forecast basis's atmosphere: the mission's NRLMSISE-00 on its file; else, where the activity table covers the
+// The forecast basis's atmosphere: the mission's own on its dated file (NRLMSISE-00); else, where the activity table covers the
 // orbit, the table driven by the shipped file's 81-day mean F10.7 from the epoch and the record cycle after it (the
 // same table the random-phase Monte Carlo drives); else NRLMSISE-00 with its defaults on the shipped file.
 AtmosphereSpec forecast_spec(const std::string& where, const Common& common, const Settings& s) {
   const AtmosphereSpec& a = s.atmosphere;
-  if ((a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file) ||
-      !table_covers(common, s))
-    return weather_spec(where, common, s);
-  AtmosphereSpec spec;
-  spec.kind = AtmosphereKind::f107;
-  spec.tables = a.tables;
-  spec.flux_source = FluxSource::forecast;
+  if (space_weather_file(a) || !table_covers(common, s)) return weather_spec(where, common, s);
+  F107Spec table;
+  table.source = FluxSource::forecast;
   auto series = std::make_shared<FluxSeries>(*space_weather_series(
       io::data_file("lifetime/space_weather/SW-All.csv").string(), "F10.7_OBS_CENTER81", format_utc_date(s.epoch_unix_s)));
   series->file = "the shipped SW-All.csv (CelesTrak, snapshot 2026-04)";  // named, not the install path
-  spec.series = series;
-  spec.cycle = record_cycle();
-  return spec;
+  table.series = series;
+  table.cycle = record_cycle();
+  return {table, a.tables};
 }
 
 // The default basis (issue #21 item 2): "forecast" when the epoch lies in the space-weather file, else "monte_carlo".
 void default_compliance_basis(const Common& common, Settings& s) {
   const AtmosphereSpec& a = s.atmosphere;
-  const bool own = a.kind == AtmosphereKind::nrlmsise00 && a.nrlmsise00.source == MsisWeatherSource::file;
-  if (a.kind == AtmosphereKind::nrlmsise00 && !own) {  // constant weather or a stated cycle: nothing dated
-    s.compliance_basis_source = "default (the NRLMSISE-00 atmosphere has no space-weather file)";
+  const auto own = space_weather_file(a);
+  if (const auto model = weather_model(a); model && !own) {  // constant weather or a stated cycle: nothing dated
+    s.compliance_basis_source = fmt::format("default (the {} atmosphere has no space-weather file)", *model);
     return;
   }
   if (!common.orbit.epoch_unix_s) {
     s.compliance_basis_source = "default (no /orbit/epoch_utc: the verdicts cannot follow the space weather)";
     return;
   }
-  const auto table = own ? a.nrlmsise00.table : shipped_space_weather_table();
+  const auto table = own ? own : shipped_space_weather_table();
   const auto day = static_cast<long long>(std::floor(s.epoch_unix_s / 86400.0));
   if (day - 1 < table->day.front() || day > table->day.back()) {
     s.compliance_basis_source = fmt::format("default (the epoch {} is outside the space-weather file, {} to {})",
@@ -335,25 +221,8 @@ void parse_compliance(JsonObject& cp, const Common& common, Settings& s) {
 
 // F10.7 beyond the table's levels is clamped to its end columns: the note that says so rather than hide it.
 std::string flux_notes(const Settings& s) {
-  std::string note;
-  const double f_lo = level_f107_sfu(ActivityLevel::low), f_hi = level_f107_sfu(ActivityLevel::high_short_term);
-  auto cycle_note = [&](const SolarCycle& c, const char* what) {
-    if (c.min_sfu < f_lo || c.max_sfu > f_hi)
-      note += fmt::format("{} F10.7 {:g}–{:g} sfu exceeds the activity table's {:g}–{:g} sfu; clamped to its "
-                          "end columns. ",
-                          what, c.min_sfu, c.max_sfu, f_lo, f_hi);
-  };
-  if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle)
-    cycle_note(s.atmosphere.cycle, "The solar cycle's");
-  if (s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::space_weather_file) {
-    const auto& f = s.atmosphere.series->f107_sfu;
-    const auto outside = std::count_if(f.begin(), f.end(), [&](double x) { return x < f_lo || x > f_hi; });
-    if (outside > 0)
-      note += fmt::format("{} of the {} F10.7 values in {} lie outside the activity table's {:g}–{:g} sfu; "
-                          "clamped to its end columns. ",
-                          outside, f.size(), s.atmosphere.series->file, f_lo, f_hi);
-  }
-  if (s.monte_carlo.cases > 0) cycle_note(s.monte_carlo.cycle, "The Monte Carlo cycle's");
+  std::string note = clamp_note(s.atmosphere);
+  if (s.monte_carlo.cases > 0) note += cycle_clamp_note(s.monte_carlo.cycle, "The Monte Carlo cycle's");
   if (!note.empty()) note.pop_back();
   return note;
 }
@@ -418,16 +287,15 @@ void check_ranges(JsonObject& section, const Common& common, const Settings& s, 
 
 // Issue #28 item 7: refuse at validate a run above 12 CPU-hours. Decays counted (Monte Carlo cases, lengths, the
 // compliance draws' intact decay per case and two pieces per draw) at ≈ 20 ms CPU each on the tabulated atmospheres
-// (measured: the baseline lifetime run, ≈ 830 decays in 17.6 s CPU), 100× that on NRLMSISE-00.
+// (measured: the baseline lifetime run, ≈ 830 decays in 17.6 s CPU), times the kind's kRelativeDecayCost (100 on
+// NRLMSISE-00).
 void check_run_size(JsonObject& section, const Settings& s) {
-  constexpr double kTabulatedDecay_s = 0.02, kMsisFactor = 100, kBound_s = 12 * 3600.0;
-  const bool msis = s.atmosphere.kind == AtmosphereKind::nrlmsise00;
-  const bool compliance_msis = s.compliance_weather_spec && s.compliance_weather_spec->kind == AtmosphereKind::nrlmsise00;
-  const double per = kTabulatedDecay_s * (msis ? kMsisFactor : 1);
+  constexpr double kTabulatedDecay_s = 0.02, kBound_s = 12 * 3600.0;
+  const double per = kTabulatedDecay_s * relative_decay_cost(s.atmosphere);
   const double cut = s.severed_cut_positions > 0 ? s.severed_cut_positions : 20;
   const double draws = static_cast<double>(s.compliance_cases) * (1 + 2 * cut);
   const double cost = per * (static_cast<double>(s.monte_carlo.cases) + static_cast<double>(s.tether_lengths_m.size())) +
-                      kTabulatedDecay_s * (compliance_msis ? kMsisFactor : 1) * draws;
+                      kTabulatedDecay_s * (s.compliance_weather_spec ? relative_decay_cost(*s.compliance_weather_spec) : 1) * draws;
   if (cost > kBound_s)
     section.fail(s.severed_cut_positions > 0 || s.compliance_cases > 1000 ? "compliance"
                  : s.monte_carlo.cases > 0                                ? "monte_carlo"
@@ -453,11 +321,11 @@ Settings parse_settings(JsonObject& section, const Common& common, const std::op
                                kAssumedEpochUtc);
   }
   JsonObject a = section.object("atmosphere");
-  s.atmosphere = parse_atmosphere(a, common, s.epoch_unix_s);
+  s.atmosphere = parse_atmosphere(a, {common, s.epoch_unix_s});
   // The long-range cycle of the Monte Carlo and of the compliance basis: the atmosphere's own solar_cycle, else the
   // observed-record cycle (MODEL.md §15); /lifetime/monte_carlo/solar_cycle overrides it.
-  const bool own_cycle = s.atmosphere.kind == AtmosphereKind::f107 && s.atmosphere.flux_source == FluxSource::solar_cycle;
-  s.monte_carlo.cycle = own_cycle ? s.atmosphere.cycle : record_cycle();
+  const std::optional<SolarCycle> own_cycle = own_solar_cycle(s.atmosphere);
+  s.monte_carlo.cycle = own_cycle ? *own_cycle : record_cycle();
   const std::vector<std::string> refs = choices(kHeightReferenceNames);
   s.height_reference = index_in<HeightReference>(
       refs, section.choice_or("height_reference", refs, std::string(kHeightReferenceNames[0])));
@@ -465,7 +333,7 @@ Settings parse_settings(JsonObject& section, const Common& common, const std::op
     s.height_offsets_m = geodesy::geodetic_height_offsets_m(common.orbit.radius_m,
                                                             common.orbit.inclination_deg * constants::pi / 180);
     for (double d : s.height_offsets_m) s.mean_height_offset_m += d / static_cast<double>(s.height_offsets_m.size());
-    s.atmosphere.nrlmsise00.geodetic_heights = true;  // used only by the nrlmsise00 kind (make_orbit_atmosphere)
+    use_geodetic_heights(s.atmosphere, true);  // a kind that averages the orbit's latitudes itself (make_orbit_atmosphere)
   }
   s.horizon_years = section.number_or("horizon_years", s.horizon_years, Bound::in_closed(30, 100000));
   parse_end_of_mission(section, mission_days, s);

@@ -57,10 +57,6 @@ std::shared_ptr<const SpaceWeatherTable> shipped_space_weather_table() {
   return space_weather_table(io::data_file(kShippedSpaceWeather).string());
 }
 
-bool nrlmsise00_takes(std::string_view key) {
-  return key == "f107_sfu" || key == "space_weather_file" || key == "solar_cycle";
-}
-
 void parse_nrlmsise00(JsonObject& a, const Common& common, double epoch_unix_s, Nrlmsise00Settings& s) {
   // The epoch and the node's local time are the orbit's (/orbit/epoch_utc, /orbit/ltan_h), shared with the
   // compliance dates and the bulge geometry; without an epoch the lifetime settings assume one and say so.

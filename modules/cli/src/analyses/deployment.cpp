@@ -55,7 +55,7 @@ AnalysisDescriptor deployment_descriptor() {
   // The deployment law fixes the deployed length every other analysis uses, so it is parsed first.
   d.parse_before_common = true;
   d.parse = [](Mission& m, JsonObject& root) {
-    if (auto s = root.optional_object("deployment")) m.deployment = deployment::parse_settings(*s, m.common.mission_dir);
+    if (auto s = root.optional_object("deployment")) m.deployment = deployment::parse_settings(*s, m.common);
   };
   d.deployed_length = [](const Mission& m) -> std::optional<DeployedLength> {
     if (!m.deployment) return std::nullopt;

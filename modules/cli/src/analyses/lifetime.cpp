@@ -12,15 +12,9 @@ namespace {
 void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::Warning>& w) {
   if (!r.lifetime) return;
   const auto& l = *r.lifetime;
-  if (m.lifetime && m.lifetime->atmosphere.kind == lifetime::AtmosphereKind::nrlmsise00 &&
-      m.lifetime->atmosphere.nrlmsise00.unused_raan_deg)
-    w.push_back({"raan_not_used",
-                 fmt::format("/orbit/raan_deg {}° is not used by the NRLMSISE-00 lifetime: J2 precession sweeps the "
-                             "node through every local time every {} days, so the node's local time is averaged "
-                             "(give /orbit/ltan_h for a sun-synchronous orbit; MODEL.md §11)",
-                             num(*m.lifetime->atmosphere.nrlmsise00.unused_raan_deg),
-                             num(m.lifetime->atmosphere.nrlmsise00.node_local_time_cycle_days, 3)),
-                 "/orbit/raan_deg"});
+  // Mission inputs the chosen atmosphere does not use (its kind says which: lifetime::atmosphere_warnings).
+  if (m.lifetime)
+    for (auto& a : lifetime::atmosphere_warnings(m.lifetime->atmosphere)) w.push_back({a.id, a.message, a.json_path});
   // Every decay date and compliance verdict counts from the epoch: an assumed one is said before the numbers.
   if (!l.epoch_note.empty()) w.push_back({"epoch_assumed", l.epoch_note, "/orbit/epoch_utc"});
   double mission_days = (l.end_of_mission_unix_s - l.epoch_unix_s) / 86400.0;

@@ -19,7 +19,9 @@
 namespace dtes::deployment {
 
 // Reads the mission's /deployment object (ends with finish()). `mission_dir` resolves a law table's "file".
-Settings parse_settings(JsonObject& section, const std::string& mission_dir = "");
+// The documented signature (modules/README.md). Parsed before the rest of Common (its law fixes the deployed length
+// Common takes): it reads only common.mission_dir, against which a table law's "file" resolves.
+Settings parse_settings(JsonObject& section, const Common& common);
 // The bounds run() and run_stability() would meet mid-run, checked before any computation (InputError naming the
 // field): the on-station record count (on_station_s with E), the stability maps' horizon_s and law kind (when
 // `stability_maps`), the bead model's tether mass and tether model. Called by the mission loader after parsing.

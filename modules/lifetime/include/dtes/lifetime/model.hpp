@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dtes/lifetime/atmosphere.hpp"
+#include "dtes/lifetime/atmosphere_spec.hpp"
 #include "dtes/lifetime/decay.hpp"
 #include "dtes/lifetime/nrlmsise00_atmosphere.hpp"
 #include "dtes/run_context.hpp"
@@ -23,36 +24,11 @@ struct Common;  // dtes/mission_common.hpp: the mission's orbit, bodies and teth
 namespace dtes::lifetime {
 
 // Each choice the mission spells as a string is an enum here with one name table (the JSON spelling, in enum order):
-// the parser, the JSON output and the report all read that table.
-enum class AtmosphereKind { activity_table, vallado, harris_priester, f107, exponential, nrlmsise00 };
-inline constexpr std::array<std::string_view, 6> kAtmosphereKindNames = {
-    "activity_table", "vallado", "harris_priester", "f107", "exponential", "nrlmsise00"};
-enum class FluxSource { constant, space_weather_file, solar_cycle, forecast };  // forecast: file, then cycle
+// the parser, the JSON output and the report all read that table. The atmosphere's kinds are a variant instead
+// (atmosphere_spec.hpp, registered in atmosphere_kinds.hpp).
 enum class LowerBody { sub, main };
 inline constexpr std::array<std::string_view, 2> kLowerBodyNames = {"sub", "main"};
-inline std::string_view name_of(AtmosphereKind k) { return kAtmosphereKindNames[static_cast<std::size_t>(k)]; }
 inline std::string_view name_of(LowerBody b) { return kLowerBodyNames[static_cast<std::size_t>(b)]; }
-
-// Which atmosphere, with its data already read (parse time), so building it in run() does no I/O.
-struct AtmosphereSpec {
-  AtmosphereKind kind = AtmosphereKind::activity_table;
-  ActivityLevel level = ActivityLevel::moderate;           // activity_table
-  double harris_priester_exponent = 2;                     // harris_priester: n (given, or from the inclination)
-  std::optional<double> harris_priester_beta_rad;          // absent: averaged over orbit orientations
-  std::string harris_priester_beta_source;                 // where β came from (given, or /orbit/ltan_h + epoch)
-  FluxSource flux_source = FluxSource::constant;           // f107
-  double f107_sfu = 140;
-  SolarCycle cycle;
-  std::shared_ptr<const FluxSeries> series;
-  ExponentialBands exponential;                            // exponential
-  std::shared_ptr<const AtmosphereTables> tables;
-  Nrlmsise00Settings nrlmsise00;                           // nrlmsise00 (its space weather read at parse time)
-};
-
-std::unique_ptr<Atmosphere> make_atmosphere(const AtmosphereSpec& spec);
-// The same specification at one activity level of the table (the bands), or driven by a cycle (Monte Carlo).
-AtmosphereSpec activity_level_spec(const AtmosphereSpec& base, ActivityLevel level);
-AtmosphereSpec cycle_spec(const AtmosphereSpec& base, const SolarCycle& cycle);
 
 struct MonteCarloSettings {
   int cases = 0;  // 0: no Monte Carlo
