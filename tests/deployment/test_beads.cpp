@@ -203,3 +203,23 @@ TEST(Beads, LocatedSlackTimeConvergesAsTheToleranceTightens) {
   EXPECT_EQ(j["beads"]["slack_events"].size(), r10.bead_slack_events.size());
   EXPECT_EQ(j["beads"]["slack_events"][0]["segment"], r10.bead_slack_events[0].segment);
 }
+
+TEST(Beads, StepCountDoesNotGrowWithTheBeadCount) {
+  // Issue #24 item 4: the step follows the slow dynamics (the bodies' axial mode, libration), not the beads. A
+  // 1 km reel-out at 0.5 m/s with 10 m and 2.5 m segments (99 and 399 beads, the deployer segment 4× shorter and
+  // stiffer): the steps must stay within 15 %. With ∂f/∂t by a forward difference of 1e-7·t (rosenbrock_chain.hpp)
+  // the error of the short deployer segment's forcing held the step ∝ N^-0.5 here: 6 877 and 13 540 steps (now 2 459
+  // and 2 671: the 300 more insertions each end a step).
+  std::vector<long> steps;
+  for (double ls : {10.0, 2.5}) {
+    auto m = baseline({"/deployment/tether_model=\"beads\"", "/deployment/law/brake_length_m=950",
+                       "/deployment/law/final_length_m=1000", "/deployment/on_station_s=0",
+                       "/deployment/beads={\"segment_length_m\":" + std::to_string(ls) + "}"});
+    m.settings.keep_samples = false;
+    const Result r = run(m.settings, m.common);
+    EXPECT_TRUE(r.stable);
+    steps.push_back(r.steps);
+    std::printf("l_s = %.1f m: %d beads, %ld steps, %ld evaluations\n", ls, r.bead_count, r.steps, r.rhs_evaluations);
+  }
+  EXPECT_LT(steps[1], 1.15 * steps[0]);
+}

@@ -84,9 +84,7 @@ class RosenbrockChain {
     for (Vec* v : {&f0_, &ft_, &ftmp_, &xtmp_, &g1_, &g2_, &g3_, &g4_, &g5_}) v->resize(n);
     ch.rhs(x.data(), f0_.data(), t);
     ch.jacobian(x.data(), J_);
-    const double dt_fd = 1e-7 * std::max(1.0, std::abs(t));
-    ch.rhs(x.data(), ftmp_.data(), t + dt_fd);
-    for (std::size_t i = 0; i < n; ++i) ft_[i] = (ftmp_[i] - f0_[i]) / dt_fd;
+    time_derivative(ch, x, t);
     factor(ch, 1.0 / (c.gamma * h));
     for (std::size_t i = 0; i < n; ++i) g1_[i] = f0_[i] + h * c.d1 * ft_[i];
     solve(ch, g1_);
@@ -141,6 +139,25 @@ class RosenbrockChain {
   void solve_public(const BeadChain<D>& ch, Vec& b) { solve(ch, b); }
 
  private:
+  // ft_ = ∂f/∂t at (x, t) (f0_ = f(x, t)): the reel's free length and exit velocity are the chain's only explicit
+  // time dependence. Second-order one-sided difference (−3 f(t) + 4 f(t + δ) − f(t + 2δ))/(2δ), δ = 1 ms: it looks
+  // only forward, as the reel's law piece is defined from the segment's start (reel.hpp), and its error δ²f‴/3 is
+  // ~1e-8 of f_t for the deployer segment's time scale L/l̇₀ ≥ 0.1 s, its rounding ~1e-13·f/δ. The forward
+  // difference (f(t + δ) − f(t))/δ with δ = 1e-7·t (3 ms at t = 30 000 s) that this replaces was off by δ f_tt/2,
+  // ~3e-5 of f_t for the short deployer segment: a forcing error on its stiff, light bead that the L-stable step
+  // damps only to first order (local error ∝ h^1.5 on the main body's axial velocity), which held the step at
+  // 0.3–0.6 s during the reel-out and made the step count grow as N^0.73 (issue #24: 84 395 steps at 500 beads on
+  // the baseline at 1e-8, 20 946 with this difference; on station, where f has no explicit t, both are the same).
+  void time_derivative(const BeadChain<D>& ch, const Vec& x, double t) {
+    const double t1 = t + kTimeStep, t2 = t + 2.0 * kTimeStep;
+    const double h1 = t1 - t, h2 = t2 - t;  // the spacings as represented (the weights exact for a quadratic in t)
+    const double w0 = -(h1 + h2) / (h1 * h2), w1 = h2 / (h1 * (h2 - h1)), w2 = -h1 / (h2 * (h2 - h1));
+    ch.rhs(x.data(), ftmp_.data(), t1);
+    ch.rhs(x.data(), ft_.data(), t2);
+    for (std::size_t i = 0; i < x.size(); ++i) ft_[i] = w0 * f0_[i] + w1 * ftmp_[i] + w2 * ft_[i];
+  }
+  static constexpr double kTimeStep = 1e-3;  // s
+
   // ftmp_ = f(x + Σ a_j g_j, t) (xtmp_ holds the stage state afterwards).
   void stage(const BeadChain<D>& ch, const Vec& x, double t, std::initializer_list<double> a,
              std::initializer_list<const Vec*> g) {
