@@ -15,7 +15,8 @@
 // The system matrix M = I/(γh) − J, J = [[0, I], [A_r, A_v]] per node, is reduced to the velocity blocks:
 //   (αI − A_r/α − A_v) g_v = b_v + A_r b_r/α,   g_r = (b_r + g_v)/α,   α = 1/(γh),
 // block-tridiagonal (D×D blocks) and solved by the block Thomas algorithm (block diagonally dominant: no pivoting).
-// The reel's extra states have no Jacobian rows here (g = b/α: explicit in them). ∂f/∂t by a forward difference.
+// The reel's extra states have no Jacobian rows here (g = b/α: explicit in them). ∂f/∂t by a second-order forward
+// difference (time_derivative: why).
 #include <boost/numeric/odeint/stepper/rosenbrock4.hpp>
 
 #include <algorithm>
@@ -141,13 +142,13 @@ class RosenbrockChain {
  private:
   // ft_ = ∂f/∂t at (x, t) (f0_ = f(x, t)): the reel's free length and exit velocity are the chain's only explicit
   // time dependence. Second-order one-sided difference (−3 f(t) + 4 f(t + δ) − f(t + 2δ))/(2δ), δ = 1 ms: it looks
-  // only forward, as the reel's law piece is defined from the segment's start (reel.hpp), and its error δ²f‴/3 is
-  // ~1e-8 of f_t for the deployer segment's time scale L/l̇₀ ≥ 0.1 s, its rounding ~1e-13·f/δ. The forward
-  // difference (f(t + δ) − f(t))/δ with δ = 1e-7·t (3 ms at t = 30 000 s) that this replaces was off by δ f_tt/2,
-  // ~3e-5 of f_t for the short deployer segment: a forcing error on its stiff, light bead that the L-stable step
-  // damps only to first order (local error ∝ h^1.5 on the main body's axial velocity), which held the step at
-  // 0.3–0.6 s during the reel-out and made the step count grow as N^0.73 (issue #24: 84 395 steps at 500 beads on
-  // the baseline at 1e-8, 20 946 with this difference; on station, where f has no explicit t, both are the same).
+  // only forward, as the reel's law piece is defined from the segment's start (reel.hpp); its truncation error is
+  // (δ/τ)²/3 of f_t for a forcing on the time scale τ = l_dep/l̇₀ of the deployer segment (4e-10 at the baseline's
+  // τ ≥ 30 s), its rounding ~1e-13·f/δ. The first-order difference (f(t + δ) − f(t))/δ with δ = 1e-7·t (3 ms at
+  // t = 30 000 s) that this replaces was off by δ/(2τ) ~ 1e-5 of f_t: a forcing error on the short deployer
+  // segment's stiff, light bead that reached the main body's axial velocity as a local error ∝ h^1.5, held the step
+  // at 0.3–0.6 s during the reel-out and made the step count grow as N^0.73 (issue #24: 84 395 steps at 500 beads
+  // on the baseline at 1e-8, 20 959 with this difference; on station, where f has no explicit t, the same steps).
   void time_derivative(const BeadChain<D>& ch, const Vec& x, double t) {
     const double t1 = t + kTimeStep, t2 = t + 2.0 * kTimeStep;
     const double h1 = t1 - t, h2 = t2 - t;  // the spacings as represented (the weights exact for a quadratic in t)
