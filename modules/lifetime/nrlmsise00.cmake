@@ -24,5 +24,6 @@ target_sources(dtes_lifetime PRIVATE
   src/nrlmsise00_profiles.cpp
   src/nrlmsise00_thermosphere.cpp
   src/nrlmsise00_lower_atmosphere.cpp
+  src/nrlmsise00_orbit.cpp
   ${DTES_NRLMSISE00_GENERATED})
 target_include_directories(dtes_lifetime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

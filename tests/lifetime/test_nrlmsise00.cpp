@@ -433,3 +433,39 @@ TEST(Nrlmsise00, ColumnFromSharedPartsEqualsColumnBitForBit) {
   EXPECT_NE(input_error_of([] { Weather w(0, 150, 4); }).find("f107_sfu"), std::string::npos);
   EXPECT_NE(input_error_of([] { Weather w(150, 150, 500); }).find("ap_daily"), std::string::npos);
 }
+
+// An orbit batch (issue #24): the F10.7-free parts computed once for a day and a daily Ap (OrbitParts) and the
+// altitude parts once per set of heights (OrbitLevels) give, combined with any F10.7, the bits of the separate
+// Columns' densities summed in order — each place at its own height, the heights spanning every regime (as the
+// geodetic heights of an orbit's points do) — and the parts refuse another day or Ap.
+TEST(Nrlmsise00, OrbitColumnsEqualTheSumOfSeparateColumnsBitForBit) {
+  const double altitudes[] = {0.0, 30.0, 72.5, 100.0, 125.0, 200.0, 299.0, 300.0, 449.0, 451.0, 700.0, 2500.0};
+  std::vector<Place> places;
+  for (int i = 0; i < 15; ++i) places.emplace_back(inputs_of(kCases[i]));
+  for (const int day : {172, 1}) {
+    const Day season(day);
+    for (const double ap : {4.0, 40.0}) {
+      const OrbitParts parts(places, season, ap);  // shared by every weather below
+      for (int shift = 0; shift < 3; ++shift) {
+        std::vector<double> z(places.size());
+        for (std::size_t i = 0; i < z.size(); ++i) z[i] = altitudes[(i + shift * 5) % std::size(altitudes)];
+        const OrbitLevels levels(places, z);
+        for (const auto& [f107, f107a] : {std::pair{150.0, 150.0}, {72.0, 80.0}, {240.0, 201.5}}) {
+          const Weather weather(f107, f107a, ap);
+          double want = 0;
+          for (std::size_t i = 0; i < places.size(); ++i)
+            want += Column(places[i], season, weather).at(z[i]).drag_mass_density_kg_m3;
+          EXPECT_EQ(OrbitColumns(places, season, weather, parts).drag_density_sum_kg_m3(levels), want)
+              << "day " << day << " Ap " << ap << " F10.7 " << f107 << " shift " << shift;
+        }
+      }
+    }
+  }
+  const OrbitParts parts(places, Day(172), 4.0);
+  EXPECT_THROW(OrbitColumns(places, Day(173), Weather(150, 150, 4), parts), std::invalid_argument);
+  EXPECT_THROW(OrbitColumns(places, Day(172), Weather(150, 150, 5), parts), std::invalid_argument);
+  std::vector<double> z(places.size(), 400.0);
+  z[3] = 2500.5;
+  EXPECT_NE(input_error_of([&] { OrbitLevels l(places, z); }).find("altitude_km: expected a number in [0, 2500]"),
+            std::string::npos);
+}

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -22,6 +23,40 @@ constexpr double kNodeSpacing_m = 10e3;
 constexpr double kInverseGolden = 0.6180339887498949;
 constexpr std::size_t kPointDaysKept = 32;
 std::atomic<std::uint64_t> g_next_instance{1};
+
+// The F10.7-free parts of the orbit's columns (nrlmsise00::OrbitParts), shared by every NRLMSISE-00 atmosphere in
+// the process: the solar-cycle Monte Carlo's cases fly the same orbit on the same dates with the same Ap and differ
+// only in F10.7. Keyed by all they depend on, compared bitwise: the sample points (inclination, node local time,
+// sampling), the day of year and the daily Ap. At most kSharedColumnsKept columns are kept (≈ 2.2 kB each, so
+// ≈ 80 MB: a year of days of year at the default 96 points, what a decade-long case visits); beyond, a time node's
+// parts are computed for it alone, with the same values.
+constexpr std::size_t kSharedColumnsKept = 384 * 96;
+struct PartsKey {
+  std::uint64_t inclination, ltan;
+  int u_samples, node_time_samples, day_of_year;
+  bool fixed_node;
+  std::uint64_t ap;
+  bool operator==(const PartsKey&) const = default;
+};
+struct PartsKeyHash {
+  std::size_t operator()(const PartsKey& k) const {
+    std::size_t h = std::hash<std::uint64_t>{}(k.inclination);
+    for (const std::uint64_t v :
+         {k.ltan, k.ap, static_cast<std::uint64_t>(k.u_samples), static_cast<std::uint64_t>(k.node_time_samples),
+          static_cast<std::uint64_t>(k.day_of_year), static_cast<std::uint64_t>(k.fixed_node)})
+      h = h * 0x9E3779B97F4A7C15ull ^ std::hash<std::uint64_t>{}(v);
+    return h;
+  }
+};
+struct SharedParts {
+  std::mutex mutex;
+  std::unordered_map<PartsKey, std::shared_ptr<const nrlmsise00::OrbitParts>, PartsKeyHash> parts;
+  std::size_t columns = 0;
+};
+SharedParts& shared_parts_cache() {
+  static SharedParts cache;  // never destroyed before the atmospheres that use it (function-local static)
+  return cache;
+}
 }  // namespace
 
 MsisSpaceWeather msis_space_weather(const Nrlmsise00Settings& s, long long day) {
@@ -58,7 +93,7 @@ MsisSpaceWeather msis_space_weather(const Nrlmsise00Settings& s, long long day) 
 Nrlmsise00Atmosphere::Nrlmsise00Atmosphere(Nrlmsise00Settings settings)
     : Atmosphere(true), s_(std::move(settings)), instance_(g_next_instance.fetch_add(1)) {  // time-varying always: the day of year moves the density
   if (s_.ltan_h) s_.node_time_samples = 1;
-  places_ = sample_places();
+  sample_places();
 }
 
 double Nrlmsise00Atmosphere::max_altitude_m() const { return nrlmsise00::kMaxAltitudeKm * 1e3; }
@@ -126,11 +161,11 @@ MsisSpaceWeather Nrlmsise00Atmosphere::node_weather(long long day) const {
 
 // The orbit's sample points (nrlmsise00.hpp's Place: what of the model depends on the place alone), the same
 // every day: point j·nu + k has u_k's latitude and the node local time j's.
-std::vector<Nrlmsise00Atmosphere::SamplePlace> Nrlmsise00Atmosphere::sample_places() const {
+void Nrlmsise00Atmosphere::sample_places() {
   const double inc = s_.inclination_deg * constants::pi / 180;
   const int nu = s_.u_samples, nl = s_.node_time_samples;
-  std::vector<SamplePlace> places;
-  places.reserve(static_cast<std::size_t>(nu * nl));
+  places_.reserve(static_cast<std::size_t>(nu * nl));
+  latitudes_rad_.reserve(static_cast<std::size_t>(nu * nl));
   nrlmsise00::Inputs in;
   for (int j = 0; j < nl; ++j) {
     const double node_lt_h = s_.ltan_h ? *s_.ltan_h : 24.0 * (j + 0.5) / nl;
@@ -146,49 +181,73 @@ std::vector<Nrlmsise00Atmosphere::SamplePlace> Nrlmsise00Atmosphere::sample_plac
       double lon = 15.0 * (lt - in.ut_s / 3600.0);
       lon = std::fmod(std::fmod(lon + 180.0, 360.0) + 360.0, 360.0) - 180.0;
       in.longitude_deg = lon;
-      places.push_back(SamplePlace{nrlmsise00::Place(in), latitude_rad});
+      places_.emplace_back(in);
+      latitudes_rad_.push_back(latitude_rad);
     }
   }
-  return places;
 }
 
-// A time node's points: the day's seasonal part and the node's weather computed once, combined with each place's.
+// The F10.7-free parts of a time node's columns, from the process-wide cache (or computed and kept there).
+std::shared_ptr<const nrlmsise00::OrbitParts> Nrlmsise00Atmosphere::shared_parts(const nrlmsise00::Day& day,
+                                                                                int day_of_year,
+                                                                                double ap_daily) const {
+  const PartsKey key{std::bit_cast<std::uint64_t>(s_.inclination_deg),
+                     std::bit_cast<std::uint64_t>(s_.ltan_h.value_or(0.0)),
+                     s_.u_samples,
+                     s_.node_time_samples,
+                     day_of_year,
+                     s_.ltan_h.has_value(),
+                     std::bit_cast<std::uint64_t>(ap_daily)};
+  SharedParts& cache = shared_parts_cache();
+  {
+    const std::lock_guard<std::mutex> lock(cache.mutex);
+    if (auto it = cache.parts.find(key); it != cache.parts.end()) return it->second;
+  }
+  auto parts = std::make_shared<const nrlmsise00::OrbitParts>(places_, day, ap_daily);
+  const std::lock_guard<std::mutex> lock(cache.mutex);
+  if (cache.columns + parts->size() <= kSharedColumnsKept && cache.parts.emplace(key, parts).second)
+    cache.columns += parts->size();
+  return parts;
+}
+
+// A time node's points: the day's seasonal part, the node's weather and the F10.7-free parts computed once,
+// combined with each place's. The parts are shared across atmospheres where the Ap recurs (constant weather, and
+// the synthetic cycle's assumed mean Ap: the solar-cycle cases); a file's daily Ap rarely does, so those parts are
+// used for the node alone (caching them would only fill the memory).
 std::shared_ptr<const Nrlmsise00Atmosphere::OrbitPoints> Nrlmsise00Atmosphere::orbit_points(long long day) const {
   const MsisSpaceWeather w = node_weather(day);
-  const nrlmsise00::Day season(day_of_year(day));  // of the civil date (the model ignores the year)
+  const int doy = day_of_year(day);  // of the civil date (the model ignores the year)
+  const nrlmsise00::Day season(doy);
   const nrlmsise00::Weather weather(w.f107_previous_day_sfu, w.f107a_sfu, w.ap_daily);
-  auto points = std::make_shared<OrbitPoints>();
-  points->reserve(places_.size());
-  for (const SamplePlace& p : places_)
-    points->push_back(OrbitPoint{nrlmsise00::Column(p.place, season, weather), p.latitude_rad});
-  return points;
+  const bool recurs = s_.source == MsisWeatherSource::constant || w.ap_daily == kAssumedMeanAp;
+  const auto parts = recurs ? shared_parts(season, doy, w.ap_daily)
+                            : std::make_shared<const nrlmsise00::OrbitParts>(places_, season, w.ap_daily);
+  return std::make_shared<const OrbitPoints>(places_, season, weather, *parts);
 }
 
-// The sample points' heights [km] at a node: the same latitudes every day (point j·nu + k has u_k's), so they are
-// computed once per node (Bowring's iteration was a quarter of a decay's cost when done per day).
-std::shared_ptr<const std::vector<double>> Nrlmsise00Atmosphere::point_heights_km(const OrbitPoints& points,
-                                                                                double h) const {
+// The sample points' heights at a node, with the model's day- and weather-free part there: the same latitudes
+// every day (point j·nu + k has u_k's), so they are computed once per node (Bowring's iteration was a quarter of a
+// decay's cost when done per day).
+std::shared_ptr<const nrlmsise00::OrbitLevels> Nrlmsise00Atmosphere::point_levels(double h) const {
   const long long key = std::llround(h);
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (auto it = heights_.find(key); it != heights_.end()) return it->second;
+    if (auto it = levels_.find(key); it != levels_.end()) return it->second;
   }
-  auto z = std::make_shared<std::vector<double>>(static_cast<std::size_t>(s_.u_samples));
-  for (int k = 0; k < s_.u_samples; ++k)
-    (*z)[k] = (s_.geodetic_heights
-                   ? geodesy::geodetic_height_m(geodesy::kWgs84SemiMajorAxis_m + h, points[k].latitude_rad)
-                   : h) / 1e3;
+  const std::size_t nu = static_cast<std::size_t>(s_.u_samples);
+  std::vector<double> z(places_.size());
+  for (std::size_t k = 0; k < nu; ++k)
+    z[k] = (s_.geodetic_heights ? geodesy::geodetic_height_m(geodesy::kWgs84SemiMajorAxis_m + h, latitudes_rad_[k])
+                                : h) / 1e3;
+  for (std::size_t i = nu; i < z.size(); ++i) z[i] = z[i % nu];
+  auto levels = std::make_shared<const nrlmsise00::OrbitLevels>(places_, std::move(z));
   const std::lock_guard<std::mutex> lock(mutex_);
-  heights_.emplace(key, z);
-  return z;
+  levels_.emplace(key, levels);
+  return levels;
 }
 
 double Nrlmsise00Atmosphere::average_over(const OrbitPoints& points, double h) const {
-  const auto z = point_heights_km(points, h);
-  const std::size_t nu = z->size();
-  double sum = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) sum += points[i].column.at((*z)[i % nu]).drag_mass_density_kg_m3;
-  return sum / static_cast<double>(points.size());
+  return points.drag_density_sum_kg_m3(*point_levels(h)) / static_cast<double>(points.size());
 }
 
 double Nrlmsise00Atmosphere::orbit_average_density_kg_m3(double h, long long day) const {

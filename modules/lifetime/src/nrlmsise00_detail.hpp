@@ -109,6 +109,43 @@ double thermosphere_expansion(const Coefficients::Row150& p, const Situation& at
 double lower_atmosphere_expansion(const Coefficients::Row100& p, const Situation& at, const SwitchFactors& sw,
                                   const SeasonCosines& season, const ApActivity& activity);
 
+// The expansions split by what depends on the solar activity (issue #24): F10.7 enters G(L) only through a few
+// factors (the solar term t[0], the solar modulation of the annual term and of the tides, the F10.7 factors of the
+// zonal, longitude and UT terms); everything else depends on the place, the day and the daily Ap alone. The parts
+// hold each term before its F10.7 factor enters, exactly as the expansion computes it (the same operations in the
+// same order), so part + F10.7 gives the same bits as the whole expansion — and the parts computed once serve
+// every solar-cycle case on that day and orbit.
+struct ThermosphereParts {
+  double annual_sym = 0, semiannual_sym = 0, semiannual_asym = 0;  // t[2], t[3], t[5]: free of F10.7
+  double geomagnetic = 0, mixed_activity = 0;                       // t[8], t[12]: free of F10.7
+  double zonal = 0, zonal_solar = 0, zonal_tail = 0;  // t[1] = zonal + zonal_solar·dfa·swc₁ + zonal_tail
+  double annual = 0, annual_cos = 0;                    // t[4] = solar_annual · annual · annual_cos
+  double diurnal = 0, semidiurnal = 0, terdiurnal = 0;  // t[6], t[7], t[13] = solar_tides · each
+  double longitude = 0;                                 // t[10] = (1 + p80·dfa·swc₁) · longitude
+  bool has_ut = false, has_ut_longitude = false;
+  double ut_latitude = 0, ut_seasonal = 0, ut = 0;  // t[11] = ut_latitude · (1 + p81·dfa·swc₁) · ut_seasonal · ut
+  double ut_longitude = 0;                          //     + ut_longitude · (1 + p137·dfa·swc₁)
+};
+struct LowerParts {
+  std::array<double, 14> t{};  // every term but the solar t[0] = p21·dfa
+};
+// The parts, with the same effect on `activity` as the whole expansion.
+ThermosphereParts thermosphere_parts(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
+                                     const SetPhases& phases, ApActivity& activity);
+LowerParts lower_atmosphere_parts(const Coefficients::Row100& p, const Situation& at, const SwitchFactors& sw,
+                                  const SeasonCosines& season, const ApActivity& activity);
+// G(L) from the parts and the F10.7 departures (Situation::f107_minus_mean, mean_minus_150).
+double thermosphere_expansion(const Coefficients::Row150& p, const ThermosphereParts& parts, const SwitchFactors& sw,
+                              double f107_minus_mean, double mean_minus_150);
+double lower_atmosphere_expansion(const Coefficients::Row100& p, const LowerParts& parts, const SwitchFactors& sw,
+                                  double mean_minus_150);
+// The same for n columns with one weather (g[i] from parts[i]): a loop over the columns, each column's arithmetic
+// in the same order (so the same bits), that the compiler keeps in flight together (or vectorises).
+void thermosphere_expansions(const Coefficients::Row150& p, const ThermosphereParts* parts, std::size_t n,
+                             const SwitchFactors& sw, double f107_minus_mean, double mean_minus_150, double* g);
+void lower_atmosphere_expansions(const Coefficients::Row100& p, const LowerParts* parts, std::size_t n,
+                                 const SwitchFactors& sw, double mean_minus_150, double* g);
+
 // Gravity at the surface and the effective Earth radius that makes g(z) = g_s / (1 + z/R)² fit the latitude
 // (the reference's GLATF).
 struct Gravity {
@@ -193,6 +230,12 @@ double turbopause_blend(double diffusive, double mixed, double zhm, double xmm, 
 // Chemistry/dissociation correction factors (CCOR, CCOR2): exp(r / (1 + e^((z − zh)/h))), and the two-scale form.
 double chemistry_correction(double z, double r, double h, double zh);
 double chemistry_correction2(double z, double r, double h1, double zh, double h2);
+// CCOR2's part that depends on the altitude alone (not on r): the transition's arguments and e^e1 + e^e2.
+struct ChemistryTransition {
+  double e1 = 0, e2 = 0, sum = 0;
+};
+ChemistryTransition chemistry_transition(double z, double h1, double zh, double h2);
+double chemistry_correction2(const ChemistryTransition& t, double r);
 
 // The thermosphere above 72.5 km (GTS7), in the reference's units. `d` is ordered He, O, N₂, O₂, Ar, mass, H, N,
 // anomalous O (cm⁻³, mass in g/cm³, without anomalous O).
@@ -223,6 +266,24 @@ struct Phases {
 };
 ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactors& sw, const Coefficients& c,
                                          const Phases& phases, ApActivity& activity, const DriverNeeds& need);
+// Every expansion's parts of one column (all of them: any altitude's regime can be served), in the order the drivers
+// evaluate them (which the ap activity depends on), and the activity they leave (what the column keeps).
+inline constexpr int kLowerNodeSets = 5;  // ptl[0..3] and pma[8]: the lower thermosphere's nodes and gradient
+struct ColumnParts {
+  std::array<ThermosphereParts, kThermosphereSets> thermosphere{};
+  std::array<LowerParts, kLowerNodeSets> lower{};
+  ApActivity activity;
+};
+ColumnParts column_parts(const Situation& at, const SwitchFactors& sw, const Coefficients& c, const Phases& phases);
+// Every G(L) the drivers use, in ColumnParts' order.
+struct Expansions {
+  std::array<double, kThermosphereSets> thermosphere{};
+  std::array<double, kLowerNodeSets> lower{};
+};
+Expansions expansions(const ColumnParts& parts, const Situation& at, const SwitchFactors& sw, const Coefficients& c);
+// The drivers from the expansions: the same bits as thermosphere_drivers() with every variation needed.
+ThermosphereDrivers thermosphere_drivers(const Expansions& g, const Situation& at, const SwitchFactors& sw,
+                                         const Coefficients& c, const DayPhases& day);
 // The vertical profile's parameters at one altitude (its regime: which drivers vary there, whether the spline below
 // za is needed). Altitudes in one regime share them.
 struct ThermosphereRegime {
@@ -248,9 +309,19 @@ struct RegimeProfiles {
 // For altitudes z ≥ lowest_km of regime r: the anchors of the species mixed at lowest_km (mixing: switch 15).
 RegimeProfiles regime_profiles(const ThermosphereRegime& r, const ThermosphereDrivers& drivers, const Coefficients& c,
                                const Gravity& g, double lowest_km, bool mixing);
-// `shared`: a column's profiles for the regime of altitude_km, used if it is that regime (else built here).
+// What of the thermosphere at one place and altitude depends on neither the day nor the weather (issue #24): O₂'s
+// chemistry transition (at every altitude) and anomalous oxygen's removal factor below its reference altitude, a
+// third of the exponentials above 450 km. An orbit average evaluates the same places at the same altitude nodes
+// on every time node, so it computes these once per node (nrlmsise00::OrbitLevels).
+struct AltitudeParts {
+  ChemistryTransition o2;
+  double hot_oxygen_removal = 0;  // exp(−zsht/zsho·(exp(−(z − zmho)/zsht) − 1))
+};
+AltitudeParts altitude_parts(double altitude_km, const Coefficients& c, const Gravity& g);
+// `shared`: a column's profiles for the regime of altitude_km, used if it is that regime (else built here);
+// `level`: altitude_parts(altitude_km, c, g) if at hand (else computed here).
 Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drivers, const Situation& at,
                           const SwitchFactors& sw, const Coefficients& c, const Gravity& g,
-                          const RegimeProfiles* shared = nullptr);
+                          const RegimeProfiles* shared = nullptr, const AltitudeParts* level = nullptr);
 
 }  // namespace dtes::lifetime::nrlmsise00::detail

@@ -102,54 +102,49 @@ double ap_history_activity(const std::array<double, 7>& ap, double ex, double p2
 
 using Terms = std::array<double, 14>;  // the term groups, t[i] weighted by switch i + 1
 
-// F10.7, time-independent, annual and semiannual terms (t[0]..t[5]); returns the solar modulation of the tides.
-double solar_and_seasonal_terms(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
-                                const SeasonCosines& cs, Terms& t) {
+// The time-independent, annual and semiannual terms (t[1]..t[5]) without their F10.7 factors (ThermosphereParts).
+void seasonal_parts(const Coefficients::Row150& p, const Situation& at, const SeasonCosines& cs,
+                    ThermosphereParts& parts) {
   const auto& plg = at.legendre;
-  const auto& swc = sw.cross;
-  // Solar activity: linear and quadratic in the short-term and long-term F10.7 departures.
-  const double df = at.f107_minus_mean, dfa = at.mean_minus_150;
-  t[0] = p[19] * df * (1.0 + p[59] * dfa) + p[20] * df * df + p[21] * dfa + p[29] * dfa * dfa;
-  const double solar_annual = 1.0 + (p[47] * dfa + p[19] * df + p[20] * df * df) * swc[1];
-  const double solar_tides = 1.0 + (p[49] * dfa + p[19] * df + p[20] * df * df) * swc[1];
-
-  // Time independent: the zonal mean latitude structure.
-  t[1] = (p[1] * plg[0][2] + p[2] * plg[0][4] + p[22] * plg[0][6]) + p[14] * plg[0][2] * dfa * swc[1] +
-         p[26] * plg[0][1];
-  t[2] = p[18] * cs.annual_sym;
-  t[3] = (p[15] + p[16] * plg[0][2]) * cs.semi_sym;
-  t[4] = solar_annual * (p[9] * plg[0][1] + p[10] * plg[0][3]) * cs.annual_asym;
-  t[5] = p[37] * plg[0][1] * cs.semi_asym;
-  return solar_tides;
+  // The zonal mean latitude structure, t[1] = (zonal + p14·P₂·dfa·swc₁) + zonal_tail.
+  parts.zonal = p[1] * plg[0][2] + p[2] * plg[0][4] + p[22] * plg[0][6];
+  parts.zonal_solar = p[14] * plg[0][2];
+  parts.zonal_tail = p[26] * plg[0][1];
+  parts.annual_sym = p[18] * cs.annual_sym;
+  parts.semiannual_sym = (p[15] + p[16] * plg[0][2]) * cs.semi_sym;
+  parts.annual = p[9] * plg[0][1] + p[10] * plg[0][3];  // t[4] = (solar_annual · annual) · cos(annual phase)
+  parts.annual_cos = cs.annual_asym;
+  parts.semiannual_asym = p[37] * plg[0][1] * cs.semi_asym;
 }
 
-// Tides in local time (t[6], t[7], t[13]), with their own seasonal (asymmetric annual) modulation.
+// Tides in local time (t[6], t[7], t[13]) with their own seasonal (asymmetric annual) modulation, before the
+// solar modulation multiplies them.
 void tide_terms(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw, double cos_annual_asym,
-                double solar_tides, Terms& t) {
+                ThermosphereParts& parts) {
   const auto& plg = at.legendre;
   const auto& swc = sw.cross;
   if (sw.main[7] != 0) {
     const double seasonal_c = p[11] * plg[1][2] * cos_annual_asym * swc[5];
     const double seasonal_s = p[12] * plg[1][2] * cos_annual_asym * swc[5];
-    t[6] = solar_tides * ((p[3] * plg[1][1] + p[4] * plg[1][3] + p[27] * plg[1][5] + seasonal_c) * at.cos_lst[1] +
-                          (p[6] * plg[1][1] + p[7] * plg[1][3] + p[28] * plg[1][5] + seasonal_s) * at.sin_lst[1]);
+    parts.diurnal = (p[3] * plg[1][1] + p[4] * plg[1][3] + p[27] * plg[1][5] + seasonal_c) * at.cos_lst[1] +
+                    (p[6] * plg[1][1] + p[7] * plg[1][3] + p[28] * plg[1][5] + seasonal_s) * at.sin_lst[1];
   }
   if (sw.main[8] != 0) {
     const double seasonal_c = (p[23] * plg[2][3] + p[35] * plg[2][5]) * cos_annual_asym * swc[5];
     const double seasonal_s = (p[33] * plg[2][3] + p[36] * plg[2][5]) * cos_annual_asym * swc[5];
-    t[7] = solar_tides * ((p[5] * plg[2][2] + p[41] * plg[2][4] + seasonal_c) * at.cos_lst[2] +
-                          (p[8] * plg[2][2] + p[42] * plg[2][4] + seasonal_s) * at.sin_lst[2]);
+    parts.semidiurnal = (p[5] * plg[2][2] + p[41] * plg[2][4] + seasonal_c) * at.cos_lst[2] +
+                        (p[8] * plg[2][2] + p[42] * plg[2][4] + seasonal_s) * at.sin_lst[2];
   }
   if (sw.main[14] != 0) {
-    t[13] = solar_tides *
-            ((p[39] * plg[3][3] + (p[93] * plg[3][4] + p[46] * plg[3][6]) * cos_annual_asym * swc[5]) * at.sin_lst[3] +
-             (p[40] * plg[3][3] + (p[94] * plg[3][4] + p[48] * plg[3][6]) * cos_annual_asym * swc[5]) * at.cos_lst[3]);
+    parts.terdiurnal =
+        (p[39] * plg[3][3] + (p[93] * plg[3][4] + p[46] * plg[3][6]) * cos_annual_asym * swc[5]) * at.sin_lst[3] +
+        (p[40] * plg[3][3] + (p[94] * plg[3][4] + p[48] * plg[3][6]) * cos_annual_asym * swc[5]) * at.cos_lst[3];
   }
 }
 
 // Geomagnetic activity (t[8]): from the 3-hourly history (switch 9 = −1) or the daily Ap; sets `activity`.
 void geomagnetic_term(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
-                      const SetPhases& ph, ApActivity& activity, Terms& t) {
+                      const SetPhases& ph, ApActivity& activity, double& term) {
   const auto& plg = at.legendre;
   const auto& swc = sw.cross;
   const double cos_annual_asym = ph.season.annual_asym;
@@ -160,7 +155,7 @@ void geomagnetic_term(const Coefficients::Row150& p, const Situation& at, const 
       if (ex > 0.99999) ex = 0.99999;
       const double p25 = p[24] < 1.0e-4 ? 1.0e-4 : p[24];  // the reference floors this rate (no division by 0)
       activity.history = ap_history_activity(*at.ap_history, ex, p25, p[25]);
-      t[8] = activity.history *
+      term = activity.history *
              (p[50] + p[96] * plg[0][2] + p[54] * plg[0][4] +
               (p[125] * plg[0][1] + p[126] * plg[0][3] + p[127] * plg[0][5]) * cos_annual_asym * swc[5] +
               (any_nonzero(p, {128, 129, 130})
@@ -170,7 +165,7 @@ void geomagnetic_term(const Coefficients::Row150& p, const Situation& at, const 
   } else {
     activity.daily = ph.daily_activity;
     if (sw.main[9] != 0) {
-      t[8] = activity.daily *
+      term = activity.daily *
              (p[32] + p[45] * plg[0][2] + p[34] * plg[0][4] +
               (p[100] * plg[0][1] + p[101] * plg[0][3] + p[102] * plg[0][5]) * cos_annual_asym * swc[5] +
               (any_nonzero(p, {121, 122, 123})
@@ -211,35 +206,34 @@ double mixed_activity_term(const Coefficients::Row150& p, const Situation& at, c
   return term;
 }
 
-// Longitude and UT terms (t[10]..t[12]; switch 10 gates them all).
+// Longitude and UT terms (t[10]..t[12]; switch 10 gates them all), before their F10.7 factors.
 void longitude_ut_terms(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
-                        const SetPhases& ph, const ApActivity& activity, Terms& t) {
+                        const SetPhases& ph, const ApActivity& activity, ThermosphereParts& parts) {
   const auto& plg = at.legendre;
   const auto& swc = sw.cross;
   const double cos_annual_asym = ph.season.annual_asym;
-  const double dfa = at.mean_minus_150;
   if (sw.main[10] == 0) return;
   if (sw.main[11] != 0) {
-    t[10] = (1.0 + p[80] * dfa * swc[1]) *
-            ((p[64] * plg[1][2] + p[65] * plg[1][4] + p[66] * plg[1][6] + p[103] * plg[1][1] + p[104] * plg[1][3] +
-              p[105] * plg[1][5] +
-              swc[5] * (p[109] * plg[1][1] + p[110] * plg[1][3] + p[111] * plg[1][5]) * cos_annual_asym) *
-                 at.cos_lon +
-             (p[90] * plg[1][2] + p[91] * plg[1][4] + p[92] * plg[1][6] + p[106] * plg[1][1] + p[107] * plg[1][3] +
-              p[108] * plg[1][5] +
-              swc[5] * (p[112] * plg[1][1] + p[113] * plg[1][3] + p[114] * plg[1][5]) * cos_annual_asym) *
-                 at.sin_lon);
+    parts.longitude = (p[64] * plg[1][2] + p[65] * plg[1][4] + p[66] * plg[1][6] + p[103] * plg[1][1] +
+                       p[104] * plg[1][3] + p[105] * plg[1][5] +
+                       swc[5] * (p[109] * plg[1][1] + p[110] * plg[1][3] + p[111] * plg[1][5]) * cos_annual_asym) *
+                          at.cos_lon +
+                      (p[90] * plg[1][2] + p[91] * plg[1][4] + p[92] * plg[1][6] + p[106] * plg[1][1] +
+                       p[107] * plg[1][3] + p[108] * plg[1][5] +
+                       swc[5] * (p[112] * plg[1][1] + p[113] * plg[1][3] + p[114] * plg[1][5]) * cos_annual_asym) *
+                          at.sin_lon;
   }
   if (sw.main[12] != 0 && any_nonzero(p, {68, 69, 70})) {
-    t[11] = (1.0 + p[95] * plg[0][1]) * (1.0 + p[81] * dfa * swc[1]) *
-            (1.0 + p[119] * plg[0][1] * swc[5] * cos_annual_asym) *
-            ((p[68] * plg[0][1] + p[69] * plg[0][3] + p[70] * plg[0][5]) * ph.place.ut);
+    parts.has_ut = true;
+    parts.ut_latitude = 1.0 + p[95] * plg[0][1];
+    parts.ut_seasonal = 1.0 + p[119] * plg[0][1] * swc[5] * cos_annual_asym;
+    parts.ut = (p[68] * plg[0][1] + p[69] * plg[0][3] + p[70] * plg[0][5]) * ph.place.ut;
   }
   if (sw.main[12] != 0 && any_nonzero(p, {76, 77, 78})) {
-    t[11] += swc[11] * (p[76] * plg[2][3] + p[77] * plg[2][5] + p[78] * plg[2][7]) * ph.place.ut_longitude *
-             (1.0 + p[137] * dfa * swc[1]);
+    parts.has_ut_longitude = true;
+    parts.ut_longitude = swc[11] * (p[76] * plg[2][3] + p[77] * plg[2][5] + p[78] * plg[2][7]) * ph.place.ut_longitude;
   }
-  if (sw.main[13] != 0) t[12] = mixed_activity_term(p, at, sw, ph, activity);
+  if (sw.main[13] != 0) parts.mixed_activity = mixed_activity_term(p, at, sw, ph, activity);
 }
 
 }  // namespace
@@ -279,16 +273,91 @@ double daily_ap_activity(const Coefficients::Row150& p, double ap_daily) {
   return apd + (p[44] - 1.0) * (apd + (std::exp(-rate * apd) - 1.0) / rate);
 }
 
+ThermosphereParts thermosphere_parts(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
+                                     const SetPhases& phases, ApActivity& activity) {
+  ThermosphereParts parts;
+  seasonal_parts(p, at, phases.season, parts);
+  tide_terms(p, at, sw, phases.season.annual_asym, parts);
+  geomagnetic_term(p, at, sw, phases, activity, parts.geomagnetic);
+  longitude_ut_terms(p, at, sw, phases, activity, parts);
+  return parts;
+}
+
+namespace {
+
+// What the F10.7 factors of one set's expansion share for every column of one weather (computed once per batch).
+struct SolarFactors {
+  double t0, solar_annual, solar_tides;  // the solar term t[0]; the modulation of the annual term and the tides
+  double dfa, swc1;                      // for the zonal term's own dfa·swc₁
+  double longitude, ut, ut_longitude;    // 1 + p80·dfa·swc₁, 1 + p81·dfa·swc₁, 1 + p137·dfa·swc₁
+  bool diurnal, semidiurnal, terdiurnal, longitudinal;  // the switches that keep those terms
+  std::array<double, 14> weight;                        // |switch i + 1|
+};
+
+SolarFactors solar_factors(const Coefficients::Row150& p, const SwitchFactors& sw, double f107_minus_mean,
+                           double mean_minus_150) {
+  const auto& swc = sw.cross;
+  // Solar activity: linear and quadratic in the short-term and long-term F10.7 departures; it modulates the
+  // annual term and the tides.
+  const double df = f107_minus_mean, dfa = mean_minus_150;
+  SolarFactors f;
+  f.t0 = p[19] * df * (1.0 + p[59] * dfa) + p[20] * df * df + p[21] * dfa + p[29] * dfa * dfa;
+  f.solar_annual = 1.0 + (p[47] * dfa + p[19] * df + p[20] * df * df) * swc[1];
+  f.solar_tides = 1.0 + (p[49] * dfa + p[19] * df + p[20] * df * df) * swc[1];
+  f.dfa = dfa;
+  f.swc1 = swc[1];
+  f.longitude = 1.0 + p[80] * dfa * swc[1];
+  f.ut = 1.0 + p[81] * dfa * swc[1];
+  f.ut_longitude = 1.0 + p[137] * dfa * swc[1];
+  f.diurnal = sw.main[7] != 0;
+  f.semidiurnal = sw.main[8] != 0;
+  f.terdiurnal = sw.main[14] != 0;
+  f.longitudinal = sw.main[10] != 0 && sw.main[11] != 0;
+  for (int i = 0; i < 14; ++i) f.weight[i] = std::abs(sw.main[i + 1]);
+  return f;
+}
+
+// G(L) = p30 + Σ |switch| t[i], each term as the whole expansion computes it.
+inline double combine_thermosphere(double p30, const ThermosphereParts& parts, const SolarFactors& f) {
+  Terms t{};
+  t[0] = f.t0;
+  t[1] = parts.zonal + parts.zonal_solar * f.dfa * f.swc1 + parts.zonal_tail;
+  t[2] = parts.annual_sym;
+  t[3] = parts.semiannual_sym;
+  t[4] = f.solar_annual * parts.annual * parts.annual_cos;
+  t[5] = parts.semiannual_asym;
+  if (f.diurnal) t[6] = f.solar_tides * parts.diurnal;
+  if (f.semidiurnal) t[7] = f.solar_tides * parts.semidiurnal;
+  t[8] = parts.geomagnetic;
+  if (f.longitudinal) t[10] = f.longitude * parts.longitude;
+  if (parts.has_ut) t[11] = parts.ut_latitude * f.ut * parts.ut_seasonal * parts.ut;
+  if (parts.has_ut_longitude) t[11] += parts.ut_longitude * f.ut_longitude;
+  t[12] = parts.mixed_activity;
+  if (f.terdiurnal) t[13] = f.solar_tides * parts.terdiurnal;
+  double g = p30;
+  for (int i = 0; i < 14; ++i) g += f.weight[i] * t[i];
+  return g;
+}
+
+}  // namespace
+
+double thermosphere_expansion(const Coefficients::Row150& p, const ThermosphereParts& parts, const SwitchFactors& sw,
+                              double f107_minus_mean, double mean_minus_150) {
+  return combine_thermosphere(p[30], parts, solar_factors(p, sw, f107_minus_mean, mean_minus_150));
+}
+
+void thermosphere_expansions(const Coefficients::Row150& p, const ThermosphereParts* parts, std::size_t n,
+                             const SwitchFactors& sw, double f107_minus_mean, double mean_minus_150,
+                             double* __restrict g) {
+  const SolarFactors f = solar_factors(p, sw, f107_minus_mean, mean_minus_150);
+  const double p30 = p[30];
+  for (std::size_t i = 0; i < n; ++i) g[i] = combine_thermosphere(p30, parts[i], f);
+}
+
 double thermosphere_expansion(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,
                               const SetPhases& phases, ApActivity& activity) {
-  Terms t{};
-  const double solar_tides = solar_and_seasonal_terms(p, at, sw, phases.season, t);
-  tide_terms(p, at, sw, phases.season.annual_asym, solar_tides, t);
-  geomagnetic_term(p, at, sw, phases, activity, t);
-  longitude_ut_terms(p, at, sw, phases, activity, t);
-  double g = p[30];
-  for (int i = 0; i < 14; ++i) g += std::abs(sw.main[i + 1]) * t[i];
-  return g;
+  return thermosphere_expansion(p, thermosphere_parts(p, at, sw, phases, activity), sw, at.f107_minus_mean,
+                                at.mean_minus_150);
 }
 
 SeasonCosines lower_atmosphere_season(const Coefficients::Row100& p, double doy) {
@@ -306,14 +375,14 @@ SeasonCosines lower_atmosphere_season(const Coefficients::Row100& p, double doy)
   return cs;
 }
 
-double lower_atmosphere_expansion(const Coefficients::Row100& p, const Situation& at, const SwitchFactors& sw,
+LowerParts lower_atmosphere_parts(const Coefficients::Row100& p, const Situation& at, const SwitchFactors& sw,
                                   const SeasonCosines& cs, const ApActivity& activity) {
   const auto& plg = at.legendre;
   const auto& swc = sw.cross;
-  std::array<double, 14> t{};
+  LowerParts parts;
+  auto& t = parts.t;
   const double cos_annual_asym = cs.annual_asym;
 
-  t[0] = p[21] * at.mean_minus_150;
   t[1] = p[1] * plg[0][2] + p[2] * plg[0][4] + p[22] * plg[0][6] + p[26] * plg[0][1] + p[14] * plg[0][3] +
          p[59] * plg[0][5];
   if (any_nonzero(p, {18, 47, 29})) t[2] = (p[18] + p[47] * plg[0][2] + p[29] * plg[0][4]) * cs.annual_sym;
@@ -351,9 +420,42 @@ double lower_atmosphere_expansion(const Coefficients::Row100& p, const Situation
                          p[78] * plg[1][3] + p[79] * plg[1][5]) *
                             at.sin_lon);
   }
+  return parts;
+}
+
+namespace {
+
+inline double combine_lower(const LowerParts& parts, double t0, const std::array<double, 14>& weight) {
+  std::array<double, 14> t = parts.t;
+  t[0] = t0;
   double g = 0;
-  for (int i = 0; i < 14; ++i) g += std::abs(sw.main[i + 1]) * t[i];
+  for (int i = 0; i < 14; ++i) g += weight[i] * t[i];
   return g;
+}
+
+std::array<double, 14> switch_weights(const SwitchFactors& sw) {
+  std::array<double, 14> w;
+  for (int i = 0; i < 14; ++i) w[i] = std::abs(sw.main[i + 1]);
+  return w;
+}
+
+}  // namespace
+
+double lower_atmosphere_expansion(const Coefficients::Row100& p, const LowerParts& parts, const SwitchFactors& sw,
+                                  double mean_minus_150) {
+  return combine_lower(parts, p[21] * mean_minus_150, switch_weights(sw));  // t[0], the only F10.7 term
+}
+
+void lower_atmosphere_expansions(const Coefficients::Row100& p, const LowerParts* parts, std::size_t n,
+                                 const SwitchFactors& sw, double mean_minus_150, double* __restrict g) {
+  const std::array<double, 14> weight = switch_weights(sw);
+  const double t0 = p[21] * mean_minus_150;
+  for (std::size_t i = 0; i < n; ++i) g[i] = combine_lower(parts[i], t0, weight);
+}
+
+double lower_atmosphere_expansion(const Coefficients::Row100& p, const Situation& at, const SwitchFactors& sw,
+                                  const SeasonCosines& cs, const ApActivity& activity) {
+  return lower_atmosphere_expansion(p, lower_atmosphere_parts(p, at, sw, cs, activity), sw, at.mean_minus_150);
 }
 
 const Coefficients::Row150& thermosphere_set(const Coefficients& c, int k) {

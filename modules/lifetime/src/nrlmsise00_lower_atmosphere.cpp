@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "dtes/error.hpp"
-#include "nrlmsise00_detail.hpp"
+#include "nrlmsise00_column.hpp"
 
 namespace dtes::lifetime::nrlmsise00 {
 namespace {
@@ -88,46 +88,6 @@ double local_solar_time_h(double ut_s, double longitude_deg) {
   return lst < 0 ? lst + 24.0 : lst;
 }
 
-// One horizontal point, prepared: the inputs, the switches, the situation and every altitude-independent expansion.
-struct Column::Impl {
-  Inputs in;
-  const Coefficients* c = nullptr;
-  SwitchFactors sw;
-  Situation at;
-  Gravity g;
-  ThermosphereDrivers drivers;
-  ApActivity activity;  // after the last thermosphere expansion: what the lower atmosphere's expansions use
-  const DayPhases* day = nullptr;           // the seasonal cosines (the middle atmosphere's below 72.5 km)
-  std::shared_ptr<const DayPhases> day_owned;  // holds *day when this column owns it
-  // A column's (not evaluate()'s): the thermosphere's regime profiles, each built on first use and published
-  // lock-free (two threads racing build the same values; one copy is kept). On the heap: most columns use one or
-  // two of the five.
-  bool shares_regimes = false;
-  mutable std::array<std::atomic<const RegimeProfiles*>, 5> regimes{};
-  Impl() = default;
-  Impl(const Impl&) = delete;
-  Impl& operator=(const Impl&) = delete;
-  ~Impl() {
-    for (auto& r : regimes) delete r.load(std::memory_order_acquire);
-  }
-};
-
-// The bulk path's shared parts (nrlmsise00.hpp): a place, a day, a weather.
-struct Place::Impl {
-  Inputs in;  // its day and weather are not used
-  Situation at;
-  Gravity g;
-  std::array<PlaceCosines, kThermosphereSets> cosines;
-};
-struct Day::Impl {
-  int day_of_year;
-  DayPhases phases;
-};
-struct Weather::Impl {
-  double f107_sfu, f107a_sfu, ap_daily;
-  std::array<double, kThermosphereSets> activity;
-};
-
 namespace {
 
 // The reference's switches as used with inputs `in`: the history is used unless switch 9 turns geomagnetic activity
@@ -175,14 +135,14 @@ const RegimeProfiles* column_regime(const Column::Impl& p, double z) {
   return expected;  // another thread's, equal to ours
 }
 
-Output model_output_at(const Column::Impl& p, double z) {
+Output model_output_at(const Column::Impl& p, double z, const AltitudeParts* level = nullptr) {
   const Coefficients& c = *p.c;
   const SwitchFactors& sw = p.sw;
   const Situation& at = p.at;
   const Gravity& g = p.g;
   const ApActivity& activity = p.activity;
   const double zt = std::max(z, kThermosphereBottom);
-  const Thermosphere th = thermosphere(zt, p.drivers, at, sw, c, g, column_regime(p, zt));
+  const Thermosphere th = thermosphere(zt, p.drivers, at, sw, c, g, column_regime(p, zt), level);
   std::array<double, 9> d = th.d;  // He, O, N₂, O₂, Ar, mass, H, N, anomalous O [cm⁻³, g/cm³]
   double temperature = th.temperature_K;
 
@@ -314,15 +274,15 @@ void require_finite(const Column::Impl& p, double z, const Output& o) {
   }
 }
 
-Output output_at(const Column::Impl& p, double z) {
-  Output o = model_output_at(p, z);
+}  // namespace
+
+Output detail::output_at(const Column::Impl& p, double z, const AltitudeParts* level) {
+  Output o = model_output_at(p, z, level);
   if (!std::isfinite(o.drag_mass_density_kg_m3) && z > kThermosphereBottom && z < p.c->pdl[1][15])
     o = bridge_breakdown(p, z);
   require_finite(p, z, o);
   return o;
 }
-
-}  // namespace
 
 Output evaluate(const Inputs& in, const Switches& switches, const Coefficients& c) {
   validate(in, switches);
@@ -384,31 +344,49 @@ Weather::Weather(double f107_sfu, double f107a_sfu, double ap_daily) {
       Impl{f107_sfu, f107a_sfu, ap_daily, weather_phases(Coefficients::shipped(), ap_daily)});
 }
 
+namespace detail {
+
+ColumnParts column_parts(const Place::Impl& place, const Day::Impl& day, const Weather::Impl& weather) {
+  return column_parts(place.at, default_switch_factors(), Coefficients::shipped(),
+                      Phases{day.phases, place.cosines, weather.activity});
+}
+
 // The same steps as prepare(), each shared part taken from where it was computed once: make_situation's weather
-// fields, then the drivers.
-Column::Column(const Place& place, const Day& day, const Weather& weather) {
-  const Place::Impl& where = *place.impl_;
-  const Weather::Impl& w = *weather.impl_;
+// fields, then the drivers from the expansions.
+void prepare_shared(Column::Impl& p, const Place::Impl& where, const Day::Impl& day, const Weather::Impl& w,
+                    const Expansions& g, const ApActivity& activity) {
   const Coefficients& c = Coefficients::shipped();
+  p.in = where.in;
+  p.in.day_of_year = day.day_of_year;
+  p.in.f107_sfu = w.f107_sfu;
+  p.in.f107a_sfu = w.f107a_sfu;
+  p.in.ap_daily = w.ap_daily;
+  p.c = &c;
+  p.sw = default_switch_factors();
+  p.at = where.at;
+  p.at.day_of_year = p.in.day_of_year;
+  p.at.f107_minus_mean = p.in.f107_sfu - p.in.f107a_sfu;
+  p.at.mean_minus_150 = p.in.f107a_sfu - 150.0;
+  p.at.ap_daily = p.in.ap_daily;
+  p.g = where.g;
+  p.day = &day.phases;
+  p.activity = activity;
+  p.drivers = thermosphere_drivers(g, p.at, p.sw, c, day.phases);
+  p.shares_regimes = true;
+}
+
+}  // namespace detail
+
+Column::Column(const Place& place, const Day& day, const Weather& weather) {
   auto p = std::make_shared<Impl>();
-  p->in = where.in;
-  p->in.day_of_year = day.impl_->day_of_year;
-  p->in.f107_sfu = w.f107_sfu;
-  p->in.f107a_sfu = w.f107a_sfu;
-  p->in.ap_daily = w.ap_daily;
-  p->c = &c;
-  p->sw = default_switch_factors();
-  p->at = where.at;
-  p->at.day_of_year = p->in.day_of_year;
-  p->at.f107_minus_mean = p->in.f107_sfu - p->in.f107a_sfu;
-  p->at.mean_minus_150 = p->in.f107a_sfu - 150.0;
-  p->at.ap_daily = p->in.ap_daily;
-  p->g = where.g;
+  const ColumnParts parts = column_parts(*place.impl_, *day.impl_, *weather.impl_);
+  Situation at = place.impl_->at;  // its F10.7 departures, as prepare_shared sets them
+  at.f107_minus_mean = weather.impl_->f107_sfu - weather.impl_->f107a_sfu;
+  at.mean_minus_150 = weather.impl_->f107a_sfu - 150.0;
+  prepare_shared(*p, *place.impl_, *day.impl_, *weather.impl_, expansions(parts, at, default_switch_factors(),
+                                                                          Coefficients::shipped()),
+                 parts.activity);
   p->day_owned = std::shared_ptr<const DayPhases>(day.impl_, &day.impl_->phases);  // shares the day's
-  p->day = p->day_owned.get();
-  p->drivers = thermosphere_drivers(p->at, p->sw, c, Phases{*p->day, where.cosines, w.activity}, p->activity,
-                                    DriverNeeds{});
-  p->shares_regimes = true;
   impl_ = std::move(p);
 }
 

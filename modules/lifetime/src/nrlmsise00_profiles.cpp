@@ -185,11 +185,22 @@ double chemistry_correction(double z, double r, double h, double zh) {
   return std::exp(r / (1.0 + std::exp(e)));
 }
 
+ChemistryTransition chemistry_transition(double z, double h1, double zh, double h2) {
+  ChemistryTransition t;
+  t.e1 = (z - zh) / h1;
+  t.e2 = (z - zh) / h2;
+  if (!(t.e1 > 70.0 || t.e2 > 70.0) && !(t.e1 < -70.0 && t.e2 < -70.0)) t.sum = std::exp(t.e1) + std::exp(t.e2);
+  return t;
+}
+
+double chemistry_correction2(const ChemistryTransition& t, double r) {
+  if (t.e1 > 70.0 || t.e2 > 70.0) return 1.0;
+  if (t.e1 < -70.0 && t.e2 < -70.0) return std::exp(r);
+  return std::exp(r / (1.0 + 0.5 * t.sum));
+}
+
 double chemistry_correction2(double z, double r, double h1, double zh, double h2) {
-  const double e1 = (z - zh) / h1, e2 = (z - zh) / h2;
-  if (e1 > 70.0 || e2 > 70.0) return 1.0;
-  if (e1 < -70.0 && e2 < -70.0) return std::exp(r);
-  return std::exp(r / (1.0 + 0.5 * (std::exp(e1) + std::exp(e2))));
+  return chemistry_correction2(chemistry_transition(z, h1, zh, h2), r);
 }
 
 }  // namespace dtes::lifetime::nrlmsise00::detail

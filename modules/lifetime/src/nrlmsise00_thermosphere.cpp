@@ -19,23 +19,15 @@ constexpr double kMixingTopHighest = 450.0;
 // Thermal-diffusion coefficients α: He, O, N₂, O₂, Ar, (mass slot), H, N, anomalous O.
 constexpr double kThermalDiffusion[9] = {-0.38, 0.0, 0.0, 0.0, 0.17, 0.0, -0.38, 0.0, 0.0};
 
-}  // namespace
-
-ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactors& sw, const Coefficients& c,
-                                         const Phases& phases, ApActivity& activity, const DriverNeeds& need) {
+// The drivers from G(L) of thermosphere set k (kSetPt, kSetPs, kSetPd0 + row) and of lower-atmosphere set k
+// (kSetPtl0 + row, kSetPma0 + row): `variation` and `lower_variation` give them, on the spot or from their parts.
+template <class Variation, class LowerVariation>
+ThermosphereDrivers drivers(const Situation& at, const SwitchFactors& sw, const Coefficients& c, const DayPhases& day,
+                            Variation variation, LowerVariation lower_variation, const DriverNeeds& need) {
   const auto& pdl = c.pdl;
   const auto& pdm = c.pdm;
   const auto& ptm = c.ptm;
   const auto& s = sw.main;
-  // G(L) of thermosphere set k (kSetPt, kSetPs, kSetPd0 + row) and of lower-atmosphere set k (kSetPtl0 + row,
-  // kSetPma0 + row), with the day's, place's and weather's shared parts.
-  auto variation = [&](int k) {
-    const SetPhases ph{phases.day.thermosphere[k], phases.place[k], phases.weather[k]};
-    return thermosphere_expansion(thermosphere_set(c, k), at, sw, ph, activity);
-  };
-  auto lower_variation = [&](int k) {
-    return lower_atmosphere_expansion(lower_set(c, k), at, sw, phases.day.lower[k], activity);
-  };
   ThermosphereDrivers d;
   // The order of these calls matters: the lower-thermosphere nodes use the ap activity of the last call (TLB's
   // coefficients), and the caller's activity afterwards is that of the last species (anomalous O).
@@ -64,13 +56,65 @@ ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactor
   // Turbopause height, with its seasonal-latitudinal (asymmetric annual) variation.
   // (sin(latitude) is P_1^0; cos(…) is T∞'s asymmetric annual phase, the same expression as in its expansion.)
   d.turbopause =
-      pdl[1][24] * (1.0 + s[5] * pdl[0][24] * at.legendre[0][1] * phases.day.thermosphere[kSetPt].annual_asym);
+      pdl[1][24] * (1.0 + s[5] * pdl[0][24] * at.legendre[0][1] * day.thermosphere[kSetPt].annual_asym);
   // Lower-boundary densities, in the reference's order: N₂, He, O, O₂, Ar, H, N, anomalous O.
   constexpr int kRow[8] = {2, 0, 1, 4, 5, 6, 7, 8};  // c.pd row of each
   constexpr int kPdm[8] = {2, 0, 1, 3, 4, 5, 6, 7};  // c.pdm row of each
   for (int k = 0; k < 8; ++k)
     d.lower_boundary[k] = pdm[kPdm[k]][0] * std::exp(s[21] * variation(kSetPd0 + kRow[k])) * c.pd[kRow[k]][0];
   return d;
+}
+
+// Lower-atmosphere set k of the drivers (lower_variation's argument) as an index of ColumnParts::lower.
+int lower_node_index(int k) { return k == kSetPma0 + 8 ? kLowerNodeSets - 1 : k - kSetPtl0; }
+
+}  // namespace
+
+ThermosphereDrivers thermosphere_drivers(const Situation& at, const SwitchFactors& sw, const Coefficients& c,
+                                         const Phases& phases, ApActivity& activity, const DriverNeeds& need) {
+  auto variation = [&](int k) {
+    const SetPhases ph{phases.day.thermosphere[k], phases.place[k], phases.weather[k]};
+    return thermosphere_expansion(thermosphere_set(c, k), at, sw, ph, activity);
+  };
+  auto lower_variation = [&](int k) {
+    return lower_atmosphere_expansion(lower_set(c, k), at, sw, phases.day.lower[k], activity);
+  };
+  return drivers(at, sw, c, phases.day, variation, lower_variation, need);
+}
+
+ColumnParts column_parts(const Situation& at, const SwitchFactors& sw, const Coefficients& c, const Phases& phases) {
+  ColumnParts parts;
+  ApActivity& activity = parts.activity;
+  auto variation = [&](int k) {
+    const SetPhases ph{phases.day.thermosphere[k], phases.place[k], phases.weather[k]};
+    parts.thermosphere[k] = thermosphere_parts(thermosphere_set(c, k), at, sw, ph, activity);
+    return 0.0;
+  };
+  auto lower_variation = [&](int k) {
+    parts.lower[lower_node_index(k)] =
+        lower_atmosphere_parts(lower_set(c, k), at, sw, phases.day.lower[k], activity);
+    return 0.0;
+  };
+  drivers(at, sw, c, phases.day, variation, lower_variation, DriverNeeds{});  // the same order of evaluation
+  return parts;
+}
+
+Expansions expansions(const ColumnParts& parts, const Situation& at, const SwitchFactors& sw, const Coefficients& c) {
+  Expansions g;
+  for (int k = 0; k < kThermosphereSets; ++k)
+    g.thermosphere[k] = thermosphere_expansion(thermosphere_set(c, k), parts.thermosphere[k], sw, at.f107_minus_mean,
+                                               at.mean_minus_150);
+  for (int k = 0; k < kLowerNodeSets; ++k)
+    g.lower[k] = lower_atmosphere_expansion(lower_set(c, k < 4 ? kSetPtl0 + k : kSetPma0 + 8), parts.lower[k], sw,
+                                            at.mean_minus_150);
+  return g;
+}
+
+ThermosphereDrivers thermosphere_drivers(const Expansions& g, const Situation& at, const SwitchFactors& sw,
+                                         const Coefficients& c, const DayPhases& day) {
+  auto variation = [&](int k) { return g.thermosphere[k]; };
+  auto lower_variation = [&](int k) { return g.lower[lower_node_index(k)]; };
+  return drivers(at, sw, c, day, variation, lower_variation, DriverNeeds{});
 }
 
 namespace {
@@ -86,6 +130,7 @@ struct SpeciesAt {
   double xmm;    // mean molecular mass of the mixed atmosphere [amu]
   double zhm;    // blending scale length, shared by every species
   double solar;  // 1 + s₁·pdl[0][23]·(F10.7A − 150): the O and O₂ corrections' solar factor
+  const AltitudeParts& level;
 
   // The diffusive density of lower-boundary species `k` (ThermosphereDrivers::lower_boundary) of mass m.
   double diffusive(int k, double mass, double alpha) const {
@@ -151,7 +196,7 @@ void minor_species(const SpeciesAt& a, std::array<double, 9>& d) {
   if (a.mixing) {
     if (o2) d[3] = a.blend_to_mixing_ratio(d[3], 2, 3, 32.0, 107, 106);
     const double rc32 = pdm[3][3] * pdl[1][23] * a.solar;
-    d[3] *= chemistry_correction2(z, rc32, pdm[3][7] * pdl[1][22], pdm[3][6] * pdl[1][21], pdm[3][7] * pdl[0][22]);
+    d[3] *= chemistry_correction2(a.level.o2, rc32);
   }
 
   // Ar.
@@ -173,14 +218,10 @@ void minor_species(const SpeciesAt& a, std::array<double, 9>& d) {
 
 // Anomalous O: diffusive in an isothermal profile at its own temperature, times a factor that removes it below its
 // reference altitude zmho with scale length zsht.
-double anomalous_oxygen(double z, const Coefficients& c, const Gravity& g, const ThermosphereDrivers& drv,
-                        const ThermosphereProfile& hot) {
-  const auto& pdm = c.pdm;
-  const double t_hot = hot_oxygen_temperature_K(c);
+double anomalous_oxygen(double z, const ThermosphereDrivers& drv, const ThermosphereProfile& hot,
+                        const AltitudeParts& level) {
   const double hot_diffusive = hot.density(z, drv.lower_boundary[7], 16.0, kThermalDiffusion[8]);
-  const double zsht = pdm[7][5], zmho = pdm[7][4];
-  const double zsho = scale_height_km(g, zmho, 16.0, t_hot);
-  const double n = hot_diffusive * std::exp(-zsht / zsho * (std::exp(-(z - zmho) / zsht) - 1.0));
+  const double n = hot_diffusive * level.hot_oxygen_removal;
   // Below za the hot profile's spline runs from T_hot (zero gradient) at za to the thermosphere's nodes; at storm
   // time its 1/T can cross zero there (MODEL.md §11). The reference release then returns (T(za)/T)·e^(−50), a
   // vanishing negative density (it adds < 1e-20 of the total); anomalous O is taken as 0 there, which agrees with
@@ -189,6 +230,17 @@ double anomalous_oxygen(double z, const Coefficients& c, const Gravity& g, const
 }
 
 }  // namespace
+
+AltitudeParts altitude_parts(double z, const Coefficients& c, const Gravity& g) {
+  const auto& pdm = c.pdm;
+  const auto& pdl = c.pdl;
+  AltitudeParts a;
+  a.o2 = chemistry_transition(z, pdm[3][7] * pdl[1][22], pdm[3][6] * pdl[1][21], pdm[3][7] * pdl[0][22]);
+  const double zsht = pdm[7][5], zmho = pdm[7][4];
+  const double zsho = scale_height_km(g, zmho, 16.0, hot_oxygen_temperature_K(c));
+  a.hot_oxygen_removal = std::exp(-zsht / zsho * (std::exp(-(z - zmho) / zsht) - 1.0));
+  return a;
+}
 
 ThermosphereRegime thermosphere_regime(double z, const ThermosphereDrivers& drv, const Coefficients& c) {
   const double z_a = c.pdl[1][15];
@@ -230,7 +282,7 @@ RegimeProfiles regime_profiles(const ThermosphereRegime& r, const ThermosphereDr
 
 Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, const Situation& at,
                           const SwitchFactors& sw, const Coefficients& c, const Gravity& g,
-                          const RegimeProfiles* shared) {
+                          const RegimeProfiles* shared, const AltitudeParts* level) {
   const auto& pdl = c.pdl;
   const auto& pdm = c.pdm;
   const double z = altitude_km;
@@ -256,9 +308,11 @@ Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drv, co
     if (mixing) d[2] = turbopause_blend(d[2], out.mixed_n2_cm3, zhm, xmm, 28.0);
   }
 
-  const SpeciesAt species{rp, here, c, drv, z, mixing, xmm, zhm, 1.0 + sw.main[1] * pdl[0][23] * at.mean_minus_150};
+  std::optional<AltitudeParts> own_level;
+  const AltitudeParts& lv = level != nullptr ? *level : own_level.emplace(altitude_parts(z, c, g));
+  const SpeciesAt species{rp, here, c, drv, z, mixing, xmm, zhm, 1.0 + sw.main[1] * pdl[0][23] * at.mean_minus_150, lv};
   minor_species(species, d);
-  d[8] = anomalous_oxygen(z, c, g, drv, rp.hot);
+  d[8] = anomalous_oxygen(z, drv, rp.hot, lv);
   d[5] = kAtomicMassGram * (4.0 * d[0] + 16.0 * d[1] + 28.0 * d[2] + 32.0 * d[3] + 40.0 * d[4] + d[6] + 14.0 * d[7]);
   out.temperature_K = here.temperature_K;
   return out;

@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace dtes::lifetime::nrlmsise00 {
 
@@ -136,6 +137,9 @@ class Place {
 
  private:
   friend class Column;
+  friend class OrbitParts;
+  friend class OrbitColumns;
+  friend class OrbitLevels;
   std::shared_ptr<const Impl> impl_;
 };
 class Day {
@@ -145,6 +149,8 @@ class Day {
 
  private:
   friend class Column;
+  friend class OrbitParts;
+  friend class OrbitColumns;
   std::shared_ptr<const Impl> impl_;
 };
 class Weather {
@@ -154,6 +160,51 @@ class Weather {
 
  private:
   friend class Column;
+  friend class OrbitParts;
+  friend class OrbitColumns;
+  std::shared_ptr<const Impl> impl_;
+};
+
+// The orbit average's batches (issue #24): the columns at many places on one day with one weather, stored together.
+// OrbitParts is their share that does not depend on the solar activity — every expansion's parts at each place on
+// the day with the daily Ap (G(L) before its F10.7 factors; most of a column's cost): the lifetime Monte Carlo's
+// solar-cycle cases fly the same orbit on the same dates with the same Ap and differ only in F10.7, so one
+// OrbitParts serves every case. OrbitColumns(places, day, weather, parts) then costs only the F10.7 factors and the
+// drivers; its densities equal the separate Columns' to the last bit (tested). Immutable; share between threads.
+class OrbitParts {
+ public:
+  OrbitParts(const std::vector<Place>& places, const Day& day, double ap_daily);
+  std::size_t size() const;
+  struct Impl;
+
+ private:
+  friend class OrbitColumns;
+  std::shared_ptr<const Impl> impl_;
+};
+// The places' heights at one altitude node, with what of the thermosphere there depends on neither the day nor the
+// weather (O₂'s chemistry transition, anomalous O's removal factor): an orbit average keeps one per altitude node
+// and uses it on every time node. Immutable; share between threads. InputError outside [0, kMaxAltitudeKm].
+class OrbitLevels {
+ public:
+  OrbitLevels(const std::vector<Place>& places, std::vector<double> z_km);  // z_km[i]: place i's height
+  std::size_t size() const;
+  struct Impl;
+
+ private:
+  friend class OrbitColumns;
+  std::shared_ptr<const Impl> impl_;
+};
+class OrbitColumns {
+ public:
+  // std::invalid_argument unless `parts` are of these places (as many, the same day, the weather's daily Ap).
+  OrbitColumns(const std::vector<Place>& places, const Day& day, const Weather& weather, const OrbitParts& parts);
+  std::size_t size() const;
+  // Σ over the places in order of place i's drag mass density at its height in `levels` (of the same places)
+  // [kg/m³]: the bits of Σ Column(places[i], day, weather).at(z_km[i]).drag_mass_density_kg_m3.
+  double drag_density_sum_kg_m3(const OrbitLevels& levels) const;
+  struct Impl;
+
+ private:
   std::shared_ptr<const Impl> impl_;
 };
 

@@ -103,21 +103,16 @@ class Nrlmsise00Atmosphere final : public Atmosphere {
   AtmosphereState resolve(double t) const override;
   double density_unchecked(double h, const AtmosphereState& st) const override;
   double column_unchecked(double a, double b, const AtmosphereState& st) const override;
-  // The orbit's sample points on a time node, each with the model's altitude-independent part computed
-  // (nrlmsise00::Column): every altitude node of that day then costs only the vertical profiles (≈ 4× cheaper).
-  struct OrbitPoint {
-    nrlmsise00::Column column;
-    double latitude_rad;
-  };
-  using OrbitPoints = std::vector<OrbitPoint>;
-  struct SamplePlace {
-    nrlmsise00::Place place;
-    double latitude_rad;
-  };
-  std::vector<SamplePlace> sample_places() const;
+  // The orbit's sample points on a time node as one batch (nrlmsise00::OrbitColumns: the model's
+  // altitude-independent part computed, from the F10.7-free parts shared by every atmosphere on the same orbit,
+  // day of year and Ap): every altitude node of that day then costs only the vertical profiles.
+  using OrbitPoints = nrlmsise00::OrbitColumns;
+  void sample_places();  // places_ and latitudes_rad_
+  std::shared_ptr<const nrlmsise00::OrbitParts> shared_parts(const nrlmsise00::Day& day, int day_of_year,
+                                                             double ap_daily) const;
   std::shared_ptr<const OrbitPoints> orbit_points(long long day) const;
   double average_over(const OrbitPoints& points, double h) const;
-  std::shared_ptr<const std::vector<double>> point_heights_km(const OrbitPoints& points, double h) const;
+  std::shared_ptr<const nrlmsise00::OrbitLevels> point_levels(double h) const;
   // One time node's ln ρ at every altitude node, NaN until computed: the decay reads a few nodes of two rows per
   // density, so a row is found once (under the lock) and its entries are read lock-free.
   static constexpr std::size_t kAltitudeNodes = 251;  // 0–2500 km every 10 km
@@ -127,12 +122,15 @@ class Nrlmsise00Atmosphere final : public Atmosphere {
   MsisSpaceWeather node_weather(long long day) const;     // the day's, or the time node's window mean
   double log_density(double h, const AtmosphereState& st) const;
   Nrlmsise00Settings s_;
-  std::vector<SamplePlace> places_;  // the orbit's sample points, the same on every time node
+  std::vector<nrlmsise00::Place> places_;  // the orbit's sample points, the same on every time node
+  std::vector<double> latitudes_rad_;       // of places_ (geocentric)
   std::uint64_t instance_;           // unique per atmosphere in the process (node_row's lock-free path)
   mutable std::mutex mutex_;
   mutable std::unordered_map<long long, std::unique_ptr<NodeRow>> cache_;  // key: the time node's day
   mutable std::unordered_map<long long, std::shared_ptr<const OrbitPoints>> points_;  // the last few time nodes
-  mutable std::unordered_map<long long, std::shared_ptr<const std::vector<double>>> heights_;  // per node [m]
+  // Per altitude node [m, rounded]: each sample point's height (point j·nu + k has u_k's latitude) and what of the
+  // model there depends on neither day nor weather.
+  mutable std::unordered_map<long long, std::shared_ptr<const nrlmsise00::OrbitLevels>> levels_;
 };
 
 }  // namespace dtes::lifetime

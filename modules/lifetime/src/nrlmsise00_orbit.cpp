@@ -1,0 +1,120 @@
+// NRLMSISE-00 orbit batches (nrlmsise00.hpp's OrbitParts, OrbitColumns): the columns of many places on one day and
+// weather stored together, their F10.7-free parts computed once and shared (issue #24).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dtes/error.hpp"
+#include "nrlmsise00_column.hpp"
+
+namespace dtes::lifetime::nrlmsise00 {
+
+// Set by set, each over the columns (structure of arrays): the combination with F10.7 loops over the columns.
+struct OrbitParts::Impl {
+  std::shared_ptr<const Day::Impl> day;
+  double ap_daily = 0;
+  std::size_t n = 0;
+  std::array<std::vector<detail::ThermosphereParts>, detail::kThermosphereSets> thermosphere;
+  std::array<std::vector<detail::LowerParts>, detail::kLowerNodeSets> lower;
+  std::vector<detail::ApActivity> activity;
+};
+
+struct OrbitColumns::Impl {
+  std::shared_ptr<const Day::Impl> day;  // the columns' seasonal cosines point into it
+  std::size_t n = 0;
+  std::unique_ptr<Column::Impl[]> columns;  // one allocation for all (Column::Impl is not movable)
+};
+
+OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double ap_daily) {
+  // The parts use the weather only through its daily Ap (the expansions' geomagnetic response): any F10.7 will do.
+  const Weather ap(150, 150, ap_daily);
+  auto p = std::make_shared<Impl>();
+  p->day = day.impl_;
+  p->ap_daily = ap_daily;
+  p->n = places.size();
+  for (auto& v : p->thermosphere) v.reserve(p->n);
+  for (auto& v : p->lower) v.reserve(p->n);
+  p->activity.reserve(p->n);
+  for (const Place& place : places) {
+    const detail::ColumnParts parts = detail::column_parts(*place.impl_, *day.impl_, *ap.impl_);
+    for (int k = 0; k < detail::kThermosphereSets; ++k) p->thermosphere[k].push_back(parts.thermosphere[k]);
+    for (int k = 0; k < detail::kLowerNodeSets; ++k) p->lower[k].push_back(parts.lower[k]);
+    p->activity.push_back(parts.activity);
+  }
+  impl_ = std::move(p);
+}
+
+std::size_t OrbitParts::size() const { return impl_->n; }
+
+OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, const Weather& weather,
+                           const OrbitParts& parts) {
+  const OrbitParts::Impl& shared = *parts.impl_;
+  const Weather::Impl& w = *weather.impl_;
+  // Bitwise comparisons: the parts are exact only for the very same day and Ap.
+  if (shared.n != places.size() || shared.day->day_of_year != day.impl_->day_of_year ||
+      !(shared.ap_daily == w.ap_daily))
+    throw std::invalid_argument(fmt::format(
+        "nrlmsise00::OrbitColumns: parts of {} places on day {} with Ap {} used for {} places on day {} with Ap {}",
+        shared.n, shared.day->day_of_year, shared.ap_daily, places.size(), day.impl_->day_of_year, w.ap_daily));
+  const Coefficients& c = Coefficients::shipped();
+  const detail::SwitchFactors sw = detail::switch_factors(default_switches());
+  const std::size_t n = places.size();
+  // Every expansion of every column, set by set (the F10.7 departures as the columns' situations hold them).
+  const double f107_minus_mean = w.f107_sfu - w.f107a_sfu, mean_minus_150 = w.f107a_sfu - 150.0;
+  std::vector<detail::Expansions> g(n);
+  std::vector<double> values(n);
+  for (int k = 0; k < detail::kThermosphereSets; ++k) {
+    detail::thermosphere_expansions(detail::thermosphere_set(c, k), shared.thermosphere[k].data(), n, sw,
+                                    f107_minus_mean, mean_minus_150, values.data());
+    for (std::size_t i = 0; i < n; ++i) g[i].thermosphere[k] = values[i];
+  }
+  for (int k = 0; k < detail::kLowerNodeSets; ++k) {
+    const int set = k < 4 ? detail::kSetPtl0 + k : detail::kSetPma0 + 8;
+    detail::lower_atmosphere_expansions(detail::lower_set(c, set), shared.lower[k].data(), n, sw, mean_minus_150,
+                                        values.data());
+    for (std::size_t i = 0; i < n; ++i) g[i].lower[k] = values[i];
+  }
+  auto p = std::make_shared<Impl>();
+  p->day = day.impl_;
+  p->n = n;
+  p->columns = std::make_unique<Column::Impl[]>(n);
+  for (std::size_t i = 0; i < n; ++i)
+    detail::prepare_shared(p->columns[i], *places[i].impl_, *day.impl_, w, g[i], shared.activity[i]);
+  impl_ = std::move(p);
+}
+
+std::size_t OrbitColumns::size() const { return impl_->n; }
+
+OrbitLevels::OrbitLevels(const std::vector<Place>& places, std::vector<double> z_km) {
+  if (z_km.size() != places.size())
+    throw std::invalid_argument(
+        fmt::format("nrlmsise00::OrbitLevels: {} heights for {} places", z_km.size(), places.size()));
+  auto p = std::make_shared<Impl>();
+  p->parts.reserve(places.size());
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    const double z = z_km[i];
+    if (!(z >= 0.0 && z <= kMaxAltitudeKm))
+      throw InputError(fmt::format("NRLMSISE-00 input altitude_km: expected a number in [0, {}], got {}",
+                                   kMaxAltitudeKm, z));
+    // As the column evaluates the thermosphere: at 72.5 km for the altitudes below (nrlmsise00_lower_atmosphere.cpp).
+    p->parts.push_back(detail::altitude_parts(std::max(z, 72.5), Coefficients::shipped(), places[i].impl_->g));
+  }
+  p->z_km = std::move(z_km);
+  impl_ = std::move(p);
+}
+
+std::size_t OrbitLevels::size() const { return impl_->z_km.size(); }
+
+double OrbitColumns::drag_density_sum_kg_m3(const OrbitLevels& levels) const {
+  const OrbitLevels::Impl& lv = *levels.impl_;
+  if (lv.z_km.size() != impl_->n)
+    throw std::invalid_argument(
+        fmt::format("nrlmsise00::OrbitColumns: {} heights for {} columns", lv.z_km.size(), impl_->n));
+  double sum = 0;
+  for (std::size_t i = 0; i < impl_->n; ++i)
+    sum += detail::output_at(impl_->columns[i], lv.z_km[i], &lv.parts[i]).drag_mass_density_kg_m3;
+  return sum;
+}
+
+}  // namespace dtes::lifetime::nrlmsise00
