@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "baseline_mission.hpp"
+#include "dtes/constants.hpp"
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
 #include "dtes/lifetime/nrlmsise00.hpp"
@@ -92,6 +93,49 @@ TEST(MsisOrbitAverage, DefaultSamplingIsConverged) {
       const double b = fine.orbit_average_density_kg_m3(h_km * 1e3, d);
       EXPECT_NEAR(a / b, 1.0, 3e-3) << "i " << inc << " h " << h_km;
     }
+  }
+}
+
+// The orbit average straight from the model: Σ Column(inputs).at(h) / N over the sample points as
+// nrlmsise00_atmosphere.hpp states them (u_k = 2π(k + ½)/nu, node local time 24(j + ½)/nl h, UT on the golden-ratio
+// sequence, longitude from UT and local time), heights over the equatorial radius.
+double direct_orbit_average(const Nrlmsise00Settings& s, double h_km, int day_of_year) {
+  const double inc = s.inclination_deg * constants::pi / 180, golden = 0.6180339887498949;  // 1/φ
+  double sum = 0;
+  for (int j = 0; j < s.node_time_samples; ++j) {
+    for (int k = 0; k < s.u_samples; ++k) {
+      const double u = 2 * constants::pi * (k + 0.5) / s.u_samples;
+      nrlmsise00::Inputs in;
+      in.day_of_year = day_of_year;
+      in.ut_s = 86400.0 * std::fmod((j * s.u_samples + k + 0.5) * golden, 1.0);
+      in.latitude_deg = std::asin(std::sin(inc) * std::sin(u)) * 180 / constants::pi;
+      double lt = 24.0 * (j + 0.5) / s.node_time_samples +
+                  std::atan2(std::cos(inc) * std::sin(u), std::cos(u)) * 12 / constants::pi;
+      lt = std::fmod(std::fmod(lt, 24.0) + 24.0, 24.0);
+      in.local_solar_time_h = lt;
+      const double lon = 15.0 * (lt - in.ut_s / 3600.0);
+      in.longitude_deg = std::fmod(std::fmod(lon + 180.0, 360.0) + 360.0, 360.0) - 180.0;
+      in.f107_sfu = s.constant.f107_previous_day_sfu;
+      in.f107a_sfu = s.constant.f107a_sfu;
+      in.ap_daily = s.constant.ap_daily;
+      sum += nrlmsise00::Column(in).at(h_km).drag_mass_density_kg_m3;
+    }
+  }
+  return sum / (s.u_samples * s.node_time_samples);
+}
+
+// The orbit average's batches (issue #24: the F10.7-free parts shared by every atmosphere on the same orbit, day of
+// year and Ap) give the model's own orbit average to the last bit, also when atmospheres on two orbits and two
+// F10.7 levels take turns on one day (the shared parts are keyed by the orbit: a mix-up would show here).
+TEST(MsisOrbitAverage, SharedPartsGiveTheModelsOwnAverageBitForBit) {
+  Nrlmsise00Settings a = constant_weather(51.6, 16, 6), b = constant_weather(98.0, 16, 6), c = a;
+  c.constant = {90, 95, 15};
+  const long long day = day_of("2020-03-23");  // day of year 83
+  for (const Nrlmsise00Settings* s : {&a, &b, &c, &a}) {
+    const Nrlmsise00Atmosphere atm(*s);
+    for (const double h_km : {130.0, 400.0, 700.0})
+      EXPECT_EQ(atm.orbit_average_density_kg_m3(h_km * 1e3, day), direct_orbit_average(*s, h_km, 83))
+          << "i = " << s->inclination_deg << "°, F10.7 " << s->constant.f107_previous_day_sfu << ", " << h_km << " km";
   }
 }
 
