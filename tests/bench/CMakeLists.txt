@@ -6,3 +6,7 @@ foreach(m deployment debris survivability lifetime cli)
     target_link_libraries(bench_${m} PRIVATE dtes_${m} benchmark::benchmark_main)
   endif()
 endforeach()
+# deployment_step_levers.cpp integrates the massless model's internal equations (modules/deployment/src/two_body.hpp).
+if(TARGET bench_deployment)
+  target_include_directories(bench_deployment PRIVATE ${CMAKE_SOURCE_DIR}/modules/deployment/src)
+endif()
