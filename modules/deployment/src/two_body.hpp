@@ -7,8 +7,9 @@
 // that mode, and an explicit Runge–Kutta step's error on it grows as h⁵ω₁³·(curvature): on the baseline at
 // 1e-8 the step was held at 1/17 of the axial period, 13 555 steps (the Rosenbrock 4(3) pair, L-stable, took
 // 15 869: not a stability limit). In the tether frame the axial coordinate l is the body distance itself, whose
-// slow part is almost straight (l ≈ l₀(1 + ξ)), and the step follows the physics left: 5 094 steps on the same
-// run at the same tolerance (issue #24). The state:
+// slow part is almost straight (l ≈ l₀(1 + ξ)): 5 098 steps on the same run at the same tolerance (issue #24),
+// still held by the explicit pair on the stiff axial mode at hω₁ ≈ 1.5 (MODEL.md §2.1 says what would move it).
+// The state:
 //   r_c, v_c   centre of mass (D components each), r̈_c = (M₁ g(r₁, v₁) + M₂ g(r₂, v₂))/M (tension is internal);
 //   e, w       the direction ê = e/|e| from the main body to the subsatellite and its rate ê̇ (D each);
 //   l, l̇       the body distance and its rate;
