@@ -2,6 +2,8 @@
 // outputs its columns, flags, objectives and constraints read; the numbers it keeps are those of the full run.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "dtes/cli/registry.hpp"
 #include "dtes/cli/sweep.hpp"
 #include "dtes/io.hpp"
@@ -117,4 +119,28 @@ TEST(Requests, PaperComparisonOnlyForThePapersCase) {
   EXPECT_EQ(paper_decays - (lt::decays_started() - n0), 16u);
   EXPECT_FALSE(without.contains("paper_comparison"));
   EXPECT_EQ(without["lifetime_days"], with["lifetime_days"]);
+}
+
+TEST(Requests, NominalBasisReusesTheHistoryDecay) {
+  // A dispersion sample's lifetime (mission_configs/dispersion_baseline.json: one constant-F10.7 atmosphere, the
+  // nominal compliance basis): the severed draw's intact decay has the history's inputs, so the history's decay is
+  // reused, not run again. History (1) + worst case (1) + the two pieces (2); no large-object flux asked for.
+  const nlohmann::json doc =
+      baseline(0, {"/lifetime/tether_lengths_m=[20000]", "/lifetime/atmosphere={\"kind\": \"f107\", \"f107_sfu\": 150}",
+                   "/lifetime/compliance={\"basis\": \"nominal\"}"});
+  Mission m = mission(doc);
+  request_outputs(m, {{}, true});
+  const std::uint64_t n0 = lt::decays_started();
+  const lt::Result r = lt::run(*m.lifetime, m.common);
+  EXPECT_EQ(lt::decays_started() - n0, 4u);
+  ASSERT_EQ(r.severed.intact_decays.size(), 1u);
+  ASSERT_EQ(r.severed.draws.size(), 1u);
+  // The draw is the one run_severed gives when it runs the intact decay itself, to the bit.
+  const lt::SeveredResult own = lt::run_severed(*m.lifetime, m.common,
+                                                {{lt::long_term_spec(*m.lifetime), std::nan("")}}, 1, {}, "", 0.5);
+  EXPECT_EQ(own.intact_decays[0].time_s, r.severed.intact_decays[0].time_s);
+  EXPECT_EQ(own.intact_decays[0].cm_altitude_m, r.severed.intact_decays[0].cm_altitude_m);
+  EXPECT_EQ(own.draws[0].intact_days, r.severed.draws[0].intact_days);
+  for (int p = 0; p < 2; ++p) EXPECT_EQ(own.draws[0].piece_days[p], r.severed.draws[0].piece_days[p]);
+  EXPECT_EQ(r.severed.draws[0].intact_days, r.time_days.back());
 }

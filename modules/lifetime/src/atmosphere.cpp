@@ -15,9 +15,18 @@
 namespace dtes::lifetime {
 
 std::size_t ExponentialBands::band(double h) const {
-  auto it = std::upper_bound(base_altitude_m.begin(), base_altitude_m.end(), h);
-  if (it == base_altitude_m.begin()) return 0;
-  return static_cast<std::size_t>(it - base_altitude_m.begin()) - 1;
+  // The last node at or below h (0 below the table; the last for NaN, as std::upper_bound gives). The decay asks
+  // this several times per right-hand side: the index is guessed as if the nodes were evenly spaced (the activity
+  // table's are, every 20 km), then walked to the exact node, so any spacing gives the binary search's index.
+  const std::vector<double>& b = base_altitude_m;
+  const std::size_t n = b.size();
+  if (!(h >= b.front())) return std::isnan(h) ? n - 1 : 0;
+  if (h >= b.back()) return n - 1;
+  const double x = (h - b.front()) / (b.back() - b.front()) * static_cast<double>(n - 1);
+  std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
+  while (b[i] > h) --i;        // b[0] <= h: stops at 0 at the latest
+  while (b[i + 1] <= h) ++i;   // b[n − 1] > h: stops at n − 2 at the latest
+  return i;
 }
 
 double ExponentialBands::density_kg_m3(double h) const {
@@ -249,7 +258,23 @@ F107Atmosphere::F107Atmosphere(const AtmosphereTables& t, std::shared_ptr<const 
   for (int l = 0; l < kActivityLevels; ++l) {
     levels_[l] = t.activity[l];
     for (double rho : levels_[l].base_density_kg_m3) log_base_density_[l].push_back(std::log(rho));
+    // The blends below read one band index for two levels: the columns of one table share its altitude nodes.
+    if (levels_[l].base_altitude_m != levels_[0].base_altitude_m)
+      throw std::logic_error("F107Atmosphere: the activity levels' altitude nodes differ");
   }
+  // A constant flux is one blend for the whole decay: each band's blended ρ0 and 1/H (the column's terms) once.
+  if (dynamic_cast<const ConstantFlux*>(flux_.get())) {
+    constant_state_ = resolve(0);
+    for (std::size_t i = 0; i < levels_[0].base_altitude_m.size(); ++i)
+      constant_blend_.push_back(blended_band(constant_state_, i));
+  }
+}
+
+std::pair<double, double> F107Atmosphere::blended_band(const AtmosphereState& st, std::size_t i) const {
+  const int l = st.lower_level;
+  const double w = st.weight;
+  return {std::exp((1 - w) * log_base_density_[l][i] + w * log_base_density_[l + 1][i]),
+          (1 - w) / levels_[l].scale_height_m[i] + w / levels_[l + 1].scale_height_m[i]};
 }
 
 std::string F107Atmosphere::name() const {
@@ -275,22 +300,20 @@ AtmosphereState F107Atmosphere::resolve(double t) const {
 double F107Atmosphere::density_unchecked(double h, const AtmosphereState& st) const {
   const int l = st.lower_level;
   const double w = st.weight;
-  const double a = levels_[l].density_kg_m3(h), b = levels_[l + 1].density_kg_m3(h);
+  const ExponentialBands& A = levels_[l];
+  const ExponentialBands& B = levels_[l + 1];
+  const std::size_t i = A.band(h);  // the same band in both levels (shared nodes)
+  const double a = A.base_density_kg_m3[i] * std::exp(-(h - A.base_altitude_m[i]) / A.scale_height_m[i]);
+  const double b = B.base_density_kg_m3[i] * std::exp(-(h - B.base_altitude_m[i]) / B.scale_height_m[i]);
   return std::exp((1 - w) * std::log(a) + w * std::log(b));
 }
 
 double F107Atmosphere::column_unchecked(double from, double to, const AtmosphereState& st) const {
-  const int l = st.lower_level;
-  const double w = st.weight;
-  const ExponentialBands& A = levels_[l];
-  const ExponentialBands& B = levels_[l + 1];
-  const std::vector<double>& log_A = log_base_density_[l];
-  const std::vector<double>& log_B = log_base_density_[l + 1];
   // Both columns share the table's altitude nodes: the blend ρ_A^{1−w} ρ_B^w is exponential on each band, with
   // 1/H = (1−w)/H_A + w/H_B.
-  return band_column(A, from, to, [&](std::size_t i) {
-    return std::pair{std::exp((1 - w) * log_A[i] + w * log_B[i]), (1 - w) / A.scale_height_m[i] + w / B.scale_height_m[i]};
-  });
+  if (!constant_blend_.empty() && st.lower_level == constant_state_.lower_level && st.weight == constant_state_.weight)
+    return band_column(levels_[0], from, to, [&](std::size_t i) { return constant_blend_[i]; });
+  return band_column(levels_[0], from, to, [&](std::size_t i) { return blended_band(st, i); });
 }
 
 }  // namespace dtes::lifetime

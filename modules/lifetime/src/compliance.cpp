@@ -218,7 +218,7 @@ std::string compliance_atmosphere(const Result& r, const Settings& s, const std:
 
 void run_compliance(Result& r, const Settings& mission, const Common& mission_common, bool covered,
                     double history_days, const CutHazard& hazard, const LargeObjectFlux& large,
-                    const RunContext& ctx) {
+                    const RunContext& ctx, const DecayResult* history) {
   const bool esa = mission.compliance_basis == ComplianceBasis::esa_essb && covered;
   Settings s = mission;
   Common c = mission_common;
@@ -256,7 +256,11 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
   // mission's own Monte Carlo's when the cases are its cases, none for the nominal basis (it reads the history).
   const MonteCarloResult* same_cases =
       s.compliance_basis == ComplianceBasis::monte_carlo && monte_carlo && r.monte_carlo ? &*r.monte_carlo : nullptr;
-  SeveredResult sev = s.outputs.severed ? run_severed(s, c, cases, per_case, hazard, basis, percentile, ctx)
+  // The one deterministic long-term atmosphere (basis_cases' last branch) with the mission's own inputs: its intact
+  // decay is the history's, already run.
+  const bool history_case = !monte_carlo && s.compliance_basis != ComplianceBasis::space_weather;
+  SeveredResult sev = s.outputs.severed ? run_severed(s, c, cases, per_case, hazard, basis, percentile, ctx,
+                                                      history_case ? history : nullptr)
                                         : intact_draws(s, c, nominal ? std::vector<AtmosphereCase>{} : cases, per_case,
                                                        same_cases, ctx);
   const std::size_t n = sev.draws.size();

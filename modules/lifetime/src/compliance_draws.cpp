@@ -119,7 +119,7 @@ SeveringCurve severing_curve(const CutHazard& h, const std::vector<double>& t, c
 
 SeveredResult run_severed(const Settings& s, const Common& c, const std::vector<AtmosphereCase>& cases,
                           int draws_per_case, const CutHazard& hazard, const std::string& basis, double percentile,
-                          const RunContext& ctx) {
+                          const RunContext& ctx, const DecayResult* first_intact) {
   SeveredResult out;
   out.basis = basis;
   const double L = c.deployed_length_m;
@@ -134,8 +134,12 @@ SeveredResult run_severed(const Settings& s, const Common& c, const std::vector<
   // both loops report through the one progress channel (and validate refuses what cannot finish, settings.cpp).
   Progress intact_bar("compliance: intact decays", cases.size());
   parallel_for(cases.size(), [&](std::size_t i) {
-    auto atm = make_orbit_atmosphere(s, cases[i].spec);
-    intact[i] = decay(whole, *atm, c.orbit.altitude_m(), options);
+    if (i == 0 && first_intact) {
+      intact[i] = *first_intact;
+    } else {
+      auto atm = make_orbit_atmosphere(s, cases[i].spec);
+      intact[i] = decay(whole, *atm, c.orbit.altitude_m(), options);
+    }
     intact_bar.advance();
   }, ctx.threads);
   const std::size_t n = cases.size() * static_cast<std::size_t>(draws_per_case);

@@ -27,7 +27,14 @@ double TetheredSystem::drag_factor_kg_m(const Atmosphere& atm, double h, double 
 
 double TetheredSystem::drag_factor_kg_m(const Atmosphere::At& at, double h) const {
   const double h_low = h - lower_offset_m(), h_up = h + upper_offset_m();
-  double b = upper_cd_area_m2 * at.density_kg_m3(h_up) + lower_cd_area_m2 * at.density_kg_m3(h_low);
+  // An end without drag area (a severed piece's free end) adds 0 · ρ = +0 exactly: its density is not evaluated, but
+  // its altitude is still checked against the model's range.
+  auto end = [&at](double cd_area_m2, double altitude_m) {
+    if (cd_area_m2 != 0) return cd_area_m2 * at.density_kg_m3(altitude_m);
+    at.check_range(altitude_m);
+    return 0.0;
+  };
+  double b = end(upper_cd_area_m2, h_up) + end(lower_cd_area_m2, h_low);
   if (tether_length_m > 0 && tether_cd_width_m > 0) b += tether_cd_width_m * at.column_kg_m2(h_low, h_up);
   return b;
 }

@@ -14,6 +14,8 @@ GeodeticAtmosphere::GeodeticAtmosphere(std::unique_ptr<Atmosphere> inner, std::v
   min_offset_m_ = *std::min_element(offsets_m_.begin(), offsets_m_.end());
   max_offset_m_ = *std::max_element(offsets_m_.begin(), offsets_m_.end());
   mean_offset_m_ = std::accumulate(offsets_m_.begin(), offsets_m_.end(), 0.0) / static_cast<double>(offsets_m_.size());
+  min_altitude_m_ = inner_->min_altitude_m() - min_offset_m_;
+  max_altitude_m_ = inner_->max_altitude_m() - max_offset_m_;
 }
 
 std::string GeodeticAtmosphere::name() const { return inner_->name(); }

@@ -210,8 +210,8 @@ void describe_frame(Result& r, const Settings& s) {
   r.end_of_mission_source = s.end_of_mission_source;
 }
 
-// The decay history under the headline's deterministic long-term atmosphere; its lifetime [days].
-double decay_history(Result& r, const Settings& s, const Common& c, const AtmosphereSpec& long_term) {
+// The decay history under the headline's deterministic long-term atmosphere, kept in r; the decay itself.
+DecayResult decay_history(Result& r, const Settings& s, const Common& c, const AtmosphereSpec& long_term) {
   auto atm = make_orbit_atmosphere(s, long_term);
   r.history_basis = atm->name();
   const DecayResult d = decay(make_system(s, c, r.tether_length_m), *atm, c.orbit.altitude_m(), decay_options(s, c));
@@ -226,7 +226,7 @@ double decay_history(Result& r, const Settings& s, const Common& c, const Atmosp
     r.cm_perigee_altitude_km.push_back(d.cm_perigee_altitude_m[i] / 1e3);
     r.cm_apogee_altitude_km.push_back(d.cm_apogee_altitude_m[i] / 1e3);
   }
-  return d.lifetime_s / constants::seconds_per_day;
+  return d;
 }
 
 // Whether the activity table covers the system with a tether of `length`: the upper end at apogee below its top,
@@ -355,7 +355,8 @@ Result run(const Settings& given, const Common& c, const RunContext& ctx, const 
   const double L = c.deployed_length_m;
   r.tether_length_m = L;
   const AtmosphereSpec long_term = long_term_spec(s);
-  const double history_days = decay_history(r, s, c, long_term);
+  const DecayResult history = decay_history(r, s, c, long_term);
+  const double history_days = history.lifetime_s / constants::seconds_per_day;
   // The chosen atmosphere is the long-term one unless it is the short-term activity level: then its decay is the
   // history's (the same decay; recording the history does not change its steps).
   const bool chosen_is_long_term =
@@ -380,7 +381,7 @@ Result run(const Settings& given, const Common& c, const RunContext& ctx, const 
   if (want.compliance && run_censored_verdicts(r, s, c, covered(L), history_days, ctx)) return r;
   headline(r, s, c, long_term, history_days, ctx);
   // Every compliance verdict, intact and severed, on one basis (compliance.cpp), as far as asked for.
-  if (want.compliance) run_compliance(r, s, c, covered(L), history_days, hazard, large, ctx);
+  if (want.compliance) run_compliance(r, s, c, covered(L), history_days, hazard, large, ctx, &history);
   return r;
 }
 

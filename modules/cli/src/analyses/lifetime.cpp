@@ -66,8 +66,11 @@ AnalysisDescriptor lifetime_descriptor() {
     require_section(m.lifetime.has_value(), m, "/lifetime");
     // The compliance draws cut the tether with the survivability model's hazard when the mission has one.
     const coupling::MissionModels models = coupled_models(m);
+    // The large-object flux (a Kessler integral at every 5 km) is read only by the collisions of the matrix: a sweep
+    // or dispersion that asks for no matrix does not compute it.
+    const bool collisions = m.lifetime->outputs.closed().matrix;
     r.lifetime = lifetime::run(*m.lifetime, m.common, ctx, coupling::cut_hazard(models),
-                               coupling::large_object_flux(models));
+                               collisions ? coupling::large_object_flux(models) : lifetime::LargeObjectFlux{});
   };
   d.has_result = [](const Results& r) { return r.lifetime.has_value(); };
   // Which lifetime outputs a result name needs is the lifetime module's (lifetime::outputs_for).

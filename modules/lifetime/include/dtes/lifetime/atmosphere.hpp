@@ -5,6 +5,7 @@
 // Solar activity is a separate object (solar_activity.hpp) that the F10.7 atmosphere is given, as in Orekit.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dtes/lifetime/solar_activity.hpp"
@@ -60,6 +61,7 @@ class Atmosphere {
    public:
     double density_kg_m3(double altitude_m) const;        // InputError outside the valid range
     double column_kg_m2(double from_m, double to_m) const;  // from ≤ to; InputError if an end is outside
+    void check_range(double altitude_m) const { atm_->check_range(altitude_m); }  // InputError outside the range
     const AtmosphereState& state() const { return state_; }
 
    private:
@@ -164,9 +166,14 @@ class F107Atmosphere final : public Atmosphere {
   AtmosphereState resolve(double t) const override;
   double density_unchecked(double h, const AtmosphereState& st) const override;
   double column_unchecked(double a, double b, const AtmosphereState& st) const override;
+  // Band i of the blend at `st`: its ρ0 = exp((1−w) ln ρ_A,i + w ln ρ_B,i) and 1/H = (1−w)/H_A,i + w/H_B,i.
+  std::pair<double, double> blended_band(const AtmosphereState& st, std::size_t i) const;
   ExponentialBands levels_[kActivityLevels];
   std::vector<double> log_base_density_[kActivityLevels];  // ln ρ_i of each level's bands, for the blended column
   std::shared_ptr<const SolarFlux> flux_;
+  // A constant flux: its one state and every band's blend (empty for a time-varying flux).
+  AtmosphereState constant_state_;
+  std::vector<std::pair<double, double>> constant_blend_;
 };
 
 }  // namespace dtes::lifetime

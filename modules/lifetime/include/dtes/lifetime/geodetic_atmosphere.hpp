@@ -19,8 +19,8 @@ class GeodeticAtmosphere final : public Atmosphere {
   GeodeticAtmosphere(std::unique_ptr<Atmosphere> inner, std::vector<double> offsets_m);
   std::string name() const override;
   // The range in the h coordinate: every shifted height must stay inside the wrapped model's range.
-  double min_altitude_m() const override { return inner_->min_altitude_m() - min_offset_m_; }
-  double max_altitude_m() const override { return inner_->max_altitude_m() - max_offset_m_; }
+  double min_altitude_m() const override { return min_altitude_m_; }
+  double max_altitude_m() const override { return max_altitude_m_; }
   double mean_offset_m() const { return mean_offset_m_; }
 
  private:
@@ -30,6 +30,7 @@ class GeodeticAtmosphere final : public Atmosphere {
   std::unique_ptr<Atmosphere> inner_;
   std::vector<double> offsets_m_;
   double min_offset_m_ = 0, max_offset_m_ = 0, mean_offset_m_ = 0;
+  double min_altitude_m_ = 0, max_altitude_m_ = 0;  // the range above, once (every density checks it)
 };
 
 // The wrapped atmosphere `shift_s` later: a piece of a tether cut at time τ decays from τ, but its own decay's clock

@@ -391,9 +391,11 @@ double forecast_quantile_position(std::uint64_t seed, std::size_t i);
 void summarise_monte_carlo(MonteCarloResult& mc);
 // compliance.cpp: r.compliance, r.compliance_monte_carlo and r.severed on one basis (/lifetime/compliance/basis):
 // the joint draws over the basis's atmosphere cases, the cut from `hazard`. `covered`: the activity table covers
-// the system (else no solar-cycle Monte Carlo: the headline's basis).
+// the system (else no solar-cycle Monte Carlo: the headline's basis). `history`: the decay of the history (run()'s),
+// which a basis of that one atmosphere reuses as its intact decay rather than running it again.
 void run_compliance(Result& r, const Settings& s, const Common& common, bool covered, double history_days,
-                    const CutHazard& hazard, const LargeObjectFlux& large, const RunContext& ctx);
+                    const CutHazard& hazard, const LargeObjectFlux& large, const RunContext& ctx,
+                    const DecayResult* history = nullptr);
 // large_objects.cpp: r.large_object_collisions for the intact system and each piece, on the draws at the percentile
 // (the intact decay and each piece's decay rerun with their histories).
 void large_object_collisions(Result& r, const Settings& s, const Common& common, const std::vector<AtmosphereCase>& cases,
@@ -408,14 +410,15 @@ std::vector<ComplianceEntry> nominal_compliance_entries(const Settings& s, doubl
                                                         const std::string& decay_basis);
 // The joint draws (compliance_draws.cpp): one per atmosphere case of `cases` (each spec with its start phase, NaN
 // when the basis has no random atmosphere), the cut drawn from `hazard` (empty: at the epoch), the pieces decayed;
-// percentile p over the draws for every configuration.
+// percentile p over the draws for every configuration. `first_intact`: case 0's intact decay, already run with its
+// history (the same decay: it is not run again).
 struct AtmosphereCase {
   AtmosphereSpec spec;
   double start_phase = 0;
 };
 SeveredResult run_severed(const Settings& s, const Common& common, const std::vector<AtmosphereCase>& cases,
                           int draws_per_case, const CutHazard& hazard, const std::string& basis, double percentile,
-                          const RunContext& ctx = {});
+                          const RunContext& ctx = {}, const DecayResult* first_intact = nullptr);
 // The joint draws' intact lifetimes alone (no history, no cut, no pieces: Outputs::severed off), which is all the
 // verdicts read: `same_cases`' own lifetimes when `cases` are that Monte Carlo's cases (no decay at all), else one
 // decay per case. Draw j is case j / draws_per_case, as in run_severed.
