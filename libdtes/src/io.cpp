@@ -13,8 +13,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <string_view>
+#include <unordered_map>
 
 #include "dtes/error.hpp"
 #include "dtes/io_error.hpp"
@@ -129,14 +131,8 @@ static std::vector<std::filesystem::path> running_binaries() {
 // the install's dtes_DATA_DIR. Weak: undefined (null) in the build tree and in the install's own bin/dtes.
 extern "C" const char* dtes_installed_data_dir() __attribute__((weak));
 
-std::filesystem::path data_file(const std::string& name) {
-  if (const char* env = std::getenv("DTES_DATA_DIR"); env && *env) {
-    const auto p = std::filesystem::path(env) / name;
-    if (!std::filesystem::exists(p))
-      throw InputError(fmt::format("{}: shipped data table \"{}\" not found in $DTES_DATA_DIR ({}; expected the "
-                                   "layout of an installed share/dtes: <module>/<table>)", p.string(), name, env));
-    return p;
-  }
+// data_file past $DTES_DATA_DIR: the share/dtes/ above the running binaries (or the install built against).
+static std::filesystem::path shipped_data_file(const std::string& name) {
   std::string looked;
   for (const auto& binary : running_binaries()) {
     const auto root = data_root_above(binary.parent_path());
@@ -155,6 +151,28 @@ std::filesystem::path data_file(const std::string& name) {
   }
   throw InputError(fmt::format("shipped data table \"{}\" not found: looked for {}; set DTES_DATA_DIR to an "
                                "installed <prefix>/share/dtes", name, looked.empty() ? "nothing" : looked));
+}
+
+std::filesystem::path data_file(const std::string& name) {
+  if (const char* env = std::getenv("DTES_DATA_DIR"); env && *env) {
+    const auto p = std::filesystem::path(env) / name;
+    if (!std::filesystem::exists(p))
+      throw InputError(fmt::format("{}: shipped data table \"{}\" not found in $DTES_DATA_DIR ({}; expected the "
+                                   "layout of an installed share/dtes: <module>/<table>)", p.string(), name, env));
+    return p;
+  }
+  // The binaries and the share/dtes/ above them do not move while the process runs: each name is resolved once
+  // (dladdr, canonical paths, a stat per ancestor) and shared by every thread, not once per sweep point. A name not
+  // found is not cached (the error is raised again, the same).
+  static std::mutex mutex;
+  static std::unordered_map<std::string, std::filesystem::path> resolved;
+  {
+    std::lock_guard lock(mutex);
+    if (auto it = resolved.find(name); it != resolved.end()) return it->second;
+  }
+  auto p = shipped_data_file(name);
+  std::lock_guard lock(mutex);
+  return resolved.emplace(name, std::move(p)).first->second;
 }
 
 bool parse_number(std::string token, double& out) {
