@@ -19,6 +19,25 @@ namespace {
 
 std::atomic<std::uint64_t> g_decays_started{0};
 constexpr double kAbsoluteTolerance_s = 1e-12;  // floor of the per-step error tolerance on t
+
+// The last rate evaluated. Dormand-Prince's sixth stage and its first-same-as-last derivative are both taken at the
+// step's end s + ds; the rate depends on t only through the atmosphere's resolved state (At reads nothing else), so
+// when that state is the same (a constant flux, a fixed activity level) the second evaluation is the first's value,
+// bit for bit: one density/column evaluation in six saved per step.
+struct RateMemo {
+  bool holds(double s_m, const AtmosphereState& st) const {
+    return valid && s_m == s && st.lower_level == state.lower_level && st.weight == state.weight && st.day == state.day;
+  }
+  void keep(double s_m, const AtmosphereState& st, double k_value) {
+    valid = true;
+    s = s_m;
+    state = st;
+    k = k_value;
+  }
+  bool valid = false;
+  double s = 0, k = 0;
+  AtmosphereState state;
+};
 }  // namespace
 
 double TetheredSystem::drag_factor_kg_m(const Atmosphere& atm, double h, double t) const {
@@ -62,16 +81,20 @@ DecayResult decay(const TetheredSystem& sys, const Atmosphere& atm, double h0, c
 
   const double M = sys.total_mass_kg();
   // dt/ds with s = h0 − h the height lost: M / (√(μ a) B).
+  RateMemo memo;
   auto rate = [&](double s, double t) {
+    const Atmosphere::At at = atm.at_time(t);
+    if (memo.holds(s, at.state())) return memo.k;
     const double h = h0 - s;
     const double a = o.earth_radius_m + h;
-    const double B = sys.drag_factor_kg_m(atm, h, t) * o.drag_factor_scale;
+    const double B = sys.drag_factor_kg_m(at, h) * o.drag_factor_scale;
     const double k = M / (std::sqrt(o.mu_m3_s2 * a) * B);
     // B = 0 (nothing feels drag) gives k = ∞ and a NaN error estimate that no step size cures: stop, don't spin.
     if (!std::isfinite(k) || !(k > 0))
       throw InputError(fmt::format("tether length {:g} km: the decay rate is not finite at a centre-of-mass altitude "
                                    "of {:.3f} km (drag factor B = {:g} kg/m): nothing feels drag",
                                    L_km, h / 1e3, B));
+    memo.keep(s, at.state(), k);
     return k;
   };
 
