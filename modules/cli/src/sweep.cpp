@@ -217,10 +217,13 @@ PointResults run_point(const Mission& m, const std::vector<Analysis>& analyses, 
 PointResults point_results(const Mission& m, const Results& r) {
   PointResults out;
   out.results = results_json(m, r);
-  nlohmann::json figures = out.results;
-  figures.erase("schema");
-  figures.erase("mission");
-  flatten(figures, "", out.cells);
+  // The cells of every figure but the document's schema and mission name (read in place, not from a copy).
+  for (auto it = out.results.begin(); it != out.results.end(); ++it) {
+    if (it.key() == "schema" || it.key() == "mission") continue;
+    const auto& v = it.value();
+    if (v.is_object()) flatten(v, it.key(), out.cells);
+    else if (v.is_boolean() || v.is_number()) flatten(nlohmann::json{{it.key(), v}}, "", out.cells);
+  }
   return out;
 }
 
