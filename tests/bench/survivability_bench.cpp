@@ -2,7 +2,7 @@
 // machine, and knot sizing in microseconds.
 #include <benchmark/benchmark.h>
 
-#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/closed_forms.hpp"
 #include "dtes/survivability/monte_carlo.hpp"
 
 using namespace dtes::survivability;

@@ -108,6 +108,39 @@ TEST(DensityCommand, TableKindsAtANode) {
   EXPECT_NEAR(std::stod(rows_of(r.out)[1][2]), 1e-12 * std::exp(-300.0 / 50), 1e-24);
 }
 
+// Issue #23 item 3: the options are the mission's /lifetime/atmosphere object, read by the mission's parser: its
+// keys' errors and bounds, any key through --set (here the exponential's range: ρ0 e⁻¹ one scale height up, and a
+// point above the range refused), and every registered kind offered by --model.
+TEST(DensityCommand, OptionsGoThroughTheMissionsAtmosphereParser) {
+  const auto dir = dtes::test::fresh_temp_dir("density", "parser");
+  const std::string points = write(dir / "p.csv", "altitude_km\n460\n");
+  const std::vector<std::string> expo{"density", "--model", "exponential", "--reference-altitude-km", "400",
+                                      "--reference-density-kg-m3", "1e-12", "--scale-height-km", "60",
+                                      "--points", points};
+  auto r = dtes_run(expo);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NEAR(std::stod(rows_of(r.out)[1][1]), 1e-12 / std::exp(1.0), 1e-22);  // ρ0 exp(−60/60)
+  auto capped = expo;
+  capped.insert(capped.end(), {"--set", "max_altitude_km=450"});
+  r = dtes_run(capped);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("p.csv:2:1 (altitude_km)"), std::string::npos) << r.err;
+  capped.back() = "min_altitude_km=3000";  // above the default max 2000 km: the parser's own cross-check
+  r = dtes_run(capped);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("dtes density/max_altitude_km"), std::string::npos) << r.err;
+  r = dtes_run({"density", "--model", "vallado", "--level", "low", "--points", points});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("dtes density/level: only used with \"kind\": \"activity_table\""), std::string::npos) << r.err;
+  r = dtes_run({"density", "--model", "exponential", "--reference-altitude-km", "400", "--scale-height-km", "60",
+                "--points", points});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("dtes density/reference_density_kg_m3"), std::string::npos) << r.err;
+  r = dtes_run({"density", "--help"});
+  for (const char* kind : {"activity_table", "vallado", "harris_priester", "f107", "exponential", "nrlmsise00"})
+    EXPECT_NE(r.out.find(kind), std::string::npos) << kind;
+}
+
 TEST(DensityCommand, SpaceWeatherFromTheShippedFileWhenTheColumnsAreAbsent) {
   const auto dir = dtes::test::fresh_temp_dir("density", "sw");
   const std::string points = write(dir / "p.csv", "date_utc,altitude_km,latitude_deg,longitude_deg\n"

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/closed_forms.hpp"
 
 using namespace dtes::survivability;
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/closed_forms.hpp"
 #include "dtes/survivability/monte_carlo.hpp"
 
 using namespace dtes::survivability;

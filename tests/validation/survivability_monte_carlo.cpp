@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/closed_forms.hpp"
 #include "dtes/survivability/monte_carlo.hpp"
 
 using namespace dtes::survivability;

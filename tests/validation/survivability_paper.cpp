@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/closed_forms.hpp"
 #include "dtes/survivability/survivability.hpp"
 
 using namespace dtes::survivability;

@@ -175,12 +175,19 @@ void add_density_options(CLI::App& app, DensityOptions& o) {
 // The options as the mission's /lifetime/atmosphere object, read by the mission's parser (errors name the key under
 // "dtes density"): the F10.7 and NRLMSISE-00 models take their space weather from each point instead.
 AtmosphereSpec density_spec(const DensityOptions& o) {
+  // JSON has no infinity or NaN: a non-finite option is refused here, by its option's name.
+  auto finite = [](const char* option, double v) {
+    if (!std::isfinite(v))
+      throw InputError(fmt::format("dtes density: {}: expected a finite number, got {}", option, v));
+    return v;
+  };
   nlohmann::json a = {{"kind", o.model}};
   if (!o.level.empty()) a["level"] = o.level;
-  if (is_kind(o, HarrisPriesterSpec::kName)) a["harris_priester_exponent"] = o.hp_exponent;
-  if (o.ref_altitude_km) a["reference_altitude_km"] = *o.ref_altitude_km;
-  if (o.ref_density) a["reference_density_kg_m3"] = *o.ref_density;
-  if (o.scale_height_km) a["scale_height_km"] = *o.scale_height_km;
+  if (is_kind(o, HarrisPriesterSpec::kName))
+    a["harris_priester_exponent"] = finite("--harris-priester-exponent", o.hp_exponent);
+  if (o.ref_altitude_km) a["reference_altitude_km"] = finite("--reference-altitude-km", *o.ref_altitude_km);
+  if (o.ref_density) a["reference_density_kg_m3"] = finite("--reference-density-kg-m3", *o.ref_density);
+  if (o.scale_height_km) a["scale_height_km"] = finite("--scale-height-km", *o.scale_height_km);
   for (const auto& kv : o.set) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)

@@ -14,7 +14,7 @@
 #include "dtes/debris/debris.hpp"
 #include "dtes/lifetime/median_case.hpp"
 #include "dtes/report.hpp"
-#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/closed_forms.hpp"
 
 namespace dtes::coupling {
 

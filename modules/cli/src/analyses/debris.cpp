@@ -9,7 +9,7 @@
 
 #include "dtes/cli/registry.hpp"
 #include "dtes/io.hpp"
-#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/closed_forms.hpp"
 
 namespace dtes::cli {
 

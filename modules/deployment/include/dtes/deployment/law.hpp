@@ -9,7 +9,7 @@
 
 namespace dtes::deployment {
 
-// The open-loop law kinds (/deployment/law/kind; the closed-loop kinds are ReelKind, closed_loop.hpp). fixed_length
+// The open-loop law kinds (/deployment/law/kind; the closed-loop kinds are controllers.hpp's). fixed_length
 // is not a JSON kind: a law held at one length (tests, on-station studies, the closed-loop laws' placeholder).
 enum class LawKind { constant_then_brake, three_phase, table, fixed_length };
 // The one name table: LawKind <-> its JSON name ("constant_then_brake", ...).

@@ -107,7 +107,7 @@ struct Settings {
 
 // The deployed (final free) length of the mission's law.
 double final_length_m(const Settings& s);
-// The mission's /deployment/law/kind: the closed-loop kind (ReelKind) or the open-loop law's (LawKind).
+// The mission's /deployment/law/kind: the closed-loop kind (controllers.hpp) or the open-loop law's (LawKind).
 const char* law_kind_name(const Settings& s);
 
 // One output sample (paper frame, origin on the reference orbit). y ≡ 0 in 2-D.

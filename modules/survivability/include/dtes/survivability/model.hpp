@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/closed_forms.hpp"
 #include "dtes/run_context.hpp"
 #include "dtes/survivability/monte_carlo.hpp"
 

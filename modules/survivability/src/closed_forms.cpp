@@ -1,4 +1,4 @@
-#include "dtes/survivability/models.hpp"
+#include "dtes/survivability/closed_forms.hpp"
 
 #include <cmath>
 #include <limits>
