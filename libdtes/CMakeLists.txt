@@ -1,6 +1,9 @@
 add_library(dtes_core
   src/json_reader.cpp
   src/json_values.cpp
+  src/json_override.cpp
+  src/json_text.cpp
+  src/schema_record.cpp
   src/mission_common.cpp
   src/geodesy.cpp
   src/io.cpp

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "dtes/io.hpp"
+#include "dtes/schema_record.hpp"
 
 namespace dtes {
 
@@ -85,13 +86,45 @@ std::string escape_pointer_token(std::string_view key) {
 JsonObject::JsonObject(const json& j, std::string path) : j_(&j), path_(std::move(path)) {
   if (!j.is_object())
     throw InputError::at_pointer(path_.empty() ? "/" : path_, fmt::format("expected an object, got {}", describe(j)));
+  if (SchemaRecorder* r = SchemaRecorder::active()) visit_ = r->visit(path_);
 }
 
 std::string JsonObject::path_of(std::string_view key) const { return path_ + "/" + escape_pointer_token(key); }
 
 bool JsonObject::has(std::string_view key) const {
   asked_.insert(std::string(key));
+  probed_.insert(std::string(key));
+  if (SchemaRecorder* r = SchemaRecorder::active()) r->probe(path_of(key));
   return j_->contains(std::string(key));
+}
+
+void JsonObject::note(std::string_view key, FieldType type, bool required, const Doc& doc, const json* fallback,
+                      const Bound* bound, const std::vector<std::string>* options, std::string value,
+                      std::size_t min_items) const {
+  SchemaRecorder* r = SchemaRecorder::active();
+  if (!r) return;
+  FieldRead read;
+  read.path = path_of(key);
+  read.type = type;
+  read.required = required && !probed_.count(key);
+  read.fallback = fallback;
+  if (bound) {
+    read.expected = bound->expected;
+    read.unit = bound->unit;
+    read.limits = bound->limits;
+  }
+  if (read.unit.empty()) read.unit = unit_of_key(key);
+  read.options = options;
+  read.value = std::move(value);
+  read.min_items = min_items;
+  read.branch = branch_;
+  read.visit = visit_;
+  read.doc = &doc;
+  r->record(read);
+}
+
+void JsonObject::document(std::string_view key, FieldType type, const Doc& doc) const {
+  note(key, type, false, doc);
 }
 
 void JsonObject::fail(std::string_view key, const std::string& message) const {
@@ -132,14 +165,20 @@ static double to_number(const JsonObject& o, std::string_view key, const json& v
   return x;
 }
 
-double JsonObject::number(std::string_view key, const Bound& b) { return to_number(*this, key, get(key), b); }
+double JsonObject::number(std::string_view key, const Bound& b, const Doc& doc) {
+  note(key, FieldType::number, true, doc, nullptr, &b);
+  return to_number(*this, key, get(key), b);
+}
 
-double JsonObject::number_or(std::string_view key, double fallback, const Bound& b) {
+double JsonObject::number_or(std::string_view key, double fallback, const Bound& b, const Doc& doc) {
+  const json given = fallback;
+  note(key, FieldType::number, false, doc, &given, &b);
   const json* v = find(key);
   return v ? to_number(*this, key, *v, b) : fallback;
 }
 
-std::optional<double> JsonObject::optional_number(std::string_view key, const Bound& b) {
+std::optional<double> JsonObject::optional_number(std::string_view key, const Bound& b, const Doc& doc) {
+  note(key, FieldType::number, false, doc, nullptr, &b);
   const json* v = find(key);
   if (!v) return std::nullopt;
   return to_number(*this, key, *v, b);
@@ -170,48 +209,78 @@ static long long to_integer(const JsonObject& o, std::string_view key, const jso
   return i;
 }
 
-long long JsonObject::integer(std::string_view key, long long lo, long long hi) {
+namespace {
+Bound integer_bound(long long lo, long long hi) {
+  Bound b{nullptr, fmt::format("an integer in [{}, {}]", lo, hi)};
+  b.limits = {static_cast<double>(lo), static_cast<double>(hi), false, false};
+  return b;
+}
+}  // namespace
+
+long long JsonObject::integer(std::string_view key, long long lo, long long hi, const Doc& doc) {
+  const Bound b = integer_bound(lo, hi);
+  note(key, FieldType::integer, true, doc, nullptr, &b);
   return to_integer(*this, key, get(key), lo, hi);
 }
-long long JsonObject::integer_or(std::string_view key, long long fallback, long long lo, long long hi) {
+long long JsonObject::integer_or(std::string_view key, long long fallback, long long lo, long long hi,
+                                 const Doc& doc) {
+  const Bound b = integer_bound(lo, hi);
+  const json given = fallback;
+  note(key, FieldType::integer, false, doc, &given, &b);
   const json* v = find(key);
   return v ? to_integer(*this, key, *v, lo, hi) : fallback;
 }
 
-bool JsonObject::boolean_or(std::string_view key, bool fallback) {
+bool JsonObject::boolean_or(std::string_view key, bool fallback, const Doc& doc) {
+  const json given = fallback;
+  note(key, FieldType::boolean, false, doc, &given);
   const json* v = find(key);
   if (!v) return fallback;
   if (!v->is_boolean()) fail(key, fmt::format("expected true or false, got {}", describe(*v)));
   return v->get<bool>();
 }
 
-std::string JsonObject::string(std::string_view key) {
+std::string JsonObject::string(std::string_view key, const Doc& doc) {
+  note(key, FieldType::string, true, doc);
   const json& v = get(key);
   if (!v.is_string()) fail(key, fmt::format("expected a string, got {}", describe(v)));
   return v.get<std::string>();
 }
 
-std::string JsonObject::string_or(std::string_view key, std::string fallback) {
+std::string JsonObject::string_or(std::string_view key, std::string fallback, const Doc& doc) {
+  const json given = fallback;
+  note(key, FieldType::string, false, doc, &given);
   return has(key) ? string(key) : fallback;
 }
 
-std::string JsonObject::choice(std::string_view key, const std::vector<std::string>& options) {
+std::string JsonObject::choice(std::string_view key, const std::vector<std::string>& options, const Doc& doc) {
+  const json* given = j_->contains(std::string(key)) ? &(*j_)[std::string(key)] : nullptr;
+  const bool listed = given && given->is_string() &&
+                      std::find(options.begin(), options.end(), given->get<std::string>()) != options.end();
+  note(key, FieldType::choice, true, doc, nullptr, nullptr, &options, listed ? given->get<std::string>() : "");
   const json& v = get(key);
   std::string list;
   for (const auto& o : options) list += (list.empty() ? "\"" : ", \"") + o + "\"";
   if (!v.is_string()) fail(key, fmt::format("expected one of {}, got {}", list, describe(v)));
   std::string s = v.get<std::string>();
   for (const auto& o : options)
-    if (o == s) return s;
+    if (o == s) {
+      if (key == "kind" || key == "basis") branch_ = fmt::format("{} = {}", key, s);
+      return s;
+    }
   fail(key, fmt::format("expected one of {}, got {}", list, describe(v)));
 }
 
 std::string JsonObject::choice_or(std::string_view key, const std::vector<std::string>& options,
-                                  std::string fallback) {
+                                  std::string fallback, const Doc& doc) {
+  const json given = fallback;
+  note(key, FieldType::choice, false, doc, &given, nullptr, &options);
   return has(key) ? choice(key, options) : fallback;
 }
 
-std::vector<double> JsonObject::number_array(std::string_view key, const Bound& b, std::size_t min_size) {
+std::vector<double> JsonObject::number_array(std::string_view key, const Bound& b, std::size_t min_size,
+                                             const Doc& doc) {
+  note(key, FieldType::numbers, true, doc, nullptr, &b, nullptr, {}, min_size);
   const json& v = get(key);
   if (!v.is_array() || v.size() < min_size)
     fail(key, fmt::format("expected an array of at least {} numbers, got {}", min_size, describe(v)));
@@ -226,7 +295,8 @@ std::vector<double> JsonObject::number_array(std::string_view key, const Bound& 
   return out;
 }
 
-std::vector<std::string> JsonObject::string_array(std::string_view key, std::size_t min_size) {
+std::vector<std::string> JsonObject::string_array(std::string_view key, std::size_t min_size, const Doc& doc) {
+  note(key, FieldType::strings, true, doc, nullptr, nullptr, nullptr, {}, min_size);
   const json& v = get(key);
   if (!v.is_array() || v.size() < min_size)
     fail(key, fmt::format("expected an array of at least {} strings, got {}", min_size, describe(v)));
@@ -239,261 +309,35 @@ std::vector<std::string> JsonObject::string_array(std::string_view key, std::siz
   return out;
 }
 
-JsonObject JsonObject::object(std::string_view key) { return JsonObject(get(key), path_of(key)); }
+JsonObject JsonObject::object(std::string_view key, const Doc& doc) {
+  note(key, FieldType::object, true, doc);
+  return JsonObject(get(key), path_of(key));
+}
 
-std::optional<JsonObject> JsonObject::optional_object(std::string_view key) {
+std::optional<JsonObject> JsonObject::optional_object(std::string_view key, const Doc& doc) {
+  note(key, FieldType::object, false, doc);
   const json* v = find(key);
   if (!v) return std::nullopt;
   return JsonObject(*v, path_of(key));
 }
 
-const json& JsonObject::raw(std::string_view key) { return get(key); }
+const json& JsonObject::raw(std::string_view key, const Doc& doc) {
+  note(key, FieldType::any, true, doc);
+  return get(key);
+}
 
 void JsonObject::finish() const {
   for (auto it = j_->begin(); it != j_->end(); ++it) {
     if (!used_.count(it.key())) {
-      const std::string near = closest_spelling(it.key(), asked_);
+      // The schema's keys at this path (every branch, read or not) and the keys this reader asked for.
+      std::set<std::string, std::less<>> known = schema_keys_at(schema_path(path_));
+      known.insert(asked_.begin(), asked_.end());
+      const std::string near = closest_spelling(it.key(), known);
       fail(it.key(), near.empty() ? "unknown key (check the spelling and the unit suffix; see the README's mission schema)"
                                   : fmt::format("unknown key: did you mean {}? (check the spelling and the unit "
                                                 "suffix; see the README's mission schema)", near));
     }
   }
-}
-
-namespace {
-
-// 1-based line and column of byte `at` of `text`.
-std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::size_t at) {
-  std::size_t line = 1, col = 1;
-  for (std::size_t i = 0; i < at && i < text.size(); ++i) {
-    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
-  }
-  return {line, col};
-}
-
-// A scan of JSON text that the parser has accepted up to the point of interest: where its n-th object key (1-based,
-// document order) starts, and where its first number token that overflows a double starts. npos when there is none.
-struct JsonScan {
-  std::size_t nth_key = 0, key_at = std::string::npos, overflow_at = std::string::npos;
-};
-JsonScan scan_json(const std::string& text, std::size_t nth_key) {
-  JsonScan r;
-  r.nth_key = nth_key;
-  std::size_t keys = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '"') {
-      const std::size_t start = i;
-      for (++i; i < text.size() && text[i] != '"'; ++i)
-        if (text[i] == '\\') ++i;
-      std::size_t j = i + 1;
-      while (j < text.size() && (text[j] == ' ' || text[j] == '\t' || text[j] == '\n' || text[j] == '\r')) ++j;
-      if (j < text.size() && text[j] == ':' && ++keys == nth_key && r.key_at == std::string::npos) r.key_at = start;
-    } else if (c == '-' || (c >= '0' && c <= '9')) {
-      std::size_t j = i;
-      while (j < text.size() && std::strchr("+-0123456789.eE", text[j]) != nullptr) ++j;
-      const std::string token = text.substr(i, j - i);
-      if (r.overflow_at == std::string::npos && !std::isfinite(std::strtod(token.c_str(), nullptr))) r.overflow_at = i;
-      i = j - 1;
-    }
-  }
-  return r;
-}
-
-
-// Byte offset of the first bracket that opens nesting level kMaxJsonDepth + 1 (strings skipped); npos if none.
-std::size_t too_deep_at(const std::string& text) {
-  std::size_t depth = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '"') {
-      for (++i; i < text.size() && text[i] != '"'; ++i)
-        if (text[i] == '\\') ++i;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth) return i;
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return std::string::npos;
-}
-
-// The parser's events as a path: one entry per open container, its current key or element index, and the keys an
-// object has had (for duplicates).
-struct OpenContainer {
-  bool array = false;
-  std::size_t index = 0;
-  std::string key;
-  std::set<std::string> keys;
-};
-
-std::string pointer_of(const std::vector<OpenContainer>& open, const std::string& last_key) {
-  std::string out;
-  for (std::size_t i = 0; i + 1 < open.size(); ++i)
-    out += "/" + (open[i].array ? std::to_string(open[i].index) : escape_pointer_token(open[i].key));
-  return out + "/" + escape_pointer_token(last_key);
-}
-
-}  // namespace
-
-json parse_json_text(const std::string& text, const std::string& source_name) {
-  auto fail_at = [&](std::size_t at, const std::string& what) {
-    const auto [line, col] = line_column(text, at);
-    throw InputError::at_line(source_name, line, what, col);
-  };
-  // The parser stops at a NUL byte as at the end of the text: whatever follows would be ignored unseen.
-  if (const auto nul = text.find('\0'); nul != std::string::npos)
-    fail_at(nul, "a NUL byte (JSON text has none: a binary file, or text appended after a NUL?)");
-  // A nesting limit, so that no later step (copying, printing, hashing the document: all recursive) can exhaust
-  // the stack on a hostile file; a mission is 5 levels deep.
-  if (const auto deep = too_deep_at(text); deep != std::string::npos)
-    fail_at(deep, fmt::format("nested deeper than {} arrays/objects (a mission is a few levels deep)", kMaxJsonDepth));
-  // Duplicate keys are an error: nlohmann (like most readers) silently keeps the last one, so a mission with two
-  // "diameter_m" would run with whichever came later. Found through the parser's callback (the open containers
-  // give the JSON path), located afterwards by counting keys in the text.
-  std::vector<OpenContainer> open;
-  std::size_t key_events = 0, duplicate_key_event = 0, nul_key_event = 0;
-  std::string duplicate_path, duplicate, nul_path;
-  auto element_done = [&] {
-    if (!open.empty() && open.back().array) ++open.back().index;
-  };
-  const json::parser_callback_t on_event = [&](int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start: open.push_back({false, 0, {}, {}}); break;
-      case json::parse_event_t::array_start: open.push_back({true, 0, {}, {}}); break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!open.empty()) open.pop_back();
-        element_done();
-        break;
-      case json::parse_event_t::key: {
-        ++key_events;
-        const std::string key = parsed.get<std::string>();
-        if (open.empty()) break;
-        if (!nul_key_event && key.find('\0') != std::string::npos) {
-          nul_key_event = key_events;
-          nul_path = pointer_of(open, key);  // written as JSON writes it: a message is a C string
-          for (auto at = nul_path.find('\0'); at != std::string::npos; at = nul_path.find('\0', at))
-            nul_path.replace(at, 1, "\\u0000");
-        }
-        if (!duplicate_key_event && !open.back().keys.insert(key).second) {
-          duplicate_key_event = key_events;
-          duplicate_path = pointer_of(open, key);
-          duplicate = key.substr(0, 80);
-        }
-        open.back().key = key;
-        break;
-      }
-      case json::parse_event_t::value: element_done(); break;
-    }
-    return true;
-  };
-  try {
-    json doc = json::parse(text, on_event);
-    auto fail_at_key = [&](std::size_t event, const std::string& what) {
-      const auto at = scan_json(text, event).key_at;
-      fail_at(at == std::string::npos ? 0 : at, what);
-    };
-    if (nul_key_event)
-      fail_at_key(nul_key_event, fmt::format("{}: a NUL character (\\u0000) in a key", nul_path));
-    if (duplicate_key_event)
-      fail_at_key(duplicate_key_event, fmt::format("{}: duplicate key \"{}\" in one object (a JSON reader would "
-                                                   "silently keep only one of them)", duplicate_path, duplicate));
-    return doc;
-  } catch (const json::parse_error& e) {
-    // Convert the byte offset into line:column for the message.
-    std::size_t line = 1, col = 1;
-    std::size_t upto = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    for (std::size_t i = 0; i < upto; ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
-    }
-    std::string what = e.what();
-    auto pos = what.find("error: ");
-    if (pos != std::string::npos) what = what.substr(pos + 7);
-    throw InputError::at_line(source_name, line, "malformed JSON: " + what, col);
-  } catch (const json::exception& e) {
-    // e.g. out_of_range for a number that overflows a double (5e1001): the parser gives no position, the text does.
-    std::string what = e.what();
-    auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    const auto at = scan_json(text, 0).overflow_at;
-    if (at != std::string::npos) {
-      const auto [line, col] = line_column(text, at);
-      throw InputError::at_line(source_name, line, "malformed JSON: " + what, col);
-    }
-    throw InputError(source_name, "", "malformed JSON: " + what);
-  }
-}
-
-json read_json_file(const std::string& file) { return parse_json_text(io::read_file(file), file); }
-
-void apply_override(json& doc, const std::string& assignment) {
-  auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0 || assignment[0] != '/')
-    throw InputError(fmt::format("--set {}: expected /json/pointer=VALUE", assignment));
-  std::string ptr = assignment.substr(0, eq), value = assignment.substr(eq + 1);
-  json::json_pointer p;
-  try {
-    p = json::json_pointer(ptr);
-  } catch (const json::exception& e) {
-    throw InputError(fmt::format("--set {}: invalid JSON pointer", ptr));
-  }
-  json v;
-  if (too_deep_at(value) != std::string::npos)
-    throw InputError(fmt::format("--set {}: the value is nested deeper than {} arrays/objects", ptr, kMaxJsonDepth));
-  try {
-    v = json::parse(value);
-  } catch (const json::exception&) {
-    v = value;  // not JSON (or a number out of range): taken as a string; validation rejects it where a number is due
-  }
-  const json::json_pointer parent = p.parent_pointer();
-  // Walk to the parent, creating the objects a section leaves out (a defaulted sub-object: the reader fills in its
-  // other fields); never through a number, string or missing array element.
-  json* at = &doc;
-  json::json_pointer walked;
-  std::vector<std::string> steps;
-  for (json::json_pointer q = parent; !q.empty(); q = q.parent_pointer()) steps.push_back(q.back());
-  for (auto step = steps.rbegin(); step != steps.rend(); ++step) {
-    const std::string where = walked.to_string().empty() ? "/" : walked.to_string();
-    walked /= *step;
-    if (at->is_object()) {
-      // A section the mission does not have is not created: that would switch on an analysis the mission leaves out.
-      if (!at->contains(*step) && at == &doc)
-        throw InputError(fmt::format("--set {}: the mission has no section {} (--set fills in objects inside a "
-                                     "section; add the section to the mission file)", ptr, walked.to_string()));
-      if (!at->contains(*step)) (*at)[*step] = json::object();
-      at = &(*at)[*step];
-    } else if (at->is_array()) {
-      std::size_t index = 0;
-      const auto [end, ec] = std::from_chars(step->data(), step->data() + step->size(), index);
-      if (ec != std::errc() || end != step->data() + step->size() || index >= at->size())
-        throw InputError(fmt::format("--set {}: \"{}\" is not an index of the {}-element array {}", ptr, *step,
-                                     at->size(), where));
-      at = &(*at)[index];
-    } else {
-      throw InputError(fmt::format("--set {}: {} is {} in the mission, not an object or array", ptr, where,
-                                   describe(*at)));
-    }
-  }
-  if (!(at->is_object() || at->is_array()))
-    throw InputError(fmt::format("--set {}: {} is {} in the mission, not an object or array", ptr,
-                                 parent.to_string().empty() ? "/" : parent.to_string(), describe(*at)));
-  json& target = *at;
-  if (target.is_array()) {
-    // An array element must exist already (no silent null padding); "null" removes it.
-    const std::string& token = p.back();
-    std::size_t index = 0;
-    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), index);
-    if (ec != std::errc() || end != token.data() + token.size() || index >= target.size())
-      throw InputError(fmt::format("--set {}: \"{}\" is not an index of the {}-element array {}", ptr, token,
-                                   target.size(), parent.to_string()));
-    if (v.is_null()) target.erase(index);
-    else target[index] = std::move(v);
-    return;
-  }
-  // "PTR=null" removes the field, so that an alternative key can be given instead.
-  if (v.is_null()) target.erase(p.back());
-  else target[p.back()] = std::move(v);
 }
 
 }  // namespace dtes

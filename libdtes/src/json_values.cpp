@@ -11,25 +11,44 @@ namespace dtes {
 
 using nlohmann::json;
 
+namespace {
+Bound with_limits(Bound b, std::optional<double> lo, std::optional<double> hi, bool lo_open, bool hi_open) {
+  b.limits = {lo, hi, lo_open, hi_open};
+  return b;
+}
+}  // namespace
+
 Bound Bound::any() { return {[](double v) { return std::isfinite(v); }, "a finite number"}; }
-Bound Bound::positive() { return {[](double v) { return std::isfinite(v) && v > 0; }, "a number > 0"}; }
-Bound Bound::non_negative() { return {[](double v) { return std::isfinite(v) && v >= 0; }, "a number >= 0"}; }
+Bound Bound::positive() {
+  return with_limits({[](double v) { return std::isfinite(v) && v > 0; }, "a number > 0"}, 0.0, {}, true, false);
+}
+Bound Bound::non_negative() {
+  return with_limits({[](double v) { return std::isfinite(v) && v >= 0; }, "a number >= 0"}, 0.0, {}, false, false);
+}
 Bound Bound::at_least(double lo) {
-  return {[lo](double v) { return std::isfinite(v) && v >= lo; }, fmt::format("a number >= {}", lo)};
+  return with_limits({[lo](double v) { return std::isfinite(v) && v >= lo; }, fmt::format("a number >= {}", lo)}, lo,
+                     {}, false, false);
 }
 Bound Bound::greater_than(double lo) {
-  return {[lo](double v) { return std::isfinite(v) && v > lo; }, fmt::format("a number > {}", lo)};
+  return with_limits({[lo](double v) { return std::isfinite(v) && v > lo; }, fmt::format("a number > {}", lo)}, lo,
+                     {}, true, false);
 }
 Bound Bound::in_closed(double lo, double hi) {
-  return {[lo, hi](double v) { return v >= lo && v <= hi; }, fmt::format("a number in [{}, {}]", lo, hi)};
+  return with_limits({[lo, hi](double v) { return v >= lo && v <= hi; }, fmt::format("a number in [{}, {}]", lo, hi)},
+                     lo, hi, false, false);
 }
 Bound Bound::in_open_closed(double lo, double hi) {
-  return {[lo, hi](double v) { return v > lo && v <= hi; }, fmt::format("a number in ({}, {}]", lo, hi)};
+  return with_limits({[lo, hi](double v) { return v > lo && v <= hi; }, fmt::format("a number in ({}, {}]", lo, hi)},
+                     lo, hi, true, false);
+}
+Bound Bound::in_open(double lo, double hi, std::string expected) {
+  return with_limits({[lo, hi](double v) { return v > lo && v < hi; }, std::move(expected)}, lo, hi, true, true);
 }
 
 Bound Bound::physical(double lo, double hi, std::string quantity, std::string unit, std::vector<UnitSlip> slips) {
   Bound b{[lo, hi](double v) { return std::isfinite(v) && v >= lo && v <= hi; },
           fmt::format("{} in [{}, {}] {}", quantity, lo, hi, unit), unit};
+  b.limits = {lo, hi, false, false};
   b.hint = [lo, hi, unit, slips = std::move(slips)](double v) -> std::string {
     for (const UnitSlip& s : slips) {
       // Divided by the inverse of a factor below 1, so that 0.5 mm reads as 0.0005 m, not 0.0005000000000000001.

@@ -9,16 +9,27 @@ endif()
 add_library(dtes_cli src/registry.cpp src/analyses/deployment.cpp src/analyses/debris.cpp
             src/analyses/survivability.cpp src/analyses/lifetime.cpp
             src/mission.cpp src/analyses.cpp src/warnings.cpp src/sweep.cpp src/sweep_inputs.cpp src/sweep_figures.cpp src/sweep_labels.cpp src/sweep_merge.cpp src/sweep_stream.cpp src/sweep_points.cpp src/sweep_merge_stream.cpp src/dispersion_figures.cpp src/dispersion.cpp
-            src/dispersion_summary.cpp src/init.cpp src/schema_help.cpp src/density_command.cpp src/optimize_run.cpp
+            src/dispersion_summary.cpp src/init.cpp src/schema_help.cpp src/schema_describe.cpp src/density_command.cpp src/optimize_run.cpp
             src/optimize_command.cpp src/app.cpp src/app_commands.cpp)
-# `dtes help schema` reads the README's schema tables: the README is compiled in (readme_schema.inc), regenerated
-# when it changes.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
-file(READ ${PROJECT_SOURCE_DIR}/README.md DTES_README_TEXT)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/readme_schema.inc.tmp
-     "constexpr const char* kReadme = R\"dtes_readme(${DTES_README_TEXT})dtes_readme\";\n")
-configure_file(${CMAKE_CURRENT_BINARY_DIR}/generated/readme_schema.inc.tmp
-               ${CMAKE_CURRENT_BINARY_DIR}/generated/readme_schema.inc COPYONLY)
+# The describe pass's corpus (schema_describe.cpp): every shipped mission, trade-study and optimization file and the
+# describe inputs of schema/describe/, compiled in (regenerated when one changes or a file is added).
+file(GLOB DTES_SCHEMA_CORPUS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/mission_configs/*.json
+     ${PROJECT_SOURCE_DIR}/examples/*.json ${PROJECT_SOURCE_DIR}/schema/describe/*.json)
+list(SORT DTES_SCHEMA_CORPUS)
+set(DTES_CORPUS_TEXT "constexpr CorpusFile kSchemaCorpus[] = {\n")
+foreach(f ${DTES_SCHEMA_CORPUS})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
+  file(READ ${f} DTES_CORPUS_FILE)
+  file(RELATIVE_PATH DTES_CORPUS_NAME ${PROJECT_SOURCE_DIR} ${f})
+  string(APPEND DTES_CORPUS_TEXT "    {\"${DTES_CORPUS_NAME}\", R\"dtes_json(${DTES_CORPUS_FILE})dtes_json\"},\n")
+endforeach()
+string(APPEND DTES_CORPUS_TEXT "};\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/schema_corpus.inc.tmp "${DTES_CORPUS_TEXT}")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/generated/schema_corpus.inc.tmp
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/schema_corpus.inc COPYONLY)
+# The JSON Schema files (generated from the parsers, committed; a test checks they are current): share/dtes/schema/.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/schema/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dtes/schema
+        FILES_MATCHING PATTERN "*.schema.json")
 add_library(dtes::cli ALIAS dtes_cli)
 target_include_directories(dtes_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

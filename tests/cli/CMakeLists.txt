@@ -14,3 +14,5 @@ gtest_discover_tests(test_cli)
 # files' bytes; milliseconds). test_reports.cpp regenerates what is cheap of them; scripts/regenerate-reports
 # --check the rest.
 add_test(NAME reports.manifests COMMAND ${PROJECT_SOURCE_DIR}/scripts/report-manifest check)
+# The committed JSON Schema files against every shipped file, with python3-jsonschema (draft 2020-12).
+add_test(NAME schema.json_schema_validates COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/json_schema_validates.py)

@@ -16,7 +16,9 @@ file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(f lib/cmake/dtes/dtesConfig.cmake include/dtes/deployment/law.hpp bin/dtes
-          share/dtes/lifetime/atmosphere_vallado_exponential.csv share/dtes/debris/flux_paper_table2_reconstruction.csv)
+          share/dtes/lifetime/atmosphere_vallado_exponential.csv share/dtes/debris/flux_paper_table2_reconstruction.csv
+          share/dtes/schema/dtes-mission.schema.json share/dtes/schema/dtes-sweep.schema.json
+          share/dtes/schema/dtes-optimize.schema.json)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${prefix}/${f}")
   endif()

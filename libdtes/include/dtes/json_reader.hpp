@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dtes/error.hpp"
+#include "dtes/schema_doc.hpp"
 
 namespace dtes {
 
@@ -22,6 +23,7 @@ struct Bound {
   std::string unit = {};  // said after the value given ("got 700000 km"), for a physical bound
   // For a value out of range, the likely unit slip (": did you mean 700 km (700000 m)?"), or "".
   std::function<std::string(double)> hint = {};
+  NumericLimits limits = {};  // the same range as numbers, for the JSON Schema (schema_record.hpp)
   // A value given in `unit` instead of the field's unit: `factor` converts it to the field's unit (1e-3 for metres
   // written into a km field).
   struct UnitSlip {
@@ -38,6 +40,7 @@ struct Bound {
   static Bound greater_than(double lo);
   static Bound in_closed(double lo, double hi);
   static Bound in_open_closed(double lo, double hi);  // (lo, hi]
+  static Bound in_open(double lo, double hi, std::string expected);  // (lo, hi), said as `expected`
 };
 
 class JsonObject {
@@ -49,26 +52,42 @@ class JsonObject {
   std::string path_of(std::string_view key) const;
   bool has(std::string_view key) const;
 
-  double number(std::string_view key, const Bound& b = Bound::any());
-  double number_or(std::string_view key, double fallback, const Bound& b = Bound::any());
-  std::optional<double> optional_number(std::string_view key, const Bound& b = Bound::any());
-  long long integer(std::string_view key, long long lo, long long hi);
-  long long integer_or(std::string_view key, long long fallback, long long lo, long long hi);
-  bool boolean_or(std::string_view key, bool fallback);
-  std::string string(std::string_view key);
-  std::string string_or(std::string_view key, std::string fallback);
-  // A string that must be one of `options`.
-  std::string choice(std::string_view key, const std::vector<std::string>& options);
-  std::string choice_or(std::string_view key, const std::vector<std::string>& options, std::string fallback);
-  std::vector<std::string> string_array(std::string_view key, std::size_t min_size = 1);
-  std::vector<double> number_array(std::string_view key, const Bound& b = Bound::any(), std::size_t min_size = 1);
-  JsonObject object(std::string_view key);
-  std::optional<JsonObject> optional_object(std::string_view key);
+  // Every accessor takes a trailing Doc (what the field means, schema_record.hpp); under a SchemaRecorder it records
+  // the field, its type, bound, unit, default and doc where it is read.
+  double number(std::string_view key, const Bound& b = Bound::any(), const Doc& doc = {});
+  double number(std::string_view key, const Doc& doc) { return number(key, Bound::any(), doc); }
+  double number_or(std::string_view key, double fallback, const Bound& b = Bound::any(), const Doc& doc = {});
+  double number_or(std::string_view key, double fallback, const Doc& doc) {
+    return number_or(key, fallback, Bound::any(), doc);
+  }
+  std::optional<double> optional_number(std::string_view key, const Bound& b = Bound::any(), const Doc& doc = {});
+  std::optional<double> optional_number(std::string_view key, const Doc& doc) {
+    return optional_number(key, Bound::any(), doc);
+  }
+  long long integer(std::string_view key, long long lo, long long hi, const Doc& doc = {});
+  long long integer_or(std::string_view key, long long fallback, long long lo, long long hi, const Doc& doc = {});
+  bool boolean_or(std::string_view key, bool fallback, const Doc& doc = {});
+  std::string string(std::string_view key, const Doc& doc = {});
+  std::string string_or(std::string_view key, std::string fallback, const Doc& doc = {});
+  // A string that must be one of `options`. A choice of "kind" (or "basis") is the object's branch: the fields
+  // read after it are recorded as read on that branch ("kind = table").
+  std::string choice(std::string_view key, const std::vector<std::string>& options, const Doc& doc = {});
+  std::string choice_or(std::string_view key, const std::vector<std::string>& options, std::string fallback,
+                        const Doc& doc = {});
+  std::vector<std::string> string_array(std::string_view key, std::size_t min_size = 1, const Doc& doc = {});
+  std::vector<std::string> string_array(std::string_view key, const Doc& doc) { return string_array(key, 1, doc); }
+  std::vector<double> number_array(std::string_view key, const Bound& b = Bound::any(), std::size_t min_size = 1,
+                                   const Doc& doc = {});
+  JsonObject object(std::string_view key, const Doc& doc = {});
+  std::optional<JsonObject> optional_object(std::string_view key, const Doc& doc = {});
   // Raw access for structured values (arrays of objects, ...); marks the key consumed.
-  const nlohmann::json& raw(std::string_view key);
+  const nlohmann::json& raw(std::string_view key, const Doc& doc = {});
+  // Documents a key this reader reads in a way no accessor above records (or whose default it computes): the doc
+  // joins the key's record, and the key is known to the schema (also when the mission leaves it out).
+  void document(std::string_view key, FieldType type, const Doc& doc) const;
 
-  // Throws InputError naming the first key that was never consumed, with the closest key the reader asked for
-  // ("did you mean diameter_m?").
+  // Throws InputError naming the first key that was never consumed, with the closest key the schema knows at this
+  // path (schema_keys_at: also a key of a branch not taken) or the reader asked for ("did you mean diameter_m?").
   void finish() const;
 
   // Throws InputError "PATH/key: MESSAGE" (for cross-field checks). A "missing required field" message also names
@@ -78,10 +97,17 @@ class JsonObject {
  private:
   const nlohmann::json& get(std::string_view key);  // required key
   const nlohmann::json* find(std::string_view key);  // optional key
+  // Records a read under an active SchemaRecorder (no-op otherwise).
+  void note(std::string_view key, FieldType type, bool required, const Doc& doc, const nlohmann::json* fallback = nullptr,
+            const Bound* bound = nullptr, const std::vector<std::string>* options = nullptr, std::string value = {},
+            std::size_t min_items = 0) const;
   const nlohmann::json* j_;
   std::string path_;
   std::set<std::string, std::less<>> used_;
   mutable std::set<std::string, std::less<>> asked_;  // every key looked for, present or not (for suggestions)
+  mutable std::set<std::string, std::less<>> probed_;  // keys asked with has(): a read after it is not required
+  std::size_t visit_ = 0;   // this object's visit number under a SchemaRecorder
+  std::string branch_;      // "kind = table" once the branch choice was read (SchemaRecorder)
 };
 
 // The candidate closest to `word` by edit distance, when close enough to be a misspelling of it; "" otherwise.

@@ -357,6 +357,7 @@ int command_validate(const Options& o, std::ostream& out, std::ostream& err) {
 
 int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool parse_only) {
   std::string command;
+  use_described_keys_for_suggestions();  // every file's unknown keys: "did you mean" from the described schema
   if (!parse_only) io::forget_inputs_read();  // this run's inputs only (tests run many in one process)
   try {
     // The command comes first; everything after it is that command's, parsed by its own CLI11 parser.
@@ -365,8 +366,8 @@ int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::o
     if (first == "--help" || first == "-h" || first == "help") {
       if (first == "help" && args.size() == 2 && args[1] == "materials") {
         out << materials_help();
-      } else if (first == "help" && args.size() == 3 && args[1] == "schema") {
-        out << schema_help(args[2]);
+      } else if (first == "help" && args.size() >= 3 && args[1] == "schema") {
+        out << schema_help_command({args.begin() + 2, args.end()});
       } else if (first == "help" && args.size() == 2 && is_command(args[1])) {
         Options o;
         out << make_command(args[1], o).app->help();

@@ -28,7 +28,8 @@ inline constexpr const char* kUsageCommands = R"(  report    MISSION.json [--out
             (nrlmsise00, activity_table --level L, vallado, harris_priester, f107, exponential): CSV out
   optimize  OPT.json [--out DIR]              design optimization (dtes-optimize/1): NLopt (one objective) or
             pagmo2 NSGA-II (two); best.json, evaluations.csv, optimization.json and a report in DIR
-  help schema PTR                             a key's README schema row: unit, type or default and bounds, meaning
+  help schema PTR                             a key as the parsers read it: unit, type and bounds, default, meaning
+            (--markdown PTR: its table; --json-schema mission|sweep|optimize: the JSON Schema)
   help materials                              the /tether/material table: E, density, strength, damping, sources
 
 common options (every command but merge, which takes only --quiet):

@@ -196,18 +196,28 @@ SuccessCriteria parse_success(const nlohmann::json& j, const std::string& file) 
   SuccessCriteria c;
   try {
     JsonObject o(j, "/success");
-    c.stable_deployment = o.boolean_or("stable_deployment", true);
+    c.stable_deployment =
+        o.boolean_or("stable_deployment", true, Doc{"a point succeeds only if its deployment is stable"});
     // null switches a criterion off; absent keeps its default.
-    auto is_off = [&](const char* key) { return o.has(key) && o.raw(key).is_null(); };
+    auto is_off = [&](const char* key) {
+      o.document(key, FieldType::any, Doc{"", "", "a number, or null to switch the criterion off"});
+      return o.has(key) && o.raw(key).is_null();
+    };
     if (is_off("tension_margin_min")) c.tension_margin_min = 0;
-    else c.tension_margin_min = o.number_or("tension_margin_min", 2.0, Bound::positive());
+    else c.tension_margin_min = o.number_or("tension_margin_min", 2.0, Bound::positive(),
+                                                       Doc{"least tension margin (breaking load ÷ peak tension); "
+                                                           "null: not a criterion"});
     if (is_off("survival_min")) c.survival_off = true;
-    else c.survival_min = o.optional_number("survival_min", Bound::in_open_closed(0, 1));
+    else c.survival_min = o.optional_number("survival_min", Bound::in_open_closed(0, 1),
+                                                  Doc{"least mission survival; null: not a criterion",
+                                                      "the survivability target"});
     if (o.has("survival_model") && o.raw("survival_model") == "paper")  // renamed (issue #25 item 6): no alias
       o.fail("survival_model", "\"paper\" was renamed: did you mean \"per_period\" (the per-period model)?");
-    c.survival_model = o.choice_or("survival_model", {"accumulating", "per_period", "monte_carlo"}, "accumulating");
-    c.compliance = o.boolean_or("compliance", true);
-    c.lifetime_min_days = o.optional_number("lifetime_min_days", Bound::positive());
+    c.survival_model = o.choice_or("survival_model", {"accumulating", "per_period", "monte_carlo"}, "accumulating",
+                                   Doc{"which survival the criterion reads"});
+    c.compliance = o.boolean_or("compliance", true, Doc{"a point succeeds only if every lifetime compliance rule passes"});
+    c.lifetime_min_days = o.optional_number("lifetime_min_days", Bound::positive(),
+                                               Doc{"least orbit lifetime", "none"});
     o.finish();
   } catch (const InputError& e) {
     throw e.in_source(file);

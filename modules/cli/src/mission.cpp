@@ -5,11 +5,13 @@
 
 #include "dtes/cli/mission.hpp"
 #include "dtes/cli/registry.hpp"
+#include "dtes/cli/schema_help.hpp"
 #include "dtes/error.hpp"
 
 namespace dtes::cli {
 
 Mission parse_mission(nlohmann::json document, const std::string& source, const std::string& mission_dir) {
+  use_described_keys_for_suggestions();  // unknown keys: "did you mean" from the described schema
   Mission m;
   m.source = source;
   m.document = std::move(document);

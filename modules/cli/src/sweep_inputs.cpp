@@ -28,18 +28,30 @@ std::optional<TradeStudy> read_trade_study(const nlohmann::json& doc, const std:
   try {
     JsonObject t(doc, "");
     TradeStudy ts;
-    t.string("schema");
-    ts.mission_file = (std::filesystem::path(file).parent_path() / t.string("mission")).string();
-    ts.vary = t.has("vary") || !t.has("sample") ? t.string_array("vary") : std::vector<std::string>{};
-    if (t.has("sample")) ts.sample = t.string_array("sample");
-    if (t.has("samples")) ts.samples = static_cast<std::size_t>(t.integer("samples", 1, kMaxSamples));
-    if (t.has("seed")) ts.seed = static_cast<std::uint64_t>(t.integer("seed", 0, static_cast<long long>(kMaxSeed)));
-    if (t.has("design")) ts.design = t.choice("design", {"mc", "lhs"});
-    if (t.has("success")) ts.success = parse_success(t.raw("success"), file);
-    if (t.has("set")) ts.set = t.string_array("set", 0);
-    if (t.has("columns")) ts.columns = t.string_array("columns");
-    if (t.has("analyses")) ts.analyses = t.string_array("analyses");
-    t.string_or("description", "");
+    t.string("schema", Doc{"the file's format: \"dtes-sweep/1\""});
+    ts.mission_file =
+        (std::filesystem::path(file).parent_path() / t.string("mission", Doc{"the mission file, relative to this one"}))
+            .string();
+    const Doc vary{"grid axes, each \"/json/pointer=FROM:TO:N\" (log:FROM:TO:N geometric) or \"/pointer=a,b,c\"",
+                   "required unless `sample` is given"};
+    ts.vary = t.has("vary") || !t.has("sample") ? t.string_array("vary", vary) : std::vector<std::string>{};
+    if (t.has("sample"))
+      ts.sample = t.string_array("sample", Doc{"dispersion inputs, each \"/pointer=normal:MEAN:SD\" (lognormal, "
+                                               "uniform, triangular:A:MODE:B, choice:[a,b,c])"});
+    if (t.has("samples"))
+      ts.samples = static_cast<std::size_t>(t.integer("samples", 1, kMaxSamples, Doc{"Monte Carlo draws of `sample`"}));
+    if (t.has("seed"))
+      ts.seed = static_cast<std::uint64_t>(
+          t.integer("seed", 0, static_cast<long long>(kMaxSeed), Doc{"seed of the draws"}));
+    if (t.has("design"))
+      ts.design = t.choice("design", {"mc", "lhs"}, Doc{"plain Monte Carlo or Latin hypercube draws", "mc"});
+    if (t.has("success"))
+      ts.success = parse_success(t.raw("success", Doc{"what makes a drawn point a success (the success fraction)"}),
+                                 file);
+    if (t.has("set")) ts.set = t.string_array("set", 0, Doc{"\"/json/pointer=VALUE\" changes to the mission"});
+    if (t.has("columns")) ts.columns = t.string_array("columns", Doc{"result columns of the CSV (sweep column names)"});
+    if (t.has("analyses")) ts.analyses = t.string_array("analyses", Doc{"analyses to run (default: every present one)"});
+    t.string_or("description", "", Doc{"what the study is for (not read otherwise)"});
     t.finish();
     return ts;
   } catch (const InputError& e) {

@@ -350,10 +350,20 @@ std::vector<FluxSource> detail::parse_flux_sources(JsonObject& sec, std::string_
   return out;
 }
 
+namespace {
+constexpr const char* kEnvironmentDoc =
+    "the environment's uncertainty (MODEL.md §16): the cut rate, survival and knots are reported at its 5/50/95 % "
+    "points (`debris.environment`), survivability the survival and knots there; every mission also carries the "
+    "flight calibration's band (`debris.flight_calibrated`) beside its own rates";
+}  // namespace
+
 Settings parse_settings(JsonObject& sec, const Common& common) {
   Settings s;
   if (auto h = sec.optional_number("altitude_km", Bound::physical(100, 1e5, "an Earth orbit's altitude", "km",
-                                                                  {{1e-3, "m"}}))) {
+                                                                  {{1e-3, "m"}}),
+                                      Doc{"altitude for the analytic models and the report (the paper's Table 2 "
+                                          "says 750 km for a 700 km orbit)",
+                                          "the orbit-averaged height of /orbit above the WGS-84 ellipsoid"})) {
     s.altitude_km = *h;
     s.altitude_source = sec.path_of("altitude_km");
   } else {
@@ -367,22 +377,40 @@ Settings parse_settings(JsonObject& sec, const Common& common) {
                                        common.orbit.apogee_altitude_m() / 1e3));
   }
 
-  s.rule.lethal_ratio = sec.number_or("lethal_ratio", 1.0 / 3.0, Bound::in_open_closed(0, 10));
-  s.rule.width = choose_or(sec, "collision_width", kCollisionWidthNames, CollisionWidth::diameter_plus_particle);
-  s.rule.min_diameter_m = sec.number_or("min_diameter_m", 0.0, Bound::non_negative());
-  s.rule.max_diameter_m = sec.optional_number("max_diameter_m", Bound::positive());
-  s.rule.allow_extrapolation = sec.boolean_or("allow_extrapolation", false);
-  s.mission_days = sec.optional_number("mission_days", Bound::positive());
-  s.uncertainty_factor = sec.number_or("uncertainty_factor", 3.0, Bound::at_least(1));
-  s.flux_scale = sec.number_or("flux_scale", 1.0, Bound::positive());
+  s.rule.lethal_ratio = sec.number_or("lethal_ratio", 1.0 / 3.0, Bound::in_open_closed(0, 10),
+                                        Doc{"k_c in d_c = k_c·D: particles with d ≥ d_c cut a strand", "default 1/3"});
+  s.rule.width = choose_or(sec, "collision_width", kCollisionWidthNames, CollisionWidth::diameter_plus_particle,
+                           Doc{"W = D + d, W = D (`diameter`: the paper's \"hit straight from the side\"), or "
+                               "W = D + d − 2 d_c (`lethal_overlap`); the rate under all three is reported"});
+  s.rule.min_diameter_m = sec.number_or("min_diameter_m", 0.0, Bound::non_negative(),
+                                          Doc{"floor on the particle size: d_lo = max(d_c, this)"});
+  s.rule.max_diameter_m = sec.optional_number("max_diameter_m", Bound::positive(),
+                                                Doc{"upper particle size; must exceed d_lo", "each table's largest diameter"});
+  s.rule.allow_extrapolation = sec.boolean_or(
+      "allow_extrapolation", false,
+      Doc{"allow [d_lo, d_hi] outside a table (end power laws) and a Kessler altitude outside [200, 2000] km "
+          "(both then warned); else they are errors"});
+  s.mission_days = sec.optional_number("mission_days", Bound::positive(),
+                                         Doc{"if given: single-strand survival exp(−N) over this time"});
+  s.uncertainty_factor = sec.number_or("uncertainty_factor", 3.0, Bound::at_least(1),
+                                        Doc{"band [rate/f, rate·f] of the cut rate"});
+  s.flux_scale = sec.number_or("flux_scale", 1.0, Bound::positive(),
+                                Doc{"multiplies every source's flux before integration (tables written by "
+                                    "`--flux-out` included), so every cut rate scales by it exactly: the cut-rate "
+                                    "factor a dispersion study samples (`--sample /debris/flux_scale=lognormal:1:2`)"});
 
   s.sources = detail::parse_flux_sources(sec, "flux", common, s);
   const double D = common.tether.diameter_m, L = common.deployed_length_m;
   std::vector<double> diam = {0.05e-3, 0.1e-3, 0.2e-3, 0.3e-3, 0.5e-3, 0.75e-3, 1e-3, 2e-3};
   std::vector<double> len = {1e3, 2e3, 5e3, 1e4, 2e4, 5e4, 1e5};
-  if (auto t = sec.optional_object("trade")) {
-    if (t->has("diameters_m")) diam = t->number_array("diameters_m", Bound::positive());
-    if (t->has("lengths_m")) len = t->number_array("lengths_m", Bound::positive());
+  if (auto t = sec.optional_object("trade", Doc{"diameters and lengths of the trade plots; the mission's D and L are "
+                                                          "always added"})) {
+    if (t->has("diameters_m")) diam = t->number_array("diameters_m", Bound::positive(), 1,
+                                                                     Doc{"tether diameters of the trade plots",
+                                                                         "0.05 to 2 mm (8 values)"});
+    if (t->has("lengths_m")) len = t->number_array("lengths_m", Bound::positive(), 1,
+                                                                 Doc{"tether lengths of the trade plots",
+                                                                     "1 to 100 km (7 values)"});
     t->finish();
   }
   diam.push_back(D);
@@ -390,16 +418,18 @@ Settings parse_settings(JsonObject& sec, const Common& common) {
   s.trade_diameters_m = sorted_unique(diam);
   s.trade_lengths_m = sorted_unique(len);
 
-  if (auto ob = sec.optional_object("observed")) {
+  if (auto ob = sec.optional_object("observed", Doc{"a flight outcome to hold the prediction against"})) {
     Observation x;
-    x.outcome = ob->choice("outcome", {"cut", "survived"});
-    x.days = ob->number("days", Bound::positive());
-    x.text = ob->string_or("text", "");
-    x.flight = ob->string_or("flight", "");
+    x.outcome = ob->choice("outcome", {"cut", "survived"}, Doc{"what the flight's tether did (`cut` or `survived`)"});
+    x.days = ob->number("days", Bound::positive(), Doc{"when it was cut, or how long it survived"});
+    x.text = ob->string_or("text", "", Doc{"the flight's account, printed in the report"});
+    x.flight = ob->string_or("flight", "", Doc{"the shipped flight this mission stands for in the joint flight "
+                                                        "calibration, \"SEDS-2\" or \"TiPS\" (other names are added as a "
+                                                        "third flight)"});
     ob->finish();
     s.observed = x;
   }
-  if (auto env = sec.optional_object("environment")) detail::parse_environment(*env, common, s);
+  if (auto env = sec.optional_object("environment", Doc{kEnvironmentDoc})) detail::parse_environment(*env, common, s);
   sec.finish();
 
   // Cross-field checks for the mission's own tether.

@@ -14,15 +14,16 @@ namespace dtes::debris::detail {
 
 // An enum read through its name table (index = enum value): the JSON spelling lives in one place.
 template <class Enum, std::size_t N>
-Enum choose(JsonObject& o, std::string_view key, const std::array<std::string_view, N>& names) {
+Enum choose(JsonObject& o, std::string_view key, const std::array<std::string_view, N>& names, const Doc& doc = {}) {
   const std::vector<std::string> options(names.begin(), names.end());
-  const std::string chosen = o.choice(key, options);
+  const std::string chosen = o.choice(key, options, doc);
   return static_cast<Enum>(std::find(options.begin(), options.end(), chosen) - options.begin());
 }
 template <class Enum, std::size_t N>
-Enum choose_or(JsonObject& o, std::string_view key, const std::array<std::string_view, N>& names, Enum fallback) {
+Enum choose_or(JsonObject& o, std::string_view key, const std::array<std::string_view, N>& names, Enum fallback,
+               const Doc& doc = {}) {
   const std::vector<std::string> options(names.begin(), names.end());
-  const std::string chosen = o.choice_or(key, options, options[static_cast<std::size_t>(fallback)]);
+  const std::string chosen = o.choice_or(key, options, options[static_cast<std::size_t>(fallback)], doc);
   return static_cast<Enum>(std::find(options.begin(), options.end(), chosen) - options.begin());
 }
 

@@ -16,15 +16,21 @@ using report::num;
 void parse_environment(JsonObject& env, const Common& common, Settings& s) {
   EnvironmentSettings e;
   e.json_path = env.path();
-  e.basis = choose<EnvironmentBasis>(env, "basis", kEnvironmentBasisNames);
+  e.basis = choose<EnvironmentBasis>(env, "basis", kEnvironmentBasisNames,
+                                     Doc{"where the factor K on every cut rate comes from. `master_sigma` needs a "
+                                         "`master` source read with `\"uncertainty\": true` (σ_lnK² = ln(1 + r²), r = "
+                                         "R⁺/R − 1 at flux + 1σ); `flight_calibration`: K from the shipped flights' "
+                                         "posterior (prior ∝ 1/k): 5/50/95 % = 0.0155 / 0.210 / 0.906"});
   switch (e.basis) {
     case EnvironmentBasis::lognormal_factor:
-      e.factor = env.number("factor", Bound::at_least(1));
+      e.factor = env.number("factor", Bound::at_least(1), Doc{"geometric standard deviation: K = factor^Z, Z standard normal"});
       break;
     case EnvironmentBasis::spread:
       s.alternative_sources = parse_flux_sources(env, "alternative", common, s);
-      e.coverage = env.number_or("coverage", 0.9, Bound{[](double v) { return v > 0 && v < 1; }, "a number in (0, 1)"});
-      e.alternative_label = env.string_or("label", "the alternative environment");
+      e.coverage = env.number_or("coverage", 0.9, Bound::in_open(0, 1, "a number in (0, 1)"),
+                               Doc{"the two environments are the (1 − c)/2 and (1 + c)/2 points of a log-normal"});
+      e.alternative_label = env.string_or("label", "the alternative environment",
+                                          Doc{"what the alternative is, for the report"});
       break;
     case EnvironmentBasis::master_sigma:
     case EnvironmentBasis::flight_calibration:
@@ -34,7 +40,11 @@ void parse_environment(JsonObject& env, const Common& common, Settings& s) {
   const std::optional<double> fallback =
       e.basis == EnvironmentBasis::flight_calibration ? std::optional<double>(50) : std::nullopt;
   e.percentile = env.optional_number("percentile",
-                                     Bound{[](double v) { return v > 0 && v < 100; }, "a percentile in (0, 100)"});
+                                     Bound::in_open(0, 100, "a percentile in (0, 100)"),
+                                     Doc{"take every rate of the mission at the environment's p % point: each source "
+                                         "× K(p). Sample it to draw the environment in a dispersion: `--sample "
+                                         "/debris/environment/percentile=uniform:0:100`",
+                                         "none (50 with `flight_calibration`)"});
   if (!e.percentile) e.percentile = fallback;
   env.finish();
   s.environment = std::move(e);

@@ -26,24 +26,37 @@ namespace detail {
 
 VerdictCriteria parse_verdict_criteria(JsonObject o) {
   VerdictCriteria c;
-  c.marginal_libration_deg = o.number_or("marginal_libration_deg", c.marginal_libration_deg, Bound::in_closed(0, 180));
-  c.fail_libration_deg = o.number_or("fail_libration_deg", c.fail_libration_deg, Bound::in_closed(0, 180));
+  c.marginal_libration_deg = o.number_or("marginal_libration_deg", c.marginal_libration_deg, Bound::in_closed(0, 180),
+                                           Doc{"final libration above it: marginal"});
+  c.fail_libration_deg = o.number_or("fail_libration_deg", c.fail_libration_deg, Bound::in_closed(0, 180),
+                                       Doc{"final libration above it: fails (≥ marginal_libration_deg)"});
   if (!(c.fail_libration_deg >= c.marginal_libration_deg))
     o.fail("fail_libration_deg", fmt::format("{}° is below marginal_libration_deg {}°: expected fail ≥ marginal",
                                              c.fail_libration_deg, c.marginal_libration_deg));
-  c.marginal_slack_events = static_cast<int>(o.integer_or("marginal_slack_events", c.marginal_slack_events, 0, 1000000000));
-  c.fail_slack_events = static_cast<int>(o.integer_or("fail_slack_events", c.fail_slack_events, 0, 1000000000));
+  c.marginal_slack_events = static_cast<int>(o.integer_or("marginal_slack_events", c.marginal_slack_events, 0, 1000000000,
+                                                                 Doc{"slack events from this many: marginal"}));
+  c.fail_slack_events = static_cast<int>(o.integer_or("fail_slack_events", c.fail_slack_events, 0, 1000000000,
+                                                             Doc{"slack events from this many: fails"}));
   if (c.fail_slack_events < c.marginal_slack_events)
     o.fail("fail_slack_events", fmt::format("{} is below marginal_slack_events {}: expected fail ≥ marginal",
                                             c.fail_slack_events, c.marginal_slack_events));
-  c.fail_slack_orbit_fraction = o.number_or("fail_slack_orbit_fraction", c.fail_slack_orbit_fraction, Bound::positive());
-  c.marginal_tension_margin = o.number_or("marginal_tension_margin", c.marginal_tension_margin, Bound::positive());
-  c.fail_tension_margin = o.number_or("fail_tension_margin", c.fail_tension_margin, Bound::positive());
+  c.fail_slack_orbit_fraction = o.number_or("fail_slack_orbit_fraction", c.fail_slack_orbit_fraction, Bound::positive(),
+                                              Doc{"the longest slack spell as a fraction of the orbit period above "
+                                                  "which it fails"});
+  c.marginal_tension_margin = o.number_or("marginal_tension_margin", c.marginal_tension_margin, Bound::positive(),
+                                            Doc{"breaking load ÷ peak tension below it: marginal"});
+  c.fail_tension_margin = o.number_or("fail_tension_margin", c.fail_tension_margin, Bound::positive(),
+                                        Doc{"breaking load ÷ peak tension below it: fails (also the snap loads after "
+                                            "slack)"});
   if (!(c.marginal_tension_margin >= c.fail_tension_margin))
     o.fail("marginal_tension_margin", fmt::format("{} is below fail_tension_margin {}: expected marginal ≥ fail",
                                                   c.marginal_tension_margin, c.fail_tension_margin));
-  c.fail_spool_lock_speed_m_s = o.number_or("fail_spool_lock_speed_m_s", c.fail_spool_lock_speed_m_s, Bound::positive());
-  c.reel_out_criterion = o.choice_or("reel_out_criterion", {"fails", "marginal", "ignore"}, c.reel_out_criterion);
+  c.fail_spool_lock_speed_m_s = o.number_or("fail_spool_lock_speed_m_s", c.fail_spool_lock_speed_m_s, Bound::positive(),
+                                              Doc{"a deployer's spool stopping while the tether still leaves faster "
+                                                  "than this: fails"});
+  c.reel_out_criterion = o.choice_or("reel_out_criterion", {"fails", "marginal", "ignore"}, c.reel_out_criterion,
+                                      Doc{"what the paper's reel-out criterion (z₂ never below its initial value) "
+                                          "makes of a deployment that breaks it"});
   o.finish();
   return c;
 }

@@ -12,6 +12,7 @@
 #include "dtes/lifetime/lifetime.hpp"
 #include "dtes/lifetime/sso_geometry.hpp"
 #include "parsed_file_cache.hpp"
+#include "settings_doc.hpp"
 #include "settings_nrlmsise00.hpp"
 
 namespace dtes::lifetime {
@@ -145,12 +146,12 @@ AtmosphereSpec parse_atmosphere(JsonObject& a, const Common& common, double epoc
 
 std::vector<double> parse_lengths(JsonObject& s, const Common& common) {
   if (!s.has("tether_lengths_m")) return {common.deployed_length_m};
-  const nlohmann::json& v = s.raw("tether_lengths_m");
+  const nlohmann::json& v = s.raw("tether_lengths_m", doc::tether_lengths_m);
   if (v.is_object()) {
     JsonObject r(v, s.path_of("tether_lengths_m"));
-    const double from = r.number("from", Bound::non_negative());
-    const double to = r.number("to", Bound::non_negative());
-    const long long count = r.integer("count", 1, 100000);
+    const double from = r.number("from", Bound::non_negative(), doc::lengths_from);
+    const double to = r.number("to", Bound::non_negative(), doc::lengths_to);
+    const long long count = r.integer("count", 1, 100000, doc::lengths_count);
     r.finish();
     if (to < from) r.fail("to", fmt::format("must be ≥ from = {:g}, got {:g}", from, to));
     if (count == 1 && to != from) r.fail("count", "must be ≥ 2 when to ≠ from");
@@ -178,23 +179,23 @@ SolarCycle parse_solar_cycle(JsonObject o, Bound sfu) {
   // "model": "record" (the observed-record cycle, MODEL.md §15; the default unless a sinusoid's parameter is given)
   // or "sinusoid" (the named alternative: min_sfu, max_sfu, period_years, defaults 70, 200, 11).
   const bool sine_keys = o.has("min_sfu") || o.has("max_sfu") || o.has("period_years");
-  const std::string model = o.choice_or("model", {"record", "sinusoid"}, sine_keys ? "sinusoid" : "record");
+  const std::string model = o.choice_or("model", {"record", "sinusoid"}, sine_keys ? "sinusoid" : "record", doc::cycle_model);
   if (model == "record") {
     if (sine_keys)
       o.fail(o.has("min_sfu") ? "min_sfu" : o.has("max_sfu") ? "max_sfu" : "period_years",
              "only used with \"model\": \"sinusoid\" (the record cycle takes its levels and length from the "
              "observed cycles)");
-    SolarCycle c = record_cycle(o.number_or("start_phase", 0.0, Bound::in_closed(0, 1)));
+    SolarCycle c = record_cycle(o.number_or("start_phase", 0.0, Bound::in_closed(0, 1), doc::cycle_start_phase));
     o.finish();
     return c;
   }
   SolarCycle c;
-  c.min_sfu = o.number_or("min_sfu", c.min_sfu, sfu);
-  c.max_sfu = o.number_or("max_sfu", c.max_sfu, sfu);
+  c.min_sfu = o.number_or("min_sfu", c.min_sfu, sfu, doc::cycle_min_sfu);
+  c.max_sfu = o.number_or("max_sfu", c.max_sfu, sfu, doc::cycle_max_sfu);
   if (c.max_sfu < c.min_sfu)
     o.fail("max_sfu", fmt::format("must be ≥ min_sfu = {:g}, got {:g}", c.min_sfu, c.max_sfu));
-  c.period_years = o.number_or("period_years", c.period_years, Bound::positive());
-  c.start_phase = o.number_or("start_phase", c.start_phase, Bound::in_closed(0, 1));
+  c.period_years = o.number_or("period_years", c.period_years, Bound::positive(), doc::cycle_period_years);
+  c.start_phase = o.number_or("start_phase", c.start_phase, Bound::in_closed(0, 1), doc::cycle_start_phase);
   o.finish();
   return c;
 }
@@ -203,9 +204,9 @@ namespace {
 
 // /lifetime/end_of_mission_utc or mission_duration_days: the end of the mission the disposal rules count from.
 void parse_end_of_mission(JsonObject& section, const std::optional<MissionDays>& elsewhere, Settings& s) {
-  const double mission_days = section.number_or("mission_duration_days", 0.0, Bound::non_negative());
+  const double mission_days = section.number_or("mission_duration_days", 0.0, Bound::non_negative(), doc::mission_duration_days);
   if (section.has("end_of_mission_utc")) {
-    const std::string eom = section.string("end_of_mission_utc");
+    const std::string eom = section.string("end_of_mission_utc", doc::end_of_mission_utc);
     const auto t = parse_utc(eom);
     if (!t)
       section.fail("end_of_mission_utc",
@@ -307,10 +308,10 @@ void default_compliance_basis(const Common& common, Settings& s) {
 void parse_compliance(JsonObject& cp, const Common& common, Settings& s) {
   const std::vector<std::string> bases = choices(kComplianceBasisNames);
   s.compliance_basis = index_in<ComplianceBasis>(
-      bases, cp.choice_or("basis", bases,
-                          std::string(kComplianceBasisNames[static_cast<std::size_t>(s.compliance_basis)])));
+      bases, cp.choice_or("basis", bases, std::string(kComplianceBasisNames[static_cast<std::size_t>(s.compliance_basis)]),
+                          doc::compliance_basis));
   const bool esa = s.compliance_basis == ComplianceBasis::esa_essb;
-  s.compliance_cases = static_cast<int>(cp.integer_or("cases", esa ? 24 : s.compliance_cases, esa ? 4 : 1, 1000000));
+  s.compliance_cases = static_cast<int>(cp.integer_or("cases", esa ? 24 : s.compliance_cases, esa ? 4 : 1, 1000000, doc::compliance_cases));
   if (esa && cp.has("percentile"))
     cp.fail("percentile", "not used with basis \"esa_essb\" (the ESA method keeps the worst case over the start "
                           "epochs)");
@@ -327,9 +328,9 @@ void parse_compliance(JsonObject& cp, const Common& common, Settings& s) {
     s.compliance_weather_spec = forecast_spec(cp.path_of("basis"), common, s);
     if (!cp.has("cases")) s.compliance_cases = forecast_cases(*s.compliance_weather_spec);
   }
-  s.compliance_percentile = cp.number_or("percentile", 0.95, Bound::in_closed(0.5, 1));
+  s.compliance_percentile = cp.number_or("percentile", 0.95, Bound::in_closed(0.5, 1), doc::compliance_percentile);
   // Cut draws per atmosphere case; absent (0): the basis's default (compliance.cpp basis_cases).
-  s.severed_cut_positions = static_cast<int>(cp.integer_or("cut_positions", 0, 1, 1000));
+  s.severed_cut_positions = static_cast<int>(cp.integer_or("cut_positions", 0, 1, 1000, doc::cut_positions));
   cp.finish();
 }
 
@@ -460,39 +461,38 @@ Settings parse_settings(JsonObject& section, const Common& common, const std::op
   s.monte_carlo.cycle = own_cycle ? s.atmosphere.cycle : record_cycle();
   const std::vector<std::string> refs = choices(kHeightReferenceNames);
   s.height_reference = index_in<HeightReference>(
-      refs, section.choice_or("height_reference", refs, std::string(kHeightReferenceNames[0])));
+      refs, section.choice_or("height_reference", refs, std::string(kHeightReferenceNames[0]), doc::height_reference));
   if (s.height_reference == HeightReference::geodetic) {
     s.height_offsets_m = geodesy::geodetic_height_offsets_m(common.orbit.radius_m,
                                                             common.orbit.inclination_deg * constants::pi / 180);
     for (double d : s.height_offsets_m) s.mean_height_offset_m += d / static_cast<double>(s.height_offsets_m.size());
     s.atmosphere.nrlmsise00.geodetic_heights = true;  // used only by the nrlmsise00 kind (make_orbit_atmosphere)
   }
-  s.horizon_years = section.number_or("horizon_years", s.horizon_years, Bound::in_closed(30, 100000));
+  s.horizon_years = section.number_or("horizon_years", s.horizon_years, Bound::in_closed(30, 100000), doc::horizon_years);
   parse_end_of_mission(section, mission_days, s);
-  s.drag_coefficient_tether = section.number_or("drag_coefficient_tether", 2.2, Bound::non_negative());
-  s.reentry_altitude_m = section.number_or("reentry_altitude_km", 120.0, Bound::positive()) * 1e3;
+  s.drag_coefficient_tether = section.number_or("drag_coefficient_tether", 2.2, Bound::non_negative(), doc::drag_coefficient_tether);
+  s.reentry_altitude_m = section.number_or("reentry_altitude_km", 120.0, Bound::positive(), doc::reentry_altitude_km) * 1e3;
   const std::vector<std::string> bodies = choices(kLowerBodyNames);
-  s.lower_body = index_in<LowerBody>(bodies, section.choice_or("lower_body", bodies, std::string(name_of(LowerBody::sub))));
-  s.corotating_atmosphere = section.boolean_or("corotating_atmosphere", false);
+  s.lower_body = index_in<LowerBody>(bodies, section.choice_or("lower_body", bodies, std::string(name_of(LowerBody::sub)), doc::lower_body));
+  s.corotating_atmosphere = section.boolean_or("corotating_atmosphere", false, doc::corotating_atmosphere);
   const bool lengths_given = section.has("tether_lengths_m");
   const bool lengths_are_list = lengths_given && section.raw("tether_lengths_m").is_array();
   s.tether_lengths_m = parse_lengths(section, common);
-  if (auto mc = section.optional_object("monte_carlo")) {
-    s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000));
-    s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, (1LL << 53)));
-    if (auto c = mc->optional_object("solar_cycle")) s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
+  if (auto mc = section.optional_object("monte_carlo", doc::monte_carlo)) {
+    s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000, doc::mc_cases));
+    s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, (1LL << 53), doc::mc_seed));
+    if (auto c = mc->optional_object("solar_cycle", doc::mc_solar_cycle)) s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
     mc->finish();
   }
   // After the bodies, lengths and re-entry altitude: the default basis checks the activity table's coverage.
-  auto cp = section.optional_object("compliance");
+  auto cp = section.optional_object("compliance", doc::compliance);
   if (!cp || !cp->has("basis")) default_compliance_basis(common, s);
   if (cp) parse_compliance(*cp, common, s);
-  s.relative_tolerance = section.number_or("relative_tolerance", 1e-8, Bound::in_closed(1e-12, 1e-3));
+  s.relative_tolerance = section.number_or("relative_tolerance", 1e-8, Bound::in_closed(1e-12, 1e-3), doc::relative_tolerance);
   section.finish();
 
   s.flux_note = flux_notes(s);
   check_run_size(section, s);
-
   check_ranges(section, common, s, lengths_given, lengths_are_list);
   return s;
 }

@@ -24,8 +24,8 @@ std::string join(const std::vector<std::string>& v) {
 }
 
 // A result name: a sweep column ("survivability.per_period.mission_survival") or a JSON pointer into the results.
-std::string result_name(JsonObject& o, const char* key) {
-  const std::string r = o.string(key);
+std::string result_name(JsonObject& o, const char* key, const Doc& doc) {
+  const std::string r = o.string(key, doc);
   if (r.empty() || r.find_first_of(" ,\"\n") != std::string::npos)
     throw InputError::at_pointer(o.path_of(key),
                                  fmt::format("\"{}\" is not a result name (a sweep column such as "
@@ -42,13 +42,15 @@ Variable parse_variable(const nlohmann::json& j, const std::string& path) {
   JsonObject o(j, path);
   Variable v;
   v.path = path;
-  v.pointer = o.string("pointer");
+  v.pointer = o.string("pointer", Doc{"the mission field the variable sets (a JSON pointer: \"/tether/knots\")"});
   if (v.pointer.empty() || v.pointer[0] != '/')
     throw InputError::at_pointer(o.path_of("pointer"), "expected a JSON pointer into the mission (\"/tether/knots\")");
-  const std::string kind = o.choice("kind", {"continuous", "integer", "choice"});
+  const std::string kind = o.choice("kind", {"continuous", "integer", "choice"},
+                                     Doc{"integers: strands, knots; choice: a material name, a law kind, a list of "
+                                         "numbers"});
   if (kind == "choice") {
     v.kind = VariableKind::choice;
-    const nlohmann::json& values = o.raw("values");
+    const nlohmann::json& values = o.raw("values", Doc{"a choice's values", "", "an array of ≥ 2 distinct strings or numbers"});
     if (!values.is_array() || values.size() < 2)
       throw InputError::at_pointer(o.path_of("values"), "expected an array of at least 2 values to choose among");
     for (std::size_t i = 0; i < values.size(); ++i) {
@@ -62,16 +64,19 @@ Variable parse_variable(const nlohmann::json& j, const std::string& path) {
     v.max = static_cast<double>(v.choices.size() - 1);
   } else {
     v.kind = kind == "integer" ? VariableKind::integer : VariableKind::continuous;
-    v.min = o.number("min");
-    v.max = o.number("max", Bound::greater_than(v.min));
+    v.min = o.number("min", Doc{"inclusive lower bound (whole for an integer)"});
+    v.max = o.number("max", Bound::greater_than(v.min), Doc{"inclusive upper bound (whole for an integer)"});
     if (v.kind == VariableKind::integer && (v.min != std::floor(v.min) || v.max != std::floor(v.max)))
       throw InputError::at_pointer(o.path_of(v.min != std::floor(v.min) ? "min" : "max"),
                                    "an integer variable needs whole bounds");
-    const std::string scale = o.choice_or("scale", {"linear", "log"}, "linear");
+    const std::string scale = o.choice_or("scale", {"linear", "log"}, "linear",
+                                            Doc{"continuous only: `log`: the solver moves in log(value) (bounds "
+                                                "spanning decades)"});
     v.log_scale = scale == "log";
     if (v.log_scale && (v.kind != VariableKind::continuous || v.min <= 0))
       throw InputError::at_pointer(o.path_of("scale"), "log scale needs a continuous variable with min > 0");
-    if (o.has("start")) v.start = o.number("start", Bound::in_closed(v.min, v.max));
+    if (o.has("start")) v.start = o.number("start", Bound::in_closed(v.min, v.max),
+                                                   Doc{"the first design of the (first) local start", "the mission's own value"});
   }
   o.finish();
   return v;
@@ -85,7 +90,10 @@ Objective parse_objective(const nlohmann::json& j, const std::string& path) {
   if (o.has("minimize") == o.has("maximize"))
     throw InputError::at_pointer(path, "give exactly one of \"minimize\" or \"maximize\" (a result name)");
   ob.sense = o.has("minimize") ? Sense::minimize : Sense::maximize;
-  ob.result = result_name(o, ob.sense == Sense::minimize ? "minimize" : "maximize");
+  o.document("minimize", FieldType::string, Doc{"a result name with a single number: a sweep column or a JSON pointer "
+                                                "into the results (`*` every element of an array)", "this or `maximize`"});
+  o.document("maximize", FieldType::string, Doc{"the result to maximize", "this or `minimize`"});
+  ob.result = result_name(o, ob.sense == Sense::minimize ? "minimize" : "maximize", {});
   o.finish();
   return ob;
 }
@@ -95,13 +103,18 @@ Constraint parse_constraint(const nlohmann::json& j, const std::string& path) {
   JsonObject o(j, path);
   Constraint c;
   c.path = path;
-  c.result = result_name(o, "result");
+  c.result = result_name(o, "result", Doc{"a result name: numeric bounds take the worst value when it designates "
+                                         "several; `equals` a verdict every designated value must equal"});
+  o.document("at_least", FieldType::number, Doc{"the result must be at least this", "one of at_least/at_most/equals"});
+  o.document("at_most", FieldType::number, Doc{"the result must be at most this", "one of at_least/at_most/equals"});
+  o.document("equals", FieldType::string, Doc{"the result must equal this text (\"PASS\")",
+                                              "one of at_least/at_most/equals"});
   const int given = o.has("at_least") + o.has("at_most") + o.has("equals");
   if (given != 1) throw InputError::at_pointer(path, "give exactly one of \"at_least\", \"at_most\" (a number) or "
                                                      "\"equals\" (a string such as \"PASS\")");
   if (o.has("equals")) {
     c.relation = Relation::equals;
-    c.text = o.string("equals");
+    c.text = o.string("equals", Doc{"the result must equal this text (\"PASS\")"});
   } else {
     c.relation = o.has("at_least") ? Relation::at_least : Relation::at_most;
     c.bound = o.number(c.relation == Relation::at_least ? "at_least" : "at_most");
@@ -113,26 +126,35 @@ Constraint parse_constraint(const nlohmann::json& j, const std::string& path) {
 Solver parse_solver(JsonObject& s, std::size_t objectives) {
   Solver v;
   const auto& names = objectives == 1 ? single_objective_algorithms() : multi_objective_algorithms();
-  v.algorithm = s.string("algorithm");
+  v.algorithm = s.string("algorithm", Doc{"one objective (NLopt): " + join(single_objective_algorithms()) +
+                                          "; two (pagmo): " + join(multi_objective_algorithms())});
   if (std::find(names.begin(), names.end(), v.algorithm) == names.end())
     throw InputError::at_pointer(s.path_of("algorithm"),
                                  fmt::format("\"{}\" is not a {} solver (expected one of {})", v.algorithm,
                                              objectives == 1 ? "one-objective (NLopt)" : "two-objective (pagmo)",
                                              join(names)));
-  v.seed = static_cast<std::uint64_t>(s.integer_or("seed", 1, 0, 4'294'967'295LL));  // pagmo and NLopt take 32 bits
+  v.seed = static_cast<std::uint64_t>(s.integer_or("seed", 1, 0, 4'294'967'295LL, Doc{"stochastic solvers and the extra starts (32 bits)"}));  // pagmo and NLopt take 32 bits
   if (!v.multi_objective()) {
-    v.max_evaluations = s.integer("max_evaluations", 1, kMaxEvaluations);
-    v.xtol_rel = s.number_or("xtol_rel", 1e-4, Bound::non_negative());
-    v.ftol_rel = s.number_or("ftol_rel", 1e-6, Bound::non_negative());
-    v.starts = static_cast<int>(s.integer_or("starts", 1, 1, 1000));
+    v.max_evaluations = s.integer("max_evaluations", 1, kMaxEvaluations,
+                                  Doc{"the budget: distinct designs run, over all starts",
+                                      "required with one objective"});
+    v.xtol_rel = s.number_or("xtol_rel", 1e-4, Bound::non_negative(), Doc{"stop when a step moves every variable (unit-cube coordinates) by "
+                                                                  "less, relatively"});
+    v.ftol_rel = s.number_or("ftol_rel", 1e-6, Bound::non_negative(), Doc{"stop when a step moves the objective by less, "
+                                                                  "relatively"});
+    v.starts = static_cast<int>(s.integer_or("starts", 1, 1, 1000, Doc{"independent starts, the first at the mission's design, the "
+                                                          "others uniform in the bounds; the budget is shared"}));
     if (v.starts > v.max_evaluations)
       throw InputError::at_pointer(s.path_of("starts"), "more starts than evaluations in the budget");
   } else {
     // NSGA-II's tournament selection takes the population in fours (pagmo refuses other sizes).
-    v.population = static_cast<int>(s.integer("population", 8, 100'000));
+    v.population = static_cast<int>(s.integer("population", 8, 100'000,
+                                                 Doc{"NSGA-II needs a multiple of 4; budget population × (generations + 1)",
+                                                     "required with two objectives"}));
     if (v.algorithm == "nsga2" && v.population % 4 != 0)
       throw InputError::at_pointer(s.path_of("population"), "NSGA-II needs a population that is a multiple of 4");
-    v.generations = static_cast<int>(s.integer("generations", 1, 1'000'000));
+    v.generations = static_cast<int>(s.integer("generations", 1, 1'000'000,
+                                                  Doc{"generations (two objectives)", "required with two objectives"}));
     v.max_evaluations = static_cast<long long>(v.population) * (v.generations + 1);
     if (v.max_evaluations > kMaxEvaluations)
       throw InputError::at_pointer(s.path_of("generations"),
@@ -143,8 +165,9 @@ Solver parse_solver(JsonObject& s, std::size_t objectives) {
 }
 
 template <class T, class F>
-std::vector<T> parse_list(JsonObject& o, const char* key, std::size_t lo, std::size_t hi, F parse_one) {
-  const nlohmann::json& a = o.raw(key);
+std::vector<T> parse_list(JsonObject& o, const char* key, std::size_t lo, std::size_t hi, F parse_one,
+                          const Doc& doc) {
+  const nlohmann::json& a = o.raw(key, doc);
   if (!a.is_array() || a.size() < lo || a.size() > hi)
     throw InputError::at_pointer(o.path_of(key), lo == hi ? fmt::format("expected an array of {}", lo)
                                                           : fmt::format("expected an array of {} to {} entries", lo, hi));
@@ -179,20 +202,30 @@ Problem parse_problem(const nlohmann::json& doc, const std::string& file) {
     JsonObject t(doc, "");
     Problem p;
     p.file = file;
-    if (t.string("schema") != kSchema)
+    if (t.string("schema", Doc{"the file's format: \"dtes-optimize/1\""}) != kSchema)
       throw InputError::at_pointer("/schema", fmt::format("expected \"{}\"", kSchema));
-    p.mission_file = (std::filesystem::path(file).parent_path() / t.string("mission")).string();
-    p.description = t.string_or("description", "");
-    if (t.has("set")) p.set = t.string_array("set", 0);
-    if (t.has("analyses")) p.analyses = t.string_array("analyses");
-    p.variables = parse_list<Variable>(t, "variables", 1, 50, parse_variable);
+    p.mission_file = (std::filesystem::path(file).parent_path() / t.string("mission", Doc{"the mission file, relative to this one"}))
+                         .string();
+    p.description = t.string_or("description", "", Doc{"free text"});
+    if (t.has("set")) p.set = t.string_array("set", 0, Doc{"overrides applied to the mission first (as `--set`; `null` removes a "
+                                                          "field)"});
+    if (t.has("analyses")) p.analyses = t.string_array("analyses", Doc{"the analyses each design runs (name only what the "
+                                                                     "objectives and constraints need: it is the cost of "
+                                                                     "every evaluation)", "every analysis the mission "
+                                                                     "describes"});
+    p.variables = parse_list<Variable>(t, "variables", 1, 50, parse_variable,
+                                       Doc{"the design variables (1 to 50)", "", "an array of objects"});
     for (std::size_t a = 0; a < p.variables.size(); ++a)
       for (std::size_t b = 0; b < a; ++b)
         if (p.variables[a].pointer == p.variables[b].pointer)
           throw InputError::at_pointer(p.variables[a].path + "/pointer", "the same field as " + p.variables[b].path);
-    p.objectives = parse_list<Objective>(t, "objectives", 1, 2, parse_objective);
-    if (t.has("constraints")) p.constraints = parse_list<Constraint>(t, "constraints", 0, 100, parse_constraint);
-    JsonObject s = t.object("solver");
+    p.objectives = parse_list<Objective>(t, "objectives", 1, 2, parse_objective,
+                                         Doc{"one objective (NLopt) or two (a pagmo Pareto front)", "",
+                                             "an array of 1 or 2 objects"});
+    if (t.has("constraints"))
+      p.constraints = parse_list<Constraint>(t, "constraints", 0, 100, parse_constraint,
+                                             Doc{"constraints on results (up to 100)", "", "an array of objects"});
+    JsonObject s = t.object("solver", Doc{"the solver and its budget"});
     p.solver = parse_solver(s, p.objectives.size());
     t.finish();
     return p;

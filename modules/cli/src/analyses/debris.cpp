@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "dtes/cli/registry.hpp"
+#include "dtes/cli/schema_help.hpp"
 #include "dtes/io.hpp"
 #include "dtes/survivability/models.hpp"
 
@@ -119,7 +120,7 @@ AnalysisDescriptor debris_descriptor() {
                        "(an error when every source is a table the mission reads).",
                        write_flux_tables});
   d.parse = [](Mission& m, JsonObject& root) {
-    if (auto s = root.optional_object("debris")) m.debris = debris::parse_settings(*s, m.common);
+    if (auto s = root.optional_object("debris", section_doc("debris"))) m.debris = debris::parse_settings(*s, m.common);
   };
   // A size range outside a table without allow_extrapolation is found by the cut rate itself: computed here once
   // (it is cheap), so that validate names the table as the run would.

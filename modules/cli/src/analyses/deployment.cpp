@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "dtes/cli/registry.hpp"
+#include "dtes/cli/schema_help.hpp"
 #include "dtes/constants.hpp"
 #include "dtes/io.hpp"
 
@@ -55,7 +56,7 @@ AnalysisDescriptor deployment_descriptor() {
   // The deployment law fixes the deployed length every other analysis uses, so it is parsed first.
   d.parse_before_common = true;
   d.parse = [](Mission& m, JsonObject& root) {
-    if (auto s = root.optional_object("deployment")) m.deployment = deployment::parse_settings(*s, m.common.mission_dir);
+    if (auto s = root.optional_object("deployment", section_doc("deployment"))) m.deployment = deployment::parse_settings(*s, m.common.mission_dir);
   };
   d.deployed_length = [](const Mission& m) -> std::optional<DeployedLength> {
     if (!m.deployment) return std::nullopt;

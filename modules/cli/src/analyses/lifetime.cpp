@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "dtes/cli/registry.hpp"
+#include "dtes/cli/schema_help.hpp"
 #include "coupled_models.hpp"
 
 namespace dtes::cli {
@@ -58,7 +59,7 @@ AnalysisDescriptor lifetime_descriptor() {
       if (sec.is_object() && sec.contains("mission_days") && sec["mission_days"].is_number())
         days = lifetime::MissionDays{sec["mission_days"].get<double>(), fmt::format("/{}/mission_days", key)};
     }
-    if (auto s = root.optional_object("lifetime")) m.lifetime = lifetime::parse_settings(*s, m.common, days);
+    if (auto s = root.optional_object("lifetime", section_doc("lifetime"))) m.lifetime = lifetime::parse_settings(*s, m.common, days);
   };
   d.present = [](const Mission& m) { return m.lifetime.has_value(); };
   d.needs = [](const Mission&) { return std::vector<Analysis>{}; };

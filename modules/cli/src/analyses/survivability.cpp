@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "dtes/cli/registry.hpp"
+#include "dtes/cli/schema_help.hpp"
 #include "coupled_models.hpp"
 
 namespace dtes::cli {
@@ -105,7 +106,7 @@ AnalysisDescriptor survivability_descriptor() {
       {"survivability.per_period.knots_for_target", "knots for the target survival, per-period model"},
       {"survivability.accumulating.knots_for_target", "knots for the target survival, accumulating-cut model"}};
   d.parse = [](Mission& m, JsonObject& root) {
-    if (auto s = root.optional_object("survivability")) m.survivability = survivability::parse_settings(*s, m.common);
+    if (auto s = root.optional_object("survivability", section_doc("survivability"))) m.survivability = survivability::parse_settings(*s, m.common);
   };
   d.validate = check_survivability;
   d.present = [](const Mission& m) { return m.survivability.has_value(); };
