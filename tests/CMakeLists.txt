@@ -6,7 +6,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)  # shared test helpers 
 # Tests find mission_configs/ and their data through dtes::test::source_path().
 add_compile_definitions(DTES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(core)
-foreach(m deployment debris survivability lifetime cli optimize)
+foreach(m IN LISTS DTES_MODULES)  # the top CMakeLists.txt finds the modules
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})
   endif()
@@ -19,3 +19,6 @@ add_subdirectory(install)
 if(DTES_FUZZ AND TARGET dtes_cli)
   add_subdirectory(fuzz)
 endif()
+# Issue #23 item 2: adding an atmosphere or a closed-loop law touches only its module's registration, CMakeLists
+# and README (the script names any other file that names a kind).
+add_test(NAME extension_points.files COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-extension-points ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "baseline_mission.hpp"
+#include "dtes/constants.hpp"
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
 #include "dtes/lifetime/nrlmsise00.hpp"
@@ -95,6 +96,49 @@ TEST(MsisOrbitAverage, DefaultSamplingIsConverged) {
   }
 }
 
+// The orbit average straight from the model: Σ Column(inputs).at(h) / N over the sample points as
+// nrlmsise00_atmosphere.hpp states them (u_k = 2π(k + ½)/nu, node local time 24(j + ½)/nl h, UT on the golden-ratio
+// sequence, longitude from UT and local time), heights over the equatorial radius.
+double direct_orbit_average(const Nrlmsise00Settings& s, double h_km, int day_of_year) {
+  const double inc = s.inclination_deg * constants::pi / 180, golden = 0.6180339887498949;  // 1/φ
+  double sum = 0;
+  for (int j = 0; j < s.node_time_samples; ++j) {
+    for (int k = 0; k < s.u_samples; ++k) {
+      const double u = 2 * constants::pi * (k + 0.5) / s.u_samples;
+      nrlmsise00::Inputs in;
+      in.day_of_year = day_of_year;
+      in.ut_s = 86400.0 * std::fmod((j * s.u_samples + k + 0.5) * golden, 1.0);
+      in.latitude_deg = std::asin(std::sin(inc) * std::sin(u)) * 180 / constants::pi;
+      double lt = 24.0 * (j + 0.5) / s.node_time_samples +
+                  std::atan2(std::cos(inc) * std::sin(u), std::cos(u)) * 12 / constants::pi;
+      lt = std::fmod(std::fmod(lt, 24.0) + 24.0, 24.0);
+      in.local_solar_time_h = lt;
+      const double lon = 15.0 * (lt - in.ut_s / 3600.0);
+      in.longitude_deg = std::fmod(std::fmod(lon + 180.0, 360.0) + 360.0, 360.0) - 180.0;
+      in.f107_sfu = s.constant.f107_previous_day_sfu;
+      in.f107a_sfu = s.constant.f107a_sfu;
+      in.ap_daily = s.constant.ap_daily;
+      sum += nrlmsise00::Column(in).at(h_km).drag_mass_density_kg_m3;
+    }
+  }
+  return sum / (s.u_samples * s.node_time_samples);
+}
+
+// The orbit average's batches (issue #24: the F10.7-free parts shared by every atmosphere on the same orbit, day of
+// year and Ap) give the model's own orbit average to the last bit, also when atmospheres on two orbits and two
+// F10.7 levels take turns on one day (the shared parts are keyed by the orbit: a mix-up would show here).
+TEST(MsisOrbitAverage, SharedPartsGiveTheModelsOwnAverageBitForBit) {
+  Nrlmsise00Settings a = constant_weather(51.6, 16, 6), b = constant_weather(98.0, 16, 6), c = a;
+  c.constant = {90, 95, 15};
+  const long long day = day_of("2020-03-23");  // day of year 83
+  for (const Nrlmsise00Settings* s : {&a, &b, &c, &a}) {
+    const Nrlmsise00Atmosphere atm(*s);
+    for (const double h_km : {130.0, 400.0, 700.0})
+      EXPECT_EQ(atm.orbit_average_density_kg_m3(h_km * 1e3, day), direct_orbit_average(*s, h_km, 83))
+          << "i = " << s->inclination_deg << "°, F10.7 " << s->constant.f107_previous_day_sfu << ", " << h_km << " km";
+  }
+}
+
 // The orbit average at 400 km, F10.7 = F10.7a = 150 sfu, Ap 15, i = 51.6°, lies in 2e-12–5e-12 kg/m³ (the
 // model's day/night range at these conditions is about 2e-12 to 5e-12; a loose magnitude check only).
 TEST(MsisOrbitAverage, PhysicalMagnitude) {
@@ -125,9 +169,9 @@ TEST(MsisSettings, KeysAndErrors) {
   const Common c = lt_test::baseline_common();
   const Settings s =
       lt_test::settings_from(msis_section({{"kind", "nrlmsise00"}, {"f107_sfu", 120}}), at_epoch(c, "2020-01-01"));
-  EXPECT_EQ(s.atmosphere.nrlmsise00.source, MsisWeatherSource::constant);
-  EXPECT_DOUBLE_EQ(s.atmosphere.nrlmsise00.constant.f107a_sfu, 120);
-  EXPECT_DOUBLE_EQ(s.atmosphere.nrlmsise00.constant.ap_daily, 15);
+  EXPECT_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).source, MsisWeatherSource::constant);
+  EXPECT_DOUBLE_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).constant.f107a_sfu, 120);
+  EXPECT_DOUBLE_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).constant.ap_daily, 15);
   auto error = [&](const json& atm, const Common& cc) {
     return dtes::test::error_of([&] { lt_test::settings_from(msis_section(atm), cc); });
   };
@@ -195,14 +239,14 @@ TEST(MsisTimeNodes, TenDayNodesAgreeWithTheDailyCache) {
     auto days = [&](int node_days) {
       const Settings s = lt_test::settings_from(
           msis_section({{"kind", "nrlmsise00"}, {"time_node_days", node_days}}), at_epoch(c, epoch));
-      EXPECT_EQ(s.atmosphere.nrlmsise00.time_node_days, node_days);
+      EXPECT_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).time_node_days, node_days);
       return lifetime_days(s, c, 20000);
     };
     const double daily = days(1), ten = days(kDefaultMsisTimeNodeDays);
     EXPECT_NEAR(ten / daily, 1.0, 1.5e-2) << epoch << ": " << ten << " d vs " << daily << " d daily";
   }
   const Settings s = lt_test::settings_from(msis_section({{"kind", "nrlmsise00"}}), at_epoch(c, "2024-06-01"));
-  EXPECT_EQ(s.atmosphere.nrlmsise00.time_node_days, 10);
+  EXPECT_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).time_node_days, 10);
 }
 
 // An eccentric 300 × 1 500 km orbit under NRLMSISE-00 (0–2500 km): e falls monotonically to re-entry.
@@ -237,10 +281,10 @@ TEST(MsisMonteCarlo, CasesRunNrlmsise00UnderTheirCycle) {
     SolarCycle cyc = m.cycle;
     cyc.start_phase = r.start_phase[i];
     const AtmosphereSpec spec = cycle_spec(s.atmosphere, cyc);
-    ASSERT_EQ(spec.kind, AtmosphereKind::nrlmsise00);
+    ASSERT_TRUE(std::holds_alternative<Nrlmsise00Spec>(spec.model));
     EXPECT_EQ(r.lifetime_days[i], lifetime_days(s, c, 20000, spec));
     AtmosphereSpec table = cycle_spec(activity_level_spec(s.atmosphere, ActivityLevel::moderate), cyc);
-    ASSERT_EQ(table.kind, AtmosphereKind::f107);
+    ASSERT_TRUE(std::holds_alternative<F107Spec>(table.model));
     EXPECT_NE(r.lifetime_days[i], lifetime_days(s, c, 20000, table));  // (they agree to ≈ 1 %: 0.3 % and 0.8 % here)
   }
 }
