@@ -93,13 +93,9 @@ TEST(SchemaHelp, TheCorpusTakesEveryBranch) {
   EXPECT_GE(branches, 30u);
   // A key asked with has() but never read would have no type: a describe input should give it, or the call site
   // documents it (JsonObject::document) when it names a file the compiled-in corpus cannot carry.
-  const std::set<std::string> not_yet_documented = {  // parsers annotated after the typed-specs merge
-      "/debris/flux/upper_edge_column", "/debris/environment/alternative/upper_edge_column", "/deployment/law/file", "/deployment/law/reference/file",
-      "/lifetime/atmosphere/f107_column", "/lifetime/atmosphere/msafe_file", "/lifetime/atmosphere/msafe_percentile",
-      "/lifetime/atmosphere/space_weather_file", "/lifetime/atmosphere/start_date"};
   for (const auto& kind : dtes::cli::schema_kinds())
     for (const auto& [path, f] : dtes::cli::described_schema(kind))
-      if (f.probed && f.types.empty() && !f.array_form && !path.empty() && !not_yet_documented.count(path))
+      if (f.probed && f.types.empty() && !f.array_form && !path.empty())
         ADD_FAILURE() << kind << " " << path << ": asked but never read by the corpus";
 }
 

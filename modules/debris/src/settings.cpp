@@ -14,6 +14,7 @@
 #include "dtes/geodesy.hpp"
 #include "dtes/io.hpp"
 #include "settings_detail.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::debris {
 
@@ -76,6 +77,9 @@ using detail::locate_table;
 std::size_t column_of(JsonObject& o, std::string_view key, const io::NumericTable& t, bool csv,
                       const std::string& default_name, std::size_t default_index) {
   std::size_t index;
+  o.document(key, FieldType::any, key == "diameter_column" ? doc::diameter_column
+                                  : key == "flux_column"   ? doc::flux_column
+                                                           : doc::upper_edge_column);
   if (!o.has(key)) {
     index = csv ? t.column_index(default_name) : default_index - 1;
   } else {
@@ -102,7 +106,7 @@ FluxSource parse_table(JsonObject& o, const Common& common) {
   src.kind = FluxKind::table;
   src.population = choose<Population>(o, "source", kPopulationNames);
   src.geometry = choose<Geometry>(o, "geometry", kGeometryNames);
-  const bool per_bin = o.choice("quantity", {"cumulative", "per_bin"}) == "per_bin";
+  const bool per_bin = o.choice("quantity", {"cumulative", "per_bin"}, doc::quantity) == "per_bin";
   const bool has_file = o.has("file"), has_inline = o.has("inline");
   if (has_file == has_inline) o.fail("", "give exactly one of \"file\" and \"inline\"");
 
@@ -110,9 +114,9 @@ FluxSource parse_table(JsonObject& o, const Common& common) {
   std::function<std::string(std::size_t)> where;
   bool closed_bins = false;
   if (has_file) {
-    const std::string name = o.string("file");
-    const bool csv = o.choice("format", {"csv", "whitespace"}) == "csv";
-    const double scale = unit_scale(o.choice_or("diameter_unit", {"m", "cm", "mm", "um"}, "m"));
+    const std::string name = o.string("file", doc::file);
+    const bool csv = o.choice("format", {"csv", "whitespace"}, doc::format) == "csv";
+    const double scale = unit_scale(o.choice_or("diameter_unit", {"m", "cm", "mm", "um"}, "m", doc::diameter_unit));
     // A table that cannot be found or read is named as the user wrote it, with the JSON path and where it was
     // looked for (the mission's directory, then the shipped tables for a bare name).
     std::filesystem::path path;
@@ -137,6 +141,7 @@ FluxSource parse_table(JsonObject& o, const Common& common) {
     F = t.column(fc);
     const std::string file = path.string();
     auto lines = t.line_of_row;
+    o.document("upper_edge_column", FieldType::any, doc::upper_edge_column);  // per-bin range tables only
     if (o.has("upper_edge_column")) {  // range bins [lower, upper) (ORDEM-style): closed at the top
       if (!per_bin) o.fail("upper_edge_column", "only with \"quantity\": \"per_bin\" (range bins)");
       std::vector<double> upper = t.column(column_of(o, "upper_edge_column", t, csv, "", 1));
@@ -154,19 +159,19 @@ FluxSource parse_table(JsonObject& o, const Common& common) {
     where = [file, lines](std::size_t i) { return fmt::format("{}:{}", file, lines.at(i)); };
     // A shipped table is named by its place in the project, so reports do not depend on the checkout's path.
     src.origin = path == common.resolve(name) ? file : "modules/debris/data/" + name + " (shipped with DTES)";
-    src.label = o.string_or("label", std::filesystem::path(name).filename().string());
+    src.label = o.string_or("label", std::filesystem::path(name).filename().string(), doc::label);
     src.notes = file_notes(text);
   } else {
-    JsonObject in = o.object("inline");
-    d = in.number_array("diameter_m", Bound::any(), 2);
-    F = in.number_array("flux_m2_yr", Bound::any(), 2);
+    JsonObject in = o.object("inline", doc::inline_table);
+    d = in.number_array("diameter_m", Bound::any(), 2, doc::inline_diameter_m);
+    F = in.number_array("flux_m2_yr", Bound::any(), 2, doc::inline_flux_m2_yr);
     const std::string dpath = in.path_of("diameter_m"), fpath = in.path_of("flux_m2_yr");
     if (d.size() != F.size())
       in.fail("flux_m2_yr", fmt::format("has {} values but diameter_m has {}", F.size(), d.size()));
     in.finish();
     where = [dpath](std::size_t i) { return fmt::format("{}/{}", dpath, i); };
     src.origin = "inline";
-    src.label = o.string_or("label", "inline table");
+    src.label = o.string_or("label", "inline table", doc::label);
   }
   detail::set_table_geometry(src);
   if (closed_bins) {
@@ -192,10 +197,10 @@ FluxSource parse_table(JsonObject& o, const Common& common) {
 struct GridKeys { double lo, hi; int ppd; };
 GridKeys parse_grid(JsonObject& o, double default_lo, double default_hi) {
   GridKeys g;
-  g.lo = o.number_or("table_min_diameter_m", default_lo, Bound::positive());
-  g.hi = o.number_or("table_max_diameter_m", default_hi, Bound::positive());
+  g.lo = o.number_or("table_min_diameter_m", default_lo, Bound::positive(), doc::table_min_diameter_m);
+  g.hi = o.number_or("table_max_diameter_m", default_hi, Bound::positive(), doc::table_max_diameter_m);
   if (!(g.hi > g.lo)) o.fail("table_max_diameter_m", fmt::format("must be > table_min_diameter_m = {} m", g.lo));
-  g.ppd = static_cast<int>(o.integer_or("points_per_decade", 20, 2, 1000));
+  g.ppd = static_cast<int>(o.integer_or("points_per_decade", 20, 2, 1000, doc::points_per_decade));
   return g;
 }
 
@@ -208,11 +213,11 @@ FluxSource parse_kessler(JsonObject& o, const Common& common, Settings& s) {
   src.geometry_factor = tether_flux_factor(Geometry::tumbling_plate);
   src.geometry_basis = "orbital debris arrives nearly horizontally: a vertical tether sees 4 × the plate flux (factor 4)";
   src.generated = true;
-  src.label = o.string_or("label", "Kessler NASA-90/91 debris");
+  src.label = o.string_or("label", "Kessler NASA-90/91 debris", doc::label);
   KesslerInputs in;
   in.altitude_km = altitude_km;
-  in.year = o.number("year", Bound::in_closed(1988, 2100));
-  in.f107_sfu = o.number("f107_sfu", Bound::in_closed(50, 400));
+  in.year = o.number("year", Bound::in_closed(1988, 2100), doc::year);
+  in.f107_sfu = o.number("f107_sfu", Bound::in_closed(50, 400), doc::f107_sfu);
   // The fit's validity (MODEL.md §8 "Validity"): an altitude outside it is an input error unless the mission allows
   // extrapolation (then a warning); a year past the growth fit is a warning.
   const bool outside = altitude_km < kKesslerMinAltitude_km || altitude_km > kKesslerMaxAltitude_km;
@@ -230,8 +235,8 @@ FluxSource parse_kessler(JsonObject& o, const Common& common, Settings& s) {
     s.warnings.push_back(fmt::format("Kessler model used for {} ({}), past the end of its growth fit ({}): the flux "
                                      "is the model's projection (q' = 4 %/yr), not a fit to observations",
                                      in.year, o.path_of("year"), kKesslerFitEndYear));
-  in.inclination_deg = o.number_or("inclination_deg", common.orbit.inclination_deg, Bound::in_closed(0, 180));
-  if (auto psi = o.optional_number("psi", Bound::positive())) {
+  in.inclination_deg = o.number_or("inclination_deg", common.orbit.inclination_deg, Bound::in_closed(0, 180), doc::inclination_deg);
+  if (auto psi = o.optional_number("psi", Bound::positive(), doc::psi)) {
     in.psi = *psi;
     src.notes.push_back(fmt::format("Kessler Psi(i) = {} given by the user", in.psi));
   } else {
@@ -262,13 +267,13 @@ FluxSource parse_grun(JsonObject& o, double altitude_km) {
   src.population = Population::meteoroid;
   src.geometry = Geometry::tumbling_plate;
   src.generated = true;
-  src.label = o.string_or("label", "Gruen 1985 meteoroids");
+  src.label = o.string_or("label", "Gruen 1985 meteoroids", doc::label);
   GrunInputs in;
   in.altitude_km = altitude_km;
-  in.particle_density_kg_m3 = o.number_or("particle_density_kg_m3", 2500, Bound::positive());
-  in.earth_focusing = o.boolean_or("earth_focusing", true);
-  in.earth_shielding = o.boolean_or("earth_shielding", true);
-  in.v_infinity_m_s = o.number_or("v_infinity_m_s", 20000, Bound::positive());
+  in.particle_density_kg_m3 = o.number_or("particle_density_kg_m3", 2500, Bound::positive(), doc::particle_density_kg_m3);
+  in.earth_focusing = o.boolean_or("earth_focusing", true, doc::earth_focusing);
+  in.earth_shielding = o.boolean_or("earth_shielding", true, doc::earth_shielding);
+  in.v_infinity_m_s = o.number_or("v_infinity_m_s", 20000, Bound::positive(), doc::v_infinity_m_s);
   src.geometry_factor = grun_wire_factor(in);
   src.geometry_basis += fmt::format(
       ": a vertical wire sees {} × the plate flux ({}; MODEL.md §8, isotropic flux on a wire)",
@@ -321,7 +326,7 @@ std::vector<FluxSource> detail::parse_flux_sources(JsonObject& sec, std::string_
                                                    Settings& s) {
   std::vector<FluxSource> out;
   {
-    const auto& fl = sec.raw(key);
+    const auto& fl = sec.raw(key, key == "flux" ? doc::flux : doc::alternative);
     const std::string base = sec.path_of(key);
     std::vector<std::pair<const nlohmann::json*, std::string>> items;
     if (fl.is_array()) {

@@ -11,6 +11,7 @@
 #include "dtes/debris/master.hpp"
 #include "dtes/error.hpp"
 #include "settings_detail.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::debris::detail {
 
@@ -54,7 +55,7 @@ SpectrumQuantity spectrum_quantity(JsonObject& o, const MasterSpectrum& m) {
     return *m.quantity;
   }
   const auto q = static_cast<SpectrumQuantity>(
-      std::find(names.begin(), names.end(), o.choice("quantity", names)) - names.begin());
+      std::find(names.begin(), names.end(), o.choice("quantity", names, doc::quantity)) - names.begin());
   if (m.quantity && *m.quantity != q)
     o.fail("quantity", fmt::format("\"{}\" contradicts the file's header ({}:{} says {})", said(q), m.file,
                                    m.quantity_line, said(*m.quantity)));
@@ -100,7 +101,7 @@ std::vector<std::size_t> picked_columns(JsonObject& o, const MasterSpectrum& m, 
 }  // namespace
 
 std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::vector<std::string>& warnings) {
-  const std::string name = o.string("file");
+  const std::string name = o.string("file", doc::file);
   // A file that cannot be found or read is named as the user wrote it, at its JSON path (as the flux tables are).
   auto read_named = [&](const char* key, const std::string& given, std::filesystem::path& located) {
     try {
@@ -115,21 +116,21 @@ std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::v
   const MasterSpectrum m = parse_master_spectrum(text, path.string());
   const Geometry geometry = choose<Geometry>(o, "geometry", kGeometryNames);
   const SpectrumQuantity quantity = spectrum_quantity(o, m);
-  const std::vector<std::string> picked = o.has("sources") ? o.string_array("sources") : m.source_columns();
+  const std::vector<std::string> picked = o.has("sources") ? o.string_array("sources", doc::sources) : m.source_columns();
   std::vector<std::string> meteoroids;
-  if (o.has("meteoroid_sources")) meteoroids = o.string_array("meteoroid_sources");
+  if (o.has("meteoroid_sources")) meteoroids = o.string_array("meteoroid_sources", doc::meteoroid_sources);
   else
     for (const auto& c : m.source_columns())
       if (starts_with_ci(c, "met")) meteoroids.push_back(c);  // MASTER names its meteoroid columns MET...
-  const std::string label = o.string_or("label", std::filesystem::path(name).filename().string());
+  const std::string label = o.string_or("label", std::filesystem::path(name).filename().string(), doc::label);
 
   std::optional<MasterSpectrum> sigma;
-  const bool want_sigma = o.boolean_or("uncertainty", o.has("sigma_file"));
+  const bool want_sigma = o.boolean_or("uncertainty", o.has("sigma_file"), doc::uncertainty);
   if (want_sigma) {
     std::filesystem::path sp;
     std::string sigma_text;
     if (o.has("sigma_file")) {
-      sigma_text = read_named("sigma_file", o.string("sigma_file"), sp);
+      sigma_text = read_named("sigma_file", o.string("sigma_file", doc::sigma_file), sp);
     } else {
       sp = master_sigma_path(path.string());
       try {

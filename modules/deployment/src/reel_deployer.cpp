@@ -8,6 +8,7 @@
 #include "dtes/report.hpp"
 #include "settings_detail.hpp"
 #include "tension_servo.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::deployment::detail {
 
@@ -60,13 +61,13 @@ class PassiveDeployerReel final : public TensionServoReel {
 namespace dtes::deployment {
 
 void PassiveDeployerLaw::parse(JsonObject& o, ClosedLoopSettings& c, const std::string&) {
-  spool = detail::parse_deployer(o.object("deployer"));
+  spool = detail::parse_deployer(o.object("deployer", doc::deployer));
   c.reference_length_m = spool.spool_length_m;
   detail::parse_schedule(o, spool);
   if (!(c.initial_length_m < spool.spool_length_m))
     o.fail("initial_length_m", fmt::format("{} m must be less than the spool's {} m", c.initial_length_m,
                                            spool.spool_length_m));
-  c.deployment_time_s = o.number("deployment_time_s", Bound::positive());
+  c.deployment_time_s = o.number("deployment_time_s", Bound::positive(), doc::deployment_time_s);
 }
 
 std::unique_ptr<ReelModel> PassiveDeployerLaw::make_reel(const ClosedLoopSettings& c, const Common& common) const {

@@ -11,6 +11,7 @@
 #include "dtes/report.hpp"
 #include "settings_detail.hpp"
 #include "tension_servo.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::deployment::detail {
 
@@ -66,17 +67,17 @@ class LengthRateReel final : public ClosedLoopReel {
 namespace dtes::deployment {
 
 void LengthRateControlLaw::parse(JsonObject& o, ClosedLoopSettings& c, const std::string&) {
-  c.reference_length_m = o.number("reference_length_m", Bound::positive());
-  gain_length = o.number_or("gain_length", 1.0, Bound::positive());
-  gain_angle = o.number_or("gain_angle", 0.0);
-  gain_angle_rate = o.number_or("gain_angle_rate", -1.0);
+  c.reference_length_m = o.number("reference_length_m", Bound::positive(), doc::reference_length_m);
+  gain_length = o.number_or("gain_length", 1.0, Bound::positive(), doc::gain_length);
+  gain_angle = o.number_or("gain_angle", 0.0, doc::gain_angle);
+  gain_angle_rate = o.number_or("gain_angle_rate", -1.0, doc::gain_angle_rate);
   const double c2 = gain_length - 2 * gain_angle_rate, c1 = 3 - 2 * gain_angle, c0 = 3 * gain_length;
   if (!(c1 > 0)) o.fail("gain_angle", fmt::format("k_theta = {} must be < 1.5 (3 - 2 k_theta > 0, Routh)", gain_angle));
   if (!(c2 > 0 && c2 * c1 > c0))
     o.fail("gain_angle_rate",
            fmt::format("k_thetadot = {} leaves s^3 + {} s^2 + {} s + {} unstable (Routh needs (k_l - 2 k_thetadot)"
                        "(3 - 2 k_theta) > 3 k_l): use k_thetadot < 0", gain_angle_rate, c2, c1, c0));
-  c.deployment_time_s = o.number("deployment_time_s", Bound::positive());
+  c.deployment_time_s = o.number("deployment_time_s", Bound::positive(), doc::deployment_time_s);
 }
 
 std::unique_ptr<ReelModel> LengthRateControlLaw::make_reel(const ClosedLoopSettings& c, const Common& common) const {

@@ -7,6 +7,7 @@
 #include "dtes/report.hpp"
 #include "settings_detail.hpp"
 #include "tension_servo.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::deployment::detail {
 
@@ -27,8 +28,8 @@ namespace dtes::deployment {
 
 void TensionControlLaw::parse(JsonObject& o, ClosedLoopSettings& c, const std::string&) {
   detail::parse_tension_gains(o, tension);
-  c.reference_length_m = o.number("reference_length_m", Bound::positive());
-  c.deployment_time_s = o.number("deployment_time_s", Bound::positive());
+  c.reference_length_m = o.number("reference_length_m", Bound::positive(), doc::reference_length_m);
+  c.deployment_time_s = o.number("deployment_time_s", Bound::positive(), doc::deployment_time_s);
 }
 
 std::unique_ptr<ReelModel> TensionControlLaw::make_reel(const ClosedLoopSettings& c, const Common& common) const {

@@ -11,6 +11,7 @@
 #include "dtes/report.hpp"
 #include "settings_detail.hpp"
 #include "tension_servo.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::deployment::detail {
 
@@ -76,10 +77,10 @@ namespace dtes::deployment {
 void ReferenceTrackingLaw::parse(JsonObject& o, ClosedLoopSettings& c, const std::string& mission_dir) {
   detail::parse_tension_gains(o, tension);
   if (o.has("deployer")) {
-    brake = detail::parse_deployer(o.object("deployer"));
+    brake = detail::parse_deployer(o.object("deployer", doc::deployer));
     c.reference_length_m = brake->spool_length_m;
   }
-  JsonObject r = o.object("reference");
+  JsonObject r = o.object("reference", doc::reference);
   reference = detail::parse_open_loop_law(r, mission_dir);
   if (reference->initial_length_m() != c.initial_length_m)
     o.fail("initial_length_m", fmt::format("{} m differs from the reference's initial length {} m",
@@ -88,7 +89,7 @@ void ReferenceTrackingLaw::parse(JsonObject& o, ClosedLoopSettings& c, const std
   if (brake && !(c.reference_length_m <= brake->spool_length_m))
     o.fail("deployer", fmt::format("the spool's {} m is shorter than the reference's final length {} m",
                                    brake->spool_length_m, c.reference_length_m));
-  c.deployment_time_s = o.number_or("deployment_time_s", reference->t_deploy_end_s(), Bound::positive());
+  c.deployment_time_s = o.number_or("deployment_time_s", reference->t_deploy_end_s(), Bound::positive(), doc::deployment_time_s);
 }
 
 std::unique_ptr<ReelModel> ReferenceTrackingLaw::make_reel(const ClosedLoopSettings& c, const Common& common) const {

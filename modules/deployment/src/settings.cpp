@@ -7,6 +7,7 @@
 #include "dtes/io.hpp"
 #include "dtes/mission_common.hpp"
 #include "settings_detail.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::deployment {
 
@@ -51,18 +52,18 @@ void check_law_rows(const std::vector<double>& t, const std::vector<double>& v, 
 }  // namespace
 
 DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir) {
-  const LawKind kind = *law_kind_from_name(o.choice("kind", open_loop_law_kind_names()));  // (reference: open-loop only)
-  const double l_init = o.number("initial_length_m", Bound::positive());
+  const LawKind kind = *law_kind_from_name(o.choice("kind", open_loop_law_kind_names(), doc::kind));  // (reference: open-loop only)
+  const double l_init = o.number("initial_length_m", Bound::positive(), doc::initial_length_m);
   DeploymentLaw law;
   if (kind == LawKind::constant_then_brake || kind == LawKind::three_phase) {
-    const double v0 = o.number("exit_velocity_m_s", Bound::positive());
-    const double lf = o.number("final_length_m", Bound::positive());
+    const double v0 = o.number("exit_velocity_m_s", Bound::positive(), doc::exit_velocity_m_s);
+    const double lf = o.number("final_length_m", Bound::positive(), doc::final_length_m);
     // The brake point as a length (the paper's l1) or as the distance before the stop (l_f - l1), which keeps the
     // braking the same when a trade study varies the final length.
     if (o.has("brake_length_m") == o.has("brake_distance_m"))
       o.fail("brake_length_m", "give exactly one of brake_length_m or brake_distance_m");
-    const double l1 = o.has("brake_length_m") ? o.number("brake_length_m", Bound::positive())
-                                              : lf - o.number("brake_distance_m", Bound::positive());
+    const double l1 = o.has("brake_length_m") ? o.number("brake_length_m", Bound::positive(), doc::brake_length_m)
+                                              : lf - o.number("brake_distance_m", Bound::positive(), doc::brake_distance_m);
     if (!(l1 < lf))
       o.fail(o.has("brake_length_m") ? "brake_length_m" : "brake_distance_m", fmt::format("{} m must be less than final_length_m = {} m", l1, lf));
     if (!(l_init < l1)) {
@@ -74,9 +75,9 @@ DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir)
     if (kind == LawKind::constant_then_brake) {
       law = DeploymentLaw::constant_then_brake(l_init, v0, l1, lf);
     } else {
-      const double ta = o.number("acceleration_time_s", Bound::positive());
+      const double ta = o.number("acceleration_time_s", Bound::positive(), doc::acceleration_time_s);
       const std::string prof =
-          o.choice_or("acceleration_profile", {"linear_velocity", "linear_acceleration"}, "linear_velocity");
+          o.choice_or("acceleration_profile", {"linear_velocity", "linear_acceleration"}, "linear_velocity", doc::acceleration_profile);
       const bool prop = prof == "linear_acceleration";
       const double l_at_v0 = l_init + v0 * ta * (prop ? 1.0 / 3.0 : 0.5);
       if (!(l_at_v0 <= l1))
@@ -88,11 +89,12 @@ DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir)
     }
   } else {
     std::vector<double> t, v;
+    o.document("file", FieldType::string, doc::file);  // read only when given: documented either way
     if (o.has("table") == o.has("file"))
       o.fail(o.has("table") ? "file" : "table", "give exactly one of \"table\" (inline [[t_s, v_m_s], ...]) or \"file\"");
     if (o.has("table")) {
       std::vector<std::string> where;  // each row's JSON path
-      const nlohmann::json& tab = o.raw("table");
+      const nlohmann::json& tab = o.raw("table", doc::table);
       if (!tab.is_array() || tab.size() < 2)
         o.fail("table", fmt::format("expected an array of at least 2 [t_s, exit_velocity_m_s] pairs, got {}",
                                     describe(tab)));
@@ -108,7 +110,7 @@ DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir)
     } else {
       // Every error in the file names the field that points at it and the file's line ("/deployment/law/file:
       // law.csv:4: ..."), as the flux tables' errors do.
-      const std::string file = o.string("file");
+      const std::string file = o.string("file", doc::file);
       try {
         const std::string full = resolve_path(mission_dir, file);
         const io::NumericTable tab = io::read_csv_table(full);
@@ -143,10 +145,10 @@ Settings parse_settings(JsonObject& d, const Common& common) {
   const std::string& mission_dir = common.mission_dir;
   Settings s;
   {
-    JsonObject lo = d.object("law");
+    JsonObject lo = d.object("law", doc::law);
     std::vector<std::string> kinds = open_loop_law_kind_names();
     for (const auto& name : controller_kind_names()) kinds.push_back(name);
-    const std::string kind = lo.choice("kind", kinds);
+    const std::string kind = lo.choice("kind", kinds, doc::kind);
     if (detail::is_closed_loop_kind(kind)) detail::parse_closed_loop_law(lo, kind, s, mission_dir);
     else s.law = detail::parse_open_loop_law(lo, mission_dir);
   }

@@ -11,25 +11,26 @@
 #include "dtes/deployment/deployment.hpp"
 #include "dtes/io.hpp"
 #include "settings_detail.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::deployment::detail {
 
 DeployerSettings parse_deployer(JsonObject o) {
   DeployerSettings d;
-  d.friction_coefficient = o.number_or("friction_coefficient", d.friction_coefficient, Bound::in_closed(0, 1));
-  d.static_tension_N = o.number_or("static_tension_N", 0.0, Bound::non_negative());
-  d.dynamic_coefficient = o.number_or("dynamic_coefficient", 1.0, Bound::non_negative());
-  d.linear_density_kg_m = o.number_or("linear_density_kg_m", 0.0, Bound::non_negative());
-  d.spool_length_m = o.number("spool_length_m", Bound::positive());
-  d.core_radius_ratio_squared = o.number_or("core_radius_ratio_squared", 0.25, Bound::in_open_closed(0, 1));
-  d.brake_turns_max = o.number_or("brake_turns_max", 6.0, Bound::in_closed(0, 20));
+  d.friction_coefficient = o.number_or("friction_coefficient", d.friction_coefficient, Bound::in_closed(0, 1), doc::friction_coefficient);
+  d.static_tension_N = o.number_or("static_tension_N", 0.0, Bound::non_negative(), doc::static_tension_N);
+  d.dynamic_coefficient = o.number_or("dynamic_coefficient", 1.0, Bound::non_negative(), doc::dynamic_coefficient);
+  d.linear_density_kg_m = o.number_or("linear_density_kg_m", 0.0, Bound::non_negative(), doc::linear_density_kg_m);
+  d.spool_length_m = o.number("spool_length_m", Bound::positive(), doc::spool_length_m);
+  d.core_radius_ratio_squared = o.number_or("core_radius_ratio_squared", 0.25, Bound::in_open_closed(0, 1), doc::core_radius_ratio_squared);
+  d.brake_turns_max = o.number_or("brake_turns_max", 6.0, Bound::in_closed(0, 20), doc::brake_turns_max);
   o.finish();
   return d;
 }
 
 // brake_schedule: a number (constant turns) or [[L_m, n], ...] with increasing lengths.
 void parse_schedule(JsonObject& o, DeployerSettings& d) {
-  const nlohmann::json& v = o.raw("brake_schedule");
+  const nlohmann::json& v = o.raw("brake_schedule", doc::brake_schedule);
   const std::string p = o.path_of("brake_schedule");
   if (v.is_number()) {
     d.schedule_length_m = {0.0};
@@ -58,15 +59,15 @@ void parse_schedule(JsonObject& o, DeployerSettings& d) {
 
 void parse_tension_gains(JsonObject& o, TensionGains& g) {
   // Linear theory (linear_theory.cpp): stable iff a > 3 and b > 0.
-  g.gain_length = o.number("gain_length");
+  g.gain_length = o.number("gain_length", doc::gain_length);
   if (!(g.gain_length > 3))
     o.fail("gain_length", fmt::format("a = {} must be > 3: the linearised in-plane closed loop "
                                       "s^4 + b s^3 + (a+4) s^2 + 3b s + 3(a-3) is unstable otherwise", g.gain_length));
-  g.gain_rate = o.number("gain_rate");
+  g.gain_rate = o.number("gain_rate", doc::gain_rate);
   if (!(g.gain_rate > 0))
     o.fail("gain_rate", fmt::format("b = {} must be > 0: without rate feedback the closed loop does not damp "
                                     "(Routh, s^4 + b s^3 + (a+4) s^2 + 3b s + 3(a-3))", g.gain_rate));
-  g.min_tension_N = o.number_or("min_tension_N", -1.0, Bound::non_negative());
+  g.min_tension_N = o.number_or("min_tension_N", -1.0, Bound::non_negative(), doc::min_tension_N);
 }
 
 namespace {
@@ -110,12 +111,12 @@ bool is_closed_loop_kind(const std::string& kind) {
 void parse_closed_loop_law(JsonObject& o, const std::string& kind, Settings& s, const std::string& mission_dir) {
   ClosedLoopSettings c;
   c.law = law_named(kind);
-  c.initial_length_m = o.number("initial_length_m", Bound::positive());
-  c.max_reel_speed_m_s = o.number_or("max_reel_speed_m_s", 10.0, Bound::positive());
+  c.initial_length_m = o.number("initial_length_m", Bound::positive(), doc::initial_length_m);
+  c.max_reel_speed_m_s = o.number_or("max_reel_speed_m_s", 10.0, Bound::positive(), doc::max_reel_speed_m_s);
   // The reel's tension loop (tension_servo.hpp) or, for a speed actuator, its speed loop's yield time.
   const double loop_default = std::visit([](const auto& m) { return m.kDefaultLoopTime_s; }, c.law);
-  c.tension_loop_time_s = o.number_or("tension_loop_time_s", loop_default, Bound::positive());
-  c.note = o.string_or("note", "");
+  c.tension_loop_time_s = o.number_or("tension_loop_time_s", loop_default, Bound::positive(), doc::tension_loop_time_s);
+  c.note = o.string_or("note", "", doc::note);
   std::visit([&](auto& m) { m.parse(o, c, mission_dir); }, c.law);  // its keys (src/reel_<kind>.cpp)
   const bool deployer = std::visit([](const auto& m) { return takes_deployer<std::decay_t<decltype(m)>>(); }, c.law);
   if (!deployer && o.has("deployer")) o.fail("deployer", "a passive deployer goes with kind " + deployer_kinds());
@@ -127,14 +128,14 @@ void parse_closed_loop_law(JsonObject& o, const std::string& kind, Settings& s, 
 
 ObservedDeployment parse_observed(JsonObject o) {
   ObservedDeployment ob;
-  ob.final_length_m = o.number_or("final_length_m", -1, Bound::positive());
-  ob.deployment_time_s = o.number_or("deployment_time_s", -1, Bound::positive());
-  ob.max_libration_deg = o.number_or("max_libration_deg", -1, Bound::non_negative());
-  ob.final_speed_m_s = o.number_or("final_speed_m_s", -1, Bound::non_negative());
-  ob.swing_deg = o.number_or("swing_deg", -1, Bound::non_negative());
-  ob.source = o.string("source");
-  ob.outcome = o.choice_or("outcome", {"nominal", "marginal", "fails"}, "");
-  ob.outcome_basis = o.string_or("outcome_basis", "");
+  ob.final_length_m = o.number_or("final_length_m", -1, Bound::positive(), doc::final_length_m);
+  ob.deployment_time_s = o.number_or("deployment_time_s", -1, Bound::positive(), doc::deployment_time_s);
+  ob.max_libration_deg = o.number_or("max_libration_deg", -1, Bound::non_negative(), doc::max_libration_deg);
+  ob.final_speed_m_s = o.number_or("final_speed_m_s", -1, Bound::non_negative(), doc::final_speed_m_s);
+  ob.swing_deg = o.number_or("swing_deg", -1, Bound::non_negative(), doc::swing_deg);
+  ob.source = o.string("source", doc::source);
+  ob.outcome = o.choice_or("outcome", {"nominal", "marginal", "fails"}, "", doc::outcome);
+  ob.outcome_basis = o.string_or("outcome_basis", "", doc::outcome_basis);
   if (!ob.outcome.empty() && ob.outcome_basis.empty())
     o.fail("outcome_basis", "missing: say why the flight's deployment counts as \"" + ob.outcome + "\"");
   o.finish();

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "dtes/json_reader.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::lifetime {
 
@@ -64,7 +65,7 @@ std::string_view kind_name(const AtmosphereSpec& spec) {
 }
 
 AtmosphereSpec parse_atmosphere(JsonObject& a, const AtmosphereContext& ctx) {
-  const std::string kind = a.choice("kind", atmosphere_kind_names());
+  const std::string kind = a.choice("kind", atmosphere_kind_names(), doc::kind);
   AtmosphereSpec spec{parse_kind(kind, a, ctx), shipped_atmosphere_tables()};
   a.finish();
   return spec;

@@ -321,7 +321,7 @@ Settings parse_settings(JsonObject& section, const Common& common, const std::op
                                "and verdict below assumes it",
                                kAssumedEpochUtc);
   }
-  JsonObject a = section.object("atmosphere");
+  JsonObject a = section.object("atmosphere", doc::atmosphere);
   s.atmosphere = parse_atmosphere(a, {common, s.epoch_unix_s});
   // The long-range cycle of the Monte Carlo and of the compliance basis: the atmosphere's own solar_cycle, else the
   // observed-record cycle (MODEL.md §15); /lifetime/monte_carlo/solar_cycle overrides it.
@@ -344,7 +344,7 @@ Settings parse_settings(JsonObject& section, const Common& common, const std::op
   s.lower_body = index_in<LowerBody>(bodies, section.choice_or("lower_body", bodies, std::string(name_of(LowerBody::sub)), doc::lower_body));
   s.corotating_atmosphere = section.boolean_or("corotating_atmosphere", false, doc::corotating_atmosphere);
   const bool lengths_given = section.has("tether_lengths_m");
-  const bool lengths_are_list = lengths_given && section.raw("tether_lengths_m").is_array();
+  const bool lengths_are_list = lengths_given && section.raw("tether_lengths_m", doc::tether_lengths_m).is_array();
   s.tether_lengths_m = parse_lengths(section, common);
   if (auto mc = section.optional_object("monte_carlo", doc::monte_carlo)) {
     s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000, doc::mc_cases));

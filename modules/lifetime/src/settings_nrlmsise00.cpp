@@ -9,6 +9,7 @@
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
 #include "parsed_file_cache.hpp"
+#include "settings_doc.hpp"
 
 namespace dtes::lifetime {
 
@@ -26,15 +27,17 @@ std::shared_ptr<const SpaceWeatherTable> space_weather_table(const std::string& 
 // msafe_file and msafe_percentile (5, 50 or 95): the forecast's percentile column the decay follows. A file whose
 // last month is before the epoch is out of date: an error naming its last row.
 void parse_msafe_settings(JsonObject& a, const Common& common, Nrlmsise00Settings& s) {
+  a.document("msafe_file", FieldType::string, doc::msafe_file);  // read only when given: documented either way
+  a.document("msafe_percentile", FieldType::integer, doc::msafe_percentile);
   if (!a.has("msafe_file")) {
     if (a.has("msafe_percentile")) a.fail("msafe_percentile", "only used with \"msafe_file\"");
     return;
   }
-  const std::string name = a.string("msafe_file");
+  const std::string name = a.string("msafe_file", doc::msafe_file);
   if (!a.has("msafe_percentile"))
     a.fail("msafe_percentile", "required with \"msafe_file\": 5, 50 or 95 (the 5 % column, low activity, is the "
                                "conservative one for a lifetime limit)");
-  s.msafe_percentile = static_cast<int>(a.integer("msafe_percentile", 5, 95));
+  s.msafe_percentile = static_cast<int>(a.integer("msafe_percentile", 5, 95, doc::msafe_percentile));
   if (s.msafe_percentile != 5 && s.msafe_percentile != 50 && s.msafe_percentile != 95)
     a.fail("msafe_percentile", fmt::format("expected 5, 50 or 95 (the MSAFE columns), got {}", s.msafe_percentile));
   s.msafe_z = (s.msafe_percentile - 50) / 45.0 * kMsafeZ95;
@@ -79,12 +82,12 @@ void parse_nrlmsise00(JsonObject& a, const Common& common, double epoch_unix_s, 
     s.unused_raan_deg = common.orbit.raan_deg;
     s.node_local_time_cycle_days = drift > 0 ? 2 * constants::pi / drift / 86400.0 : 0.0;
   }
-  s.u_samples = static_cast<int>(a.integer_or("u_samples", s.u_samples, 4, 1024));
-  s.node_time_samples = static_cast<int>(a.integer_or("node_time_samples", s.node_time_samples, 1, 256));
+  s.u_samples = static_cast<int>(a.integer_or("u_samples", s.u_samples, 4, 1024, doc::u_samples));
+  s.node_time_samples = static_cast<int>(a.integer_or("node_time_samples", s.node_time_samples, 1, 256, doc::node_time_samples));
   if (s.ltan_h && a.has("node_time_samples"))
     a.fail("node_time_samples", "not used with /orbit/ltan_h (the ascending node's local time is fixed)");
   if (s.ltan_h) s.node_time_samples = 1;
-  s.time_node_days = static_cast<int>(a.integer_or("time_node_days", s.time_node_days, 1, 60));
+  s.time_node_days = static_cast<int>(a.integer_or("time_node_days", s.time_node_days, 1, 60, doc::time_node_days));
 
   const bool constant = a.has("f107_sfu") || a.has("f107a_sfu") || a.has("ap");
   if (constant && (a.has("space_weather_file") || a.has("solar_cycle")))
@@ -92,14 +95,14 @@ void parse_nrlmsise00(JsonObject& a, const Common& common, double epoch_unix_s, 
            "give either constant space weather (f107_sfu, f107a_sfu, ap) or a space-weather file and cycle");
   if (constant) {
     s.source = MsisWeatherSource::constant;
-    s.constant.f107_previous_day_sfu = a.number("f107_sfu", Bound::in_closed(50, 400));
-    s.constant.f107a_sfu = a.number_or("f107a_sfu", s.constant.f107_previous_day_sfu, Bound::in_closed(50, 400));
-    s.constant.ap_daily = a.number_or("ap", kAssumedMeanAp, Bound::in_closed(0, 400));
+    s.constant.f107_previous_day_sfu = a.number("f107_sfu", Bound::in_closed(50, 400), doc::f107_sfu);
+    s.constant.f107a_sfu = a.number_or("f107a_sfu", s.constant.f107_previous_day_sfu, Bound::in_closed(50, 400), doc::f107a_sfu);
+    s.constant.ap_daily = a.number_or("ap", kAssumedMeanAp, Bound::in_closed(0, 400), doc::ap);
     return;
   }
   s.source = MsisWeatherSource::file;
   if (a.has("space_weather_file")) {
-    s.table_name = a.string("space_weather_file");
+    s.table_name = a.string("space_weather_file", doc::space_weather_file);
     try {  // a file that cannot be read or parsed: the field that names it, then the file's line
       s.table = space_weather_table(common.resolve(s.table_name));
     } catch (const InputError& e) {
@@ -109,7 +112,7 @@ void parse_nrlmsise00(JsonObject& a, const Common& common, double epoch_unix_s, 
     s.table_name = "shipped SW-All.csv (CelesTrak, snapshot 2026-04)";
     s.table = space_weather_table(io::data_file(kShippedSpaceWeather).string());
   }
-  if (auto c = a.optional_object("solar_cycle")) {
+  if (auto c = a.optional_object("solar_cycle", doc::solar_cycle)) {
     s.cycle = parse_solar_cycle(*c, Bound::in_closed(1, 1000));  // NRLMSISE-00's F10.7 range
     s.cycle_given = true;
   } else {

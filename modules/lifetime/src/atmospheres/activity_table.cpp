@@ -4,13 +4,14 @@
 #include <fmt/format.h>
 
 #include "dtes/json_reader.hpp"
+#include "../settings_doc.hpp"
 
 namespace dtes::lifetime {
 
 ActivityTableSpec ActivityTableSpec::parse(JsonObject& a, const AtmosphereContext&) {
   std::vector<std::string> levels;
   for (int l = 0; l < kActivityLevels; ++l) levels.emplace_back(level_name(static_cast<ActivityLevel>(l)));
-  const std::string chosen = a.choice("level", levels);
+  const std::string chosen = a.choice("level", levels, doc::level);
   ActivityTableSpec spec;
   spec.level = static_cast<ActivityLevel>(std::find(levels.begin(), levels.end(), chosen) - levels.begin());
   return spec;

@@ -4,15 +4,16 @@
 #include <fmt/format.h>
 
 #include "dtes/json_reader.hpp"
+#include "../settings_doc.hpp"
 
 namespace dtes::lifetime {
 
 ExponentialSpec ExponentialSpec::parse(JsonObject& a, const AtmosphereContext&) {
-  const double h0 = a.number("reference_altitude_km", Bound::non_negative()) * 1e3;
-  const double rho0 = a.number("reference_density_kg_m3", Bound::positive());
-  const double H = a.number("scale_height_km", Bound::positive()) * 1e3;
-  const double lo = a.number_or("min_altitude_km", 0.0, Bound::non_negative()) * 1e3;
-  const double hi = a.number_or("max_altitude_km", 2000.0, Bound::positive()) * 1e3;
+  const double h0 = a.number("reference_altitude_km", Bound::non_negative(), doc::reference_altitude_km) * 1e3;
+  const double rho0 = a.number("reference_density_kg_m3", Bound::positive(), doc::reference_density_kg_m3);
+  const double H = a.number("scale_height_km", Bound::positive(), doc::scale_height_km) * 1e3;
+  const double lo = a.number_or("min_altitude_km", 0.0, Bound::non_negative(), doc::min_altitude_km) * 1e3;
+  const double hi = a.number_or("max_altitude_km", 2000.0, Bound::positive(), doc::max_altitude_km) * 1e3;
   if (hi <= lo) a.fail("max_altitude_km", "must exceed min_altitude_km");
   return {single_exponential(h0, rho0, H, lo, hi)};
 }

@@ -8,23 +8,28 @@
 #include "../atmosphere_parsing.hpp"
 #include "dtes/error.hpp"
 #include "dtes/mission_common.hpp"
+#include "../settings_doc.hpp"
 
 namespace dtes::lifetime {
 
 F107Spec F107Spec::parse(JsonObject& a, const AtmosphereContext& ctx) {
   F107Spec spec;
+  // Keys read only when given (a file the mission names): documented here, so the schema has them either way.
+  a.document("space_weather_file", FieldType::string, doc::space_weather_file);
+  a.document("start_date", FieldType::string, doc::start_date);
+  a.document("f107_column", FieldType::string, doc::f107_column);
   const int given = a.has("f107_sfu") + a.has("space_weather_file") + a.has("solar_cycle");
   if (given != 1) a.fail("f107_sfu", "give exactly one of \"f107_sfu\", \"space_weather_file\" or \"solar_cycle\"");
   if (a.has("f107_sfu")) {
     spec.source = FluxSource::constant;
-    spec.f107_sfu = a.number("f107_sfu", Bound::in_closed(65, 300));
+    spec.f107_sfu = a.number("f107_sfu", Bound::in_closed(65, 300), doc::f107_sfu);
   } else if (a.has("solar_cycle")) {
     spec.source = FluxSource::solar_cycle;
-    spec.cycle = parse_solar_cycle(a.object("solar_cycle"), Bound::positive());
+    spec.cycle = parse_solar_cycle(a.object("solar_cycle", doc::solar_cycle), Bound::positive());
   } else {
     spec.source = FluxSource::space_weather_file;
-    const std::string name = a.string("space_weather_file"), column = a.string_or("f107_column", "F10.7_OBS_CENTER81");
-    const std::string start = a.string("start_date");
+    const std::string name = a.string("space_weather_file", doc::space_weather_file), column = a.string_or("f107_column", "F10.7_OBS_CENTER81", doc::f107_column);
+    const std::string start = a.string("start_date", doc::start_date);
     if (long long day; !parse_date(start, day)) a.fail("start_date", fmt::format("expected YYYY-MM-DD, got \"{}\"", start));
     try {  // an unreadable or malformed file: the field that names it, then the file's line
       spec.series = space_weather_series(ctx.common.resolve(name), column, start);

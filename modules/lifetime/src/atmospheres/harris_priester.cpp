@@ -7,15 +7,16 @@
 #include "dtes/json_reader.hpp"
 #include "dtes/lifetime/sso_geometry.hpp"
 #include "dtes/mission_common.hpp"
+#include "../settings_doc.hpp"
 
 namespace dtes::lifetime {
 
 HarrisPriesterSpec HarrisPriesterSpec::parse(JsonObject& a, const AtmosphereContext& ctx) {
   const Common& common = ctx.common;
   HarrisPriesterSpec spec;
-  auto n = a.optional_number("harris_priester_exponent", Bound::in_closed(1, 12));
+  auto n = a.optional_number("harris_priester_exponent", Bound::in_closed(1, 12), doc::harris_priester_exponent);
   spec.exponent = n ? *n : HarrisPriesterAtmosphere::exponent_from_inclination(common.orbit.inclination_deg);
-  if (auto beta = a.optional_number("harris_priester_beta_deg", Bound::in_closed(-90, 90))) {
+  if (auto beta = a.optional_number("harris_priester_beta_deg", Bound::in_closed(-90, 90), doc::harris_priester_beta_deg)) {
     spec.beta_rad = *beta * constants::pi / 180;
     spec.beta_source = a.path_of("harris_priester_beta_deg");
   } else if (common.orbit.ltan_h || common.orbit.raan_deg) {
