@@ -1,4 +1,5 @@
 #include "dtes/json_reader.hpp"
+#include "json_pointer_token.hpp"
 
 #include <fmt/format.h>
 
@@ -71,17 +72,7 @@ bool check_part(const std::function<void()>& part) {
   }
 }
 
-namespace {
-std::string escape_pointer_token(std::string_view key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
-}  // namespace
+using detail::escape_pointer_token;
 
 JsonObject::JsonObject(const json& j, std::string path) : j_(&j), path_(std::move(path)) {
   if (!j.is_object())

@@ -12,22 +12,13 @@
 
 #include "dtes/io.hpp"
 #include "dtes/json_reader.hpp"
+#include "json_pointer_token.hpp"
 
 namespace dtes {
 
 using nlohmann::json;
 
-namespace {
-std::string escape_pointer_token(std::string_view key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
-}  // namespace
+using detail::escape_pointer_token;
 
 namespace {
 
