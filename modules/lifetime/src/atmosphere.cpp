@@ -30,8 +30,7 @@ std::size_t ExponentialBands::band(double h) const {
 }
 
 double ExponentialBands::density_kg_m3(double h) const {
-  const std::size_t i = band(h);
-  return base_density_kg_m3[i] * std::exp(-(h - base_altitude_m[i]) / scale_height_m[i]);
+  return density_in_band(band(h), h);
 }
 
 namespace {
@@ -303,8 +302,7 @@ double F107Atmosphere::density_unchecked(double h, const AtmosphereState& st) co
   const ExponentialBands& A = levels_[l];
   const ExponentialBands& B = levels_[l + 1];
   const std::size_t i = A.band(h);  // the same band in both levels (shared nodes)
-  const double a = A.base_density_kg_m3[i] * std::exp(-(h - A.base_altitude_m[i]) / A.scale_height_m[i]);
-  const double b = B.base_density_kg_m3[i] * std::exp(-(h - B.base_altitude_m[i]) / B.scale_height_m[i]);
+  const double a = A.density_in_band(i, h), b = B.density_in_band(i, h);
   return std::exp((1 - w) * std::log(a) + w * std::log(b));
 }
 

@@ -3,6 +3,7 @@
 // vertical tether sweeps. Every tabulated model here is piecewise exponential in altitude (Vallado's bands, or
 // log-linear interpolation between table nodes), so the column integral is exact, not quadrature.
 // Solar activity is a separate object (solar_activity.hpp) that the F10.7 atmosphere is given, as in Orekit.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
@@ -19,6 +20,9 @@ struct ExponentialBands {
   double min_altitude_m() const { return base_altitude_m.front(); }
   std::size_t band(double altitude_m) const;               // index i with h_i ≤ h (clamped to the table)
   double density_kg_m3(double altitude_m) const;           // no range check
+  double density_in_band(std::size_t i, double altitude_m) const {  // band i's ρ0_i exp(−(h − h_i)/H_i)
+    return base_density_kg_m3[i] * std::exp(-(altitude_m - base_altitude_m[i]) / scale_height_m[i]);
+  }
   double column_kg_m2(double from_m, double to_m) const;   // exact ∫_from^to ρ dh, from ≤ to, no range check
 };
 
