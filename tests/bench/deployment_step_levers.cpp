@@ -5,6 +5,8 @@
 //                  sampling, peaks and events);
 //   Fehlberg78     Boost.Odeint's runge_kutta_fehlberg78, controlled (a higher-order pair, no dense output);
 //   BulirschStoer  Boost.Odeint's bulirsch_stoer (extrapolation);
+//   Exponential    the exponential Runge–Kutta 4(3) of axial_exponential.hpp, exact on the axial block (a
+//                  prototype: MODEL.md §2.1 says what it reached and why the run does not use it);
 //   QuasiStatic    Dopri5 on the transverse and centre-of-mass dynamics alone, the axial coordinate held at
 //                  l = l₀(t), l̇ = l̇₀(t) (inextensible). Not the model: the step count an exact or implicit
 //                  treatment of the axial mode could approach, since the transverse equations do not see T
@@ -21,6 +23,7 @@
 
 #include "../deployment/baseline_mission.hpp"
 #include "tether_strands.hpp"
+#include "axial_exponential.hpp"
 #include "two_body.hpp"
 
 namespace {
@@ -31,7 +34,7 @@ using namespace dtes::deployment::detail::two_body;
 using S = State<2, 0>;
 using Checker = dtes::deployment::detail::TwoBodyErrorChecker<2, 0>;
 
-enum class Method { dopri5, fehlberg78, bulirsch_stoer, quasi_static };
+enum class Method { dopri5, fehlberg78, bulirsch_stoer, quasi_static, exponential };
 
 struct Counts {
   long steps = 0, rhs = 0;
@@ -78,6 +81,18 @@ void dopri5_segment(System&& sys, S& x, double t, double t_end, double& dt, doub
   dt = dense.current_time_step();
 }
 
+// The run's system with the axial block of its Jacobian (axial_exponential.hpp; taut, no damper).
+struct AxialSystem {
+  TwoBody<2, 0, OpenLoopReel> sys;
+  void operator()(const S& x, S& dxdt, double t) const { sys(x, dxdt, t); }
+  std::pair<double, double> axial_block(const S& s, double t) const {
+    const auto f = detail::two_body_frame<2, 0>(s, *sys.p);
+    const TetherKinematics k = kinematics<2, 0, OpenLoopReel>(f, s, *sys.reel, t);
+    const double inv_l0 = 1.0 / k.l0, cA = sys.p->damping.cA(k.l0);
+    return {-sys.p->inv_mr * (sys.p->EA - cA * k.l0dot * inv_l0) * inv_l0, -sys.p->inv_mr * cA * inv_l0};
+  }
+};
+
 Counts integrate(Method method, double tol) {
   const fixture::Mission m = fixture::baseline();
   const Params p = baseline_params(m);
@@ -109,6 +124,18 @@ Counts integrate(Method method, double tol) {
       dopri5_segment(std::ref(sys), x, t, te, dt, tol, n);
     } else if (method == Method::quasi_static) {
       dopri5_segment(quasi_static, x, t, te, dt, tol, n);
+    } else if (method == Method::exponential) {
+      detail::AxialExponentialRK<S, Checker, Lay<2>::l> ex{Checker{tol, tol}};
+      AxialSystem axial{sys};
+      ex.initialize(x, t, dt);
+      while (ex.current_time() < te) {
+        if (ex.current_time() + ex.current_time_step() > te)
+          ex.initialize(ex.current_state(), ex.current_time(), te - ex.current_time());
+        ex.do_step(axial);
+        ++n.steps;
+      }
+      x = ex.current_state();
+      dt = ex.current_time_step();
     } else if (method == Method::fehlberg78) {
       odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<S>, Checker> c{Checker{tol, tol}};
       n.steps += static_cast<long>(odeint::integrate_adaptive(c, std::ref(sys), x, t, te, dt));
@@ -136,4 +163,5 @@ void BM_DeploymentStepLevers(benchmark::State& state, Method method) {
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Dopri5, Method::dopri5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Fehlberg78, Method::fehlberg78)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, BulirschStoer, Method::bulirsch_stoer)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Exponential, Method::exponential)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, QuasiStatic, Method::quasi_static)->Unit(benchmark::kMillisecond);

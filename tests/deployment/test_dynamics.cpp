@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../bench/axial_exponential.hpp"
 #include "baseline_mission.hpp"
 
 using namespace dtes;
@@ -179,4 +180,44 @@ TEST(TwoBody, CsvHasTheDocumentedHeaderAndOneRowPerSample) {
   EXPECT_EQ(r.samples.size(), 43u);
   EXPECT_EQ(r.samples.back().t_s, 41098.0);
   EXPECT_EQ(r.samples[39].t_s, 39000.0);
+}
+
+// The exponential Runge–Kutta prototype of the step-lever benchmark (tests/bench/axial_exponential.hpp, MODEL.md
+// §2.1) is exact on the free damped axial oscillator with a constant forcing, u'' + 2ζωu' + ω²u = F, at any hω (its
+// point: the stiff mode no longer limits the step), step end and dense output, against the closed form
+// u = F/ω² + e^(−ζωt)(A cos ω_d t + B sin ω_d t). An explicit pair is unstable beyond hω ≈ 3.3.
+
+namespace {
+using Pair = std::array<double, 2>;
+struct NoError {  // the step is taken as asked: this checks the formula, not the control
+  double error(const Pair&, const Pair&, const Pair&, double) const { return 0.0; }
+};
+struct DampedOscillator {
+  double w, zeta, F;
+  void operator()(const Pair& u, Pair& du, double) const {
+    du[0] = u[1];
+    du[1] = -w * w * u[0] - 2 * zeta * w * u[1] + F;
+  }
+  std::pair<double, double> axial_block(const Pair&, double) const { return {-w * w, -2 * zeta * w}; }
+};
+}  // namespace
+
+TEST(AxialExponential, ExactOnTheForcedDampedOscillatorAtAnyStep) {
+  const DampedOscillator sys{2.0, 0.01, 3.0};
+  const double wd = sys.w * std::sqrt(1 - sys.zeta * sys.zeta), A = 1 - sys.F / (sys.w * sys.w),
+               B = sys.zeta * sys.w * A / wd;
+  auto exact = [&](double t) {
+    return sys.F / (sys.w * sys.w) + std::exp(-sys.zeta * sys.w * t) * (A * std::cos(wd * t) + B * std::sin(wd * t));
+  };
+  for (double hw : {0.2, 2.0, 20.0, 100.0}) {
+    const double h = hw / sys.w;
+    detail::AxialExponentialRK<Pair, NoError, 0> step{NoError{}};
+    step.initialize({1.0, 0.0}, 0.0, h);
+    DampedOscillator s = sys;
+    step.do_step(s);
+    Pair mid;
+    step.calc_state(0.37 * h, mid);
+    EXPECT_NEAR(step.current_state()[0], exact(h), 1e-13) << hw;
+    EXPECT_NEAR(mid[0], exact(0.37 * h), 1e-13) << hw;
+  }
 }
