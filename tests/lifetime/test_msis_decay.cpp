@@ -2,7 +2,10 @@
 // settings and errors, and TiPS at 1 022 km.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <iterator>
+#include <vector>
 
 #include "baseline_mission.hpp"
 #include "dtes/constants.hpp"
@@ -136,6 +139,40 @@ TEST(MsisOrbitAverage, SharedPartsGiveTheModelsOwnAverageBitForBit) {
     for (const double h_km : {130.0, 400.0, 700.0})
       EXPECT_EQ(atm.orbit_average_density_kg_m3(h_km * 1e3, day), direct_orbit_average(*s, h_km, 83))
           << "i = " << s->inclination_deg << "°, F10.7 " << s->constant.f107_previous_day_sfu << ", " << h_km << " km";
+  }
+}
+
+// The batch's closed form above 450 km (every species diffusive in the Bates profile, evaluated for the points
+// together) and the whole model below it, in one batch whose heights straddle 450 km and reach the model's top, in a
+// quiet and a storm-time weather: the sum is the separate columns' to the last bit.
+TEST(MsisOrbitAverage, BatchAbove450KmGivesTheColumnsOwnDensitiesBitForBit) {
+  std::vector<nrlmsise00::Place> places;
+  for (int k = 0; k < 40; ++k) {
+    nrlmsise00::Inputs in;
+    in.ut_s = 2160.0 * k;
+    in.latitude_deg = -85.0 + 170.0 * std::fmod(k * 0.618034, 1.0);
+    in.longitude_deg = -180.0 + 9.0 * k;
+    in.local_solar_time_h = std::fmod(0.6 * k + 3.0, 24.0);
+    places.emplace_back(in);
+  }
+  const double heights[] = {449.99, 450.0, 450.01, 451.0, 600.0, 1000.0, 2500.0, 130.0, 72.5, 50.0, 300.0, 455.0};
+  std::vector<double> z;
+  for (std::size_t k = 0; k < places.size(); ++k) z.push_back(heights[k % std::size(heights)]);
+  const nrlmsise00::Day day(172);
+  const nrlmsise00::OrbitLevels levels(places, z);
+  for (const auto& [f107, f107a, ap] : {std::array<double, 3>{70, 72, 4}, std::array<double, 3>{250, 180, 300}}) {
+    const nrlmsise00::Weather weather(f107, f107a, ap);
+    const nrlmsise00::OrbitColumns batch(places, day, weather, nrlmsise00::OrbitParts(places, day, ap));
+    double sum = 0;
+    for (std::size_t k = 0; k < places.size(); ++k)
+      sum += nrlmsise00::Column(places[k], day, weather).at(z[k]).drag_mass_density_kg_m3;
+    EXPECT_EQ(batch.drag_density_sum_kg_m3(levels), sum) << "F10.7 " << f107 << ", Ap " << ap;
+    // All above 450 km: the closed form alone.
+    const nrlmsise00::OrbitLevels high(places, std::vector<double>(places.size(), 700.0));
+    double high_sum = 0;
+    for (const auto& place : places)
+      high_sum += nrlmsise00::Column(place, day, weather).at(700.0).drag_mass_density_kg_m3;
+    EXPECT_EQ(batch.drag_density_sum_kg_m3(high), high_sum) << "F10.7 " << f107 << ", Ap " << ap;
   }
 }
 

@@ -58,10 +58,11 @@ namespace detail {
 Output output_at(const Column::Impl& p, double z_km, const AltitudeParts* level = nullptr);
 // The activity-independent parts of the column at `place` on `day` with the daily Ap of `weather`.
 ColumnParts column_parts(const Place::Impl& place, const Day::Impl& day, const Weather::Impl& weather);
-// Fills p as Column(place, day, weather) does, from that column's expansions (from column_parts of the same place,
-// day and daily Ap) and the activity its parts left; `day` must outlive p unless p.day_owned holds it.
+// Fills p as Column(place, day, weather) does, from that column's drivers (thermosphere_drivers() of its expansions,
+// from column_parts of the same place, day and daily Ap) and the activity its parts left; `day` must outlive p
+// unless p.day_owned holds it.
 void prepare_shared(Column::Impl& p, const Place::Impl& place, const Day::Impl& day, const Weather::Impl& weather,
-                    const Expansions& g, const ApActivity& activity);
+                    const ThermosphereDrivers& drivers, const ApActivity& activity);
 
 }  // namespace detail
 }  // namespace dtes::lifetime::nrlmsise00

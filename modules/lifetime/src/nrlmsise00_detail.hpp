@@ -5,7 +5,9 @@
 // to SI at the end. The angular constants below are the rounded values the model was fitted and checked with;
 // the published check values are reproduced only with these, not with exact π/180 etc.
 #include <array>
+#include <cstddef>
 #include <string_view>
+#include <vector>
 
 #include "dtes/lifetime/nrlmsise00.hpp"
 
@@ -316,8 +318,42 @@ RegimeProfiles regime_profiles(const ThermosphereRegime& r, const ThermosphereDr
 struct AltitudeParts {
   ChemistryTransition o2;
   double hot_oxygen_removal = 0;  // exp(−zsht/zsho·(exp(−(z − zmho)/zsht) − 1))
+  double zeta = 0;                // ζ(z, zlb): the Bates profile's geopotential height (the level's, at z ≥ za)
 };
 AltitudeParts altitude_parts(double altitude_km, const Coefficients& c, const Gravity& g);
+// The thermosphere above the highest mixing top (kUpperRegimeBottomKm; above za and 300 km too) for many columns at
+// once (the orbit batch, issue #24). There no species is blended or corrected for its mixing ratio and no spline is
+// needed: each density is the Bates profile's closed form n_lb·exp((1 + α + γ)·ln(TLB/T) + min(−s·γ·ζ, ln 50)) with
+// T = T∞ − (T∞ − TLB)·e^(−s·ζ), γ = m·g(zlb)/(s·R·T∞), O₂ times its CCOR2 departure, anomalous O isothermal at its own
+// temperature times its removal factor. What depends on the column alone (T∞, TLB, s, each species' γ-factors and
+// lower-boundary density) is computed once per column (UpperColumns), ζ once per place and altitude node
+// (AltitudeParts), and the points' arithmetic runs as loops over the points (structure of arrays), each value with
+// thermosphere()'s operations in its order: the same bits.
+inline constexpr double kUpperRegimeBottomKm = 450.0;  // the regime holds for z > this
+inline constexpr int kUpperSpecies = 7;                // ThermosphereDrivers::lower_boundary[0..6]: N₂ … N
+struct UpperColumns {
+  std::size_t n = 0;
+  std::vector<double> t_inf, t_span, t_lb, minus_s;  // T∞, T∞ − TLB, TLB, −s
+  // Per species k (lower_boundary order): 1 + α + γ, −s·γ, and the density at zlb [cm⁻³]; anomalous O's likewise.
+  std::array<std::vector<double>, kUpperSpecies> power, decay, boundary;
+  std::vector<double> hot_decay, hot_boundary;
+  std::vector<char> closed_form;  // false: T∞ = TLB (isothermal), left to thermosphere()
+  double o2_ratio = 0;            // O₂'s CCOR2 amplitude (its solar factor: the weather's alone)
+  void reserve(std::size_t columns) {
+    for (auto* v : {&t_inf, &t_span, &t_lb, &minus_s, &hot_decay, &hot_boundary}) v->reserve(columns);
+    for (int k = 0; k < kUpperSpecies; ++k)
+      for (auto* v : {&power[k], &decay[k], &boundary[k]}) v->reserve(columns);
+    closed_form.reserve(columns);
+  }
+};
+// Appends one column (its drivers, the place's gravity); `solar` as thermosphere()'s: 1 + s₁·pdl[0][23]·(F10.7A − 150).
+void add_upper_column(UpperColumns& columns, const ThermosphereDrivers& drivers, const Gravity& g,
+                      const Coefficients& c, double solar);
+// The drag mass density [kg/m³] of points [first, first + count) of `columns`, point i at the altitude node whose
+// parts are level[i] (each above kUpperRegimeBottomKm; the caller checks and falls back to thermosphere()).
+void upper_drag_densities(const UpperColumns& columns, const AltitudeParts* level, std::size_t first,
+                          std::size_t count, double* kg_m3);
+
 // `shared`: a column's profiles for the regime of altitude_km, used if it is that regime (else built here);
 // `level`: altitude_parts(altitude_km, c, g) if at hand (else computed here).
 Thermosphere thermosphere(double altitude_km, const ThermosphereDrivers& drivers, const Situation& at,

@@ -352,9 +352,9 @@ ColumnParts column_parts(const Place::Impl& place, const Day::Impl& day, const W
 }
 
 // The same steps as prepare(), each shared part taken from where it was computed once: make_situation's weather
-// fields, then the drivers from the expansions.
+// fields, then the drivers (from the expansions).
 void prepare_shared(Column::Impl& p, const Place::Impl& where, const Day::Impl& day, const Weather::Impl& w,
-                    const Expansions& g, const ApActivity& activity) {
+                    const ThermosphereDrivers& drivers, const ApActivity& activity) {
   const Coefficients& c = Coefficients::shipped();
   p.in = where.in;
   p.in.day_of_year = day.day_of_year;
@@ -371,7 +371,7 @@ void prepare_shared(Column::Impl& p, const Place::Impl& where, const Day::Impl& 
   p.g = where.g;
   p.day = &day.phases;
   p.activity = activity;
-  p.drivers = thermosphere_drivers(g, p.at, p.sw, c, day.phases);
+  p.drivers = drivers;
   p.shares_regimes = true;
 }
 
@@ -383,9 +383,11 @@ Column::Column(const Place& place, const Day& day, const Weather& weather) {
   Situation at = place.impl_->at;  // its F10.7 departures, as prepare_shared sets them
   at.f107_minus_mean = weather.impl_->f107_sfu - weather.impl_->f107a_sfu;
   at.mean_minus_150 = weather.impl_->f107a_sfu - 150.0;
-  prepare_shared(*p, *place.impl_, *day.impl_, *weather.impl_, expansions(parts, at, default_switch_factors(),
-                                                                          Coefficients::shipped()),
-                 parts.activity);
+  const SwitchFactors& sw = default_switch_factors();
+  const Coefficients& c = Coefficients::shipped();
+  // (The drivers read the situation's latitude terms only, the place's.)
+  prepare_shared(*p, *place.impl_, *day.impl_, *weather.impl_,
+                 thermosphere_drivers(expansions(parts, at, sw, c), at, sw, c, day.impl_->phases), parts.activity);
   p->day_owned = std::shared_ptr<const DayPhases>(day.impl_, &day.impl_->phases);  // shares the day's
   impl_ = std::move(p);
 }

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "dtes/error.hpp"
@@ -22,8 +24,24 @@ struct OrbitParts::Impl {
 
 struct OrbitColumns::Impl {
   std::shared_ptr<const Day::Impl> day;  // the columns' seasonal cosines point into it
+  std::shared_ptr<const OrbitParts::Impl> parts;
+  std::shared_ptr<const Weather::Impl> weather;
+  std::vector<Place> places;
   std::size_t n = 0;
-  std::unique_ptr<Column::Impl[]> columns;  // one allocation for all (Column::Impl is not movable)
+  std::vector<detail::ThermosphereDrivers> drivers;
+  detail::UpperColumns upper;  // every column's constants above 450 km (the altitudes most of a decay's nodes are at)
+  // The whole columns, for the altitudes below 450 km: built on the first such altitude (a decay reaches them only
+  // in its last months, so most time nodes never need them). One allocation for all (Column::Impl is not movable).
+  mutable std::once_flag built;
+  mutable std::unique_ptr<Column::Impl[]> columns;
+  const Column::Impl* column(std::size_t i) const {
+    std::call_once(built, [this] {
+      columns = std::make_unique<Column::Impl[]>(n);
+      for (std::size_t k = 0; k < n; ++k)
+        detail::prepare_shared(columns[k], *places[k].impl_, *day, *weather, drivers[k], parts->activity[k]);
+    });
+    return &columns[i];
+  }
 };
 
 OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double ap_daily) {
@@ -77,10 +95,19 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
   }
   auto p = std::make_shared<Impl>();
   p->day = day.impl_;
+  p->parts = parts.impl_;
+  p->weather = weather.impl_;
+  p->places = places;
   p->n = n;
-  p->columns = std::make_unique<Column::Impl[]>(n);
-  for (std::size_t i = 0; i < n; ++i)
-    detail::prepare_shared(p->columns[i], *places[i].impl_, *day.impl_, w, g[i], shared.activity[i]);
+  p->drivers.reserve(n);
+  p->upper.reserve(n);
+  // The drivers read the situation's latitude terms only: the place's own situation serves.
+  const double solar = 1.0 + sw.main[1] * c.pdl[0][23] * mean_minus_150;  // as thermosphere()'s
+  for (std::size_t i = 0; i < n; ++i) {
+    const Place::Impl& place = *places[i].impl_;
+    p->drivers.push_back(detail::thermosphere_drivers(g[i], place.at, sw, c, day.impl_->phases));
+    detail::add_upper_column(p->upper, p->drivers.back(), place.g, c, solar);
+  }
   impl_ = std::move(p);
 }
 
@@ -108,12 +135,27 @@ std::size_t OrbitLevels::size() const { return impl_->z_km.size(); }
 
 double OrbitColumns::drag_density_sum_kg_m3(const OrbitLevels& levels) const {
   const OrbitLevels::Impl& lv = *levels.impl_;
-  if (lv.z_km.size() != impl_->n)
+  const Impl& p = *impl_;
+  if (lv.z_km.size() != p.n)
     throw std::invalid_argument(
-        fmt::format("nrlmsise00::OrbitColumns: {} heights for {} columns", lv.z_km.size(), impl_->n));
+        fmt::format("nrlmsise00::OrbitColumns: {} heights for {} columns", lv.z_km.size(), p.n));
+  // Above 450 km the closed form for all points together (a structure of arrays), else the whole model; summed in
+  // the points' order. A non-finite value is left to the whole model, which reports it.
+  constexpr std::size_t kBatch = 128;
+  double upper[kBatch];
   double sum = 0;
-  for (std::size_t i = 0; i < impl_->n; ++i)
-    sum += detail::output_at(impl_->columns[i], lv.z_km[i], &lv.parts[i]).drag_mass_density_kg_m3;
+  for (std::size_t base = 0; base < p.n; base += kBatch) {
+    const std::size_t m = std::min(kBatch, p.n - base);
+    bool any_upper = false;
+    for (std::size_t j = 0; j < m && !any_upper; ++j) any_upper = lv.z_km[base + j] > detail::kUpperRegimeBottomKm;
+    if (any_upper) detail::upper_drag_densities(p.upper, lv.parts.data(), base, m, upper);
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = base + j;
+      const bool closed =
+          lv.z_km[i] > detail::kUpperRegimeBottomKm && p.upper.closed_form[i] && std::isfinite(upper[j]);
+      sum += closed ? upper[j] : detail::output_at(*p.column(i), lv.z_km[i], &lv.parts[i]).drag_mass_density_kg_m3;
+    }
+  }
   return sum;
 }
 

@@ -239,7 +239,80 @@ AltitudeParts altitude_parts(double z, const Coefficients& c, const Gravity& g) 
   const double zsht = pdm[7][5], zmho = pdm[7][4];
   const double zsho = scale_height_km(g, zmho, 16.0, hot_oxygen_temperature_K(c));
   a.hot_oxygen_removal = std::exp(-zsht / zsho * (std::exp(-(z - zmho) / zsht) - 1.0));
+  a.zeta = geopotential_km(g, z, c.ptm[5]);
   return a;
+}
+
+namespace {
+// The species of UpperColumns in lower_boundary order (N₂, He, O, O₂, Ar, H, N): mass [amu], thermal diffusion.
+constexpr double kUpperMass[kUpperSpecies] = {28.0, 4.0, 16.0, 32.0, 40.0, 1.0, 14.0};
+constexpr double kUpperAlpha[kUpperSpecies] = {kThermalDiffusion[2], kThermalDiffusion[0], kThermalDiffusion[1],
+                                               kThermalDiffusion[3], kThermalDiffusion[4], kThermalDiffusion[6],
+                                               kThermalDiffusion[7]};
+constexpr std::size_t kUpperChunk = 32;  // points per pass: the scratch arrays stay in L1
+}  // namespace
+
+void add_upper_column(UpperColumns& u, const ThermosphereDrivers& drv, const Gravity& g, const Coefficients& c,
+                      double solar) {
+  // As thermosphere_regime() above za and 450 km, and ThermosphereProfile's constructor and density().
+  const double t_inf = drv.t_inf_varied, t_lb = drv.t_lb;
+  const double s = drv.gradient_varied / (t_inf - t_lb);
+  const double g_lb = gravity_cm_s2(g, c.ptm[5]);
+  u.t_inf.push_back(t_inf);
+  u.t_span.push_back(t_inf - t_lb);
+  u.t_lb.push_back(t_lb);
+  u.minus_s.push_back(-s);
+  for (int k = 0; k < kUpperSpecies; ++k) {
+    const double gamma = kUpperMass[k] * g_lb / (s * kGasConstant * t_inf);
+    u.power[k].push_back(1.0 + kUpperAlpha[k] + gamma);
+    u.decay[k].push_back(-s * gamma);
+    u.boundary[k].push_back(drv.lower_boundary[k]);
+  }
+  const double hot_gamma = 16.0 * g_lb / (s * kGasConstant * hot_oxygen_temperature_K(c));
+  u.hot_decay.push_back(-s * hot_gamma);
+  u.hot_boundary.push_back(drv.lower_boundary[7]);
+  u.closed_form.push_back(!(t_inf == t_lb));
+  u.o2_ratio = c.pdm[3][3] * c.pdl[1][23] * solar;
+  ++u.n;
+}
+
+void upper_drag_densities(const UpperColumns& u, const AltitudeParts* level, std::size_t first, std::size_t count,
+                          double* kg_m3) {
+  const double log50 = std::log(50.0);
+  for (std::size_t base = first; base < first + count; base += kUpperChunk) {
+    const std::size_t m = std::min(kUpperChunk, first + count - base);
+    double zeta[kUpperChunk], log_t[kUpperChunk], x[kUpperChunk], mass[kUpperChunk];
+    std::array<double[kUpperChunk], kUpperSpecies> n;
+    // The level: T = T∞ − (T∞ − TLB)·e^(−s·ζ) and ln(TLB/T).
+    for (std::size_t j = 0; j < m; ++j) {
+      zeta[j] = level[base + j].zeta;
+      x[j] = std::exp(u.minus_s[base + j] * zeta[j]);
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = base + j;
+      log_t[j] = std::log(u.t_lb[i] / (u.t_inf[i] - u.t_span[i] * x[j]));
+    }
+    // Each species' diffusive density (ThermosphereProfile::density above za).
+    for (int k = 0; k < kUpperSpecies; ++k) {
+      const double *power = u.power[k].data() + base, *decay = u.decay[k].data() + base;
+      const double* boundary = u.boundary[k].data() + base;
+      for (std::size_t j = 0; j < m; ++j)
+        n[k][j] = boundary[j] * std::exp(power[j] * log_t[j] + std::min(decay[j] * zeta[j], log50));
+    }
+    // O₂'s departure from diffusive equilibrium (chemistry_correction2), then the mass density without anomalous O.
+    for (std::size_t j = 0; j < m; ++j) {
+      n[3][j] *= chemistry_correction2(level[base + j].o2, u.o2_ratio);
+      mass[j] = kAtomicMassGram * (4.0 * n[1][j] + 16.0 * n[2][j] + 28.0 * n[0][j] + 32.0 * n[3][j] +
+                                   40.0 * n[4][j] + n[5][j] + 14.0 * n[6][j]);
+    }
+    // Anomalous O: isothermal (ln(TLB/T) = 0), times its removal factor (anomalous_oxygen()).
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = base + j;
+      const double hot = u.hot_boundary[i] * std::exp(std::min(u.hot_decay[i] * zeta[j], log50)) *
+                         level[i].hot_oxygen_removal;
+      kg_m3[j + base - first] = (mass[j] + kAtomicMassGram * 16.0 * (std::isfinite(hot) ? hot : 0.0)) * 1.0e3;
+    }
+  }
 }
 
 ThermosphereRegime thermosphere_regime(double z, const ThermosphereDrivers& drv, const Coefficients& c) {
