@@ -283,10 +283,7 @@ Nrlmsise00Atmosphere::NodeRow& Nrlmsise00Atmosphere::node_row(long long day) con
   return *found;
 }
 
-double Nrlmsise00Atmosphere::log_node(NodeRow& row, long long day, long long node) const {
-  // A value is written once (two threads racing on one node compute the same value), so relaxed order suffices.
-  const double cached = row[static_cast<std::size_t>(node)].load(std::memory_order_relaxed);
-  if (!std::isnan(cached)) return cached;
+double Nrlmsise00Atmosphere::compute_log_node(NodeRow& row, long long day, long long node) const {
   std::shared_ptr<const OrbitPoints> points;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -324,16 +321,42 @@ AtmosphereState Nrlmsise00Atmosphere::resolve(double t) const {
 
 // ln ρ at h: linear in h between nodes, linear in time between the two time nodes around t.
 double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st) const {
+  // The decay's right-hand side asks at one state for the densities at the tether's ends and for the column between
+  // them, which starts and ends at the same heights: the last few values of this thread's last state are
+  // remembered (keyed, like node_row's, by the atmosphere's instance number), with the state's two rows.
+  struct Recent {
+    std::uint64_t instance = 0;
+    long long day = 0;
+    std::uint64_t weight = 0;  // bits
+    NodeRow *now = nullptr, *next = nullptr;
+    std::array<double, 4> h{}, log_rho{};
+    std::size_t slot = 0;
+  };
+  thread_local Recent recent;
+  const std::uint64_t weight_bits = std::bit_cast<std::uint64_t>(st.weight);
+  if (recent.instance != instance_ || recent.day != st.day || recent.weight != weight_bits) {
+    recent.instance = 0;  // (node_row may throw: no half-set entry is left behind)
+    NodeRow* now = &node_row(st.day);
+    NodeRow* next = st.weight > 0 ? &node_row(st.day + s_.time_node_days) : nullptr;
+    recent = Recent{instance_, st.day, weight_bits, now, next, {}, {}, 0};
+    recent.h.fill(std::numeric_limits<double>::quiet_NaN());  // matches no height
+  }
+  for (std::size_t k = 0; k < recent.h.size(); ++k)
+    if (recent.h[k] == h) return recent.log_rho[k];
   const double x = h / kNodeSpacing_m;
-  const long long top = static_cast<long long>(max_altitude_m() / kNodeSpacing_m);
+  const long long top = static_cast<long long>(kAltitudeNodes) - 1;  // max_altitude_m() / kNodeSpacing_m
   const long long n = std::min(static_cast<long long>(std::floor(x)), top - 1);
   const double f = x - static_cast<double>(n);
-  auto at_day = [&](long long d) {
-    NodeRow& row = node_row(d);
+  auto at_day = [&](NodeRow& row, long long d) {
     return (1 - f) * log_node(row, d, n) + f * log_node(row, d, n + 1);
   };
-  const double now = at_day(st.day);
-  return st.weight > 0 ? (1 - st.weight) * now + st.weight * at_day(st.day + s_.time_node_days) : now;
+  const double now = at_day(*recent.now, st.day);
+  const double v = st.weight > 0 ? (1 - st.weight) * now + st.weight * at_day(*recent.next, st.day + s_.time_node_days)
+                                 : now;
+  recent.h[recent.slot] = h;
+  recent.log_rho[recent.slot] = v;
+  recent.slot = (recent.slot + 1) % recent.h.size();
+  return v;
 }
 
 double Nrlmsise00Atmosphere::density_unchecked(double h, const AtmosphereState& st) const {
