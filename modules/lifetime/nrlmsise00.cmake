@@ -25,5 +25,10 @@ target_sources(dtes_lifetime PRIVATE
   src/nrlmsise00_thermosphere.cpp
   src/nrlmsise00_lower_atmosphere.cpp
   src/nrlmsise00_orbit.cpp
+  src/nrlmsise00_vector_exp.cpp
   ${DTES_NRLMSISE00_GENERATED})
+# glibc's vector math library (the batch exponential, nrlmsise00_vector_exp.cpp).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_libraries(dtes_lifetime PRIVATE mvec)
+endif()
 target_include_directories(dtes_lifetime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

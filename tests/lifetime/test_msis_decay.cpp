@@ -127,25 +127,40 @@ double direct_orbit_average(const Nrlmsise00Settings& s, double h_km, int day_of
   return sum / (s.u_samples * s.node_time_samples);
 }
 
+// How closely the batch's values above 450 km follow the whole model's: the batch evaluates the closed form with a
+// vectorised exponential (glibc's libmvec, within 4 ulp of std::exp; measured ≤ 2), the model with std::exp. A
+// density n_lb·exp((1 + α + γ)·ln(TLB/T) + …) then differs by at most (1 + α + γ)·4 ulp through T's exponential and
+// 4 ulp through its own; 1 + α + γ ≤ 6 for these species at T∞ ≥ 500 K, so ≈ 30 ulp ≈ 7e-15: 2e-14 relative. (An
+// error in the formula, a coefficient or a species' mass would be many orders of magnitude larger.)
+constexpr double kVectorExpRelative = 2e-14;
+
 // The orbit average's batches (issue #24: the F10.7-free parts shared by every atmosphere on the same orbit, day of
-// year and Ap) give the model's own orbit average to the last bit, also when atmospheres on two orbits and two
-// F10.7 levels take turns on one day (the shared parts are keyed by the orbit: a mix-up would show here).
-TEST(MsisOrbitAverage, SharedPartsGiveTheModelsOwnAverageBitForBit) {
+// year and Ap) give the model's own orbit average — to the last bit at and below 450 km, within the vectorised
+// exponential's round-off above (kVectorExpRelative) — also when atmospheres on two orbits and two F10.7
+// levels take turns on one day (the shared parts are keyed by the orbit: a mix-up would show here).
+TEST(MsisOrbitAverage, SharedPartsGiveTheModelsOwnAverage) {
   Nrlmsise00Settings a = constant_weather(51.6, 16, 6), b = constant_weather(98.0, 16, 6), c = a;
   c.constant = {90, 95, 15};
   const long long day = day_of("2020-03-23");  // day of year 83
   for (const Nrlmsise00Settings* s : {&a, &b, &c, &a}) {
     const Nrlmsise00Atmosphere atm(*s);
-    for (const double h_km : {130.0, 400.0, 700.0})
+    for (const double h_km : {130.0, 400.0, 450.0}) {
       EXPECT_EQ(atm.orbit_average_density_kg_m3(h_km * 1e3, day), direct_orbit_average(*s, h_km, 83))
           << "i = " << s->inclination_deg << "°, F10.7 " << s->constant.f107_previous_day_sfu << ", " << h_km << " km";
+    }
+    for (const double h_km : {460.0, 700.0, 2000.0}) {
+      EXPECT_NEAR(atm.orbit_average_density_kg_m3(h_km * 1e3, day) / direct_orbit_average(*s, h_km, 83), 1.0,
+                  kVectorExpRelative)
+          << "i = " << s->inclination_deg << "°, F10.7 " << s->constant.f107_previous_day_sfu << ", " << h_km << " km";
+    }
   }
 }
 
 // The batch's closed form above 450 km (every species diffusive in the Bates profile, evaluated for the points
-// together) and the whole model below it, in one batch whose heights straddle 450 km and reach the model's top, in a
-// quiet and a storm-time weather: the sum is the separate columns' to the last bit.
-TEST(MsisOrbitAverage, BatchAbove450KmGivesTheColumnsOwnDensitiesBitForBit) {
+// together) and the whole model below it: point by point at heights around 450 km up to the model's top, and all
+// 40 points in one batch, in a quiet and a storm-time weather. At and below 450 km the batch is the model, bit for
+// bit; above, within kVectorExpRelative.
+TEST(MsisOrbitAverage, BatchAbove450KmGivesTheColumnsOwnDensities) {
   std::vector<nrlmsise00::Place> places;
   for (int k = 0; k < 40; ++k) {
     nrlmsise00::Inputs in;
@@ -159,20 +174,22 @@ TEST(MsisOrbitAverage, BatchAbove450KmGivesTheColumnsOwnDensitiesBitForBit) {
   std::vector<double> z;
   for (std::size_t k = 0; k < places.size(); ++k) z.push_back(heights[k % std::size(heights)]);
   const nrlmsise00::Day day(172);
-  const nrlmsise00::OrbitLevels levels(places, z);
   for (const auto& [f107, f107a, ap] : {std::array<double, 3>{70, 72, 4}, std::array<double, 3>{250, 180, 300}}) {
     const nrlmsise00::Weather weather(f107, f107a, ap);
-    const nrlmsise00::OrbitColumns batch(places, day, weather, nrlmsise00::OrbitParts(places, day, ap));
     double sum = 0;
-    for (std::size_t k = 0; k < places.size(); ++k)
-      sum += nrlmsise00::Column(places[k], day, weather).at(z[k]).drag_mass_density_kg_m3;
-    EXPECT_EQ(batch.drag_density_sum_kg_m3(levels), sum) << "F10.7 " << f107 << ", Ap " << ap;
-    // All above 450 km: the closed form alone.
-    const nrlmsise00::OrbitLevels high(places, std::vector<double>(places.size(), 700.0));
-    double high_sum = 0;
-    for (const auto& place : places)
-      high_sum += nrlmsise00::Column(place, day, weather).at(700.0).drag_mass_density_kg_m3;
-    EXPECT_EQ(batch.drag_density_sum_kg_m3(high), high_sum) << "F10.7 " << f107 << ", Ap " << ap;
+    for (std::size_t k = 0; k < places.size(); ++k) {
+      const double model = nrlmsise00::Column(places[k], day, weather).at(z[k]).drag_mass_density_kg_m3;
+      sum += model;
+      const std::vector<nrlmsise00::Place> one{places[k]};
+      const nrlmsise00::OrbitColumns batch(one, day, weather, nrlmsise00::OrbitParts(one, day, ap));
+      const double value = batch.drag_density_sum_kg_m3(nrlmsise00::OrbitLevels(one, {z[k]}));
+      if (z[k] > 450.0)
+        EXPECT_NEAR(value / model, 1.0, kVectorExpRelative) << z[k] << " km, F10.7 " << f107 << ", Ap " << ap;
+      else
+        EXPECT_EQ(value, model) << z[k] << " km, F10.7 " << f107 << ", Ap " << ap;
+    }
+    const nrlmsise00::OrbitColumns batch(places, day, weather, nrlmsise00::OrbitParts(places, day, ap));
+    EXPECT_NEAR(batch.drag_density_sum_kg_m3(nrlmsise00::OrbitLevels(places, z)) / sum, 1.0, kVectorExpRelative);
   }
 }
 

@@ -346,6 +346,9 @@ struct UpperColumns {
     closed_form.reserve(columns);
   }
 };
+// x[i] = e^x[i] for i < n, n a multiple of 4 (kUpperChunk's padding): a vectorised exponential (glibc's libmvec on
+// x86-64: within 2 ulp of std::exp, not always its bits; nrlmsise00_vector_exp.cpp).
+void exp_in_place(double* x, std::size_t n);
 // Appends one column (its drivers, the place's gravity); `solar` as thermosphere()'s: 1 + s₁·pdl[0][23]·(F10.7A − 150).
 void add_upper_column(UpperColumns& columns, const ThermosphereDrivers& drivers, const Gravity& g,
                       const Coefficients& c, double solar);

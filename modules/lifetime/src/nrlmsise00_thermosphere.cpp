@@ -281,35 +281,47 @@ void upper_drag_densities(const UpperColumns& u, const AltitudeParts* level, std
   const double log50 = std::log(50.0);
   for (std::size_t base = first; base < first + count; base += kUpperChunk) {
     const std::size_t m = std::min(kUpperChunk, first + count - base);
-    double zeta[kUpperChunk], log_t[kUpperChunk], x[kUpperChunk], mass[kUpperChunk];
+    // Each exponential's arguments for the chunk's points, then exp_in_place on them all; the padding lanes beyond m
+    // take e^0.
+    double zeta[kUpperChunk], log_t[kUpperChunk], mass[kUpperChunk];
     std::array<double[kUpperChunk], kUpperSpecies> n;
+    double level_x[kUpperChunk] = {}, o2_x[kUpperChunk] = {}, hot_x[kUpperChunk] = {};
     // The level: T = T∞ − (T∞ − TLB)·e^(−s·ζ) and ln(TLB/T).
     for (std::size_t j = 0; j < m; ++j) {
       zeta[j] = level[base + j].zeta;
-      x[j] = std::exp(u.minus_s[base + j] * zeta[j]);
+      level_x[j] = u.minus_s[base + j] * zeta[j];
     }
+    exp_in_place(level_x, kUpperChunk);
     for (std::size_t j = 0; j < m; ++j) {
       const std::size_t i = base + j;
-      log_t[j] = std::log(u.t_lb[i] / (u.t_inf[i] - u.t_span[i] * x[j]));
+      log_t[j] = std::log(u.t_lb[i] / (u.t_inf[i] - u.t_span[i] * level_x[j]));
     }
     // Each species' diffusive density (ThermosphereProfile::density above za).
     for (int k = 0; k < kUpperSpecies; ++k) {
       const double *power = u.power[k].data() + base, *decay = u.decay[k].data() + base;
+      double* x = n[k];
+      for (std::size_t j = 0; j < m; ++j) x[j] = power[j] * log_t[j] + std::min(decay[j] * zeta[j], log50);
+      std::fill(x + m, x + kUpperChunk, 0.0);
+      exp_in_place(x, kUpperChunk);
       const double* boundary = u.boundary[k].data() + base;
-      for (std::size_t j = 0; j < m; ++j)
-        n[k][j] = boundary[j] * std::exp(power[j] * log_t[j] + std::min(decay[j] * zeta[j], log50));
+      for (std::size_t j = 0; j < m; ++j) x[j] *= boundary[j];
     }
-    // O₂'s departure from diffusive equilibrium (chemistry_correction2), then the mass density without anomalous O.
+    // O₂'s departure from diffusive equilibrium (chemistry_correction2: 1 above its transition, else an exponential).
     for (std::size_t j = 0; j < m; ++j) {
-      n[3][j] *= chemistry_correction2(level[base + j].o2, u.o2_ratio);
-      mass[j] = kAtomicMassGram * (4.0 * n[1][j] + 16.0 * n[2][j] + 28.0 * n[0][j] + 32.0 * n[3][j] +
-                                   40.0 * n[4][j] + n[5][j] + 14.0 * n[6][j]);
+      const ChemistryTransition& t = level[base + j].o2;
+      o2_x[j] = t.e1 < -70.0 && t.e2 < -70.0 ? u.o2_ratio : u.o2_ratio / (1.0 + 0.5 * t.sum);
     }
+    exp_in_place(o2_x, kUpperChunk);
     // Anomalous O: isothermal (ln(TLB/T) = 0), times its removal factor (anomalous_oxygen()).
+    for (std::size_t j = 0; j < m; ++j) hot_x[j] = std::min(u.hot_decay[base + j] * zeta[j], log50);
+    exp_in_place(hot_x, kUpperChunk);
     for (std::size_t j = 0; j < m; ++j) {
       const std::size_t i = base + j;
-      const double hot = u.hot_boundary[i] * std::exp(std::min(u.hot_decay[i] * zeta[j], log50)) *
-                         level[i].hot_oxygen_removal;
+      const ChemistryTransition& t = level[i].o2;
+      if (!(t.e1 > 70.0 || t.e2 > 70.0)) n[3][j] *= o2_x[j];
+      mass[j] = kAtomicMassGram * (4.0 * n[1][j] + 16.0 * n[2][j] + 28.0 * n[0][j] + 32.0 * n[3][j] +
+                                   40.0 * n[4][j] + n[5][j] + 14.0 * n[6][j]);
+      const double hot = u.hot_boundary[i] * hot_x[j] * level[i].hot_oxygen_removal;
       kg_m3[j + base - first] = (mass[j] + kAtomicMassGram * 16.0 * (std::isfinite(hot) ? hot : 0.0)) * 1.0e3;
     }
   }

@@ -1,0 +1,47 @@
+// NRLMSISE-00's batch exponential (nrlmsise00_detail.hpp's exp_in_place): glibc's vector math library (libmvec,
+// the functions GCC calls for `#pragma omp simd` loops: _ZGVdN4v_exp with AVX2, 4 lanes; _ZGVbN2v_exp with SSE2,
+// 2 lanes). Both give the same values (measured on 4 096 arguments in [−30, 5]: equal to the last bit), within
+// 2 ulp of the scalar std::exp (glibc: < 1 ulp), and take ≈ 1.3 / 3.8 ns a value against std::exp's 8.8 ns.
+// Elsewhere than x86-64 with glibc: the scalar std::exp.
+#include <cmath>
+
+#include "nrlmsise00_detail.hpp"
+
+#if defined(__x86_64__) && defined(__GLIBC__)
+#include <immintrin.h>
+
+extern "C" __m128d _ZGVbN2v_exp(__m128d);
+extern "C" __m256d _ZGVdN4v_exp(__m256d);
+
+namespace dtes::lifetime::nrlmsise00::detail {
+namespace {
+
+__attribute__((target("avx2"))) void exp_avx2(double* x, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += 4) _mm256_storeu_pd(x + i, _ZGVdN4v_exp(_mm256_loadu_pd(x + i)));
+}
+
+void exp_sse2(double* x, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += 2) _mm_storeu_pd(x + i, _ZGVbN2v_exp(_mm_loadu_pd(x + i)));
+}
+
+}  // namespace
+
+void exp_in_place(double* x, std::size_t n) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2)
+    exp_avx2(x, n);
+  else
+    exp_sse2(x, n);
+}
+
+}  // namespace dtes::lifetime::nrlmsise00::detail
+
+#else
+
+namespace dtes::lifetime::nrlmsise00::detail {
+void exp_in_place(double* x, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) x[i] = std::exp(x[i]);
+}
+}  // namespace dtes::lifetime::nrlmsise00::detail
+
+#endif
