@@ -10,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "dtes/constants.hpp"
 #include "dtes/geodesy.hpp"
@@ -52,10 +53,24 @@ struct SharedParts {
   std::mutex mutex;
   std::unordered_map<PartsKey, std::shared_ptr<const nrlmsise00::OrbitParts>, PartsKeyHash> parts;
   std::size_t columns = 0;
+  std::array<std::optional<nrlmsise00::Day>, 367> days;  // by day of year: its seasonal cosines, once per process
 };
 SharedParts& shared_parts_cache() {
   static SharedParts cache;  // never destroyed before the atmospheres that use it (function-local static)
   return cache;
+}
+// The day of year's seasonal part (nrlmsise00::Day: ≈ 150 cosines), computed once per process.
+nrlmsise00::Day day_phases(int day_of_year) {
+  SharedParts& cache = shared_parts_cache();
+  {
+    const std::lock_guard<std::mutex> lock(cache.mutex);
+    if (const auto& d = cache.days.at(static_cast<std::size_t>(day_of_year))) return *d;
+  }
+  const nrlmsise00::Day day(day_of_year);
+  const std::lock_guard<std::mutex> lock(cache.mutex);
+  auto& slot = cache.days[static_cast<std::size_t>(day_of_year)];
+  if (!slot) slot = day;
+  return *slot;
 }
 }  // namespace
 
@@ -217,7 +232,7 @@ std::shared_ptr<const nrlmsise00::OrbitParts> Nrlmsise00Atmosphere::shared_parts
 std::shared_ptr<const Nrlmsise00Atmosphere::OrbitPoints> Nrlmsise00Atmosphere::orbit_points(long long day) const {
   const MsisSpaceWeather w = node_weather(day);
   const int doy = day_of_year(day);  // of the civil date (the model ignores the year)
-  const nrlmsise00::Day season(doy);
+  const nrlmsise00::Day season = day_phases(doy);
   const nrlmsise00::Weather weather(w.f107_previous_day_sfu, w.f107a_sfu, w.ap_daily);
   const bool recurs = s_.source == MsisWeatherSource::constant || w.ap_daily == kAssumedMeanAp;
   const auto parts = recurs ? shared_parts(season, doy, w.ap_daily)

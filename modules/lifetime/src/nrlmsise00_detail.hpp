@@ -283,9 +283,10 @@ struct Expansions {
   std::array<double, kLowerNodeSets> lower{};
 };
 Expansions expansions(const ColumnParts& parts, const Situation& at, const SwitchFactors& sw, const Coefficients& c);
-// The drivers from the expansions: the same bits as thermosphere_drivers() with every variation needed.
+// The drivers from the expansions: the same bits as thermosphere_drivers() with every variation needed (`need`:
+// without the lower-thermosphere nodes, g.lower is not read and they keep their means; the rest is unchanged).
 ThermosphereDrivers thermosphere_drivers(const Expansions& g, const Situation& at, const SwitchFactors& sw,
-                                         const Coefficients& c, const DayPhases& day);
+                                         const Coefficients& c, const DayPhases& day, const DriverNeeds& need = {});
 // The vertical profile's parameters at one altitude (its regime: which drivers vary there, whether the spline below
 // za is needed). Altitudes in one regime share them.
 struct ThermosphereRegime {

@@ -351,7 +351,36 @@ void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePa
                              double* __restrict g) {
   const SolarFactors f = solar_factors(p, sw, f107_minus_mean, mean_minus_150);
   const double p30 = p[30];
-  for (std::size_t i = 0; i < n; ++i) g[i] = combine_thermosphere(p30, parts[i], f);
+  bool standard = f.diurnal && f.semidiurnal && f.terdiurnal && f.longitudinal;
+  for (const double w : f.weight) standard = standard && w == 1.0;
+  if (!standard) {
+    for (std::size_t i = 0; i < n; ++i) g[i] = combine_thermosphere(p30, parts[i], f);
+    return;
+  }
+  // The standard switches (every term on, every weight 1): combine_thermosphere's sum without its multiplications
+  // by 1 (exact) and its tests of the switches, term by term in its order (t[9] is 0 and is still added: −0 + 0 is
+  // +0), so the same bits.
+  for (std::size_t i = 0; i < n; ++i) {
+    const ThermosphereParts& q = parts[i];
+    double ut = 0;
+    if (q.has_ut) ut = q.ut_latitude * f.ut * q.ut_seasonal * q.ut;
+    if (q.has_ut_longitude) ut += q.ut_longitude * f.ut_longitude;
+    double sum = p30 + f.t0;
+    sum += q.zonal + q.zonal_solar * f.dfa * f.swc1 + q.zonal_tail;
+    sum += q.annual_sym;
+    sum += q.semiannual_sym;
+    sum += f.solar_annual * q.annual * q.annual_cos;
+    sum += q.semiannual_asym;
+    sum += f.solar_tides * q.diurnal;
+    sum += f.solar_tides * q.semidiurnal;
+    sum += q.geomagnetic;
+    sum += 0.0;
+    sum += f.longitude * q.longitude;
+    sum += ut;
+    sum += q.mixed_activity;
+    sum += f.solar_tides * q.terdiurnal;
+    g[i] = sum;
+  }
 }
 
 double thermosphere_expansion(const Coefficients::Row150& p, const Situation& at, const SwitchFactors& sw,

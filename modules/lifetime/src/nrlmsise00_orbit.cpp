@@ -28,20 +28,18 @@ struct OrbitColumns::Impl {
   std::shared_ptr<const Weather::Impl> weather;
   std::vector<Place> places;
   std::size_t n = 0;
-  std::vector<detail::ThermosphereDrivers> drivers;
+  std::vector<detail::Expansions> g;  // the thermosphere's; the lower thermosphere's once the columns are built
   detail::UpperColumns upper;  // every column's constants above 450 km (the altitudes most of a decay's nodes are at)
   // The whole columns, for the altitudes below 450 km: built on the first such altitude (a decay reaches them only
-  // in its last months, so most time nodes never need them). One allocation for all (Column::Impl is not movable).
+  // in its last months, so most time nodes never need them), with the lower thermosphere's expansions. One
+  // allocation for all (Column::Impl is not movable).
   mutable std::once_flag built;
   mutable std::unique_ptr<Column::Impl[]> columns;
   const Column::Impl* column(std::size_t i) const {
-    std::call_once(built, [this] {
-      columns = std::make_unique<Column::Impl[]>(n);
-      for (std::size_t k = 0; k < n; ++k)
-        detail::prepare_shared(columns[k], *places[k].impl_, *day, *weather, drivers[k], parts->activity[k]);
-    });
+    std::call_once(built, [this] { build_columns(); });
     return &columns[i];
   }
+  void build_columns() const;
 };
 
 OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double ap_daily) {
@@ -80,35 +78,51 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
   const std::size_t n = places.size();
   // Every expansion of every column, set by set (the F10.7 departures as the columns' situations hold them).
   const double f107_minus_mean = w.f107_sfu - w.f107a_sfu, mean_minus_150 = w.f107a_sfu - 150.0;
-  std::vector<detail::Expansions> g(n);
-  std::vector<double> values(n);
-  for (int k = 0; k < detail::kThermosphereSets; ++k) {
-    detail::thermosphere_expansions(detail::thermosphere_set(c, k), shared.thermosphere[k].data(), n, sw,
-                                    f107_minus_mean, mean_minus_150, values.data());
-    for (std::size_t i = 0; i < n; ++i) g[i].thermosphere[k] = values[i];
-  }
-  for (int k = 0; k < detail::kLowerNodeSets; ++k) {
-    const int set = k < 4 ? detail::kSetPtl0 + k : detail::kSetPma0 + 8;
-    detail::lower_atmosphere_expansions(detail::lower_set(c, set), shared.lower[k].data(), n, sw, mean_minus_150,
-                                        values.data());
-    for (std::size_t i = 0; i < n; ++i) g[i].lower[k] = values[i];
-  }
   auto p = std::make_shared<Impl>();
   p->day = day.impl_;
   p->parts = parts.impl_;
   p->weather = weather.impl_;
   p->places = places;
   p->n = n;
-  p->drivers.reserve(n);
+  p->g.resize(n);
+  std::vector<double> values(n);
+  for (int k = 0; k < detail::kThermosphereSets; ++k) {
+    detail::thermosphere_expansions(detail::thermosphere_set(c, k), shared.thermosphere[k].data(), n, sw,
+                                    f107_minus_mean, mean_minus_150, values.data());
+    for (std::size_t i = 0; i < n; ++i) p->g[i].thermosphere[k] = values[i];
+  }
   p->upper.reserve(n);
-  // The drivers read the situation's latitude terms only: the place's own situation serves.
+  // The drivers read the situation's latitude terms only: the place's own situation serves. Above 450 km the lower
+  // thermosphere's nodes keep their means (thermosphere_regime): their expansions wait for the whole columns.
   const double solar = 1.0 + sw.main[1] * c.pdl[0][23] * mean_minus_150;  // as thermosphere()'s
+  const detail::DriverNeeds upper_needs{true, true, false};
   for (std::size_t i = 0; i < n; ++i) {
     const Place::Impl& place = *places[i].impl_;
-    p->drivers.push_back(detail::thermosphere_drivers(g[i], place.at, sw, c, day.impl_->phases));
-    detail::add_upper_column(p->upper, p->drivers.back(), place.g, c, solar);
+    detail::add_upper_column(p->upper,
+                             detail::thermosphere_drivers(p->g[i], place.at, sw, c, day.impl_->phases, upper_needs),
+                             place.g, c, solar);
   }
   impl_ = std::move(p);
+}
+
+void OrbitColumns::Impl::build_columns() const {
+  const Coefficients& c = Coefficients::shipped();
+  const detail::SwitchFactors sw = detail::switch_factors(default_switches());
+  const double mean_minus_150 = weather->f107a_sfu - 150.0;
+  std::vector<double> values(n);
+  std::vector<detail::Expansions> full = g;
+  for (int k = 0; k < detail::kLowerNodeSets; ++k) {
+    const int set = k < 4 ? detail::kSetPtl0 + k : detail::kSetPma0 + 8;
+    detail::lower_atmosphere_expansions(detail::lower_set(c, set), parts->lower[k].data(), n, sw, mean_minus_150,
+                                        values.data());
+    for (std::size_t i = 0; i < n; ++i) full[i].lower[k] = values[i];
+  }
+  columns = std::make_unique<Column::Impl[]>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Place::Impl& place = *places[i].impl_;
+    detail::prepare_shared(columns[i], place, *day, *weather,
+                           detail::thermosphere_drivers(full[i], place.at, sw, c, day->phases), parts->activity[i]);
+  }
 }
 
 std::size_t OrbitColumns::size() const { return impl_->n; }

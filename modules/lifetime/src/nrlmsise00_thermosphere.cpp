@@ -111,10 +111,10 @@ Expansions expansions(const ColumnParts& parts, const Situation& at, const Switc
 }
 
 ThermosphereDrivers thermosphere_drivers(const Expansions& g, const Situation& at, const SwitchFactors& sw,
-                                         const Coefficients& c, const DayPhases& day) {
+                                         const Coefficients& c, const DayPhases& day, const DriverNeeds& need) {
   auto variation = [&](int k) { return g.thermosphere[k]; };
   auto lower_variation = [&](int k) { return g.lower[lower_node_index(k)]; };
-  return drivers(at, sw, c, day, variation, lower_variation, DriverNeeds{});
+  return drivers(at, sw, c, day, variation, lower_variation, need);
 }
 
 namespace {
