@@ -283,10 +283,9 @@ struct Expansions {
   std::array<double, kLowerNodeSets> lower{};
 };
 Expansions expansions(const ColumnParts& parts, const Situation& at, const SwitchFactors& sw, const Coefficients& c);
-// The drivers from the expansions: the same bits as thermosphere_drivers() with every variation needed (`need`:
-// without the lower-thermosphere nodes, g.lower is not read and they keep their means; the rest is unchanged).
+// The drivers from the expansions: the same bits as thermosphere_drivers() with every variation needed.
 ThermosphereDrivers thermosphere_drivers(const Expansions& g, const Situation& at, const SwitchFactors& sw,
-                                         const Coefficients& c, const DayPhases& day, const DriverNeeds& need = {});
+                                         const Coefficients& c, const DayPhases& day);
 // The vertical profile's parameters at one altitude (its regime: which drivers vary there, whether the spline below
 // za is needed). Altitudes in one regime share them.
 struct ThermosphereRegime {
@@ -350,6 +349,11 @@ struct UpperColumns {
 // x[i] = e^x[i] for i < n, n a multiple of 4 (kUpperChunk's padding): a vectorised exponential (glibc's libmvec on
 // x86-64: within 2 ulp of std::exp, not always its bits; nrlmsise00_vector_exp.cpp).
 void exp_in_place(double* x, std::size_t n);
+// The drivers an altitude above 450 km uses (T∞ and the gradient varied, TLB, the lower-boundary densities; the rest
+// left as constructed) of n columns from their thermosphere expansions: drivers()' arithmetic with the
+// lower-boundary exponentials through exp_in_place (round-off: within 4 ulp of thermosphere_drivers()).
+void upper_drivers(const Expansions* g, std::size_t n, const SwitchFactors& sw, const Coefficients& c,
+                   ThermosphereDrivers* out);
 // Appends one column (its drivers, the place's gravity); `solar` as thermosphere()'s: 1 + s₁·pdl[0][23]·(F10.7A − 150).
 void add_upper_column(UpperColumns& columns, const ThermosphereDrivers& drivers, const Gravity& g,
                       const Coefficients& c, double solar);

@@ -92,16 +92,12 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
     for (std::size_t i = 0; i < n; ++i) p->g[i].thermosphere[k] = values[i];
   }
   p->upper.reserve(n);
-  // The drivers read the situation's latitude terms only: the place's own situation serves. Above 450 km the lower
-  // thermosphere's nodes keep their means (thermosphere_regime): their expansions wait for the whole columns.
+  // Above 450 km only T∞, the gradient, TLB and the lower-boundary densities drive the profile (thermosphere_regime):
+  // the lower thermosphere's expansions wait for the whole columns.
   const double solar = 1.0 + sw.main[1] * c.pdl[0][23] * mean_minus_150;  // as thermosphere()'s
-  const detail::DriverNeeds upper_needs{true, true, false};
-  for (std::size_t i = 0; i < n; ++i) {
-    const Place::Impl& place = *places[i].impl_;
-    detail::add_upper_column(p->upper,
-                             detail::thermosphere_drivers(p->g[i], place.at, sw, c, day.impl_->phases, upper_needs),
-                             place.g, c, solar);
-  }
+  std::vector<detail::ThermosphereDrivers> drivers(n);
+  detail::upper_drivers(p->g.data(), n, sw, c, drivers.data());
+  for (std::size_t i = 0; i < n; ++i) detail::add_upper_column(p->upper, drivers[i], places[i].impl_->g, c, solar);
   impl_ = std::move(p);
 }
 
