@@ -298,7 +298,10 @@ Nrlmsise00Atmosphere::NodeRow& Nrlmsise00Atmosphere::node_row(long long day) con
   return *found;
 }
 
-double Nrlmsise00Atmosphere::compute_log_node(NodeRow& row, long long day, long long node) const {
+double Nrlmsise00Atmosphere::log_node(NodeRow& row, long long day, long long node) const {
+  // A value is written once (two threads racing on one node compute the same value), so relaxed order suffices.
+  const double cached = row[static_cast<std::size_t>(node)].load(std::memory_order_relaxed);
+  if (!std::isnan(cached)) return cached;
   std::shared_ptr<const OrbitPoints> points;
   {
     const std::lock_guard<std::mutex> lock(mutex_);

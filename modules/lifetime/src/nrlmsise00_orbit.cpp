@@ -35,9 +35,9 @@ struct OrbitColumns::Impl {
   // allocation for all (Column::Impl is not movable).
   mutable std::once_flag built;
   mutable std::unique_ptr<Column::Impl[]> columns;
-  const Column::Impl* column(std::size_t i) const {
+  const Column::Impl* whole_columns() const {
     std::call_once(built, [this] { build_columns(); });
-    return &columns[i];
+    return columns.get();
   }
   void build_columns() const;
 };
@@ -154,6 +154,7 @@ double OrbitColumns::drag_density_sum_kg_m3(const OrbitLevels& levels) const {
   constexpr std::size_t kBatch = 128;
   double upper[kBatch];
   double sum = 0;
+  const Column::Impl* whole = nullptr;  // (call_once costs a thread-local set-up per call: once per sum)
   for (std::size_t base = 0; base < p.n; base += kBatch) {
     const std::size_t m = std::min(kBatch, p.n - base);
     bool any_upper = false;
@@ -163,7 +164,8 @@ double OrbitColumns::drag_density_sum_kg_m3(const OrbitLevels& levels) const {
       const std::size_t i = base + j;
       const bool closed =
           lv.z_km[i] > detail::kUpperRegimeBottomKm && p.upper.closed_form[i] && std::isfinite(upper[j]);
-      sum += closed ? upper[j] : detail::output_at(*p.column(i), lv.z_km[i], &lv.parts[i]).drag_mass_density_kg_m3;
+      if (!closed && whole == nullptr) whole = p.whole_columns();
+      sum += closed ? upper[j] : detail::output_at(whole[i], lv.z_km[i], &lv.parts[i]).drag_mass_density_kg_m3;
     }
   }
   return sum;

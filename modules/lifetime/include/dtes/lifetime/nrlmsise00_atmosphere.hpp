@@ -118,12 +118,7 @@ class Nrlmsise00Atmosphere final : public Atmosphere {
   static constexpr std::size_t kAltitudeNodes = 251;  // 0–2500 km every 10 km
   using NodeRow = std::array<std::atomic<double>, kAltitudeNodes>;
   NodeRow& node_row(long long day) const;
-  double log_node(NodeRow& row, long long day, long long node) const {  // cached in the row
-    // A value is written once (two threads racing on one node compute the same value), so relaxed order suffices.
-    const double cached = row[static_cast<std::size_t>(node)].load(std::memory_order_relaxed);
-    return cached == cached ? cached : compute_log_node(row, day, node);  // (not NaN: computed)
-  }
-  double compute_log_node(NodeRow& row, long long day, long long node) const;
+  double log_node(NodeRow& row, long long day, long long node) const;  // cached in the row
   MsisSpaceWeather node_weather(long long day) const;     // the day's, or the time node's window mean
   double log_density(double h, const AtmosphereState& st) const;
   Nrlmsise00Settings s_;
