@@ -157,4 +157,41 @@ const Coefficients& Coefficients::shipped() {
   return shipped_set;
 }
 
+namespace detail {
+
+// The coefficient sets in the fixed order of nrlmsise00_detail.hpp (the shared parts are tabulated in it).
+const Coefficients::Row150& thermosphere_set(const Coefficients& c, int k) {
+  return k == kSetPt ? c.pt : k == kSetPs ? c.ps : c.pd[static_cast<std::size_t>(k - kSetPd0)];
+}
+
+const Coefficients::Row100& lower_set(const Coefficients& c, int k) {
+  return k < kSetPma0 ? c.ptl[static_cast<std::size_t>(k)] : c.pma[static_cast<std::size_t>(k - kSetPma0)];
+}
+
+// Every set's part of a day, a place and a weather (nrlmsise00_detail.hpp's DayPhases and the two below).
+DayPhases day_phases(const Coefficients& c, double day_of_year, bool middle_atmosphere) {
+  DayPhases d;
+  for (int k = 0; k < kThermosphereSets; ++k)
+    d.thermosphere[k] = thermosphere_season(thermosphere_set(c, k), day_of_year);
+  // The lower thermosphere's nodes and the 72.5 km gradient (pma[8]) serve every altitude; the rest only below 72.5 km.
+  for (int k = 0; k < kLowerSets; ++k)
+    if (middle_atmosphere || k < kSetPma0 || k == kSetPma0 + 8)
+      d.lower[k] = lower_atmosphere_season(lower_set(c, k), day_of_year);
+  return d;
+}
+
+std::array<PlaceCosines, kThermosphereSets> place_phases(const Coefficients& c, const Situation& at, bool history) {
+  std::array<PlaceCosines, kThermosphereSets> p;
+  for (int k = 0; k < kThermosphereSets; ++k) p[k] = thermosphere_place(thermosphere_set(c, k), at, history);
+  return p;
+}
+
+std::array<double, kThermosphereSets> weather_phases(const Coefficients& c, double ap_daily) {
+  std::array<double, kThermosphereSets> w;
+  for (int k = 0; k < kThermosphereSets; ++k) w[k] = daily_ap_activity(thermosphere_set(c, k), ap_daily);
+  return w;
+}
+
+}  // namespace detail
+
 }  // namespace dtes::lifetime::nrlmsise00

@@ -362,23 +362,14 @@ void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePa
   // +0), so the same bits.
   for (std::size_t i = 0; i < n; ++i) {
     const ThermosphereParts& q = parts[i];
-    double ut = 0;
-    if (q.has_ut) ut = q.ut_latitude * f.ut * q.ut_seasonal * q.ut;
+    double ut = q.has_ut ? q.ut_latitude * f.ut * q.ut_seasonal * q.ut : 0.0;
     if (q.has_ut_longitude) ut += q.ut_longitude * f.ut_longitude;
-    double sum = p30 + f.t0;
-    sum += q.zonal + q.zonal_solar * f.dfa * f.swc1 + q.zonal_tail;
-    sum += q.annual_sym;
-    sum += q.semiannual_sym;
-    sum += f.solar_annual * q.annual * q.annual_cos;
-    sum += q.semiannual_asym;
-    sum += f.solar_tides * q.diurnal;
-    sum += f.solar_tides * q.semidiurnal;
-    sum += q.geomagnetic;
-    sum += 0.0;
-    sum += f.longitude * q.longitude;
-    sum += ut;
-    sum += q.mixed_activity;
-    sum += f.solar_tides * q.terdiurnal;
+    const double t[14] = {f.t0, q.zonal + q.zonal_solar * f.dfa * f.swc1 + q.zonal_tail, q.annual_sym,
+                          q.semiannual_sym, f.solar_annual * q.annual * q.annual_cos, q.semiannual_asym,
+                          f.solar_tides * q.diurnal, f.solar_tides * q.semidiurnal, q.geomagnetic, 0.0,
+                          f.longitude * q.longitude, ut, q.mixed_activity, f.solar_tides * q.terdiurnal};
+    double sum = p30;
+    for (const double term : t) sum += term;
     g[i] = sum;
   }
 }
@@ -485,37 +476,6 @@ void lower_atmosphere_expansions(const Coefficients::Row100& p, const LowerParts
 double lower_atmosphere_expansion(const Coefficients::Row100& p, const Situation& at, const SwitchFactors& sw,
                                   const SeasonCosines& cs, const ApActivity& activity) {
   return lower_atmosphere_expansion(p, lower_atmosphere_parts(p, at, sw, cs, activity), sw, at.mean_minus_150);
-}
-
-const Coefficients::Row150& thermosphere_set(const Coefficients& c, int k) {
-  return k == kSetPt ? c.pt : k == kSetPs ? c.ps : c.pd[static_cast<std::size_t>(k - kSetPd0)];
-}
-
-const Coefficients::Row100& lower_set(const Coefficients& c, int k) {
-  return k < kSetPma0 ? c.ptl[static_cast<std::size_t>(k)] : c.pma[static_cast<std::size_t>(k - kSetPma0)];
-}
-
-DayPhases day_phases(const Coefficients& c, double day_of_year, bool middle_atmosphere) {
-  DayPhases d;
-  for (int k = 0; k < kThermosphereSets; ++k)
-    d.thermosphere[k] = thermosphere_season(thermosphere_set(c, k), day_of_year);
-  // The lower thermosphere's nodes and the 72.5 km gradient (pma[8]) serve every altitude; the rest only below 72.5 km.
-  for (int k = 0; k < kLowerSets; ++k)
-    if (middle_atmosphere || k < kSetPma0 || k == kSetPma0 + 8)
-      d.lower[k] = lower_atmosphere_season(lower_set(c, k), day_of_year);
-  return d;
-}
-
-std::array<PlaceCosines, kThermosphereSets> place_phases(const Coefficients& c, const Situation& at, bool history) {
-  std::array<PlaceCosines, kThermosphereSets> p;
-  for (int k = 0; k < kThermosphereSets; ++k) p[k] = thermosphere_place(thermosphere_set(c, k), at, history);
-  return p;
-}
-
-std::array<double, kThermosphereSets> weather_phases(const Coefficients& c, double ap_daily) {
-  std::array<double, kThermosphereSets> w;
-  for (int k = 0; k < kThermosphereSets; ++k) w[k] = daily_ap_activity(thermosphere_set(c, k), ap_daily);
-  return w;
 }
 
 }  // namespace dtes::lifetime::nrlmsise00::detail
