@@ -365,9 +365,11 @@ double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st) co
   const long long top = static_cast<long long>(kAltitudeNodes) - 1;  // max_altitude_m() / kNodeSpacing_m
   const long long n = std::min(static_cast<long long>(std::floor(x)), top - 1);
   const double f = x - static_cast<double>(n);
-  auto at_day = [&](NodeRow& row, long long d) {
-    return (1 - f) * log_node(row, d, n) + f * log_node(row, d, n + 1);
+  auto node = [&](NodeRow& row, long long d, long long k) {  // log_node's cached read, here inline
+    const double cached = row[static_cast<std::size_t>(k)].load(std::memory_order_relaxed);
+    return std::isnan(cached) ? log_node(row, d, k) : cached;
   };
+  auto at_day = [&](NodeRow& row, long long d) { return (1 - f) * node(row, d, n) + f * node(row, d, n + 1); };
   const double now = at_day(*recent.now, st.day);
   const double v = st.weight > 0 ? (1 - st.weight) * now + st.weight * at_day(*recent.next, st.day + s_.time_node_days)
                                  : now;

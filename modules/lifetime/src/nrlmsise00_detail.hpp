@@ -339,11 +339,11 @@ struct UpperColumns {
   std::vector<double> hot_decay, hot_boundary;
   std::vector<char> closed_form;  // false: T∞ = TLB (isothermal), left to thermosphere()
   double o2_ratio = 0;            // O₂'s CCOR2 amplitude (its solar factor: the weather's alone)
-  void reserve(std::size_t columns) {
-    for (auto* v : {&t_inf, &t_span, &t_lb, &minus_s, &hot_decay, &hot_boundary}) v->reserve(columns);
+  explicit UpperColumns(std::size_t columns = 0) : n(columns) {
+    for (auto* v : {&t_inf, &t_span, &t_lb, &minus_s, &hot_decay, &hot_boundary}) v->resize(columns);
     for (int k = 0; k < kUpperSpecies; ++k)
-      for (auto* v : {&power[k], &decay[k], &boundary[k]}) v->reserve(columns);
-    closed_form.reserve(columns);
+      for (auto* v : {&power[k], &decay[k], &boundary[k]}) v->resize(columns);
+    closed_form.resize(columns);
   }
 };
 // x[i] = e^x[i] for i < n, n a multiple of 4 (kUpperChunk's padding): a vectorised exponential (glibc's libmvec on
@@ -354,8 +354,8 @@ void exp_in_place(double* x, std::size_t n);
 // lower-boundary exponentials through exp_in_place (round-off: within 4 ulp of thermosphere_drivers()).
 void upper_drivers(const Expansions* g, std::size_t n, const SwitchFactors& sw, const Coefficients& c,
                    ThermosphereDrivers* out);
-// Appends one column (its drivers, the place's gravity); `solar` as thermosphere()'s: 1 + s₁·pdl[0][23]·(F10.7A − 150).
-void add_upper_column(UpperColumns& columns, const ThermosphereDrivers& drivers, const Gravity& g,
+// Sets column i (its drivers, the place's gravity); `solar` as thermosphere()'s: 1 + s₁·pdl[0][23]·(F10.7A − 150).
+void set_upper_column(UpperColumns& columns, std::size_t i, const ThermosphereDrivers& drivers, const Gravity& g,
                       const Coefficients& c, double solar);
 // The drag mass density [kg/m³] of points [first, first + count) of `columns`, point i at the altitude node whose
 // parts are level[i] (each above kUpperRegimeBottomKm; the caller checks and falls back to thermosphere()).

@@ -91,13 +91,13 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
                                     f107_minus_mean, mean_minus_150, values.data());
     for (std::size_t i = 0; i < n; ++i) p->g[i].thermosphere[k] = values[i];
   }
-  p->upper.reserve(n);
+  p->upper = detail::UpperColumns(n);
   // Above 450 km only T∞, the gradient, TLB and the lower-boundary densities drive the profile (thermosphere_regime):
   // the lower thermosphere's expansions wait for the whole columns.
   const double solar = 1.0 + sw.main[1] * c.pdl[0][23] * mean_minus_150;  // as thermosphere()'s
   std::vector<detail::ThermosphereDrivers> drivers(n);
   detail::upper_drivers(p->g.data(), n, sw, c, drivers.data());
-  for (std::size_t i = 0; i < n; ++i) detail::add_upper_column(p->upper, drivers[i], places[i].impl_->g, c, solar);
+  for (std::size_t i = 0; i < n; ++i) detail::set_upper_column(p->upper, i, drivers[i], places[i].impl_->g, c, solar);
   impl_ = std::move(p);
 }
 

@@ -278,28 +278,27 @@ constexpr double kUpperAlpha[kUpperSpecies] = {kThermalDiffusion[2], kThermalDif
 constexpr std::size_t kUpperChunk = 32;  // points per pass: the scratch arrays stay in L1
 }  // namespace
 
-void add_upper_column(UpperColumns& u, const ThermosphereDrivers& drv, const Gravity& g, const Coefficients& c,
-                      double solar) {
+void set_upper_column(UpperColumns& u, std::size_t i, const ThermosphereDrivers& drv, const Gravity& g,
+                      const Coefficients& c, double solar) {
   // As thermosphere_regime() above za and 450 km, and ThermosphereProfile's constructor and density().
   const double t_inf = drv.t_inf_varied, t_lb = drv.t_lb;
   const double s = drv.gradient_varied / (t_inf - t_lb);
   const double g_lb = gravity_cm_s2(g, c.ptm[5]);
-  u.t_inf.push_back(t_inf);
-  u.t_span.push_back(t_inf - t_lb);
-  u.t_lb.push_back(t_lb);
-  u.minus_s.push_back(-s);
+  u.t_inf[i] = t_inf;
+  u.t_span[i] = t_inf - t_lb;
+  u.t_lb[i] = t_lb;
+  u.minus_s[i] = -s;
   for (int k = 0; k < kUpperSpecies; ++k) {
     const double gamma = kUpperMass[k] * g_lb / (s * kGasConstant * t_inf);
-    u.power[k].push_back(1.0 + kUpperAlpha[k] + gamma);
-    u.decay[k].push_back(-s * gamma);
-    u.boundary[k].push_back(drv.lower_boundary[k]);
+    u.power[k][i] = 1.0 + kUpperAlpha[k] + gamma;
+    u.decay[k][i] = -s * gamma;
+    u.boundary[k][i] = drv.lower_boundary[k];
   }
   const double hot_gamma = 16.0 * g_lb / (s * kGasConstant * hot_oxygen_temperature_K(c));
-  u.hot_decay.push_back(-s * hot_gamma);
-  u.hot_boundary.push_back(drv.lower_boundary[7]);
-  u.closed_form.push_back(!(t_inf == t_lb));
+  u.hot_decay[i] = -s * hot_gamma;
+  u.hot_boundary[i] = drv.lower_boundary[7];
+  u.closed_form[i] = !(t_inf == t_lb);
   u.o2_ratio = c.pdm[3][3] * c.pdl[1][23] * solar;
-  ++u.n;
 }
 
 void upper_drag_densities(const UpperColumns& u, const AltitudeParts* level, std::size_t first, std::size_t count,
