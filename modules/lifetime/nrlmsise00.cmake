@@ -27,8 +27,11 @@ target_sources(dtes_lifetime PRIVATE
   src/nrlmsise00_orbit.cpp
   src/nrlmsise00_vector_exp.cpp
   ${DTES_NRLMSISE00_GENERATED})
-# glibc's vector math library (the batch exponential, nrlmsise00_vector_exp.cpp).
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  target_link_libraries(dtes_lifetime PRIVATE mvec)
+# glibc's vector math library (the batch exponential, nrlmsise00_vector_exp.cpp): used where it exists on x86-64;
+# elsewhere the batch takes the scalar std::exp.
+find_library(DTES_LIBMVEC mvec)
+if(DTES_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_link_libraries(dtes_lifetime PRIVATE ${DTES_LIBMVEC})
+  set_property(SOURCE src/nrlmsise00_vector_exp.cpp APPEND PROPERTY COMPILE_DEFINITIONS DTES_HAVE_LIBMVEC)
 endif()
 target_include_directories(dtes_lifetime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

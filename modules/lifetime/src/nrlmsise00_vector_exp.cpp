@@ -2,12 +2,12 @@
 // the functions GCC calls for `#pragma omp simd` loops: _ZGVdN4v_exp with AVX2, 4 lanes; _ZGVbN2v_exp with SSE2,
 // 2 lanes). Both give the same values (measured on 4 096 arguments in [−30, 5]: equal to the last bit), within
 // 2 ulp of the scalar std::exp (glibc: < 1 ulp), and take ≈ 1.3 / 3.8 ns a value against std::exp's 8.8 ns.
-// Elsewhere than x86-64 with glibc: the scalar std::exp.
+// Without libmvec (nrlmsise00.cmake defines DTES_HAVE_LIBMVEC where it links it): the scalar std::exp.
 #include <cmath>
 
 #include "nrlmsise00_detail.hpp"
 
-#if defined(__x86_64__) && defined(__GLIBC__)
+#if defined(DTES_HAVE_LIBMVEC) && defined(__x86_64__)
 #include <immintrin.h>
 
 extern "C" __m128d _ZGVbN2v_exp(__m128d);
