@@ -10,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "dtes/constants.hpp"
 #include "dtes/geodesy.hpp"
@@ -52,10 +53,24 @@ struct SharedParts {
   std::mutex mutex;
   std::unordered_map<PartsKey, std::shared_ptr<const nrlmsise00::OrbitParts>, PartsKeyHash> parts;
   std::size_t columns = 0;
+  std::array<std::optional<nrlmsise00::Day>, 367> days;  // by day of year: its seasonal cosines, once per process
 };
 SharedParts& shared_parts_cache() {
   static SharedParts cache;  // never destroyed before the atmospheres that use it (function-local static)
   return cache;
+}
+// The day of year's seasonal part (nrlmsise00::Day: ≈ 150 cosines), computed once per process.
+nrlmsise00::Day day_phases(int day_of_year) {
+  SharedParts& cache = shared_parts_cache();
+  {
+    const std::lock_guard<std::mutex> lock(cache.mutex);
+    if (const auto& d = cache.days.at(static_cast<std::size_t>(day_of_year))) return *d;
+  }
+  const nrlmsise00::Day day(day_of_year);
+  const std::lock_guard<std::mutex> lock(cache.mutex);
+  auto& slot = cache.days[static_cast<std::size_t>(day_of_year)];
+  if (!slot) slot = day;
+  return *slot;
 }
 }  // namespace
 
@@ -217,7 +232,7 @@ std::shared_ptr<const nrlmsise00::OrbitParts> Nrlmsise00Atmosphere::shared_parts
 std::shared_ptr<const Nrlmsise00Atmosphere::OrbitPoints> Nrlmsise00Atmosphere::orbit_points(long long day) const {
   const MsisSpaceWeather w = node_weather(day);
   const int doy = day_of_year(day);  // of the civil date (the model ignores the year)
-  const nrlmsise00::Day season(doy);
+  const nrlmsise00::Day season = day_phases(doy);
   const nrlmsise00::Weather weather(w.f107_previous_day_sfu, w.f107a_sfu, w.ap_daily);
   const bool recurs = s_.source == MsisWeatherSource::constant || w.ap_daily == kAssumedMeanAp;
   const auto parts = recurs ? shared_parts(season, doy, w.ap_daily)
@@ -324,16 +339,44 @@ AtmosphereState Nrlmsise00Atmosphere::resolve(double t) const {
 
 // ln ρ at h: linear in h between nodes, linear in time between the two time nodes around t.
 double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st) const {
+  // The decay's right-hand side asks at one state for the densities at the tether's ends and for the column between
+  // them, which starts and ends at the same heights: the last few values of this thread's last state are
+  // remembered (keyed, like node_row's, by the atmosphere's instance number), with the state's two rows.
+  struct Recent {
+    std::uint64_t instance = 0;
+    long long day = 0;
+    std::uint64_t weight = 0;  // bits
+    NodeRow *now = nullptr, *next = nullptr;
+    std::array<double, 4> h{}, log_rho{};
+    std::size_t slot = 0;
+  };
+  thread_local Recent recent;
+  const std::uint64_t weight_bits = std::bit_cast<std::uint64_t>(st.weight);
+  if (recent.instance != instance_ || recent.day != st.day || recent.weight != weight_bits) {
+    recent.instance = 0;  // (node_row may throw: no half-set entry is left behind)
+    NodeRow* now = &node_row(st.day);
+    NodeRow* next = st.weight > 0 ? &node_row(st.day + s_.time_node_days) : nullptr;
+    recent = Recent{instance_, st.day, weight_bits, now, next, {}, {}, 0};
+    recent.h.fill(std::numeric_limits<double>::quiet_NaN());  // matches no height
+  }
+  for (std::size_t k = 0; k < recent.h.size(); ++k)
+    if (recent.h[k] == h) return recent.log_rho[k];
   const double x = h / kNodeSpacing_m;
-  const long long top = static_cast<long long>(max_altitude_m() / kNodeSpacing_m);
+  const long long top = static_cast<long long>(kAltitudeNodes) - 1;  // max_altitude_m() / kNodeSpacing_m
   const long long n = std::min(static_cast<long long>(std::floor(x)), top - 1);
   const double f = x - static_cast<double>(n);
-  auto at_day = [&](long long d) {
-    NodeRow& row = node_row(d);
-    return (1 - f) * log_node(row, d, n) + f * log_node(row, d, n + 1);
+  auto node = [&](NodeRow& row, long long d, long long k) {  // log_node's cached read, here inline
+    const double cached = row[static_cast<std::size_t>(k)].load(std::memory_order_relaxed);
+    return std::isnan(cached) ? log_node(row, d, k) : cached;
   };
-  const double now = at_day(st.day);
-  return st.weight > 0 ? (1 - st.weight) * now + st.weight * at_day(st.day + s_.time_node_days) : now;
+  auto at_day = [&](NodeRow& row, long long d) { return (1 - f) * node(row, d, n) + f * node(row, d, n + 1); };
+  const double now = at_day(*recent.now, st.day);
+  const double v = st.weight > 0 ? (1 - st.weight) * now + st.weight * at_day(*recent.next, st.day + s_.time_node_days)
+                                 : now;
+  recent.h[recent.slot] = h;
+  recent.log_rho[recent.slot] = v;
+  recent.slot = (recent.slot + 1) % recent.h.size();
+  return v;
 }
 
 double Nrlmsise00Atmosphere::density_unchecked(double h, const AtmosphereState& st) const {

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "dtes/error.hpp"
@@ -22,8 +24,22 @@ struct OrbitParts::Impl {
 
 struct OrbitColumns::Impl {
   std::shared_ptr<const Day::Impl> day;  // the columns' seasonal cosines point into it
+  std::shared_ptr<const OrbitParts::Impl> parts;
+  std::shared_ptr<const Weather::Impl> weather;
+  std::vector<Place> places;
   std::size_t n = 0;
-  std::unique_ptr<Column::Impl[]> columns;  // one allocation for all (Column::Impl is not movable)
+  std::vector<detail::Expansions> g;  // the thermosphere's; the lower thermosphere's once the columns are built
+  detail::UpperColumns upper;  // every column's constants above 450 km (the altitudes most of a decay's nodes are at)
+  // The whole columns, for the altitudes below 450 km: built on the first such altitude (a decay reaches them only
+  // in its last months, so most time nodes never need them), with the lower thermosphere's expansions. One
+  // allocation for all (Column::Impl is not movable).
+  mutable std::once_flag built;
+  mutable std::unique_ptr<Column::Impl[]> columns;
+  const Column::Impl* whole_columns() const {
+    std::call_once(built, [this] { build_columns(); });
+    return columns.get();
+  }
+  void build_columns() const;
 };
 
 OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double ap_daily) {
@@ -62,26 +78,47 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
   const std::size_t n = places.size();
   // Every expansion of every column, set by set (the F10.7 departures as the columns' situations hold them).
   const double f107_minus_mean = w.f107_sfu - w.f107a_sfu, mean_minus_150 = w.f107a_sfu - 150.0;
-  std::vector<detail::Expansions> g(n);
+  auto p = std::make_shared<Impl>();
+  p->day = day.impl_;
+  p->parts = parts.impl_;
+  p->weather = weather.impl_;
+  p->places = places;
+  p->n = n;
+  p->g.resize(n);
   std::vector<double> values(n);
   for (int k = 0; k < detail::kThermosphereSets; ++k) {
     detail::thermosphere_expansions(detail::thermosphere_set(c, k), shared.thermosphere[k].data(), n, sw,
                                     f107_minus_mean, mean_minus_150, values.data());
-    for (std::size_t i = 0; i < n; ++i) g[i].thermosphere[k] = values[i];
+    for (std::size_t i = 0; i < n; ++i) p->g[i].thermosphere[k] = values[i];
   }
+  p->upper = detail::UpperColumns(n);
+  // Above 450 km only T∞, the gradient, TLB and the lower-boundary densities drive the profile (thermosphere_regime):
+  // the lower thermosphere's expansions wait for the whole columns.
+  const double solar = 1.0 + sw.main[1] * c.pdl[0][23] * mean_minus_150;  // as thermosphere()'s
+  std::vector<detail::ThermosphereDrivers> drivers(n);
+  detail::upper_drivers(p->g.data(), n, sw, c, drivers.data());
+  for (std::size_t i = 0; i < n; ++i) detail::set_upper_column(p->upper, i, drivers[i], places[i].impl_->g, c, solar);
+  impl_ = std::move(p);
+}
+
+void OrbitColumns::Impl::build_columns() const {
+  const Coefficients& c = Coefficients::shipped();
+  const detail::SwitchFactors sw = detail::switch_factors(default_switches());
+  const double mean_minus_150 = weather->f107a_sfu - 150.0;
+  std::vector<double> values(n);
+  std::vector<detail::Expansions> full = g;
   for (int k = 0; k < detail::kLowerNodeSets; ++k) {
     const int set = k < 4 ? detail::kSetPtl0 + k : detail::kSetPma0 + 8;
-    detail::lower_atmosphere_expansions(detail::lower_set(c, set), shared.lower[k].data(), n, sw, mean_minus_150,
+    detail::lower_atmosphere_expansions(detail::lower_set(c, set), parts->lower[k].data(), n, sw, mean_minus_150,
                                         values.data());
-    for (std::size_t i = 0; i < n; ++i) g[i].lower[k] = values[i];
+    for (std::size_t i = 0; i < n; ++i) full[i].lower[k] = values[i];
   }
-  auto p = std::make_shared<Impl>();
-  p->day = day.impl_;
-  p->n = n;
-  p->columns = std::make_unique<Column::Impl[]>(n);
-  for (std::size_t i = 0; i < n; ++i)
-    detail::prepare_shared(p->columns[i], *places[i].impl_, *day.impl_, w, g[i], shared.activity[i]);
-  impl_ = std::move(p);
+  columns = std::make_unique<Column::Impl[]>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Place::Impl& place = *places[i].impl_;
+    detail::prepare_shared(columns[i], place, *day, *weather,
+                           detail::thermosphere_drivers(full[i], place.at, sw, c, day->phases), parts->activity[i]);
+  }
 }
 
 std::size_t OrbitColumns::size() const { return impl_->n; }
@@ -108,12 +145,29 @@ std::size_t OrbitLevels::size() const { return impl_->z_km.size(); }
 
 double OrbitColumns::drag_density_sum_kg_m3(const OrbitLevels& levels) const {
   const OrbitLevels::Impl& lv = *levels.impl_;
-  if (lv.z_km.size() != impl_->n)
+  const Impl& p = *impl_;
+  if (lv.z_km.size() != p.n)
     throw std::invalid_argument(
-        fmt::format("nrlmsise00::OrbitColumns: {} heights for {} columns", lv.z_km.size(), impl_->n));
+        fmt::format("nrlmsise00::OrbitColumns: {} heights for {} columns", lv.z_km.size(), p.n));
+  // Above 450 km the closed form for all points together (a structure of arrays), else the whole model; summed in
+  // the points' order. A non-finite value is left to the whole model, which reports it.
+  constexpr std::size_t kBatch = 128;
+  double upper[kBatch];
   double sum = 0;
-  for (std::size_t i = 0; i < impl_->n; ++i)
-    sum += detail::output_at(impl_->columns[i], lv.z_km[i], &lv.parts[i]).drag_mass_density_kg_m3;
+  const Column::Impl* whole = nullptr;  // (call_once costs a thread-local set-up per call: once per sum)
+  for (std::size_t base = 0; base < p.n; base += kBatch) {
+    const std::size_t m = std::min(kBatch, p.n - base);
+    bool any_upper = false;
+    for (std::size_t j = 0; j < m && !any_upper; ++j) any_upper = lv.z_km[base + j] > detail::kUpperRegimeBottomKm;
+    if (any_upper) detail::upper_drag_densities(p.upper, lv.parts.data(), base, m, upper);
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = base + j;
+      const bool closed =
+          lv.z_km[i] > detail::kUpperRegimeBottomKm && p.upper.closed_form[i] && std::isfinite(upper[j]);
+      if (!closed && whole == nullptr) whole = p.whole_columns();
+      sum += closed ? upper[j] : detail::output_at(whole[i], lv.z_km[i], &lv.parts[i]).drag_mass_density_kg_m3;
+    }
+  }
   return sum;
 }
 

@@ -117,6 +117,32 @@ ThermosphereDrivers thermosphere_drivers(const Expansions& g, const Situation& a
   return drivers(at, sw, c, day, variation, lower_variation, DriverNeeds{});
 }
 
+void upper_drivers(const Expansions* g, std::size_t n, const SwitchFactors& sw, const Coefficients& c,
+                   ThermosphereDrivers* out) {
+  constexpr int kRow[8] = {2, 0, 1, 4, 5, 6, 7, 8};  // as drivers(): c.pd row and c.pdm row of each species
+  constexpr int kPdm[8] = {2, 0, 1, 3, 4, 5, 6, 7};
+  constexpr std::size_t kChunk = 32;
+  const auto& s = sw.main;
+  const auto& ptm = c.ptm;
+  for (std::size_t base = 0; base < n; base += kChunk) {
+    const std::size_t m = std::min(kChunk, n - base);
+    double x[8][kChunk] = {};
+    for (int k = 0; k < 8; ++k)
+      for (std::size_t j = 0; j < m; ++j) x[k][j] = s[21] * g[base + j].thermosphere[kSetPd0 + kRow[k]];
+    for (int k = 0; k < 8; ++k) exp_in_place(x[k], kChunk);
+    for (std::size_t j = 0; j < m; ++j) {
+      const Expansions& e = g[base + j];
+      ThermosphereDrivers& d = out[base + j];
+      d.t_inf_mean = ptm[0] * c.pt[0];
+      d.t_inf_varied = ptm[0] * c.pt[0] * (1.0 + s[16] * e.thermosphere[kSetPt]);
+      d.gradient_mean = ptm[3] * c.ps[0];
+      d.gradient_varied = ptm[3] * c.ps[0] * (1.0 + s[19] * e.thermosphere[kSetPs]);
+      d.t_lb = ptm[1] * (1.0 + s[17] * e.thermosphere[kSetPd0 + 3]) * c.pd[3][0];
+      for (int k = 0; k < 8; ++k) d.lower_boundary[k] = c.pdm[kPdm[k]][0] * x[k][j] * c.pd[kRow[k]][0];
+    }
+  }
+}
+
 namespace {
 
 // What every species' density at one altitude shares: the regime's profiles and anchors, the level, the blending.
@@ -239,7 +265,91 @@ AltitudeParts altitude_parts(double z, const Coefficients& c, const Gravity& g) 
   const double zsht = pdm[7][5], zmho = pdm[7][4];
   const double zsho = scale_height_km(g, zmho, 16.0, hot_oxygen_temperature_K(c));
   a.hot_oxygen_removal = std::exp(-zsht / zsho * (std::exp(-(z - zmho) / zsht) - 1.0));
+  a.zeta = geopotential_km(g, z, c.ptm[5]);
   return a;
+}
+
+namespace {
+// The species of UpperColumns in lower_boundary order (N₂, He, O, O₂, Ar, H, N): mass [amu], thermal diffusion.
+constexpr double kUpperMass[kUpperSpecies] = {28.0, 4.0, 16.0, 32.0, 40.0, 1.0, 14.0};
+constexpr double kUpperAlpha[kUpperSpecies] = {kThermalDiffusion[2], kThermalDiffusion[0], kThermalDiffusion[1],
+                                               kThermalDiffusion[3], kThermalDiffusion[4], kThermalDiffusion[6],
+                                               kThermalDiffusion[7]};
+constexpr std::size_t kUpperChunk = 32;  // points per pass: the scratch arrays stay in L1
+}  // namespace
+
+void set_upper_column(UpperColumns& u, std::size_t i, const ThermosphereDrivers& drv, const Gravity& g,
+                      const Coefficients& c, double solar) {
+  // As thermosphere_regime() above za and 450 km, and ThermosphereProfile's constructor and density().
+  const double t_inf = drv.t_inf_varied, t_lb = drv.t_lb;
+  const double s = drv.gradient_varied / (t_inf - t_lb);
+  const double g_lb = gravity_cm_s2(g, c.ptm[5]);
+  u.t_inf[i] = t_inf;
+  u.t_span[i] = t_inf - t_lb;
+  u.t_lb[i] = t_lb;
+  u.minus_s[i] = -s;
+  for (int k = 0; k < kUpperSpecies; ++k) {
+    const double gamma = kUpperMass[k] * g_lb / (s * kGasConstant * t_inf);
+    u.power[k][i] = 1.0 + kUpperAlpha[k] + gamma;
+    u.decay[k][i] = -s * gamma;
+    u.boundary[k][i] = drv.lower_boundary[k];
+  }
+  const double hot_gamma = 16.0 * g_lb / (s * kGasConstant * hot_oxygen_temperature_K(c));
+  u.hot_decay[i] = -s * hot_gamma;
+  u.hot_boundary[i] = drv.lower_boundary[7];
+  u.closed_form[i] = !(t_inf == t_lb);
+  u.o2_ratio = c.pdm[3][3] * c.pdl[1][23] * solar;
+}
+
+void upper_drag_densities(const UpperColumns& u, const AltitudeParts* level, std::size_t first, std::size_t count,
+                          double* kg_m3) {
+  const double log50 = std::log(50.0);
+  for (std::size_t base = first; base < first + count; base += kUpperChunk) {
+    const std::size_t m = std::min(kUpperChunk, first + count - base);
+    // Each exponential's arguments for the chunk's points, then exp_in_place on them all; the padding lanes beyond m
+    // take e^0.
+    double zeta[kUpperChunk], log_t[kUpperChunk], mass[kUpperChunk];
+    std::array<double[kUpperChunk], kUpperSpecies> n;
+    double level_x[kUpperChunk] = {}, o2_x[kUpperChunk] = {}, hot_x[kUpperChunk] = {};
+    // The level: T = T∞ − (T∞ − TLB)·e^(−s·ζ) and ln(TLB/T).
+    for (std::size_t j = 0; j < m; ++j) {
+      zeta[j] = level[base + j].zeta;
+      level_x[j] = u.minus_s[base + j] * zeta[j];
+    }
+    exp_in_place(level_x, kUpperChunk);
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = base + j;
+      log_t[j] = std::log(u.t_lb[i] / (u.t_inf[i] - u.t_span[i] * level_x[j]));
+    }
+    // Each species' diffusive density (ThermosphereProfile::density above za).
+    for (int k = 0; k < kUpperSpecies; ++k) {
+      const double *power = u.power[k].data() + base, *decay = u.decay[k].data() + base;
+      double* x = n[k];
+      for (std::size_t j = 0; j < m; ++j) x[j] = power[j] * log_t[j] + std::min(decay[j] * zeta[j], log50);
+      std::fill(x + m, x + kUpperChunk, 0.0);
+      exp_in_place(x, kUpperChunk);
+      const double* boundary = u.boundary[k].data() + base;
+      for (std::size_t j = 0; j < m; ++j) x[j] *= boundary[j];
+    }
+    // O₂'s departure from diffusive equilibrium (chemistry_correction2: 1 above its transition, else an exponential).
+    for (std::size_t j = 0; j < m; ++j) {
+      const ChemistryTransition& t = level[base + j].o2;
+      o2_x[j] = t.e1 < -70.0 && t.e2 < -70.0 ? u.o2_ratio : u.o2_ratio / (1.0 + 0.5 * t.sum);
+    }
+    exp_in_place(o2_x, kUpperChunk);
+    // Anomalous O: isothermal (ln(TLB/T) = 0), times its removal factor (anomalous_oxygen()).
+    for (std::size_t j = 0; j < m; ++j) hot_x[j] = std::min(u.hot_decay[base + j] * zeta[j], log50);
+    exp_in_place(hot_x, kUpperChunk);
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = base + j;
+      const ChemistryTransition& t = level[i].o2;
+      if (!(t.e1 > 70.0 || t.e2 > 70.0)) n[3][j] *= o2_x[j];
+      mass[j] = kAtomicMassGram * (4.0 * n[1][j] + 16.0 * n[2][j] + 28.0 * n[0][j] + 32.0 * n[3][j] +
+                                   40.0 * n[4][j] + n[5][j] + 14.0 * n[6][j]);
+      const double hot = u.hot_boundary[i] * hot_x[j] * level[i].hot_oxygen_removal;
+      kg_m3[j + base - first] = (mass[j] + kAtomicMassGram * 16.0 * (std::isfinite(hot) ? hot : 0.0)) * 1.0e3;
+    }
+  }
 }
 
 ThermosphereRegime thermosphere_regime(double z, const ThermosphereDrivers& drv, const Coefficients& c) {
