@@ -2,7 +2,7 @@
 dtes_add_module(debris
   src/flux.cpp
   src/settings.cpp
-  src/settings_master.cpp
+  src/flux_kinds.cpp
   src/master.cpp
   src/settings_environment.cpp
   src/environment.cpp
@@ -11,4 +11,9 @@ dtes_add_module(debris
   src/report.cpp
   src/calibration.cpp
   src/altitude.cpp)
-
+# The flux models (include/dtes/debris/flux_kinds.hpp registers them): one source each.
+target_sources(dtes_debris PRIVATE
+  src/fluxes/table.cpp
+  src/fluxes/kessler.cpp
+  src/fluxes/grun.cpp
+  src/fluxes/master.cpp)

@@ -51,6 +51,18 @@ def main():
     refused("an unknown atmosphere kind", lambda d: d["lifetime"]["atmosphere"].update({"kind": "jacchia"}))
     refused("a Kessler source without its year", lambda d: d["debris"]["flux"].__setitem__(
         0, {"kind": "kessler", "f107_sfu": 150}))
+    # A MASTER source (its keys come from the describe inputs that read the shipped synthetic sample): valid as
+    # users write it, and a misspelt key refused as the parser refuses it.
+    master = {"kind": "master", "file": "run.dia", "geometry": "cross_section", "quantity": "differential",
+              "sources": ["EXPL", "MET"], "meteoroid_sources": ["MET"], "uncertainty": True,
+              "sigma_file": "run.dia.sigm", "label": "MASTER-8 run"}
+    with_master = copy.deepcopy(baseline)
+    with_master["debris"]["flux"] = [master]
+    with_master["debris"]["environment"] = {"basis": "master_sigma", "percentile": 95}
+    for e in mission.iter_errors(with_master):
+        failures.append(f"a MASTER mission: /{'/'.join(map(str, e.path))}: {e.message}")
+    refused("a misspelt MASTER key", lambda d: d["debris"].update(
+        {"flux": [dict(master, sigma_fle="run.dia.sigm")]}))
     for f in failures:
         print(f, file=sys.stderr)
     print(f"{checked} files validated against schema/dtes-*.schema.json; {len(failures)} failures")

@@ -7,10 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
+#include <variant>
 
 #include "cli_run.hpp"
 #include "dtes/cli/init.hpp"
 #include "dtes/cli/schema_help.hpp"
+#include "dtes/debris/model.hpp"
 #include "dtes/io.hpp"
 
 namespace {
@@ -76,9 +79,8 @@ TEST(SchemaHelp, EveryKeyOfEveryShippedFileIsReadByAParser) {
 
 TEST(SchemaHelp, TheCorpusTakesEveryBranch) {
   // Every option of a branch choice ("kind", "basis") was read by some corpus file, so the keys of its branch are in
-  // the schema. Not reachable from compiled-in text: the kinds that read a file the mission names (MASTER spectra).
-  const std::set<std::string> unreachable = {"/debris/flux/kind = master", "/debris/environment/alternative/kind = master",
-                                             "/debris/environment/basis = master_sigma"};
+  // the schema (the kinds that read a file the mission names, MASTER spectra, through the describe inputs' files in
+  // the shipped data: schema/describe/README.md).
   std::size_t branches = 0;
   for (const auto& kind : dtes::cli::schema_kinds())
     for (const auto& [path, f] : dtes::cli::described_schema(kind)) {
@@ -86,7 +88,7 @@ TEST(SchemaHelp, TheCorpusTakesEveryBranch) {
       if (!f.types.count(dtes::FieldType::choice) || (key != "kind" && key != "basis")) continue;
       for (const auto& option : f.options) {
         ++branches;
-        if (!f.value_visits.count(option) && !unreachable.count(path + " = " + option))
+        if (!f.value_visits.count(option))
           ADD_FAILURE() << kind << " " << path << " = " << option << ": no describe input takes this branch";
       }
     }
@@ -184,4 +186,54 @@ TEST(SchemaHelp, UnknownKeysAreMatchedAgainstEveryBranchOfTheSchema) {
             std::string::npos) << r.err;
   const CliRun tether = dtes_run({"validate", mission, "--set", "/tether/diametr_m=5e-4"});
   EXPECT_NE(tether.err.find("did you mean diameter_m?"), std::string::npos) << tether.err;
+}
+
+TEST(SchemaHelp, TheMasterSourceAndTheFileBranchesAreDescribed) {
+  // The MASTER keys come from the describe inputs that read the shipped synthetic sample (schema/describe/README.md).
+  for (const char* key : {"file", "quantity", "sources", "meteoroid_sources", "uncertainty", "sigma_file"}) {
+    const CliRun r = dtes_run({"help", "schema", std::string("/debris/flux/0/") + key});
+    EXPECT_EQ(r.code, 0) << key << ": " << r.err;
+    EXPECT_NE(r.out.find("kind = master"), std::string::npos) << key << ":\n" << r.out;
+  }
+  const CliRun sigma = dtes_run({"help", "schema", "/debris/flux/sigma_file"});
+  EXPECT_NE(sigma.out.find("meaning:  another name for the 1-σ file\n"), std::string::npos) << sigma.out;
+  // The space-weather file is read under both kinds that take one.
+  const CliRun weather = dtes_run({"help", "schema", "/lifetime/atmosphere/space_weather_file"});
+  EXPECT_NE(weather.out.find("kind = f107"), std::string::npos) << weather.out;
+  EXPECT_NE(weather.out.find("kind = nrlmsise00"), std::string::npos) << weather.out;
+  // A misspelt MASTER key gets the suggestion from the same record.
+  const auto dir = dtes::test::fresh_temp_dir("schema", "master");
+  const std::string mission = (dir / "m.json").string();
+  fs::copy_file(kSource + "/schema/describe/debris_master_sigma.json", mission);
+  const CliRun ok = dtes_run({"validate", mission});
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  const CliRun r = dtes_run({"validate", mission, "--set", "/debris/flux/0/sigma_fle=\"x.sigm\""});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/debris/flux/0/sigma_fle: unknown key: did you mean sigma_file?"), std::string::npos) << r.err;
+}
+
+TEST(SchemaHelp, EachFluxKindDeclaresTheKeysItsParserReads) {
+  // A flux kind's kKeys (flux_kind.hpp: another kind's key is refused by them) against the keys the describe pass
+  // saw its parser read on its branch: a key read but not declared, or declared but never read, fails.
+  const auto& fields = dtes::cli::described_schema("mission");
+  std::size_t kinds = 0;
+  for (const std::string base : {"/debris/flux", "/debris/environment/alternative"})
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (..., [&] {
+        using Spec = std::variant_alternative_t<I, dtes::debris::FluxModel>;
+        ++kinds;
+        std::set<std::string> declared(Spec::kKeys.begin(), Spec::kKeys.end()), read;
+        const std::string branch = "kind = " + std::string(Spec::kName);
+        for (const auto& [path, f] : fields) {
+          if (path.rfind(base + "/", 0) != 0 || path.find('/', base.size() + 1) != std::string::npos) continue;
+          const std::string key = path.substr(base.size() + 1);
+          if (key == "kind" || f.types.empty()) continue;
+          const auto branches = dtes::field_branches(fields, f);
+          if (branches.empty() || std::find(branches.begin(), branches.end(), branch) != branches.end())
+            read.insert(key);
+        }
+        EXPECT_EQ(declared, read) << base << " " << branch;
+      }());
+    }(std::make_index_sequence<std::variant_size_v<dtes::debris::FluxModel>>{});
+  EXPECT_EQ(kinds, 2 * std::variant_size_v<dtes::debris::FluxModel>);
 }

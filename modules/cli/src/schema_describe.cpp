@@ -11,6 +11,7 @@
 #include "dtes/cli/schema_help.hpp"
 #include "dtes/cli/sweep.hpp"
 #include "dtes/error.hpp"
+#include "dtes/io.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/optimize/problem.hpp"
 
@@ -34,8 +35,16 @@ std::string kind_of(const json& doc) {
   return "";
 }
 
+// Where the relative file names of a corpus document resolve: a describe input's (schema/describe/README.md) against
+// the shipped data, share/dtes/ (`lifetime/space_weather/SW-All.csv`), so the pass reads the files it names from the
+// install as from the build tree; the shipped missions' as they always have (bare names of shipped tables).
+std::string files_dir_of(const std::string& name) {
+  if (name.rfind("schema/describe/", 0) != 0) return "";
+  return io::data_file("").string();  // the shipped data's root itself
+}
+
 void read_document(const std::string& kind, const json& doc, const std::string& name) {
-  if (kind == "mission") parse_mission(doc, name, "");
+  if (kind == "mission") parse_mission(doc, name, files_dir_of(name));
   else if (kind == "sweep") read_trade_study(doc, name);
   else optimize::parse_problem(doc, name);
 }

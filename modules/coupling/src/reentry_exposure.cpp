@@ -166,9 +166,13 @@ lifetime::LargeObjectFlux large_object_flux(const MissionModels& m) {
   lifetime::LargeObjectFlux f;
   if (!m.debris || !m.lifetime) return f;
   const Common& c = m.common;
+  // The large objects are Kessler's (≥ 10 cm): the mission's Kessler source, else the standard one.
   const debris::FluxSource* src = nullptr;
-  for (const auto& x : m.debris->sources)
-    if (x.kessler) src = &x;
+  const debris::KesslerFlux* kessler = nullptr;
+  auto pick = [&](const debris::FluxSource& x) {
+    if (const auto* k = std::get_if<debris::KesslerFlux>(&x.model)) src = &x, kessler = k;
+  };
+  for (const auto& x : m.debris->sources) pick(x);
   std::optional<debris::Settings> standard;
   if (!src) {
     try {
@@ -177,10 +181,9 @@ lifetime::LargeObjectFlux large_object_flux(const MissionModels& m) {
       f.basis = fmt::format("not assessed: the Kessler model cannot be evaluated for this orbit ({})", e.what());
       return f;
     }
-    for (const auto& x : standard->sources)
-      if (x.kessler) src = &x;
+    for (const auto& x : standard->sources) pick(x);
   }
-  debris::KesslerInputs in = *src->kessler;
+  debris::KesslerInputs in = kessler->inputs;
   const double shift_km = m.debris->altitude_km - c.orbit.altitude_m() / 1e3;
   const double top = c.orbit.apogee_altitude_m() / 1e3, lo = m.lifetime->reentry_altitude_m / 1e3 - 20;
   const int steps = std::max(2, static_cast<int>(std::ceil((top - lo) / 5)));

@@ -1,6 +1,6 @@
 // The cut rate at another altitude than the mission's (survival until re-entry follows the decaying orbit, issue
-// #12): the analytic models re-tabulated there with the inputs they were parsed with; the integrals are run()'s.
-#include <algorithm>
+// #12): each source re-tabulated there by its kind from the inputs it was parsed with (flux_kind.hpp retabulate);
+// the integrals are run()'s.
 
 #include "dtes/debris/model.hpp"
 #include "dtes/mission_common.hpp"
@@ -10,21 +10,7 @@ namespace dtes::debris {
 std::vector<FluxSource> sources_at_altitude(const Settings& s, double altitude_km) {
   std::vector<FluxSource> out = s.sources;
   for (FluxSource& src : out) {
-    if (!src.kessler && !src.grun) continue;  // a table: flat in altitude
-    std::function<double(double)> flux;
-    if (src.kessler) {
-      // Outside its fitted 200–2000 km the Kessler fit is not extrapolated along a decay: it is held at the end of
-      // the range (below 200 km, where a decaying orbit spends its last days, that overstates the flux: conservative).
-      KesslerInputs in = *src.kessler;
-      in.altitude_km = std::clamp(altitude_km, kKesslerMinAltitude_km, kKesslerMaxAltitude_km);
-      flux = [in](double d) { return kessler_flux(d, in); };
-    } else {
-      GrunInputs in = *src.grun;
-      in.altitude_km = altitude_km;
-      flux = [in](double d) { return grun_flux(d, in); };
-      src.geometry_factor = grun_wire_factor(in);  // Earth's shielding of the wire changes with the altitude
-    }
-    src.table = tabulate(flux, src.grid_min_diameter_m, src.grid_max_diameter_m, src.grid_points_per_decade);
+    if (!retabulate_at(src, altitude_km)) continue;  // its kind's flux is flat in altitude (a table)
     // As parse_settings: the dispersion's flux_scale and the environment's percentile.
     if (s.flux_scale * s.environment_scale != 1) scale_flux(src, s.flux_scale * s.environment_scale);
   }

@@ -14,7 +14,6 @@
 namespace dtes::debris {
 
 std::string to_string(CollisionWidth w) { return std::string(kCollisionWidthNames[static_cast<std::size_t>(w)]); }
-std::string to_string(FluxKind k) { return std::string(kFluxKindNames[static_cast<std::size_t>(k)]); }
 
 double Rates::mean_days_between_cuts() const {
   return cuts_per_day > 0 ? 1.0 / cuts_per_day : std::numeric_limits<double>::infinity();
@@ -108,7 +107,7 @@ std::vector<DecadeRow> size_decades(const Settings& s, const std::vector<SourceR
 std::vector<GeneratedTable> generated_tables(const std::vector<FluxSource>& sources) {
   std::vector<GeneratedTable> out;
   for (const auto& src : sources) {
-    if (!src.generated) continue;
+    if (!is_analytic(src)) continue;
     GeneratedTable g;
     g.label = src.label;
     g.model = src.origin;
@@ -135,7 +134,7 @@ Result run(const Settings& s, const Common& common) {
   for (const auto& src : s.sources) {
     SourceResult sr;
     sr.label = src.label;
-    sr.kind = src.kind;
+    sr.kind = std::string(kind_name(src));
     sr.population = src.population;
     sr.geometry = src.geometry;
     sr.geometry_factor = src.geometry_factor;

@@ -80,7 +80,7 @@ nlohmann::json to_json(const Result& r) {
     Rates one{s.rate.cuts_per_day()};
     nlohmann::json e = rates_json(one);
     e["label"] = s.label;
-    e["kind"] = to_string(s.kind);
+    e["kind"] = s.kind;
     e["population"] = to_string(s.population);
     e["geometry"] = to_string(s.geometry);
     e["geometry_factor"] = s.geometry_factor;

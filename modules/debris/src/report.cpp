@@ -331,7 +331,7 @@ void add_report_section(report::Document& doc, const Common& common, const Setti
     // (cross_section)" (as in the JSON output) only repeats it.
     const std::string declared = "as declared (" + to_string(src.geometry) + ")";
     sec.note(fmt::format("Flux source \"{}\" ({}, {}): {}. Geometry: `{}`, k_geom = {}: {}.", src.label,
-                         to_string(src.kind), to_string(src.population), src.origin, to_string(src.geometry),
+                         kind_name(src), to_string(src.population), src.origin, to_string(src.geometry),
                          num(src.geometry_factor, 4), src.geometry_basis == declared ? "as declared" : src.geometry_basis));
     for (const auto& n : src.notes) sec.note(fmt::format("\"{}\": {}", src.label, n));
     if (r.sources[i].rate.extrapolated)

@@ -1,6 +1,6 @@
 #pragma once
-// What the parsers of the /debris section share (settings.cpp: tables and analytic models; settings_master.cpp:
-// MASTER spectra; settings_environment.cpp: the environment's uncertainty).
+// What the parsers of the /debris section share (settings.cpp: the section; flux_kinds.cpp: a source object by its
+// kind; src/fluxes/*.cpp: the kinds; settings_environment.cpp: the environment's uncertainty).
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -34,9 +34,16 @@ std::vector<std::string> file_notes(const std::string& text);
 // The geometry factor of a table of declared geometry and population, and the words the report gives for it.
 void set_table_geometry(FluxSource& src);
 
-// One "kind": "master" source object: one FluxSource per picked column (MODEL.md §16). Warnings (a total that is not
-// the sum of its sources) go to `warnings`.
-std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::vector<std::string>& warnings);
+// An analytic model's tabulation grid: table_min_diameter_m, table_max_diameter_m (defaults the model's), and
+// points_per_decade (20).
+TabulationGrid parse_grid(JsonObject& o, double default_min_m, double default_max_m);
+
+// One source object `o` (`given`, its JSON): "kind" (a registered kind, flux_kinds.hpp) and that kind's keys, another
+// kind's key an error naming the kinds that take it; the source(s) it makes, json_path set. Does not finish() `o`.
+std::vector<FluxSource> parse_flux_object(JsonObject& o, const nlohmann::json& given, const FluxContext& ctx);
+// The standard models (the kinds with standard_model, registration order) at the mission's conditions, their
+// json_path /debris/standard_models/KIND.
+std::vector<FluxSource> standard_model_sources(const FluxContext& ctx);
 
 // The source objects at sec/key (an array of them, or one): each parsed by its kind, flux_scale applied.
 std::vector<FluxSource> parse_flux_sources(JsonObject& sec, std::string_view key, const Common& common, Settings& s);

@@ -60,10 +60,7 @@ std::string write_flux_tables(const std::string& dir, const Mission&, const Resu
 // conditions, with the knots that rate needs for the survivability target (both survivability models).
 void add_standard_model_row(report::Table& t, const Mission& m, const Results& r) {
   const auto& s = *m.debris;
-  const bool all_standard = std::all_of(s.sources.begin(), s.sources.end(),
-                                        [](const auto& src) {
-                                          return src.kind == debris::FluxKind::kessler || src.kind == debris::FluxKind::grun;
-                                        });
+  const bool all_standard = std::all_of(s.sources.begin(), s.sources.end(), debris::is_standard_model);
   if (all_standard) return;
   debris::Result std_r;
   try {

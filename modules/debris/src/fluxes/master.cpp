@@ -1,5 +1,5 @@
-// The "kind": "master" flux source (MODEL.md §16): a MASTER-8 size spectrum, its sources picked by header name, each
-// a flux source of its own (so every table and report lists them apart), with the companion .sigm if asked for.
+// "kind": "master" (fluxes/master.hpp; MODEL.md §16): a MASTER-8 size spectrum, its sources picked by header name,
+// each a flux source of its own (so every table and report lists them apart), with the companion .sigm if asked for.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -8,14 +8,33 @@
 #include <cmath>
 #include <filesystem>
 
+#include "dtes/debris/debris.hpp"
 #include "dtes/debris/master.hpp"
-#include "dtes/error.hpp"
-#include "settings_detail.hpp"
-#include "settings_doc.hpp"
+#include "dtes/debris/fluxes/master.hpp"
 
-namespace dtes::debris::detail {
+#include "dtes/error.hpp"
+#include "../settings_detail.hpp"
+#include "../settings_doc.hpp"
+
+namespace dtes::debris {
+
+namespace doc {
+namespace {
+const Doc sources{"the MASTER columns to sum (case-insensitive; the total with any of its sources is counted twice: an "
+                  "error)", "every column between the diameter and the total"};
+const Doc meteoroid_sources{"columns of population meteoroid (the others are debris)",
+                            "columns whose name starts with MET"};
+const Doc uncertainty{"read the companion 1-σ file FILE.sigm (checked row by row)", "false (true with `sigma_file`)"};
+const Doc sigma_file{"another name for the 1-σ file", "FILE.sigm"};
+}  // namespace
+}  // namespace doc
 
 namespace {
+
+using detail::choose;
+using detail::file_notes;
+using detail::locate_table;
+using detail::set_table_geometry;
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -100,7 +119,8 @@ std::vector<std::size_t> picked_columns(JsonObject& o, const MasterSpectrum& m, 
 
 }  // namespace
 
-std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::vector<std::string>& warnings) {
+std::vector<FluxSource> MasterFlux::parse(JsonObject& o, const FluxContext& ctx) {
+  const Common& common = ctx.common;
   const std::string name = o.string("file", doc::file);
   // A file that cannot be found or read is named as the user wrote it, at its JSON path (as the flux tables are).
   auto read_named = [&](const char* key, const std::string& given, std::filesystem::path& located) {
@@ -147,7 +167,7 @@ std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::v
   }
 
   const std::vector<std::size_t> columns = picked_columns(o, m, picked, meteoroids);
-  if (!o.has("sources")) check_total(m, warnings);
+  if (!o.has("sources")) check_total(m, ctx.warnings);
 
   std::vector<FluxSource> out;
   std::vector<std::string> empty;
@@ -160,7 +180,7 @@ std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::v
       continue;
     }
     FluxSource src;
-    src.kind = FluxKind::master;
+    src.model = MasterFlux{};
     src.label = fmt::format("{}: {}", label, col);
     const bool met = std::any_of(meteoroids.begin(), meteoroids.end(),
                                  [&](const std::string& x) { return lower(x) == lower(col); });
@@ -197,4 +217,4 @@ std::vector<FluxSource> parse_master(JsonObject& o, const Common& common, std::v
   return out;
 }
 
-}  // namespace dtes::debris::detail
+}  // namespace dtes::debris
