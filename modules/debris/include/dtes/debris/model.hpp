@@ -200,9 +200,9 @@ struct Result {
 Result run(const Settings& s, const Common& common);
 
 // ---- The cut rate at another altitude (survival until re-entry, issue #12) --------------------------------------
-// The mission's sources with every analytic model re-tabulated at `altitude_km` (same inputs, grid, geometry basis
-// and flux_scale; Kessler held at its fitted range's end outside [200, 2000] km, the Grün factors at that altitude);
-// tables unchanged (their flux is flat in altitude).
+// The mission's sources, each re-tabulated at `altitude_km` by its kind (retabulate_at: same inputs, grid, geometry
+// basis, flux_scale and environment scale; Kessler held at its fitted range's end outside [200, 2000] km, the Grün
+// factors at that altitude); a kind flat in altitude (tables, MASTER spectra) unchanged.
 std::vector<FluxSource> sources_at_altitude(const Settings& s, double altitude_km);
 // /debris/flux_scale on one source: its cumulative flux multiplied by `factor` (parse_settings, sources_at_altitude).
 void scale_flux(FluxSource& src, double factor);
