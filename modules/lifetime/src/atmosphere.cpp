@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <mutex>
 #include <utility>
 
@@ -37,16 +38,17 @@ namespace {
 
 // ∫_from^to ρ dh (from ≤ to, no range check) over the bands of `grid`, band i being ρ = ρ0_i exp(−(h − h_i)/H_i)
 // with (ρ0_i, 1/H_i) = band(i): exact on each band. Shared by the single tables and the F10.7 blend of two.
+// `i` is band(from).
 template <class Band>
-double band_column(const ExponentialBands& grid, double from, double to, Band band) {
+double band_column(const ExponentialBands& grid, double from, double to, std::size_t i, Band band) {
   const std::vector<double>& base = grid.base_altitude_m;
   double sum = 0;
-  std::size_t i = grid.band(from);
   double a = from;
   while (a < to) {
     const double top = i + 1 < base.size() ? std::min(to, base[i + 1]) : to;
     const auto [rho0, inv_H] = band(i);
-    const double rho_a = rho0 * std::exp(-(a - base[i]) * inv_H);
+    // From a band's base (every band after the first) the factor is exp(−0) = 1 exactly: not evaluated.
+    const double rho_a = a == base[i] ? rho0 : rho0 * std::exp(-(a - base[i]) * inv_H);
     sum += -rho_a * std::expm1(-(top - a) * inv_H) / inv_H;  // ∫_a^top ρ_a e^{−(h−a)/H} dh
     a = top;
     ++i;
@@ -56,8 +58,10 @@ double band_column(const ExponentialBands& grid, double from, double to, Band ba
 
 }  // namespace
 
-double ExponentialBands::column_kg_m2(double from, double to) const {
-  return band_column(*this, from, to, [this](std::size_t i) {
+double ExponentialBands::column_kg_m2(double from, double to) const { return column_kg_m2(from, to, band(from)); }
+
+double ExponentialBands::column_kg_m2(double from, double to, std::size_t first_band) const {
+  return band_column(*this, from, to, first_band, [this](std::size_t i) {
     return std::pair{base_density_kg_m3[i], 1.0 / scale_height_m[i]};
   });
 }
@@ -186,28 +190,64 @@ std::shared_ptr<const AtmosphereTables> shipped_atmosphere_tables() {
 // ---------------------------------------------------------------------------------------------------------------
 
 void Atmosphere::check_range(double h) const {
-  const double tol = 1e-6;  // metres: band edges computed from offsets
-  if (!(h >= min_altitude_m() - tol && h <= max_altitude_m() + tol))
+  if (!in_range(h, min_altitude_m(), max_altitude_m()))
     throw InputError(fmt::format("{}: altitude {:.3f} km is outside the model's valid range {:g}–{:g} km", name(),
                                  h / 1e3, min_altitude_m() / 1e3, max_altitude_m() / 1e3));
 }
 
 double Atmosphere::At::density_kg_m3(double h) const {
-  atm_->check_range(h);
-  return atm_->density_unchecked(std::clamp(h, atm_->min_altitude_m(), atm_->max_altitude_m()), state_);
+  check_range(h);
+  return atm_->density_unchecked(std::clamp(h, min_m_, max_m_), state_);
 }
 
 double Atmosphere::At::column_kg_m2(double a, double b) const {
-  atm_->check_range(a);
-  atm_->check_range(b);
-  a = std::clamp(a, atm_->min_altitude_m(), atm_->max_altitude_m());
-  b = std::clamp(b, atm_->min_altitude_m(), atm_->max_altitude_m());
+  check_range(a);
+  check_range(b);
+  a = std::clamp(a, min_m_, max_m_);
+  b = std::clamp(b, min_m_, max_m_);
   if (b <= a) return 0.0;
   return atm_->column_unchecked(a, b, state_);
 }
 
+double Atmosphere::shifted_density_sum(double h, const std::vector<double>& offsets, const AtmosphereState& st) const {
+  double sum = 0;
+  for (double d : offsets) sum += density_unchecked(h + d, st);
+  return sum;
+}
+
+double Atmosphere::shifted_column_sum(double a, double b, const std::vector<double>& offsets,
+                                      const AtmosphereState& st) const {
+  double sum = 0;
+  for (double d : offsets) sum += column_unchecked(a + d, b + d, st);
+  return sum;
+}
+
 BandedAtmosphere::BandedAtmosphere(ExponentialBands bands, std::string name)
     : Atmosphere(false), bands_(std::move(bands)), name_(std::move(name)) {}
+
+double BandedAtmosphere::shifted_density_sum(double h, const std::vector<double>& offsets,
+                                             const AtmosphereState&) const {
+  double sum = 0;
+  std::size_t i = std::numeric_limits<std::size_t>::max();  // no band yet: the first height is searched
+  for (double d : offsets) {
+    const double x = h + d;
+    i = bands_.band_at_or_above(i, x);
+    sum += bands_.density_in_band(i, x);
+  }
+  return sum;
+}
+
+double BandedAtmosphere::shifted_column_sum(double a, double b, const std::vector<double>& offsets,
+                                            const AtmosphereState&) const {
+  double sum = 0;
+  std::size_t i = std::numeric_limits<std::size_t>::max();
+  for (double d : offsets) {
+    const double from = a + d;
+    i = bands_.band_at_or_above(i, from);
+    sum += bands_.column_kg_m2(from, b + d, i);
+  }
+  return sum;
+}
 
 // ---------------------------------------------------------------------------------------------------------------
 
@@ -291,27 +331,69 @@ void F107Atmosphere::bracket(double f, int& lower, double& w) {
 }
 
 AtmosphereState F107Atmosphere::resolve(double t) const {
+  if (!constant_blend_.empty()) return constant_state_;  // the same flux, hence the same bracket, at every t
   AtmosphereState st;
   bracket(flux_->f107_sfu(t), st.lower_level, st.weight);
   return st;
 }
 
-double F107Atmosphere::density_unchecked(double h, const AtmosphereState& st) const {
+double F107Atmosphere::blended_density(const AtmosphereState& st, std::size_t i, double h) const {
   const int l = st.lower_level;
   const double w = st.weight;
-  const ExponentialBands& A = levels_[l];
-  const ExponentialBands& B = levels_[l + 1];
-  const std::size_t i = A.band(h);  // the same band in both levels (shared nodes)
-  const double a = A.density_in_band(i, h), b = B.density_in_band(i, h);
+  const double a = levels_[l].density_in_band(i, h), b = levels_[l + 1].density_in_band(i, h);
   return std::exp((1 - w) * std::log(a) + w * std::log(b));
 }
 
+double F107Atmosphere::density_unchecked(double h, const AtmosphereState& st) const {
+  return blended_density(st, levels_[0].band(h), h);  // the same band in every level (shared nodes)
+}
+
+double F107Atmosphere::shifted_density_sum(double h, const std::vector<double>& offsets,
+                                           const AtmosphereState& st) const {
+  double sum = 0;
+  std::size_t i = std::numeric_limits<std::size_t>::max();  // no band yet: the first height is searched
+  for (double d : offsets) {
+    const double x = h + d;
+    i = levels_[0].band_at_or_above(i, x);
+    sum += blended_density(st, i, x);
+  }
+  return sum;
+}
+
+namespace {
+
+// ∫ρ dh of the blend from `from` (in band i) to `to`: both columns share the table's altitude nodes, so the blend
+// ρ_A^{1−w} ρ_B^w is exponential on each band, with 1/H = (1−w)/H_A + w/H_B; a constant flux's bands are blended
+// once (`constant`, empty otherwise).
+template <class Blend>
+double blended_column(const ExponentialBands& grid, double from, double to, std::size_t i, bool constant,
+                      const std::vector<std::pair<double, double>>& constant_blend, Blend blend) {
+  if (constant) return band_column(grid, from, to, i, [&](std::size_t j) { return constant_blend[j]; });
+  return band_column(grid, from, to, i, blend);
+}
+
+}  // namespace
+
 double F107Atmosphere::column_unchecked(double from, double to, const AtmosphereState& st) const {
-  // Both columns share the table's altitude nodes: the blend ρ_A^{1−w} ρ_B^w is exponential on each band, with
-  // 1/H = (1−w)/H_A + w/H_B.
-  if (!constant_blend_.empty() && st.lower_level == constant_state_.lower_level && st.weight == constant_state_.weight)
-    return band_column(levels_[0], from, to, [&](std::size_t i) { return constant_blend_[i]; });
-  return band_column(levels_[0], from, to, [&](std::size_t i) { return blended_band(st, i); });
+  const bool constant = !constant_blend_.empty() && st.lower_level == constant_state_.lower_level &&
+                        st.weight == constant_state_.weight;
+  return blended_column(levels_[0], from, to, levels_[0].band(from), constant, constant_blend_,
+                        [&](std::size_t j) { return blended_band(st, j); });
+}
+
+double F107Atmosphere::shifted_column_sum(double a, double b, const std::vector<double>& offsets,
+                                          const AtmosphereState& st) const {
+  const bool constant = !constant_blend_.empty() && st.lower_level == constant_state_.lower_level &&
+                        st.weight == constant_state_.weight;
+  double sum = 0;
+  std::size_t i = std::numeric_limits<std::size_t>::max();
+  for (double d : offsets) {
+    const double from = a + d;
+    i = levels_[0].band_at_or_above(i, from);
+    sum += blended_column(levels_[0], from, b + d, i, constant, constant_blend_,
+                          [&](std::size_t j) { return blended_band(st, j); });
+  }
+  return sum;
 }
 
 }  // namespace dtes::lifetime

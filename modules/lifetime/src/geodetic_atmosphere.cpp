@@ -21,15 +21,11 @@ GeodeticAtmosphere::GeodeticAtmosphere(std::unique_ptr<Atmosphere> inner, std::v
 std::string GeodeticAtmosphere::name() const { return inner_->name(); }
 
 double GeodeticAtmosphere::density_unchecked(double h, const AtmosphereState& st) const {
-  double sum = 0;
-  for (double d : offsets_m_) sum += inner_->density_unchecked(h + d, st);
-  return sum / static_cast<double>(offsets_m_.size());
+  return inner_->shifted_density_sum(h, offsets_m_, st) / static_cast<double>(offsets_m_.size());
 }
 
 double GeodeticAtmosphere::column_unchecked(double a, double b, const AtmosphereState& st) const {
-  double sum = 0;
-  for (double d : offsets_m_) sum += inner_->column_unchecked(a + d, b + d, st);
-  return sum / static_cast<double>(offsets_m_.size());
+  return inner_->shifted_column_sum(a, b, offsets_m_, st) / static_cast<double>(offsets_m_.size());
 }
 
 }  // namespace dtes::lifetime

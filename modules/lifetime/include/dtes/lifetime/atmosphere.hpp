@@ -19,11 +19,21 @@ struct ExponentialBands {
   double max_altitude_m = 0;
   double min_altitude_m() const { return base_altitude_m.front(); }
   std::size_t band(double altitude_m) const;               // index i with h_i ≤ h (clamped to the table)
+  // band(h), walked up from band `from` when h lies at or above that band's base (else the full search): for
+  // heights visited in increasing order (the orbit average's shifted heights), a comparison or two per height.
+  std::size_t band_at_or_above(std::size_t from, double altitude_m) const {
+    const std::vector<double>& b = base_altitude_m;
+    if (!(from < b.size() && altitude_m >= b[from])) return band(altitude_m);
+    while (from + 1 < b.size() && b[from + 1] <= altitude_m) ++from;
+    return from;
+  }
   double density_kg_m3(double altitude_m) const;           // no range check
   double density_in_band(std::size_t i, double altitude_m) const {  // band i's ρ0_i exp(−(h − h_i)/H_i)
     return base_density_kg_m3[i] * std::exp(-(altitude_m - base_altitude_m[i]) / scale_height_m[i]);
   }
   double column_kg_m2(double from_m, double to_m) const;   // exact ∫_from^to ρ dh, from ≤ to, no range check
+  // The same, `from_m` lying in band `first_band` (= band(from_m)).
+  double column_kg_m2(double from_m, double to_m, std::size_t first_band) const;
 };
 
 // Log-linear interpolation between nodes (h_i, ρ_i): H_i = (h_{i+1} − h_i) / ln(ρ_i / ρ_{i+1}).
@@ -65,14 +75,19 @@ class Atmosphere {
    public:
     double density_kg_m3(double altitude_m) const;        // InputError outside the valid range
     double column_kg_m2(double from_m, double to_m) const;  // from ≤ to; InputError if an end is outside
-    void check_range(double altitude_m) const { atm_->check_range(altitude_m); }  // InputError outside the range
+    void check_range(double altitude_m) const {  // InputError outside the range
+      if (!in_range(altitude_m, min_m_, max_m_)) atm_->check_range(altitude_m);
+    }
     const AtmosphereState& state() const { return state_; }
 
    private:
     friend class Atmosphere;
-    At(const Atmosphere& atm, AtmosphereState state) : atm_(&atm), state_(state) {}
+    // The range read once: the decay's right-hand side checks three or four heights against it.
+    At(const Atmosphere& atm, AtmosphereState state)
+        : atm_(&atm), state_(state), min_m_(atm.min_altitude_m()), max_m_(atm.max_altitude_m()) {}
     const Atmosphere* atm_;
     AtmosphereState state_;
+    double min_m_, max_m_;
   };
 
   virtual ~Atmosphere() = default;
@@ -89,6 +104,11 @@ class Atmosphere {
   }
   bool time_varying() const { return time_varying_; }
   void check_range(double altitude_m) const;
+  // Whether h lies in [min, max] up to the band edges' round-off (1e-6 m; check_range's test).
+  static bool in_range(double altitude_m, double min_m, double max_m) {
+    const double tol = 1e-6;  // metres: band edges computed from offsets
+    return altitude_m >= min_m - tol && altitude_m <= max_m + tol;
+  }
 
   friend class GeodeticAtmosphere;  // geodetic_atmosphere.hpp evaluates the wrapped model at shifted heights
   friend class TimeShiftedAtmosphere;  // geodetic_atmosphere.hpp: the wrapped model a fixed time later
@@ -98,6 +118,12 @@ class Atmosphere {
   virtual AtmosphereState resolve(double /*time_s*/) const { return {}; }
   virtual double density_unchecked(double altitude_m, const AtmosphereState& state) const = 0;
   virtual double column_unchecked(double from_m, double to_m, const AtmosphereState& state) const = 0;
+  // Σ_k density_unchecked(h + δ_k) and Σ_k column_unchecked(a + δ_k, b + δ_k), summed in the order of `offsets_m`
+  // (GeodeticAtmosphere's orbit average): one virtual call for all the offsets. The banded models override them to
+  // find each shifted height's band from the last one's; the sums are the same to the bit.
+  virtual double shifted_density_sum(double h, const std::vector<double>& offsets_m, const AtmosphereState& st) const;
+  virtual double shifted_column_sum(double a, double b, const std::vector<double>& offsets_m,
+                                    const AtmosphereState& st) const;
 
  private:
   bool time_varying_;
@@ -116,6 +142,9 @@ class BandedAtmosphere final : public Atmosphere {
   double column_unchecked(double a, double b, const AtmosphereState&) const override {
     return bands_.column_kg_m2(a, b);
   }
+  double shifted_density_sum(double h, const std::vector<double>& offsets_m, const AtmosphereState&) const override;
+  double shifted_column_sum(double a, double b, const std::vector<double>& offsets_m,
+                            const AtmosphereState&) const override;
   ExponentialBands bands_;
   std::string name_;
 };
@@ -170,6 +199,11 @@ class F107Atmosphere final : public Atmosphere {
   AtmosphereState resolve(double t) const override;
   double density_unchecked(double h, const AtmosphereState& st) const override;
   double column_unchecked(double a, double b, const AtmosphereState& st) const override;
+  double shifted_density_sum(double h, const std::vector<double>& offsets_m, const AtmosphereState& st) const override;
+  double shifted_column_sum(double a, double b, const std::vector<double>& offsets_m,
+                            const AtmosphereState& st) const override;
+  // The blended density ρ_A^{1−w} ρ_B^w at h in band i (shared by the single and the shifted evaluations).
+  double blended_density(const AtmosphereState& st, std::size_t i, double h) const;
   // Band i of the blend at `st`: its ρ0 = exp((1−w) ln ρ_A,i + w ln ρ_B,i) and 1/H = (1−w)/H_A,i + w/H_B,i.
   std::pair<double, double> blended_band(const AtmosphereState& st, std::size_t i) const;
   ExponentialBands levels_[kActivityLevels];

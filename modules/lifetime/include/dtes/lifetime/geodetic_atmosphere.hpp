@@ -51,6 +51,13 @@ class TimeShiftedAtmosphere final : public Atmosphere {
   double column_unchecked(double a, double b, const AtmosphereState& st) const override {
     return inner_->column_unchecked(a, b, st);
   }
+  double shifted_density_sum(double h, const std::vector<double>& offsets_m, const AtmosphereState& st) const override {
+    return inner_->shifted_density_sum(h, offsets_m, st);
+  }
+  double shifted_column_sum(double a, double b, const std::vector<double>& offsets_m,
+                            const AtmosphereState& st) const override {
+    return inner_->shifted_column_sum(a, b, offsets_m, st);
+  }
   std::unique_ptr<Atmosphere> inner_;
   double shift_s_;
 };
