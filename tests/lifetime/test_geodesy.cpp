@@ -7,6 +7,7 @@
 
 #include "baseline_mission.hpp"
 #include "dtes/geodesy.hpp"
+#include "dtes/lifetime/geodetic_atmosphere.hpp"
 #include "dtes/lifetime/sso_geometry.hpp"
 
 using namespace dtes;
@@ -71,6 +72,36 @@ TEST(LifetimeGeodetic, EquatorialOrbitIsUnchanged) {
   const double geo = lifetime_days(lt_test::settings_from(sec, c), c, 20000);
   sec["height_reference"] = "equatorial";
   EXPECT_NEAR(geo / lifetime_days(lt_test::settings_from(sec, c), c, 20000), 1.0, 1e-6);  // integrator noise
+}
+
+// The orbit average is its definition to the bit, ρ̄(h) = (1/N) Σ_k ρ(h + δ_k) and ∫ρ̄ = (1/N) Σ_k ∫ρ over the shifted
+// ends, whether the wrapped model evaluates each shifted height alone or walks their bands in one pass: the baseline
+// orbit's offsets (increasing) and an unordered set, at heights whose shifted copies straddle the activity table's
+// 20 km nodes or land on one (a column piece then starts at its band's base).
+TEST(LifetimeGeodetic, OrbitAverageIsTheMeanOfTheShiftedModelToTheBit) {
+  const auto tables = shipped_atmosphere_tables();
+  const Common c = lt_test::baseline_common();
+  const std::vector<std::vector<double>> offset_sets = {
+      geodesy::geodetic_height_offsets_m(c.orbit.radius_m, c.orbit.inclination_deg * kDeg),
+      {15000, 0, 21000, 5000, 20000, 2500}};
+  auto check = [&](auto make_inner, const char* what) {
+    for (const auto& offsets : offset_sets) {
+      const auto inner = make_inner();
+      const GeodeticAtmosphere avg(make_inner(), offsets);
+      const double n = static_cast<double>(offsets.size());
+      for (double h : {285e3, 300e3, 318.75e3, 480e3, 640e3}) {
+        double rho = 0, col = 0;
+        for (double d : offsets) {
+          rho += inner->density_kg_m3(h + d, 0);
+          col += inner->column_kg_m2(h - 10e3 + d, h + 10e3 + d, 0);
+        }
+        EXPECT_EQ(avg.density_kg_m3(h, 0), rho / n) << what << " at " << h / 1e3 << " km";
+        EXPECT_EQ(avg.column_kg_m2(h - 10e3, h + 10e3, 0), col / n) << what << " at " << h / 1e3 << " km";
+      }
+    }
+  };
+  check([&] { return std::make_unique<F107Atmosphere>(*tables, std::make_shared<ConstantFlux>(150)); }, "F10.7 150");
+  check([&] { return std::make_unique<BandedAtmosphere>(tables->activity[3], "high short-term"); }, "banded");
 }
 
 // The Sun at the 2000 March equinox (2000-03-20 07:35 UTC): declination 0, RA 0 to the almanac's ≈ 0.01°; at the
