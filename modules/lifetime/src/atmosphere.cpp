@@ -337,7 +337,7 @@ AtmosphereState F107Atmosphere::resolve(double t) const {
   return st;
 }
 
-double F107Atmosphere::blended_density(const AtmosphereState& st, std::size_t i, double h) const {
+inline double F107Atmosphere::blended_density(const AtmosphereState& st, std::size_t i, double h) const {
   const int l = st.lower_level;
   const double w = st.weight;
   const double a = levels_[l].density_in_band(i, h), b = levels_[l + 1].density_in_band(i, h);
