@@ -2,6 +2,9 @@
 # closed-loop laws and the passive deployer (MODEL.md §14).
 dtes_add_module(deployment
   src/law.cpp
+  src/law_constant_then_brake.cpp
+  src/law_three_phase.cpp
+  src/law_table.cpp
   src/reel.cpp
   src/settings.cpp
   src/simulate.cpp
@@ -20,6 +23,7 @@ dtes_add_module(deployment
   src/settings_closed_loop.cpp
   src/settings_run_checks.cpp
   src/settings_detail.hpp
+  src/law_phases.hpp
   src/tension_servo.hpp
   src/diagnostics.hpp
   src/dynamics.hpp

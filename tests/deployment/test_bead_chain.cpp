@@ -44,7 +44,7 @@ std::vector<double> chain_state(detail::BeadChain<D>& ch, const fixture::Mission
 template <int D>
 void check_jacobian() {
   const auto m = fixture::baseline();
-  const auto law = DeploymentLaw::constant_then_brake(1, 0.5, 19500, 20000);
+  const auto law = DeploymentLaw(ConstantThenBrakeLaw{1, 0.5, 19500, 20000});
   OpenLoopReel reel(law);
   detail::BeadChain<D> ch;
   auto x = chain_state<D>(ch, m, 4, reel);
@@ -91,7 +91,7 @@ template <int D>
 void check_solve() {
   // M g = b with M = αI − J (J the full Jacobian of (r, v)): the block-tridiagonal solve against M applied densely.
   const auto m = fixture::baseline();
-  const auto law = DeploymentLaw::constant_then_brake(1, 0.5, 19500, 20000);
+  const auto law = DeploymentLaw(ConstantThenBrakeLaw{1, 0.5, 19500, 20000});
   OpenLoopReel reel(law);
   detail::BeadChain<D> ch;
   auto x = chain_state<D>(ch, m, 5, reel);
@@ -136,7 +136,7 @@ TEST(BeadChain, RosenbrockStepIsFourthOrder) {
   // of h against two of h/2; the difference falls as h^5 for a 4th-order method (ratio 32 per halving). With
   // odeint's sign of γ₄ (rosenbrock_chain.hpp) it fell as h² (ratio 4.0).
   const auto m = fixture::baseline();
-  const auto law = DeploymentLaw::constant_then_brake(1, 0.5, 19500, 20000);
+  const auto law = DeploymentLaw(ConstantThenBrakeLaw{1, 0.5, 19500, 20000});
   OpenLoopReel reel(law);
   detail::BeadChain<2> ch;
   chain_state<2>(ch, m, 0, reel);

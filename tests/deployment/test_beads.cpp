@@ -18,7 +18,7 @@ TEST(Beads, MassAndMomentumConservedInForceFreeDeployment) {
   auto m = baseline({"/deployment/tether_model=\"beads\"", "/deployment/beads={\"segment_length_m\":10}",
                      "/deployment/initial_swing_rate_rad_s=0.01"});
   m.common.orbit.rate_rad_s = 0;
-  m.settings.law = DeploymentLaw::constant_then_brake(1, 0.5, 90, 100);
+  m.settings.law = DeploymentLaw(ConstantThenBrakeLaw{1, 0.5, 90, 100});
   m.settings.on_station_s = 200;
   const Result r = run(m.settings, m.common);
   EXPECT_EQ(r.bead_insertions.size(), 9u);
@@ -170,7 +170,7 @@ TEST(Beads, LocatedSlackTimeConvergesAsTheToleranceTightens) {
     auto m = baseline({"/deployment/tether_model=\"beads\"", "/deployment/beads={\"segment_length_m\":10}",
                        "/deployment/initial_swing_rate_rad_s=0.01"});
     m.common.orbit.rate_rad_s = 0;
-    m.settings.law = DeploymentLaw::constant_then_brake(1, 0.5, 90, 100);
+    m.settings.law = DeploymentLaw(ConstantThenBrakeLaw{1, 0.5, 90, 100});
     m.settings.on_station_s = 0;
     m.settings.horizon_s = 60;
     m.settings.relative_tolerance = m.settings.absolute_tolerance = tol;

@@ -299,22 +299,34 @@ TEST(ClosedLoop, DeployerAndObservedInputErrorsNameThePath) {
   EXPECT_EQ(r.flight_comparison[1].model, std::abs(r.final_exit_velocity_m_s));
 }
 
-TEST(ClosedLoop, LawKindsAreEnumsWithOneNameTable) {
-  // /deployment/law/kind end to end as enums (issue #10): the open-loop kinds (LawKind) and the closed-loop ones
-  // (the registered variant, controllers.hpp) each have one name table; the mission's kind is the closed-loop one when there is a feedback law,
-  // while the law it holds keeps its own (the reference of reference_tracking).
-  for (LawKind k : {LawKind::constant_then_brake, LawKind::three_phase, LawKind::table})
-    EXPECT_EQ(law_kind_from_name(law_kind_name(k)), k);
-  EXPECT_FALSE(law_kind_from_name("fixed_length"));     // not a JSON kind
-  EXPECT_FALSE(law_kind_from_name("tension_control"));  // a closed-loop kind
+TEST(ClosedLoop, LawKindsAreVariantsWithOneNameTable) {
+  // /deployment/law/kind end to end (issue #23 item 3): the open-loop kinds (the OpenLoopLaw variant,
+  // open_loop_laws.hpp) and the closed-loop ones (ControllerLaw, controllers.hpp) each have one name table made from
+  // their registration; the mission's kind is the closed-loop one when there is a feedback law, while the law it holds
+  // keeps its own spec (the reference of reference_tracking, with its parameters).
+  for (const std::string& name : open_loop_law_kind_names()) {
+    const auto spec = open_loop_law_named(name);
+    ASSERT_TRUE(spec) << name;
+    EXPECT_EQ(open_loop_law_kind_name(*spec), name);
+  }
+  EXPECT_FALSE(open_loop_law_named("fixed_length"));     // not a JSON kind
+  EXPECT_FALSE(open_loop_law_named("tension_control"));  // a closed-loop kind
+  EXPECT_STREQ(law_kind_name(DeploymentLaw::fixed_length(10)), "fixed_length");
+  EXPECT_EQ(DeploymentLaw::fixed_length(10).spec(), nullptr);
   EXPECT_EQ(controller_kind_names(), (std::vector<std::string>{"tension_control", "length_rate_control",
                                                                "passive_deployer", "reference_tracking"}));
   EXPECT_EQ(open_loop_law_kind_names(), (std::vector<std::string>{"constant_then_brake", "three_phase", "table"}));
+  EXPECT_EQ(open_loop_law_kinds_text(), "`constant_then_brake`, the paper's; `three_phase`; `table`");
+  EXPECT_EQ(stability_map_kind_names(), (std::vector<std::string>{"constant_then_brake"}));
   const auto m = baseline({law(R"({"kind":"reference_tracking","initial_length_m":1,"gain_length":4,"gain_rate":2,
       "reference":{"kind":"three_phase","initial_length_m":1,"exit_velocity_m_s":0.5,"acceleration_time_s":100,
                    "brake_length_m":19500,"final_length_m":20000}})")});
   EXPECT_STREQ(law_kind_name(m.settings), "reference_tracking");
-  EXPECT_EQ(m.settings.law.kind, LawKind::three_phase);
+  ASSERT_NE(m.settings.law.spec(), nullptr);
+  const auto* reference = std::get_if<ThreePhaseLaw>(m.settings.law.spec());
+  ASSERT_NE(reference, nullptr);
+  EXPECT_EQ(reference->acceleration_time_s, 100);
+  EXPECT_FALSE(stability_map_law(m.settings.law));  // three_phase: the maps do not vary it
   EXPECT_STREQ(law_kind_name(baseline().settings), "constant_then_brake");
   EXPECT_EQ(baseline().settings.tether_model, TetherModel::massless);
   const auto beads = baseline({"/deployment/tether_model=\"beads\"", "/deployment/beads={\"count\":4}"});

@@ -5,7 +5,10 @@
 
 #include "dtes/deployment/law.hpp"
 
+using dtes::deployment::ConstantThenBrakeLaw;
 using dtes::deployment::DeploymentLaw;
+using dtes::deployment::TableLaw;
+using dtes::deployment::ThreePhaseLaw;
 
 namespace {
 // l0 and l0' are continuous at every knot: the limits from the left piece equal the right piece's start values.
@@ -21,7 +24,7 @@ void expect_continuous(const DeploymentLaw& law) {
 
 TEST(Law, ConstantThenBrakePhaseTimesAreExact) {
   // t1 = (l1 − l_init)/v0 = 38 998 s, t2 = t1 + 2(lf − l1)/v0 = 40 998 s (MODEL.md §4).
-  const auto law = DeploymentLaw::constant_then_brake(1, 0.5, 19500, 20000);
+  const auto law = DeploymentLaw(ConstantThenBrakeLaw{1, 0.5, 19500, 20000});
   EXPECT_EQ(law.t_decel_start_s(), 38998.0);
   EXPECT_EQ(law.t_deploy_end_s(), 40998.0);
   ASSERT_EQ(law.pieces().size(), 3u);
@@ -39,7 +42,7 @@ TEST(Law, ConstantThenBrakePhaseTimesAreExact) {
 }
 
 TEST(Law, TableIntegratesLinearVelocityExactly) {
-  const auto law = DeploymentLaw::from_table(1, {0, 100, 300, 400, 500}, {0.2, 0.5, 0.5, 0.0, 0.0});
+  const auto law = DeploymentLaw(TableLaw{1, {0, 100, 300, 400, 500}, {0.2, 0.5, 0.5, 0.0, 0.0}});
   EXPECT_EQ(law.t_deploy_end_s(), 400.0);  // trailing zero rows are on station
   EXPECT_EQ(law.t_decel_start_s(), 300.0);
   // ∫ v dt = 0.5·(0.2+0.5)·100 + 0.5·200 + 0.5·0.5·100 = 35 + 100 + 25
@@ -59,7 +62,7 @@ TEST(Law, FixedLength) {
 
 TEST(Law, ThreePhaseLinearVelocityPhaseTimesAndContinuity) {
   // l0' = v0 t/ta for t < ta, l0(ta) = l_init + v0 ta/2; t1 = ta + (l1 − l0(ta))/v0; t2 = t1 + 2(lf − l1)/v0.
-  const auto law = DeploymentLaw::three_phase(1, 0.5, 200, false, 49500, 50000);
+  const auto law = DeploymentLaw(ThreePhaseLaw{1, 0.5, 200, false, 49500, 50000});
   ASSERT_EQ(law.pieces().size(), 4u);
   EXPECT_EQ(law.pieces()[1].t_start_s, 200.0);
   EXPECT_EQ(law.pieces()[1].free_length_m, 1 + 0.5 * 200 / 2);
@@ -73,7 +76,7 @@ TEST(Law, ThreePhaseLinearVelocityPhaseTimesAndContinuity) {
 
 TEST(Law, ThreePhaseAccelerationProportionalToTime) {
   // l0'' = j t with j = 2 v0/ta²: l0' = v0 (t/ta)², l0(ta) = l_init + v0 ta/3; l0'' continuous at 0 only.
-  const auto law = DeploymentLaw::three_phase(1, 0.5, 300, true, 19500, 20000);
+  const auto law = DeploymentLaw(ThreePhaseLaw{1, 0.5, 300, true, 19500, 20000});
   EXPECT_NEAR(law.pieces()[1].free_length_m, 1 + 0.5 * 300 / 3, 1e-12);
   EXPECT_NEAR(law.exit_velocity_m_s(150), 0.5 * 0.25, 1e-15);
   EXPECT_DOUBLE_EQ(law.t_decel_start_s(), 300 + (19500 - 51.0) / 0.5);

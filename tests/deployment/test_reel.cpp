@@ -94,7 +94,7 @@ TEST(Reel, LocatorNeverReturnsAnExactZeroOnTheOldSide) {
 }
 
 TEST(Reel, OpenLoopReelIsTheLaw) {
-  const auto law = DeploymentLaw::three_phase(1, 0.5, 200, false, 19500, 20000);
+  const auto law = DeploymentLaw(ThreePhaseLaw{1, 0.5, 200, false, 19500, 20000});
   OpenLoopReel reel(law);
   EXPECT_EQ(reel.breakpoints_s(), law.knot_times_s());
   for (double t : {0.0, 150.0, 200.0, 20000.0, 39200.0, 39500.0, 41200.0, 50000.0}) {
@@ -109,7 +109,7 @@ TEST(Reel, StateDrivenFreeLengthReproducesTheLawMassless) {
   // The settings carry the 0.5 m/s law; the reel pays out at 0.6 m/s from its own state. The run must follow the
   // reel (not the settings' law): it agrees with the open-loop 0.6 m/s run and its event is at (10000 − 1)/0.6 s.
   auto m = baseline({"/deployment/initial_separation_rate_m_s=0.5"});
-  const auto fast = DeploymentLaw::constant_then_brake(1, 0.6, 19500, 20000);
+  const auto fast = DeploymentLaw(ConstantThenBrakeLaw{1, 0.6, 19500, 20000});
   Settings open = m.settings;
   open.law = fast;
   open.keep_samples = false;
@@ -142,7 +142,7 @@ TEST(Reel, StateDrivenFreeLengthReproducesTheLawBeads) {
   // Here the settings carry a 0.4 m/s law and the reel the paper's 0.5 m/s (at 0.6 m/s four beads go slack
   // hundreds of times and the maxima become sensitive to round-off).
   const auto paper = m.settings.law;
-  m.settings.law = DeploymentLaw::constant_then_brake(1, 0.4, 19500, 20000);
+  m.settings.law = DeploymentLaw(ConstantThenBrakeLaw{1, 0.4, 19500, 20000});
   Settings open = m.settings;
   open.law = paper;
   open.keep_samples = false;

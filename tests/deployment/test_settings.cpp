@@ -25,7 +25,10 @@ void expect_rejected(const std::vector<std::string>& overrides, const std::strin
 
 TEST(Settings, BaselineParses) {
   const auto m = baseline();
-  EXPECT_EQ(m.settings.law.kind, LawKind::constant_then_brake);
+  const auto* spec = std::get_if<ConstantThenBrakeLaw>(m.settings.law.spec());
+  ASSERT_NE(spec, nullptr);
+  EXPECT_EQ(spec->exit_velocity_m_s, 0.5);
+  EXPECT_EQ(spec->brake_length_m, 19500.0);
   EXPECT_EQ(m.settings.initial_separation_rate_m_s, 0.5);  // defaults to the law's v0
   EXPECT_EQ(final_length_m(m.settings), 20000.0);
   EXPECT_EQ(m.common.deployed_length_m, 20000.0);
@@ -79,7 +82,7 @@ TEST(Settings, ThreePhaseLawIsCheckedForConsistency) {
       "/deployment/law={\"kind\":\"three_phase\",\"initial_length_m\":1,\"exit_velocity_m_s\":0.5,"
       "\"brake_length_m\":19500,\"final_length_m\":20000,";
   const auto m = baseline({law + "\"acceleration_time_s\":100}"});
-  EXPECT_EQ(m.settings.law.kind, LawKind::three_phase);
+  ASSERT_TRUE(m.settings.law.spec() && std::holds_alternative<ThreePhaseLaw>(*m.settings.law.spec()));
   EXPECT_EQ(m.settings.initial_separation_rate_m_s, 0.0);  // the law's exit velocity at t = 0
   // 0.5 m/s reached only after 1e5 s: 25 000 m paid out, past the brake length.
   expect_rejected({law + "\"acceleration_time_s\":100000}"}, "/deployment/law/acceleration_time_s");

@@ -35,7 +35,7 @@ TEST(Stability, BisectionBracketsTheThreshold) {
   const double v = *r.swing_rate_map[0].min_exit_velocity_m_s;
   auto stable = [&](double v0) {
     Settings s = m.settings;
-    s.law = DeploymentLaw::constant_then_brake(1, v0, 19500, 20000);
+    s.law = DeploymentLaw(ConstantThenBrakeLaw{1, v0, 19500, 20000});
     s.initial_separation_rate_m_s = v0;
     s.initial_swing_rate_rad_s = 0.01;
     s.horizon_s = 10000;
@@ -103,7 +103,7 @@ TEST(Stability, MapWithAnEndDamperMatchesTheDirectRuns) {
   ASSERT_TRUE(r.swing_rate_map[0].min_exit_velocity_m_s);
   const double v = *r.swing_rate_map[0].min_exit_velocity_m_s;
   Settings s = m.settings;
-  s.law = DeploymentLaw::constant_then_brake(1, v, 19500, 20000);
+  s.law = DeploymentLaw(ConstantThenBrakeLaw{1, v, 19500, 20000});
   s.initial_separation_rate_m_s = v;
   s.initial_swing_rate_rad_s = 0.01;
   s.horizon_s = 3000;
@@ -137,4 +137,31 @@ TEST(Report, DeploymentAndStabilitySectionsCarryTheirFigures) {
   EXPECT_NE(md.find("38998"), std::string::npos);
   EXPECT_NE(md.find("tension margin"), std::string::npos);
   EXPECT_NE(md.find("MODEL.md §3"), std::string::npos);  // the E, c reconstruction note
+}
+
+TEST(Stability, TheMapsVaryTheKindThatDeclaresItAndRefuseTheOthers) {
+  // The maps ask the law's spec (kStabilityMaps), not its kind: the baseline's constant_then_brake law gives its own
+  // v0 = 0.5 m/s and l1 = 19 500 m, and the law with them replaced is that kind built from the new numbers, knot by
+  // knot (t1 = (l1 − l_init)/v0 = 19 499 s for v0 = 1, t2 = t1 + 2(lf − l1)/v0 = 19 499 + 1 000 s, MODEL.md §4).
+  const auto m = baseline();
+  const auto mapped = stability_map_law(m.settings.law);
+  ASSERT_TRUE(mapped);
+  EXPECT_EQ(mapped->exit_velocity_m_s, 0.5);
+  EXPECT_EQ(mapped->brake_length_m, 19500.0);
+  const DeploymentLaw fast = mapped->with(1.0, 19500);
+  EXPECT_EQ(fast.t_decel_start_s(), 19499.0);
+  EXPECT_EQ(fast.t_deploy_end_s(), 20499.0);
+  EXPECT_EQ(fast.knot_times_s(), DeploymentLaw(ConstantThenBrakeLaw{1, 1.0, 19500, 20000}).knot_times_s());
+  EXPECT_STREQ(law_kind_name(fast), "constant_then_brake");
+  // three_phase has a v0 and an l1 too, but the paper's maps are defined on its constant_then_brake law only: both
+  // the run and the parse-time bounds (dtes validate) refuse it, naming the kinds the maps vary.
+  const auto tp = baseline({"/deployment/law={\"kind\":\"three_phase\",\"initial_length_m\":1,\"exit_velocity_m_s\":"
+                            "0.5,\"acceleration_time_s\":100,\"brake_length_m\":19500,\"final_length_m\":20000}"});
+  EXPECT_FALSE(stability_map_law(tp.settings.law));
+  const std::string expected = "brake length of a \"constant_then_brake\" law, this mission has \"three_phase\"";
+  EXPECT_NE(dtes::test::error_of([&] { (void)run_stability(tp.settings, tp.common); }).find(expected),
+            std::string::npos);
+  EXPECT_NE(dtes::test::error_of([&] { check_run_bounds(tp.settings, tp.common, true); }).find(expected),
+            std::string::npos);
+  EXPECT_FALSE(stability_map_law(DeploymentLaw::fixed_length(100)));
 }

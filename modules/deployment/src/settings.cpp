@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "dtes/deployment/deployment.hpp"
-#include "dtes/io.hpp"
 #include "dtes/mission_common.hpp"
 #include "settings_detail.hpp"
 #include "settings_doc.hpp"
@@ -34,105 +33,50 @@ const char* tether_model_name(TetherModel m) {
 
 namespace detail {
 
-namespace {
-// A tabulated law's rows: times from 0, increasing; exit velocities finite, ≥ 0, ending at 0. `where` names each row
-// (its JSON path, or its file:line).
-void check_law_rows(const std::vector<double>& t, const std::vector<double>& v, const std::vector<std::string>& where) {
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (i == 0 && t[0] != 0.0) throw InputError(where[0] + ": the first time must be 0 (start of deployment)");
-    if (i > 0 && !(t[i] > t[i - 1]))
-      throw InputError(fmt::format("{}: time {} s is not after the previous row's {} s (times must increase)",
-                                   where[i], t[i], t[i - 1]));
-    if (!(v[i] >= 0) || !std::isfinite(v[i]))
-      throw InputError(fmt::format("{}: exit velocity {} m/s must be >= 0", where[i], v[i]));
+CruiseBrake parse_cruise_brake(JsonObject& o, double l_init) {
+  CruiseBrake cb;
+  cb.exit_velocity_m_s = o.number("exit_velocity_m_s", Bound::positive(), doc::exit_velocity_m_s);
+  const double lf = cb.final_length_m = o.number("final_length_m", Bound::positive(), doc::final_length_m);
+  // The brake point as a length (the paper's l1) or as the distance before the stop (l_f - l1), which keeps the
+  // braking the same when a trade study varies the final length.
+  if (o.has("brake_length_m") == o.has("brake_distance_m"))
+    o.fail("brake_length_m", "give exactly one of brake_length_m or brake_distance_m");
+  const double l1 = cb.brake_length_m =
+      o.has("brake_length_m") ? o.number("brake_length_m", Bound::positive(), doc::brake_length_m)
+                              : lf - o.number("brake_distance_m", Bound::positive(), doc::brake_distance_m);
+  if (!(l1 < lf))
+    o.fail(o.has("brake_length_m") ? "brake_length_m" : "brake_distance_m", fmt::format("{} m must be less than final_length_m = {} m", l1, lf));
+  if (!(l_init < l1)) {
+    if (o.has("brake_distance_m"))
+      o.fail("brake_distance_m", fmt::format("leaves a brake length of {} m, not above initial_length_m = {} m",
+                                             l1, l_init));
+    o.fail("initial_length_m", fmt::format("{} m must be less than brake_length_m = {} m", l_init, l1));
   }
-  if (v.back() != 0.0)
-    throw InputError(fmt::format("{}: the last exit velocity must be 0 (the deployment must stop)", where.back()));
+  return cb;
 }
-}  // namespace
 
 DeploymentLaw parse_open_loop_law(JsonObject& o, const std::string& mission_dir) {
-  const LawKind kind = *law_kind_from_name(o.choice("kind", open_loop_law_kind_names(), doc::kind));  // (reference: open-loop only)
-  const double l_init = o.number("initial_length_m", Bound::positive(), doc::initial_length_m);
-  DeploymentLaw law;
-  if (kind == LawKind::constant_then_brake || kind == LawKind::three_phase) {
-    const double v0 = o.number("exit_velocity_m_s", Bound::positive(), doc::exit_velocity_m_s);
-    const double lf = o.number("final_length_m", Bound::positive(), doc::final_length_m);
-    // The brake point as a length (the paper's l1) or as the distance before the stop (l_f - l1), which keeps the
-    // braking the same when a trade study varies the final length.
-    if (o.has("brake_length_m") == o.has("brake_distance_m"))
-      o.fail("brake_length_m", "give exactly one of brake_length_m or brake_distance_m");
-    const double l1 = o.has("brake_length_m") ? o.number("brake_length_m", Bound::positive(), doc::brake_length_m)
-                                              : lf - o.number("brake_distance_m", Bound::positive(), doc::brake_distance_m);
-    if (!(l1 < lf))
-      o.fail(o.has("brake_length_m") ? "brake_length_m" : "brake_distance_m", fmt::format("{} m must be less than final_length_m = {} m", l1, lf));
-    if (!(l_init < l1)) {
-      if (o.has("brake_distance_m"))
-        o.fail("brake_distance_m", fmt::format("leaves a brake length of {} m, not above initial_length_m = {} m",
-                                               l1, l_init));
-      o.fail("initial_length_m", fmt::format("{} m must be less than brake_length_m = {} m", l_init, l1));
-    }
-    if (kind == LawKind::constant_then_brake) {
-      law = DeploymentLaw::constant_then_brake(l_init, v0, l1, lf);
-    } else {
-      const double ta = o.number("acceleration_time_s", Bound::positive(), doc::acceleration_time_s);
-      const std::string prof =
-          o.choice_or("acceleration_profile", {"linear_velocity", "linear_acceleration"}, "linear_velocity", doc::acceleration_profile);
-      const bool prop = prof == "linear_acceleration";
-      const double l_at_v0 = l_init + v0 * ta * (prop ? 1.0 / 3.0 : 0.5);
-      if (!(l_at_v0 <= l1))
-        o.fail("acceleration_time_s",
-               fmt::format("the acceleration phase pays out {} m before reaching exit_velocity_m_s = {} m/s, "
-                           "beyond brake_length_m = {} m: shorten it or raise the brake length",
-                           l_at_v0, v0, l1));
-      law = DeploymentLaw::three_phase(l_init, v0, ta, prop, l1, lf);
-    }
-  } else {
-    std::vector<double> t, v;
-    o.document("file", FieldType::string, doc::file);  // read only when given: documented either way
-    if (o.has("table") == o.has("file"))
-      o.fail(o.has("table") ? "file" : "table", "give exactly one of \"table\" (inline [[t_s, v_m_s], ...]) or \"file\"");
-    if (o.has("table")) {
-      std::vector<std::string> where;  // each row's JSON path
-      const nlohmann::json& tab = o.raw("table", doc::table);
-      if (!tab.is_array() || tab.size() < 2)
-        o.fail("table", fmt::format("expected an array of at least 2 [t_s, exit_velocity_m_s] pairs, got {}",
-                                    describe(tab)));
-      for (std::size_t i = 0; i < tab.size(); ++i) {
-        const auto& row = tab[i];
-        where.push_back(fmt::format("{}/{}", o.path_of("table"), i));
-        if (!row.is_array() || row.size() != 2 || !row[0].is_number() || !row[1].is_number())
-          throw InputError(fmt::format("{}: expected [t_s, exit_velocity_m_s], got {}", where.back(), describe(row)));
-        t.push_back(row[0].get<double>());
-        v.push_back(row[1].get<double>());
-      }
-      check_law_rows(t, v, where);
-    } else {
-      // Every error in the file names the field that points at it and the file's line ("/deployment/law/file:
-      // law.csv:4: ..."), as the flux tables' errors do.
-      const std::string file = o.string("file", doc::file);
-      try {
-        const std::string full = resolve_path(mission_dir, file);
-        const io::NumericTable tab = io::read_csv_table(full);
-        t = tab.column(tab.column_index("t_s"));
-        v = tab.column(tab.column_index("exit_velocity_m_s"));
-        std::vector<std::string> where;  // each row's file:line
-        for (std::size_t i = 0; i < t.size(); ++i) where.push_back(fmt::format("{}:{}", full, tab.line_of_row[i]));
-        if (t.size() < 2) throw InputError(fmt::format("{}: expected at least 2 rows, found {}", full, t.size()));
-        check_law_rows(t, v, where);
-      } catch (const InputError& e) {
-        o.fail("file", fmt::format("\"{}\": {}", file, e.what()));
-      }
-    }
-    law = DeploymentLaw::from_table(l_init, t, v);
-  }
+  // The kind's default spec (the choice allows the registered names only), then its keys (src/law_<kind>.cpp).
+  OpenLoopLaw spec = *open_loop_law_named(o.choice("kind", open_loop_law_kind_names(), doc::kind));
+  const LawContext ctx{o.number("initial_length_m", Bound::positive(), doc::initial_length_m), mission_dir};
+  std::visit([&](auto& k) { k = std::decay_t<decltype(k)>::parse(o, ctx); }, spec);
   o.finish();
-  return law;
+  return DeploymentLaw(std::move(spec));
 }
 
 }  // namespace detail
 
 namespace {
+// The kinds listed from their registrations (open_loop_laws.hpp, controllers.hpp).
+Doc law_doc() {
+  return {fmt::format("the deployment law: open loop ({}) or closed loop (MODEL.md §14: {}; massless tether only)",
+                      open_loop_law_kinds_text(), quoted_list(controller_kind_names(), "`", ", "))};
+}
+Doc stability_doc() {
+  return {fmt::format("the `dtes stability` maps (a {} law); present → `dtes report` includes them",
+                      quoted_list(stability_map_kind_names(), "`", " or ")),
+          "none"};
+}
 constexpr const char* kToleranceDoc =
     "Dormand–Prince 5(4) error control (bead tether: Rosenbrock 4(3) on the end bodies and the reel, the bead "
     "positions while a segment is slack)";
@@ -145,7 +89,7 @@ Settings parse_settings(JsonObject& d, const Common& common) {
   const std::string& mission_dir = common.mission_dir;
   Settings s;
   {
-    JsonObject lo = d.object("law", doc::law);
+    JsonObject lo = d.object("law", law_doc());
     std::vector<std::string> kinds = open_loop_law_kind_names();
     for (const auto& name : controller_kind_names()) kinds.push_back(name);
     const std::string kind = lo.choice("kind", kinds, doc::kind);
@@ -207,8 +151,7 @@ Settings parse_settings(JsonObject& d, const Common& common) {
     s.damper.damping_N_s_m = dm->number("damping_N_s_m", Bound::positive(), Doc{"the damper's dashpot coefficient"});
     dm->finish();
   }
-  if (auto so = d.optional_object("stability", Doc{"the `dtes stability` maps (a `constant_then_brake` law); present → "
-                                                             "`dtes report` includes them", "none"}))
+  if (auto so = d.optional_object("stability", stability_doc()))
     s.stability = parse_stability_settings(*so, s.law.initial_length_m(), final_length_m(s));
   if (auto ob = d.optional_object("observed", Doc{kObservedDoc})) s.observed = detail::parse_observed(*ob);
   if (auto vo = d.optional_object("verdict", Doc{"limits of the deployment verdict `deployment.verdict` "
@@ -285,7 +228,7 @@ StabilitySettings parse_stability_settings(JsonObject& o, double l_init, double 
 
 
 const char* law_kind_name(const Settings& s) {
-  return s.closed_loop ? controller_kind_name(*s.closed_loop).data() : law_kind_name(s.law.kind);
+  return s.closed_loop ? controller_kind_name(*s.closed_loop).data() : law_kind_name(s.law);
 }
 
 DeployedLength deployed_length(const Settings& s) { return {final_length_m(s), "/deployment/law/final_length_m"}; }

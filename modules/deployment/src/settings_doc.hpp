@@ -1,14 +1,13 @@
 #pragma once
 // What the /deployment/law fields mean: the doc strings the law parsers register where they read each field
 // (JsonObject's trailing Doc, dtes/schema_doc.hpp). `dtes help schema`, the README tables and
-// schema/dtes-mission.schema.json are generated from them.
+// schema/dtes-mission.schema.json are generated from them. Here: the keys several kinds share; a key of one
+// open-loop kind has its doc in that kind's source (src/law_<kind>.cpp), the /deployment/law doc is made from the
+// registrations (settings.cpp).
 #include "dtes/schema_doc.hpp"
 
 namespace dtes::deployment::doc {
 
-inline const Doc law{"the deployment law: open loop (`constant_then_brake`, the paper's; `three_phase`; `table`) or "
-                     "closed loop (MODEL.md §14: `tension_control`, `length_rate_control`, `passive_deployer`, "
-                     "`reference_tracking`; massless tether only)"};
 inline const Doc kind{"the law; its keys are listed with their kind"};
 inline const Doc initial_length_m{"tether length at t = 0 (every law)"};
 inline const Doc exit_velocity_m_s{"v₀, the constant exit velocity before the brake"};
@@ -17,15 +16,6 @@ inline const Doc brake_length_m{"l₁, where the braking starts: t₁ = (l₁ �
                                 "this or `brake_distance_m`"};
 inline const Doc brake_distance_m{"l_f − l₁, the brake point before the stop (keeps the braking the same when a trade "
                                   "study varies the final length)", "this or `brake_length_m`"};
-inline const Doc acceleration_time_s{"t_a: the acceleration phase pays out v₀t_a/2 (or /3) and must end before "
-                                     "`brake_length_m`; the passive deployer only pulls, so the initial separation "
-                                     "rate must suit it"};
-inline const Doc acceleration_profile{"`linear_velocity`: l̇₀ = v₀ t/t_a; `linear_acceleration`: l̈₀ ∝ t, l̇₀ = v₀ (t/t_a)²"};
-inline const Doc table{"[[t_s, exit_velocity_m_s], ...]: first time 0, times increasing, velocities ≥ 0, last "
-                       "velocity 0; linear interpolation, l₀ integrated exactly", "this or `file`",
-                       "an array of [t_s, v_m_s] pairs"};
-inline const Doc file{"CSV with columns `t_s`, `exit_velocity_m_s`, relative to the mission's directory (errors name "
-                      "FILE:LINE)", "this or `table`"};
 inline const Doc reference_length_m{"the length the controller deploys to"};
 inline const Doc gain_length{"the length gain (tension control: a > 3 for stability)"};
 inline const Doc gain_rate{"the rate gain b > 0"};

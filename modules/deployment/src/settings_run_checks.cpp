@@ -49,15 +49,15 @@ void check_run_bounds(const Settings& s, const Common& c, bool stability_maps) {
   }
   check_axial_records(s, c, s.on_station_s, "/deployment/on_station_s", "on station");
   if (!stability_maps) return;
-  if (s.closed_loop || s.law.kind != LawKind::constant_then_brake)
+  const std::optional<StabilityMapLaw> mapped = stability_map_law(s.law);  // its kind says whether the maps vary it
+  if (s.closed_loop || !mapped)
     throw InputError::at_pointer("/deployment/law/kind",
                                  fmt::format("the stability maps (/deployment/stability) vary the exit velocity and "
-                                             "brake length of a \"constant_then_brake\" law, this mission has \"{}\"",
-                                             s.closed_loop ? "a closed-loop law" : law_kind_name(s.law.kind)));
+                                             "brake length of a {} law, this mission has \"{}\"",
+                                             quoted_list(stability_map_kind_names(), "\"", " or "),
+                                             s.closed_loop ? "a closed-loop law" : law_kind_name(s.law)));
   // A map run stops at horizon_s; the deployment ends soonest at the fastest exit velocity the map tries.
-  const DeploymentLaw fastest =
-      DeploymentLaw::constant_then_brake(s.law.initial_length_m(), s.stability.exit_velocity_max_m_s,
-                                         s.law.pieces()[1].free_length_m, s.law.final_length_m());
+  const DeploymentLaw fastest = mapped->with(s.stability.exit_velocity_max_m_s, mapped->brake_length_m);
   check_axial_records(s, c, s.stability.horizon_s - fastest.t_deploy_end_s(), "/deployment/stability/horizon_s",
                       "of map horizon after the fastest deployment");
 }

@@ -22,12 +22,14 @@ struct AdvanceOnExit {
 
 StabilityResult run_stability(const Settings& s, const Common& c, const RunContext& ctx) {
   const DeploymentLaw& law = s.law;
-  if (s.closed_loop || law.kind != LawKind::constant_then_brake)
+  const std::optional<StabilityMapLaw> mapped = stability_map_law(law);  // its kind says whether the maps vary it
+  if (s.closed_loop || !mapped)
     throw InputError(fmt::format("/deployment/law/kind: the stability maps vary the exit velocity and brake length of a "
-                                 "\"constant_then_brake\" law, this mission has \"{}\"", law_kind_name(s)));
-  const double l_init = law.initial_length_m(), lf = law.final_length_m();
-  const double l1_mission = law.pieces()[1].free_length_m;
-  const double v0_mission = law.pieces()[0].exit_velocity_m_s;
+                                 "{} law, this mission has \"{}\"",
+                                 quoted_list(stability_map_kind_names(), "\"", " or "), law_kind_name(s)));
+  const double lf = law.final_length_m();
+  const double l1_mission = mapped->brake_length_m;
+  const double v0_mission = mapped->exit_velocity_m_s;
   const StabilitySettings& ss = s.stability;
   StabilityResult res;
   res.settings = ss;
@@ -35,7 +37,7 @@ StabilityResult run_stability(const Settings& s, const Common& c, const RunConte
 
   auto stable_at = [&](double W, double v0) {
     Settings t = s;
-    t.law = DeploymentLaw::constant_then_brake(l_init, v0, l1_mission, lf);
+    t.law = mapped->with(v0, l1_mission);
     t.initial_separation_rate_m_s = v0;
     t.initial_swing_rate_rad_s = W;
     t.horizon_s = ss.horizon_s;
@@ -91,7 +93,7 @@ StabilityResult run_stability(const Settings& s, const Common& c, const RunConte
         BrakeLengthPoint& b = res.brake_scan[i];
         b.brake_length_m = brakes[i];
         Settings t = s;
-        t.law = DeploymentLaw::constant_then_brake(l_init, v0_mission, b.brake_length_m, lf);
+        t.law = mapped->with(v0_mission, b.brake_length_m);
         t.damper.compare_without = false;  // the undamped comparison is not reported here
         const Result r = run(t, c);
         b.t_decel_start_s = r.t_decel_start_s;

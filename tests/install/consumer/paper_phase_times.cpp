@@ -6,7 +6,8 @@
 #include "dtes/deployment/law.hpp"
 
 int main() {
-  const auto law = dtes::deployment::DeploymentLaw::constant_then_brake(1.0, 0.5, 19500.0, 20000.0);
+  using namespace dtes::deployment;
+  const DeploymentLaw law(ConstantThenBrakeLaw{1.0, 0.5, 19500.0, 20000.0});
   const double brake_s = law.t_decel_start_s(), end_s = law.t_deploy_end_s();
   std::printf("brake starts at %.3f s, deployment ends at %.3f s, final length %.1f m\n", brake_s, end_s,
               law.final_length_m());

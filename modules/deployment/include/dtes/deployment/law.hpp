@@ -1,52 +1,25 @@
 #pragma once
 // Deployment laws: free length l0(t) and exit velocity l0'(t) as functions of time only (MODEL.md §4).
 // Every law is stored as a piecewise cubic in time, one piece per phase, so phase/knot times are exact and
-// the integrator can stop on them (the RHS is smooth inside a piece, not across its ends).
+// the integrator can stop on them (the RHS is smooth inside a piece, not across its ends). An open-loop law is built
+// from its kind's spec (open_loop_laws.hpp, each kind in laws/), which it keeps.
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
+
+#include "dtes/deployment/law_kind.hpp"
+#include "dtes/deployment/open_loop_laws.hpp"
 
 namespace dtes::deployment {
 
-// The open-loop law kinds (/deployment/law/kind; the closed-loop kinds are controllers.hpp's). fixed_length
-// is not a JSON kind: a law held at one length (tests, on-station studies, the closed-loop laws' placeholder).
-enum class LawKind { constant_then_brake, three_phase, table, fixed_length };
-// The one name table: LawKind <-> its JSON name ("constant_then_brake", ...).
-const char* law_kind_name(LawKind k);
-std::optional<LawKind> law_kind_from_name(std::string_view name);  // JSON kinds only (not fixed_length)
-std::vector<std::string> open_loop_law_kind_names();                // the JSON kinds, for choice lists
-
-// One phase: for t in [t_start_s, next piece's start):
-//   l0 = l_start + v_start s + a s^2/2 + j s^3/6,   s = t - t_start_s.
-struct LawPiece {
-  std::string phase;  // "accelerate", "constant reel-out", "brake", "table", "on station"
-  double t_start_s = 0;
-  double free_length_m = 0;        // l0 at t_start_s
-  double exit_velocity_m_s = 0;    // l0' at t_start_s
-  double acceleration_m_s2 = 0;    // l0'' at t_start_s
-  double jerk_m_s3 = 0;            // l0''' (constant in the piece)
-  double free_length_at(double t) const;
-  double exit_velocity_at(double t) const;
-};
-
 class DeploymentLaw {
  public:
-  // MODEL.md §4 two-phase law: constant v0 from l_init until l1, constant deceleration k = v0²/(2(lf − l1)) to lf.
-  //   t1 = (l1 − l_init)/v0,  t2 = t1 + 2(lf − l1)/v0.  With l1 == lf there is no brake (instant stop at t1).
-  static DeploymentLaw constant_then_brake(double initial_length_m, double exit_velocity_m_s, double brake_length_m,
-                                           double final_length_m);
-  // Three-phase law (paper's abstract): exit velocity rises from 0 to v0 in acceleration_time_s, either linearly
-  // in time ("linear_velocity": l0'' constant) or with acceleration ∝ time ("linear_acceleration":
-  // l0'' = j t), then constant v0 until l1, then the constant-deceleration brake to lf.
-  static DeploymentLaw three_phase(double initial_length_m, double exit_velocity_m_s, double acceleration_time_s,
-                                   bool acceleration_proportional_to_time, double brake_length_m,
-                                   double final_length_m);
-  // Any exit-velocity profile: table of (t, l0') with linear interpolation; t[0] = 0, strictly increasing times,
-  // l0' >= 0, last l0' = 0 (on station after the last knot). l0 integrates the table exactly.
-  static DeploymentLaw from_table(double initial_length_m, const std::vector<double>& time_s,
-                                  const std::vector<double>& exit_velocity_m_s);
-  // Tether held at one free length (tests, on-station studies): a single on-station piece.
+  // The kind's phases (law_kind.hpp), kept with the spec they came from.
+  explicit DeploymentLaw(OpenLoopLaw spec);
+  // Tether held at one free length (tests, on-station studies, the closed-loop laws' placeholder): a single
+  // on-station piece and no spec. Not an open-loop kind: it has no JSON name, keys or parser, and as a variant
+  // alternative every list generated from the variant (choice lists, names, schema, stability maps) would have to
+  // leave it out again.
   static DeploymentLaw fixed_length(double length_m);
 
   double free_length_m(double t) const;
@@ -55,7 +28,8 @@ class DeploymentLaw {
   std::size_t piece_index(double t) const;
   const std::vector<LawPiece>& pieces() const { return pieces_; }
 
-  LawKind kind = LawKind::fixed_length;
+  // The open-loop kind and its parameters the law was built from (null: fixed_length).
+  const OpenLoopLaw* spec() const { return spec_ ? &*spec_ : nullptr; }
   double initial_length_m() const { return pieces_.front().free_length_m; }
   double final_length_m() const { return pieces_.back().free_length_m; }
   // Start of the final deceleration (the brake) and end of deployment (exit velocity 0 for good).
@@ -65,8 +39,34 @@ class DeploymentLaw {
   std::vector<double> knot_times_s() const;
 
  private:
+  DeploymentLaw() = default;
   std::vector<LawPiece> pieces_;
   double t_decel_start_s_ = 0;
+  std::optional<OpenLoopLaw> spec_;
 };
+
+// The one name table, generated from the variant: the JSON kinds in registration order (for choice lists), a kind by
+// its name (default parameters; none for an unknown name, fixed_length or a closed-loop kind), and a law's kind name
+// ("fixed_length" for the held length).
+std::vector<std::string> open_loop_law_kind_names();
+std::optional<OpenLoopLaw> open_loop_law_named(std::string_view name);
+std::string_view open_loop_law_kind_name(const OpenLoopLaw& spec);
+const char* law_kind_name(const DeploymentLaw& law);
+// "`constant_then_brake`, the paper's; `three_phase`; `table`": the kinds with their kNote (the /deployment/law doc).
+std::string open_loop_law_kinds_text();
+
+// What the stability maps vary (MODEL.md §6, the paper's Fig. 4 and 6): the exit velocity v0 and brake length l1 of
+// a law whose kind declares kStabilityMaps, and that law with them replaced.
+struct StabilityMapLaw {
+  OpenLoopLaw spec;
+  double exit_velocity_m_s = 0, brake_length_m = 0;
+  DeploymentLaw with(double exit_velocity_m_s, double brake_length_m) const;
+};
+// None: fixed_length or a kind the maps do not vary.
+std::optional<StabilityMapLaw> stability_map_law(const DeploymentLaw& law);
+// The kinds the maps vary (registration order): their messages and docs name them.
+std::vector<std::string> stability_map_kind_names();
+// The names joined by `separator`, each between `quote`s: "\"a\" or \"b\"", "`a`, `b`".
+std::string quoted_list(const std::vector<std::string>& names, std::string_view quote, std::string_view separator);
 
 }  // namespace dtes::deployment

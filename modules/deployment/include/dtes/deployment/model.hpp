@@ -76,7 +76,7 @@ enum class TetherModel { massless, beads };
 const char* tether_model_name(TetherModel m);  // the JSON name: "massless", "beads"
 
 struct Settings {
-  DeploymentLaw law = DeploymentLaw::constant_then_brake(1, 0.5, 19500, 20000);
+  DeploymentLaw law{ConstantThenBrakeLaw{}};  // the paper's baseline (laws/constant_then_brake.hpp)
   // Initial separation rate along the tether; default: the law's exit velocity at t = 0 (the spring's v0, §4).
   double initial_separation_rate_m_s = 0.5;
   double initial_swing_rate_rad_s = 0;          // W about +Y (MODEL.md §5); > 0 pushes the subsatellite forward
@@ -107,7 +107,8 @@ struct Settings {
 
 // The deployed (final free) length of the mission's law.
 double final_length_m(const Settings& s);
-// The mission's /deployment/law/kind: the closed-loop kind (controllers.hpp) or the open-loop law's (LawKind).
+// The mission's /deployment/law/kind: the closed-loop kind (controllers.hpp) or the open-loop law's
+// (open_loop_laws.hpp).
 const char* law_kind_name(const Settings& s);
 
 // One output sample (paper frame, origin on the reference orbit). y ≡ 0 in 2-D.
