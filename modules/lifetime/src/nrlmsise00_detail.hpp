@@ -6,6 +6,7 @@
 // the published check values are reproduced only with these, not with exact π/180 etc.
 #include <array>
 #include <cstddef>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -333,18 +334,32 @@ inline constexpr double kUpperRegimeBottomKm = 450.0;  // the regime holds for z
 inline constexpr int kUpperSpecies = 7;                // ThermosphereDrivers::lower_boundary[0..6]: N₂ … N
 struct UpperColumns {
   std::size_t n = 0;
-  std::vector<double> t_inf, t_span, t_lb, minus_s;  // T∞, T∞ − TLB, TLB, −s
+  std::span<double> t_inf, t_span, t_lb, minus_s;  // T∞, T∞ − TLB, TLB, −s
   // Per species k (lower_boundary order): 1 + α + γ, −s·γ, and the density at zlb [cm⁻³]; anomalous O's likewise.
-  std::array<std::vector<double>, kUpperSpecies> power, decay, boundary;
-  std::vector<double> hot_decay, hot_boundary;
+  std::array<std::span<double>, kUpperSpecies> power, decay, boundary;
+  std::span<double> hot_decay, hot_boundary;
   std::vector<char> closed_form;  // false: T∞ = TLB (isothermal), left to thermosphere()
   double o2_ratio = 0;            // O₂'s CCOR2 amplitude (its solar factor: the weather's alone)
-  explicit UpperColumns(std::size_t columns = 0) : n(columns) {
-    for (auto* v : {&t_inf, &t_span, &t_lb, &minus_s, &hot_decay, &hot_boundary}) v->resize(columns);
+  // The arrays above are slices of one allocation (one per time node's batch, not 27): movable, not copyable.
+  explicit UpperColumns(std::size_t columns = 0) : n(columns), storage_(kArrays * columns) {
+    std::size_t next = 0;
+    auto slice = [&](std::span<double>& s) {
+      s = std::span<double>(storage_.data() + next, columns);
+      next += columns;
+    };
+    for (auto* v : {&t_inf, &t_span, &t_lb, &minus_s, &hot_decay, &hot_boundary}) slice(*v);
     for (int k = 0; k < kUpperSpecies; ++k)
-      for (auto* v : {&power[k], &decay[k], &boundary[k]}) v->resize(columns);
+      for (auto* v : {&power[k], &decay[k], &boundary[k]}) slice(*v);
     closed_form.resize(columns);
   }
+  UpperColumns(const UpperColumns&) = delete;
+  UpperColumns& operator=(const UpperColumns&) = delete;
+  UpperColumns(UpperColumns&&) = default;  // (a vector's move keeps its buffer: the slices stay valid)
+  UpperColumns& operator=(UpperColumns&&) = default;
+
+ private:
+  static constexpr std::size_t kArrays = 6 + 3 * kUpperSpecies;
+  std::vector<double> storage_;
 };
 // x[i] = e^x[i] for i < n, n a multiple of 4 (kUpperChunk's padding): a vectorised exponential (glibc's libmvec on
 // x86-64: within 2 ulp of std::exp, not always its bits; nrlmsise00_vector_exp.cpp).

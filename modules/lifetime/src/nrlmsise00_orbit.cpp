@@ -17,6 +17,7 @@ struct OrbitParts::Impl {
   std::shared_ptr<const Day::Impl> day;
   double ap_daily = 0;
   std::size_t n = 0;
+  std::vector<Place> places;  // the parts' (every OrbitColumns of them builds its whole columns from these)
   std::array<std::vector<detail::ThermosphereParts>, detail::kThermosphereSets> thermosphere;
   std::array<std::vector<detail::LowerParts>, detail::kLowerNodeSets> lower;
   std::vector<detail::ApActivity> activity;
@@ -26,7 +27,6 @@ struct OrbitColumns::Impl {
   std::shared_ptr<const Day::Impl> day;  // the columns' seasonal cosines point into it
   std::shared_ptr<const OrbitParts::Impl> parts;
   std::shared_ptr<const Weather::Impl> weather;
-  std::vector<Place> places;
   std::size_t n = 0;
   std::vector<detail::Expansions> g;  // the thermosphere's; the lower thermosphere's once the columns are built
   detail::UpperColumns upper;  // every column's constants above 450 km (the altitudes most of a decay's nodes are at)
@@ -49,6 +49,7 @@ OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double 
   p->day = day.impl_;
   p->ap_daily = ap_daily;
   p->n = places.size();
+  p->places = places;
   for (auto& v : p->thermosphere) v.reserve(p->n);
   for (auto& v : p->lower) v.reserve(p->n);
   p->activity.reserve(p->n);
@@ -82,10 +83,14 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
   p->day = day.impl_;
   p->parts = parts.impl_;
   p->weather = weather.impl_;
-  p->places = places;
   p->n = n;
   p->g.resize(n);
-  std::vector<double> values(n);
+  // Scratch reused by this thread's batches (a time node's batch is built per case and time node: its temporaries
+  // were a tenth of the Monte Carlo's time in the allocator); every entry used is written first.
+  thread_local std::vector<double> values;
+  thread_local std::vector<detail::ThermosphereDrivers> drivers;
+  if (values.size() < n) values.resize(n);
+  if (drivers.size() < n) drivers.resize(n);
   for (int k = 0; k < detail::kThermosphereSets; ++k) {
     detail::thermosphere_expansions(detail::thermosphere_set(c, k), shared.thermosphere[k].data(), n, sw,
                                     f107_minus_mean, mean_minus_150, values.data());
@@ -95,7 +100,6 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
   // Above 450 km only T∞, the gradient, TLB and the lower-boundary densities drive the profile (thermosphere_regime):
   // the lower thermosphere's expansions wait for the whole columns.
   const double solar = 1.0 + sw.main[1] * c.pdl[0][23] * mean_minus_150;  // as thermosphere()'s
-  std::vector<detail::ThermosphereDrivers> drivers(n);
   detail::upper_drivers(p->g.data(), n, sw, c, drivers.data());
   for (std::size_t i = 0; i < n; ++i) detail::set_upper_column(p->upper, i, drivers[i], places[i].impl_->g, c, solar);
   impl_ = std::move(p);
@@ -115,7 +119,7 @@ void OrbitColumns::Impl::build_columns() const {
   }
   columns = std::make_unique<Column::Impl[]>(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Place::Impl& place = *places[i].impl_;
+    const Place::Impl& place = *parts->places[i].impl_;
     detail::prepare_shared(columns[i], place, *day, *weather,
                            detail::thermosphere_drivers(full[i], place.at, sw, c, day->phases), parts->activity[i]);
   }
