@@ -108,6 +108,7 @@ MsisSpaceWeather msis_space_weather(const Nrlmsise00Settings& s, long long day) 
 Nrlmsise00Atmosphere::Nrlmsise00Atmosphere(Nrlmsise00Settings settings)
     : Atmosphere(true), s_(std::move(settings)), instance_(g_next_instance.fetch_add(1)) {  // time-varying always: the day of year moves the density
   if (s_.ltan_h) s_.node_time_samples = 1;
+  epoch_days_ = s_.epoch_ut_s / constants::seconds_per_day;
   sample_places();
 }
 
@@ -328,7 +329,7 @@ double Nrlmsise00Atmosphere::log_node(NodeRow& row, long long day, long long nod
 AtmosphereState Nrlmsise00Atmosphere::resolve(double t) const {
   // A Dormand–Prince stage can try a time before the epoch (its coefficients are not all positive) on a step it
   // then rejects: the atmosphere is held at the epoch there, never extrapolated to days the decay does not see.
-  const double days = s_.epoch_ut_s / constants::seconds_per_day + std::max(t, 0.0) / constants::seconds_per_day;
+  const double days = epoch_days_ + std::max(t, 0.0) / constants::seconds_per_day;
   AtmosphereState st;
   const double n = s_.time_node_days;
   const double whole = std::floor(days / n);

@@ -122,6 +122,7 @@ class Nrlmsise00Atmosphere final : public Atmosphere {
   MsisSpaceWeather node_weather(long long day) const;     // the day's, or the time node's window mean
   double log_density(double h, const AtmosphereState& st) const;
   Nrlmsise00Settings s_;
+  double epoch_days_ = 0;  // s_.epoch_ut_s / 86 400 s, resolve()'s first term (once, not per density call)
   std::vector<nrlmsise00::Place> places_;  // the orbit's sample points, the same on every time node
   std::vector<double> latitudes_rad_;       // of places_ (geocentric)
   std::uint64_t instance_;           // unique per atmosphere in the process (node_row's lock-free path)
