@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <mutex>
 #include <utility>
 
@@ -227,26 +226,13 @@ BandedAtmosphere::BandedAtmosphere(ExponentialBands bands, std::string name)
 
 double BandedAtmosphere::shifted_density_sum(double h, const std::vector<double>& offsets,
                                              const AtmosphereState&) const {
-  double sum = 0;
-  std::size_t i = std::numeric_limits<std::size_t>::max();  // no band yet: the first height is searched
-  for (double d : offsets) {
-    const double x = h + d;
-    i = bands_.band_at_or_above(i, x);
-    sum += bands_.density_in_band(i, x);
-  }
-  return sum;
+  return bands_.shifted_sum(h, offsets, [&](std::size_t i, double x, double) { return bands_.density_in_band(i, x); });
 }
 
 double BandedAtmosphere::shifted_column_sum(double a, double b, const std::vector<double>& offsets,
                                             const AtmosphereState&) const {
-  double sum = 0;
-  std::size_t i = std::numeric_limits<std::size_t>::max();
-  for (double d : offsets) {
-    const double from = a + d;
-    i = bands_.band_at_or_above(i, from);
-    sum += bands_.column_kg_m2(from, b + d, i);
-  }
-  return sum;
+  return bands_.shifted_sum(a, offsets,
+                            [&](std::size_t i, double from, double d) { return bands_.column_kg_m2(from, b + d, i); });
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -350,50 +336,27 @@ double F107Atmosphere::density_unchecked(double h, const AtmosphereState& st) co
 
 double F107Atmosphere::shifted_density_sum(double h, const std::vector<double>& offsets,
                                            const AtmosphereState& st) const {
-  double sum = 0;
-  std::size_t i = std::numeric_limits<std::size_t>::max();  // no band yet: the first height is searched
-  for (double d : offsets) {
-    const double x = h + d;
-    i = levels_[0].band_at_or_above(i, x);
-    sum += blended_density(st, i, x);
-  }
-  return sum;
+  return levels_[0].shifted_sum(h, offsets, [&](std::size_t i, double x, double) { return blended_density(st, i, x); });
 }
-
-namespace {
 
 // ∫ρ dh of the blend from `from` (in band i) to `to`: both columns share the table's altitude nodes, so the blend
-// ρ_A^{1−w} ρ_B^w is exponential on each band, with 1/H = (1−w)/H_A + w/H_B; a constant flux's bands are blended
-// once (`constant`, empty otherwise).
-template <class Blend>
-double blended_column(const ExponentialBands& grid, double from, double to, std::size_t i, bool constant,
-                      const std::vector<std::pair<double, double>>& constant_blend, Blend blend) {
-  if (constant) return band_column(grid, from, to, i, [&](std::size_t j) { return constant_blend[j]; });
-  return band_column(grid, from, to, i, blend);
+// ρ_A^{1−w} ρ_B^w is exponential on each band, with 1/H = (1−w)/H_A + w/H_B; a constant flux's bands were blended
+// once (constant_blend_).
+double F107Atmosphere::blended_column(const AtmosphereState& st, double from, double to, std::size_t i) const {
+  if (!constant_blend_.empty() && st.lower_level == constant_state_.lower_level &&
+      st.weight == constant_state_.weight)
+    return band_column(levels_[0], from, to, i, [&](std::size_t j) { return constant_blend_[j]; });
+  return band_column(levels_[0], from, to, i, [&](std::size_t j) { return blended_band(st, j); });
 }
 
-}  // namespace
-
 double F107Atmosphere::column_unchecked(double from, double to, const AtmosphereState& st) const {
-  const bool constant = !constant_blend_.empty() && st.lower_level == constant_state_.lower_level &&
-                        st.weight == constant_state_.weight;
-  return blended_column(levels_[0], from, to, levels_[0].band(from), constant, constant_blend_,
-                        [&](std::size_t j) { return blended_band(st, j); });
+  return blended_column(st, from, to, levels_[0].band(from));
 }
 
 double F107Atmosphere::shifted_column_sum(double a, double b, const std::vector<double>& offsets,
                                           const AtmosphereState& st) const {
-  const bool constant = !constant_blend_.empty() && st.lower_level == constant_state_.lower_level &&
-                        st.weight == constant_state_.weight;
-  double sum = 0;
-  std::size_t i = std::numeric_limits<std::size_t>::max();
-  for (double d : offsets) {
-    const double from = a + d;
-    i = levels_[0].band_at_or_above(i, from);
-    sum += blended_column(levels_[0], from, b + d, i, constant, constant_blend_,
-                          [&](std::size_t j) { return blended_band(st, j); });
-  }
-  return sum;
+  return levels_[0].shifted_sum(
+      a, offsets, [&](std::size_t i, double from, double d) { return blended_column(st, from, b + d, i); });
 }
 
 }  // namespace dtes::lifetime

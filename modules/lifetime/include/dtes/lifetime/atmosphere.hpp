@@ -27,6 +27,18 @@ struct ExponentialBands {
     while (from + 1 < b.size() && b[from + 1] <= altitude_m) ++from;
     return from;
   }
+  // Σ_k f(band(h + δ_k), h + δ_k, δ_k) over the offsets in their order, each band walked up from the last one's
+  // (band_at_or_above): the orbit average's shifted heights, for the banded models' densities and columns.
+  template <class PerHeight>
+  double shifted_sum(double h, const std::vector<double>& offsets_m, PerHeight f) const {
+    double sum = 0;
+    std::size_t i = static_cast<std::size_t>(-1);  // no band yet: the first height is searched
+    for (double d : offsets_m) {
+      i = band_at_or_above(i, h + d);
+      sum += f(i, h + d, d);
+    }
+    return sum;
+  }
   double density_kg_m3(double altitude_m) const;           // no range check
   double density_in_band(std::size_t i, double altitude_m) const {  // band i's ρ0_i exp(−(h − h_i)/H_i)
     return base_density_kg_m3[i] * std::exp(-(altitude_m - base_altitude_m[i]) / scale_height_m[i]);
@@ -206,6 +218,8 @@ class F107Atmosphere final : public Atmosphere {
   double blended_density(const AtmosphereState& st, std::size_t i, double h) const;
   // Band i of the blend at `st`: its ρ0 = exp((1−w) ln ρ_A,i + w ln ρ_B,i) and 1/H = (1−w)/H_A,i + w/H_B,i.
   std::pair<double, double> blended_band(const AtmosphereState& st, std::size_t i) const;
+  // ∫ρ dh of the blend at `st` from `from` (in band i) to `to`.
+  double blended_column(const AtmosphereState& st, double from, double to, std::size_t i) const;
   ExponentialBands levels_[kActivityLevels];
   std::vector<double> log_base_density_[kActivityLevels];  // ln ρ_i of each level's bands, for the blended column
   std::shared_ptr<const SolarFlux> flux_;
