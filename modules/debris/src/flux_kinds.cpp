@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "dtes/debris/debris.hpp"
+#include "dtes/variant_kinds.hpp"
 #include "settings_detail.hpp"
 
 namespace dtes::debris {
@@ -20,19 +21,12 @@ bool takes(std::string_view key) {
   return false;
 }
 
-template <class F>
-void for_each_kind(F&& f) {
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (f(std::type_identity<std::variant_alternative_t<I, FluxModel>>{}), ...);
-  }(std::make_index_sequence<std::variant_size_v<FluxModel>>{});
-}
-
 // Every kind's keys and the kinds that take each ("\"kind\": \"a\" or \"kind\": \"b\"", registration order): a key
 // given with a kind that does not take it is an error naming them.
 const std::map<std::string, std::string, std::less<>>& kinds_of_key() {
   static const auto map = [] {
     std::map<std::string, std::string, std::less<>> m;
-    for_each_kind([&]<class Spec>(std::type_identity<Spec>) {
+    for_each_kind<FluxModel>([&]<class Spec>(std::type_identity<Spec>) {
       for (std::string_view k : Spec::kKeys) {
         std::string& owners = m[std::string(k)];
         owners += fmt::format("{}\"kind\": \"{}\"", owners.empty() ? "" : " or ", Spec::kName);
@@ -47,7 +41,7 @@ const std::map<std::string, std::string, std::less<>>& kinds_of_key() {
 const Doc& kind_doc() {
   static const Doc doc = [] {
     std::string meaning;
-    for_each_kind([&]<class Spec>(std::type_identity<Spec>) {
+    for_each_kind<FluxModel>([&]<class Spec>(std::type_identity<Spec>) {
       meaning += fmt::format("{}{} ({})", meaning.empty() ? "" : ", ", Spec::kName, Spec::kSummary);
     });
     return Doc{meaning};
@@ -74,9 +68,7 @@ std::vector<FluxSource> parse_kind(std::string_view kind, JsonObject& o, const n
 }  // namespace
 
 std::vector<std::string> flux_kind_names() {
-  std::vector<std::string> names;
-  for_each_kind([&]<class Spec>(std::type_identity<Spec>) { names.emplace_back(Spec::kName); });
-  return names;
+  return kind_names<FluxModel>();
 }
 
 std::string_view kind_name(const FluxSource& src) {
@@ -124,7 +116,7 @@ std::vector<FluxSource> detail::parse_flux_object(JsonObject& o, const nlohmann:
 
 std::vector<FluxSource> detail::standard_model_sources(const FluxContext& ctx) {
   std::vector<FluxSource> out;
-  for_each_kind([&]<class Spec>(std::type_identity<Spec>) {
+  for_each_kind<FluxModel>([&]<class Spec>(std::type_identity<Spec>) {
     if constexpr (requires { Spec::standard_model(ctx, std::string()); }) {
       const std::string path = fmt::format("/debris/standard_models/{}", Spec::kName);
       for (auto& src : Spec::standard_model(ctx, path)) {

@@ -11,6 +11,7 @@
 #include <utility>
 #include <variant>
 
+#include "dtes/variant_kinds.hpp"
 #include "law_phases.hpp"
 
 namespace dtes::deployment {
@@ -106,25 +107,15 @@ constexpr bool varied_by_stability_maps() {
   return false;
 }
 
-// f(Kind's type tag) for every registered kind, in registration order.
-template <class F>
-void for_each_kind(F&& f) {
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (..., f(std::type_identity<std::variant_alternative_t<I, OpenLoopLaw>>{}));
-  }(std::make_index_sequence<std::variant_size_v<OpenLoopLaw>>{});
-}
-
 }  // namespace
 
 std::vector<std::string> open_loop_law_kind_names() {
-  std::vector<std::string> out;
-  for_each_kind([&](auto kind) { out.emplace_back(decltype(kind)::type::kName); });
-  return out;
+  return kind_names<OpenLoopLaw>();
 }
 
 std::optional<OpenLoopLaw> open_loop_law_named(std::string_view name) {
   std::optional<OpenLoopLaw> out;
-  for_each_kind([&](auto kind) {
+  for_each_kind<OpenLoopLaw>([&](auto kind) {
     using Kind = typename decltype(kind)::type;
     if (!out && name == Kind::kName) out.emplace(Kind{});
   });
@@ -142,7 +133,7 @@ const char* law_kind_name(const DeploymentLaw& law) {
 
 std::string open_loop_law_kinds_text() {
   std::vector<std::string> items;
-  for_each_kind([&](auto kind) {
+  for_each_kind<OpenLoopLaw>([&](auto kind) {
     using Kind = typename decltype(kind)::type;
     std::string item = fmt::format("`{}`", Kind::kName);
     if constexpr (requires { Kind::kNote; }) item += fmt::format(", {}", Kind::kNote);
@@ -178,7 +169,7 @@ std::optional<StabilityMapLaw> stability_map_law(const DeploymentLaw& law) {
 
 std::vector<std::string> stability_map_kind_names() {
   std::vector<std::string> names;
-  for_each_kind([&](auto kind) {
+  for_each_kind<OpenLoopLaw>([&](auto kind) {
     using Kind = typename decltype(kind)::type;
     if constexpr (varied_by_stability_maps<Kind>()) names.emplace_back(Kind::kName);
   });

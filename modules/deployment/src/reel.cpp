@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dtes/deployment/deployment.hpp"
+#include "dtes/variant_kinds.hpp"
 #include "tension_servo.hpp"
 
 namespace dtes::deployment {
@@ -27,11 +28,7 @@ std::unique_ptr<ReelModel> make_reel(const Settings& s, const Common& c) {
 }
 
 std::vector<std::string> controller_kind_names() {
-  std::vector<std::string> names;
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (names.emplace_back(std::variant_alternative_t<I, ControllerLaw>::kName), ...);
-  }(std::make_index_sequence<std::variant_size_v<ControllerLaw>>{});
-  return names;
+  return kind_names<ControllerLaw>();
 }
 
 std::string_view controller_kind_name(const ClosedLoopSettings& s) {

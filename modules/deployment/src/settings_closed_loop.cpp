@@ -10,6 +10,7 @@
 
 #include "dtes/deployment/deployment.hpp"
 #include "dtes/io.hpp"
+#include "dtes/variant_kinds.hpp"
 #include "settings_detail.hpp"
 #include "settings_doc.hpp"
 
@@ -92,12 +93,9 @@ constexpr bool takes_deployer() {
 // "\"passive_deployer\" or \"reference_tracking\"": the kinds that run on a deployer.
 std::string deployer_kinds() {
   std::vector<std::string> names;
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (..., [&] {
-      using Law = std::variant_alternative_t<I, ControllerLaw>;
-      if constexpr (takes_deployer<Law>()) names.push_back(fmt::format("\"{}\"", Law::kName));
-    }());
-  }(std::make_index_sequence<std::variant_size_v<ControllerLaw>>{});
+  for_each_kind<ControllerLaw>([&]<class Law>(std::type_identity<Law>) {
+    if constexpr (takes_deployer<Law>()) names.push_back(fmt::format("\"{}\"", Law::kName));
+  });
   return fmt::format("{}", fmt::join(names, " or "));
 }
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "dtes/json_reader.hpp"
+#include "dtes/variant_kinds.hpp"
 #include "settings_doc.hpp"
 
 namespace dtes::lifetime {
@@ -26,12 +27,9 @@ bool takes(Key key) {
 const std::map<std::string, std::string_view, std::less<>>& kind_of_key() {
   static const auto map = [] {
     std::map<std::string, std::string_view, std::less<>> m;
-    [&]<std::size_t... I>(std::index_sequence<I...>) {
-      (..., [&] {
-        using Spec = std::variant_alternative_t<I, AtmosphereModel>;
-        for (std::string_view k : Spec::kKeys) m.emplace(std::string(k), Spec::kName);
-      }());
-    }(std::make_index_sequence<std::variant_size_v<AtmosphereModel>>{});
+    for_each_kind<AtmosphereModel>([&]<class Spec>(std::type_identity<Spec>) {
+      for (std::string_view k : Spec::kKeys) m.emplace(std::string(k), Spec::kName);
+    });
     return m;
   }();
   return map;
@@ -53,11 +51,7 @@ AtmosphereModel parse_kind(std::string_view kind, JsonObject& a, const Atmospher
 }  // namespace
 
 std::vector<std::string> atmosphere_kind_names() {
-  std::vector<std::string> names;
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (names.emplace_back(std::variant_alternative_t<I, AtmosphereModel>::kName), ...);
-  }(std::make_index_sequence<std::variant_size_v<AtmosphereModel>>{});
-  return names;
+  return kind_names<AtmosphereModel>();
 }
 
 std::string_view kind_name(const AtmosphereSpec& spec) {
