@@ -4,6 +4,7 @@
 // order without an instance: for the name tables, choice lists and key maps generated from the registration.
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -17,6 +18,14 @@ void for_each_kind(F&& f) {
   [&]<std::size_t... I>(std::index_sequence<I...>) {
     (..., f(std::type_identity<std::variant_alternative_t<I, Variant>>{}));
   }(std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
+
+// Whether Kind reads `key` (one of its kKeys): a key another kind reads is refused naming the kinds that take it.
+template <class Kind>
+bool takes_key(std::string_view key) {
+  for (std::string_view k : Kind::kKeys)
+    if (k == key) return true;
+  return false;
 }
 
 // Every alternative's kName, in registration order.

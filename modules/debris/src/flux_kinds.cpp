@@ -14,13 +14,6 @@ namespace dtes::debris {
 
 namespace {
 
-template <class Spec>
-bool takes(std::string_view key) {
-  for (std::string_view k : Spec::kKeys)
-    if (k == key) return true;
-  return false;
-}
-
 // Every kind's keys and the kinds that take each ("\"kind\": \"a\" or \"kind\": \"b\"", registration order): a key
 // given with a kind that does not take it is an error naming them.
 const std::map<std::string, std::string, std::less<>>& kinds_of_key() {
@@ -59,7 +52,7 @@ std::vector<FluxSource> parse_kind(std::string_view kind, JsonObject& o, const n
     if (kind != Spec::kName) return parse_kind<I + 1>(kind, o, given, ctx);
     // The keys given, not has(): a key probed before its read would be recorded as optional in the schema.
     for (const auto& item : given.items())
-      if (const auto it = kinds_of_key().find(item.key()); it != kinds_of_key().end() && !takes<Spec>(item.key()))
+      if (const auto it = kinds_of_key().find(item.key()); it != kinds_of_key().end() && !takes_key<Spec>(item.key()))
         o.fail(item.key(), "only used with " + it->second);
     return Spec::parse(o, ctx);
   }

@@ -15,13 +15,6 @@ namespace dtes::lifetime {
 
 namespace {
 
-template <class Spec, class Key>
-bool takes(Key key) {
-  for (std::string_view k : Spec::kKeys)
-    if (k == key) return true;
-  return false;
-}
-
 // Every kind's keys and the first kind (registration order) that takes each: a key given with a kind that does not
 // take it is an error naming that kind.
 const std::map<std::string, std::string_view, std::less<>>& kind_of_key() {
@@ -43,7 +36,7 @@ AtmosphereModel parse_kind(std::string_view kind, JsonObject& a, const Atmospher
     using Spec = std::variant_alternative_t<I, AtmosphereModel>;
     if (kind != Spec::kName) return parse_kind<I + 1>(kind, a, ctx);
     for (const auto& [key, owner] : kind_of_key())
-      if (a.has(key) && !takes<Spec>(key)) a.fail(key, fmt::format("only used with \"kind\": \"{}\"", owner));
+      if (a.has(key) && !takes_key<Spec>(key)) a.fail(key, fmt::format("only used with \"kind\": \"{}\"", owner));
     return AtmosphereModel(std::in_place_index<I>, Spec::parse(a, ctx));
   }
 }
