@@ -11,7 +11,9 @@
 #include <immintrin.h>
 
 extern "C" __m128d _ZGVbN2v_exp(__m128d);
-extern "C" __m256d _ZGVdN4v_exp(__m256d);
+// The AVX2 entry point is declared with the AVX2 target too: clang refuses a __m256d argument to a function
+// compiled without AVX (it would change the calling convention), even when the caller enables it.
+extern "C" __attribute__((target("avx2"))) __m256d _ZGVdN4v_exp(__m256d);
 
 namespace dtes::lifetime::nrlmsise00::detail {
 namespace {
