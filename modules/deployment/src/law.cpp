@@ -16,15 +16,6 @@
 
 namespace dtes::deployment {
 
-double LawPiece::free_length_at(double t) const {
-  const double s = t - t_start_s;
-  return free_length_m + s * (exit_velocity_m_s + s * (0.5 * acceleration_m_s2 + s * jerk_m_s3 / 6.0));
-}
-double LawPiece::exit_velocity_at(double t) const {
-  const double s = t - t_start_s;
-  return exit_velocity_m_s + s * (acceleration_m_s2 + 0.5 * s * jerk_m_s3);
-}
-
 namespace detail {
 
 LawPiece next_piece(const LawPiece& p, double t_end, std::string phase) {

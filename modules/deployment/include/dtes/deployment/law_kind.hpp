@@ -34,8 +34,16 @@ struct LawPiece {
   double exit_velocity_m_s = 0;    // l0' at t_start_s
   double acceleration_m_s2 = 0;    // l0'' at t_start_s
   double jerk_m_s3 = 0;            // l0''' (constant in the piece)
-  double free_length_at(double t) const;
-  double exit_velocity_at(double t) const;
+  // Inline: the massless model's right-hand side and samples call these on every evaluation (a call each was 3 %
+  // of the baseline run's instructions, with the caller's registers spilled around it).
+  double free_length_at(double t) const {
+    const double s = t - t_start_s;
+    return free_length_m + s * (exit_velocity_m_s + s * (0.5 * acceleration_m_s2 + s * jerk_m_s3 / 6.0));
+  }
+  double exit_velocity_at(double t) const {
+    const double s = t - t_start_s;
+    return exit_velocity_m_s + s * (acceleration_m_s2 + 0.5 * s * jerk_m_s3);
+  }
 };
 
 // What a kind builds: its pieces (the first at t = 0, the last "on station" with l0' = 0 for good) and the start of
