@@ -11,6 +11,10 @@
 //                  l = l₀(t), l̇ = l̇₀(t) (inextensible). Not the model: the step count an exact or implicit
 //                  treatment of the axial mode could approach, since the transverse equations do not see T
 //                  (ẇ = (d̈ − (d̈·ê)ê − 2l̇w)/l − |w|²ê: T acts along ê only).
+//   ExpQuasi       the Exponential prototype on QuasiStatic's inextensible reduction (its block 0, so Krogstad's
+//                  method is the classical Runge–Kutta 4 with the embedded 3rd-order estimate): what the 4(3) pair
+//                  itself costs on the slow dynamics, so that Exponential / ExpQuasi is what the axial mode still
+//                  costs when it is exact in the block, and QuasiStatic / ExpQuasi what the order costs.
 // Counters: steps and rhs (right-hand-side evaluations), the figures BENCHMARKS.md records.
 #include <benchmark/benchmark.h>
 
@@ -34,7 +38,7 @@ using namespace dtes::deployment::detail::two_body;
 using S = State<2, 0>;
 using Checker = dtes::deployment::detail::TwoBodyErrorChecker<2, 0>;
 
-enum class Method { dopri5, fehlberg78, bulirsch_stoer, quasi_static, exponential };
+enum class Method { dopri5, fehlberg78, bulirsch_stoer, quasi_static, exponential, exponential_quasi_static };
 
 struct Counts {
   long steps = 0, rhs = 0;
@@ -93,6 +97,29 @@ struct AxialSystem {
   }
 };
 
+// The exponential prototype from t to t_end (the last step cut at t_end).
+template <class System>
+void exponential_segment(System& sys, S& x, double t, double t_end, double& dt, double tol, Counts& n) {
+  detail::AxialExponentialRK<S, Checker, Lay<2>::l> ex{Checker{tol, tol}};
+  ex.initialize(x, t, dt);
+  while (ex.current_time() < t_end) {
+    if (ex.current_time() + ex.current_time_step() > t_end)
+      ex.initialize(ex.current_state(), ex.current_time(), t_end - ex.current_time());
+    ex.do_step(sys);
+    ++n.steps;
+  }
+  x = ex.current_state();
+  dt = ex.current_time_step();
+}
+
+// A system without an axial block (the inextensible reduction): the exponential prototype's block is 0.
+template <class F>
+struct NoAxialBlock {
+  F* f;
+  void operator()(const S& x, S& dxdt, double t) const { (*f)(x, dxdt, t); }
+  std::pair<double, double> axial_block(const S&, double) const { return {0.0, 0.0}; }
+};
+
 Counts integrate(Method method, double tol) {
   const fixture::Mission m = fixture::baseline();
   const Params p = baseline_params(m);
@@ -125,17 +152,11 @@ Counts integrate(Method method, double tol) {
     } else if (method == Method::quasi_static) {
       dopri5_segment(quasi_static, x, t, te, dt, tol, n);
     } else if (method == Method::exponential) {
-      detail::AxialExponentialRK<S, Checker, Lay<2>::l> ex{Checker{tol, tol}};
       AxialSystem axial{sys};
-      ex.initialize(x, t, dt);
-      while (ex.current_time() < te) {
-        if (ex.current_time() + ex.current_time_step() > te)
-          ex.initialize(ex.current_state(), ex.current_time(), te - ex.current_time());
-        ex.do_step(axial);
-        ++n.steps;
-      }
-      x = ex.current_state();
-      dt = ex.current_time_step();
+      exponential_segment(axial, x, t, te, dt, tol, n);
+    } else if (method == Method::exponential_quasi_static) {
+      NoAxialBlock<decltype(quasi_static)> reduced{&quasi_static};
+      exponential_segment(reduced, x, t, te, dt, tol, n);
     } else if (method == Method::fehlberg78) {
       odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<S>, Checker> c{Checker{tol, tol}};
       n.steps += static_cast<long>(odeint::integrate_adaptive(c, std::ref(sys), x, t, te, dt));
@@ -165,3 +186,4 @@ BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Fehlberg78, Method::fehlberg78)->Unit
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, BulirschStoer, Method::bulirsch_stoer)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Exponential, Method::exponential)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, QuasiStatic, Method::quasi_static)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DeploymentStepLevers, ExpQuasi, Method::exponential_quasi_static)->Unit(benchmark::kMillisecond);

@@ -191,6 +191,10 @@ class AxialRecord {
           "axial period, {:.4g} s), more than {:.0e}: shorten the run",
           span, span / dt_rec_, dt_rec_, kMaxRecords));
     next_rec_ = static_cast<long>(std::ceil(res_.t_deploy_end_s / dt_rec_));
+    if (span > 0) {  // the record at once, not reallocated during the run (up to 2²⁰ records: a run may stop early)
+      t_.reserve(static_cast<std::size_t>(std::min(span / dt_rec_ + 2.0, 1048576.0)));
+      l_.reserve(t_.capacity());
+    }
   }
 
   double next_time() const { return static_cast<double>(next_rec_) * dt_rec_; }

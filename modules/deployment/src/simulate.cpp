@@ -12,6 +12,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "dtes/constants.hpp"
 #include "dtes/error.hpp"
@@ -193,7 +194,8 @@ class TwoBodyRun {
       if (u > tm && fu > fc && fu > fm) at[n++] = detail::refine_maximum(f, tm, fm, u, fu, t1, fc);
       else if (u < tm && fu > fa && fu > fm) at[n++] = detail::refine_maximum(f, t0, fa, u, fu, tm, fm);
     }
-    std::sort(at.begin(), at.begin() + n);
+    for (int i = 1; i < n; ++i)  // time order (n ≤ 5: insertion, not std::sort's introsort set-up)
+      for (int j = i; j > 0 && at[j] < at[j - 1]; --j) std::swap(at[j], at[j - 1]);
     for (int i = 0; i < n; ++i) observe(at[i] == tm ? qm : sample_at(at[i], state_at(at[i])));
     observe(qc);
   }
