@@ -6,11 +6,14 @@
 
 #include "../deployment/baseline_mission.hpp"
 
+// Counters: the run's accepted steps and right-hand-side evaluations (the figures BENCHMARKS.md records).
 static void BM_DeploymentBaselineMassless(benchmark::State& state) {
   const auto m = dtes::deployment::fixture::baseline();
   for (auto _ : state) {
     auto r = dtes::deployment::run(m.settings, m.common);
     benchmark::DoNotOptimize(r.max_tension_N);
+    state.counters["steps"] = static_cast<double>(r.steps);
+    state.counters["rhs"] = static_cast<double>(r.rhs_evaluations);
   }
 }
 BENCHMARK(BM_DeploymentBaselineMassless)->Unit(benchmark::kMillisecond);

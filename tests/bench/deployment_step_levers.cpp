@@ -3,6 +3,8 @@
 // error norm at the module's tolerance 1e-8, restarted at the law's knots as the run is, integrated by
 //   Dopri5         the run's Dormand–Prince 5(4) with dense output (its step and RHS counts, without the run's
 //                  sampling, peaks and events);
+//   Dopri5PI       Dopri5 with Hairer's PI step-size control (PiStepAdjuster) in place of odeint's default
+//                  (fewer rejections, as many evaluations: BENCHMARKS.md);
 //   Fehlberg78     Boost.Odeint's runge_kutta_fehlberg78, controlled (a higher-order pair, no dense output);
 //   BulirschStoer  Boost.Odeint's bulirsch_stoer (extrapolation);
 //   Exponential    the exponential Runge–Kutta 4(3) of axial_exponential.hpp, exact on the axial block (a
@@ -38,7 +40,7 @@ using namespace dtes::deployment::detail::two_body;
 using S = State<2, 0>;
 using Checker = dtes::deployment::detail::TwoBodyErrorChecker<2, 0>;
 
-enum class Method { dopri5, fehlberg78, bulirsch_stoer, quasi_static, exponential, exponential_quasi_static };
+enum class Method { dopri5, dopri5_pi, fehlberg78, bulirsch_stoer, quasi_static, exponential, exponential_quasi_static };
 
 struct Counts {
   long steps = 0, rhs = 0;
@@ -68,6 +70,27 @@ S initial_state(const fixture::Mission& m, const Params& p) {
     }
   return detail::two_body_state<2, 0>(p, rv[0], rv[1], rv[2], rv[3]);
 }
+
+// Hairer's PI step-size control (E. Hairer, S. P. Nørsett, G. Wanner, Solving ODEs I, 2nd ed., §II.4, and their
+// DOPRI5 code: β = 0.04, exponent 1/5 − 0.75β, factors in [0.2, 10], no growth right after a rejection).
+struct PiStepAdjuster {
+  double err_old = 1e-4;
+  bool rejected = false;
+  double decrease_step(double dt, double err, int) {
+    rejected = true;
+    return dt / std::min(5.0, std::pow(err, 0.17) / 0.9);
+  }
+  double increase_step(double dt, double err, int) {
+    const double fac = std::max(0.1, std::min(5.0, std::pow(err, 0.17) / std::pow(err_old, 0.04) / 0.9));
+    err_old = std::max(err, 1e-4);
+    double h = dt / fac;
+    if (rejected) h = std::min(h, dt);
+    rejected = false;
+    return h;
+  }
+  bool check_step_size_limit(double) { return true; }
+  double get_max_dt() const { return 0; }
+};
 
 // Dense-output Dopri5 from t to t_end (the last step cut at t_end, as the run's segment end).
 template <class System>
@@ -120,6 +143,21 @@ struct NoAxialBlock {
   std::pair<double, double> axial_block(const S&, double) const { return {0.0, 0.0}; }
 };
 
+template <class System>
+void dopri5_pi_segment(System&& sys, S& x, double t, double t_end, double& dt, double tol, Counts& n) {
+  using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<S>, Checker, PiStepAdjuster>;
+  odeint::dense_output_runge_kutta<Controlled> dense{Controlled(Checker{tol, tol}, PiStepAdjuster{})};
+  dense.initialize(x, t, dt);
+  while (dense.current_time() < t_end) {
+    if (dense.current_time() + dense.current_time_step() > t_end)
+      dense.initialize(dense.current_state(), dense.current_time(), t_end - dense.current_time());
+    dense.do_step(sys);
+    ++n.steps;
+  }
+  x = dense.current_state();
+  dt = dense.current_time_step();
+}
+
 Counts integrate(Method method, double tol) {
   const fixture::Mission m = fixture::baseline();
   const Params p = baseline_params(m);
@@ -149,6 +187,8 @@ Counts integrate(Method method, double tol) {
     detail::renormalise_frame<2, 0>(x);
     if (method == Method::dopri5) {
       dopri5_segment(std::ref(sys), x, t, te, dt, tol, n);
+    } else if (method == Method::dopri5_pi) {
+      dopri5_pi_segment(std::ref(sys), x, t, te, dt, tol, n);
     } else if (method == Method::quasi_static) {
       dopri5_segment(quasi_static, x, t, te, dt, tol, n);
     } else if (method == Method::exponential) {
@@ -182,6 +222,7 @@ void BM_DeploymentStepLevers(benchmark::State& state, Method method) {
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Dopri5, Method::dopri5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Dopri5PI, Method::dopri5_pi)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Fehlberg78, Method::fehlberg78)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, BulirschStoer, Method::bulirsch_stoer)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Exponential, Method::exponential)->Unit(benchmark::kMillisecond);
