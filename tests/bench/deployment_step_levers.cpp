@@ -17,6 +17,9 @@
 //                  method is the classical Runge–Kutta 4 with the embedded 3rd-order estimate): what the 4(3) pair
 //                  itself costs on the slow dynamics, so that Exponential / ExpQuasi is what the axial mode still
 //                  costs when it is exact in the block, and QuasiStatic / ExpQuasi what the order costs.
+//   ExpNoRateCoupling  Exponential with the transverse rates ẇ evaluated at l̇ = l̇₀(t) (not the model; two
+//                  evaluations per call, so only its steps count): whether the axial oscillation's rate, through
+//                  ẇ's −2l̇w/l, is what the axial mode still costs the exact-axial step (it is not: 4 301 steps).
 // Counters: steps and rhs (right-hand-side evaluations), the figures BENCHMARKS.md records.
 #include <benchmark/benchmark.h>
 
@@ -40,7 +43,8 @@ using namespace dtes::deployment::detail::two_body;
 using S = State<2, 0>;
 using Checker = dtes::deployment::detail::TwoBodyErrorChecker<2, 0>;
 
-enum class Method { dopri5, dopri5_pi, fehlberg78, bulirsch_stoer, quasi_static, exponential, exponential_quasi_static };
+enum class Method { dopri5, dopri5_pi, fehlberg78, bulirsch_stoer, quasi_static, exponential, exponential_quasi_static,
+                    exponential_no_rate_coupling };
 
 struct Counts {
   long steps = 0, rhs = 0;
@@ -111,7 +115,17 @@ void dopri5_segment(System&& sys, S& x, double t, double t_end, double& dt, doub
 // The run's system with the axial block of its Jacobian (axial_exponential.hpp; taut, no damper).
 struct AxialSystem {
   TwoBody<2, 0, OpenLoopReel> sys;
-  void operator()(const S& x, S& dxdt, double t) const { sys(x, dxdt, t); }
+  bool no_rate_coupling = false;  // ExpNoRateCoupling (not the model): ẇ evaluated with l̇ = l̇₀(t)
+  void operator()(const S& x, S& dxdt, double t) const {
+    sys(x, dxdt, t);
+    if (!no_rate_coupling) return;
+    S y = x, dy;
+    ReelInput in;
+    in.t_s = t;
+    y[Lay<2>::ldot] = sys.reel->evaluate(in, nullptr).exit_velocity_m_s;
+    sys(y, dy, t);
+    for (int c = 0; c < 2; ++c) dxdt[Lay<2>::w + c] = dy[Lay<2>::w + c];
+  }
   std::pair<double, double> axial_block(const S& s, double t) const {
     const auto f = detail::two_body_frame<2, 0>(s, *sys.p);
     const TetherKinematics k = kinematics<2, 0, OpenLoopReel>(f, s, *sys.reel, t);
@@ -191,8 +205,8 @@ Counts integrate(Method method, double tol) {
       dopri5_pi_segment(std::ref(sys), x, t, te, dt, tol, n);
     } else if (method == Method::quasi_static) {
       dopri5_segment(quasi_static, x, t, te, dt, tol, n);
-    } else if (method == Method::exponential) {
-      AxialSystem axial{sys};
+    } else if (method == Method::exponential || method == Method::exponential_no_rate_coupling) {
+      AxialSystem axial{sys, method == Method::exponential_no_rate_coupling};
       exponential_segment(axial, x, t, te, dt, tol, n);
     } else if (method == Method::exponential_quasi_static) {
       NoAxialBlock<decltype(quasi_static)> reduced{&quasi_static};
@@ -228,3 +242,5 @@ BENCHMARK_CAPTURE(BM_DeploymentStepLevers, BulirschStoer, Method::bulirsch_stoer
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Exponential, Method::exponential)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, QuasiStatic, Method::quasi_static)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, ExpQuasi, Method::exponential_quasi_static)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DeploymentStepLevers, ExpNoRateCoupling, Method::exponential_no_rate_coupling)
+    ->Unit(benchmark::kMillisecond);
