@@ -21,6 +21,7 @@ const std::string_view kShippedCoefficientsName = \"modules/lifetime/data/nrlmsi
 target_sources(dtes_lifetime PRIVATE
   src/nrlmsise00_coefficients.cpp
   src/nrlmsise00_expansion.cpp
+  src/nrlmsise00_expansion_columns.cpp
   src/nrlmsise00_profiles.cpp
   src/nrlmsise00_thermosphere.cpp
   src/nrlmsise00_lower_atmosphere.cpp

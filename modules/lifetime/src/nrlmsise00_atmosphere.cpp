@@ -338,17 +338,19 @@ AtmosphereState Nrlmsise00Atmosphere::resolve(double t) const {
   return st;
 }
 
-// ln ρ at h: linear in h between nodes, linear in time between the two time nodes around t.
-double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st) const {
+// ln ρ at h: linear in h between nodes, linear in time between the two time nodes around t; with `rho`, also
+// ρ = e^(ln ρ) there.
+double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st, double* rho, bool remember) const {
   // The decay's right-hand side asks at one state for the densities at the tether's ends and for the column between
-  // them, which starts and ends at the same heights: the last few values of this thread's last state are
-  // remembered (keyed, like node_row's, by the atmosphere's instance number), with the state's two rows.
+  // them, which starts and ends at the same heights: the last few values (ln ρ, and ρ once asked) of this thread's
+  // last state are remembered (keyed, like node_row's, by the atmosphere's instance number), with the state's two
+  // rows.
   struct Recent {
     std::uint64_t instance = 0;
     long long day = 0;
     std::uint64_t weight = 0;  // bits
     NodeRow *now = nullptr, *next = nullptr;
-    std::array<double, 4> h{}, log_rho{};
+    std::array<double, 4> h{}, log_rho{}, rho{};  // rho: NaN until asked
     std::size_t slot = 0;
   };
   thread_local Recent recent;
@@ -357,11 +359,17 @@ double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st) co
     recent.instance = 0;  // (node_row may throw: no half-set entry is left behind)
     NodeRow* now = &node_row(st.day);
     NodeRow* next = st.weight > 0 ? &node_row(st.day + s_.time_node_days) : nullptr;
-    recent = Recent{instance_, st.day, weight_bits, now, next, {}, {}, 0};
+    recent = Recent{instance_, st.day, weight_bits, now, next, {}, {}, {}, 0};
     recent.h.fill(std::numeric_limits<double>::quiet_NaN());  // matches no height
   }
   for (std::size_t k = 0; k < recent.h.size(); ++k)
-    if (recent.h[k] == h) return recent.log_rho[k];
+    if (recent.h[k] == h) {
+      if (rho) {
+        if (std::isnan(recent.rho[k])) recent.rho[k] = std::exp(recent.log_rho[k]);
+        *rho = recent.rho[k];
+      }
+      return recent.log_rho[k];
+    }
   const double x = h / kNodeSpacing_m;
   const long long top = static_cast<long long>(kAltitudeNodes) - 1;  // max_altitude_m() / kNodeSpacing_m
   const long long n = std::min(static_cast<long long>(std::floor(x)), top - 1);
@@ -374,26 +382,37 @@ double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st) co
   const double now = at_day(*recent.now, st.day);
   const double v = st.weight > 0 ? (1 - st.weight) * now + st.weight * at_day(*recent.next, st.day + s_.time_node_days)
                                  : now;
-  recent.h[recent.slot] = h;
-  recent.log_rho[recent.slot] = v;
-  recent.slot = (recent.slot + 1) % recent.h.size();
+  const double e = rho ? std::exp(v) : std::numeric_limits<double>::quiet_NaN();
+  if (rho) *rho = e;
+  if (remember) {
+    recent.h[recent.slot] = h;
+    recent.log_rho[recent.slot] = v;
+    recent.rho[recent.slot] = e;
+    recent.slot = (recent.slot + 1) % recent.h.size();
+  }
   return v;
 }
 
 double Nrlmsise00Atmosphere::density_unchecked(double h, const AtmosphereState& st) const {
-  return std::exp(log_density(h, st));
+  double rho = 0;
+  log_density(h, st, &rho);
+  return rho;
 }
 
 // ∫ρ dh exactly for the interpolant: within a node interval ln ρ is linear in h, ρ = ρ_a exp(β (h − a)).
 double Nrlmsise00Atmosphere::column_unchecked(double a, double b, const AtmosphereState& st) const {
   if (!(a < b)) return 0;
   double sum = 0;
-  // Each interval's top is the next one's bottom: its ln ρ and ρ are carried over, not evaluated again.
-  double la = log_density(a, st), rho_a = std::exp(la);
+  // Each interval's top is the next one's bottom: its ln ρ and ρ are carried over, not evaluated again. The ends
+  // are the tether's, whose densities the right-hand side has just read (remembered); the nodes between are not
+  // asked again at this state (not remembered, so they do not push the ends out).
+  double rho_a = 0;
+  double la = log_density(a, st, &rho_a);
   while (a < b) {
     const double next = std::min(b, (std::floor(a / kNodeSpacing_m + 1e-12) + 1) * kNodeSpacing_m);
     const double end = next > a ? next : b;
-    const double lb = log_density(end, st), rho_b = std::exp(lb);
+    double rho_b = 0;
+    const double lb = log_density(end, st, &rho_b, end == b);
     const double dh = end - a, beta = (lb - la) / dh;
     sum += std::abs(beta * dh) < 1e-9 ? rho_a * dh : (rho_b - rho_a) / beta;
     a = end;

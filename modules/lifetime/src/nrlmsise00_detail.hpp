@@ -6,6 +6,7 @@
 // the published check values are reproduced only with these, not with exact π/180 etc.
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -148,6 +149,39 @@ void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePa
                              const SwitchFactors& sw, double f107_minus_mean, double mean_minus_150, double* g);
 void lower_atmosphere_expansions(const Coefficients::Row100& p, const LowerParts* parts, std::size_t n,
                                  const SwitchFactors& sw, double mean_minus_150, double* g);
+// One thermosphere set's parts of n columns field by field (structure of arrays; the orbit batch's, issue #24): the
+// combination with F10.7 is then a pass over the columns per term, which vectorises, and a field that is ±0 in every
+// column (the set's coefficients of that term are zero: 2 to 14 of the 18 fields, by set) is not stored and its term
+// not added — exact (the bits of the whole expansion, nrlmsise00_expansion_columns.cpp says why) when p30 (the
+// set's constant term, the sum's first addend) is not −0 and every part is finite, which the constructor checks
+// (else every field is kept and each column combined as one ThermosphereParts).
+class ThermospherePartsColumns {
+ public:
+  enum Field {
+    kZonal, kZonalSolar, kZonalTail, kAnnualSym, kSemiannualSym, kAnnual, kAnnualCos, kSemiannualAsym, kDiurnal,
+    kSemidiurnal, kGeomagnetic, kLongitude, kUtLatitude, kUtSeasonal, kUt, kUtLongitude, kMixedActivity,
+    kTerdiurnal, kFields
+  };
+  ThermospherePartsColumns() = default;
+  // parts[0..n) of set p (its p[30]); std::logic_error if their UT flags differ (they depend on the set alone).
+  ThermospherePartsColumns(const ThermosphereParts* parts, std::size_t n, double p30);
+  std::size_t size() const { return n_; }
+  bool exact_skips() const { return exact_skips_; }
+  // Field f of every column, or nullptr where it is not stored (±0 in every column, or not needed: see the .cpp).
+  const double* field(Field f) const {
+    return slot_[f] < 0 ? nullptr : values_.data() + static_cast<std::size_t>(slot_[f]) * n_;
+  }
+  ThermosphereParts column(std::size_t i) const;  // column i (the fields not stored as +0)
+  bool has_ut = false, has_ut_longitude = false;
+
+ private:
+  std::size_t n_ = 0;
+  bool exact_skips_ = false;
+  std::array<int, kFields> slot_{};
+  std::vector<double> values_;
+};
+void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePartsColumns& parts,
+                             const SwitchFactors& sw, double f107_minus_mean, double mean_minus_150, double* g);
 
 // Gravity at the surface and the effective Earth radius that makes g(z) = g_s / (1 + z/R)² fit the latitude
 // (the reference's GLATF).
@@ -341,10 +375,12 @@ struct UpperColumns {
   std::vector<char> closed_form;  // false: T∞ = TLB (isothermal), left to thermosphere()
   double o2_ratio = 0;            // O₂'s CCOR2 amplitude (its solar factor: the weather's alone)
   // The arrays above are slices of one allocation (one per time node's batch, not 27): movable, not copyable.
-  explicit UpperColumns(std::size_t columns = 0) : n(columns), storage_(kArrays * columns) {
+  // (Not zeroed: set_upper_column writes every entry.)
+  explicit UpperColumns(std::size_t columns = 0)
+      : n(columns), storage_(std::make_unique_for_overwrite<double[]>(kArrays * columns)) {
     std::size_t next = 0;
     auto slice = [&](std::span<double>& s) {
-      s = std::span<double>(storage_.data() + next, columns);
+      s = std::span<double>(storage_.get() + next, columns);
       next += columns;
     };
     for (auto* v : {&t_inf, &t_span, &t_lb, &minus_s, &hot_decay, &hot_boundary}) slice(*v);
@@ -354,12 +390,12 @@ struct UpperColumns {
   }
   UpperColumns(const UpperColumns&) = delete;
   UpperColumns& operator=(const UpperColumns&) = delete;
-  UpperColumns(UpperColumns&&) = default;  // (a vector's move keeps its buffer: the slices stay valid)
+  UpperColumns(UpperColumns&&) = default;  // (the move keeps the buffer: the slices stay valid)
   UpperColumns& operator=(UpperColumns&&) = default;
 
  private:
   static constexpr std::size_t kArrays = 6 + 3 * kUpperSpecies;
-  std::vector<double> storage_;
+  std::unique_ptr<double[]> storage_;
 };
 // x[i] = e^x[i] for i < n, n a multiple of 4 (kUpperChunk's padding): a vectorised exponential (glibc's libmvec on
 // x86-64: within 2 ulp of std::exp, not always its bits; nrlmsise00_vector_exp.cpp).
@@ -367,7 +403,8 @@ void exp_in_place(double* x, std::size_t n);
 // The drivers an altitude above 450 km uses (T∞ and the gradient varied, TLB, the lower-boundary densities; the rest
 // left as constructed) of n columns from their thermosphere expansions: drivers()' arithmetic with the
 // lower-boundary exponentials through exp_in_place (round-off: within 4 ulp of thermosphere_drivers()).
-void upper_drivers(const Expansions* g, std::size_t n, const SwitchFactors& sw, const Coefficients& c,
+// `thermosphere_g`: set k's G(L) of column i at k·n + i.
+void upper_drivers(const double* thermosphere_g, std::size_t n, const SwitchFactors& sw, const Coefficients& c,
                    ThermosphereDrivers* out);
 // Sets column i (its drivers, the place's gravity); `solar` as thermosphere()'s: 1 + s₁·pdl[0][23]·(F10.7A − 150).
 void set_upper_column(UpperColumns& columns, std::size_t i, const ThermosphereDrivers& drivers, const Gravity& g,

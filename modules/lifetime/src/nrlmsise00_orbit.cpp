@@ -18,7 +18,7 @@ struct OrbitParts::Impl {
   double ap_daily = 0;
   std::size_t n = 0;
   std::vector<Place> places;  // the parts' (every OrbitColumns of them builds its whole columns from these)
-  std::array<std::vector<detail::ThermosphereParts>, detail::kThermosphereSets> thermosphere;
+  std::array<detail::ThermospherePartsColumns, detail::kThermosphereSets> thermosphere;  // field by field
   std::array<std::vector<detail::LowerParts>, detail::kLowerNodeSets> lower;
   std::vector<detail::ApActivity> activity;
 };
@@ -28,7 +28,9 @@ struct OrbitColumns::Impl {
   std::shared_ptr<const OrbitParts::Impl> parts;
   std::shared_ptr<const Weather::Impl> weather;
   std::size_t n = 0;
-  std::vector<detail::Expansions> g;  // the thermosphere's; the lower thermosphere's once the columns are built
+  // The thermosphere's expansions, set by set: set k's of column i at k·n + i (the lower thermosphere's are
+  // computed when the whole columns are built).
+  std::unique_ptr<double[]> g;
   detail::UpperColumns upper;  // every column's constants above 450 km (the altitudes most of a decay's nodes are at)
   // The whole columns, for the altitudes below 450 km: built on the first such altitude (a decay reaches them only
   // in its last months, so most time nodes never need them), with the lower thermosphere's expansions. One
@@ -50,15 +52,20 @@ OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double 
   p->ap_daily = ap_daily;
   p->n = places.size();
   p->places = places;
-  for (auto& v : p->thermosphere) v.reserve(p->n);
+  std::array<std::vector<detail::ThermosphereParts>, detail::kThermosphereSets> thermosphere;
+  for (auto& v : thermosphere) v.reserve(p->n);
   for (auto& v : p->lower) v.reserve(p->n);
   p->activity.reserve(p->n);
   for (const Place& place : places) {
     const detail::ColumnParts parts = detail::column_parts(*place.impl_, *day.impl_, *ap.impl_);
-    for (int k = 0; k < detail::kThermosphereSets; ++k) p->thermosphere[k].push_back(parts.thermosphere[k]);
+    for (int k = 0; k < detail::kThermosphereSets; ++k) thermosphere[k].push_back(parts.thermosphere[k]);
     for (int k = 0; k < detail::kLowerNodeSets; ++k) p->lower[k].push_back(parts.lower[k]);
     p->activity.push_back(parts.activity);
   }
+  const Coefficients& c = Coefficients::shipped();
+  for (int k = 0; k < detail::kThermosphereSets; ++k)
+    p->thermosphere[k] =
+        detail::ThermospherePartsColumns(thermosphere[k].data(), p->n, detail::thermosphere_set(c, k)[30]);
   impl_ = std::move(p);
 }
 
@@ -84,23 +91,19 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
   p->parts = parts.impl_;
   p->weather = weather.impl_;
   p->n = n;
-  p->g.resize(n);
+  p->g = std::make_unique_for_overwrite<double[]>(detail::kThermosphereSets * n);  // every entry written below
   // Scratch reused by this thread's batches (a time node's batch is built per case and time node: its temporaries
   // were a tenth of the Monte Carlo's time in the allocator); every entry used is written first.
-  thread_local std::vector<double> values;
   thread_local std::vector<detail::ThermosphereDrivers> drivers;
-  if (values.size() < n) values.resize(n);
   if (drivers.size() < n) drivers.resize(n);
-  for (int k = 0; k < detail::kThermosphereSets; ++k) {
-    detail::thermosphere_expansions(detail::thermosphere_set(c, k), shared.thermosphere[k].data(), n, sw,
-                                    f107_minus_mean, mean_minus_150, values.data());
-    for (std::size_t i = 0; i < n; ++i) p->g[i].thermosphere[k] = values[i];
-  }
+  for (int k = 0; k < detail::kThermosphereSets; ++k)
+    detail::thermosphere_expansions(detail::thermosphere_set(c, k), shared.thermosphere[k], sw, f107_minus_mean,
+                                    mean_minus_150, p->g.get() + k * n);
   p->upper = detail::UpperColumns(n);
   // Above 450 km only T∞, the gradient, TLB and the lower-boundary densities drive the profile (thermosphere_regime):
   // the lower thermosphere's expansions wait for the whole columns.
   const double solar = 1.0 + sw.main[1] * c.pdl[0][23] * mean_minus_150;  // as thermosphere()'s
-  detail::upper_drivers(p->g.data(), n, sw, c, drivers.data());
+  detail::upper_drivers(p->g.get(), n, sw, c, drivers.data());
   for (std::size_t i = 0; i < n; ++i) detail::set_upper_column(p->upper, i, drivers[i], places[i].impl_->g, c, solar);
   impl_ = std::move(p);
 }
@@ -110,7 +113,9 @@ void OrbitColumns::Impl::build_columns() const {
   const detail::SwitchFactors sw = detail::switch_factors(default_switches());
   const double mean_minus_150 = weather->f107a_sfu - 150.0;
   std::vector<double> values(n);
-  std::vector<detail::Expansions> full = g;
+  std::vector<detail::Expansions> full(n);
+  for (int k = 0; k < detail::kThermosphereSets; ++k)
+    for (std::size_t i = 0; i < n; ++i) full[i].thermosphere[k] = g[k * n + i];
   for (int k = 0; k < detail::kLowerNodeSets; ++k) {
     const int set = k < 4 ? detail::kSetPtl0 + k : detail::kSetPma0 + 8;
     detail::lower_atmosphere_expansions(detail::lower_set(c, set), parts->lower[k].data(), n, sw, mean_minus_150,

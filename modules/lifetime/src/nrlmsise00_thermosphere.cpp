@@ -117,27 +117,28 @@ ThermosphereDrivers thermosphere_drivers(const Expansions& g, const Situation& a
   return drivers(at, sw, c, day, variation, lower_variation, DriverNeeds{});
 }
 
-void upper_drivers(const Expansions* g, std::size_t n, const SwitchFactors& sw, const Coefficients& c,
+void upper_drivers(const double* g, std::size_t n, const SwitchFactors& sw, const Coefficients& c,
                    ThermosphereDrivers* out) {
   constexpr int kRow[8] = {2, 0, 1, 4, 5, 6, 7, 8};  // as drivers(): c.pd row and c.pdm row of each species
   constexpr int kPdm[8] = {2, 0, 1, 3, 4, 5, 6, 7};
   constexpr std::size_t kChunk = 32;
   const auto& s = sw.main;
   const auto& ptm = c.ptm;
+  auto set = [&](int k) { return g + static_cast<std::size_t>(k) * n; };  // set k's G(L) of every column
   for (std::size_t base = 0; base < n; base += kChunk) {
     const std::size_t m = std::min(kChunk, n - base);
     double x[8][kChunk] = {};
     for (int k = 0; k < 8; ++k)
-      for (std::size_t j = 0; j < m; ++j) x[k][j] = s[21] * g[base + j].thermosphere[kSetPd0 + kRow[k]];
+      for (std::size_t j = 0; j < m; ++j) x[k][j] = s[21] * set(kSetPd0 + kRow[k])[base + j];
     for (int k = 0; k < 8; ++k) exp_in_place(x[k], kChunk);
     for (std::size_t j = 0; j < m; ++j) {
-      const Expansions& e = g[base + j];
-      ThermosphereDrivers& d = out[base + j];
+      const std::size_t i = base + j;
+      ThermosphereDrivers& d = out[i];
       d.t_inf_mean = ptm[0] * c.pt[0];
-      d.t_inf_varied = ptm[0] * c.pt[0] * (1.0 + s[16] * e.thermosphere[kSetPt]);
+      d.t_inf_varied = ptm[0] * c.pt[0] * (1.0 + s[16] * set(kSetPt)[i]);
       d.gradient_mean = ptm[3] * c.ps[0];
-      d.gradient_varied = ptm[3] * c.ps[0] * (1.0 + s[19] * e.thermosphere[kSetPs]);
-      d.t_lb = ptm[1] * (1.0 + s[17] * e.thermosphere[kSetPd0 + 3]) * c.pd[3][0];
+      d.gradient_varied = ptm[3] * c.ps[0] * (1.0 + s[19] * set(kSetPs)[i]);
+      d.t_lb = ptm[1] * (1.0 + s[17] * set(kSetPd0 + 3)[i]) * c.pd[3][0];
       for (int k = 0; k < 8; ++k) d.lower_boundary[k] = c.pdm[kPdm[k]][0] * x[k][j] * c.pd[kRow[k]][0];
     }
   }

@@ -1,0 +1,264 @@
+// NRLMSISE-00: the thermosphere's G(L) from its F10.7-free parts (nrlmsise00_detail.hpp's ThermosphereParts) and
+// the weather's F10.7 departures — one column, many columns stored column by column, or many stored field by field
+// (ThermospherePartsColumns, the orbit batch's: issue #24). Every path gives the bits of the whole expansion.
+#include <cmath>
+#include <stdexcept>
+
+#include "nrlmsise00_detail.hpp"
+
+namespace dtes::lifetime::nrlmsise00::detail {
+
+namespace {
+
+// What the F10.7 factors of one set's expansion share for every column of one weather (computed once per batch).
+struct SolarFactors {
+  double t0, solar_annual, solar_tides;  // the solar term t[0]; the modulation of the annual term and the tides
+  double dfa, swc1;                      // for the zonal term's own dfa·swc₁
+  double longitude, ut, ut_longitude;    // 1 + p80·dfa·swc₁, 1 + p81·dfa·swc₁, 1 + p137·dfa·swc₁
+  bool diurnal, semidiurnal, terdiurnal, longitudinal;  // the switches that keep those terms
+  std::array<double, 14> weight;                        // |switch i + 1|
+};
+
+SolarFactors solar_factors(const Coefficients::Row150& p, const SwitchFactors& sw, double f107_minus_mean,
+                           double mean_minus_150) {
+  const auto& swc = sw.cross;
+  // Solar activity: linear and quadratic in the short-term and long-term F10.7 departures; it modulates the
+  // annual term and the tides.
+  const double df = f107_minus_mean, dfa = mean_minus_150;
+  SolarFactors f;
+  f.t0 = p[19] * df * (1.0 + p[59] * dfa) + p[20] * df * df + p[21] * dfa + p[29] * dfa * dfa;
+  f.solar_annual = 1.0 + (p[47] * dfa + p[19] * df + p[20] * df * df) * swc[1];
+  f.solar_tides = 1.0 + (p[49] * dfa + p[19] * df + p[20] * df * df) * swc[1];
+  f.dfa = dfa;
+  f.swc1 = swc[1];
+  f.longitude = 1.0 + p[80] * dfa * swc[1];
+  f.ut = 1.0 + p[81] * dfa * swc[1];
+  f.ut_longitude = 1.0 + p[137] * dfa * swc[1];
+  f.diurnal = sw.main[7] != 0;
+  f.semidiurnal = sw.main[8] != 0;
+  f.terdiurnal = sw.main[14] != 0;
+  f.longitudinal = sw.main[10] != 0 && sw.main[11] != 0;
+  for (int i = 0; i < 14; ++i) f.weight[i] = std::abs(sw.main[i + 1]);
+  return f;
+}
+
+// G(L) = p30 + Σ |switch| t[i], each term as the whole expansion computes it.
+inline double combine_thermosphere(double p30, const ThermosphereParts& parts, const SolarFactors& f) {
+  std::array<double, 14> t{};  // the term groups, t[i] weighted by switch i + 1
+  t[0] = f.t0;
+  t[1] = parts.zonal + parts.zonal_solar * f.dfa * f.swc1 + parts.zonal_tail;
+  t[2] = parts.annual_sym;
+  t[3] = parts.semiannual_sym;
+  t[4] = f.solar_annual * parts.annual * parts.annual_cos;
+  t[5] = parts.semiannual_asym;
+  if (f.diurnal) t[6] = f.solar_tides * parts.diurnal;
+  if (f.semidiurnal) t[7] = f.solar_tides * parts.semidiurnal;
+  t[8] = parts.geomagnetic;
+  if (f.longitudinal) t[10] = f.longitude * parts.longitude;
+  if (parts.has_ut) t[11] = parts.ut_latitude * f.ut * parts.ut_seasonal * parts.ut;
+  if (parts.has_ut_longitude) t[11] += parts.ut_longitude * f.ut_longitude;
+  t[12] = parts.mixed_activity;
+  if (f.terdiurnal) t[13] = f.solar_tides * parts.terdiurnal;
+  double g = p30;
+  for (int i = 0; i < 14; ++i) g += f.weight[i] * t[i];
+  return g;
+}
+
+}  // namespace
+
+double thermosphere_expansion(const Coefficients::Row150& p, const ThermosphereParts& parts, const SwitchFactors& sw,
+                              double f107_minus_mean, double mean_minus_150) {
+  return combine_thermosphere(p[30], parts, solar_factors(p, sw, f107_minus_mean, mean_minus_150));
+}
+
+void thermosphere_expansions(const Coefficients::Row150& p, const ThermosphereParts* parts, std::size_t n,
+                             const SwitchFactors& sw, double f107_minus_mean, double mean_minus_150,
+                             double* __restrict g) {
+  const SolarFactors f = solar_factors(p, sw, f107_minus_mean, mean_minus_150);
+  const double p30 = p[30];
+  bool standard = f.diurnal && f.semidiurnal && f.terdiurnal && f.longitudinal;
+  for (const double w : f.weight) standard = standard && w == 1.0;
+  if (!standard) {
+    for (std::size_t i = 0; i < n; ++i) g[i] = combine_thermosphere(p30, parts[i], f);
+    return;
+  }
+  // The standard switches (every term on, every weight 1): combine_thermosphere's sum without its multiplications
+  // by 1 (exact) and its tests of the switches, term by term in its order (t[9] is 0 and is still added: −0 + 0 is
+  // +0), so the same bits.
+  for (std::size_t i = 0; i < n; ++i) {
+    const ThermosphereParts& q = parts[i];
+    double ut = q.has_ut ? q.ut_latitude * f.ut * q.ut_seasonal * q.ut : 0.0;
+    if (q.has_ut_longitude) ut += q.ut_longitude * f.ut_longitude;
+    const double t[14] = {f.t0, q.zonal + q.zonal_solar * f.dfa * f.swc1 + q.zonal_tail, q.annual_sym,
+                          q.semiannual_sym, f.solar_annual * q.annual * q.annual_cos, q.semiannual_asym,
+                          f.solar_tides * q.diurnal, f.solar_tides * q.semidiurnal, q.geomagnetic, 0.0,
+                          f.longitude * q.longitude, ut, q.mixed_activity, f.solar_tides * q.terdiurnal};
+    double sum = p30;
+    for (const double term : t) sum += term;
+    g[i] = sum;
+  }
+}
+
+
+namespace {
+
+using Columns = ThermospherePartsColumns;
+// ThermospherePartsColumns' fields as ThermosphereParts' members, in Columns::Field order.
+constexpr double ThermosphereParts::*kMember[Columns::kFields] = {
+    &ThermosphereParts::zonal,       &ThermosphereParts::zonal_solar,     &ThermosphereParts::zonal_tail,
+    &ThermosphereParts::annual_sym,  &ThermosphereParts::semiannual_sym,  &ThermosphereParts::annual,
+    &ThermosphereParts::annual_cos,  &ThermosphereParts::semiannual_asym, &ThermosphereParts::diurnal,
+    &ThermosphereParts::semidiurnal, &ThermosphereParts::geomagnetic,     &ThermosphereParts::longitude,
+    &ThermosphereParts::ut_latitude, &ThermosphereParts::ut_seasonal,     &ThermosphereParts::ut,
+    &ThermosphereParts::ut_longitude, &ThermosphereParts::mixed_activity, &ThermosphereParts::terdiurnal};
+
+bool finite(const SolarFactors& f) {
+  for (const double v : {f.t0, f.solar_annual, f.solar_tides, f.dfa, f.swc1, f.longitude, f.ut, f.ut_longitude})
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+bool standard(const SolarFactors& f) {
+  bool all = f.diurnal && f.semidiurnal && f.terdiurnal && f.longitudinal;
+  for (const double w : f.weight) all = all && w == 1.0;
+  return all;
+}
+
+}  // namespace
+
+ThermospherePartsColumns::ThermospherePartsColumns(const ThermosphereParts* parts, std::size_t n, double p30) : n_(n) {
+  if (n == 0) return;
+  has_ut = parts[0].has_ut;
+  has_ut_longitude = parts[0].has_ut_longitude;
+  // Which fields are ±0 in every column, and whether every value is finite (see the header: only then are zero
+  // terms dropped).
+  std::array<bool, kFields> zero;
+  zero.fill(true);
+  exact_skips_ = !std::signbit(p30);
+  for (std::size_t i = 0; i < n; ++i)
+    if (parts[i].has_ut != has_ut || parts[i].has_ut_longitude != has_ut_longitude)
+      throw std::logic_error("nrlmsise00::ThermospherePartsColumns: columns of one set with different UT terms");
+  for (int f = 0; f < kFields; ++f) {
+    bool all_zero = true, all_finite = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = parts[i].*kMember[f];
+      all_zero = all_zero && v == 0.0;
+      all_finite = all_finite && std::isfinite(v);
+    }
+    zero[f] = all_zero;
+    exact_skips_ = exact_skips_ && all_finite;
+  }
+  std::array<bool, kFields> drop{};  // (a field not stored reads as +0: see thermosphere_expansions)
+  if (exact_skips_) drop = zero;
+  int stored = 0;
+  for (int f = 0; f < kFields; ++f) slot_[f] = drop[f] ? -1 : stored++;
+  values_.resize(static_cast<std::size_t>(stored) * n);
+  for (int f = 0; f < kFields; ++f) {
+    if (slot_[f] < 0) continue;
+    double* out = values_.data() + static_cast<std::size_t>(slot_[f]) * n;
+    for (std::size_t i = 0; i < n; ++i) out[i] = parts[i].*kMember[f];
+  }
+}
+
+ThermosphereParts ThermospherePartsColumns::column(std::size_t i) const {
+  ThermosphereParts q;
+  q.has_ut = has_ut;
+  q.has_ut_longitude = has_ut_longitude;
+  for (int f = 0; f < kFields; ++f)
+    if (const double* v = field(static_cast<Field>(f))) q.*kMember[f] = v[i];
+  return q;
+}
+
+namespace {
+
+// The combination of the standard switches, one column per iteration over contiguous fields (so the loop
+// vectorises), with the operations of thermosphere_expansions() of ThermosphereParts term by term in its order.
+struct CombineInputs {
+  std::array<const double*, Columns::kFields> field;
+  double start;  // p30 + t[0]
+  SolarFactors f;
+};
+[[gnu::always_inline]] inline void combine_standard(const CombineInputs& in, std::size_t n, double* __restrict g) {
+  // (__restrict: g is none of the fields, so the loop needs no overlap tests to vectorise; fields may share the
+  // zeros, which are only read.)
+  const auto& v = in.field;
+  const double* __restrict zonal = v[Columns::kZonal];
+  const double* __restrict zonal_solar = v[Columns::kZonalSolar];
+  const double* __restrict zonal_tail = v[Columns::kZonalTail];
+  const double* __restrict annual_sym = v[Columns::kAnnualSym];
+  const double* __restrict semiannual_sym = v[Columns::kSemiannualSym];
+  const double* __restrict annual = v[Columns::kAnnual];
+  const double* __restrict annual_cos = v[Columns::kAnnualCos];
+  const double* __restrict semiannual_asym = v[Columns::kSemiannualAsym];
+  const double* __restrict diurnal = v[Columns::kDiurnal];
+  const double* __restrict semidiurnal = v[Columns::kSemidiurnal];
+  const double* __restrict geomagnetic = v[Columns::kGeomagnetic];
+  const double* __restrict longitude = v[Columns::kLongitude];
+  const double* __restrict ut_latitude = v[Columns::kUtLatitude];
+  const double* __restrict ut_seasonal = v[Columns::kUtSeasonal];
+  const double* __restrict ut = v[Columns::kUt];
+  const double* __restrict ut_longitude = v[Columns::kUtLongitude];
+  const double* __restrict mixed_activity = v[Columns::kMixedActivity];
+  const double* __restrict terdiurnal = v[Columns::kTerdiurnal];
+  const SolarFactors f = in.f;
+  const double start = in.start;
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = start;
+    sum += zonal[i] + zonal_solar[i] * f.dfa * f.swc1 + zonal_tail[i];
+    sum += annual_sym[i];
+    sum += semiannual_sym[i];
+    sum += f.solar_annual * annual[i] * annual_cos[i];
+    sum += semiannual_asym[i];
+    sum += f.solar_tides * diurnal[i];
+    sum += f.solar_tides * semidiurnal[i];
+    sum += geomagnetic[i];
+    // (t[9] is 0.)
+    sum += f.longitude * longitude[i];
+    sum += ut_latitude[i] * f.ut * ut_seasonal[i] * ut[i] + ut_longitude[i] * f.ut_longitude;
+    sum += mixed_activity[i];
+    sum += f.solar_tides * terdiurnal[i];
+    g[i] = sum;
+  }
+}
+
+#if defined(__x86_64__)
+// The same loop with 4 lanes where the processor has AVX2 (AVX2 without FMA: each operation rounds as in the
+// 2-lane build, so the same bits).
+__attribute__((target("avx2"))) void combine_standard_avx2(const CombineInputs& in, std::size_t n, double* g) {
+  combine_standard(in, n, g);
+}
+#endif
+void combine_standard_default(const CombineInputs& in, std::size_t n, double* g) { combine_standard(in, n, g); }
+
+}  // namespace
+
+// The standard switches with finite factors and exact skips: the standard loop above (thermosphere_expansions of
+// ThermosphereParts) field by field, a field not stored (±0 in every column) read as +0 and the term t[9] = 0 not
+// added. Exact: a round-to-nearest sum is −0 only if every addend is −0, and p30 (its first) is not (checked), so no
+// partial sum is −0 and adding ±0 leaves it unchanged; a term with a ±0 piece in place of another ±0 differs at most
+// in the sign of a zero (e.g. zonal + (±0) + tail, or the UT term of a set without one: (±0)·f·(±0)·(±0) + (±0) where
+// the expansion adds 0.0), its products with a zero factor staying ±0 as every part and factor is finite (checked).
+void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePartsColumns& q,
+                             const SwitchFactors& sw, double f107_minus_mean, double mean_minus_150,
+                             double* __restrict g) {
+  const SolarFactors f = solar_factors(p, sw, f107_minus_mean, mean_minus_150);
+  const std::size_t n = q.size();
+  if (!q.exact_skips() || !standard(f) || !finite(f)) {
+    for (std::size_t i = 0; i < n; ++i) g[i] = combine_thermosphere(p[30], q.column(i), f);
+    return;
+  }
+  thread_local std::vector<double> zeros;  // what a field not stored reads
+  if (zeros.size() < n) zeros.assign(n, 0.0);
+  CombineInputs in{{}, p[30] + f.t0, f};
+  for (int k = 0; k < Columns::kFields; ++k) {
+    const double* v = q.field(static_cast<Columns::Field>(k));
+    in.field[k] = v ? v : zeros.data();
+  }
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return combine_standard_avx2(in, n, g);
+#endif
+  combine_standard_default(in, n, g);
+}
+
+}  // namespace dtes::lifetime::nrlmsise00::detail
