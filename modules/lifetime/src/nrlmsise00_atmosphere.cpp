@@ -24,6 +24,12 @@ constexpr double kNodeSpacing_m = 10e3;
 constexpr double kInverseGolden = 0.6180339887498949;
 constexpr std::size_t kPointDaysKept = 32;
 std::atomic<std::uint64_t> g_next_instance{1};
+// std::floor(x), for 0 ≤ x < 2⁵³ (every height and day here) without its library call where the baseline
+// instruction set has no rounding instruction (a few per right-hand side): the conversion truncates, which for x ≥ 0
+// is the floor, exactly.
+inline double floor_fast(double x) {
+  return x >= 0 && x < 0x1p53 ? static_cast<double>(static_cast<long long>(x)) : std::floor(x);
+}
 
 // The F10.7-free parts of the orbit's columns (nrlmsise00::OrbitParts), shared by every NRLMSISE-00 atmosphere in
 // the process: the solar-cycle Monte Carlo's cases fly the same orbit on the same dates with the same Ap and differ
@@ -332,47 +338,44 @@ AtmosphereState Nrlmsise00Atmosphere::resolve(double t) const {
   const double days = epoch_days_ + std::max(t, 0.0) / constants::seconds_per_day;
   AtmosphereState st;
   const double n = s_.time_node_days;
-  const double whole = std::floor(days / n);
+  const double whole = floor_fast(days / n);
   st.day = s_.epoch_day + static_cast<long long>(whole) * s_.time_node_days;
   st.weight = days / n - whole;
   return st;
 }
 
-// ln ρ at h: linear in h between nodes, linear in time between the two time nodes around t; with `rho`, also
-// ρ = e^(ln ρ) there.
-double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st, double* rho, bool remember) const {
-  // The decay's right-hand side asks at one state for the densities at the tether's ends and for the column between
-  // them, which starts and ends at the same heights: the last few values (ln ρ, and ρ once asked) of this thread's
-  // last state are remembered (keyed, like node_row's, by the atmosphere's instance number), with the state's two
-  // rows.
-  struct Recent {
-    std::uint64_t instance = 0;
-    long long day = 0;
-    std::uint64_t weight = 0;  // bits
-    NodeRow *now = nullptr, *next = nullptr;
-    std::array<double, 4> h{}, log_rho{}, rho{};  // rho: NaN until asked
-    std::size_t slot = 0;
-  };
-  thread_local Recent recent;
-  const std::uint64_t weight_bits = std::bit_cast<std::uint64_t>(st.weight);
-  if (recent.instance != instance_ || recent.day != st.day || recent.weight != weight_bits) {
-    recent.instance = 0;  // (node_row may throw: no half-set entry is left behind)
-    NodeRow* now = &node_row(st.day);
-    NodeRow* next = st.weight > 0 ? &node_row(st.day + s_.time_node_days) : nullptr;
-    recent = Recent{instance_, st.day, weight_bits, now, next, {}, {}, {}, 0};
-    recent.h.fill(std::numeric_limits<double>::quiet_NaN());  // matches no height
-  }
-  for (std::size_t k = 0; k < recent.h.size(); ++k)
-    if (recent.h[k] == h) {
-      if (rho) {
-        if (std::isnan(recent.rho[k])) recent.rho[k] = std::exp(recent.log_rho[k]);
-        *rho = recent.rho[k];
-      }
-      return recent.log_rho[k];
-    }
+// The decay's right-hand side asks at one state for the densities at the tether's ends and for the column between
+// them, which starts and ends at the same heights: the last few values (ln ρ, and ρ once asked) of this thread's
+// last state are remembered (keyed, like node_row's, by the atmosphere's instance number), with the state's two rows.
+struct Nrlmsise00Atmosphere::RecentReads {
+  std::uint64_t instance = 0;
+  long long day = 0;
+  std::uint64_t weight = 0;  // bits
+  NodeRow *now = nullptr, *next = nullptr;
+  std::array<double, 4> h{}, log_rho{}, rho{};  // rho: NaN until asked
+  std::size_t slot = 0;
+};
+
+Nrlmsise00Atmosphere::RecentReads& Nrlmsise00Atmosphere::recent_reads() {
+  thread_local RecentReads recent;
+  return recent;
+}
+
+// (Out of line, as interpolate(): what stays in log_density is the lookup most reads end in.)
+[[gnu::noinline]] void Nrlmsise00Atmosphere::start_state(RecentReads& recent, const AtmosphereState& st) const {
+  recent.instance = 0;  // (node_row may throw: no half-set entry is left behind)
+  NodeRow* now = &node_row(st.day);
+  NodeRow* next = st.weight > 0 ? &node_row(st.day + s_.time_node_days) : nullptr;
+  recent = RecentReads{instance_, st.day, std::bit_cast<std::uint64_t>(st.weight), now, next, {}, {}, {}, 0};
+  recent.h.fill(std::numeric_limits<double>::quiet_NaN());  // matches no height
+}
+
+// ln ρ at h: linear in h between nodes, linear in time between the two time nodes around t.
+[[gnu::noinline]] double Nrlmsise00Atmosphere::interpolate(RecentReads& recent, double h, const AtmosphereState& st,
+                                                           double* rho, bool remember) const {
   const double x = h / kNodeSpacing_m;
   const long long top = static_cast<long long>(kAltitudeNodes) - 1;  // max_altitude_m() / kNodeSpacing_m
-  const long long n = std::min(static_cast<long long>(std::floor(x)), top - 1);
+  const long long n = std::min(static_cast<long long>(floor_fast(x)), top - 1);
   const double f = x - static_cast<double>(n);
   auto node = [&](NodeRow& row, long long d, long long k) {  // log_node's cached read, here inline
     const double cached = row[static_cast<std::size_t>(k)].load(std::memory_order_relaxed);
@@ -393,6 +396,22 @@ double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st, do
   return v;
 }
 
+double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st, double* rho, bool remember) const {
+  RecentReads& recent = recent_reads();
+  if (recent.instance != instance_ || recent.day != st.day ||
+      recent.weight != std::bit_cast<std::uint64_t>(st.weight)) [[unlikely]]
+    start_state(recent, st);
+  for (std::size_t k = 0; k < recent.h.size(); ++k)
+    if (recent.h[k] == h) {
+      if (rho) {
+        if (std::isnan(recent.rho[k])) recent.rho[k] = std::exp(recent.log_rho[k]);
+        *rho = recent.rho[k];
+      }
+      return recent.log_rho[k];
+    }
+  return interpolate(recent, h, st, rho, remember);
+}
+
 double Nrlmsise00Atmosphere::density_unchecked(double h, const AtmosphereState& st) const {
   double rho = 0;
   log_density(h, st, &rho);
@@ -409,7 +428,7 @@ double Nrlmsise00Atmosphere::column_unchecked(double a, double b, const Atmosphe
   double rho_a = 0;
   double la = log_density(a, st, &rho_a);
   while (a < b) {
-    const double next = std::min(b, (std::floor(a / kNodeSpacing_m + 1e-12) + 1) * kNodeSpacing_m);
+    const double next = std::min(b, (floor_fast(a / kNodeSpacing_m + 1e-12) + 1) * kNodeSpacing_m);
     const double end = next > a ? next : b;
     double rho_b = 0;
     const double lb = log_density(end, st, &rho_b, end == b);

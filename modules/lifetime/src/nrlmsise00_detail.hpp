@@ -375,7 +375,7 @@ struct UpperColumns {
   std::vector<char> closed_form;  // false: T∞ = TLB (isothermal), left to thermosphere()
   double o2_ratio = 0;            // O₂'s CCOR2 amplitude (its solar factor: the weather's alone)
   // The arrays above are slices of one allocation (one per time node's batch, not 27): movable, not copyable.
-  // (Not zeroed: set_upper_column writes every entry.)
+  // (Not zeroed: set_upper_columns writes every entry.)
   explicit UpperColumns(std::size_t columns = 0)
       : n(columns), storage_(std::make_unique_for_overwrite<double[]>(kArrays * columns)) {
     std::size_t next = 0;
@@ -400,15 +400,13 @@ struct UpperColumns {
 // x[i] = e^x[i] for i < n, n a multiple of 4 (kUpperChunk's padding): a vectorised exponential (glibc's libmvec on
 // x86-64: within 2 ulp of std::exp, not always its bits; nrlmsise00_vector_exp.cpp).
 void exp_in_place(double* x, std::size_t n);
-// The drivers an altitude above 450 km uses (T∞ and the gradient varied, TLB, the lower-boundary densities; the rest
-// left as constructed) of n columns from their thermosphere expansions: drivers()' arithmetic with the
-// lower-boundary exponentials through exp_in_place (round-off: within 4 ulp of thermosphere_drivers()).
-// `thermosphere_g`: set k's G(L) of column i at k·n + i.
-void upper_drivers(const double* thermosphere_g, std::size_t n, const SwitchFactors& sw, const Coefficients& c,
-                   ThermosphereDrivers* out);
-// Sets column i (its drivers, the place's gravity); `solar` as thermosphere()'s: 1 + s₁·pdl[0][23]·(F10.7A − 150).
-void set_upper_column(UpperColumns& columns, std::size_t i, const ThermosphereDrivers& drivers, const Gravity& g,
-                      const Coefficients& c, double solar);
+// Sets every column of `columns` from its thermosphere expansions (set k's G(L) of column i at g[k·n + i]) and its
+// gravity at zlb [cm/s²]: the drivers an altitude above 450 km uses (T∞ and the gradient varied, TLB, the
+// lower-boundary densities) with drivers()' arithmetic, the lower-boundary exponentials through exp_in_place
+// (round-off: within 4 ulp of thermosphere_drivers()), then each species' profile constants with
+// ThermosphereProfile's; `solar` as thermosphere()'s: 1 + s₁·pdl[0][23]·(F10.7A − 150). Loops over the columns.
+void set_upper_columns(UpperColumns& columns, const double* g, const double* gravity_lb, const SwitchFactors& sw,
+                       const Coefficients& c, double solar);
 // The drag mass density [kg/m³] of points [first, first + count) of `columns`, point i at the altitude node whose
 // parts are level[i] (each above kUpperRegimeBottomKm; the caller checks and falls back to thermosphere()).
 void upper_drag_densities(const UpperColumns& columns, const AltitudeParts* level, std::size_t first,

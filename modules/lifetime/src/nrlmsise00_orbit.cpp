@@ -21,6 +21,7 @@ struct OrbitParts::Impl {
   std::array<detail::ThermospherePartsColumns, detail::kThermosphereSets> thermosphere;  // field by field
   std::array<std::vector<detail::LowerParts>, detail::kLowerNodeSets> lower;
   std::vector<detail::ApActivity> activity;
+  std::vector<double> gravity_lb;  // each place's gravity at zlb [cm/s²] (the upper columns' γ)
 };
 
 struct OrbitColumns::Impl {
@@ -63,6 +64,7 @@ OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double 
     p->activity.push_back(parts.activity);
   }
   const Coefficients& c = Coefficients::shipped();
+  for (const Place& place : places) p->gravity_lb.push_back(detail::gravity_cm_s2(place.impl_->g, c.ptm[5]));
   for (int k = 0; k < detail::kThermosphereSets; ++k)
     p->thermosphere[k] =
         detail::ThermospherePartsColumns(thermosphere[k].data(), p->n, detail::thermosphere_set(c, k)[30]);
@@ -92,10 +94,6 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
   p->weather = weather.impl_;
   p->n = n;
   p->g = std::make_unique_for_overwrite<double[]>(detail::kThermosphereSets * n);  // every entry written below
-  // Scratch reused by this thread's batches (a time node's batch is built per case and time node: its temporaries
-  // were a tenth of the Monte Carlo's time in the allocator); every entry used is written first.
-  thread_local std::vector<detail::ThermosphereDrivers> drivers;
-  if (drivers.size() < n) drivers.resize(n);
   for (int k = 0; k < detail::kThermosphereSets; ++k)
     detail::thermosphere_expansions(detail::thermosphere_set(c, k), shared.thermosphere[k], sw, f107_minus_mean,
                                     mean_minus_150, p->g.get() + k * n);
@@ -103,8 +101,7 @@ OrbitColumns::OrbitColumns(const std::vector<Place>& places, const Day& day, con
   // Above 450 km only T∞, the gradient, TLB and the lower-boundary densities drive the profile (thermosphere_regime):
   // the lower thermosphere's expansions wait for the whole columns.
   const double solar = 1.0 + sw.main[1] * c.pdl[0][23] * mean_minus_150;  // as thermosphere()'s
-  detail::upper_drivers(p->g.get(), n, sw, c, drivers.data());
-  for (std::size_t i = 0; i < n; ++i) detail::set_upper_column(p->upper, i, drivers[i], places[i].impl_->g, c, solar);
+  detail::set_upper_columns(p->upper, p->g.get(), shared.gravity_lb.data(), sw, c, solar);
   impl_ = std::move(p);
 }
 

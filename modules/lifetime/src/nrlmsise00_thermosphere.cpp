@@ -4,6 +4,7 @@
 // corrected for chemistry. Anomalous oxygen is a separate hot, isothermal component.
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <optional>
 
 #include "nrlmsise00_detail.hpp"
@@ -115,33 +116,6 @@ ThermosphereDrivers thermosphere_drivers(const Expansions& g, const Situation& a
   auto variation = [&](int k) { return g.thermosphere[k]; };
   auto lower_variation = [&](int k) { return g.lower[lower_node_index(k)]; };
   return drivers(at, sw, c, day, variation, lower_variation, DriverNeeds{});
-}
-
-void upper_drivers(const double* g, std::size_t n, const SwitchFactors& sw, const Coefficients& c,
-                   ThermosphereDrivers* out) {
-  constexpr int kRow[8] = {2, 0, 1, 4, 5, 6, 7, 8};  // as drivers(): c.pd row and c.pdm row of each species
-  constexpr int kPdm[8] = {2, 0, 1, 3, 4, 5, 6, 7};
-  constexpr std::size_t kChunk = 32;
-  const auto& s = sw.main;
-  const auto& ptm = c.ptm;
-  auto set = [&](int k) { return g + static_cast<std::size_t>(k) * n; };  // set k's G(L) of every column
-  for (std::size_t base = 0; base < n; base += kChunk) {
-    const std::size_t m = std::min(kChunk, n - base);
-    double x[8][kChunk] = {};
-    for (int k = 0; k < 8; ++k)
-      for (std::size_t j = 0; j < m; ++j) x[k][j] = s[21] * set(kSetPd0 + kRow[k])[base + j];
-    for (int k = 0; k < 8; ++k) exp_in_place(x[k], kChunk);
-    for (std::size_t j = 0; j < m; ++j) {
-      const std::size_t i = base + j;
-      ThermosphereDrivers& d = out[i];
-      d.t_inf_mean = ptm[0] * c.pt[0];
-      d.t_inf_varied = ptm[0] * c.pt[0] * (1.0 + s[16] * set(kSetPt)[i]);
-      d.gradient_mean = ptm[3] * c.ps[0];
-      d.gradient_varied = ptm[3] * c.ps[0] * (1.0 + s[19] * set(kSetPs)[i]);
-      d.t_lb = ptm[1] * (1.0 + s[17] * set(kSetPd0 + 3)[i]) * c.pd[3][0];
-      for (int k = 0; k < 8; ++k) d.lower_boundary[k] = c.pdm[kPdm[k]][0] * x[k][j] * c.pd[kRow[k]][0];
-    }
-  }
 }
 
 namespace {
@@ -279,31 +253,93 @@ constexpr double kUpperAlpha[kUpperSpecies] = {kThermalDiffusion[2], kThermalDif
 constexpr std::size_t kUpperChunk = 32;  // points per pass: the scratch arrays stay in L1
 }  // namespace
 
-void set_upper_column(UpperColumns& u, std::size_t i, const ThermosphereDrivers& drv, const Gravity& g,
-                      const Coefficients& c, double solar) {
-  // As thermosphere_regime() above za and 450 km, and ThermosphereProfile's constructor and density().
-  const double t_inf = drv.t_inf_varied, t_lb = drv.t_lb;
-  const double s = drv.gradient_varied / (t_inf - t_lb);
-  const double g_lb = gravity_cm_s2(g, c.ptm[5]);
-  u.t_inf[i] = t_inf;
-  u.t_span[i] = t_inf - t_lb;
-  u.t_lb[i] = t_lb;
-  u.minus_s[i] = -s;
-  for (int k = 0; k < kUpperSpecies; ++k) {
-    const double gamma = kUpperMass[k] * g_lb / (s * kGasConstant * t_inf);
-    u.power[k][i] = 1.0 + kUpperAlpha[k] + gamma;
-    u.decay[k][i] = -s * gamma;
-    u.boundary[k][i] = drv.lower_boundary[k];
+namespace {
+
+// One chunk of set_upper_columns: every array a local (so the loops vectorise), then copied out.
+[[gnu::always_inline]] inline void upper_columns_chunk(UpperColumns& u, const double* g, const double* gravity_lb,
+                                                       std::size_t base, std::size_t m, const SwitchFactors& sw,
+                                                       const Coefficients& c) {
+  constexpr int kRow[8] = {2, 0, 1, 4, 5, 6, 7, 8};  // as drivers(): c.pd row and c.pdm row of each species
+  constexpr int kPdm[8] = {2, 0, 1, 3, 4, 5, 6, 7};
+  const auto& sm = sw.main;
+  const auto& ptm = c.ptm;
+  const std::size_t n = u.n;
+  auto set = [&](int k) { return g + static_cast<std::size_t>(k) * n + base; };  // set k's G(L) of the chunk
+  // drivers(): the lower-boundary densities (their exponentials together), T∞, the gradient, TLB.
+  double x[8][kUpperChunk] = {};
+  for (int k = 0; k < 8; ++k)
+    for (std::size_t j = 0; j < m; ++j) x[k][j] = sm[21] * set(kSetPd0 + kRow[k])[j];
+  for (int k = 0; k < 8; ++k) exp_in_place(x[k], kUpperChunk);
+  double t_inf[kUpperChunk], t_lb[kUpperChunk], t_span[kUpperChunk], s[kUpperChunk], minus_s[kUpperChunk];
+  for (std::size_t j = 0; j < m; ++j) {
+    t_inf[j] = ptm[0] * c.pt[0] * (1.0 + sm[16] * set(kSetPt)[j]);
+    t_lb[j] = ptm[1] * (1.0 + sm[17] * set(kSetPd0 + 3)[j]) * c.pd[3][0];
+    t_span[j] = t_inf[j] - t_lb[j];
+    s[j] = ptm[3] * c.ps[0] * (1.0 + sm[19] * set(kSetPs)[j]) / t_span[j];
+    minus_s[j] = -s[j];
   }
-  const double hot_gamma = 16.0 * g_lb / (s * kGasConstant * hot_oxygen_temperature_K(c));
-  u.hot_decay[i] = -s * hot_gamma;
-  u.hot_boundary[i] = drv.lower_boundary[7];
-  u.closed_form[i] = !(t_inf == t_lb);
-  u.o2_ratio = c.pdm[3][3] * c.pdl[1][23] * solar;
+  auto out = [&](std::span<double> to, const double* from) { std::copy(from, from + m, to.data() + base); };
+  out(u.t_inf, t_inf);
+  out(u.t_span, t_span);
+  out(u.t_lb, t_lb);
+  out(u.minus_s, minus_s);
+  // ThermosphereProfile's constants of each species (set_upper_column's, column by column before).
+  const double* g_lb = gravity_lb + base;
+  double power[kUpperChunk], decay[kUpperChunk], boundary[kUpperChunk];
+  for (int k = 0; k < kUpperSpecies; ++k) {
+    for (std::size_t j = 0; j < m; ++j) {
+      const double gamma = kUpperMass[k] * g_lb[j] / (s[j] * kGasConstant * t_inf[j]);
+      power[j] = 1.0 + kUpperAlpha[k] + gamma;
+      decay[j] = -s[j] * gamma;
+      boundary[j] = c.pdm[kPdm[k]][0] * x[k][j] * c.pd[kRow[k]][0];
+    }
+    out(u.power[k], power);
+    out(u.decay[k], decay);
+    out(u.boundary[k], boundary);
+  }
+  const double hot_t = hot_oxygen_temperature_K(c);
+  for (std::size_t j = 0; j < m; ++j) {
+    const double hot_gamma = 16.0 * g_lb[j] / (s[j] * kGasConstant * hot_t);
+    decay[j] = -s[j] * hot_gamma;
+    boundary[j] = c.pdm[kPdm[7]][0] * x[7][j] * c.pd[kRow[7]][0];
+    u.closed_form[base + j] = !(t_inf[j] == t_lb[j]);
+  }
+  out(u.hot_decay, decay);
+  out(u.hot_boundary, boundary);
 }
 
-void upper_drag_densities(const UpperColumns& u, const AltitudeParts* level, std::size_t first, std::size_t count,
-                          double* kg_m3) {
+void set_upper_columns_default(UpperColumns& u, const double* g, const double* gravity_lb, const SwitchFactors& sw,
+                               const Coefficients& c) {
+  for (std::size_t base = 0; base < u.n; base += kUpperChunk)
+    upper_columns_chunk(u, g, gravity_lb, base, std::min(kUpperChunk, u.n - base), sw, c);
+}
+#if defined(__x86_64__)
+// The same loops with 4 lanes where the processor has AVX2 (without FMA: each operation rounds as in the 2-lane
+// build, so the same bits).
+__attribute__((target("avx2"))) void set_upper_columns_avx2(UpperColumns& u, const double* g,
+                                                            const double* gravity_lb, const SwitchFactors& sw,
+                                                            const Coefficients& c) {
+  for (std::size_t base = 0; base < u.n; base += kUpperChunk)
+    upper_columns_chunk(u, g, gravity_lb, base, std::min(kUpperChunk, u.n - base), sw, c);
+}
+#endif
+
+}  // namespace
+
+void set_upper_columns(UpperColumns& u, const double* g, const double* gravity_lb, const SwitchFactors& sw,
+                       const Coefficients& c, double solar) {
+  u.o2_ratio = c.pdm[3][3] * c.pdl[1][23] * solar;
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return set_upper_columns_avx2(u, g, gravity_lb, sw, c);
+#endif
+  set_upper_columns_default(u, g, gravity_lb, sw, c);
+}
+
+namespace {
+
+[[gnu::always_inline]] inline void upper_drag_densities_body(const UpperColumns& u, const AltitudeParts* level,
+                                                             std::size_t first, std::size_t count, double* kg_m3) {
   const double log50 = std::log(50.0);
   for (std::size_t base = first; base < first + count; base += kUpperChunk) {
     const std::size_t m = std::min(kUpperChunk, first + count - base);
@@ -351,6 +387,26 @@ void upper_drag_densities(const UpperColumns& u, const AltitudeParts* level, std
       kg_m3[j + base - first] = (mass[j] + kAtomicMassGram * 16.0 * (std::isfinite(hot) ? hot : 0.0)) * 1.0e3;
     }
   }
+}
+
+#if defined(__x86_64__)
+// The same loops with 4 lanes where the processor has AVX2 (without FMA: each operation rounds as in the 2-lane
+// build, so the same bits).
+__attribute__((target("avx2"))) void upper_drag_densities_avx2(const UpperColumns& u, const AltitudeParts* level,
+                                                               std::size_t first, std::size_t count, double* kg_m3) {
+  upper_drag_densities_body(u, level, first, count, kg_m3);
+}
+#endif
+
+}  // namespace
+
+void upper_drag_densities(const UpperColumns& u, const AltitudeParts* level, std::size_t first, std::size_t count,
+                          double* kg_m3) {
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return upper_drag_densities_avx2(u, level, first, count, kg_m3);
+#endif
+  upper_drag_densities_body(u, level, first, count, kg_m3);
 }
 
 ThermosphereRegime thermosphere_regime(double z, const ThermosphereDrivers& drv, const Coefficients& c) {

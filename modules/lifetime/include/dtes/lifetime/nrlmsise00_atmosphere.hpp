@@ -120,8 +120,12 @@ class Nrlmsise00Atmosphere final : public Atmosphere {
   NodeRow& node_row(long long day) const;
   double log_node(NodeRow& row, long long day, long long node) const;  // cached in the row
   MsisSpaceWeather node_weather(long long day) const;     // the day's, or the time node's window mean
-  // ln ρ (and ρ into *rho if given) at h; `remember`: keep them for the next asks at this state (log_density()).
+  // ln ρ (and ρ into *rho if given) at h ≥ 0; `remember`: keep them for the next asks at this state (log_density()).
   double log_density(double h, const AtmosphereState& st, double* rho = nullptr, bool remember = true) const;
+  struct RecentReads;  // this thread's last state: its two rows and last few values (nrlmsise00_atmosphere.cpp)
+  static RecentReads& recent_reads();
+  void start_state(RecentReads& recent, const AtmosphereState& st) const;
+  double interpolate(RecentReads& recent, double h, const AtmosphereState& st, double* rho, bool remember) const;
   Nrlmsise00Settings s_;
   double epoch_days_ = 0;  // s_.epoch_ut_s / 86 400 s, resolve()'s first term (once, not per density call)
   std::vector<nrlmsise00::Place> places_;  // the orbit's sample points, the same on every time node
