@@ -434,18 +434,19 @@ TEST(Nrlmsise00, ColumnFromSharedPartsEqualsColumnBitForBit) {
   EXPECT_NE(input_error_of([] { Weather w(150, 150, 500); }).find("ap_daily"), std::string::npos);
 }
 
-// An orbit batch (issue #24): the F10.7-free parts computed once for a day and a daily Ap (OrbitParts) and the
-// altitude parts once per set of heights (OrbitLevels) give, combined with any F10.7, the bits of the separate
-// Columns' densities summed in order — each place at its own height, the heights spanning every regime (as the
-// geodetic heights of an orbit's points do) — and the parts refuse another day or Ap.
+// An orbit batch (issue #24): the F10.7-free parts computed once for a day and a daily Ap (OrbitParts, sharing what
+// equals another day's parts) and the altitude parts once per set of heights (OrbitLevels) give, combined with any
+// F10.7, the bits of the separate Columns' densities summed in order — each place at its own height, the heights
+// spanning every regime (as the geodetic heights of an orbit's points do) — and the parts refuse another day or Ap.
 TEST(Nrlmsise00, OrbitColumnsEqualTheSumOfSeparateColumnsBitForBit) {
   const double altitudes[] = {0.0, 30.0, 72.5, 100.0, 125.0, 200.0, 299.0, 300.0, 449.0, 451.0, 700.0, 2500.0};
   std::vector<Place> places;
   for (int i = 0; i < 15; ++i) places.emplace_back(inputs_of(kCases[i]));
+  const OrbitParts winter(places, Day(355), 4.0);  // the parts below share their place-only fields with these
   for (const int day : {172, 1}) {
     const Day season(day);
     for (const double ap : {4.0, 40.0}) {
-      const OrbitParts parts(places, season, ap);  // shared by every weather below
+      const OrbitParts parts(places, season, ap, &winter);  // shared by every weather below
       for (int shift = 0; shift < 3; ++shift) {
         std::vector<double> z(places.size());
         for (std::size_t i = 0; i < z.size(); ++i) z[i] = altitudes[(i + shift * 5) % std::size(altitudes)];

@@ -107,9 +107,19 @@ TEST(Nrlmsise00Batch, OnlyFieldsZeroInEveryColumnAreDropped) {
         if (v) {
           EXPECT_EQ(v[i], want) << "set " << k << " field " << f << " column " << i;
         }
-        EXPECT_EQ(soa.column(i).*kMember[f], v ? want : 0.0) << "set " << k << " field " << f << " column " << i;
+        const bool uniform = soa.uniform(static_cast<Columns::Field>(f));
+        EXPECT_EQ(soa.column(i).*kMember[f], v || uniform ? want : 0.0)
+            << "set " << k << " field " << f << " column " << i;
+        if (uniform) {
+          EXPECT_EQ(soa.uniform_value(static_cast<Columns::Field>(f)), want);
+        }
       }
-      EXPECT_EQ(v == nullptr, zero_everywhere) << "set " << k << " field " << f;
+      EXPECT_EQ(v == nullptr, zero_everywhere || soa.uniform(static_cast<Columns::Field>(f)))
+          << "set " << k << " field " << f;
+    }
+    // The annual term's seasonal cosine depends on the day alone: one value for every column.
+    if (soa.field(Columns::kAnnual)) {
+      EXPECT_TRUE(soa.uniform(Columns::kAnnualCos)) << "set " << k;
     }
     if (k == kSetPs) {
       int stored = 0;
@@ -126,6 +136,39 @@ TEST(Nrlmsise00Batch, OnlyFieldsZeroInEveryColumnAreDropped) {
   for (const ColumnParts& col : columns) ps.push_back(col.thermosphere[kSetPs]);
   const Columns negative_zero(ps.data(), ps.size(), -0.0);
   EXPECT_FALSE(negative_zero.exact_skips());
-  for (int f = 0; f < Columns::kFields; ++f)
-    EXPECT_NE(negative_zero.field(static_cast<Columns::Field>(f)), nullptr) << "field " << f;
+  for (int f = 0; f < Columns::kFields; ++f) {  // nothing dropped: each field stored or kept as its one value
+    const auto field = static_cast<Columns::Field>(f);
+    EXPECT_TRUE(negative_zero.field(field) != nullptr || negative_zero.uniform(field)) << "field " << f;
+  }
+}
+
+// Parts of the same places on another day share, with `like`, the fields that are equal to the bit (those that
+// depend on the place alone: the zonal latitude structure, the UT terms' latitude factors) and store the others,
+// and the combination from either gives each column's own expansion bit for bit.
+TEST(Nrlmsise00Batch, PartsOfAnotherDayShareThePlaceFields) {
+  using Columns = ThermospherePartsColumns;
+  const Coefficients& c = Coefficients::shipped();
+  const SwitchFactors sw = switch_factors(default_switches());
+  const std::vector<ColumnParts> summer = parts_at_places(33, 172, 4.0, default_switches()),
+                                 winter = parts_at_places(33, 355, 4.0, default_switches());
+  for (const int k : {kSetPt, kSetPd0}) {  // (sets with a zonal structure and a diurnal tide)
+    std::vector<ThermosphereParts> a, b;
+    for (std::size_t i = 0; i < summer.size(); ++i) {
+      a.push_back(summer[i].thermosphere[k]);
+      b.push_back(winter[i].thermosphere[k]);
+    }
+    const Coefficients::Row150& p = thermosphere_set(c, k);
+    const Columns first(a.data(), a.size(), p[30]);
+    const Columns second(b.data(), b.size(), p[30], &first);
+    ASSERT_NE(first.field(Columns::kZonal), nullptr) << "set " << k;
+    EXPECT_EQ(second.field(Columns::kZonal), first.field(Columns::kZonal)) << "set " << k;  // shared storage
+    ASSERT_NE(second.field(Columns::kDiurnal), nullptr) << "set " << k;
+    EXPECT_NE(second.field(Columns::kDiurnal), first.field(Columns::kDiurnal)) << "set " << k;  // the day's own
+    std::vector<double> g(b.size());
+    thermosphere_expansions(p, second, sw, 240.0 - 201.5, 201.5 - 150.0, g.data());
+    for (std::size_t i = 0; i < b.size(); ++i)
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(g[i]),
+                std::bit_cast<std::uint64_t>(thermosphere_expansion(p, b[i], sw, 240.0 - 201.5, 201.5 - 150.0)))
+          << "set " << k << " column " << i;
+  }
 }

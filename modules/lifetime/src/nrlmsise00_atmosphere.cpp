@@ -58,6 +58,9 @@ struct PartsKeyHash {
 struct SharedParts {
   std::mutex mutex;
   std::unordered_map<PartsKey, std::shared_ptr<const nrlmsise00::OrbitParts>, PartsKeyHash> parts;
+  // Per orbit (the key without its day and Ap): the first parts built, which the others share their place-only
+  // fields with (nrlmsise00::OrbitParts' `like`).
+  std::unordered_map<PartsKey, std::shared_ptr<const nrlmsise00::OrbitParts>, PartsKeyHash> first_of_orbit;
   std::size_t columns = 0;
   std::array<std::optional<nrlmsise00::Day>, 367> days;  // by day of year: its seasonal cosines, once per process
 };
@@ -220,15 +223,21 @@ std::shared_ptr<const nrlmsise00::OrbitParts> Nrlmsise00Atmosphere::shared_parts
                      day_of_year,
                      s_.ltan_h.has_value(),
                      std::bit_cast<std::uint64_t>(ap_daily)};
+  PartsKey orbit = key;
+  orbit.day_of_year = 0;
+  orbit.ap = 0;
   SharedParts& cache = shared_parts_cache();
+  std::shared_ptr<const nrlmsise00::OrbitParts> like;
   {
     const std::lock_guard<std::mutex> lock(cache.mutex);
     if (auto it = cache.parts.find(key); it != cache.parts.end()) return it->second;
+    if (auto it = cache.first_of_orbit.find(orbit); it != cache.first_of_orbit.end()) like = it->second;
   }
-  auto parts = std::make_shared<const nrlmsise00::OrbitParts>(places_, day, ap_daily);
+  auto parts = std::make_shared<const nrlmsise00::OrbitParts>(places_, day, ap_daily, like.get());
   const std::lock_guard<std::mutex> lock(cache.mutex);
   if (cache.columns + parts->size() <= kSharedColumnsKept && cache.parts.emplace(key, parts).second)
     cache.columns += parts->size();
+  cache.first_of_orbit.emplace(orbit, parts);  // (kept if there is one already)
   return parts;
 }
 

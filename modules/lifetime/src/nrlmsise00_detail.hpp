@@ -150,11 +150,14 @@ void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePa
 void lower_atmosphere_expansions(const Coefficients::Row100& p, const LowerParts* parts, std::size_t n,
                                  const SwitchFactors& sw, double mean_minus_150, double* g);
 // One thermosphere set's parts of n columns field by field (structure of arrays; the orbit batch's, issue #24): the
-// combination with F10.7 is then a pass over the columns per term, which vectorises, and a field that is ±0 in every
-// column (the set's coefficients of that term are zero: 2 to 14 of the 18 fields, by set) is not stored and its term
-// not added — exact (the bits of the whole expansion, nrlmsise00_expansion_columns.cpp says why) when p30 (the
-// set's constant term, the sum's first addend) is not −0 and every part is finite, which the constructor checks
-// (else every field is kept and each column combined as one ThermosphereParts).
+// combination with F10.7 is then one pass over the columns that vectorises. Fewer bytes to stream per time node
+// (the batch's cost is reading the parts): a field that is ±0 in every column (the set's coefficients of that term
+// are zero: 2 to 14 of the 18 fields, by set) is not stored and its term not added — exact (the bits of the whole
+// expansion, nrlmsise00_expansion_columns.cpp says why) when p30 (the set's constant term, the sum's first addend)
+// is not −0 and every part is finite, which the constructor checks (else every field is kept); a field with one
+// value in every column (one that depends on the day alone) is kept as that value; and a field equal to the bit to
+// `like`'s (the same set at the same places on another day: the fields that depend on the place alone) is shared
+// with it, not stored again.
 class ThermospherePartsColumns {
  public:
   enum Field {
@@ -164,21 +167,25 @@ class ThermospherePartsColumns {
   };
   ThermospherePartsColumns() = default;
   // parts[0..n) of set p (its p[30]); std::logic_error if their UT flags differ (they depend on the set alone).
-  ThermospherePartsColumns(const ThermosphereParts* parts, std::size_t n, double p30);
+  ThermospherePartsColumns(const ThermosphereParts* parts, std::size_t n, double p30,
+                           const ThermospherePartsColumns* like = nullptr);
   std::size_t size() const { return n_; }
   bool exact_skips() const { return exact_skips_; }
-  // Field f of every column, or nullptr where it is not stored (±0 in every column, or not needed: see the .cpp).
-  const double* field(Field f) const {
-    return slot_[f] < 0 ? nullptr : values_.data() + static_cast<std::size_t>(slot_[f]) * n_;
-  }
-  ThermosphereParts column(std::size_t i) const;  // column i (the fields not stored as +0)
+  // Field f of every column; nullptr where it is not stored: ±0 in every column (dropped), or uniform.
+  const double* field(Field f) const { return field_[f]; }
+  bool uniform(Field f) const { return uniform_[f]; }  // one value in every column: uniform_value(f)
+  double uniform_value(Field f) const { return uniform_value_[f]; }
+  ThermosphereParts column(std::size_t i) const;  // column i (a dropped field as +0)
   bool has_ut = false, has_ut_longitude = false;
 
  private:
   std::size_t n_ = 0;
   bool exact_skips_ = false;
-  std::array<int, kFields> slot_{};
-  std::vector<double> values_;
+  std::array<const double*, kFields> field_{};
+  std::array<bool, kFields> uniform_{};
+  std::array<double, kFields> uniform_value_{};
+  std::shared_ptr<const std::vector<double>> values_;               // the fields stored here
+  std::vector<std::shared_ptr<const std::vector<double>>> shared_;  // `like`'s, holding the fields shared with it
 };
 void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePartsColumns& parts,
                              const SwitchFactors& sw, double f107_minus_mean, double mean_minus_150, double* g);

@@ -1,7 +1,10 @@
 // NRLMSISE-00: the thermosphere's G(L) from its F10.7-free parts (nrlmsise00_detail.hpp's ThermosphereParts) and
 // the weather's F10.7 departures — one column, many columns stored column by column, or many stored field by field
 // (ThermospherePartsColumns, the orbit batch's: issue #24). Every path gives the bits of the whole expansion.
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "nrlmsise00_detail.hpp"
@@ -126,37 +129,63 @@ bool standard(const SolarFactors& f) {
 
 }  // namespace
 
-ThermospherePartsColumns::ThermospherePartsColumns(const ThermosphereParts* parts, std::size_t n, double p30) : n_(n) {
+ThermospherePartsColumns::ThermospherePartsColumns(const ThermosphereParts* parts, std::size_t n, double p30,
+                                                   const ThermospherePartsColumns* like)
+    : n_(n) {
   if (n == 0) return;
   has_ut = parts[0].has_ut;
   has_ut_longitude = parts[0].has_ut_longitude;
-  // Which fields are ±0 in every column, and whether every value is finite (see the header: only then are zero
-  // terms dropped).
-  std::array<bool, kFields> zero;
-  zero.fill(true);
-  exact_skips_ = !std::signbit(p30);
   for (std::size_t i = 0; i < n; ++i)
     if (parts[i].has_ut != has_ut || parts[i].has_ut_longitude != has_ut_longitude)
       throw std::logic_error("nrlmsise00::ThermospherePartsColumns: columns of one set with different UT terms");
+  // Which fields are ±0 in every column, which have one value (bitwise) in every column, and whether every value is
+  // finite (see the header: only then are zero terms dropped).
+  std::array<bool, kFields> zero, same;
+  exact_skips_ = !std::signbit(p30);
   for (int f = 0; f < kFields; ++f) {
-    bool all_zero = true, all_finite = true;
+    bool all_zero = true, all_finite = true, all_same = true;
+    const std::uint64_t first = std::bit_cast<std::uint64_t>(parts[0].*kMember[f]);
     for (std::size_t i = 0; i < n; ++i) {
       const double v = parts[i].*kMember[f];
       all_zero = all_zero && v == 0.0;
       all_finite = all_finite && std::isfinite(v);
+      all_same = all_same && std::bit_cast<std::uint64_t>(v) == first;
     }
     zero[f] = all_zero;
+    same[f] = all_same;
     exact_skips_ = exact_skips_ && all_finite;
   }
-  std::array<bool, kFields> drop{};  // (a field not stored reads as +0: see thermosphere_expansions)
-  if (exact_skips_) drop = zero;
+  auto equals_like = [&](int f) {
+    const double* v = like && like->n_ == n ? like->field_[f] : nullptr;
+    if (!v) return false;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::bit_cast<std::uint64_t>(v[i]) != std::bit_cast<std::uint64_t>(parts[i].*kMember[f])) return false;
+    return true;
+  };
+  // (a field dropped reads as +0: see thermosphere_expansions)
+  std::array<int, kFields> slot;  // -1: dropped or uniform; -2: shared with `like`; else its row here
   int stored = 0;
-  for (int f = 0; f < kFields; ++f) slot_[f] = drop[f] ? -1 : stored++;
-  values_.resize(static_cast<std::size_t>(stored) * n);
   for (int f = 0; f < kFields; ++f) {
-    if (slot_[f] < 0) continue;
-    double* out = values_.data() + static_cast<std::size_t>(slot_[f]) * n;
-    for (std::size_t i = 0; i < n; ++i) out[i] = parts[i].*kMember[f];
+    uniform_[f] = same[f] && !(exact_skips_ && zero[f]);
+    uniform_value_[f] = uniform_[f] ? parts[0].*kMember[f] : 0.0;
+    slot[f] = (exact_skips_ && zero[f]) || uniform_[f] ? -1 : equals_like(f) ? -2 : stored++;
+  }
+  auto values = std::make_shared<std::vector<double>>(static_cast<std::size_t>(stored) * n);
+  bool shares = false;
+  for (int f = 0; f < kFields; ++f) {
+    if (slot[f] == -2) {
+      field_[f] = like->field_[f];
+      shares = true;
+    } else if (slot[f] >= 0) {
+      double* out = values->data() + static_cast<std::size_t>(slot[f]) * n;
+      for (std::size_t i = 0; i < n; ++i) out[i] = parts[i].*kMember[f];
+      field_[f] = out;
+    }
+  }
+  values_ = std::move(values);
+  if (shares) {
+    shared_ = like->shared_;
+    shared_.push_back(like->values_);
   }
 }
 
@@ -164,8 +193,11 @@ ThermosphereParts ThermospherePartsColumns::column(std::size_t i) const {
   ThermosphereParts q;
   q.has_ut = has_ut;
   q.has_ut_longitude = has_ut_longitude;
-  for (int f = 0; f < kFields; ++f)
-    if (const double* v = field(static_cast<Field>(f))) q.*kMember[f] = v[i];
+  for (int f = 0; f < kFields; ++f) {
+    const auto field = static_cast<Field>(f);
+    if (const double* v = this->field(field)) q.*kMember[f] = v[i];
+    if (uniform(field)) q.*kMember[f] = uniform_value(field);
+  }
   return q;
 }
 
@@ -247,12 +279,22 @@ void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePa
     for (std::size_t i = 0; i < n; ++i) g[i] = combine_thermosphere(p[30], q.column(i), f);
     return;
   }
-  thread_local std::vector<double> zeros;  // what a field not stored reads
+  // What a field not stored reads: zeros (a dropped field) or its one value in each column (a uniform one).
+  thread_local std::vector<double> zeros, uniform_rows;
   if (zeros.size() < n) zeros.assign(n, 0.0);
+  if (uniform_rows.size() < Columns::kFields * n) uniform_rows.resize(Columns::kFields * n);
   CombineInputs in{{}, p[30] + f.t0, f};
   for (int k = 0; k < Columns::kFields; ++k) {
-    const double* v = q.field(static_cast<Columns::Field>(k));
-    in.field[k] = v ? v : zeros.data();
+    const auto field = static_cast<Columns::Field>(k);
+    if (const double* v = q.field(field)) {
+      in.field[k] = v;
+    } else if (q.uniform(field)) {
+      double* row = uniform_rows.data() + static_cast<std::size_t>(k) * n;
+      std::fill(row, row + n, q.uniform_value(field));
+      in.field[k] = row;
+    } else {
+      in.field[k] = zeros.data();
+    }
   }
 #if defined(__x86_64__)
   static const bool avx2 = __builtin_cpu_supports("avx2");

@@ -45,7 +45,7 @@ struct OrbitColumns::Impl {
   void build_columns() const;
 };
 
-OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double ap_daily) {
+OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double ap_daily, const OrbitParts* like) {
   // The parts use the weather only through its daily Ap (the expansions' geomagnetic response): any F10.7 will do.
   const Weather ap(150, 150, ap_daily);
   auto p = std::make_shared<Impl>();
@@ -67,7 +67,8 @@ OrbitParts::OrbitParts(const std::vector<Place>& places, const Day& day, double 
   for (const Place& place : places) p->gravity_lb.push_back(detail::gravity_cm_s2(place.impl_->g, c.ptm[5]));
   for (int k = 0; k < detail::kThermosphereSets; ++k)
     p->thermosphere[k] =
-        detail::ThermospherePartsColumns(thermosphere[k].data(), p->n, detail::thermosphere_set(c, k)[30]);
+        detail::ThermospherePartsColumns(thermosphere[k].data(), p->n, detail::thermosphere_set(c, k)[30],
+                                         like && like->impl_->n == p->n ? &like->impl_->thermosphere[k] : nullptr);
   impl_ = std::move(p);
 }
 

@@ -173,7 +173,9 @@ class Weather {
 // drivers; its densities equal the separate Columns' to the last bit (tested). Immutable; share between threads.
 class OrbitParts {
  public:
-  OrbitParts(const std::vector<Place>& places, const Day& day, double ap_daily);
+  // `like`: the parts of the same places on another day or Ap, if at hand: what of these equals its parts to the
+  // bit (what depends on the place alone) is shared with it, not stored again (the batches then read fewer bytes).
+  OrbitParts(const std::vector<Place>& places, const Day& day, double ap_daily, const OrbitParts* like = nullptr);
   std::size_t size() const;
   struct Impl;
 
