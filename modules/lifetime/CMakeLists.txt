@@ -34,3 +34,9 @@ target_sources(dtes_lifetime PRIVATE
   src/atmospheres/nrlmsise00.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/nrlmsise00.cmake)  # NRLMSISE-00: sources and the embedded coefficients
 
+# The python module links this library built position-independent (python/CMakeLists.txt); nothing interposes its
+# functions (a static library), so let the compiler inline and specialise them within a source as without -fPIC
+# (issue #24: the decay's density reads are small functions called ~50 000 times a decay).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(dtes_lifetime PRIVATE -fno-semantic-interposition)
+endif()

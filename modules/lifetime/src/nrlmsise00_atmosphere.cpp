@@ -372,11 +372,19 @@ Nrlmsise00Atmosphere::RecentReads& Nrlmsise00Atmosphere::recent_reads() {
 
 // (Out of line, as interpolate(): what stays in log_density is the lookup most reads end in.)
 [[gnu::noinline]] void Nrlmsise00Atmosphere::start_state(RecentReads& recent, const AtmosphereState& st) const {
-  recent.instance = 0;  // (node_row may throw: no half-set entry is left behind)
-  NodeRow* now = &node_row(st.day);
-  NodeRow* next = st.weight > 0 ? &node_row(st.day + s_.time_node_days) : nullptr;
-  recent = RecentReads{instance_, st.day, std::bit_cast<std::uint64_t>(st.weight), now, next, {}, {}, {}, 0};
+  // The rows are kept while the day is (each right-hand side is a new time, mostly within the same two nodes).
+  const bool same_rows =
+      recent.instance == instance_ && recent.day == st.day && (st.weight > 0) == (recent.next != nullptr);
+  if (!same_rows) {
+    recent.instance = 0;  // (node_row may throw: no half-set entry is left behind)
+    recent.now = &node_row(st.day);
+    recent.next = st.weight > 0 ? &node_row(st.day + s_.time_node_days) : nullptr;
+    recent.instance = instance_;
+    recent.day = st.day;
+  }
+  recent.weight = std::bit_cast<std::uint64_t>(st.weight);
   recent.h.fill(std::numeric_limits<double>::quiet_NaN());  // matches no height
+  recent.slot = 0;
 }
 
 // ln ρ at h: linear in h between nodes, linear in time between the two time nodes around t.
