@@ -4,8 +4,8 @@
 // corrected for chemistry. Anomalous oxygen is a separate hot, isothermal component.
 #include <algorithm>
 #include <cmath>
-#include <span>
 #include <optional>
+#include <span>
 
 #include "nrlmsise00_detail.hpp"
 
