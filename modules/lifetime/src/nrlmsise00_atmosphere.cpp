@@ -24,6 +24,12 @@ constexpr double kNodeSpacing_m = 10e3;
 constexpr double kInverseGolden = 0.6180339887498949;
 constexpr std::size_t kPointDaysKept = 32;
 std::atomic<std::uint64_t> g_next_instance{1};
+// std::floor(x), for 0 ≤ x < 2⁵³ (every height and day here) without its library call where the baseline
+// instruction set has no rounding instruction (a few per right-hand side): the conversion truncates, which for x ≥ 0
+// is the floor, exactly.
+inline double floor_fast(double x) {
+  return x >= 0 && x < 0x1p53 ? static_cast<double>(static_cast<long long>(x)) : std::floor(x);
+}
 
 // The F10.7-free parts of the orbit's columns (nrlmsise00::OrbitParts), shared by every NRLMSISE-00 atmosphere in
 // the process: the solar-cycle Monte Carlo's cases fly the same orbit on the same dates with the same Ap and differ
@@ -52,6 +58,9 @@ struct PartsKeyHash {
 struct SharedParts {
   std::mutex mutex;
   std::unordered_map<PartsKey, std::shared_ptr<const nrlmsise00::OrbitParts>, PartsKeyHash> parts;
+  // Per orbit (the key without its day and Ap): the first parts built, which the others share their place-only
+  // fields with (nrlmsise00::OrbitParts' `like`).
+  std::unordered_map<PartsKey, std::shared_ptr<const nrlmsise00::OrbitParts>, PartsKeyHash> first_of_orbit;
   std::size_t columns = 0;
   std::array<std::optional<nrlmsise00::Day>, 367> days;  // by day of year: its seasonal cosines, once per process
 };
@@ -214,15 +223,21 @@ std::shared_ptr<const nrlmsise00::OrbitParts> Nrlmsise00Atmosphere::shared_parts
                      day_of_year,
                      s_.ltan_h.has_value(),
                      std::bit_cast<std::uint64_t>(ap_daily)};
+  PartsKey orbit = key;
+  orbit.day_of_year = 0;
+  orbit.ap = 0;
   SharedParts& cache = shared_parts_cache();
+  std::shared_ptr<const nrlmsise00::OrbitParts> like;
   {
     const std::lock_guard<std::mutex> lock(cache.mutex);
     if (auto it = cache.parts.find(key); it != cache.parts.end()) return it->second;
+    if (auto it = cache.first_of_orbit.find(orbit); it != cache.first_of_orbit.end()) like = it->second;
   }
-  auto parts = std::make_shared<const nrlmsise00::OrbitParts>(places_, day, ap_daily);
+  auto parts = std::make_shared<const nrlmsise00::OrbitParts>(places_, day, ap_daily, like.get());
   const std::lock_guard<std::mutex> lock(cache.mutex);
   if (cache.columns + parts->size() <= kSharedColumnsKept && cache.parts.emplace(key, parts).second)
     cache.columns += parts->size();
+  cache.first_of_orbit.emplace(orbit, parts);  // (kept if there is one already)
   return parts;
 }
 
@@ -332,39 +347,52 @@ AtmosphereState Nrlmsise00Atmosphere::resolve(double t) const {
   const double days = epoch_days_ + std::max(t, 0.0) / constants::seconds_per_day;
   AtmosphereState st;
   const double n = s_.time_node_days;
-  const double whole = std::floor(days / n);
+  const double whole = floor_fast(days / n);
   st.day = s_.epoch_day + static_cast<long long>(whole) * s_.time_node_days;
   st.weight = days / n - whole;
   return st;
 }
 
-// ln ρ at h: linear in h between nodes, linear in time between the two time nodes around t.
-double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st) const {
-  // The decay's right-hand side asks at one state for the densities at the tether's ends and for the column between
-  // them, which starts and ends at the same heights: the last few values of this thread's last state are
-  // remembered (keyed, like node_row's, by the atmosphere's instance number), with the state's two rows.
-  struct Recent {
-    std::uint64_t instance = 0;
-    long long day = 0;
-    std::uint64_t weight = 0;  // bits
-    NodeRow *now = nullptr, *next = nullptr;
-    std::array<double, 4> h{}, log_rho{};
-    std::size_t slot = 0;
-  };
-  thread_local Recent recent;
-  const std::uint64_t weight_bits = std::bit_cast<std::uint64_t>(st.weight);
-  if (recent.instance != instance_ || recent.day != st.day || recent.weight != weight_bits) {
+// The decay's right-hand side asks at one state for the densities at the tether's ends and for the column between
+// them, which starts and ends at the same heights: the last few values (ln ρ, and ρ once asked) of this thread's
+// last state are remembered (keyed, like node_row's, by the atmosphere's instance number), with the state's two rows.
+struct Nrlmsise00Atmosphere::RecentReads {
+  std::uint64_t instance = 0;
+  long long day = 0;
+  std::uint64_t weight = 0;  // bits
+  NodeRow *now = nullptr, *next = nullptr;
+  std::array<double, 4> h{}, log_rho{}, rho{};  // rho: NaN until asked
+  std::size_t slot = 0;
+};
+
+Nrlmsise00Atmosphere::RecentReads& Nrlmsise00Atmosphere::recent_reads() {
+  thread_local RecentReads recent;
+  return recent;
+}
+
+// (Out of line, as interpolate(): what stays in log_density is the lookup most reads end in.)
+[[gnu::noinline]] void Nrlmsise00Atmosphere::start_state(RecentReads& recent, const AtmosphereState& st) const {
+  // The rows are kept while the day is (each right-hand side is a new time, mostly within the same two nodes).
+  const bool same_rows =
+      recent.instance == instance_ && recent.day == st.day && (st.weight > 0) == (recent.next != nullptr);
+  if (!same_rows) {
     recent.instance = 0;  // (node_row may throw: no half-set entry is left behind)
-    NodeRow* now = &node_row(st.day);
-    NodeRow* next = st.weight > 0 ? &node_row(st.day + s_.time_node_days) : nullptr;
-    recent = Recent{instance_, st.day, weight_bits, now, next, {}, {}, 0};
-    recent.h.fill(std::numeric_limits<double>::quiet_NaN());  // matches no height
+    recent.now = &node_row(st.day);
+    recent.next = st.weight > 0 ? &node_row(st.day + s_.time_node_days) : nullptr;
+    recent.instance = instance_;
+    recent.day = st.day;
   }
-  for (std::size_t k = 0; k < recent.h.size(); ++k)
-    if (recent.h[k] == h) return recent.log_rho[k];
+  recent.weight = std::bit_cast<std::uint64_t>(st.weight);
+  recent.h.fill(std::numeric_limits<double>::quiet_NaN());  // matches no height
+  recent.slot = 0;
+}
+
+// ln ρ at h: linear in h between nodes, linear in time between the two time nodes around t.
+[[gnu::noinline]] double Nrlmsise00Atmosphere::interpolate(RecentReads& recent, double h, const AtmosphereState& st,
+                                                           double* rho, bool remember) const {
   const double x = h / kNodeSpacing_m;
   const long long top = static_cast<long long>(kAltitudeNodes) - 1;  // max_altitude_m() / kNodeSpacing_m
-  const long long n = std::min(static_cast<long long>(std::floor(x)), top - 1);
+  const long long n = std::min(static_cast<long long>(floor_fast(x)), top - 1);
   const double f = x - static_cast<double>(n);
   auto node = [&](NodeRow& row, long long d, long long k) {  // log_node's cached read, here inline
     const double cached = row[static_cast<std::size_t>(k)].load(std::memory_order_relaxed);
@@ -374,26 +402,53 @@ double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st) co
   const double now = at_day(*recent.now, st.day);
   const double v = st.weight > 0 ? (1 - st.weight) * now + st.weight * at_day(*recent.next, st.day + s_.time_node_days)
                                  : now;
-  recent.h[recent.slot] = h;
-  recent.log_rho[recent.slot] = v;
-  recent.slot = (recent.slot + 1) % recent.h.size();
+  const double e = rho ? std::exp(v) : std::numeric_limits<double>::quiet_NaN();
+  if (rho) *rho = e;
+  if (remember) {
+    recent.h[recent.slot] = h;
+    recent.log_rho[recent.slot] = v;
+    recent.rho[recent.slot] = e;
+    recent.slot = (recent.slot + 1) % recent.h.size();
+  }
   return v;
 }
 
+double Nrlmsise00Atmosphere::log_density(double h, const AtmosphereState& st, double* rho, bool remember) const {
+  RecentReads& recent = recent_reads();
+  if (recent.instance != instance_ || recent.day != st.day ||
+      recent.weight != std::bit_cast<std::uint64_t>(st.weight)) [[unlikely]]
+    start_state(recent, st);
+  for (std::size_t k = 0; k < recent.h.size(); ++k)
+    if (recent.h[k] == h) {
+      if (rho) {
+        if (std::isnan(recent.rho[k])) recent.rho[k] = std::exp(recent.log_rho[k]);
+        *rho = recent.rho[k];
+      }
+      return recent.log_rho[k];
+    }
+  return interpolate(recent, h, st, rho, remember);
+}
+
 double Nrlmsise00Atmosphere::density_unchecked(double h, const AtmosphereState& st) const {
-  return std::exp(log_density(h, st));
+  double rho = 0;
+  log_density(h, st, &rho);
+  return rho;
 }
 
 // ∫ρ dh exactly for the interpolant: within a node interval ln ρ is linear in h, ρ = ρ_a exp(β (h − a)).
 double Nrlmsise00Atmosphere::column_unchecked(double a, double b, const AtmosphereState& st) const {
   if (!(a < b)) return 0;
   double sum = 0;
-  // Each interval's top is the next one's bottom: its ln ρ and ρ are carried over, not evaluated again.
-  double la = log_density(a, st), rho_a = std::exp(la);
+  // Each interval's top is the next one's bottom: its ln ρ and ρ are carried over, not evaluated again. The ends
+  // are the tether's, whose densities the right-hand side has just read (remembered); the nodes between are not
+  // asked again at this state (not remembered, so they do not push the ends out).
+  double rho_a = 0;
+  double la = log_density(a, st, &rho_a);
   while (a < b) {
-    const double next = std::min(b, (std::floor(a / kNodeSpacing_m + 1e-12) + 1) * kNodeSpacing_m);
+    const double next = std::min(b, (floor_fast(a / kNodeSpacing_m + 1e-12) + 1) * kNodeSpacing_m);
     const double end = next > a ? next : b;
-    const double lb = log_density(end, st), rho_b = std::exp(lb);
+    double rho_b = 0;
+    const double lb = log_density(end, st, &rho_b, end == b);
     const double dh = end - a, beta = (lb - la) / dh;
     sum += std::abs(beta * dh) < 1e-9 ? rho_a * dh : (rho_b - rho_a) / beta;
     a = end;
