@@ -96,20 +96,26 @@ struct PiStepAdjuster {
   double get_max_dt() const { return 0; }
 };
 
-// Dense-output Dopri5 from t to t_end (the last step cut at t_end, as the run's segment end).
+// A stepper from t to t_end (the last step cut at t_end, as the run's segment end).
+template <class Stepper, class System>
+void step_segment(Stepper& st, System&& sys, S& x, double t, double t_end, double& dt, Counts& n) {
+  st.initialize(x, t, dt);
+  while (st.current_time() < t_end) {
+    if (st.current_time() + st.current_time_step() > t_end)
+      st.initialize(st.current_state(), st.current_time(), t_end - st.current_time());
+    st.do_step(sys);
+    ++n.steps;
+  }
+  x = st.current_state();
+  dt = st.current_time_step();
+}
+
+// Dense-output Dopri5 from t to t_end.
 template <class System>
 void dopri5_segment(System&& sys, S& x, double t, double t_end, double& dt, double tol, Counts& n) {
   using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<S>, Checker>;
   odeint::dense_output_runge_kutta<Controlled> dense{Controlled(Checker{tol, tol})};
-  dense.initialize(x, t, dt);
-  while (dense.current_time() < t_end) {
-    if (dense.current_time() + dense.current_time_step() > t_end)
-      dense.initialize(dense.current_state(), dense.current_time(), t_end - dense.current_time());
-    dense.do_step(sys);
-    ++n.steps;
-  }
-  x = dense.current_state();
-  dt = dense.current_time_step();
+  step_segment(dense, sys, x, t, t_end, dt, n);
 }
 
 // The run's system with the axial block of its Jacobian (axial_exponential.hpp; taut, no damper).
@@ -134,19 +140,11 @@ struct AxialSystem {
   }
 };
 
-// The exponential prototype from t to t_end (the last step cut at t_end).
+// The exponential prototype from t to t_end.
 template <class System>
 void exponential_segment(System& sys, S& x, double t, double t_end, double& dt, double tol, Counts& n) {
   detail::AxialExponentialRK<S, Checker, Lay<2>::l> ex{Checker{tol, tol}};
-  ex.initialize(x, t, dt);
-  while (ex.current_time() < t_end) {
-    if (ex.current_time() + ex.current_time_step() > t_end)
-      ex.initialize(ex.current_state(), ex.current_time(), t_end - ex.current_time());
-    ex.do_step(sys);
-    ++n.steps;
-  }
-  x = ex.current_state();
-  dt = ex.current_time_step();
+  step_segment(ex, sys, x, t, t_end, dt, n);
 }
 
 // A system without an axial block (the inextensible reduction): the exponential prototype's block is 0.

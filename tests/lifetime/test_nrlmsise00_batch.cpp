@@ -83,14 +83,7 @@ TEST(Nrlmsise00Batch, FieldByFieldExpansionsEqualEachColumnsBitForBit) {
 // not stored, while T∞'s set keeps its tides; a −0 constant term keeps every field (the sum could then be −0).
 TEST(Nrlmsise00Batch, OnlyFieldsZeroInEveryColumnAreDropped) {
   using Columns = ThermospherePartsColumns;
-  // ThermosphereParts' members in Columns::Field order.
-  constexpr double ThermosphereParts::*kMember[Columns::kFields] = {
-      &ThermosphereParts::zonal,        &ThermosphereParts::zonal_solar,     &ThermosphereParts::zonal_tail,
-      &ThermosphereParts::annual_sym,   &ThermosphereParts::semiannual_sym,  &ThermosphereParts::annual,
-      &ThermosphereParts::annual_cos,   &ThermosphereParts::semiannual_asym, &ThermosphereParts::diurnal,
-      &ThermosphereParts::semidiurnal,  &ThermosphereParts::geomagnetic,     &ThermosphereParts::longitude,
-      &ThermosphereParts::ut_latitude,  &ThermosphereParts::ut_seasonal,     &ThermosphereParts::ut,
-      &ThermosphereParts::ut_longitude, &ThermosphereParts::mixed_activity,  &ThermosphereParts::terdiurnal};
+  constexpr auto& kMember = Columns::kMember;
   const Coefficients& c = Coefficients::shipped();
   const std::vector<ColumnParts> columns = parts_at_places(16, 172, 4.0, default_switches());
   for (int k = 0; k < kThermosphereSets; ++k) {

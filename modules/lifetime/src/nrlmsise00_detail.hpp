@@ -165,6 +165,14 @@ class ThermospherePartsColumns {
     kSemidiurnal, kGeomagnetic, kLongitude, kUtLatitude, kUtSeasonal, kUt, kUtLongitude, kMixedActivity,
     kTerdiurnal, kFields
   };
+  // ThermosphereParts' member of each Field, in Field order.
+  static constexpr double ThermosphereParts::*kMember[kFields] = {
+      &ThermosphereParts::zonal,        &ThermosphereParts::zonal_solar,     &ThermosphereParts::zonal_tail,
+      &ThermosphereParts::annual_sym,   &ThermosphereParts::semiannual_sym,  &ThermosphereParts::annual,
+      &ThermosphereParts::annual_cos,   &ThermosphereParts::semiannual_asym, &ThermosphereParts::diurnal,
+      &ThermosphereParts::semidiurnal,  &ThermosphereParts::geomagnetic,     &ThermosphereParts::longitude,
+      &ThermosphereParts::ut_latitude,  &ThermosphereParts::ut_seasonal,     &ThermosphereParts::ut,
+      &ThermosphereParts::ut_longitude, &ThermosphereParts::mixed_activity,  &ThermosphereParts::terdiurnal};
   ThermospherePartsColumns() = default;
   // parts[0..n) of set p (its p[30]); std::logic_error if their UT flags differ (they depend on the set alone).
   ThermospherePartsColumns(const ThermosphereParts* parts, std::size_t n, double p30,

@@ -106,14 +106,6 @@ void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePa
 namespace {
 
 using Columns = ThermospherePartsColumns;
-// ThermospherePartsColumns' fields as ThermosphereParts' members, in Columns::Field order.
-constexpr double ThermosphereParts::*kMember[Columns::kFields] = {
-    &ThermosphereParts::zonal,       &ThermosphereParts::zonal_solar,     &ThermosphereParts::zonal_tail,
-    &ThermosphereParts::annual_sym,  &ThermosphereParts::semiannual_sym,  &ThermosphereParts::annual,
-    &ThermosphereParts::annual_cos,  &ThermosphereParts::semiannual_asym, &ThermosphereParts::diurnal,
-    &ThermosphereParts::semidiurnal, &ThermosphereParts::geomagnetic,     &ThermosphereParts::longitude,
-    &ThermosphereParts::ut_latitude, &ThermosphereParts::ut_seasonal,     &ThermosphereParts::ut,
-    &ThermosphereParts::ut_longitude, &ThermosphereParts::mixed_activity, &ThermosphereParts::terdiurnal};
 
 bool finite(const SolarFactors& f) {
   for (const double v : {f.t0, f.solar_annual, f.solar_tides, f.dfa, f.swc1, f.longitude, f.ut, f.ut_longitude})
