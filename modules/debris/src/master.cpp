@@ -56,9 +56,11 @@ bool is_number(const std::string& t) {
 
 }  // namespace
 
+bool same_master_column(const std::string& a, const std::string& b) { return lower(a) == lower(b); }
+
 std::size_t MasterSpectrum::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
-    if (lower(columns[i]) == lower(name)) return i;
+    if (same_master_column(columns[i], name)) return i;
   std::string have;
   for (const auto& c : columns) have += (have.empty() ? "" : ", ") + c;
   throw_file_error(file, columns_line, fmt::format("no column \"{}\" in the MASTER spectrum (columns: {})", name, have));

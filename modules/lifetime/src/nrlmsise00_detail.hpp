@@ -145,8 +145,6 @@ double lower_atmosphere_expansion(const Coefficients::Row100& p, const LowerPart
                                   double mean_minus_150);
 // The same for n columns with one weather (g[i] from parts[i]): a loop over the columns, each column's arithmetic
 // in the same order (so the same bits), that the compiler keeps in flight together (or vectorises).
-void thermosphere_expansions(const Coefficients::Row150& p, const ThermosphereParts* parts, std::size_t n,
-                             const SwitchFactors& sw, double f107_minus_mean, double mean_minus_150, double* g);
 void lower_atmosphere_expansions(const Coefficients::Row100& p, const LowerParts* parts, std::size_t n,
                                  const SwitchFactors& sw, double mean_minus_150, double* g);
 // One thermosphere set's parts of n columns field by field (structure of arrays; the orbit batch's, issue #24): the
@@ -415,6 +413,15 @@ struct UpperColumns {
 // x[i] = e^x[i] for i < n, n a multiple of 4 (kUpperChunk's padding): a vectorised exponential (glibc's libmvec on
 // x86-64: within 2 ulp of std::exp, not always its bits; nrlmsise00_vector_exp.cpp).
 void exp_in_place(double* x, std::size_t n);
+#if defined(__x86_64__)
+// Whether this processor runs the batch loops' 4-lane copies: each is its 2-lane loop compiled again with
+// target("avx2") — AVX2 without FMA, so every operation rounds as in the 2-lane build: the same bits — and chosen
+// here at run time.
+inline bool cpu_has_avx2() {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
+}
+#endif
 // Sets every column of `columns` from its thermosphere expansions (set k's G(L) of column i at g[k·n + i]) and its
 // gravity at zlb [cm/s²]: the drivers an altitude above 450 km uses (T∞ and the gradient varied, TLB, the
 // lower-boundary densities) with drivers()' arithmetic, the lower-boundary exponentials through exp_in_place

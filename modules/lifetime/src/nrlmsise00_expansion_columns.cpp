@@ -1,6 +1,6 @@
 // NRLMSISE-00: the thermosphere's G(L) from its F10.7-free parts (nrlmsise00_detail.hpp's ThermosphereParts) and
-// the weather's F10.7 departures — one column, many columns stored column by column, or many stored field by field
-// (ThermospherePartsColumns, the orbit batch's: issue #24). Every path gives the bits of the whole expansion.
+// the weather's F10.7 departures — one column, or many stored field by field (ThermospherePartsColumns, the orbit
+// batch's: issue #24). Every path gives the bits of the whole expansion.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -73,35 +73,6 @@ double thermosphere_expansion(const Coefficients::Row150& p, const ThermosphereP
                               double f107_minus_mean, double mean_minus_150) {
   return combine_thermosphere(p[30], parts, solar_factors(p, sw, f107_minus_mean, mean_minus_150));
 }
-
-void thermosphere_expansions(const Coefficients::Row150& p, const ThermosphereParts* parts, std::size_t n,
-                             const SwitchFactors& sw, double f107_minus_mean, double mean_minus_150,
-                             double* __restrict g) {
-  const SolarFactors f = solar_factors(p, sw, f107_minus_mean, mean_minus_150);
-  const double p30 = p[30];
-  bool standard = f.diurnal && f.semidiurnal && f.terdiurnal && f.longitudinal;
-  for (const double w : f.weight) standard = standard && w == 1.0;
-  if (!standard) {
-    for (std::size_t i = 0; i < n; ++i) g[i] = combine_thermosphere(p30, parts[i], f);
-    return;
-  }
-  // The standard switches (every term on, every weight 1): combine_thermosphere's sum without its multiplications
-  // by 1 (exact) and its tests of the switches, term by term in its order (t[9] is 0 and is still added: −0 + 0 is
-  // +0), so the same bits.
-  for (std::size_t i = 0; i < n; ++i) {
-    const ThermosphereParts& q = parts[i];
-    double ut = q.has_ut ? q.ut_latitude * f.ut * q.ut_seasonal * q.ut : 0.0;
-    if (q.has_ut_longitude) ut += q.ut_longitude * f.ut_longitude;
-    const double t[14] = {f.t0, q.zonal + q.zonal_solar * f.dfa * f.swc1 + q.zonal_tail, q.annual_sym,
-                          q.semiannual_sym, f.solar_annual * q.annual * q.annual_cos, q.semiannual_asym,
-                          f.solar_tides * q.diurnal, f.solar_tides * q.semidiurnal, q.geomagnetic, 0.0,
-                          f.longitude * q.longitude, ut, q.mixed_activity, f.solar_tides * q.terdiurnal};
-    double sum = p30;
-    for (const double term : t) sum += term;
-    g[i] = sum;
-  }
-}
-
 
 namespace {
 
@@ -196,7 +167,8 @@ ThermosphereParts ThermospherePartsColumns::column(std::size_t i) const {
 namespace {
 
 // The combination of the standard switches, one column per iteration over contiguous fields (so the loop
-// vectorises), with the operations of thermosphere_expansions() of ThermosphereParts term by term in its order.
+// vectorises): combine_thermosphere's sum term by term in its order, without its multiplications by 1 (exact) and
+// its tests of the switches.
 struct CombineInputs {
   std::array<const double*, Columns::kFields> field;
   double start;  // p30 + t[0]
@@ -246,8 +218,7 @@ struct CombineInputs {
 }
 
 #if defined(__x86_64__)
-// The same loop with 4 lanes where the processor has AVX2 (AVX2 without FMA: each operation rounds as in the
-// 2-lane build, so the same bits).
+// The same loop with 4 lanes (cpu_has_avx2).
 __attribute__((target("avx2"))) void combine_standard_avx2(const CombineInputs& in, std::size_t n, double* g) {
   combine_standard(in, n, g);
 }
@@ -256,9 +227,8 @@ void combine_standard_default(const CombineInputs& in, std::size_t n, double* g)
 
 }  // namespace
 
-// The standard switches with finite factors and exact skips: the standard loop above (thermosphere_expansions of
-// ThermosphereParts) field by field, a field not stored (±0 in every column) read as +0 and the term t[9] = 0 not
-// added. Exact: a round-to-nearest sum is −0 only if every addend is −0, and p30 (its first) is not (checked), so no
+// The standard switches with finite factors and exact skips: combine_standard above, a field not stored (±0 in every
+// column) read as +0 and the term t[9] = 0 not added. Exact: a round-to-nearest sum is −0 only if every addend is −0, and p30 (its first) is not (checked), so no
 // partial sum is −0 and adding ±0 leaves it unchanged; a term with a ±0 piece in place of another ±0 differs at most
 // in the sign of a zero (e.g. zonal + (±0) + tail, or the UT term of a set without one: (±0)·f·(±0)·(±0) + (±0) where
 // the expansion adds 0.0), its products with a zero factor staying ±0 as every part and factor is finite (checked).
@@ -289,8 +259,7 @@ void thermosphere_expansions(const Coefficients::Row150& p, const ThermospherePa
     }
   }
 #if defined(__x86_64__)
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) return combine_standard_avx2(in, n, g);
+  if (cpu_has_avx2()) return combine_standard_avx2(in, n, g);
 #endif
   combine_standard_default(in, n, g);
 }

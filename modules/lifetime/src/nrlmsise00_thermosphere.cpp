@@ -308,19 +308,17 @@ namespace {
   out(u.hot_boundary, boundary);
 }
 
-void set_upper_columns_default(UpperColumns& u, const double* g, const double* gravity_lb, const SwitchFactors& sw,
-                               const Coefficients& c) {
+[[gnu::always_inline]] inline void upper_columns_body(UpperColumns& u, const double* g, const double* gravity_lb,
+                                                      const SwitchFactors& sw, const Coefficients& c) {
   for (std::size_t base = 0; base < u.n; base += kUpperChunk)
     upper_columns_chunk(u, g, gravity_lb, base, std::min(kUpperChunk, u.n - base), sw, c);
 }
 #if defined(__x86_64__)
-// The same loops with 4 lanes where the processor has AVX2 (without FMA: each operation rounds as in the 2-lane
-// build, so the same bits).
+// The same loops with 4 lanes (cpu_has_avx2).
 __attribute__((target("avx2"))) void set_upper_columns_avx2(UpperColumns& u, const double* g,
                                                             const double* gravity_lb, const SwitchFactors& sw,
                                                             const Coefficients& c) {
-  for (std::size_t base = 0; base < u.n; base += kUpperChunk)
-    upper_columns_chunk(u, g, gravity_lb, base, std::min(kUpperChunk, u.n - base), sw, c);
+  upper_columns_body(u, g, gravity_lb, sw, c);
 }
 #endif
 
@@ -330,10 +328,9 @@ void set_upper_columns(UpperColumns& u, const double* g, const double* gravity_l
                        const Coefficients& c, double solar) {
   u.o2_ratio = c.pdm[3][3] * c.pdl[1][23] * solar;
 #if defined(__x86_64__)
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) return set_upper_columns_avx2(u, g, gravity_lb, sw, c);
+  if (cpu_has_avx2()) return set_upper_columns_avx2(u, g, gravity_lb, sw, c);
 #endif
-  set_upper_columns_default(u, g, gravity_lb, sw, c);
+  upper_columns_body(u, g, gravity_lb, sw, c);
 }
 
 namespace {
@@ -390,8 +387,7 @@ namespace {
 }
 
 #if defined(__x86_64__)
-// The same loops with 4 lanes where the processor has AVX2 (without FMA: each operation rounds as in the 2-lane
-// build, so the same bits).
+// The same loops with 4 lanes (cpu_has_avx2).
 __attribute__((target("avx2"))) void upper_drag_densities_avx2(const UpperColumns& u, const AltitudeParts* level,
                                                                std::size_t first, std::size_t count, double* kg_m3) {
   upper_drag_densities_body(u, level, first, count, kg_m3);
@@ -403,8 +399,7 @@ __attribute__((target("avx2"))) void upper_drag_densities_avx2(const UpperColumn
 void upper_drag_densities(const UpperColumns& u, const AltitudeParts* level, std::size_t first, std::size_t count,
                           double* kg_m3) {
 #if defined(__x86_64__)
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) return upper_drag_densities_avx2(u, level, first, count, kg_m3);
+  if (cpu_has_avx2()) return upper_drag_densities_avx2(u, level, first, count, kg_m3);
 #endif
   upper_drag_densities_body(u, level, first, count, kg_m3);
 }

@@ -29,8 +29,7 @@ void exp_sse2(double* x, std::size_t n) {
 }  // namespace
 
 void exp_in_place(double* x, std::size_t n) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2)
+  if (cpu_has_avx2())
     exp_avx2(x, n);
   else
     exp_sse2(x, n);

@@ -36,11 +36,6 @@ using detail::file_notes;
 using detail::locate_table;
 using detail::set_table_geometry;
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 bool starts_with_ci(const std::string& s, std::string_view prefix) {
   if (s.size() < prefix.size()) return false;
   for (std::size_t i = 0; i < prefix.size(); ++i)
@@ -183,7 +178,7 @@ std::vector<FluxSource> MasterFlux::parse(JsonObject& o, const FluxContext& ctx)
     src.model = MasterFlux{};
     src.label = fmt::format("{}: {}", label, col);
     const bool met = std::any_of(meteoroids.begin(), meteoroids.end(),
-                                 [&](const std::string& x) { return lower(x) == lower(col); });
+                                 [&](const std::string& x) { return same_master_column(x, col); });
     src.population = met ? Population::meteoroid : Population::debris;
     src.geometry = geometry;
     set_table_geometry(src);

@@ -34,6 +34,9 @@ struct MasterSpectrum {
 // (diameter, one source, total), on a non-number, and when diameters are not positive and strictly increasing.
 MasterSpectrum parse_master_spectrum(const std::string& text, const std::string& name);
 
+// Whether two MASTER column names are the same column: MASTER's names are compared without regard to case.
+bool same_master_column(const std::string& a, const std::string& b);
+
 // The companion uncertainty file of `dia_path`: the same name with ".sigm" appended (MASTER's convention).
 std::string master_sigma_path(const std::string& dia_path);
 
