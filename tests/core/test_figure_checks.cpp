@@ -119,28 +119,75 @@ TEST(FigureChecks, LongLabelsFitAndSmallLengthsReadInMillimetres) {
   for (const auto& t : fig.texts) EXPECT_EQ(t.text.find("x10"), std::string::npos) << t.text;  // no "(x10⁻⁴)"
 }
 
-// Every figure the committed reports hold (scripts/regenerate-reports writes them). The lifetime-vs-length figure
-// and the dispersion tornado are being redrawn on other branches of this session (the `forecast` and
-// `reliability2` helpers): they are expected to fail here until those merge and the reports are regenerated, and are
-// listed, not skipped silently.
+// A log axis over a survival of 10⁻²²⁴ at one knot (the baseline's 95 % environment) to 0.9: drawn over
+// kMaxLogDecades (12) below the top, not 230 decades whose labels were one black smear; the curve leaves the frame.
+TEST(FigureChecks, ALogAxisSpansAtMostTwelveDecades) {
+  Figure f{"survivability_vs_knots", "Mission survival vs number of knots", "knots n", "mission survival", {},
+           true, true, false, "", {}};
+  Series s{"accumulating cuts", {}, {}};
+  for (double n = 1; n <= 1e6; n *= 1.3) {
+    s.x.push_back(n);
+    s.y.push_back(std::pow(10.0, -224.0 * std::exp(-std::log10(n))));  // 1e-224 at n = 1, → 1 at large n
+  }
+  f.series = {s};
+  f.markers = {{Marker::Axis::y, 0.9, "target 90 %"}};
+  std::string svg;
+  const auto g = dtes::report::figure_geometry(f, &svg);
+  const auto fig = parse_svg_figure(svg);
+  EXPECT_EQ(figure_problems(fig, f.id), std::vector<std::string>{}) << problems_text(figure_problems(fig, f.id));
+  int lowest = 0, labels = 0;
+  for (const auto& t : fig.texts)
+    if (t.x1() < fig.fx0 && !t.vertical && t.text.rfind("10^", 0) == 0) {
+      ++labels;
+      lowest = std::min(lowest, std::atoi(t.text.c_str() + 3));
+    }
+  EXPECT_LE(labels, 14);  // 10⁰ … 10⁻¹² and at most one more for the margin
+  EXPECT_GE(lowest, -13);
+  EXPECT_LE(lowest, -11);  // and the axis does go down the twelve decades
+  // The curve runs off the frame's bottom rather than being squeezed into it: some of its points lie below.
+  ASSERT_FALSE(g.polylines.empty());
+  EXPECT_TRUE(std::any_of(g.polylines[0].begin(), g.polylines[0].end(),
+                          [&](const auto& p) { return p.second < g.plot.y0; }) ||
+              g.polylines[0].front().first > g.plot.x0 + 1);
+  EXPECT_EQ(dtes::report::kMaxLogDecades, 12);
+}
+
+// A tornado's frame beside its input names is narrow (about 390 units): PLplot's 0.2 interval over −1 … 0.1 wrote
+// "−1.0−0.8−0.6−0.4−0.2 0.0" as one string; the interval is widened until the labels stand apart.
+TEST(FigureChecks, TickLabelsOnANarrowFrameStandApart) {
+  Figure f{"tornado_4", "Sensitivity of mission survival, per-period model", "Spearman rank correlation with the result",
+           "", {}, false, false, false, "", {}};
+  f.y_names = {{4, "debris: flux scale"}, {3, "tether diameter D [m]"}, {2, "lifetime atmosphere: f107 [sfu]"},
+               {1, "lifetime: drag coefficient tether"}};
+  // The legend of the committed figure (its width sets the page's, and PLplot's character height with it).
+  f.series = {Series{"ρ = −0.0102 (within noise)", {-0.0102, 0.0}, {1, 1}},
+              Series{"ρ = −0.0479 (within noise)", {-0.0479, 0.0}, {2, 2}}, Series{"ρ = 0.111", {0.0, 0.111}, {3, 3}},
+              Series{"ρ = −0.998", {-0.998, 0.0}, {4, 4}}};
+  f.markers = {{Marker::Axis::x, 0, "ρ = 0"}};
+  f.bands = {{"noise: |ρ| < 0.098 (independent, 95 %)", {-0.098, 0.098}, {0.5, 0.5}, {4.5, 4.5}, 7}};
+  std::string svg;
+  dtes::report::figure_geometry(f, &svg);
+  const auto fig = parse_svg_figure(svg);
+  std::vector<std::string> ticks;
+  for (const auto& t : fig.texts)
+    if (!t.vertical && t.y1() < fig.fy0 && dtes::test::is_plain_number(t.text)) ticks.push_back(t.text);
+  EXPECT_GE(ticks.size(), 2u);
+  EXPECT_EQ(figure_problems(fig, f.id), std::vector<std::string>{}) << problems_text(figure_problems(fig, f.id));
+}
+
+// Every figure the committed reports hold (scripts/regenerate-reports writes them), without exception.
 TEST(FigureChecks, EveryCommittedReportFigurePasses) {
   namespace fs = std::filesystem;
   const fs::path reports = fs::path(DTES_SOURCE_DIR) / "reports";
   ASSERT_TRUE(fs::exists(reports));
-  const std::set<std::string> pending = {"lifetime_vs_length"};
   std::size_t checked = 0;
-  std::string failures, expected_failures;
+  std::string failures;
   for (const auto& e : fs::recursive_directory_iterator(reports)) {
     if (e.path().extension() != ".svg") continue;
-    const std::string stem = e.path().stem().string();
     const std::string name = fs::relative(e.path(), reports).string();
-    const auto problems = figure_problems(parse_svg_figure(dtes::io::read_file(e.path())), name);
+    failures += problems_text(figure_problems(parse_svg_figure(dtes::io::read_file(e.path())), name));
     ++checked;
-    if (pending.count(stem) || stem.rfind("tornado", 0) == 0) expected_failures += problems_text(problems);
-    else failures += problems_text(problems);
   }
   EXPECT_GT(checked, 50u);
   EXPECT_EQ(failures, "") << "run scripts/regenerate-reports after a render change";
-  if (!expected_failures.empty())
-    std::cout << "expected to fail until the forecast / reliability2 branches merge:" << expected_failures << "\n";
 }

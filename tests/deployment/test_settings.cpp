@@ -47,6 +47,20 @@ TEST(Settings, LawParametersMustBeConsistent) {
   expect_rejected({"/deployment/law/spring_m=3"}, "/deployment/law/spring_m");
 }
 
+// A crawling law (1 µm/s over 19 499 m and a 500 m brake: 2.05e10 s, 650 years) asks for 2e9 samples of 10 s: refused; the
+// message says the deployment is what makes the run long, with its length in days.
+TEST(Settings, TooManySamplesSaysWhatMakesTheRunLong) {
+  try {
+    baseline({"/deployment/law/exit_velocity_m_s=1e-6"});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("/deployment/output_interval_s"), std::string::npos) << w;
+    EXPECT_NE(w.find("2.05e+10 s (2.373e+05 days: 2.05e+10 s of deployment by the law, 2e+04 s on station)"),
+              std::string::npos) << w;
+  }
+}
+
 TEST(Settings, TableLawErrorsNameTheRow) {
   const std::string kind = "/deployment/law={\"kind\":\"table\",\"initial_length_m\":1,";
   expect_rejected({kind + "\"table\":[[0,0.5],[100,0.5],[100,0]]}"}, "/deployment/law/table/2");

@@ -9,6 +9,7 @@
 // superscript (the exponent of "10⁻³") as a nested <tspan>; every line is a <polyline>. The frame is the black box of
 // the longest black horizontal and vertical lines; the grid is light grey.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -17,22 +18,51 @@
 
 namespace dtes::test {
 
+// Width in page units of a text set in DejaVu Sans (the sans-serif an SVG viewer on Debian falls back to), from the
+// font's advance widths in ems: digits 0.636; space, full stop, comma, colon 0.318; i j l 0.278, f t 0.35–0.39, r 0.41,
+// m 0.97, w 0.82, other lower case about 0.61; capitals about 0.70 (M W 0.86–0.99); U+2212 minus 0.838, hyphen 0.361;
+// a superscript ("^…", PLplot's tspan) at 0.8 of the size.
+inline double dejavu_width(const std::string& text, double size) {
+  double em = 0, scale = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const std::size_t len = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+    if (c == '^') {
+      scale = 0.8;
+      ++i;
+      continue;
+    }
+    double w = 0.61;
+    if (c >= '0' && c <= '9') w = 0.636;
+    else if (c == ' ' || c == '.' || c == ',' || c == ':' || c == ';') w = 0.318;
+    else if (c == 'i' || c == 'j' || c == 'l' || c == '|' || c == '\'') w = 0.278;
+    else if (c == 'f' || c == 't') w = 0.37;
+    else if (c == 'r') w = 0.411;
+    else if (c == 'm') w = 0.974;
+    else if (c == 'w') w = 0.818;
+    else if (c == '-') w = 0.361;
+    else if (c == '(' || c == ')' || c == '[' || c == ']') w = 0.39;
+    else if (text.compare(i, 3, "\xe2\x88\x92") == 0) w = 0.838;  // −
+    else if (c == 'M' || c == 'W') w = 0.92;
+    else if (c >= 'A' && c <= 'Z') w = 0.70;
+    em += scale * w;
+    i += len;
+  }
+  return em * size;
+}
+
 struct SvgText {
   std::string text;         // the glyphs, a superscript written "^" + exponent ("10^-3")
   double x = 0, y = 0;      // anchor point, page units, y up
   double size = 0;          // font size
   bool vertical = false;    // rotated 90° (a y-axis label)
   char anchor = 'm';        // 's'tart, 'm'iddle, 'e'nd
-  // Approximate extent: sans-serif glyphs average about 0.55 of the font size wide, ascend about 0.72 of it.
+  // Approximate extent: DejaVu Sans's advance widths along the text (dejavu_width), 0.72 of the size up.
   double x0() const { return vertical ? x - 0.72 * size : x - along() * (anchor == 'm' ? 0.5 : anchor == 'e' ? 1 : 0); }
   double x1() const { return vertical ? x + 0.15 * size : x0() + along(); }
   double y0() const { return vertical ? y - along() * (anchor == 'm' ? 0.5 : anchor == 'e' ? 1 : 0) : y - 0.1 * size; }
   double y1() const { return vertical ? y0() + along() : y + 0.72 * size; }
-  double along() const {
-    std::size_t n = 0;
-    for (unsigned char c : text) n += (c & 0xC0) != 0x80 && c != '^';
-    return 0.55 * size * static_cast<double>(n);
-  }
+  double along() const { return dejavu_width(text, size); }
 };
 
 struct SvgLine {
@@ -218,6 +248,26 @@ inline std::vector<std::string> figure_problems(const SvgFigure& f, const std::s
     if (t.x0() < f.fx1 && looks_like_json_key(t.text))
       out.push_back(name + ": raw JSON key in a title or axis label: \"" + t.text + "\"");
   }
+  // Two horizontal texts on top of each other or run together (tick labels too close, a title over an axis
+  // exponent): their boxes come nearer than 0.4 em side by side (0.28 em between
+  // "-1.0" and "-0.8" read as one string "-1.0-0.8" on the rendered tornado).
+  for (std::size_t i = 0; i < f.texts.size(); ++i)
+    for (std::size_t j = i + 1; j < f.texts.size(); ++j) {
+      const SvgText &a = f.texts[i], &b = f.texts[j];
+      // A lone glyph other than a letter or digit is a symbol (a data point's •, the design point's ×), drawn over
+      // things on purpose.
+      auto symbol = [](const SvgText& t) {
+        std::size_t points = 0;
+        for (unsigned char c : t.text) points += (c & 0xC0) != 0x80;
+        return points <= 1 && !(t.text.size() == 1 && std::isalnum(static_cast<unsigned char>(t.text[0])));
+      };
+      if (a.vertical || b.vertical || symbol(a) || symbol(b)) continue;
+      const double ax0 = a.x0(), ax1 = a.x1(), bx0 = b.x0(), bx1 = b.x1();
+      const double gap = 0.2 * std::max(a.size, b.size);  // each side: labels 0.4 em apart read as two
+      const bool x_overlap = std::min(ax1, bx1) - std::max(ax0, bx0) > -2 * gap + tol;
+      const bool y_overlap = std::min(a.y1(), b.y1()) - std::max(a.y0(), b.y0()) > tol;
+      if (x_overlap && y_overlap) out.push_back(name + ": texts \"" + a.text + "\" and \"" + b.text + "\" overlap");
+    }
   if (framed) {
     // A reference or data line lying on a frame edge is hidden by it.
     for (const auto& l : f.lines) {

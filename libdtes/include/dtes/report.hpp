@@ -51,6 +51,10 @@ struct ContourField {
   std::string design_label;                         // e.g. "design: 30000 m, 2 × 10⁻⁴ m"
 };
 
+// A logarithmic axis is drawn over at most this many decades below its data's top (plus a 3 % margin); lower values
+// run off the frame's bottom, and a figure that may have them says so in its caption.
+constexpr double kMaxLogDecades = 12;
+
 struct Figure {
   std::string id;  // file stem: figures/<id>.svg; unique within a document
   std::string title;

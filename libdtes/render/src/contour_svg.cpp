@@ -99,12 +99,6 @@ void real_value_label(PLINT, PLFLT value, char* label, PLINT length, PLPointer l
   std::snprintf(label, static_cast<std::size_t>(length), "%s", text.c_str());
 }
 
-std::size_t code_points(const std::string& s) {
-  std::size_t n = 0;
-  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
-  return n;
-}
-
 // Viridis (van der Walt & Smith, matplotlib's default since 2.0) at nine stops, linear in RGB between them: sequential,
 // perceptually uniform, readable in greyscale and by the colour-blind.
 void viridis_colour_map() {

@@ -1,6 +1,7 @@
 #pragma once
 // What the line figures (report_svg.cpp) and the contour maps (contour_svg.cpp) share: PLplot's page setup, the
 // page size and the gap between the frame and whatever sits beside it (legend, colour bar).
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,16 +16,43 @@ constexpr double kLegendGap = 0.03;  // between the frame and a legend or colour
 // (at 0.14 a "p" of the label was cut by the page's edge), above for the title.
 constexpr double kFrameBottom = 0.16, kFrameTop = 0.88;
 
+// The UTF-8 code points of a text (what the width estimates count as glyphs).
+inline std::size_t code_points(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+  return n;
+}
+
 // Starts a PLplot stream drawing to `file` with the svg driver: a page of width x height units, white background,
 // colour map 0 = white, black, the eight series colours (2–9), grid grey (10), marker grey (11).
 void begin_svg_page(const std::string& file, double width, double height);
 // Page width a legend with these labels needs beside the plot.
 double legend_width(const std::vector<std::string>& labels);
-// A date x axis (Figure::x_dates) over the window [lo, hi] × [ylo, yhi]: grid, ticks, labels; what it labelled.
-std::vector<std::pair<double, std::string>> draw_date_axis(double lo, double hi, double ylo, double yhi);
-// The title and axis labels at pllab's places, each shrunk to fit the page if it would not.
+// A date x axis (Figure::x_dates) over the window [lo, hi] × [ylo, yhi], on a frame frame_width page units wide,
+// labels font_units high: grid, ticks, labels; what it labelled.
+std::vector<std::pair<double, std::string>> draw_date_axis(double lo, double hi, double ylo, double yhi,
+                                                           double frame_width, double font_units);
+
+// The SVG font-size, in page units, of PLplot's current character height on a page page_width units wide: PLplot
+// scales its default height with the page (23 units on a 1187-unit page, 28 on 1559), and the svg driver writes
+// 1.317 × the height in points (measured on both). Valid while a page is being drawn.
+double tick_font_units(double page_width);
+// Estimated width in page units of a text font_units high: 0.65 em a glyph (DejaVu Sans's digits are 0.636, its
+// letters 0.3–0.9), 0.35 for a space, full stop or comma; errs wide, so that labels judged apart are apart.
+double text_width(const std::string& text, double font_units);
+// The common factor PLplot writes beside a linear axis's labels ("(x10⁴)", at the y axis's top left): on our figures
+// 10ᵏ (k the leading digit's place of the larger end) for values from 10⁴ up or below 10⁻¹, else 1 (none).
+double plplot_label_scale(double lo, double hi);
+// A tick interval for a linear axis from lo to hi on a frame frame_width page units wide, labels font_units high,
+// whose labels stand apart: 0 (PLplot's own choice) when PLplot's default interval leaves half an em between its
+// labels, else the smallest 1-2-5 interval above it that does (a tornado's narrow frame wrote "-1.0-0.8-0.6" as one
+// string).
+double linear_tick_that_fits(double lo, double hi, double frame_width, double font_units);
+// The title and axis labels at pllab's places, each shrunk to fit the page if it would not; the title kept right of
+// the frame's left edge when PLplot writes the y axis's "(x10ᵏ)" there (y_exponent), and a note under it at 0.8 of
+// the size (the locus's "(scales not equal)") when given.
 void draw_axis_labels(const std::string& x_label, const std::string& y_label, const std::string& title,
-                      const FigureGeometry& g);
+                      const FigureGeometry& g, const std::string& note = "", bool y_exponent = false);
 // A Figure with `contour` set; the caller holds PLplot's lock.
 FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out);
 

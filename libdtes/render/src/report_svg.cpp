@@ -25,11 +25,7 @@ const int kPalette[][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {255, 1
 // at the legend's text scale; the legend test checks the box stays on the page).
 double legend_width(const std::vector<std::string>& labels) {
   std::size_t chars = 0;
-  for (const auto& l : labels) {
-    std::size_t n = 0;
-    for (unsigned char c : l) n += (c & 0xC0) != 0x80;  // UTF-8 code points
-    chars = std::max(chars, n);
-  }
+  for (const auto& l : labels) chars = std::max(chars, code_points(l));
   return std::min(1200.0, 170.0 + 15.5 * static_cast<double>(chars));
 }
 
@@ -37,20 +33,30 @@ double legend_width(const std::vector<std::string>& labels) {
 // page: a trade study's long title or y label would otherwise run off it. The estimate of a text's width (0.55 of
 // the character height per glyph, 28 units at full size) errs wide for sans-serif.
 void draw_axis_labels(const std::string& x_label, const std::string& y_label, const std::string& title,
-                      const FigureGeometry& g) {
+                      const FigureGeometry& g, const std::string& note, bool y_exponent) {
   const double cx = (g.plot.x0 + g.plot.x1) / 2, cy = (g.plot.y0 + g.plot.y1) / 2;
   PLFLT default_mm = 0, height_mm = 0;  // the page's character height, to scale from and restore
   plgchr(&default_mm, &height_mm);
   const double base = default_mm > 0 ? height_mm / default_mm : 1.0;
-  auto draw = [&](const char* side, double disp, const std::string& text, double room) {
-    std::size_t glyphs = 0;
-    for (unsigned char c : text) glyphs += (c & 0xC0) != 0x80;
-    const double need = 0.55 * 28 * static_cast<double>(glyphs);
+  auto width_of = [](const std::string& text) { return 0.55 * 28 * static_cast<double>(code_points(text)); };
+  // at: where along the frame's edge (0–1) the text's point `just` (0 its start, 0.5 its middle) goes.
+  auto draw = [&](const char* side, double disp, const std::string& text, double room, double at = 0.5,
+                  double just = 0.5) {
+    const double need = width_of(text);
     const double scale = need > room ? std::max(0.6, room / need) : 1.0;
     plschr(0, base * scale);
-    plmtex(side, disp / scale, 0.5, 0.5, text.c_str());
+    plmtex(side, disp / scale, at, just, text.c_str());
   };
-  draw("t", 2.0, title, 0.98 * 2 * std::min(cx, g.page_width - cx));
+  // PLplot writes a y axis's "(x10ᵏ)" just left of the frame's top: a centred title wider than the frame would run
+  // over it, so such a title starts at the frame's left edge instead and may use the page to its right.
+  if (y_exponent && cx - 0.5 * width_of(title) < g.plot.x0)
+    draw("t", 2.0, title, 0.98 * (g.page_width - g.plot.x0), 0.0, 0.0);
+  else
+    draw("t", 2.0, title, 0.98 * 2 * std::min(cx, g.page_width - cx));
+  if (!note.empty()) {  // between the title and the frame, at 0.8 of the size
+    plschr(0, 0.8 * base);
+    plmtex("t", 0.9, 0.5, 0.5, note.c_str());
+  }
   draw("b", 3.2, x_label, 0.98 * 2 * std::min(cx, g.page_width - cx));
   draw("l", 5.0, y_label, 0.98 * 2 * std::min(cy, g.page_height - cy));
   plschr(0, base);
@@ -93,6 +99,9 @@ struct Range {
       // A log axis is labelled at decades only: one spanning less than a decade is widened to whole decades so at
       // least two labelled ticks show; a wider one keeps its data's extent (a curve to 2.5 × 10⁴ on an axis to 10⁵
       // looks cut short) with a margin, so that nothing lies on the frame.
+      // At most kMaxLogDecades below the top, whatever lies lower: a survival of 10⁻²²⁴ at one knot made an axis of
+      // 230 decades, its labels one black smear; the curves run off the frame's bottom instead.
+      lo = std::max(lo, hi - kMaxLogDecades);
       if (hi - lo < 1) {
         lo = std::floor(lo + 1e-9);
         hi = std::ceil(hi - 1e-9);
@@ -394,11 +403,7 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
   // Names on a categorical y axis, at 0.8 of PLplot's default size (about 10.5 page units a character, measured on
   // the rendered tornado), take the room the numbers and the y label would, up to 0.55 of the plot's width.
   std::size_t name_chars = 0;
-  for (const auto& [y, name] : fig.y_names) {
-    std::size_t n = 0;
-    for (unsigned char c : name) n += (c & 0xC0) != 0x80;
-    name_chars = std::max(name_chars, n);
-  }
+  for (const auto& [y, name] : fig.y_names) name_chars = std::max(name_chars, code_points(name));
   const double left =
       fig.y_names.empty() ? 0.16 : std::min(0.55, 0.05 + 10.5 * static_cast<double>(name_chars) / kPlotWidth);
   const double vx0 = left * kPlotWidth / g.page_width, vx1 = 0.95 * kPlotWidth / g.page_width;
@@ -406,13 +411,13 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
   // Equal scales only where they leave a readable plot (a 14 km x 1 km locus would be a sliver); otherwise the
   // title says the scales differ.
   const double aspect = (yr.hi - yr.lo) / (xr.hi - xr.lo);
-  std::string title = fig.title;
+  std::string scales_note;
   if (fig.equal_axes && aspect > 0.25 && aspect < 4) {
     plvpas(vx0, vx1, vy0, vy1, aspect);
-    title += " (equal scales)";
+    scales_note = "(equal scales)";
   } else {
     plvpor(vx0, vx1, vy0, vy1);
-    if (fig.equal_axes) title += " (scales not equal)";
+    if (fig.equal_axes) scales_note = "(scales not equal)";
   }
   plwind(xr.lo, xr.hi, yr.lo, yr.hi);
   PLFLT px0, px1, py0, py1;  // the viewport actually used (plvpas may shrink it), normalized page units
@@ -424,11 +429,15 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
   const bool dates = fig.x_dates && !fig.log_x;
   plcol0(10);
   plwidth(0.5);
-  plbox(dates ? "" : ("g" + xopt).c_str(), 0, 0, ("g" + yopt).c_str(), 0, 0);
+  const double frame_width = g.plot.x1 - g.plot.x0;
+  const double font = tick_font_units(g.page_width);
+  const double xtick = fig.log_x || dates ? 0 : linear_tick_that_fits(xr.lo, xr.hi, frame_width, font);
+  plbox(dates ? "" : ("g" + xopt).c_str(), xtick, 0, ("g" + yopt).c_str(), 0, 0);
   plcol0(1);
   plwidth(1.0);
-  plbox(dates ? "bc" : ("bcnst" + xopt).c_str(), 0, 0, fig.y_names.empty() ? ("bcnstv" + yopt).c_str() : "bc", 0, 0);
-  if (dates) g.x_date_ticks = draw_date_axis(xr.lo, xr.hi, yr.lo, yr.hi);
+  plbox(dates ? "bc" : ("bcnst" + xopt).c_str(), xtick, 0, fig.y_names.empty() ? ("bcnstv" + yopt).c_str() : "bc", 0,
+        0);
+  if (dates) g.x_date_ticks = draw_date_axis(xr.lo, xr.hi, yr.lo, yr.hi, frame_width, font);
   for (const auto& [y, name] : fig.y_names) {  // right-aligned just left of the frame, level with its category
     const double at = (p.ty(y) - yr.lo) / (yr.hi - yr.lo);
     if (at < 0 || at > 1) continue;
@@ -437,7 +446,8 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
     plschr(0, 1.0);
     g.y_names.emplace_back(y, name);
   }
-  draw_axis_labels(fig.x_label, fig.y_label, title, g);
+  const bool y_exponent = !fig.log_y && fig.y_names.empty() && plplot_label_scale(yr.lo, yr.hi) != 1.0;
+  draw_axis_labels(fig.x_label, fig.y_label, fig.title, g, scales_note, y_exponent);
 
   draw_bands(p);
   draw_series(p);

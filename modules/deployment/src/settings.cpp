@@ -161,8 +161,11 @@ Settings parse_settings(JsonObject& d, const Common& common) {
     d.fail("tether_model", "the closed-loop laws and the deployer run with the massless tether only");
   const double t_total = (s.closed_loop ? s.closed_loop->deployment_time_s : s.law.t_deploy_end_s()) + s.on_station_s;
   if (!(t_total > 0)) d.fail("on_station_s", "the run has zero length (the law never moves and on_station_s is 0)");
-  if (t_total / s.output_interval_s > 2e7)
-    d.fail("output_interval_s", fmt::format("{} s gives more than 2e7 samples over {} s", s.output_interval_s, t_total));
+  if (t_total / s.output_interval_s > 2e7)  // name what makes the run long: a crawling law is the usual cause
+    d.fail("output_interval_s",
+           fmt::format("{} s gives more than 2e7 samples over the run's {:.4g} s ({:.4g} days: {:.4g} s of deployment "
+                       "by the law, {:.4g} s on station)",
+                       s.output_interval_s, t_total, t_total / 86400, t_total - s.on_station_s, s.on_station_s));
   d.finish();
   return s;
 }

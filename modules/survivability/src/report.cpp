@@ -201,6 +201,24 @@ void add_knots_figure(report::Section& sec, const Common& common, const Result& 
                            fk.log_y ? fmt::format(" (not drawn on the logarithmic survival axis, used because the "
                                                   "best survival is {})", pct(best))
                                     : "");
+  if (fk.log_y) {
+    // The renderer draws kMaxLogDecades below the top of what is on the axis (curves, band, target): say where what
+    // lies lower (the fewest knots) leaves it.
+    double top = r.target, lowest = r.target;
+    auto take = [&](const std::vector<double>& ys) {
+      for (double v : ys)
+        if (v > 0 && std::isfinite(v)) top = std::max(top, v), lowest = std::min(lowest, v);
+    };
+    take(r.accumulating_vs_knots);
+    take(r.paper_vs_knots);
+    if (!r.rate_bands.empty())
+      for (const auto& c : r.rate_bands.front().cases) take(c.accumulating_vs_knots);
+    if (std::log10(top) - std::log10(lowest) > report::kMaxLogDecades)
+      fk.caption += fmt::format(" The axis spans {} decades: survival under about {} (the fewest knots; down to {}) "
+                                "runs off its bottom.",
+                                num(report::kMaxLogDecades), num(top * std::pow(10.0, -report::kMaxLogDecades), 2),
+                                num(lowest, 2));
+  }
   if (!r.rate_bands.empty()) {
     add_band(fk, r.rate_bands.front(), true, kSurvivalModels[1], 0);  // the accumulating curve's colour
     for (auto& b : fk.bands) b.x = r.curve_knots;

@@ -36,14 +36,16 @@ struct FigureGeometry {
   std::vector<std::pair<double, std::string>> y_names;
 };
 
-// Calendar ticks for an axis from lo to hi in decimal years (Julian years from 1970, as Figure::x_dates): under two
-// years, month starts every 1, 2, 3 or 6 months labelled "Mar 2027"; from two years, year starts every 1, 2, 5, 10, …
-// years labelled "2027"; the fewest steps that keep at most 8 labels, at least 2 whenever the span holds them.
+// Calendar ticks for an axis from lo to hi in decimal years (Julian years from 1970, as Figure::x_dates) on a frame
+// frame_width page units wide (a line figure's is 632), labels font_units high (23 on a one-legend page): under two years, month starts every 1, 2, 3, 6 or 12 months
+// labelled "Mar 2027" on the first tick and on Januaries, "May" between; from two years, year starts every 1, 2, 5,
+// 10, … years labelled "2027"; the smallest step whose labels stand apart (half an em between neighbours) and are at
+// most 8.
 struct DateTick {
   double x = 0;  // decimal year of the month's or year's first day, 00:00 UTC
   std::string label;
 };
-std::vector<DateTick> date_ticks(double lo, double hi);
+std::vector<DateTick> date_ticks(double lo, double hi, double frame_width = 632, double font_units = 23);
 
 // "Nice" contour levels covering lo..hi (both included): linear, the 1-2-5 step giving at most 12 intervals; log
 // (lo > 0), 1, 2, 5 per decade up to 4 decades, half decades (1, 3) up to 6, every decade up to 12, every k-th

@@ -1,0 +1,92 @@
+// Tick labels that stand apart: PLplot picks a linear axis's interval from its range alone (3 to 7.5 intervals,
+// pldtik), whatever the frame's width, so on a narrow frame (a tornado beside its input names, a locus at equal
+// scales) its labels ran together ("-1.0-0.8-0.6", "0 2000 4000 6000" as one string). Here the labels PLplot would
+// write are estimated, and a wider interval is asked for only when they would not stand apart: every figure whose
+// labels fit keeps PLplot's choice.
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include <plplot.h>
+
+#include "plplot_page.hpp"
+
+namespace dtes::report::detail {
+
+namespace {
+
+// PLplot 5.15's default interval (plbox.c, pldtik): from the range's leading digits, 2, 1, 0.5 or 0.2 × 10^⌊log r⌋.
+double plplot_default_tick(double range) {
+  double t1 = std::log10(range);
+  double np = std::floor(t1);
+  t1 -= np;
+  double t2 = 2.0;
+  if (t1 > 0.7781512503) {
+    t2 = 2.0;
+  } else if (t1 > 0.4771212549) {
+    t2 = 1.0;
+  } else if (t1 > 0.1760912591) {
+    t2 = 5.0;
+    np -= 1;
+  } else {
+    np -= 1;
+  }
+  return t2 * std::pow(10.0, np);
+}
+
+// The next interval of the 1-2-5 sequence above `tick`.
+double next_nice(double tick) {
+  const double p = std::pow(10.0, std::floor(std::log10(tick) + 1e-9));
+  const double m = tick / p;
+  return (m < 1.5 ? 2.0 : m < 3.5 ? 5.0 : 10.0) * p;
+}
+
+// The labels at multiples of `tick`, written with as many decimals as it needs over PLplot's common scale, leave
+// half an em between neighbours.
+bool labels_stand_apart(double lo, double hi, double tick, double frame_width, double font_units) {
+  const double scale = plplot_label_scale(lo, hi);
+  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(tick / scale) + 1e-9)));
+  double widest = 0;
+  for (double k = std::ceil(lo / tick - 1e-9); k * tick <= hi + 1e-9 * tick; k += 1)
+    widest = std::max(widest, text_width(fmt::format("{:.{}f}", k * tick / scale, decimals), font_units));
+  const double spacing = tick / (hi - lo) * frame_width;
+  return spacing >= widest + 0.5 * font_units;
+}
+
+}  // namespace
+
+double plplot_label_scale(double lo, double hi) {
+  const double vmod = std::max(std::abs(lo), std::abs(hi));
+  const double msd = vmod > 0 && std::isfinite(vmod) ? std::floor(std::log10(vmod)) : 0;
+  return msd >= 4 || msd <= -2 ? std::pow(10.0, msd) : 1.0;
+}
+
+double tick_font_units(double page_width) {
+  PLFLT default_mm = 0, height_mm = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  plgchr(&default_mm, &height_mm);
+  plgspa(&x0, &x1, &y0, &y1);
+  return x1 > x0 ? 1.317 * height_mm * page_width / (x1 - x0) : 23.0;
+}
+
+double text_width(const std::string& text, double font_units) {
+  double em = 0;
+  for (unsigned char c : text) {
+    if ((c & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte: the code point was counted
+    em += c == ' ' || c == '.' || c == ',' ? 0.35 : 0.65;
+  }
+  return em * font_units;
+}
+
+double linear_tick_that_fits(double lo, double hi, double frame_width, double font_units) {
+  if (!(hi > lo) || !(frame_width > 0) || !std::isfinite(lo) || !std::isfinite(hi)) return 0;
+  double tick = plplot_default_tick(hi - lo);
+  if (labels_stand_apart(lo, hi, tick, frame_width, font_units)) return 0;
+  for (int i = 0; i < 6; ++i) {  // ×10 at most two and a half times over: two labels always stand apart by then
+    tick = next_nice(tick);
+    if (labels_stand_apart(lo, hi, tick, frame_width, font_units)) break;
+  }
+  return tick;
+}
+
+}  // namespace dtes::report::detail
