@@ -152,6 +152,26 @@ TEST(FigureChecks, ALogAxisSpansAtMostTwelveDecades) {
   EXPECT_EQ(dtes::report::kMaxLogDecades, 12);
 }
 
+// A log axis over one decade between two (a cut rate per size decade from 3 mm to 3 cm, 2 × 10⁻⁵ to 8 × 10⁻⁴ a day)
+// showed one label on each axis: it is widened to whole decades, two or more labelled on each.
+TEST(FigureChecks, ALogAxisShowsAtLeastTwoLabelledDecades) {
+  Figure f{"debris_cuts_by_source", "Cut rate by source and particle size", "particle diameter, decade centre [m]",
+           "cuts per strand per day in the decade", {}, true, true, false, "", {}};
+  f.series = {Series{"Kessler NASA-90/91 debris", {3.16e-3, 1e-2, 3.16e-2}, {8e-4, 1.2e-4, 2e-5}}};
+  std::string svg;
+  dtes::report::figure_geometry(f, &svg);
+  const auto fig = parse_svg_figure(svg);
+  int x_labels = 0, y_labels = 0;
+  for (const auto& t : fig.texts) {
+    if (t.vertical || t.text.rfind("10^", 0) != 0) continue;
+    if (t.y1() < fig.fy0) ++x_labels;
+    else if (t.x1() < fig.fx0) ++y_labels;
+  }
+  EXPECT_GE(x_labels, 2);
+  EXPECT_GE(y_labels, 2);
+  EXPECT_EQ(figure_problems(fig, f.id), std::vector<std::string>{}) << problems_text(figure_problems(fig, f.id));
+}
+
 // A tornado's frame beside its input names is narrow (about 390 units): PLplot's 0.2 interval over −1 … 0.1 wrote
 // "−1.0−0.8−0.6−0.4−0.2 0.0" as one string; the interval is widened until the labels stand apart.
 TEST(FigureChecks, TickLabelsOnANarrowFrameStandApart) {

@@ -96,13 +96,15 @@ struct Range {
   void finalize(bool log_axis) {
     if (!std::isfinite(lo)) { lo = 0; hi = 1; return; }
     if (log_axis) {
-      // A log axis is labelled at decades only: one spanning less than a decade is widened to whole decades so at
+      // A log axis is labelled at decades only: one holding fewer than two is widened to whole decades so at
       // least two labelled ticks show; a wider one keeps its data's extent (a curve to 2.5 × 10⁴ on an axis to 10⁵
       // looks cut short) with a margin, so that nothing lies on the frame.
       // At most kMaxLogDecades below the top, whatever lies lower: a survival of 10⁻²²⁴ at one knot made an axis of
       // 230 decades, its labels one black smear; the curves run off the frame's bottom instead.
       lo = std::max(lo, hi - kMaxLogDecades);
-      if (hi - lo < 1) {
+      // Fewer than two whole decades inside (a span of one decade between two of them showed a single label on each
+      // axis of a cut-rate-by-size figure): widened to whole decades, so that two or more are labelled.
+      if (std::floor(hi) - std::ceil(lo) < 1) {
         lo = std::floor(lo + 1e-9);
         hi = std::ceil(hi - 1e-9);
         if (hi <= lo) hi = lo + 1;
