@@ -93,6 +93,28 @@ TEST(Outputs, TwoObjectivesWriteTheParetoSetAndFront) {
   EXPECT_TRUE(front);
 }
 
+// No design meets the constraints (a tether under 1 g): exit 0, no best.json, and neither stderr nor the report says
+// there is one; stdout says there is no feasible design and gives the closest (was a bare "null", and stderr listed a
+// best.json it had not written).
+TEST(Outputs, NoFeasibleDesignWritesNoBestMissionAndSaysSo) {
+  const auto dir = test::fresh_temp_dir("optimize", "infeasible");
+  nlohmann::json doc = knots_problem("LN_COBYLA");
+  doc["constraints"][0]["at_most"] = 1e-3;
+  doc["solver"]["max_evaluations"] = 6;
+  const auto run = test::dtes_run({"optimize", write_problem(dir, doc).string(), "-o", (dir / "out").string()});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/best.json"));
+  EXPECT_NE(run.err.find("no best.json: no feasible design"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("(best.json"), std::string::npos) << run.err;
+  const nlohmann::json printed = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(printed["no_feasible_design"].get<bool>());
+  EXPECT_EQ(printed["closest"]["farthest_constraint"].get<std::string>().find("survivability.tether_mass_kg"), 0u)
+      << printed.dump();
+  const std::string md = io::read_file((dir / "out/opt.md").string());
+  EXPECT_NE(md.find("there is no best.json"), std::string::npos);
+  EXPECT_EQ(md.find("the answer's mission file is best.json"), std::string::npos);
+}
+
 TEST(Outputs, BadInputExitsTwoNamingThePathAndWritesNothing) {
   const auto dir = test::fresh_temp_dir("optimize", "bad");
   nlohmann::json doc = knots_problem("LN_COBYLA");
