@@ -68,6 +68,17 @@ Mission PointMissions::operator()(std::size_t p, SweepRow* in) const {
         throw InputError("--vary " + (k < s_.vary_specs.size() ? s_.vary_specs[k] : ptr), e.location(),
                          fmt::format("sweep point {} ({}): {}", p, where, e.message()));
     }
+    // A field a --sample drew: that --sample's value; a continuous draw of an integer field says how to sample one.
+    for (const DispersedInput& d : s_.dispersion.inputs) {
+      if (!e.structured() || e.location() != d.pointer) continue;
+      const bool fraction = d.distribution.kind != DistributionKind::choice &&
+                            e.message().find("expected an integer") != std::string::npos;
+      throw InputError("--sample " + d.spec, e.location(),
+                       fmt::format("sweep point {} ({}): {}{}", p, where, e.message(),
+                                   fraction ? " (a continuous distribution draws fractions: sample an integer field "
+                                              "with choice:[a,b,c])"
+                                            : ""));
+    }
     throw InputError(fmt::format("sweep point {} ({}): {}", p, where, e.what()));
   }
 }
