@@ -66,3 +66,28 @@ TEST(SuccessFigure, ProbabilitiesOfZeroAndOneStandOffTheFrame) {
   EXPECT_GE(points, 3u);
   EXPECT_EQ(dtes::test::figure_problems(dtes::test::parse_svg_figure(svg), "success_1.svg"), std::vector<std::string>{});
 }
+
+// The tornado: bars by |ρ| from the bottom up, inputs named on the axis, and the legend's entries in the bars' order
+// from the top down (the largest |ρ| first), each saying whether it lies within the independence band.
+TEST(TornadoFigure, LegendStandsInTheBarsOrder) {
+  nlohmann::json s;
+  s["groups"] = nlohmann::json::array({{{"grid", nlohmann::json::object()},
+                                        {"sensitivity", {{"survivability.tether_mass_kg",
+                                                          {{"/tether/diameter_m", 0.97},
+                                                           {"/debris/flux_scale", -0.02},
+                                                           {"/tether/knots", -0.4}}}}},
+                                        {"columns", {{"survivability.tether_mass_kg", {{"n", 101}}}}}}});
+  const auto figures = dtes::cli::detail::tornado_figures(s, {"survivability.tether_mass_kg"});
+  ASSERT_EQ(figures.size(), 1u);
+  const auto& f = figures[0];
+  ASSERT_EQ(f.series.size(), 3u);
+  EXPECT_EQ(f.series[0].name, "ρ = 0.97");  // the top bar (y = 3) first
+  EXPECT_EQ(f.series[1].name, "ρ = −0.4");
+  EXPECT_EQ(f.series[2].name, "ρ = −0.02 (within noise)");  // |ρ| < 1.96/√100 = 0.196
+  for (std::size_t k = 1; k < f.series.size(); ++k) EXPECT_GT(f.series[k - 1].y[0], f.series[k].y[0]);
+  EXPECT_NE(f.caption.find("inside it (no evidence of an influence): `/debris/flux_scale`"), std::string::npos)
+      << f.caption;
+  std::string svg;
+  dtes::report::figure_geometry(f, &svg);
+  EXPECT_EQ(dtes::test::figure_problems(dtes::test::parse_svg_figure(svg), f.id), std::vector<std::string>{});
+}

@@ -166,13 +166,14 @@ std::vector<report::Figure> tornado_figures(const nlohmann::json& s, const std::
     f.title = "Sensitivity of " + label;
     f.x_label = "Spearman rank correlation with the result";
     std::string within;
-    for (std::size_t i = 0; i < bars.size(); ++i) {
+    for (std::size_t i = 0; i < bars.size(); ++i)
+      if (std::abs(bars[i].second) < noise) within += fmt::format("{}`{}`", within.empty() ? "" : ", ", bars[i].first);
+    // Series from the top bar down, so that the legend's entries stand in the bars' order.
+    for (std::size_t i = bars.size(); i-- > 0;) {
       const double y = static_cast<double>(i + 1), r = bars[i].second;
-      const bool significant = std::abs(r) >= noise;
-      f.series.push_back({fmt::format("ρ = {}{}", report::num(r, 3), significant ? "" : " (within noise)"),
+      f.series.push_back({fmt::format("ρ = {}{}", report::num(r, 3), std::abs(r) >= noise ? "" : " (within noise)"),
                           {0, r, r, 0, 0}, {y - 0.35, y - 0.35, y + 0.35, y + 0.35, y - 0.35}, false});
       f.y_names.emplace_back(y, sweep_column_label(bars[i].first));
-      if (!significant) within += fmt::format("{}`{}`", within.empty() ? "" : ", ", bars[i].first);
     }
     const double top = static_cast<double>(bars.size()) + 0.6;
     f.bands.push_back({fmt::format("noise: |ρ| < {} (independent, 95 %)", report::num(noise, 2)), {-noise, noise},
