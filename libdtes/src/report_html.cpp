@@ -83,7 +83,18 @@ padding-bottom:4px}
 figure{margin:1em 0 2em}figure svg{width:100%;height:auto;border:1px solid #ddd}figcaption{font-style:italic}
 .note{background:#f6f6f0;border-left:4px solid #bba;padding:4px 10px}
 .warnings{background:#fff3e0;border:1px solid #e0a050;padding:4px 14px}
-code{background:#f0f0f0;padding:0 3px})";
+code{background:#f0f0f0;padding:0 3px}
+td.pass{background:#e3f2e1;font-weight:bold}td.fail{background:#fbe3e1;font-weight:bold}
+td.marginal{background:#fff3d6;font-weight:bold})";
+
+// A cell that is a verdict alone (PASS, FAIL; a deployment's nominal, marginal, fails…) is shaded, so that a
+// compliance matrix reads at a glance; the word stays, for print and for readers who do not see the colour.
+std::string verdict_cell(const std::string& c) {
+  if (c == "PASS" || c == "nominal") return "<td class=\"pass\">";
+  if (c == "FAIL" || c.rfind("fails", 0) == 0) return "<td class=\"fail\">";
+  if (c == "marginal" || c.rfind("marginal:", 0) == 0) return "<td class=\"marginal\">";
+  return "<td>";
+}
 
 }  // namespace
 
@@ -112,7 +123,7 @@ std::string to_html(const Document& doc, const std::function<std::string(const F
         o << "</tr>\n";
         for (const auto& r : t->rows) {
           o << "<tr>";
-          for (const auto& c : r) o << "<td>" << inline_markup(c) << "</td>";
+          for (const auto& c : r) o << verdict_cell(c) << inline_markup(c) << "</td>";
           o << "</tr>\n";
         }
         o << "</table>\n";

@@ -159,6 +159,25 @@ TEST(Report, HtmlIsSelfContainedWithEveryFigureInline) {
   EXPECT_EQ(count("<svg"), count("</svg>"));
 }
 
+// A compliance matrix reads at a glance: a cell that is a verdict alone is shaded by it, the word kept; a cell that
+// merely mentions one is not.
+TEST(Report, HtmlShadesVerdictCells) {
+  Document d;
+  d.title = "T";
+  Table t;
+  t.header = {"rule", "verdict"};
+  t.rows = {{"FCC", "PASS"}, {"ISO", "FAIL"}, {"deployment", "marginal: slack events (marginal)"},
+            {"deployment", "nominal"}, {"note", "PASS or FAIL per rule"}};
+  d.add_section("S").table(std::move(t));
+  const auto html = to_html(d, [](const Figure& f) { return figure_svg(f); });
+  EXPECT_NE(html.find("<td class=\"pass\">PASS</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"fail\">FAIL</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"marginal\">marginal: slack events (marginal)</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"pass\">nominal</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>PASS or FAIL per rule</td>"), std::string::npos);
+  EXPECT_NE(html.find("td.fail{"), std::string::npos);  // the style that shades them is in the page
+}
+
 TEST(Report, TextKeepsBulletsAsAListAndDropsMarkdownEmphasis) {
   // Issue #25 item 9: the text report ran the Assumptions bullets into one paragraph.
   Document d;
