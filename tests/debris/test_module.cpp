@@ -185,6 +185,17 @@ TEST(Module, ReportSectionHasFluxPlotTablesAndTrades) {
   EXPECT_GE(tables, 5);    // cut rate, decades, two trades, generated tables
   EXPECT_TRUE(psi_note);
   EXPECT_NE(report::to_markdown(doc).find("Cut rate on one strand"), std::string::npos);
+  const std::string md = report::to_markdown(doc);
+  EXPECT_NE(md.find("survives with probability exp(−N) = "), std::string::npos) << md;
+  // A survival below what is printed reads as a bound, and a band whose ends print alike is said once.
+  const auto long_s = parse(R"({"flux":[{"kind":"kessler","year":1997,"f107_sfu":150},{"kind":"grun"}],
+      "max_diameter_m":0.01, "mission_days": 100})", c);
+  report::Document long_doc;
+  add_report_section(long_doc, c, long_s, run(long_s, c));
+  const std::string long_md = report::to_markdown(long_doc);
+  EXPECT_NE(long_md.find("survives with probability exp(−N) < 10⁻¹² (across the band: < 10⁻¹² throughout)"),
+            std::string::npos) << long_md;
+  EXPECT_EQ(long_md.find("= <"), std::string::npos);
 }
 
 // Each bad /debris section is its own test case, so one failure does not hide the rest.

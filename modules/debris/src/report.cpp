@@ -189,13 +189,17 @@ void add_rate_tables(report::Section& sec, const Settings& s, const Result& r) {
   }
   sec.table(wt);
   add_environment_table(sec, s, r);
-  if (r.mission_days)
+  if (r.mission_days) {
+    // A bound ("< 10⁻¹²") reads "exp(−N) < 10⁻¹²", not "= < 10⁻¹²"; a band whose ends print alike is said once.
+    auto stated = [](const std::string& v) { return v.rfind('<', 0) == 0 || v.rfind('>', 0) == 0 ? " " + v : " = " + v; };
+    const std::string lo = report::probability(std::exp(-r.band_high_cuts_per_day * *r.mission_days), 3),
+                      hi = report::probability(std::exp(-r.band_low_cuts_per_day * *r.mission_days), 3);
     sec.paragraph(fmt::format("Over the {}-day mission a single strand expects {} cuts and survives with probability "
-                              "exp(−N) = {} (band {} – {}).",
+                              "exp(−N){} (across the band: {}).",
                               num(*r.mission_days, 4), num(r.total.cuts_per_day * *r.mission_days, 4),
-                              report::probability(*r.single_strand_survival, 3),
-                              report::probability(std::exp(-r.band_high_cuts_per_day * *r.mission_days), 3),
-                              report::probability(std::exp(-r.band_low_cuts_per_day * *r.mission_days), 3)));
+                              stated(report::probability(*r.single_strand_survival, 3)),
+                              lo == hi ? lo + " throughout" : lo + " to " + hi));
+  }
 }
 
 void add_decade_table(report::Section& sec, const Settings& s, const Result& r) {
