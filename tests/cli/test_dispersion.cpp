@@ -303,10 +303,6 @@ TEST(DispersionCli, BadUsageExitsTwoNamingTheOption) {
       {{"--vary", "/tether/knots=[1,2]", "--seed", "4"}, "--seed"},
       // A normal that reaches below zero: the sample is named with the field and what was expected.
       {{"--sample", "/tether/diameter_m=normal:1e-4:1e-3", "--samples", "50"}, "/tether/diameter_m"},
-      // An integer field drawn from a continuous distribution: the --sample is named, and how to sample one.
-      {{"--sample", "/tether/knots=uniform:1:100", "--samples", "5"},
-       "--sample /tether/knots=uniform:1:100: /tether/knots: sweep point 0"},
-      {{"--sample", "/tether/knots=uniform:1:100", "--samples", "5"}, "sample an integer field with choice:[a,b,c]"},
   };
   for (const auto& [extra, needle] : cases) {
     const auto r = sweep_run(extra);

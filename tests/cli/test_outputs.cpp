@@ -223,3 +223,15 @@ TEST(Merge, RefusesATruncatedShard) {
   spit(shards[0], text.substr(0, text.rfind('\n', end_line - 2) + 1));  // the last row lost too
   expect_refused(merge_run(d / "m.csv", shards), d / "m.csv", "shard_1.csv", "missing");
 }
+
+// An integer field (knots) drawn from a continuous distribution: refused, exit 2, naming that --sample and saying how
+// an integer field is sampled (choice:[a,b,c]); nothing written.
+TEST(DispersionCli, AnIntegerFieldDrawnFromAContinuousDistributionSaysHowToSampleIt) {
+  const fs::path out = fs::temp_directory_path() / ("dtes_int_sample_" + std::to_string(::getpid()) + ".csv");
+  const CliRun r = dtes_run({"sweep", kBaseline, "--analyses", "survivability", "--quiet", "--sample",
+                             "/tether/knots=uniform:1:100", "--samples", "5", "--out", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--sample /tether/knots=uniform:1:100: /tether/knots: sweep point 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sample an integer field with choice:[a,b,c]"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -15,6 +15,18 @@ using dtes::report::date_ticks;
 namespace {
 // The figures' convention, computed independently of the renderer: 1970 + days since the Unix epoch / 365.25.
 double decimal_year(const std::string& iso) { return 1970.0 + *dtes::parse_utc(iso) / 86400.0 / 365.25; }
+
+// The lifetime's decay-by-date figure from `from` to `to`: the centre of mass from 500 km to 120 km.
+dtes::report::Figure decay_by_date(const std::string& from, const std::string& to) {
+  dtes::report::Figure f;
+  f.id = "decay_by_date";
+  f.title = "Decay against the date";
+  f.x_label = "date (UTC)";
+  f.y_label = "altitude [km]";
+  f.x_dates = true;
+  f.series.push_back({"centre of mass", {decimal_year(from), decimal_year(to)}, {500, 120}, false});
+  return f;
+}
 }  // namespace
 
 TEST(DateAxis, AFiveMonthDecayIsLabelledByMonth) {
@@ -69,14 +81,8 @@ TEST(DateAxis, LongerSpansStepMonthsThenYearsAndReadAsIncreasingDates) {
 TEST(DateAxis, DrawnLabelsStandApart) {
   for (const auto& [from, to] : {std::pair{"1997-01-01", "1997-12-10"}, std::pair{"2027-03-01", "2027-08-20"},
                                  std::pair{"2027-01-15", "2028-06-30"}, std::pair{"1997-01-01", "2069-03-01"}}) {
-    dtes::report::Figure f;
-    f.id = "decay_by_date";
-    f.title = "Decay against the date";
-    f.x_label = "date (UTC)";
-    f.y_label = "altitude [km]";
-    f.x_dates = true;
-    f.series.push_back({"centre of mass", {decimal_year(from), decimal_year(to)}, {700, 120}, false});
-    f.series.push_back({"lower end", {decimal_year(from), decimal_year(to)}, {690, 110}, false});
+    dtes::report::Figure f = decay_by_date(from, to);
+    f.series.push_back({"lower end", {decimal_year(from), decimal_year(to)}, {490, 110}, false});
     std::string svg;
     const auto g = dtes::report::figure_geometry(f, &svg);
     ASSERT_GE(g.x_date_ticks.size(), 2u) << from;
@@ -92,13 +98,7 @@ TEST(DateAxis, DegenerateOrAbsurdSpansGiveNoTicks) {
 }
 
 TEST(DateAxis, AFigureWithDatesDrawsTheCalendarTicksNotNumbers) {
-  dtes::report::Figure f;
-  f.id = "decay_by_date";
-  f.title = "Decay against the date";
-  f.x_label = "date (UTC)";
-  f.y_label = "altitude [km]";
-  f.x_dates = true;
-  f.series.push_back({"centre of mass", {decimal_year("2027-03-01"), decimal_year("2027-08-20")}, {500, 120}, false});
+  const dtes::report::Figure f = decay_by_date("2027-03-01", "2027-08-20");
   std::string svg;
   const auto g = dtes::report::figure_geometry(f, &svg);
   ASSERT_GE(g.x_date_ticks.size(), 5u);
