@@ -131,19 +131,32 @@ TEST(FigureChecks, ALogAxisSpansAtMostTwelveDecades) {
   }
   f.series = {s};
   f.markers = {{Marker::Axis::y, 0.9, "target 90 %"}};
+  // The y axis's decade labels: how many, and the lowest exponent.
+  auto y_decades = [](const dtes::test::SvgFigure& fig) {
+    int lowest = 0, labels = 0;
+    for (const auto& t : fig.texts)
+      if (t.x1() < fig.fx0 && !t.vertical && t.text.rfind("10^", 0) == 0) {
+        ++labels;
+        lowest = std::min(lowest, std::atoi(t.text.c_str() + 3));
+      }
+    return std::pair{labels, lowest};
+  };
   std::string svg;
   const auto g = dtes::report::figure_geometry(f, &svg);
   const auto fig = parse_svg_figure(svg);
   EXPECT_EQ(figure_problems(fig, f.id), std::vector<std::string>{}) << problems_text(figure_problems(fig, f.id));
-  int lowest = 0, labels = 0;
-  for (const auto& t : fig.texts)
-    if (t.x1() < fig.fx0 && !t.vertical && t.text.rfind("10^", 0) == 0) {
-      ++labels;
-      lowest = std::min(lowest, std::atoi(t.text.c_str() + 3));
-    }
+  const auto [labels, lowest] = y_decades(fig);
   EXPECT_LE(labels, 14);  // 10⁰ … 10⁻¹² and at most one more for the margin
   EXPECT_GE(lowest, -13);
   EXPECT_LE(lowest, -11);  // and the axis does go down the twelve decades
+  // A figure may ask for fewer (the survival-vs-knots figure: 8).
+  f.log_decades = 8;
+  std::string svg8;
+  dtes::report::figure_geometry(f, &svg8);
+  const auto [labels8, lowest8] = y_decades(parse_svg_figure(svg8));
+  EXPECT_LE(labels8, 10);
+  EXPECT_GE(lowest8, -9);
+  EXPECT_LE(lowest8, -7);
   // The curve runs off the frame's bottom rather than being squeezed into it: some of its points lie below.
   ASSERT_FALSE(g.polylines.empty());
   EXPECT_TRUE(std::any_of(g.polylines[0].begin(), g.polylines[0].end(),

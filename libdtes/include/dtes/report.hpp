@@ -72,6 +72,9 @@ struct Figure {
   // Set: the y axis is categorical (a tornado's inputs, a success chart's criteria): each name is written at its y
   // on the left of the frame instead of numeric ticks (issue #25 item 7).
   std::vector<std::pair<double, std::string>> y_names;
+  // A logarithmic axis spans at most this many decades below its top (a figure whose question lives in the upper
+  // decades, survival against a 90 % target, asks for fewer).
+  double log_decades = kMaxLogDecades;
 };
 
 // Something the reader must see before the numbers (slack while "stable", a mission longer than the orbit lasts, a

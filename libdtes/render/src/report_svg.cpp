@@ -93,15 +93,15 @@ std::mutex plplot_mutex;  // PLplot keeps global state: one plot at a time
 struct Range {
   double lo = INFINITY, hi = -INFINITY;
   void add(double v) { if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); } }
-  void finalize(bool log_axis) {
+  void finalize(bool log_axis, double max_decades) {
     if (!std::isfinite(lo)) { lo = 0; hi = 1; return; }
     if (log_axis) {
       // A log axis is labelled at decades only: one holding fewer than two is widened to whole decades so at
       // least two labelled ticks show; a wider one keeps its data's extent (a curve to 2.5 × 10⁴ on an axis to 10⁵
       // looks cut short) with a margin, so that nothing lies on the frame.
-      // At most kMaxLogDecades below the top, whatever lies lower: a survival of 10⁻²²⁴ at one knot made an axis of
-      // 230 decades, its labels one black smear; the curves run off the frame's bottom instead.
-      lo = std::max(lo, hi - kMaxLogDecades);
+      // At most max_decades (Figure::log_decades) below the top, whatever lies lower: a survival of 10⁻²²⁴ at one
+      // knot made an axis of 230 decades, its labels one black smear; the curves run off the frame's bottom instead.
+      lo = std::max(lo, hi - max_decades);
       // Fewer than two whole decades inside (a span of one decade between two of them showed a single label on each
       // axis of a cut-rate-by-size figure): widened to whole decades, so that two or more are labelled.
       if (std::floor(hi) - std::ceil(lo) < 1) {
@@ -171,8 +171,8 @@ void find_ranges(LinePlot& p) {
       }
   // A marker the caption promises must be on the plot even when it lies beyond the data.
   for (const auto& mk : fig.markers) (mk.axis == Marker::Axis::x ? xr.add(tx(mk.value)) : yr.add(ty(mk.value)));
-  xr.finalize(fig.log_x);
-  yr.finalize(fig.log_y);
+  xr.finalize(fig.log_x, fig.log_decades);
+  yr.finalize(fig.log_y, fig.log_decades);
   // A marker on a range end (a decade the axis was widened to) would be drawn on the frame and hidden by it.
   for (const auto& mk : fig.markers) {
     Range& r = mk.axis == Marker::Axis::x ? xr : yr;

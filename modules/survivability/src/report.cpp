@@ -201,8 +201,11 @@ void add_knots_figure(report::Section& sec, const Common& common, const Result& 
                            fk.log_y ? fmt::format(" (not drawn on the logarithmic survival axis, used because the "
                                                   "best survival is {})", pct(best))
                                     : "");
+  // The sizing question lives near the target: 8 decades of survival (to 10⁻⁸) show where each curve rises, and
+  // nine labels stand apart where thirteen crowded.
+  fk.log_decades = 8;
   if (fk.log_y) {
-    // The renderer draws kMaxLogDecades below the top of what is on the axis (curves, band, target): say where what
+    // The renderer draws log_decades below the top of what is on the axis (curves, band, target): say where what
     // lies lower (the fewest knots) leaves it.
     double top = r.target, lowest = r.target;
     auto take = [&](const std::vector<double>& ys) {
@@ -213,10 +216,10 @@ void add_knots_figure(report::Section& sec, const Common& common, const Result& 
     take(r.paper_vs_knots);
     if (!r.rate_bands.empty())
       for (const auto& c : r.rate_bands.front().cases) take(c.accumulating_vs_knots);
-    if (std::log10(top) - std::log10(lowest) > report::kMaxLogDecades)
+    if (std::log10(top) - std::log10(lowest) > fk.log_decades)
       fk.caption += fmt::format(" The axis spans {} decades: survival under about {} (the fewest knots; down to {}) "
                                 "runs off its bottom.",
-                                num(report::kMaxLogDecades), num(top * std::pow(10.0, -report::kMaxLogDecades), 2),
+                                num(fk.log_decades), num(top * std::pow(10.0, -fk.log_decades), 2),
                                 num(lowest, 2));
   }
   if (!r.rate_bands.empty()) {
