@@ -159,15 +159,7 @@ template <class System>
 void dopri5_pi_segment(System&& sys, S& x, double t, double t_end, double& dt, double tol, Counts& n) {
   using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<S>, Checker, PiStepAdjuster>;
   odeint::dense_output_runge_kutta<Controlled> dense{Controlled(Checker{tol, tol}, PiStepAdjuster{})};
-  dense.initialize(x, t, dt);
-  while (dense.current_time() < t_end) {
-    if (dense.current_time() + dense.current_time_step() > t_end)
-      dense.initialize(dense.current_state(), dense.current_time(), t_end - dense.current_time());
-    dense.do_step(sys);
-    ++n.steps;
-  }
-  x = dense.current_state();
-  dt = dense.current_time_step();
+  step_segment(dense, sys, x, t, t_end, dt, n);
 }
 
 Counts integrate(Method method, double tol) {

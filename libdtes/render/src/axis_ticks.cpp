@@ -18,21 +18,10 @@ namespace {
 
 // PLplot 5.15's default interval (plbox.c, pldtik): from the range's leading digits, 2, 1, 0.5 or 0.2 × 10^⌊log r⌋.
 double plplot_default_tick(double range) {
-  double t1 = std::log10(range);
-  double np = std::floor(t1);
-  t1 -= np;
-  double t2 = 2.0;
-  if (t1 > 0.7781512503) {
-    t2 = 2.0;
-  } else if (t1 > 0.4771212549) {
-    t2 = 1.0;
-  } else if (t1 > 0.1760912591) {
-    t2 = 5.0;
-    np -= 1;
-  } else {
-    np -= 1;
-  }
-  return t2 * std::pow(10.0, np);
+  const double np = std::floor(std::log10(range)), t1 = std::log10(range) - np;
+  if (t1 > 0.7781512503) return 2.0 * std::pow(10.0, np);         // a range of 6–10 × 10^np
+  if (t1 > 0.4771212549) return 1.0 * std::pow(10.0, np);         // 3–6
+  return (t1 > 0.1760912591 ? 5.0 : 2.0) * std::pow(10.0, np - 1);  // 1.5–3, 1–1.5
 }
 
 // The next interval of the 1-2-5 sequence above `tick`.

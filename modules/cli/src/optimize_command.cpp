@@ -102,20 +102,19 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   write_optimization(o, dir, stem);
   const optimize::Outcome& r = o.outcome;
   const nlohmann::json s = optimize::to_json(o.problem, r);
+  const bool none = s["no_feasible_design"].get<bool>();
   if (!quiet) {
     err << fmt::format("dtes: {}: stopped: {} ({} designs)\n", o.problem.solver.algorithm, r.stop_reason,
                        r.evaluations.size());
-    const bool none = s["no_feasible_design"].get<bool>();
     if (none) err << fmt::format("dtes: no feasible design found; closest: {}\n", r.closest_constraint);
     err << fmt::format("dtes: wrote {}/ ({}evaluations.csv, optimization.json, {}.md)\n", dir.string(),
                        none ? "no best.json: no feasible design; " : "best.json, ", stem);
   }
   // stdout: the answer (design, objectives, constraints), or what says there is none and the closest design.
-  if (s["no_feasible_design"].get<bool>())
-    out << nlohmann::json{{"no_feasible_design", true}, {"closest", s.value("closest", nlohmann::json(nullptr))}}.dump(2)
-        << "\n";
-  else
-    out << s["best"].dump(2) << "\n";
+  const nlohmann::json answer =
+      none ? nlohmann::json{{"no_feasible_design", true}, {"closest", s.value("closest", nlohmann::json(nullptr))}}
+           : s["best"];
+  out << answer.dump(2) << "\n";
   return 0;
 }
 

@@ -191,7 +191,9 @@ void add_rate_tables(report::Section& sec, const Settings& s, const Result& r) {
   add_environment_table(sec, s, r);
   if (r.mission_days) {
     // A bound ("< 10⁻¹²") reads "exp(−N) < 10⁻¹²", not "= < 10⁻¹²"; a band whose ends print alike is said once.
-    auto stated = [](const std::string& v) { return v.rfind('<', 0) == 0 || v.rfind('>', 0) == 0 ? " " + v : " = " + v; };
+    auto stated = [](const std::string& v) {
+      return v.rfind('<', 0) == 0 || v.rfind('>', 0) == 0 ? " " + v : " = " + v;
+    };
     const std::string lo = report::probability(std::exp(-r.band_high_cuts_per_day * *r.mission_days), 3),
                       hi = report::probability(std::exp(-r.band_low_cuts_per_day * *r.mission_days), 3);
     sec.paragraph(fmt::format("Over the {}-day mission a single strand expects {} cuts and survives with probability "

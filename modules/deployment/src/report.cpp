@@ -174,7 +174,8 @@ void add_deployment_figures(report::Section& sec, const Common& common, const Se
                     "z₂ − z_cm [m] (toward the Earth)", {}, false, false, true,
                     std::string("Locus of the subsatellite relative to the centre of mass") +
                         (paper ? " (the paper's Fig. 7, right)." : ".") +
-                        " Equal scales on both axes where the locus is not a sliver; the note under the title says which.", {}};
+                        " Equal scales on both axes where the locus is not a sliver; the note under the title says "
+                        "which.", {}};
   report::Series st{"tension", {}, {}, false}, sa{"θ", {}, {}, false}, sl{"subsatellite", {}, {}, false};
   report::Series sp{"φ", {}, {}, false};
   const double M1 = common.main.mass_kg, M2 = common.sub.mass_kg, M = M1 + M2;

@@ -37,10 +37,10 @@ struct FigureGeometry {
 };
 
 // Calendar ticks for an axis from lo to hi in decimal years (Julian years from 1970, as Figure::x_dates) on a frame
-// frame_width page units wide (a line figure's is 632), labels font_units high (23 on a one-legend page): under two years, month starts every 1, 2, 3, 6 or 12 months
-// labelled "Mar 2027" on the first tick and on Januaries, "May" between; from two years, year starts every 1, 2, 5,
-// 10, … years labelled "2027"; the smallest step whose labels stand apart (half an em between neighbours) and are at
-// most 8.
+// frame_width page units wide (a line figure's is 632), labels font_units high (23 on a one-legend page): under two
+// years, month starts every 1, 2, 3, 6 or 12 months labelled "Mar 2027" on the first tick and on Januaries, "May"
+// between; from two years, year starts every 1, 2, 5, 10, … years labelled "2027"; the smallest step whose labels
+// stand apart (half an em between neighbours) and are at most 8.
 struct DateTick {
   double x = 0;  // decimal year of the month's or year's first day, 00:00 UTC
   std::string label;
