@@ -37,6 +37,25 @@ class Diagnostics {
     reduced_mass_kg_ = reduced_mass_kg;
     axial_stiffness_N_ = axial_stiffness_N;
   }
+  // Massless model: slack intervals come from the located switches (slack_begins / slack_ends), and one counts
+  // only if its depth l₀ − (l − d) exceeded the integration's length tolerance atol + rtol·l at some observation.
+  // Shallower, the integration does not resolve whether the tether was slack at all: the explicit pair's error on
+  // the stiff axial mode (≈ the tolerance in l) exceeds the stretch when the tension is near zero, and such
+  // switches vanish at a tighter tolerance (MODEL.md §6.1). Those are Result::unresolved_slack_*.
+  void use_located_switches(double absolute_tolerance, double relative_tolerance) {
+    located_ = true;
+    atol_ = absolute_tolerance;
+    rtol_ = relative_tolerance;
+  }
+  void slack_begins(double t_s) {
+    slack_since_ = t_s;
+    depth_max_ = 0;
+    resolved_ = false;
+  }
+  void slack_ends(double t_s, double free_length_m) {
+    if (slack_since_ < 0) return;
+    if (close_slack(t_s)) snap_until_ = t_s + axial_period_s(free_length_m);
+  }
 
   // One sample; samples come in non-decreasing time (trapezoid average). x_cm is the caller's centre-of-mass x
   // (two bodies, or every bead node). Returns true if the run should stop.
@@ -88,7 +107,10 @@ class Diagnostics {
   // On-station mean tension and tension/length half-ranges, left at 0 if nothing was seen on station; a slack
   // interval still open at the end counts to the last sample.
   void finish() {
-    if (slack_since_ >= 0) res_.longest_slack_s = std::max(res_.longest_slack_s, t_last_ - slack_since_);
+    if (slack_since_ >= 0) {
+      if (located_) close_slack(t_last_);
+      else res_.longest_slack_s = std::max(res_.longest_slack_s, t_last_ - slack_since_);
+    }
     if (station_time_ > 0) res_.on_station_mean_tension_N = tension_sum_ / station_time_;
     if (tension_max_ > 0) res_.on_station_tension_half_range_N = 0.5 * (tension_max_ - tension_min_);
     if (length_max_ > 0) res_.on_station_length_half_range_m = 0.5 * (length_max_ - length_min_);
@@ -108,17 +130,48 @@ class Diagnostics {
   bool was_taut_ = false;
   double slack_since_ = -1, snap_until_ = -1, t_last_ = 0;
   double reduced_mass_kg_ = 0, axial_stiffness_N_ = 0;
+  bool located_ = false, resolved_ = false;  // located_: the massless model's switches and depth test
+  double atol_ = 0, rtol_ = 0, depth_max_ = 0;
+
+  double axial_period_s(double free_length_m) const {
+    return axial_stiffness_N_ > 0 ? 2.0 * constants::pi * std::sqrt(reduced_mass_kg_ * free_length_m / axial_stiffness_N_)
+                                  : 0.0;
+  }
+  // Ends the open slack interval at t_s; true if it counted (resolved).
+  bool close_slack(double t_s) {
+    const double start = slack_since_;
+    slack_since_ = -1;
+    if (!resolved_) {
+      ++res_.unresolved_slack_switches;
+      res_.unresolved_slack_max_depth_m = std::max(res_.unresolved_slack_max_depth_m, depth_max_);
+      if (res_.unresolved_slack_first_s < 0) res_.unresolved_slack_first_s = start;
+      res_.unresolved_slack_last_s = t_s;
+      return false;
+    }
+    ++res_.slack_events;
+    res_.longest_slack_s = std::max(res_.longest_slack_s, t_s - start);
+    res_.max_slack_depth_m = std::max(res_.max_slack_depth_m, depth_max_);
+    return true;
+  }
 
   void observe_slack(const Sample& q) {
     t_last_ = q.t_s;
+    if (located_) {
+      if (slack_since_ >= 0) {
+        const double depth = q.free_length_m - (q.length_m - q.damper_extension_m);
+        depth_max_ = std::max(depth_max_, depth);
+        if (depth > atol_ + rtol_ * std::abs(q.length_m)) resolved_ = true;
+      } else if (q.tension_N > 0 && q.t_s <= snap_until_ && q.tension_N > res_.snap_load_N) {
+        res_.snap_load_N = q.tension_N;
+        res_.t_snap_load_s = q.t_s;
+      }
+      return;
+    }
     if (q.tension_N > 0) {
       if (slack_since_ >= 0) {
         res_.longest_slack_s = std::max(res_.longest_slack_s, q.t_s - slack_since_);
         slack_since_ = -1;
-        const double period = axial_stiffness_N_ > 0
-                                  ? 2.0 * constants::pi * std::sqrt(reduced_mass_kg_ * q.free_length_m / axial_stiffness_N_)
-                                  : 0.0;
-        snap_until_ = q.t_s + period;
+        snap_until_ = q.t_s + axial_period_s(q.free_length_m);
       }
       if (q.t_s <= snap_until_ && q.tension_N > res_.snap_load_N) {
         res_.snap_load_N = q.tension_N;

@@ -38,6 +38,14 @@ nlohmann::json to_json(const Result& r) {
   j["final_free_length_m"] = r.final_free_length_m;
   j["slack_events"] = r.slack_events;
   j["longest_slack_s"] = r.longest_slack_s;
+  if (r.bead_count == 0) {  // the massless model's depth test (diagnostics.hpp)
+    j["max_slack_depth_m"] = r.max_slack_depth_m;
+    j["unresolved_slack_switches"] = r.unresolved_slack_switches;
+    if (r.unresolved_slack_switches > 0)
+      j["unresolved_slack"] = {{"max_depth_m", r.unresolved_slack_max_depth_m},
+                               {"first_s", r.unresolved_slack_first_s},
+                               {"last_s", r.unresolved_slack_last_s}};
+  }
   j["snap_load_N"] = r.snap_load_N;
   j["t_snap_load_s"] = r.t_snap_load_s >= 0 ? nlohmann::json(r.t_snap_load_s) : nlohmann::json(nullptr);
   if (r.spool_lock_speed_m_s >= 0) j["spool_lock_speed_m_s"] = r.spool_lock_speed_m_s;

@@ -83,6 +83,16 @@ void add_deployment_intro(report::Section& sec, const Settings& s, const Result&
 }
 
 // The results table, with the paper's column beside the paper's case only.
+// The slack-event count, with the switches too shallow to resolve (not counted: diagnostics.hpp) beside it.
+std::string slack_events_cell(const Result& r) {
+  if (r.unresolved_slack_switches == 0) return std::to_string(r.slack_events);
+  const std::string first = report::num(r.unresolved_slack_first_s, 4), last = report::num(r.unresolved_slack_last_s, 4);
+  return fmt::format("{} (and {} ≤ {} m deep {}, within the integration's length tolerance: not resolved, not counted)",
+                     r.slack_events, report::count_of(r.unresolved_slack_switches, "switch", "switches"),
+                     report::num(r.unresolved_slack_max_depth_m, 2),
+                     first == last ? fmt::format("at t = {} s", first) : fmt::format("at t = {}–{} s", first, last));
+}
+
 report::Table deployment_results_table(const Common& common, const Settings& s, const Result& r) {
   using report::num;
   const bool beads = s.tether_model == TetherModel::beads;
@@ -107,7 +117,7 @@ report::Table deployment_results_table(const Common& common, const Settings& s, 
        r.t_deployed_s >= 0 ? num(r.t_deployed_s, 5) : "-", ""},
       {"max swing |x₂ − x_cm| [m]", num(r.max_swing_m, 4), "≤ 1 000"},
       {"final length (stretched) [m]", num(r.final_length_m, 6), ""},
-      {"slack events", std::to_string(r.slack_events), ""},
+      {"slack events", slack_events_cell(r), ""},
       {common.is_paper_case() ? "paper's reel-out criterion (z₂ never below its initial value)"
                               : "reel-out criterion (z₂ never below its initial value)",
        r.stable ? "met" : "violated", "met"},
@@ -119,6 +129,8 @@ report::Table deployment_results_table(const Common& common, const Settings& s, 
       {"tension margin (breaking load / max tension)", r.max_tension_N > 0 ? num(r.breaking_load_N / r.max_tension_N, 3) : "-", ""},
   };
   if (r.dimensions == 3) fig.rows.push_back({"out-of-plane amplitude after the stop [rad]", num(r.out_of_plane_amplitude_rad, 3), ""});
+  if (r.bead_count == 0 && r.slack_events > 0)
+    fig.rows.push_back({"deepest slack: free length − tether length [m]", num(r.max_slack_depth_m, 3), ""});
   if (r.bead_count > 0) {
     fig.rows.push_back({"beads (lumped-mass tether) / segment length [m] / bead mass [kg]",
                         std::to_string(r.bead_count) + " / " + num(r.bead_segment_length_m, 4) + " / " +

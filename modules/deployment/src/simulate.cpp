@@ -87,6 +87,7 @@ class TwoBodyRun {
     // --- diagnostics at one time point ---
     diag_.emplace(res_, z2_initial, st.stop_when_unstable);
     diag_->set_axial_mode(cm.reduced_mass_kg(), p_.EA);
+    diag_->use_located_switches(st.absolute_tolerance, st.relative_tolerance);
 
     // Segment ends: knots inside the run, then the end.
     for (double k : reel.breakpoints_s())
@@ -302,7 +303,8 @@ class TwoBodyRun {
       if (!past_end || t_stop < t_seg_end) restart();
       else t_ = t_seg_end;
     } else if (switched) {
-      if (taut_) ++res_.slack_events;
+      if (taut_) diag_->slack_begins(t_);  // counted when it ends, if resolved (diagnostics.hpp)
+      else diag_->slack_ends(t_, last_observed_.free_length_m);
       taut_ = !taut_;
       armed_ = false;
       if (!past_end || t_stop < t_seg_end) restart();

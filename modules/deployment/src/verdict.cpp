@@ -112,8 +112,12 @@ void assess_slack(Assessment& a, const Result& r, const VerdictCriteria& c) {
                               : r.slack_events >= c.marginal_slack_events ? VerdictLevel::marginal
                                                                          : VerdictLevel::nominal;
   a.add(events, "slack_events",
-        fmt::format("{} (marginal from {}, fails above {})", report::count_of(r.slack_events, "slack event"),
-                    c.marginal_slack_events, c.fail_slack_events));
+        fmt::format("{} (marginal from {}, fails above {}){}", report::count_of(r.slack_events, "slack event"),
+                    c.marginal_slack_events, c.fail_slack_events,
+                    r.unresolved_slack_switches > 0
+                        ? fmt::format("; not counted: {} within the integration's length tolerance",
+                                      report::count_of(r.unresolved_slack_switches, "switch", "switches"))
+                        : std::string()));
   if (r.slack_events > 0) {
     const double limit_s = c.fail_slack_orbit_fraction * r.orbital_period_s;
     a.add(r.longest_slack_s > limit_s ? VerdictLevel::fails : VerdictLevel::nominal, "longest_slack",

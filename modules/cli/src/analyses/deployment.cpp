@@ -41,6 +41,20 @@ AnalysisDescriptor deployment_descriptor() {
                                reason.level == deployment::VerdictLevel::fails ? "fails" : "is marginal",
                                deployment::verdict_criterion_prose(reason.criterion), reason.text),
                    "/deployment/verdict"});
+    // Switches too shallow for the integration to resolve (diagnostics.hpp): not counted, but the tension there is
+    // at the run's noise level, so say where and how to check.
+    if (dr.unresolved_slack_switches > 0) {
+      const std::string first = num(dr.unresolved_slack_first_s, 4), last = num(dr.unresolved_slack_last_s, 4);
+      w.push_back({"slack_unresolved",
+                   fmt::format("{} {}, at most {} m deep, within the integration's length tolerance (atol + rtol·l): "
+                               "the tension there is near zero and below what the run resolves: not counted as "
+                               "slack events; rerun with a tolerance 100 times tighter to resolve it",
+                               report::count_of(dr.unresolved_slack_switches, "taut/slack switch", "taut/slack switches"),
+                               first == last ? fmt::format("at t = {} s", first)
+                                             : fmt::format("between t = {} s and {} s", first, last),
+                               num(dr.unresolved_slack_max_depth_m, 2)),
+                   "/deployment/relative_tolerance"});
+    }
     const double max_deg = dr.max_libration_rad * 180 / constants::pi;
     if (max_deg > kLibrationWarningDeg)
       w.push_back({"large_libration",

@@ -151,8 +151,14 @@ struct Result {
   double max_swing_m = 0;               // max |x2 − x_cm| over the run
   double final_length_m = 0;            // actual (stretched) length at the end of the run
   double final_free_length_m = 0;
-  int slack_events = 0;                 // taut → slack transitions
+  int slack_events = 0;                 // taut → slack transitions (massless: resolved ones only, below)
   double longest_slack_s = 0;           // longest slack interval (from the located switches and samples)
+  double max_slack_depth_m = 0;         // massless: deepest slack l₀ − (l − d) over the counted intervals
+  // Massless model: slack intervals whose depth l₀ − (l − d) never exceeded the integration's length tolerance
+  // atol + rtol·l are below what the run resolves (near-zero tension chattering at the error level: they vanish
+  // at a tighter tolerance, MODEL.md §6.1). Not counted in slack_events, the longest slack or the snap load.
+  int unresolved_slack_switches = 0;
+  double unresolved_slack_max_depth_m = 0, unresolved_slack_first_s = -1, unresolved_slack_last_s = -1;
   // Snap load: the peak tension within one axial period after the tether came taut again (0: never slack).
   double snap_load_N = 0, t_snap_load_s = -1;
   double spool_lock_speed_m_s = -1;     // deployer: exit speed l̇₀ just before the spool locked (−1: never locked)
