@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "dtes/cli/mission.hpp"
@@ -92,4 +93,38 @@ TEST(ReportContent, HtmlReportInlinesEveryFigure) {
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
   fs::remove_all(dir);
+}
+
+// A verdict whose limit lies inside its percentile's 95 % interval is warned about and its matrix row says so; the
+// warning names the field that sets the draws (MODEL.md §15). And slack too shallow to resolve is warned about with
+// the tolerance's path (MODEL.md §6.1): the two CubeSats at the default 1e-8 chatter at the start.
+TEST(ReportContent, UnsettledVerdictsAndUnresolvedSlackAreWarned) {
+  auto m = dtes::cli::load_mission((kSource / "mission_configs" / "two_cubesats.json").string(),
+                                   {"/deployment/relative_tolerance=1e-8", "/deployment/absolute_tolerance=1e-8"});
+  const auto r = dtes::cli::run_analyses(m, {dtes::cli::Analysis::deployment, dtes::cli::Analysis::survivability,
+                                             dtes::cli::Analysis::debris, dtes::cli::Analysis::lifetime});
+  const auto w = dtes::cli::mission_warnings(m, r);
+  auto count = [&](const std::string& code, const std::string& path) {
+    return std::count_if(w.begin(), w.end(), [&](const auto& x) { return x.code == code && x.path == path; });
+  };
+  EXPECT_EQ(count("slack_unresolved", "/deployment/relative_tolerance"), 1);
+  ASSERT_TRUE(r.deployment.has_value());
+  EXPECT_EQ(r.deployment->slack_events, 0);
+  ASSERT_TRUE(r.lifetime.has_value());
+  int unsettled = 0, with_interval = 0;
+  auto check = [&](const dtes::lifetime::ComplianceEntry& e) {
+    if (std::isnan(e.interval_low_years)) return;
+    ++with_interval;
+    EXPECT_EQ(e.settled, !(e.interval_low_years <= e.limit_years && e.limit_years <= e.interval_high_years));
+    unsettled += !e.settled;
+  };
+  for (const auto& e : r.lifetime->compliance) check(e);
+  for (const auto& b : r.lifetime->severed.bodies)
+    for (const auto& e : b.compliance) check(e);
+  EXPECT_EQ(with_interval, 6) << "intact and both pieces, two rules each";
+  EXPECT_GT(unsettled, 0) << "two_cubesats' pieces pass the 5-year rule by less than their intervals' width";
+  EXPECT_EQ(count("verdict_unsettled", "/lifetime/monte_carlo/cases"), unsettled);
+  int noted = 0;
+  for (const auto& row : r.lifetime->compliance_matrix) noted += row.basis.find(dtes::lifetime::kUnsettledNote) != std::string::npos;
+  EXPECT_EQ(noted, 2 * unsettled) << "each unsettled verdict's rows: FCC/ESA share the 5-year, ISO/NASA the 25-year";
 }

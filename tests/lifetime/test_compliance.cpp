@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "baseline_mission.hpp"
 #include "dtes/constants.hpp"
@@ -163,4 +164,26 @@ TEST(Compliance, BasisErrorsNameTheField) {
   const std::string p = error({{"basis", "space_weather"}, {"percentile", 0.9}});
   EXPECT_NE(p.find("/lifetime/compliance/percentile"), std::string::npos) << p;
   EXPECT_NE(p.find("space_weather"), std::string::npos) << p;
+}
+
+// The Monte Carlo verdicts carry their percentile's interval (quantile_interval_sorted; 10 cases here, too few for
+// an upper end at the 95th percentile), in years after the end of the mission; a limit inside [low, +inf) is
+// unsettled, one below low settled.
+TEST(Compliance, VerdictsCarryItAndSayWhenTheLimitIsInside) {
+  nlohmann::json sec = lt_test::level_section("high_long_term");
+  const Result r = baseline_run(sec, "2025-01-01", outputs_for({"compliance"}));
+  ASSERT_EQ(r.compliance.size(), 2u);
+  ASSERT_TRUE(r.compliance_monte_carlo.has_value());
+  std::vector<double> days = r.compliance_monte_carlo->lifetime_days;
+  std::sort(days.begin(), days.end());
+  const QuantileInterval q = quantile_interval_sorted(days, 0.95);
+  ASSERT_TRUE(std::isinf(q.high)) << "10 draws: no upper end";
+  for (const ComplianceEntry& e : r.compliance) {
+    const double low_years = std::max(0.0, (r.epoch_unix_s + q.low * constants::seconds_per_day -
+                                            r.end_of_mission_unix_s) / constants::seconds_per_year);
+    EXPECT_NEAR(e.interval_low_years, low_years, 1e-9);
+    EXPECT_TRUE(std::isinf(e.interval_high_years));
+    EXPECT_LE(e.interval_low_years, e.lifetime_years);
+    EXPECT_EQ(e.settled, e.limit_years < e.interval_low_years) << e.limit_years << " vs " << e.interval_low_years;
+  }
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "dtes/constants.hpp"
 #include "dtes/lifetime/model.hpp"
@@ -16,7 +17,13 @@
 namespace dtes::lifetime {
 
 std::vector<ComplianceEntry> compliance_entries(const Settings& s, double decay_unix_s, const std::string& basis,
-                                                double percentile) {
+                                                double percentile, const QuantileInterval* interval) {
+  // Years in orbit after the end of the mission of a decay `days` after the epoch (±inf kept: an open side).
+  const auto years_after = [&](double days) {
+    if (std::isinf(days)) return days;
+    return std::max(0.0, (s.epoch_unix_s + days * constants::seconds_per_day - s.end_of_mission_unix_s) /
+                             constants::seconds_per_year);
+  };
   std::vector<ComplianceEntry> out;
   for (int k = 0; k < kComplianceRules; ++k) {
     ComplianceEntry e;
@@ -30,6 +37,11 @@ std::vector<ComplianceEntry> compliance_entries(const Settings& s, double decay_
     e.pass = e.lifetime_years <= e.limit_years;
     e.down_before_end_of_mission = decay_unix_s < s.end_of_mission_unix_s;
     e.margin_years = e.limit_years - e.lifetime_years;
+    if (interval) {
+      e.interval_low_years = years_after(interval->low);
+      e.interval_high_years = years_after(interval->high);
+      e.settled = !(e.interval_low_years <= e.limit_years && e.limit_years <= e.interval_high_years);
+    }
     out.push_back(e);
   }
   return out;
@@ -85,7 +97,8 @@ DisposalReliability disposal_reliability(const Settings& s, const std::vector<Jo
   return out;
 }
 
-void fill_severed_bodies(const Settings& s, const Common& c, SeveredResult& out, double percentile) {
+void fill_severed_bodies(const Settings& s, const Common& c, SeveredResult& out, double percentile,
+                         bool independent_draws) {
   const char* names[2] = {"main", "sub"};
   const Body* bodies[2] = {&c.main, &c.sub};
   std::vector<double> cuts;
@@ -107,12 +120,19 @@ void fill_severed_bodies(const Settings& s, const Common& c, SeveredResult& out,
     }
     std::sort(days.begin(), days.end());
     b.lifetime_days = quantile_sorted(days, percentile);
+    // Draws independent of each other (one per atmosphere case, or one atmosphere): the percentile's interval; a
+    // side resting on a decay still in orbit at the horizon is open.
+    std::optional<QuantileInterval> interval;
+    if (independent_draws && days.size() > 1 && percentile < 1) {
+      interval = quantile_interval_sorted(days, percentile);
+      if (interval->high >= horizon_from) interval->high = std::numeric_limits<double>::infinity();
+    }
     b.beyond_horizon = b.lifetime_days >= horizon_from;
     b.p05_days = quantile_sorted(days, 0.05);
     b.median_days = quantile_sorted(days, 0.5);
     b.p95_days = quantile_sorted(days, 0.95);
     b.decay_unix_s = s.epoch_unix_s + b.lifetime_days * constants::seconds_per_day;
-    b.compliance = compliance_entries(s, b.decay_unix_s, out.basis, percentile);
+    b.compliance = compliance_entries(s, b.decay_unix_s, out.basis, percentile, interval ? &*interval : nullptr);
     for (int r = 0; r < kComplianceRules; ++r) {
       int pass = 0;
       for (const JointDraw& w : out.draws) pass += complies(s, w.piece_days[p], w.piece_beyond_horizon[p], r);
@@ -269,8 +289,23 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
     std::vector<double> sorted = mc.lifetime_days;
     std::sort(sorted.begin(), sorted.end());
     const double p = quantile_sorted(sorted, percentile);
+    // The interval over the atmosphere cases (a case's draws share its intact decay); not for the ESA method's
+    // worst case over a sweep of start epochs.
+    std::optional<QuantileInterval> interval;
+    if (!esa && cases.size() > 1) {
+      std::vector<double> by_case;
+      double horizon_from = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < sev.draws.size(); j += static_cast<std::size_t>(per_case)) {
+        by_case.push_back(sev.draws[j].intact_days);
+        if (sev.draws[j].intact_beyond_horizon) horizon_from = std::min(horizon_from, sev.draws[j].intact_days);
+      }
+      std::sort(by_case.begin(), by_case.end());
+      interval = quantile_interval_sorted(by_case, percentile);
+      if (interval->high >= horizon_from) interval->high = std::numeric_limits<double>::infinity();
+    }
     r.compliance = compliance_entries(s, s.epoch_unix_s + p * constants::seconds_per_day,
-                                      fmt::format("{} ({:.4g} days from the epoch)", basis, p), percentile);
+                                      fmt::format("{} ({:.4g} days from the epoch)", basis, p), percentile,
+                                      interval ? &*interval : nullptr);
     if (esa) r.compliance_monte_carlo.reset();  // a sweep of start epochs, not a Monte Carlo: the draws hold it
   } else if (nominal) {
     r.compliance = nominal_compliance_entries(s, history_days, r.history_basis);

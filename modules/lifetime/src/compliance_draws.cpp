@@ -189,7 +189,7 @@ SeveredResult run_severed(const Settings& s, const Common& c, const std::vector<
     w.piece_days[p] = w.cut_day + r.lifetime_s / constants::seconds_per_day;
     w.piece_beyond_horizon[p] = r.beyond_horizon;
   }, ctx.threads);
-  fill_severed_bodies(s, c, out, percentile);
+  fill_severed_bodies(s, c, out, percentile, draws_per_case == 1 || cases.size() == 1);
   out.intact_decays = std::move(intact);
   return out;
 }

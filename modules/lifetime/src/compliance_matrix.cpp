@@ -3,6 +3,8 @@
 // JSON (lifetime.compliance_matrix). A requirement the toolkit does not assess is a row saying so and why.
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "dtes/lifetime/model.hpp"
 #include "dtes/mission_common.hpp"
 #include "dtes/report.hpp"
@@ -10,6 +12,15 @@
 namespace dtes::lifetime {
 
 using report::num;
+
+std::string percentile_interval_text(const ComplianceEntry& e) {
+  if (std::isnan(e.interval_low_years)) return "—";
+  const bool lo = !std::isinf(e.interval_low_years), hi = !std::isinf(e.interval_high_years);
+  if (lo && hi) return fmt::format("{}–{} years", num(e.interval_low_years, 3), num(e.interval_high_years, 3));
+  if (lo) return fmt::format("above {} years (too few draws for an upper end)", num(e.interval_low_years, 3));
+  if (hi) return fmt::format("below {} years (too few draws for a lower end)", num(e.interval_high_years, 3));
+  return "none (too few draws)";
+}
 
 namespace {
 
@@ -46,8 +57,9 @@ MatrixRow lifetime_row(const char* requirement, const std::string& clause, const
     m.value = "re-enters " + date + ", before the end of mission";
     m.margin = "—";
   } else {
-    m.value = fmt::format("{}{} years after the end of mission (decay {})", c.beyond_horizon ? "≥ " : "",
-                          num(e.lifetime_years, 3), date);
+    m.value = fmt::format("{}{} years after the end of mission (decay {}{})", c.beyond_horizon ? "≥ " : "",
+                          num(e.lifetime_years, 3), date,
+                          std::isnan(e.interval_low_years) ? "" : "; 95 % interval " + percentile_interval_text(e));
     m.margin = fmt::format("{}{} years", c.beyond_horizon ? "≤ " : "", num(e.margin_years, 3));
     m.value_number = e.lifetime_years;
     m.margin_number = e.margin_years;
@@ -56,6 +68,7 @@ MatrixRow lifetime_row(const char* requirement, const std::string& clause, const
   m.limit_number = e.limit_years;
   m.verdict = e.pass ? "PASS" : "FAIL";
   m.basis = e.basis + note;
+  if (!e.settled) m.basis += kUnsettledNote;
   return m;
 }
 

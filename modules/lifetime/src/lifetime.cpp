@@ -1,5 +1,6 @@
 // The lifetime physics: the atmosphere factory, the system for a tether length, and run() (bands, paper
 // comparison, Monte Carlo). Parsing is in settings.cpp, JSON output in output.cpp.
+#include <boost/math/distributions/binomial.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -83,6 +84,33 @@ double quantile_sorted(const std::vector<double>& v, double p) {
   const std::size_t i = static_cast<std::size_t>(std::floor(x));
   if (i + 1 >= v.size()) return v.back();
   return v[i] + (x - static_cast<double>(i)) * (v[i + 1] - v[i]);
+}
+
+QuantileInterval quantile_interval_sorted(const std::vector<double>& v, double p, double confidence) {
+  // B = #draws below the true p-quantile ~ binomial(n, p); P(x₍ₗ₎ ≤ ξ_p) = P(B ≥ l), P(x₍ᵤ₎ ≥ ξ_p) = P(B ≤ u − 1).
+  // l: the largest rank with F(l − 1) ≤ α/2, u: the smallest with F(u − 1) ≥ 1 − α/2 (1-based ranks).
+  QuantileInterval out;
+  const auto n = static_cast<long>(v.size());
+  if (n == 0 || !(p > 0 && p < 1)) return out;
+  const double tail = 0.5 * (1 - confidence);
+  const boost::math::binomial_distribution<double> b(static_cast<double>(n), p);
+  const auto F = [&](long k) { return boost::math::cdf(b, static_cast<double>(k)); };  // F(k), non-decreasing
+  // Bisections over the monotone conditions (n can be a million cases).
+  long lo = 0, top = n;  // lo: the largest l in [1, n] with F(l − 1) ≤ tail (0: none)
+  while (lo < top) {
+    const long mid = (lo + top + 1) / 2;
+    if (F(mid - 1) <= tail) lo = mid;
+    else top = mid - 1;
+  }
+  long hi = n + 1, bottom = 1;  // hi: the smallest u in [1, n] with F(u − 1) ≥ 1 − tail (n + 1: none)
+  while (bottom < hi) {
+    const long mid = (bottom + hi) / 2;
+    if (F(mid - 1) >= 1 - tail) hi = mid;
+    else bottom = mid + 1;
+  }
+  if (lo >= 1) out.low = v[static_cast<std::size_t>(lo - 1)];
+  if (hi <= n) out.high = v[static_cast<std::size_t>(hi - 1)];
+  return out;
 }
 
 double monte_carlo_phase(std::uint64_t seed, std::size_t i) {

@@ -74,6 +74,11 @@ nlohmann::json verdicts_json(const std::vector<ComplianceEntry>& v) {
                  {"margin_years", e.margin_years},
                  {"down_before_end_of_mission", e.down_before_end_of_mission}});
     if (e.lower_bound) a.back()["lower_bound"] = true;  // censored for the verdicts (verdict_censoring.cpp)
+    if (!std::isnan(e.interval_low_years)) {  // a percentile of draws: its 95 % interval (null: open side)
+      auto side = [](double y) { return std::isinf(y) ? nlohmann::json(nullptr) : nlohmann::json(y); };
+      a.back()["percentile_interval_years"] = {side(e.interval_low_years), side(e.interval_high_years)};
+      a.back()["settled"] = e.settled;
+    }
   }
   return a;
 }

@@ -43,7 +43,8 @@ std::vector<std::string> row(const std::string& configuration, const ComplianceE
                              : beyond_horizon             ? "≤ " + num(e.margin_years, 3)
                                                           : num(e.margin_years, 3);
   return {configuration, std::string(kComplianceRuleNames[static_cast<std::size_t>(e.rule)]), e.pass ? "PASS" : "FAIL",
-          years, num(e.limit_years), margin, date, basis};
+          years, percentile_interval_text(e), num(e.limit_years), margin, date,
+          e.settled ? basis : basis + kUnsettledNote};
 }
 
 // Disposal reliability (NASA 4.8-1, ESA, ISO 24113) and the large-object collisions (NASA 4.5-1), with their bases.
@@ -101,9 +102,10 @@ void add_compliance_section(report::Document& doc, const Result& r) {
     sec.table(std::move(m));
   }
   report::Table t;
-  t.caption = "Orbital lifetime verdicts, each with its basis (percentile, number of draws)";
-  t.header = {"configuration", "rule", "verdict", "years after end of mission", "limit [years]", "margin [years]",
-              "decay date", "basis"};
+  t.caption = "Orbital lifetime verdicts, each with its basis (percentile, number of draws) and the percentile's "
+              "distribution-free 95 % interval from the draws' order statistics (MODEL.md §15)";
+  t.header = {"configuration", "rule", "verdict", "years after end of mission", "its 95 % interval",
+              "limit [years]", "margin [years]", "decay date", "basis"};
   for (const auto& e : r.compliance)
     t.rows.push_back(row("intact", e, false, e.basis));
   for (const auto& b : r.severed.bodies)

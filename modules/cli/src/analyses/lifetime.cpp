@@ -30,6 +30,20 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
                  fmt::format("the mission lasts {} days but the orbit decays after {} days ({})", num(mission_days, 4),
                              num(l.lifetime_days, 4), l.basis),
                  path});
+  // A verdict whose limit lies inside its percentile's interval is not decided by the draws (MODEL.md §15).
+  auto unsettled = [&](const std::string& configuration, const lifetime::ComplianceEntry& e) {
+    if (e.settled) return;
+    w.push_back({"verdict_unsettled",
+                 fmt::format("the {} verdict of the {} ({}: {} years against {}) is not settled by the draws: the "
+                             "percentile's 95 % interval, {}, contains the limit; more draws decide it",
+                             lifetime::kComplianceRuleNames[static_cast<std::size_t>(e.rule)], configuration,
+                             e.pass ? "PASS" : "FAIL", num(e.lifetime_years, 3), num(e.limit_years),
+                             lifetime::percentile_interval_text(e)),
+                 l.monte_carlo ? "/lifetime/monte_carlo/cases" : "/lifetime/compliance/cases"});
+  };
+  for (const auto& e : l.compliance) unsettled("intact system", e);
+  for (const auto& b : l.severed.bodies)
+    for (const auto& e : b.compliance) unsettled(b.body + " body with its remnant", e);
 }
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -190,7 +191,27 @@ struct ComplianceEntry {
   // Censored for the verdicts (Settings::verdict_censoring_rules): lifetime_years and the decay date are lower
   // bounds, margin_years an upper bound; the verdict (FAIL) is exact.
   bool lower_bound = false;
+  // A percentile of random draws: its distribution-free 95 % interval in years after the end of the mission (order
+  // statistics, quantile_interval_sorted; ±inf where the draws are too few for that side, NaN when the basis has no
+  // draws), and whether the limit lies outside it (the verdict is settled by the draws; else more are needed).
+  double interval_low_years = std::numeric_limits<double>::quiet_NaN();
+  double interval_high_years = std::numeric_limits<double>::quiet_NaN();
+  bool settled = true;
 };
+
+// The distribution-free interval of the p-quantile from n sorted independent draws (order statistics: the ranks
+// whose binomial(n, p) tail probabilities are at most (1 − confidence)/2 on each side), in the draws' units;
+// −inf / +inf when n is too small for that side (n = 200, p = 0.95: the 184th and 197th values, 96.7 %).
+struct QuantileInterval {
+  double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
+};
+QuantileInterval quantile_interval_sorted(const std::vector<double>& sorted, double p, double confidence = 0.95);
+// A verdict's percentile interval as the report writes it ("15.9–17.2 years", an open side said; "—" without draws),
+// and what an unsettled verdict's basis adds.
+std::string percentile_interval_text(const ComplianceEntry& e);
+inline constexpr const char* kUnsettledNote = "; the limit lies within the percentile's 95 % interval: more draws to "
+                                              "decide (/lifetime/monte_carlo/cases, or /lifetime/compliance/cases "
+                                              "without it)";
 
 // The tether's severing hazard along a decay (NASA-STD-8719.14 4.8-1, MODEL.md §15), filled by the caller that knows
 // the debris flux and the tether's survivability model (the CLI: debris::cut_rates_at_altitude and survivability's
@@ -379,8 +400,10 @@ void large_object_collisions(Result& r, const Settings& s, const Common& common,
 // compliance_matrix.cpp: the matrix from r.compliance, r.severed (and the large-object collisions when computed).
 std::vector<MatrixRow> compliance_matrix(const Result& r);
 // Verdicts for a decay at `decay_unix_s`.
+// `interval`: the percentile's interval in days from the epoch (quantile_interval_sorted), when the decay is a
+// percentile of random draws.
 std::vector<ComplianceEntry> compliance_entries(const Settings& s, double decay_unix_s, const std::string& basis,
-                                                double percentile);
+                                                double percentile, const QuantileInterval* interval = nullptr);
 // Basis "nominal": the verdicts for the mission's own decay of `decay_days` under `decay_basis` (percentile 0.5).
 std::vector<ComplianceEntry> nominal_compliance_entries(const Settings& s, double decay_days,
                                                         const std::string& decay_basis);
@@ -406,7 +429,9 @@ DecayResult piece_decay(const Settings& s, const Common& common, const Atmospher
                         const JointDraw& w, int piece, bool record_history);
 DisposalReliability disposal_reliability(const Settings& s, const std::vector<JointDraw>& draws, int rule);
 // The per-body percentiles, verdicts and shares passing, and the reliability per rule, from out.draws.
-void fill_severed_bodies(const Settings& s, const Common& common, SeveredResult& out, double percentile);
+// independent_draws: one draw per atmosphere case, or a single case (the percentile's interval is then computed).
+void fill_severed_bodies(const Settings& s, const Common& common, SeveredResult& out, double percentile,
+                         bool independent_draws);
 // The long-term atmosphere of the headline's deterministic basis: the high long-term level when the chosen
 // atmosphere is the activity table at the short-term level, else the chosen atmosphere.
 AtmosphereSpec long_term_spec(const Settings& s);
