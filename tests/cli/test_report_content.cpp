@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "dtes/cli/mission.hpp"
 #include "dtes/error.hpp"
@@ -123,8 +124,46 @@ TEST(ReportContent, UnsettledVerdictsAndUnresolvedSlackAreWarned) {
     for (const auto& e : b.compliance) check(e);
   EXPECT_EQ(with_interval, 6) << "intact and both pieces, two rules each";
   EXPECT_GT(unsettled, 0) << "two_cubesats' pieces pass the 5-year rule by less than their intervals' width";
-  EXPECT_EQ(count("verdict_unsettled", "/lifetime/monte_carlo/cases"), unsettled);
+  int straddling = 0;  // disposal probabilities whose Wilson interval straddles 0.9 (here the 5-year one)
+  for (const auto& d : r.lifetime->severed.reliability) straddling += d.ci_low < 0.9 && d.ci_high > 0.9;
+  EXPECT_EQ(straddling, 1) << "two_cubesats: 0.929 (0.885–0.957) against the 5-year limit";
+  EXPECT_EQ(count("verdict_unsettled", "/lifetime/monte_carlo/cases"), unsettled + straddling);
   int noted = 0;
   for (const auto& row : r.lifetime->compliance_matrix) noted += row.basis.find(dtes::lifetime::kUnsettledNote) != std::string::npos;
   EXPECT_EQ(noted, 2 * unsettled) << "each unsettled verdict's rows: FCC/ESA share the 5-year, ISO/NASA the 25-year";
+}
+
+// Every committed report: each probability of successful disposal whose interval straddles 0.9 and each verdict not
+// settled by its draws is a Warning (dtes_50km has both kinds), one per verdict (the matrix repeats a 5-year verdict
+// for FCC and ESA and a 25-year one for ISO and NASA 4.6-1).
+TEST(ReportContent, EveryCommittedUndecidedVerdictIsWarned) {
+  int straddling_total = 0;
+  for (const auto& dir : fs::directory_iterator(kSource / "reports")) {
+    const fs::path md = dir.path() / (dir.path().filename().string() + ".md");
+    if (!fs::exists(md)) continue;
+    const std::string text = dtes::io::read_file(md);
+    auto count = [&](const std::string& needle) {
+      int n = 0;
+      for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+      return n;
+    };
+    // Matrix rows whose interval straddles 0.9: a 5-year one is ESA's row alone, a 25-year one ISO's and NASA's.
+    int straddling = 0, rows5 = 0, rows25 = 0;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find("the interval straddles 0.9: more draws to decide") == std::string::npos) continue;
+      ++straddling;
+      if (line.find("| 25-year limit") != std::string::npos) ++rows25;
+      else if (line.find("| 5-year limit") != std::string::npos) ++rows5;
+    }
+    EXPECT_EQ(rows5 + rows25, straddling) << md;
+    EXPECT_EQ(rows25 % 2, 0) << md;
+    EXPECT_EQ(count("probability of successful disposal against the"), rows5 + rows25 / 2) << md;
+    straddling_total += straddling;
+    const int percentile_warnings = count("is not settled by the draws: the percentile's 95 % interval");
+    const int noted_rows = count("the limit lies within the percentile's 95 % interval");
+    // Each unsettled verdict: its matrix rows (two per rule) and its row of the verdicts table.
+    EXPECT_EQ(noted_rows, 3 * percentile_warnings) << md;
+  }
+  EXPECT_GT(straddling_total, 0) << "dtes_50km's 25-year disposal probability (0.91, 0.862–0.942) straddles 0.9";
 }

@@ -44,6 +44,20 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
   for (const auto& e : l.compliance) unsettled("intact system", e);
   for (const auto& b : l.severed.bodies)
     for (const auto& e : b.compliance) unsettled(b.body + " body with its remnant", e);
+  // The probability of successful disposal against 0.9 when its Wilson interval straddles 0.9 (the matrix row says
+  // "more draws to decide"); only where the matrix was computed.
+  if (!l.compliance_matrix.empty())
+    for (int k = 0; k < lifetime::kComplianceRules; ++k) {
+      const lifetime::DisposalReliability& d = l.severed.reliability[k];
+      if (d.draws > 0 && d.ci_low < 0.9 && d.ci_high > 0.9)
+        w.push_back({"verdict_unsettled",
+                     fmt::format("the probability of successful disposal against the {}-year limit ({}, 95 % "
+                                 "interval {}–{} over {} draws) is not settled against 0.9 by the draws; more draws "
+                                 "decide it",
+                                 num(lifetime::kComplianceLimitYears[static_cast<std::size_t>(k)]), num(d.probability, 3),
+                                 num(d.ci_low, 3), num(d.ci_high, 3), d.draws),
+                     l.monte_carlo ? "/lifetime/monte_carlo/cases" : "/lifetime/compliance/cases"});
+    }
 }
 }  // namespace
 
