@@ -46,6 +46,25 @@ TEST(Init, CubesatPairIsTheTwoCubesatsTwoKilometreSingleStrandAt500km) {
             std::string::npos) << notes;
 }
 
+// The starter is a design its notes can stand behind: its deployment is nominal (the notes: about 6° after the stop,
+// where the paper's 0.5 m/s would leave 34°) and its orbit outlives its 30-day mission (about 43 days).
+TEST(Init, CubesatPairDeploysNominallyAndOutlivesItsMission) {
+  const auto dir = dtes::test::fresh_temp_dir("init", "cubesat_verdicts");
+  const std::string file = (dir / "starter.json").string();
+  ASSERT_EQ(dtes_run({"init", "--kind", "cubesat-pair", "--out", file}).code, 0);
+  auto m = load(file);
+  const auto r = dtes::cli::run_analyses(m, {dtes::cli::Analysis::deployment, dtes::cli::Analysis::lifetime});
+  ASSERT_TRUE(r.deployment && r.lifetime);
+  EXPECT_EQ(r.deployment->verdict.level, dtes::deployment::VerdictLevel::nominal);
+  EXPECT_NEAR(r.deployment->libration_amplitude_rad * 180 / M_PI, 6, 1);
+  EXPECT_NEAR(r.lifetime->lifetime_days, 43, 1);
+  for (const auto& w : dtes::cli::mission_warnings(m, r)) EXPECT_NE(w.code, "mission_outlives_orbit") << w.message;
+  auto fast = dtes::cli::load_mission(file, {"/deployment/law/exit_velocity_m_s=0.5"});
+  const auto rf = dtes::cli::run_analyses(fast, {dtes::cli::Analysis::deployment});
+  EXPECT_NEAR(rf.deployment->libration_amplitude_rad * 180 / M_PI, 34, 1) << "what the notes say 0.5 m/s gives";
+  EXPECT_EQ(rf.deployment->verdict.level, dtes::deployment::VerdictLevel::fails);
+}
+
 // Without /orbit/epoch_utc every decay date counts from the assumed 1997-01-01: a warning says so before the numbers.
 TEST(Init, AnAssumedEpochIsAWarning) {
   const auto dir = dtes::test::fresh_temp_dir("init", "epoch");

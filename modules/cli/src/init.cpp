@@ -41,15 +41,15 @@ StarterMission cubesat_pair() {
        {{"law",
          {{"kind", "constant_then_brake"},
           {"initial_length_m", 1},
-          {"exit_velocity_m_s", 0.5},
+          {"exit_velocity_m_s", 0.1},
           {"brake_distance_m", 100},
           {"final_length_m", 2000}}},
         {"on_station_s", 20000}}},
       {"debris",
        {{"flux", json::array({{{"kind", "kessler"}, {"year", 2026}, {"f107_sfu", 150}},
                               {{"kind", "grun"}, {"particle_density_kg_m3", 2500}}})},
-        {"mission_days", 365}}},
-      {"survivability", {{"mission_days", 365}, {"target", 0.9}}},
+        {"mission_days", 30}}},
+      {"survivability", {{"mission_days", 30}, {"target", 0.9}}},
       {"lifetime", {{"atmosphere", {{"kind", "activity_table"}, {"level", "moderate"}}}}}};
   s.notes = {
       "/orbit/altitude_km 500: a typical CubeSat rideshare altitude; the radius is a_WGS84 + 500 km and the rate "
@@ -62,11 +62,14 @@ StarterMission cubesat_pair() {
       "/bodies/sub: a 1U CubeSat, 1.33 kg (CDS 1U limit), drag area 0.1 m x 0.1 m",
       "/tether/material dyneema_sk75: E, density, breaking stress from DSM's SK75 data sheet (see dtes help "
       "materials); 0.5 mm single strand, no knots (/tether/strands 1)",
-      "/deployment/law: constant 0.5 m/s (the paper's exit velocity), braking over the last 100 m to stop at 2 km",
+      "/deployment/law: constant 0.1 m/s, braking over the last 100 m to stop at 2 km (5.8 h); the paper's 0.5 m/s, "
+      "sized for 20 km, leaves this 2 km tether librating at 34 deg after the stop (the deployment verdict fails above "
+      "30 deg), 0.1 m/s at about 6 deg (nominal)",
       "/debris/flux: the standard models, Kessler 1997 orbital debris at F10.7 = 150 sfu (solar-cycle mean) and "
       "Grun 1985 meteoroids at 2500 kg/m^3",
-      "/debris/mission_days, /survivability/mission_days 365: a one-year mission; survival of the single strand "
-      "from the debris cut rate",
+      "/debris/mission_days, /survivability/mission_days 30: a one-month tether experiment; the 2 km tether's drag "
+      "brings the pair down in about 43 days at moderate activity, so a longer mission would outlive its orbit; "
+      "survival of the single strand from the debris cut rate (one strand cannot reach 90 %: see /tether/strands)",
       "/lifetime/atmosphere: the activity table at moderate solar activity (low/high_long_term/high_short_term are "
       "the alternatives; the report gives every level)"};
   return s;
@@ -89,7 +92,7 @@ StarterMission paper_baseline() {
        {{"law",
          {{"kind", "constant_then_brake"},
           {"initial_length_m", 1},
-          {"exit_velocity_m_s", 0.5},
+          {"exit_velocity_m_s", 0.1},
           {"brake_length_m", 19500},
           {"final_length_m", 20000}}}}},
       {"survivability", {{"mission_days", 10}, {"cuts_per_strand_per_day", 20}, {"target", 0.9}}},
