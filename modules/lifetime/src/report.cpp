@@ -178,19 +178,7 @@ void add_decay_history(report::Section& sec, const Result& r) {
                             format_utc_date(r.epoch_unix_s),
                             format_utc_date(r.epoch_unix_s + (r.time_days.empty() ? 0 : r.time_days.back()) * 86400));
     sec.figure(f);
-    // The decay history with dates: about ten rows, and the last.
-    report::Table h;
-    h.caption = fmt::format("Decay history with dates ({})", r.history_basis);
-    h.header = {"date", "time [days]", "centre of mass [km]", "lower end [km]"};
-    const std::size_t n = r.time_days.size(), step = std::max<std::size_t>(1, n / 10);
-    for (std::size_t i = 0; i < n; i += step)
-      if (i + step / 2 < n || i == 0)
-        h.rows.push_back({format_utc_date(r.epoch_unix_s + r.time_days[i] * 86400), num(r.time_days[i], 4),
-                          num(r.cm_altitude_km[i], 4), num(r.lower_altitude_km[i], 4)});
-    if (n > 1)
-      h.rows.push_back({format_utc_date(r.epoch_unix_s + r.time_days[n - 1] * 86400), num(r.time_days[n - 1], 4),
-                        num(r.cm_altitude_km[n - 1], 4), num(r.lower_altitude_km[n - 1], 4)});
-    sec.table(h);
+    add_decay_history_table(sec, r);
     add_decay_history_by_date(sec, r);
 }
 

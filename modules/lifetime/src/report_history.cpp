@@ -29,6 +29,26 @@ double decimal_year(double unix_s) { return 1970.0 + unix_s / constants::seconds
 
 }  // namespace
 
+void add_decay_history_table(report::Section& sec, const Result& r) {
+  // Evenly spaced in time, interpolated: rows at every n/10-th accepted step bunched in the last day (the final
+  // 200 km go in hours) and repeated its date and its day to four digits.
+  const auto& t = r.time_days;
+  if (t.empty()) return;
+  report::Table h;
+  h.caption = fmt::format("Decay history with dates ({}): ten times evenly spaced from the epoch, and the re-entry",
+                          r.history_basis);
+  h.header = {"date", "time [days]", "centre of mass [km]", "lower end [km]"};
+  auto row = [&](double d) {
+    h.rows.push_back({format_utc_date(r.epoch_unix_s + d * constants::seconds_per_day), report::num(d, 4),
+                      report::num(at_time(t, r.cm_altitude_km, d), 4),
+                      report::num(at_time(t, r.lower_altitude_km, d), 4)});
+  };
+  const double end = t.back();
+  for (int k = 0; k < 10 && end > 0; ++k) row(k * end / 10);
+  row(end);
+  sec.table(h);
+}
+
 void add_decay_history_by_date(report::Section& sec, const Result& r) {
   const auto& t = r.time_days;
   if (t.size() < 2) return;

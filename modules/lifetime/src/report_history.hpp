@@ -5,6 +5,8 @@
 namespace dtes::lifetime {
 
 void add_decay_history_by_date(report::Section& sec, const Result& r);
+// The decay history with dates: ten times evenly spaced from the epoch, and the re-entry.
+void add_decay_history_table(report::Section& sec, const Result& r);
 
 // The end of mission's basis in the reader's words (report_compliance.cpp): the JSON's end_of_mission_source names
 // the defaulted key ("mission_duration_days default 0"); the report says what was assumed.
