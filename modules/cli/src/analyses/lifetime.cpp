@@ -52,10 +52,10 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
       if (d.draws > 0 && d.ci_low < 0.9 && d.ci_high > 0.9)
         w.push_back({"verdict_unsettled",
                      fmt::format("the probability of successful disposal against the {}-year limit ({}, 95 % "
-                                 "interval {}–{} over {} draws) is not settled against 0.9 by the draws; more draws "
+                                 "interval {}–{} over {}) is not settled against 0.9 by the draws; more draws "
                                  "decide it",
                                  num(lifetime::kComplianceLimitYears[static_cast<std::size_t>(k)]), num(d.probability, 3),
-                                 num(d.ci_low, 3), num(d.ci_high, 3), d.draws),
+                                 num(d.ci_low, 3), num(d.ci_high, 3), report::count_of(d.draws, "draw")),
                      l.monte_carlo ? "/lifetime/monte_carlo/cases" : "/lifetime/compliance/cases"});
     }
 }
