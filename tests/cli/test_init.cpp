@@ -56,6 +56,8 @@ TEST(Init, CubesatPairDeploysNominallyAndOutlivesItsMission) {
   const auto r = dtes::cli::run_analyses(m, {dtes::cli::Analysis::deployment, dtes::cli::Analysis::lifetime});
   ASSERT_TRUE(r.deployment && r.lifetime);
   EXPECT_EQ(r.deployment->verdict.level, dtes::deployment::VerdictLevel::nominal);
+  EXPECT_EQ(r.deployment->slack_events, 0);
+  EXPECT_EQ(r.deployment->unresolved_slack_switches, 0) << "the starter's 1e-10 resolves the near-zero tension";
   EXPECT_NEAR(r.deployment->libration_amplitude_rad * 180 / M_PI, 6, 1);
   EXPECT_NEAR(r.lifetime->lifetime_days, 43, 1);
   for (const auto& w : dtes::cli::mission_warnings(m, r)) EXPECT_NE(w.code, "mission_outlives_orbit") << w.message;

@@ -44,7 +44,9 @@ StarterMission cubesat_pair() {
           {"exit_velocity_m_s", 0.1},
           {"brake_distance_m", 100},
           {"final_length_m", 2000}}},
-        {"on_station_s", 20000}}},
+        {"on_station_s", 20000},
+        {"relative_tolerance", 1e-10},
+        {"absolute_tolerance", 1e-10}}},
       {"debris",
        {{"flux", json::array({{{"kind", "kessler"}, {"year", 2026}, {"f107_sfu", 150}},
                               {{"kind", "grun"}, {"particle_density_kg_m3", 2500}}})},
@@ -65,6 +67,9 @@ StarterMission cubesat_pair() {
       "/deployment/law: constant 0.1 m/s, braking over the last 100 m to stop at 2 km (5.8 h); the paper's 0.5 m/s, "
       "sized for 20 km, leaves this 2 km tether librating at 34 deg after the stop (the deployment verdict fails above "
       "30 deg), 0.1 m/s at about 6 deg (nominal)",
+      "/deployment/relative_tolerance, absolute_tolerance 1e-10: the tension starts near zero (about 1e-4 N on the "
+      "first metres); at the default 1e-8 the integration cannot resolve it there and reports (without counting) "
+      "hundreds of taut/slack switches within its tolerance (Warning slack_unresolved); 1e-10 resolves them: none",
       "/debris/flux: the standard models, Kessler 1997 orbital debris at F10.7 = 150 sfu (solar-cycle mean) and "
       "Grun 1985 meteoroids at 2500 kg/m^3",
       "/debris/mission_days, /survivability/mission_days 30: a one-month tether experiment; the 2 km tether's drag "
