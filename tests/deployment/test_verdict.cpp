@@ -150,3 +150,31 @@ TEST(Verdict, CriteriaAreConfigurableAndChecked) {
   const std::string e3 = test::error_of([] { fixture::baseline({"/deployment/verdict={\"libration\": 3}"}); });
   EXPECT_NE(e3.find("/deployment/verdict/libration"), std::string::npos) << e3;
 }
+
+// 3-D: the final libration is the angle from the local vertical, acos(cos θ cos φ), so an out-of-plane swing counts;
+// a 2-D run is judged on |θ| as before.
+TEST(Verdict, ThreeDimensionalLibrationIsTheAngleFromTheLocalVertical) {
+  const VerdictCriteria c;
+  Result r = clean_run();
+  r.dimensions = 3;
+  r.libration_amplitude_rad = 5 * constants::pi / 180;
+  r.out_of_plane_amplitude_rad = 34 * constants::pi / 180;
+  r.vertical_amplitude_rad = std::acos(std::cos(5 * constants::pi / 180) * std::cos(34 * constants::pi / 180));
+  EXPECT_TRUE(has_reason(assess_deployment(r, c, false), "final_libration", VerdictLevel::fails));
+  r.dimensions = 2;  // the same numbers read as a plane run: |θ| = 5° only
+  EXPECT_EQ(assess_deployment(r, c, false).level, VerdictLevel::nominal);
+  // A run: the two CubeSats in 3-D, released 0.5 rad out of the orbit plane. The angle from the vertical bounds both
+  // swings from above (|θ| < 90° here) and their sum from below (the spherical triangle inequality).
+  auto m = cubesat_1km();
+  m.settings.dimensions = 3;
+  m.settings.initial_out_of_plane_angle_rad = 0.5;
+  const Result run3 = run(m.settings, m.common);
+  ASSERT_LT(run3.libration_amplitude_rad, constants::pi / 2);
+  EXPECT_GT(run3.out_of_plane_amplitude_rad, 0.01);
+  EXPECT_GE(run3.vertical_amplitude_rad, run3.libration_amplitude_rad);
+  EXPECT_GE(run3.vertical_amplitude_rad, run3.out_of_plane_amplitude_rad);
+  EXPECT_LE(run3.vertical_amplitude_rad, run3.libration_amplitude_rad + run3.out_of_plane_amplitude_rad);
+  const auto& check = run3.verdict.checks.front();
+  EXPECT_EQ(check.criterion, "final_libration");
+  EXPECT_NE(check.text.find("from the local vertical"), std::string::npos) << check.text;
+}

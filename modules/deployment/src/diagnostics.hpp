@@ -77,6 +77,9 @@ class Diagnostics {
     if (q.t_s >= res_.t_deploy_end_s) {
       res_.libration_amplitude_rad = std::max(res_.libration_amplitude_rad, std::abs(q.theta_rad));
       res_.out_of_plane_amplitude_rad = std::max(res_.out_of_plane_amplitude_rad, std::abs(q.phi_rad));
+      res_.vertical_amplitude_rad = std::max(res_.vertical_amplitude_rad,
+                                             q.phi_rad == 0 ? std::abs(q.theta_rad)
+                                                            : std::acos(std::cos(q.theta_rad) * std::cos(q.phi_rad)));
       tension_min_ = std::min(tension_min_, q.tension_N);
       tension_max_ = std::max(tension_max_, q.tension_N);
       length_min_ = std::min(length_min_, q.length_m);

@@ -32,7 +32,10 @@ nlohmann::json to_json(const Result& r) {
   j["final_length_rate_m_s"] = r.final_length_rate_m_s;
   j["final_exit_velocity_m_s"] = r.final_exit_velocity_m_s;
   j["t_deployed_s"] = r.t_deployed_s >= 0 ? nlohmann::json(r.t_deployed_s) : nlohmann::json(nullptr);
-  if (r.dimensions == 3) j["out_of_plane_amplitude_rad"] = r.out_of_plane_amplitude_rad;
+  if (r.dimensions == 3) {
+    j["out_of_plane_amplitude_rad"] = r.out_of_plane_amplitude_rad;
+    j["vertical_amplitude_rad"] = r.vertical_amplitude_rad;
+  }
   j["max_swing_m"] = r.max_swing_m;
   j["final_length_m"] = r.final_length_m;
   j["final_free_length_m"] = r.final_free_length_m;

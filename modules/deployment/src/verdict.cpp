@@ -132,10 +132,18 @@ void assess_slack(Assessment& a, const Result& r, const VerdictCriteria& c) {
 Verdict assess_deployment(const Result& r, const VerdictCriteria& c, bool passive_deployer, bool paper_case) {
   Verdict v;
   Assessment a(v);
-  const double lib_deg = r.libration_amplitude_rad * 180 / constants::pi;
+  // 3-D: the angle from the local vertical, which holds both the in-plane and the out-of-plane swing.
+  const bool three_d = r.dimensions == 3;
+  const double lib_deg = (three_d ? r.vertical_amplitude_rad : r.libration_amplitude_rad) * 180 / constants::pi;
+  const std::string measured =
+      three_d ? fmt::format("max angle from the local vertical after the stop {}° (in-plane |θ| up to {}°, "
+                            "out-of-plane |φ| up to {}°)",
+                            num(lib_deg, 3), num(r.libration_amplitude_rad * 180 / constants::pi, 3),
+                            num(r.out_of_plane_amplitude_rad * 180 / constants::pi, 3))
+              : fmt::format("max |θ| after the stop {}°", num(lib_deg, 3));
   a.add(Assessment::above(lib_deg, c.marginal_libration_deg, c.fail_libration_deg), "final_libration",
-        fmt::format("max |θ| after the stop {}° (marginal above {}°, fails above {}°)", num(lib_deg, 3),
-                    num(c.marginal_libration_deg), num(c.fail_libration_deg)));
+        fmt::format("{} (marginal above {}°, fails above {}°)", measured, num(c.marginal_libration_deg),
+                    num(c.fail_libration_deg)));
   assess_slack(a, r, c);
   assess_tension(a, r, c);
   a.add(r.collided ? VerdictLevel::fails : VerdictLevel::nominal, "recontact",
