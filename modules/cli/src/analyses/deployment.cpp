@@ -16,6 +16,40 @@ namespace {
 // Libration beyond this during deployment is no longer the small-angle swing the deployment law assumes, and the
 // subsatellite's track departs visibly from the local vertical (a review threshold, stated in the message).
 constexpr double kLibrationWarningDeg = 30;
+
+// The deployment's warnings: the verdict's reasons, unresolved slack, a wide libration.
+void deployment_warnings(const Mission&, const Results& r, std::vector<report::Warning>& w) {
+  if (!r.deployment) return;
+  const auto& dr = *r.deployment;
+  // Every criterion the deployment verdict finds not met (MODEL.md §6.1), each a warning of its own.
+  for (const auto& reason : dr.verdict.reasons)
+    w.push_back({std::string("deployment_") + deployment::verdict_level_name(reason.level),
+                 fmt::format("the deployment {} on {}: {}",
+                             reason.level == deployment::VerdictLevel::fails ? "fails" : "is marginal",
+                             deployment::verdict_criterion_prose(reason.criterion), reason.text),
+                 "/deployment/verdict"});
+  // Switches too shallow for the integration to resolve (diagnostics.hpp): not counted, but the tension there is
+  // at the run's noise level, so say where and how to check.
+  if (dr.unresolved_slack_switches > 0) {
+    const std::string first = num(dr.unresolved_slack_first_s, 4), last = num(dr.unresolved_slack_last_s, 4);
+    w.push_back({"slack_unresolved",
+                 fmt::format("{} {}, at most {} m deep, within the integration's length tolerance (atol + rtol·l): "
+                             "the tension there is near zero and below what the run resolves: not counted as "
+                             "slack events; rerun with a tolerance 100 times tighter to resolve it",
+                             report::count_of(dr.unresolved_slack_switches, "taut/slack switch", "taut/slack switches"),
+                             first == last ? fmt::format("at t = {} s", first)
+                                           : fmt::format("between t = {} s and {} s", first, last),
+                             num(dr.unresolved_slack_max_depth_m, 2)),
+                 "/deployment/relative_tolerance"});
+  }
+  const double max_deg = dr.max_libration_rad * 180 / constants::pi;
+  if (max_deg > kLibrationWarningDeg)
+    w.push_back({"large_libration",
+                 fmt::format("libration reaches {}° during the run (more than {}°)", num(max_deg, 3),
+                             num(kLibrationWarningDeg)),
+                 "/deployment"});
+}
+
 }  // namespace
 
 AnalysisDescriptor deployment_descriptor() {
@@ -31,37 +65,7 @@ AnalysisDescriptor deployment_descriptor() {
                      {"/deployment/law/exit_velocity_m_s", "exit velocity v₀ [m/s]"},
                      {"/deployment/law/brake_length_m", "brake length l₁ [m]"},
                      {"/deployment/initial_swing_rate_rad_s", "initial swing rate W [rad/s]"}};
-  d.warnings = [](const Mission&, const Results& r, std::vector<report::Warning>& w) {
-    if (!r.deployment) return;
-    const auto& dr = *r.deployment;
-    // Every criterion the deployment verdict finds not met (MODEL.md §6.1), each a warning of its own.
-    for (const auto& reason : dr.verdict.reasons)
-      w.push_back({std::string("deployment_") + deployment::verdict_level_name(reason.level),
-                   fmt::format("the deployment {} on {}: {}",
-                               reason.level == deployment::VerdictLevel::fails ? "fails" : "is marginal",
-                               deployment::verdict_criterion_prose(reason.criterion), reason.text),
-                   "/deployment/verdict"});
-    // Switches too shallow for the integration to resolve (diagnostics.hpp): not counted, but the tension there is
-    // at the run's noise level, so say where and how to check.
-    if (dr.unresolved_slack_switches > 0) {
-      const std::string first = num(dr.unresolved_slack_first_s, 4), last = num(dr.unresolved_slack_last_s, 4);
-      w.push_back({"slack_unresolved",
-                   fmt::format("{} {}, at most {} m deep, within the integration's length tolerance (atol + rtol·l): "
-                               "the tension there is near zero and below what the run resolves: not counted as "
-                               "slack events; rerun with a tolerance 100 times tighter to resolve it",
-                               report::count_of(dr.unresolved_slack_switches, "taut/slack switch", "taut/slack switches"),
-                               first == last ? fmt::format("at t = {} s", first)
-                                             : fmt::format("between t = {} s and {} s", first, last),
-                               num(dr.unresolved_slack_max_depth_m, 2)),
-                   "/deployment/relative_tolerance"});
-    }
-    const double max_deg = dr.max_libration_rad * 180 / constants::pi;
-    if (max_deg > kLibrationWarningDeg)
-      w.push_back({"large_libration",
-                   fmt::format("libration reaches {}° during the run (more than {}°)", num(max_deg, 3),
-                               num(kLibrationWarningDeg)),
-                   "/deployment"});
-  };
+  d.warnings = deployment_warnings;
   d.outputs.push_back({"--csv", "FILE", "Write the time series (paper's frame) to FILE as CSV.",
                        [](const std::string& file, const Mission&, const Results& r) {
                          const std::string csv = deployment::time_series_csv(*r.deployment);
