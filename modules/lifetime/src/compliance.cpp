@@ -41,6 +41,7 @@ std::vector<ComplianceEntry> compliance_entries(const Settings& s, double decay_
       e.interval_low_years = years_after(interval->low);
       e.interval_high_years = years_after(interval->high);
       e.settled = !(e.interval_low_years <= e.limit_years && e.limit_years <= e.interval_high_years);
+      e.interval_draws = interval->draws;
     }
     out.push_back(e);
   }

@@ -91,6 +91,7 @@ QuantileInterval quantile_interval_sorted(const std::vector<double>& v, double p
   // l: the largest rank with F(l − 1) ≤ α/2, u: the smallest with F(u − 1) ≥ 1 − α/2 (1-based ranks).
   QuantileInterval out;
   const auto n = static_cast<long>(v.size());
+  out.draws = static_cast<int>(n);
   if (n == 0 || !(p > 0 && p < 1)) return out;
   const double tail = 0.5 * (1 - confidence);
   const boost::math::binomial_distribution<double> b(static_cast<double>(n), p);

@@ -1,6 +1,8 @@
 // Registry entry for the lifetime module: drag orbit lifetime, and lifetime vs tether length.
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "dtes/cli/registry.hpp"
 #include "dtes/cli/schema_help.hpp"
 #include "coupled_models.hpp"
@@ -33,12 +35,23 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
   // A verdict whose limit lies inside its percentile's interval is not decided by the draws (MODEL.md §15).
   auto unsettled = [&](const std::string& configuration, const lifetime::ComplianceEntry& e) {
     if (e.settled) return;
+    // How many draws would: the interval narrows as 1/√N, so its side toward the limit shrinks to the gap at about
+    // N·(side/gap)² (an estimate; an open side gives none).
+    const double gap = std::abs(e.lifetime_years - e.limit_years);
+    const double side = e.limit_years < e.lifetime_years ? e.lifetime_years - e.interval_low_years
+                                                          : e.interval_high_years - e.lifetime_years;
+    std::string more = "more draws decide it";
+    if (gap > 0 && std::isfinite(side) && e.interval_draws > 0)
+      more = fmt::format("more draws decide it: about {} if the percentile stays at {} years (its interval narrows "
+                         "as 1/√N; {} draws now)",
+                         num(std::ceil(e.interval_draws * (side / gap) * (side / gap)), 2), num(e.lifetime_years, 3),
+                         e.interval_draws);
     w.push_back({"verdict_unsettled",
                  fmt::format("the {} verdict of the {} ({}: {} years against {}) is not settled by the draws: the "
-                             "percentile's 95 % interval, {}, contains the limit; more draws decide it",
+                             "percentile's 95 % interval, {}, contains the limit; {}",
                              lifetime::kComplianceRuleNames[static_cast<std::size_t>(e.rule)], configuration,
                              e.pass ? "PASS" : "FAIL", num(e.lifetime_years, 3), num(e.limit_years),
-                             lifetime::percentile_interval_text(e)),
+                             lifetime::percentile_interval_text(e), more),
                  l.monte_carlo ? "/lifetime/monte_carlo/cases" : "/lifetime/compliance/cases"});
   };
   for (const auto& e : l.compliance) unsettled("intact system", e);

@@ -197,6 +197,7 @@ struct ComplianceEntry {
   double interval_low_years = std::numeric_limits<double>::quiet_NaN();
   double interval_high_years = std::numeric_limits<double>::quiet_NaN();
   bool settled = true;
+  int interval_draws = 0;  // the draws the interval is over
 };
 
 // The distribution-free interval of the p-quantile from n sorted independent draws (order statistics: the ranks
@@ -204,6 +205,7 @@ struct ComplianceEntry {
 // −inf / +inf when n is too small for that side (n = 200, p = 0.95: the 184th and 197th values, 96.7 %).
 struct QuantileInterval {
   double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
+  int draws = 0;
 };
 QuantileInterval quantile_interval_sorted(const std::vector<double>& sorted, double p, double confidence = 0.95);
 // A verdict's percentile interval as the report writes it ("15.9–17.2 years", an open side said; "—" without draws),
