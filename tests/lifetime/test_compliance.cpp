@@ -169,7 +169,7 @@ TEST(Compliance, BasisErrorsNameTheField) {
 // The Monte Carlo verdicts carry their percentile's interval (quantile_interval_sorted; 10 cases here, too few for
 // an upper end at the 95th percentile), in years after the end of the mission; a limit inside [low, +inf) is
 // unsettled, one below low settled.
-TEST(Compliance, VerdictsCarryItAndSayWhenTheLimitIsInside) {
+TEST(Compliance, MonteCarloVerdictsCarryTheirPercentileInterval) {
   nlohmann::json sec = lt_test::level_section("high_long_term");
   const Result r = baseline_run(sec, "2025-01-01", outputs_for({"compliance"}));
   ASSERT_EQ(r.compliance.size(), 2u);
