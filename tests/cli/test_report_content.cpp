@@ -116,8 +116,8 @@ TEST(ReportContent, UnsettledVerdictsAndUnresolvedSlackAreWarned) {
   auto check = [&](const dtes::lifetime::ComplianceEntry& e) {
     if (std::isnan(e.interval_low_years)) return;
     ++with_interval;
-    EXPECT_EQ(e.settled, !(e.interval_low_years <= e.limit_years && e.limit_years <= e.interval_high_years));
-    unsettled += !e.settled;
+    EXPECT_EQ(e.settled(), !(e.interval_low_years <= e.limit_years && e.limit_years <= e.interval_high_years));
+    unsettled += !e.settled();
   };
   for (const auto& e : r.lifetime->compliance) check(e);
   for (const auto& b : r.lifetime->severed.bodies)

@@ -184,6 +184,6 @@ TEST(Compliance, MonteCarloVerdictsCarryTheirPercentileInterval) {
     EXPECT_NEAR(e.interval_low_years, low_years, 1e-9);
     EXPECT_TRUE(std::isinf(e.interval_high_years));
     EXPECT_LE(e.interval_low_years, e.lifetime_years);
-    EXPECT_EQ(e.settled, e.limit_years < e.interval_low_years) << e.limit_years << " vs " << e.interval_low_years;
+    EXPECT_EQ(e.settled(), e.limit_years < e.interval_low_years) << e.limit_years << " vs " << e.interval_low_years;
   }
 }

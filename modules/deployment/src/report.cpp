@@ -82,7 +82,6 @@ void add_deployment_intro(report::Section& sec, const Settings& s, const Result&
   if (!s.closed_loop || reference_law(*s.closed_loop)) sec.table(phases);
 }
 
-// The results table, with the paper's column beside the paper's case only.
 // The slack-event count, with the switches too shallow to resolve (not counted: diagnostics.hpp) beside it.
 std::string slack_events_cell(const Result& r) {
   if (r.unresolved_slack_switches == 0) return std::to_string(r.slack_events);
@@ -93,6 +92,7 @@ std::string slack_events_cell(const Result& r) {
                      first == last ? fmt::format("at t = {} s", first) : fmt::format("at t = {}–{} s", first, last));
 }
 
+// The results table, with the paper's column beside the paper's case only.
 report::Table deployment_results_table(const Common& common, const Settings& s, const Result& r) {
   using report::num;
   const bool beads = s.tether_model == TetherModel::beads;

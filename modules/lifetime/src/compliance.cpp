@@ -40,7 +40,6 @@ std::vector<ComplianceEntry> compliance_entries(const Settings& s, double decay_
     if (interval) {
       e.interval_low_years = years_after(interval->low);
       e.interval_high_years = years_after(interval->high);
-      e.settled = !(e.interval_low_years <= e.limit_years && e.limit_years <= e.interval_high_years);
       e.interval_draws = interval->draws;
     }
     out.push_back(e);
@@ -68,6 +67,14 @@ void wilson_interval(double p, int n, double& lo, double& hi) {
   const double half = z / (1 + z2n) * std::sqrt(p * (1 - p) / nn + z2n / (4 * nn));
   lo = std::max(0.0, centre - half);
   hi = std::min(1.0, centre + half);
+}
+
+// The percentile's interval over sorted independent decay days; its upper side is open when it rests on a decay
+// still in orbit at the horizon (horizon_from: the least such day, +inf if none).
+QuantileInterval percentile_interval(const std::vector<double>& sorted_days, double percentile, double horizon_from) {
+  QuantileInterval q = quantile_interval_sorted(sorted_days, percentile);
+  if (q.high >= horizon_from) q.high = std::numeric_limits<double>::infinity();
+  return q;
 }
 
 bool complies(const Settings& s, double decay_days, bool beyond_horizon, int rule) {
@@ -124,10 +131,8 @@ void fill_severed_bodies(const Settings& s, const Common& c, SeveredResult& out,
     // Draws independent of each other (one per atmosphere case, or one atmosphere): the percentile's interval; a
     // side resting on a decay still in orbit at the horizon is open.
     std::optional<QuantileInterval> interval;
-    if (independent_draws && days.size() > 1 && percentile < 1) {
-      interval = quantile_interval_sorted(days, percentile);
-      if (interval->high >= horizon_from) interval->high = std::numeric_limits<double>::infinity();
-    }
+    if (independent_draws && days.size() > 1 && percentile < 1)
+      interval = percentile_interval(days, percentile, horizon_from);
     b.beyond_horizon = b.lifetime_days >= horizon_from;
     b.p05_days = quantile_sorted(days, 0.05);
     b.median_days = quantile_sorted(days, 0.5);
@@ -301,8 +306,7 @@ void run_compliance(Result& r, const Settings& mission, const Common& mission_co
         if (sev.draws[j].intact_beyond_horizon) horizon_from = std::min(horizon_from, sev.draws[j].intact_days);
       }
       std::sort(by_case.begin(), by_case.end());
-      interval = quantile_interval_sorted(by_case, percentile);
-      if (interval->high >= horizon_from) interval->high = std::numeric_limits<double>::infinity();
+      interval = percentile_interval(by_case, percentile, horizon_from);
     }
     r.compliance = compliance_entries(s, s.epoch_unix_s + p * constants::seconds_per_day,
                                       fmt::format("{} ({:.4g} days from the epoch)", basis, p), percentile,

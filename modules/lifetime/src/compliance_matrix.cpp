@@ -68,7 +68,7 @@ MatrixRow lifetime_row(const char* requirement, const std::string& clause, const
   m.limit_number = e.limit_years;
   m.verdict = e.pass ? "PASS" : "FAIL";
   m.basis = e.basis + note;
-  if (!e.settled) m.basis += kUnsettledNote;
+  if (!e.settled()) m.basis += kUnsettledNote;
   return m;
 }
 
@@ -92,7 +92,7 @@ MatrixRow reliability_row(const char* requirement, const std::string& clause, co
   m.basis = fmt::format("{}-year limit; P(cut before re-entry) {}", num(kComplianceLimitYears[rule]),
                         num(d.p_cut_before_reentry, 3));
   if (d.p_cut_before_reentry > 0.99) m.basis += ": this is the severed pieces' compliance";
-  if (d.ci_low < 0.9 && d.ci_high > 0.9) m.basis += "; the interval straddles 0.9: more draws to decide";
+  if (!d.settled()) m.basis += "; the interval straddles 0.9: more draws to decide";
   return m;
 }
 

@@ -77,7 +77,7 @@ nlohmann::json verdicts_json(const std::vector<ComplianceEntry>& v) {
     if (!std::isnan(e.interval_low_years)) {  // a percentile of draws: its 95 % interval (null: open side)
       auto side = [](double y) { return std::isinf(y) ? nlohmann::json(nullptr) : nlohmann::json(y); };
       a.back()["percentile_interval_years"] = {side(e.interval_low_years), side(e.interval_high_years)};
-      a.back()["settled"] = e.settled;
+      a.back()["settled"] = e.settled();
     }
   }
   return a;

@@ -44,7 +44,7 @@ std::vector<std::string> row(const std::string& configuration, const ComplianceE
                                                           : num(e.margin_years, 3);
   return {configuration, std::string(kComplianceRuleNames[static_cast<std::size_t>(e.rule)]), e.pass ? "PASS" : "FAIL",
           years, percentile_interval_text(e), num(e.limit_years), margin, date,
-          e.settled ? basis : basis + kUnsettledNote};
+          e.settled() ? basis : basis + kUnsettledNote};
 }
 
 // Disposal reliability (NASA 4.8-1, ESA, ISO 24113) and the large-object collisions (NASA 4.5-1), with their bases.

@@ -32,9 +32,11 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
                  fmt::format("the mission lasts {} days but the orbit decays after {} days ({})", num(mission_days, 4),
                              num(l.lifetime_days, 4), l.basis),
                  path});
-  // A verdict whose limit lies inside its percentile's interval is not decided by the draws (MODEL.md §15).
+  // A verdict whose limit lies inside its percentile's interval is not decided by the draws (MODEL.md §15); the
+  // warning names the field that sets them.
+  const char* draws_field = l.monte_carlo ? "/lifetime/monte_carlo/cases" : "/lifetime/compliance/cases";
   auto unsettled = [&](const std::string& configuration, const lifetime::ComplianceEntry& e) {
-    if (e.settled) return;
+    if (e.settled()) return;
     // How many draws would: the interval narrows as 1/√N, so its side toward the limit shrinks to the gap at about
     // N·(side/gap)² (an estimate; an open side gives none).
     const double gap = std::abs(e.lifetime_years - e.limit_years);
@@ -52,7 +54,7 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
                              lifetime::kComplianceRuleNames[static_cast<std::size_t>(e.rule)], configuration,
                              e.pass ? "PASS" : "FAIL", num(e.lifetime_years, 3), num(e.limit_years),
                              lifetime::percentile_interval_text(e), more),
-                 l.monte_carlo ? "/lifetime/monte_carlo/cases" : "/lifetime/compliance/cases"});
+                 draws_field});
   };
   for (const auto& e : l.compliance) unsettled("intact system", e);
   for (const auto& b : l.severed.bodies)
@@ -62,14 +64,14 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
   if (!l.compliance_matrix.empty())
     for (int k = 0; k < lifetime::kComplianceRules; ++k) {
       const lifetime::DisposalReliability& d = l.severed.reliability[k];
-      if (d.draws > 0 && d.ci_low < 0.9 && d.ci_high > 0.9)
+      if (d.draws > 0 && !d.settled())
         w.push_back({"verdict_unsettled",
                      fmt::format("the probability of successful disposal against the {}-year limit ({}, 95 % "
                                  "interval {}–{} over {}) is not settled against 0.9 by the draws; more draws "
                                  "decide it",
                                  num(lifetime::kComplianceLimitYears[static_cast<std::size_t>(k)]), num(d.probability, 3),
                                  num(d.ci_low, 3), num(d.ci_high, 3), report::count_of(d.draws, "draw")),
-                     l.monte_carlo ? "/lifetime/monte_carlo/cases" : "/lifetime/compliance/cases"});
+                     draws_field});
     }
 }
 }  // namespace

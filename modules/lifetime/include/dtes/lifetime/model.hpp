@@ -193,11 +193,12 @@ struct ComplianceEntry {
   bool lower_bound = false;
   // A percentile of random draws: its distribution-free 95 % interval in years after the end of the mission (order
   // statistics, quantile_interval_sorted; ±inf where the draws are too few for that side, NaN when the basis has no
-  // draws), and whether the limit lies outside it (the verdict is settled by the draws; else more are needed).
+  // draws), and the draws it is over.
   double interval_low_years = std::numeric_limits<double>::quiet_NaN();
   double interval_high_years = std::numeric_limits<double>::quiet_NaN();
-  bool settled = true;
-  int interval_draws = 0;  // the draws the interval is over
+  int interval_draws = 0;
+  // The limit lies outside the interval: the draws settle the verdict (else more are needed); true without draws.
+  bool settled() const { return !(interval_low_years <= limit_years && limit_years <= interval_high_years); }
 };
 
 // The distribution-free interval of the p-quantile from n sorted independent draws (order statistics: the ranks
@@ -304,6 +305,8 @@ struct DisposalReliability {
   double p_cut_before_reentry = 0;  // mean of 1 − S_j
   int draws = 0;
   bool pass = false;                // probability ≥ 0.9 (ISO: ≥, ESA/NASA: > — checked per rule in the matrix)
+  // The interval does not straddle 0.9: the draws settle the verdict (else more are needed).
+  bool settled() const { return !(ci_low < 0.9 && ci_high > 0.9); }
 };
 
 struct SeveredResult {
