@@ -12,6 +12,7 @@
 #include "dtes/cli/registry.hpp"
 #include "dtes/constants.hpp"
 #include "dtes/io.hpp"
+#include "dtes/report.hpp"
 
 namespace {
 using dtes::test::CliRun;
@@ -65,6 +66,37 @@ TEST(Init, CubesatPairDeploysNominallyAndOutlivesItsMission) {
   const auto rf = dtes::cli::run_analyses(fast, {dtes::cli::Analysis::deployment});
   EXPECT_NEAR(rf.deployment->libration_amplitude_rad * 180 / M_PI, 34, 1) << "what the notes say 0.5 m/s gives";
   EXPECT_EQ(rf.deployment->verdict.level, dtes::deployment::VerdictLevel::fails);
+}
+
+// In 3-D the large-libration warning reads the angle from the local vertical, as the verdict does (MODEL.md §6.1),
+// and says both parts: an out-of-plane swing with a small in-plane one is as far from the small-angle law. A run of
+// the starter released 0.6 rad (34°) out of the plane, then the same result with its in-plane maximum set to 5°.
+TEST(Init, AnOutOfPlaneSwingIsALargeLibrationIn3D) {
+  const auto dir = dtes::test::fresh_temp_dir("init", "out_of_plane");
+  const std::string file = (dir / "m.json").string();
+  ASSERT_EQ(dtes_run({"init", "--kind", "cubesat-pair", "--out", file, "--quiet"}).code, 0);
+  auto warning = [](const dtes::cli::Mission& m, const dtes::cli::Results& r) -> std::string {
+    for (const auto& w : dtes::cli::mission_warnings(m, r))
+      if (w.code == "large_libration") return w.message;
+    return "";
+  };
+  auto plane = dtes::cli::load_mission(file, {"/deployment/dimensions=3"});
+  const auto rp = dtes::cli::run_analyses(plane, {dtes::cli::Analysis::deployment});
+  EXPECT_NEAR(rp.deployment->max_vertical_angle_rad, rp.deployment->max_libration_rad, 1e-12) << "no out-of-plane";
+  auto tilted = dtes::cli::load_mission(file, {"/deployment/dimensions=3",
+                                               "/deployment/initial_out_of_plane_angle_rad=0.6"});
+  auto rt = dtes::cli::run_analyses(tilted, {dtes::cli::Analysis::deployment});
+  auto& d = *rt.deployment;
+  EXPECT_GE(d.max_vertical_angle_rad, 0.6 - 1e-9) << "at least the release angle";
+  EXPECT_GE(d.max_vertical_angle_rad, d.max_libration_rad);
+  EXPECT_GE(d.max_vertical_angle_rad, d.vertical_amplitude_rad);
+  d.max_libration_rad = 5 * M_PI / 180;
+  const std::string msg = warning(tilted, rt);
+  EXPECT_NE(msg.find(dtes::report::num(d.max_vertical_angle_rad * 180 / M_PI, 3) + "° from the local vertical"),
+            std::string::npos) << msg;
+  EXPECT_NE(msg.find("|θ| up to 5°"), std::string::npos) << msg;
+  d.dimensions = 2;  // the same numbers read as a plane run: |θ| = 5° only
+  EXPECT_EQ(warning(tilted, rt), "");
 }
 
 // Without /orbit/epoch_utc every decay date counts from the assumed 1997-01-01: a warning says so before the numbers.

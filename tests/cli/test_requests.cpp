@@ -49,7 +49,9 @@ TEST(Requests, SweepOfDeploymentColumnsRunsNoLifetimeDecay) {
   Mission m = mission([&] { auto d = doc; apply_override(d, "/tether/diameter_m=0.0002"); return d; }());
   const PointResults full = run_point(m, {Analysis::deployment}, {});
   for (const auto& [k, v] : full.cells)
-    if (k == "deployment.max_tension_N") EXPECT_EQ(t.rows[1][2], v);
+    if (k == "deployment.max_tension_N") {
+      EXPECT_EQ(t.rows[1][2], v);
+    }
   EXPECT_THROW(analyses_of_columns({"nosuch.column"}), dtes::InputError);
   s.columns = {"deployment.no_such_result"};
   EXPECT_THROW(run_sweep(doc, kBaseline, kDir, s), dtes::InputError);

@@ -69,7 +69,9 @@ TEST(DateAxis, LongerSpansStepMonthsThenYearsAndReadAsIncreasingDates) {
       const int date = year * 12 + std::max(month, 1);
       EXPECT_GT(date, previous) << c.from << ": " << l << " does not follow the label before it";
       previous = date;
-      if (i) EXPECT_GT(t[i].x, t[i - 1].x);
+      if (i) {
+        EXPECT_GT(t[i].x, t[i - 1].x);
+      }
       EXPECT_GE(t[i].x, decimal_year(c.from));
       EXPECT_LE(t[i].x, decimal_year(c.to));
     }

@@ -154,7 +154,9 @@ TEST(BeadChain, RosenbrockStepIsFourthOrder) {
     double d = 0;
     for (std::size_t i = 0; i < x1.size(); ++i) d = std::max(d, std::abs(x1[i] - x2[i]));
     std::printf("h %.3g: |one step − two half steps| %.3g (ratio %.3g)\n", h, d, prev / d);
-    if (prev > 0 && h > 0.006) EXPECT_GT(prev / d, 20.0) << h;  // (the last halving nears round-off)
+    if (prev > 0 && h > 0.006) {  // (the last halving nears round-off)
+      EXPECT_GT(prev / d, 20.0) << h;
+    }
     prev = d;
   }
 }

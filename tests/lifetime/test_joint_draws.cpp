@@ -297,7 +297,9 @@ TEST(EsaBasis, Cd22StartEpochsSweptOverACycleWorstCaseKept) {
   for (const auto& w : r.severed.draws) worst_main = std::max(worst_main, w.piece_days[0]);
   EXPECT_NEAR(r.severed.bodies[0].lifetime_days, worst_main, 1e-9 * worst_main);
   for (const auto& m : r.compliance_matrix)
-    if (m.requirement.rfind("ESA", 0) == 0) EXPECT_EQ(m.basis.find("not the ESA method"), std::string::npos);
+    if (m.requirement.rfind("ESA", 0) == 0) {
+      EXPECT_EQ(m.basis.find("not the ESA method"), std::string::npos);
+    }
   // The headline stays on the mission's own inputs (Cd 1): longer than with Cd 2.2.
   EXPECT_GT(r.chosen_atmosphere_days, lifetime_days(s22, c22, 20000));
 }

@@ -84,8 +84,12 @@ TEST(VerdictCensoring, FailingDesignSameVerdictWithBoundsOnTheRightSide) {
   EXPECT_TRUE(j["compliance"][0]["lower_bound"].get<bool>());
   EXPECT_EQ(j["compliance"][0]["verdict"], "FAIL");
   // Those it leaves are the full analysis's.
-  if (!std::isnan(cut.monte_carlo->min_days)) EXPECT_EQ(cut.monte_carlo->min_days, full.monte_carlo->min_days);
-  if (!std::isnan(cut.monte_carlo->p05_days)) EXPECT_EQ(cut.monte_carlo->p05_days, full.monte_carlo->p05_days);
+  if (!std::isnan(cut.monte_carlo->min_days)) {
+    EXPECT_EQ(cut.monte_carlo->min_days, full.monte_carlo->min_days);
+  }
+  if (!std::isnan(cut.monte_carlo->p05_days)) {
+    EXPECT_EQ(cut.monte_carlo->p05_days, full.monte_carlo->p05_days);
+  }
 }
 
 TEST(VerdictCensoring, CasesStopOnceThePercentileIsPastTheCensoringTime) {

@@ -64,14 +64,14 @@ struct Figure {
   bool equal_axes = false;  // same scale on both axes (loci)
   std::string caption;
   std::vector<Marker> markers;  // drawn after the series, in black dashes, each with its legend entry
-  std::vector<Band> bands;      // drawn before the series, each with its legend entry
+  std::vector<Band> bands{};    // drawn before the series, each with its legend entry
   std::optional<ContourField> contour = std::nullopt;  // set: the figure is this map (series and markers unused)
   // x holds calendar time as decimal years (Julian years of 365.25 days from 1970-01-01T00:00Z): the axis is labelled
   // with dates (month ticks under two years, years above), never with rounded decimal years (issue #25 item 1).
   bool x_dates = false;
   // Set: the y axis is categorical (a tornado's inputs, a success chart's criteria): each name is written at its y
   // on the left of the frame instead of numeric ticks (issue #25 item 7).
-  std::vector<std::pair<double, std::string>> y_names;
+  std::vector<std::pair<double, std::string>> y_names{};
   // A logarithmic axis spans at most this many decades below its top (a figure whose question lives in the upper
   // decades, survival against a 90 % target, asks for fewer).
   double log_decades = kMaxLogDecades;

@@ -116,10 +116,10 @@ struct ContourPlot {
   const Figure& fig;
   const ContourField& c;
   std::size_t nx = 0, ny = 0;
-  std::vector<PLFLT> xs, ys, lv;
-  std::vector<std::vector<PLFLT>> zt;
+  std::vector<PLFLT> xs{}, ys{}, lv{};
+  std::vector<std::vector<PLFLT>> zt{};
   bool complete = true;
-  FigureGeometry g;
+  FigureGeometry g{};
   double xlo = 0, xhi = 0, ylo = 0, yhi = 0, w = 0, h = 0;
   double tx(double v) const { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; }
   double ty(double v) const { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; }

@@ -124,11 +124,11 @@ struct Range {
 // as it is drawn, and the legend's entries in PLplot's parallel arrays (bands, then series, then markers).
 struct LinePlot {
   const Figure& fig;
-  Range xr, yr;
-  FigureGeometry g;
-  std::vector<PLINT> opts, colors, styles, symcolors, symnumbers, text_colors;
-  std::vector<PLFLT> widths, symscales;
-  std::vector<const char*> texts, symbols;
+  Range xr{}, yr{};
+  FigureGeometry g{};
+  std::vector<PLINT> opts{}, colors{}, styles{}, symcolors{}, symnumbers{}, text_colors{};
+  std::vector<PLFLT> widths{}, symscales{};
+  std::vector<const char*> texts{}, symbols{};
   double tx(double v) const { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; }
   double ty(double v) const { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; }
   // One legend entry in PLplot's parallel arrays: a line (or symbol) sample of colour `color`, its text in

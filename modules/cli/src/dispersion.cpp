@@ -19,6 +19,9 @@
 namespace dtes::cli {
 
 namespace {
+// Lemire's multiply-shift needs the 128-bit product (a GNU extension both GCC and Clang have; __extension__ keeps
+// -Wpedantic quiet about it).
+__extension__ using Uint128 = unsigned __int128;
 
 // The CSV's text of a value, read back: the mission runs with exactly what the row shows.
 double as_written(double v) { return std::strtod(detail::swept_cell(v).c_str(), nullptr); }
@@ -174,7 +177,7 @@ SamplePlan::SamplePlan(const SampleDesign& d) : d_(&d) {
     std::uint64_t state = splitmix64(splitmix64(d.seed ^ 0x4C48535045524D55ULL) + k);  // "LHSPERMU"
     for (std::size_t i = d.samples; i-- > 1;) {
       const auto r = static_cast<std::size_t>(
-          (static_cast<unsigned __int128>(splitmix64_next(state)) * (i + 1)) >> 64);
+          (static_cast<Uint128>(splitmix64_next(state)) * (i + 1)) >> 64);
       std::swap(perm[i], perm[r]);
     }
   }

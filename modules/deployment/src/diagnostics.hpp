@@ -66,6 +66,9 @@ class Diagnostics {
     }
     res_.max_swing_m = std::max(res_.max_swing_m, std::abs(q.x2_m - x_cm));
     res_.max_libration_rad = std::max(res_.max_libration_rad, std::abs(q.theta_rad));
+    const double from_vertical =
+        q.phi_rad == 0 ? std::abs(q.theta_rad) : std::acos(std::cos(q.theta_rad) * std::cos(q.phi_rad));
+    res_.max_vertical_angle_rad = std::max(res_.max_vertical_angle_rad, from_vertical);
     observe_slack(q);
     if (!have_end_rate_ && q.t_s >= res_.t_deploy_end_s) {  // first sample at the end of deployment
       const double dx = q.x2_m - q.x1_m, dy = q.y2_m - q.y1_m, dz = q.z2_m - q.z1_m;
@@ -77,9 +80,7 @@ class Diagnostics {
     if (q.t_s >= res_.t_deploy_end_s) {
       res_.libration_amplitude_rad = std::max(res_.libration_amplitude_rad, std::abs(q.theta_rad));
       res_.out_of_plane_amplitude_rad = std::max(res_.out_of_plane_amplitude_rad, std::abs(q.phi_rad));
-      res_.vertical_amplitude_rad = std::max(res_.vertical_amplitude_rad,
-                                             q.phi_rad == 0 ? std::abs(q.theta_rad)
-                                                            : std::acos(std::cos(q.theta_rad) * std::cos(q.phi_rad)));
+      res_.vertical_amplitude_rad = std::max(res_.vertical_amplitude_rad, from_vertical);
       tension_min_ = std::min(tension_min_, q.tension_N);
       tension_max_ = std::max(tension_max_, q.tension_N);
       length_min_ = std::min(length_min_, q.length_m);

@@ -35,6 +35,7 @@ nlohmann::json to_json(const Result& r) {
   if (r.dimensions == 3) {
     j["out_of_plane_amplitude_rad"] = r.out_of_plane_amplitude_rad;
     j["vertical_amplitude_rad"] = r.vertical_amplitude_rad;
+    j["max_vertical_angle_rad"] = r.max_vertical_angle_rad;
   }
   j["max_swing_m"] = r.max_swing_m;
   j["final_length_m"] = r.final_length_m;

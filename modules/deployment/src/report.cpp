@@ -132,6 +132,8 @@ report::Table deployment_results_table(const Common& common, const Settings& s, 
     fig.rows.push_back({"out-of-plane amplitude after the stop [rad]", num(r.out_of_plane_amplitude_rad, 3), ""});
     fig.rows.push_back({"angle from the local vertical after the stop, acos(cos θ cos φ) [rad]",
                         num(r.vertical_amplitude_rad, 3), ""});
+    fig.rows.push_back({"max angle from the local vertical over the whole run, deployment included [rad]",
+                        num(r.max_vertical_angle_rad, 3), ""});
   }
   if (r.bead_count == 0 && r.slack_events > 0)
     fig.rows.push_back({"deepest slack: free length − tether length [m]", num(r.max_slack_depth_m, 3), ""});

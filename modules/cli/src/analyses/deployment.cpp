@@ -42,11 +42,18 @@ void deployment_warnings(const Mission&, const Results& r, std::vector<report::W
                              num(dr.unresolved_slack_max_depth_m, 2)),
                  "/deployment/relative_tolerance"});
   }
-  const double max_deg = dr.max_libration_rad * 180 / constants::pi;
+  // In 3-D the swing is the angle from the local vertical (the verdict's too, MODEL.md §6.1): an out-of-plane
+  // swing with a small in-plane one is as far from the small-angle law.
+  const double deg = 180 / constants::pi;
+  const double max_deg = (dr.dimensions == 3 ? dr.max_vertical_angle_rad : dr.max_libration_rad) * deg;
   if (max_deg > kLibrationWarningDeg)
     w.push_back({"large_libration",
-                 fmt::format("libration reaches {}° during the run (more than {}°)", num(max_deg, 3),
-                             num(kLibrationWarningDeg)),
+                 dr.dimensions == 3
+                     ? fmt::format("the tether swings to {}° from the local vertical during the run (in the orbit "
+                                   "plane |θ| up to {}°; more than {}°)",
+                                   num(max_deg, 3), num(dr.max_libration_rad * deg, 3), num(kLibrationWarningDeg))
+                     : fmt::format("libration reaches {}° during the run (more than {}°)", num(max_deg, 3),
+                                   num(kLibrationWarningDeg)),
                  "/deployment"});
 }
 

@@ -151,6 +151,8 @@ struct Result {
   // 3-D: max angle between the tether and the local vertical for t >= t_deploy_end_s, acos(cos θ cos φ) (≥ |θ| and
   // |φ| while |θ| ≤ 90°, ≥ 90° beyond; the verdict's final libration in 3-D). 2-D: the in-plane amplitude.
   double vertical_amplitude_rad = 0;
+  // The same angle's maximum over the whole run, deployment included (2-D: max |θ|): the large-libration warning's.
+  double max_vertical_angle_rad = 0;
   double max_swing_m = 0;               // max |x2 − x_cm| over the run
   double final_length_m = 0;            // actual (stretched) length at the end of the run
   double final_free_length_m = 0;
