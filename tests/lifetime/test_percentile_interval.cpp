@@ -66,3 +66,21 @@ TEST(PercentileInterval, CoverageMatchesTheExactBinomialCoverage) {
   const double share = static_cast<double>(hit) / trials, exact = 0.96715;
   EXPECT_NEAR(share, exact, 4 * std::sqrt(exact * (1 - exact) / trials)) << share;
 }
+
+// A verdict's margin is written to the decimals its years are (three significant figures), so that the row adds up
+// as read: 35 years against 25 gives "−10", not "−9.98" (the baseline's sub body, MODEL.md §15).
+TEST(MarginText, MarginHasTheDecimalsOfTheYearsShown) {
+  auto text = [](double years, double limit) {
+    ComplianceEntry e;
+    e.lifetime_years = years;
+    e.limit_years = limit;
+    e.margin_years = limit - years;
+    return margin_years_text(e);
+  };
+  EXPECT_EQ(text(34.98, 25), "−10");      // shown "35"
+  EXPECT_EQ(text(7.95, 25), "17.05");     // shown "7.95"
+  EXPECT_EQ(text(16.66, 5), "−11.7");     // shown "16.7"
+  EXPECT_EQ(text(59.04, 5), "−54");       // shown "59"
+  EXPECT_EQ(text(25.0004, 25), "0");      // shown "25": no "−0"
+  EXPECT_EQ(text(0.1234, 5), "4.877");    // shown "0.123"
+}

@@ -22,6 +22,16 @@ std::string percentile_interval_text(const ComplianceEntry& e) {
   return "none (too few draws)";
 }
 
+std::string margin_years_text(const ComplianceEntry& e) {
+  const std::string shown = num(e.lifetime_years, 3);
+  if (shown.find('e') != std::string::npos || shown.find("×") != std::string::npos) return num(e.margin_years, 3);
+  const auto dot = shown.find('.');
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(shown.size() - dot - 1);
+  const std::string digits = fmt::format("{:.{}f}", std::abs(e.margin_years), decimals);
+  const bool zero = digits.find_first_not_of("0.") == std::string::npos;
+  return (e.margin_years < 0 && !zero ? "−" : "") + digits;
+}
+
 namespace {
 
 constexpr const char* kFcc = "FCC 22-74";
@@ -60,7 +70,7 @@ MatrixRow lifetime_row(const char* requirement, const std::string& clause, const
     m.value = fmt::format("{}{} years after the end of mission (decay {}{})", c.beyond_horizon ? "≥ " : "",
                           num(e.lifetime_years, 3), date,
                           std::isnan(e.interval_low_years) ? "" : "; 95 % interval " + percentile_interval_text(e));
-    m.margin = fmt::format("{}{} years", c.beyond_horizon ? "≤ " : "", num(e.margin_years, 3));
+    m.margin = fmt::format("{}{} years", c.beyond_horizon ? "≤ " : "", margin_years_text(e));
     m.value_number = e.lifetime_years;
     m.margin_number = e.margin_years;
   }

@@ -65,7 +65,7 @@ void add_compliance_tables(report::Section& sec, const Result& r) {
     for (const auto& e : r.compliance)
       ct.rows.push_back({std::string(kComplianceRuleNames[static_cast<std::size_t>(e.rule)]), num(e.limit_years),
                          num(e.lifetime_years, 3), format_utc_date(e.decay_unix_s), e.pass ? "PASS" : "FAIL",
-                         num(e.margin_years, 3), e.basis});
+                         margin_years_text(e), e.basis});
     sec.table(ct);
   }
   if (!r.severed.bodies.empty()) {

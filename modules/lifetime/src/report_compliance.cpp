@@ -40,8 +40,8 @@ std::vector<std::string> row(const std::string& configuration, const ComplianceE
                             : beyond_horizon             ? "≥ " + num(e.lifetime_years, 3)
                                                          : num(e.lifetime_years, 3);
   const std::string margin = e.down_before_end_of_mission ? "—"
-                             : beyond_horizon             ? "≤ " + num(e.margin_years, 3)
-                                                          : num(e.margin_years, 3);
+                             : beyond_horizon             ? "≤ " + margin_years_text(e)
+                                                          : margin_years_text(e);
   return {configuration, std::string(kComplianceRuleNames[static_cast<std::size_t>(e.rule)]), e.pass ? "PASS" : "FAIL",
           years, percentile_interval_text(e), num(e.limit_years), margin, date,
           e.settled() ? basis : basis + kUnsettledNote};

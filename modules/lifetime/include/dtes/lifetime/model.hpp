@@ -212,6 +212,9 @@ QuantileInterval quantile_interval_sorted(const std::vector<double>& sorted, dou
 // A verdict's percentile interval as the report writes it ("15.9–17.2 years", an open side said; "—" without draws),
 // and what an unsettled verdict's basis adds.
 std::string percentile_interval_text(const ComplianceEntry& e);
+// A verdict's margin to the decimals its years are shown with (three significant figures): "35" and "−10", not
+// "−9.98", so that a row's numbers add up as the reader sees them.
+std::string margin_years_text(const ComplianceEntry& e);
 inline constexpr const char* kUnsettledNote = "; the limit lies within the percentile's 95 % interval: more draws to "
                                               "decide (/lifetime/monte_carlo/cases, or /lifetime/compliance/cases "
                                               "without it)";
