@@ -32,10 +32,11 @@ inline constexpr const char* kUsageCommands = R"(  report    MISSION.json [--out
             (--markdown PTR: its table; --json-schema mission|sweep|optimize: the JSON Schema)
   help materials                              the /tether/material table: E, density, strength, damping, sources
 
-common options (every command but merge, which takes only --quiet):
-  --set PTR=VALUE   override a mission field by JSON pointer (repeatable), validated like the file
-  --threads N       worker threads (default: all cores, or $DTES_THREADS)
-  --quiet           no progress or summary on stderr
+common options (the mission commands validate … report and sweep; the others take what they list):
+  --set PTR=VALUE   override a mission field by JSON pointer (repeatable), validated like the file (density's
+                    --set KEY=VALUE is a key of its atmosphere)
+  --threads N       worker threads (default: all cores, or $DTES_THREADS); also optimize
+  --quiet           no progress or summary on stderr; also merge, init and optimize
   --help            the command's options; dtes --version
 
 )";
