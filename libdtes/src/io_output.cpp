@@ -153,8 +153,28 @@ bool is_leftover_temporary(const fs::path& file) {
   return n.size() > 5 && n[0] == '.' && n.ends_with(".tmp");
 }
 
-void check_replaceable(const fs::path& dir, const std::vector<std::string>& extensions, const fs::path& requested) {
+// What a report directory holds: the report's own files NAME.ext (one stem per .md, e.g. m.md, m.txt,
+// m.summary.json), the command's own names beside them (manifest.json, optimize's best.json …) and its own
+// subdirectories (figures/ …), one level deep. A file with a report extension is not enough: notes.txt or a
+// sub/other.json of the user's would go with the old report.
+std::string first_stem(const fs::path& file) {
+  const std::string n = file.filename().string();
+  return n.substr(0, n.find('.'));
+}
+
+void check_replaceable(const fs::path& dir, const std::vector<std::string>& extensions,
+                       const std::vector<std::string>& own_names, const fs::path& requested) {
+  auto refuse = [&](const fs::path& entry, const char* why) {
+    throw InputError(fmt::format("{}: exists and holds {}, {} (a report replaces the whole directory); move it away "
+                                 "or name another directory",
+                                 requested.string(), entry.lexically_relative(dir).string(), why));
+  };
+  auto own = [&](const std::string& name) {
+    return std::find(own_names.begin(), own_names.end(), name) != own_names.end();
+  };
   std::error_code ec;
+  std::vector<std::string> report_stems;
+  std::vector<fs::path> top_files;
   std::size_t entries = 0;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec)) {
@@ -163,17 +183,24 @@ void check_replaceable(const fs::path& dir, const std::vector<std::string>& exte
                                    requested.string(), kMaxReportEntries));
     const fs::file_status st = it->symlink_status(ec);
     if (ec) break;
-    if (fs::is_directory(st)) continue;
+    if (is_leftover_temporary(it->path())) continue;
+    if (fs::is_directory(st)) {
+      if (it.depth() > 0 || !own(it->path().filename().string())) refuse(it->path(), "which is not a report's subdirectory");
+      continue;
+    }
     const std::string ext = it->path().extension().string();
-    const bool report_file =
-        fs::is_regular_file(st) &&
-        (std::find(extensions.begin(), extensions.end(), ext) != extensions.end() || is_leftover_temporary(it->path()));
-    if (!report_file)
-      throw InputError(fmt::format("{}: exists and holds {}, which is not a report file (a report replaces the "
-                                   "whole directory); move it away or name another directory",
-                                   requested.string(), it->path().lexically_relative(dir).string()));
+    if (!fs::is_regular_file(st) || std::find(extensions.begin(), extensions.end(), ext) == extensions.end())
+      refuse(it->path(), "which is not a report file");
+    if (it.depth() > 0) continue;
+    top_files.push_back(it->path());
+    if (ext == ".md") report_stems.push_back(first_stem(it->path()));
   }
   if (ec) fail(ec.value(), requested, "cannot list the directory");
+  for (const fs::path& f : top_files) {
+    const std::string stem = first_stem(f);
+    if (!own(stem) && std::find(report_stems.begin(), report_stems.end(), stem) == report_stems.end())
+      refuse(f, report_stems.empty() ? "and no report (no .md file)" : "which is not one of the report's files");
+  }
 }
 
 // ".NAME.staging-PID-HEX" directories of processes that no longer exist (killed by SIGKILL, or by a signal whose
@@ -282,7 +309,8 @@ void create_directories(const fs::path& dir) {
 
 // ---- StagedDirectory -----------------------------------------------------------------------------------------------
 
-StagedDirectory::StagedDirectory(const fs::path& target, std::vector<std::string> replaceable_extensions)
+StagedDirectory::StagedDirectory(const fs::path& target, std::vector<std::string> replaceable_extensions,
+                                 std::vector<std::string> own_names)
     : requested_(without_trailing_slashes(target.string())) {
   if (requested_.empty()) throw InputError("output directory name is empty");
   fs::path p = requested_;
@@ -313,7 +341,7 @@ StagedDirectory::StagedDirectory(const fs::path& target, std::vector<std::string
       throw InputError(fmt::format("{}: is the current directory or contains it; a report replaces its whole "
                                    "directory, so name one of its own",
                                    requested_.string()));
-    if (!replaceable_extensions.empty()) check_replaceable(p, replaceable_extensions, requested_);
+    if (!replaceable_extensions.empty()) check_replaceable(p, replaceable_extensions, own_names, requested_);
   }
   target_ = p;
   const fs::path dir = dir_of(target_);

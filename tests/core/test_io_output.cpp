@@ -292,6 +292,37 @@ TEST(IoOutput, StagedDirectoryRefusesWhatIsNotAReportDirectory) {
   EXPECT_EQ(names_in(d), (std::vector<std::string>{"file.txt", "report"}));
 }
 
+// Report extensions alone do not make a report: the user's notes.txt, or a sub/other.json, in the directory named
+// by --out would go with the old report. Only the report's own files (NAME.ext beside NAME.md, the command's own
+// names) and its own subdirectories, one level deep, may be replaced.
+TEST(IoOutput, StagedDirectoryKeepsADirectoryOfTheUsersFilesWithReportExtensions) {
+  const auto d = scratch("staged_users");
+  const std::vector<std::string> ext = {".md", ".txt", ".json", ".svg", ".csv"};
+  fs::create_directories(d / "notes");
+  write_file_atomic(d / "notes" / "notes.txt", "keep");
+  const std::string lone = message_of<dtes::InputError>([&] { dtes::io::StagedDirectory s(d / "notes", ext); });
+  EXPECT_NE(lone.find("notes.txt, and no report"), std::string::npos) << lone;
+  old_report(d / "mixed");
+  write_file_atomic(d / "mixed" / "todo.txt", "keep");
+  const std::string beside = message_of<dtes::InputError>([&] { dtes::io::StagedDirectory s(d / "mixed", ext); });
+  EXPECT_NE(beside.find("todo.txt, which is not one of the report's files"), std::string::npos) << beside;
+  old_report(d / "nested");
+  fs::create_directories(d / "nested" / "sub");
+  write_file_atomic(d / "nested" / "sub" / "other.json", "keep");
+  const std::string sub = message_of<dtes::InputError>([&] { dtes::io::StagedDirectory s(d / "nested", ext); });
+  EXPECT_NE(sub.find("sub, which is not a report's subdirectory"), std::string::npos) << sub;
+  for (const char* kept : {"notes/notes.txt", "mixed/todo.txt", "nested/sub/other.json"})
+    EXPECT_TRUE(fs::exists(d / kept)) << kept;
+  // A report as the tools leave it is replaced: m.md with m.txt, m.summary.json, the manifest and figures/; and a
+  // command's own names (optimize's best.json) when it says so.
+  old_report(d / "report");
+  for (const char* f : {"m.txt", "m.summary.json", "manifest.json"}) write_file_atomic(d / "report" / f, "old");
+  EXPECT_NO_THROW(dtes::io::StagedDirectory(d / "report", ext));
+  write_file_atomic(d / "report" / "best.json", "old");
+  EXPECT_THROW(dtes::io::StagedDirectory(d / "report", ext), dtes::InputError);
+  EXPECT_NO_THROW(dtes::io::StagedDirectory(d / "report", ext, {"figures", "manifest", "best"}));
+}
+
 TEST(IoOutput, StagedMapsPathsInsideTheReportOnly) {
   const auto d = scratch("staged_map");
   dtes::io::StagedDirectory stage(d / "R");

@@ -61,11 +61,14 @@ class PendingFile {
 // whole, and files of the old report that the new one does not write are gone. Destroyed without commit() (an
 // exception, a full disk) or on SIGINT/SIGTERM/SIGHUP: the staging directory is removed and the old report is untouched.
 // InputError from the constructor when `target` is empty, an existing non-directory, the current directory or one
-// of its ancestors, or — if `replaceable_extensions` is not empty — an existing directory holding anything other
-// than subdirectories and regular files with one of those extensions (so `--out ~` never wipes a home directory).
+// of its ancestors, or — if `replaceable_extensions` is not empty — an existing directory that is not a report: it
+// may hold only regular files with one of those extensions, at the top NAME.ext beside a NAME.md (the report's
+// own) or with a stem in `own_names` (manifest.json, …), and the subdirectories in `own_names` (figures/, …) one
+// level deep (so `--out ~` never wipes a home directory, nor `--out notes/` the notes in it).
 class StagedDirectory {
  public:
-  explicit StagedDirectory(const std::filesystem::path& target, std::vector<std::string> replaceable_extensions = {});
+  explicit StagedDirectory(const std::filesystem::path& target, std::vector<std::string> replaceable_extensions = {},
+                           std::vector<std::string> own_names = {"figures", "manifest"});
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
   ~StagedDirectory();

@@ -289,7 +289,14 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
     // A grid's report reads its table; a dispersion's only its summary.
     const SweepTable table = summary ? t : spool.table(t);
     const report::Document d = study_report(spec, table, doc, m.common.name, summary ? &*summary : nullptr);
-    stage.emplace(*o.report_dir, kReportExtensions);
+    // Beside the report's own files, the CSV and the summary this sweep writes into it (--out R/grid.csv).
+    std::vector<std::string> own = {"figures", "manifest"};
+    for (const std::optional<std::string>& f : {o.out, o.summary}) {
+      if (!f) continue;
+      const std::string name = std::filesystem::path(*f).filename().string();
+      own.push_back(name.substr(0, name.find('.')));
+    }
+    stage.emplace(*o.report_dir, kReportExtensions, own);
     report::write_report(d, stage->path(), stem_of(mission_file(o)));
   }
   auto csv_text = [&](const io::PendingFile::ChunkWriter& write) { spool.write_csv(t, write); };

@@ -31,7 +31,8 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
 
 void write_optimization(const Optimization& o, const std::filesystem::path& dir, const std::string& stem) {
   const optimize::Outcome& r = o.outcome;
-  io::StagedDirectory stage(dir, kOutputExtensions);
+  io::StagedDirectory stage(dir, kOutputExtensions,
+                          {"figures", "manifest", "pareto", "best", "evaluations", "optimization"});
   const std::filesystem::path at = stage.path();
   write_text(at / "evaluations.csv", to_csv(o));
   nlohmann::json summary = optimize::to_json(o.problem, r);
