@@ -15,6 +15,15 @@ namespace detail {
 std::size_t json_too_deep_at(const std::string& text);  // json_reader.cpp
 }
 
+namespace {
+// An array index as RFC 6901 writes it: decimal digits, no leading zero ("01" is not an index).
+bool parse_index(const std::string& token, std::size_t& index) {
+  if (token.empty() || (token.size() > 1 && token[0] == '0')) return false;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), index);
+  return ec == std::errc() && end == token.data() + token.size();
+}
+}  // namespace
+
 void apply_override(json& doc, const std::string& assignment) {
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0 || assignment[0] != '/')
@@ -53,8 +62,7 @@ void apply_override(json& doc, const std::string& assignment) {
       at = &(*at)[*step];
     } else if (at->is_array()) {
       std::size_t index = 0;
-      const auto [end, ec] = std::from_chars(step->data(), step->data() + step->size(), index);
-      if (ec != std::errc() || end != step->data() + step->size() || index >= at->size())
+      if (!parse_index(*step, index) || index >= at->size())
         throw InputError(fmt::format("--set {}: \"{}\" is not an index of the {}-element array {}", ptr, *step,
                                      at->size(), where));
       at = &(*at)[index];
@@ -71,15 +79,18 @@ void apply_override(json& doc, const std::string& assignment) {
     // An array element must exist already (no silent null padding); "null" removes it.
     const std::string& token = p.back();
     std::size_t index = 0;
-    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), index);
-    if (ec != std::errc() || end != token.data() + token.size() || index >= target.size())
+    if (!parse_index(token, index) || index >= target.size())
       throw InputError(fmt::format("--set {}: \"{}\" is not an index of the {}-element array {}", ptr, token,
                                    target.size(), parent.to_string()));
     if (v.is_null()) target.erase(index);
     else target[index] = std::move(v);
     return;
   }
-  // "PTR=null" removes the field, so that an alternative key can be given instead.
+  // "PTR=null" removes the field, so that an alternative key can be given instead; a field that is not there is
+  // a typo to say, not a removal to skip (--set /deployment/stabilty=null would leave the maps running).
+  if (v.is_null() && (p.empty() || !target.contains(p.back())))
+    throw InputError(fmt::format("--set {}=null: the mission has no {} to remove", ptr,
+                                 p.empty() ? "document root" : "field " + ptr));
   if (v.is_null()) target.erase(p.back());
   else target[p.back()] = std::move(v);
 }

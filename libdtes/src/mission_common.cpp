@@ -348,4 +348,15 @@ Common parse_common(JsonObject& root, const std::optional<DeployedLength>& from_
   return c;
 }
 
+nlohmann::json read_mission_document(const std::string& file) {
+  nlohmann::json doc = read_json_file(file);
+  const auto schema = doc.is_object() ? doc.find("schema") : doc.end();
+  if (schema == doc.end() || !schema->is_string() || *schema == kMissionSchema) return doc;  // the parser says the rest
+  const std::string got = *schema;
+  const std::string hint = got == "dtes-sweep/1"      ? ": a trade-study file, for dtes sweep; its /mission names the mission"
+                           : got == "dtes-optimize/1" ? ": an optimization file, for dtes optimize; its /mission names the mission"
+                                                      : "";
+  throw InputError(file, "/schema", fmt::format("expected \"{}\" (a mission), got \"{}\"{}", kMissionSchema, got, hint));
+}
+
 }  // namespace dtes

@@ -49,6 +49,12 @@ TEST(JsonReader, OverrideByPointer) {
   EXPECT_FALSE(j["tether"].contains("kind"));
   EXPECT_THROW(dtes::apply_override(j, "/nope/x=1"), InputError);
   EXPECT_THROW(dtes::apply_override(j, "tether=1"), InputError);
+  // Removing what is not there is a typo, said (an adversarial pass: /deployment/stabilty=null left the maps on).
+  EXPECT_NE(error_of([&] { dtes::apply_override(j, "/tether/diameterm=null"); })
+                .find("--set /tether/diameterm=null: the mission has no field /tether/diameterm to remove"),
+            std::string::npos);
+  EXPECT_THROW(dtes::apply_override(j, "/=null"), InputError);
+  EXPECT_TRUE(j["tether"].contains("diameter_m"));
 }
 
 TEST(JsonReader, ArrayElementErrorsNameTheIndex) {
@@ -81,6 +87,9 @@ TEST(JsonReader, OverrideOfArrayElements) {
   json j = json::parse(R"({"flux": [{"a": 1}, {"b": 2}]})");
   EXPECT_NE(error_of([&] { dtes::apply_override(j, "/flux/abc=1"); }).find("is not an index"), std::string::npos);
   EXPECT_NE(error_of([&] { dtes::apply_override(j, "/flux/5=1"); }).find("2-element array"), std::string::npos);
+  // RFC 6901: an index has no leading zero ("01" is not element 1).
+  EXPECT_NE(error_of([&] { dtes::apply_override(j, "/flux/01/b=3"); }).find("\"01\" is not an index"), std::string::npos);
+  EXPECT_NE(error_of([&] { dtes::apply_override(j, "/flux/00=1"); }).find("is not an index"), std::string::npos);
   dtes::apply_override(j, "/flux/0=null");
   ASSERT_EQ(j["flux"].size(), 1u);
   EXPECT_EQ(j["flux"][0]["b"], 2);

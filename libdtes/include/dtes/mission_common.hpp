@@ -125,5 +125,9 @@ struct DeployedLength {
 // Reads /schema, /name, /orbit, /bodies and /tether from the root object (consuming those keys). The deployed
 // length is `from_analysis` when given (then /tether/length_m may only repeat it), else /tether/length_m.
 Common parse_common(JsonObject& root, const std::optional<DeployedLength>& from_analysis = std::nullopt);
+// A mission file's JSON (read_json_file), refused at its /schema when it is another DTES format: a trade-study or an
+// optimization file given (or named by another's /mission) where a mission is due would otherwise fail later, on
+// a --set or a missing section, far from the cause.
+nlohmann::json read_mission_document(const std::string& file);
 
 }  // namespace dtes

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 #include <iostream>
@@ -182,7 +183,7 @@ PreparedSweep prepare_sweep(const Options& o) {
       for (const auto& a : trade->analyses) list += (list.empty() ? "" : ",") + a;
       analyses = list;
     }
-    doc = read_json_file(file);
+    doc = read_mission_document(file);
   }
   varies.insert(varies.end(), o.varies.begin(), o.varies.end());
   sets.insert(sets.end(), o.sets.begin(), o.sets.end());
@@ -219,6 +220,19 @@ PreparedSweep prepare_sweep(const Options& o) {
       if (i < trade_sets) throw in_trade_file(e, "set", i);
       throw;
     }
+  // A field both set and swept (or dispersed) has two values: the axis would silently win at every point.
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const std::string ptr = sets[i].substr(0, sets[i].find('='));
+    std::vector<std::string> written;
+    for (const auto& ax : spec.axes) written.push_back(ax.pointer);
+    for (const auto& in : spec.dispersion.inputs) written.push_back(in.pointer);
+    if (std::find(written.begin(), written.end(), ptr) == written.end()) continue;
+    const InputError e(fmt::format("--set {}: the field is also swept or dispersed (--vary / --sample {}), which "
+                                   "would replace the set value at every point: give it one way",
+                                   ptr, ptr));
+    if (i < trade_sets) throw in_trade_file(e, "set", i);
+    throw e;
+  }
   const std::string dir = ps.dir = std::filesystem::path(file).parent_path().string();
   // A bad --set value is blamed on that --set before the grid runs (as the run commands do), unless an axis writes
   // the same field (then the points decide).
@@ -316,6 +330,9 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
                                   points == 1 ? "" : "s", spool.columns().size());
     if (summary_path)
       err << fmt::format("dtes: wrote {} (the dispersion's summary)\n", io::describe_output(*summary_path));
+    else if (spec.dispersion.active() && spec.shard_count == 1)
+      err << "dtes: no summary written (the CSV went to standard output): a dispersion's summary goes beside "
+             "--out FILE.csv, or to --summary FILE\n";
     if (o.report_dir) err << fmt::format("dtes: wrote the report into {}\n", *o.report_dir);
   }
   return 0;
@@ -378,6 +395,9 @@ int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::o
       } else if (first == "help" && args.size() == 2 && is_command(args[1])) {
         Options o;
         out << make_command(args[1], o).app->help();
+      } else if (first == "help" && args.size() > 1) {  // a topic it does not have is a usage error, not the usage
+        throw UsageError(fmt::format("help {}: expected help, help COMMAND, help schema PTR or help materials",
+                                     fmt::join(args.begin() + 1, args.end(), " ")));
       } else {
         out << text::usage();
       }

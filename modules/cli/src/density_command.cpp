@@ -33,7 +33,7 @@ const char* const kShippedSpaceWeather = "lifetime/space_weather/SW-All.csv";
 
 struct DensityOptions {
   std::string model, points, level, space_weather, out;
-  double hp_exponent = 2;  // Montenbruck & Gill §3.5.2: 2 for low inclinations, up to 6 for polar orbits
+  std::optional<double> hp_exponent;  // Montenbruck & Gill §3.5.2: 2 (default) for low inclinations, up to 6 for polar
   std::optional<double> ref_altitude_km, ref_density, scale_height_km;
   std::vector<std::string> set;  // KEY=VALUE: any key of the kind (/lifetime/atmosphere)
 };
@@ -183,8 +183,9 @@ AtmosphereSpec density_spec(const DensityOptions& o) {
   };
   nlohmann::json a = {{"kind", o.model}};
   if (!o.level.empty()) a["level"] = o.level;
-  if (is_kind(o, HarrisPriesterSpec::kName))
-    a["harris_priester_exponent"] = finite("--harris-priester-exponent", o.hp_exponent);
+  // Given with another model, the key reaches that model's parser, which refuses it (as --level and the rest).
+  if (o.hp_exponent) a["harris_priester_exponent"] = finite("--harris-priester-exponent", *o.hp_exponent);
+  else if (is_kind(o, HarrisPriesterSpec::kName)) a["harris_priester_exponent"] = 2.0;
   if (o.ref_altitude_km) a["reference_altitude_km"] = finite("--reference-altitude-km", *o.ref_altitude_km);
   if (o.ref_density) a["reference_density_kg_m3"] = finite("--reference-density-kg-m3", *o.ref_density);
   if (o.scale_height_km) a["scale_height_km"] = finite("--scale-height-km", *o.scale_height_km);

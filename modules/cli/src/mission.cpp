@@ -60,7 +60,7 @@ Mission parse_mission(nlohmann::json document, const std::string& source, const 
 
 MissionCheck check_mission(const std::string& file, const std::vector<std::string>& overrides) {
   MissionCheck check;
-  nlohmann::json doc = read_json_file(file);  // malformed JSON: one error, thrown
+  nlohmann::json doc = read_mission_document(file);  // malformed JSON: one error, thrown
   for (const auto& o : overrides) apply_override(doc, o);
   ErrorCollector collector;
   try {
@@ -75,7 +75,7 @@ MissionCheck check_mission(const std::string& file, const std::vector<std::strin
 }
 
 Mission load_mission(const std::string& file, const std::vector<std::string>& overrides) {
-  nlohmann::json doc = read_json_file(file);
+  nlohmann::json doc = read_mission_document(file);
   for (const auto& o : overrides) apply_override(doc, o);
   try {
     return parse_mission(std::move(doc), file, std::filesystem::path(file).parent_path().string());

@@ -201,7 +201,7 @@ Optimization run_optimization(const nlohmann::json& doc, const std::string& file
   Optimization o;
   o.problem = optimize::parse_problem(doc, file);
   const optimize::Problem& p = o.problem;
-  o.mission = read_json_file(p.mission_file);
+  o.mission = read_mission_document(p.mission_file);
   for (std::size_t i = 0; i < p.set.size(); ++i) try {
       apply_override(o.mission, p.set[i]);
     } catch (const InputError& e) {

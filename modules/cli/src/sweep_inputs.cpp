@@ -81,6 +81,13 @@ Axis parse_axis(const std::string& spec) {
       throw InputError(fmt::format("--vary {}: N must be an integer in [1, 1000000]", spec));
     if (geometric && (from <= 0 || to <= 0))
       throw InputError(fmt::format("--vary {}: log spacing needs FROM, TO > 0", spec));
+    // N = 1 would drop TO, and FROM = TO repeat one point N times: both say something else than was meant.
+    if (nd == 1 && from != to)
+      throw InputError(fmt::format("--vary {}: N = 1 gives FROM alone (TO would be dropped): write /pointer=FROM, or "
+                                   "N ≥ 2", spec));
+    if (nd > 1 && from == to)
+      throw InputError(fmt::format("--vary {}: FROM = TO gives {} identical points: give different ends, or N = 1",
+                                   spec, parts[2]));
     const auto n = static_cast<std::size_t>(nd);
     for (std::size_t i = 0; i < n; ++i) {
       const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "dtes/json_reader.hpp"
 #include "../settings_doc.hpp"
 
@@ -15,6 +17,15 @@ ExponentialSpec ExponentialSpec::parse(JsonObject& a, const AtmosphereContext&) 
   const double lo = a.number_or("min_altitude_km", 0.0, Bound::non_negative(), doc::min_altitude_km) * 1e3;
   const double hi = a.number_or("max_altitude_km", 2000.0, Bound::positive(), doc::max_altitude_km) * 1e3;
   if (hi <= lo) a.fail("max_altitude_km", "must exceed min_altitude_km");
+  // The densest and thinnest ends of the band must be numbers: a scale height of metres against a reference
+  // hundreds of km away overflows (then every drag figure is inf or NaN, far from the input that caused it).
+  for (const double h : {lo, hi}) {
+    const double rho = rho0 * std::exp((h0 - h) / H);
+    if (!std::isfinite(rho) || rho <= 0)
+      a.fail("scale_height_km", fmt::format("ρ₀ exp((h₀ − h)/H) is {:g} kg/m³ at {:g} km (the band's {} end): with "
+                                            "this h₀ and ρ₀ the scale height must be larger",
+                                            rho, h / 1e3, h == lo ? "lower" : "upper"));
+  }
   return {single_exponential(h0, rho0, H, lo, hi)};
 }
 

@@ -1,0 +1,80 @@
+// Inputs an adversarial pass found accepted with exit 0 although they said something else than what ran (session 14):
+// each is now exit 2 with its option or file named, or a note says what was not written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_run.hpp"
+
+namespace {
+
+using dtes::test::CliRun;
+using dtes::test::dtes_run;
+
+const std::string kSeds2 = std::string(DTES_SOURCE_DIR) + "/mission_configs/seds2.json";
+
+void expect_refused(const CliRun& r, const std::string& says) {
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+// A field both set and swept would take the axis's value at every point; N = 1 would drop TO; FROM = TO repeats one
+// point; NaN hours passed CLI11's range check.
+TEST(Contradictions, SweepAxesThatSayTwoThingsAreRefused) {
+  const std::vector<std::string> sweep = {"sweep", kSeds2, "--analyses", "debris", "--quiet"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = sweep;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return dtes_run(a);
+  };
+  expect_refused(with({"--vary", "/tether/diameter_m=[7e-4,8e-4]", "--set", "/tether/diameter_m=3e-4"}),
+                 "--set /tether/diameter_m: the field is also swept or dispersed");
+  expect_refused(with({"--vary", "/tether/diameter_m=7e-4:8e-4:1"}), "N = 1 gives FROM alone");
+  expect_refused(with({"--vary", "/tether/diameter_m=7e-4:7e-4:3"}), "FROM = TO gives 3 identical points");
+  expect_refused(with({"--vary", "/tether/diameter_m=[7e-4,8e-4]", "--max-hours", "nan"}),
+                 "--max-hours: expected a number of hours in [0, 1000000], got nan");
+  EXPECT_EQ(with({"--vary", "/tether/diameter_m=7e-4:7e-4:1"}).code, 0);
+  EXPECT_EQ(with({"--vary", "/tether/diameter_m=7e-4:8e-4:2", "--max-hours", "0"}).code, 0);
+}
+
+// A dispersion printed to standard output has nowhere to put its summary: said, not skipped silently.
+TEST(Contradictions, ADispersionWithoutOutSaysItWroteNoSummary) {
+  const CliRun r = dtes_run({"sweep", kSeds2, "--analyses", "debris", "--sample", "/debris/lethal_ratio=uniform:0.2:0.4",
+                             "--samples", "3"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("no summary written"), std::string::npos) << r.err;
+}
+
+// A trade-study file where a mission is due (given to validate, or named by another trade file's /mission) is refused
+// at its /schema, not by a --set that finds "no section".
+TEST(Contradictions, ATradeFileIsNotAMission) {
+  const auto dir = dtes::test::fresh_temp_dir("contradictions", "trade");
+  std::ofstream(dir / "t.json") << R"({"schema": "dtes-sweep/1", "mission": "t.json", "vary": ["/tether/diameter_m=[1e-4,2e-4]"]})";
+  const std::string t = (dir / "t.json").string();
+  expect_refused(dtes_run({"sweep", t, "--quiet"}), "/schema: expected \"dtes-mission/1\" (a mission), got \"dtes-sweep/1\"");
+  expect_refused(dtes_run({"validate", t}), "a trade-study file, for dtes sweep");
+}
+
+// `help` with a topic it does not have is a usage error (it printed the usage with exit 0); density's
+// Harris-Priester exponent with another model is refused like --level; an exponential whose band overflows is
+// refused at its scale height (it wrote -nan with exit 0).
+TEST(Contradictions, HelpTopicsAndDensityOptionsAreChecked) {
+  expect_refused(dtes_run({"help", "bogus"}), "help bogus: expected help, help COMMAND");
+  expect_refused(dtes_run({"help", "materials", "extra"}), "help materials extra");
+  EXPECT_EQ(dtes_run({"help", "materials"}).code, 0);
+  const auto dir = dtes::test::fresh_temp_dir("contradictions", "density");
+  std::ofstream(dir / "p.csv") << "altitude_km\n200\n";
+  const std::string points = (dir / "p.csv").string();
+  expect_refused(dtes_run({"density", "--model", "vallado", "--points", points, "--harris-priester-exponent", "4"}),
+                 "harris_priester_exponent: only used with");
+  expect_refused(dtes_run({"density", "--model", "exponential", "--points", points, "--reference-altitude-km", "400",
+                           "--reference-density-kg-m3", "1e-12", "--scale-height-km", "1e-3"}),
+                 "scale_height_km: ρ₀ exp((h₀ − h)/H) is inf kg/m³ at 0 km");
+  const CliRun ok = dtes_run({"density", "--model", "exponential", "--points", points, "--reference-altitude-km", "400",
+                              "--reference-density-kg-m3", "1e-12", "--scale-height-km", "60"});
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("200,2.803162489e-11"), std::string::npos) << ok.out;  // 1e-12 · e^(200/60)
+}
