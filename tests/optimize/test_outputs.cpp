@@ -137,6 +137,22 @@ TEST(Outputs, BadInputExitsTwoNamingThePathAndWritesNothing) {
   EXPECT_NE(run.err.find("/objectives/0/maximize: \"survivability.accumulating.survival\" is not a result"),
             std::string::npos) << run.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  // `equals` on a number could never be met: every design infeasible, "no feasible design", exit 0 (an adversarial
+  // pass). And a bound on text.
+  doc = knots_problem("LN_COBYLA");
+  doc["constraints"][0] = {{"result", "survivability.tether_mass_kg"}, {"equals", "PASS"}};
+  run = test::dtes_run({"optimize", write_problem(dir, doc).string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.err.find("/constraints/0/equals: \"survivability.tether_mass_kg\" is a number"), std::string::npos)
+      << run.err;
+  // A variable whose pointer the mission does not have is blamed on that variable, not on the first bound tried.
+  doc = knots_problem("LN_COBYLA");
+  doc["variables"][1] = {{"pointer", "/tether/nope"}, {"kind", "continuous"}, {"min", 1}, {"max", 2}};
+  run = test::dtes_run({"optimize", write_problem(dir, doc).string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.err.find("/variables/1/pointer: the mission with /tether/nope = 1.5 is not valid"), std::string::npos)
+      << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 }  // namespace

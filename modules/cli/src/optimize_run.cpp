@@ -61,6 +61,17 @@ void check_bounds(const Optimization& o, const std::vector<double>& own) {
   std::vector<double> base(vars.size());
   for (std::size_t k = 0; k < vars.size(); ++k)
     base[k] = std::isfinite(own[k]) ? std::clamp(own[k], vars[k].min, vars[k].max) : 0.5 * (vars[k].min + vars[k].max);
+  // The design in the middle first: a mission invalid there is invalid at every bound, and is blamed on the
+  // variable whose pointer the error names (an unknown key, a value of the wrong kind), not on the first bound tried.
+  try {
+    (void)parse_mission(with_design(o, base), o.problem.mission_file, o.mission_dir);
+  } catch (const InputError& e) {
+    for (std::size_t k = 0; k < vars.size(); ++k)
+      if (e.location().rfind(vars[k].pointer, 0) == 0)
+        throw InputError(o.problem.file, vars[k].path + "/pointer",
+                         fmt::format("the mission with {} = {} is not valid: {}", vars[k].pointer,
+                                     optimize::design_value(vars[k], base[k]).dump(), e.what()));
+  }
   for (std::size_t k = 0; k < vars.size(); ++k) {
     std::vector<std::pair<double, std::string>> probes;
     if (vars[k].kind == VariableKind::choice)

@@ -155,6 +155,21 @@ void check_result_names(const Problem& p, const Evaluation& e) {
   };
   for (const auto& o : p.objectives) check(o.result, o.path + (o.sense == Sense::minimize ? "/minimize" : "/maximize"));
   for (const auto& c : p.constraints) check(c.result, c.path + "/result");
+  // `equals` compares text (a verdict), the bounds numbers: a constraint of the other kind could never be met, and
+  // would make every design infeasible without saying why.
+  for (const auto& c : p.constraints)
+    for (const nlohmann::json* v : result_values(e.results, c.result)) {
+      if (v->is_null()) continue;  // a value the analysis left out for this design
+      const bool text = v->is_string();
+      if (c.relation == Relation::equals && !text)
+        throw InputError(p.file, c.path + "/equals",
+                         fmt::format("\"{}\" is a number ({}), not a verdict: bound it with \"at_least\" or "
+                                     "\"at_most\"", c.result, v->dump()));
+      if (c.relation != Relation::equals && text)
+        throw InputError(p.file, c.path + (c.relation == Relation::at_least ? "/at_least" : "/at_most"),
+                         fmt::format("\"{}\" is text ({}), not a number: compare it with \"equals\"", c.result,
+                                     v->dump()));
+    }
 }
 }  // namespace detail
 
