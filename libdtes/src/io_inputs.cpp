@@ -123,7 +123,10 @@ void check_outputs_distinct(const std::vector<NamedPath>& outputs, const std::ve
     ins.push_back(std::move(e));
   }
   std::vector<Entry> outs;
-  for (const auto& n : outputs) outs.push_back(entry(n));
+  for (const auto& n : outputs) {
+    if (n.path.empty()) throw InputError(fmt::format("{}: the name is empty (expected a path)", n.role));
+    outs.push_back(entry(n));
+  }
   auto same = [](const Entry& a, const Entry& b) {
     if (a.id.exists && b.id.exists) return a.id.device == b.id.device && a.id.inode == b.id.inode;
     return a.name == b.name;  // a name that does not exist yet is one file to both

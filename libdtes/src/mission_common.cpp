@@ -317,6 +317,13 @@ static void parse_tether(JsonObject& root, const std::optional<DeployedLength>& 
   } else {
     t.fail("length_m", "missing required field (needed when the mission has no /deployment section)");
   }
+  // Knots occupy tether: more than fit end to end is no tether (and the knot-hit rate, ∝ n·ℓ_k, would exceed the
+  // whole tether's).
+  const double knotted_m = static_cast<double>(c.tether.knots) * c.tether.knot_length_m;
+  if (c.tether.knot_length_m > 0 && knotted_m >= c.deployed_length_m)
+    t.fail("knots", fmt::format("{} knots of {:g} m (/tether/knot_length_m) take {:g} m, more than the {:g} m tether: "
+                                "fewer knots, or shorter ones",
+                                c.tether.knots, c.tether.knot_length_m, knotted_m, c.deployed_length_m));
   parse_damping(t, material, c);
   t.finish();
 }

@@ -78,3 +78,27 @@ TEST(Contradictions, HelpTopicsAndDensityOptionsAreChecked) {
   ASSERT_EQ(ok.code, 0) << ok.err;
   EXPECT_NE(ok.out.find("200,2.803162489e-11"), std::string::npos) << ok.out;  // 1e-12 · e^(200/60)
 }
+
+// Knots take tether: more than fit end to end are refused at /tether/knots (1e9 knots on 20 km were 20 µm apart,
+// twice the tether's length of knots, and ran).
+TEST(Contradictions, KnotsThatDoNotFitOnTheTetherAreRefused) {
+  expect_refused(dtes_run({"validate", dtes::test::kBaselineMission, "--set", "/tether/knots=20000000"}),
+                 "/tether/knots: 20000000 knots of 0.001 m (/tether/knot_length_m) take 20000 m, more than the 20000 m");
+  EXPECT_EQ(dtes_run({"validate", dtes::test::kBaselineMission, "--set", "/tether/knots=19999999", "--quiet"}).code, 0);
+  EXPECT_EQ(dtes_run({"validate", dtes::test::kBaselineMission, "--set", "/tether/knots=1000000000", "--set",
+                      "/tether/knot_length_m=0", "--quiet"}).code, 0) << "the paper's knots take no length";
+}
+
+// CLI11's own words replaced: an option given twice, arguments a command does not take (in the order given), an
+// empty output name, a malformed pointer to `help schema`.
+TEST(Contradictions, UsageMistakesAreSaidInTheToolsWords) {
+  expect_refused(dtes_run({"deploy", kSeds2, "--csv", "a.csv", "--csv", "b.csv", "--quiet"}),
+                 "dtes deploy: --csv: given more than once (it takes one value)");
+  const auto dir = dtes::test::fresh_temp_dir("contradictions", "usage");
+  std::ofstream(dir / "p.csv") << "altitude_km\n200\n";
+  expect_refused(dtes_run({"density", "--model", "vallado", "--points", (dir / "p.csv").string(), "--quiet",
+                           "--threads", "2"}),
+                 "dtes density: not an argument this command takes: --quiet --threads 2");
+  expect_refused(dtes_run({"report", kSeds2, "--out", "", "--quiet"}), "the report directory: the name is empty");
+  expect_refused(dtes_run({"help", "schema", "/~2"}), "help schema /~2: not a JSON pointer");
+}

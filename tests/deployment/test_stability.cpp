@@ -114,7 +114,9 @@ TEST(Stability, MapWithAnEndDamperMatchesTheDirectRuns) {
 }
 
 TEST(Stability, NeedsAConstantThenBrakeLaw) {
-  auto m = baseline({"/deployment/law={\"kind\":\"table\",\"initial_length_m\":1,\"table\":[[0,0.5],[100,0]]}"});
+  // A 26 m tether: the baseline's 40 000 knots of 1 mm would not fit on it (mission_common.cpp), so none.
+  auto m = baseline({"/deployment/law={\"kind\":\"table\",\"initial_length_m\":1,\"table\":[[0,0.5],[100,0]]}",
+                     "/tether/knots=0"});
   EXPECT_THROW(run_stability(m.settings, m.common), InputError);
 }
 

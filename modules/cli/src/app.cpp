@@ -32,6 +32,7 @@
 #include "dtes/progress.hpp"
 #include "dtes/report.hpp"
 #include "dtes/report_svg.hpp"
+#include "own_parser.hpp"
 
 #ifndef DTES_VERSION
 #define DTES_VERSION "0.0.0"
@@ -429,7 +430,7 @@ int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::o
       out << c.app->help();
       return 0;
     } catch (const CLI::ParseError& e) {
-      err << fmt::format("dtes {}: {}\n(run dtes {} --help for its options)\n", command, e.what(), command);
+      err << fmt::format("dtes {}: {}\n(run dtes {} --help for its options)\n", command, detail::parse_error_text(e), command);
       return 2;
     }
     for (auto it = o.outputs.begin(); it != o.outputs.end();) {
