@@ -1,11 +1,13 @@
 // Inputs an adversarial pass found accepted with exit 0 although they said something else than what ran (session 14):
 // each is now exit 2 with its option or file named, or a note says what was not written.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "cli_run.hpp"
+#include "dtes/io.hpp"
 
 namespace {
 
@@ -101,4 +103,19 @@ TEST(Contradictions, UsageMistakesAreSaidInTheToolsWords) {
                  "dtes density: not an argument this command takes: --quiet --threads 2");
   expect_refused(dtes_run({"report", kSeds2, "--out", "", "--quiet"}), "the report directory: the name is empty");
   expect_refused(dtes_run({"help", "schema", "/~2"}), "help schema /~2: not a JSON pointer");
+}
+
+// --csv onto the file standard output goes to would interleave the printed JSON and the CSV (an invalid file, exit 0):
+// refused before the run, nothing written. The real process, since the check reads its standard output.
+TEST(Contradictions, AnOutputThatIsStandardOutputIsRefused) {
+  const auto dir = dtes::test::fresh_temp_dir("contradictions", "stdout");
+  const std::string yes2 = std::string(DTES_SOURCE_DIR) + "/mission_configs/yes2.json";
+  const std::string out = (dir / "run.txt").string(), err = (dir / "err.txt").string();
+  const int s = std::system((std::string(DTES_BINARY) + " deploy " + yes2 + " --quiet --json --csv /dev/stdout > " + out +
+                             " 2> " + err).c_str());
+  ASSERT_TRUE(WIFEXITED(s));
+  EXPECT_EQ(WEXITSTATUS(s), 2);
+  EXPECT_NE(dtes::io::read_file(err).find("/dev/stdout (--csv): is the file standard output goes to"), std::string::npos)
+      << dtes::io::read_file(err);
+  EXPECT_EQ(dtes::io::read_file(out), "");
 }

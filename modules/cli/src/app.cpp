@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
@@ -74,6 +76,20 @@ nlohmann::json inputs_read_json() {
   return a;
 }
 
+// An output that is the file standard output goes to (--csv /dev/stdout > run.txt) would replace the printed result
+// or be written over by it: refused. Pipes and terminals are left alone (there the two only interleave).
+void check_not_standard_output(const std::vector<io::NamedPath>& outputs) {
+  struct stat so {};
+  if (::fstat(STDOUT_FILENO, &so) != 0 || !S_ISREG(so.st_mode)) return;
+  for (const auto& n : outputs) {
+    struct stat st {};
+    if (::stat(n.path.c_str(), &st) == 0 && st.st_dev == so.st_dev && st.st_ino == so.st_ino)
+      throw InputError(fmt::format("{} ({}): is the file standard output goes to, where the command prints its result; "
+                                   "name another file",
+                                   n.path.string(), n.role));
+  }
+}
+
 // Prints one analysis: the JSON member, or the text of its report sections.
 int single_analysis(const Options& o, const AnalysisDescriptor& d, std::ostream& out, std::ostream& err) {
   const Mission m = load_mission(mission_file(o), o.sets);
@@ -82,6 +98,7 @@ int single_analysis(const Options& o, const AnalysisDescriptor& d, std::ostream&
     if (auto given = o.outputs.find(output.flag); given != o.outputs.end())
       outputs.push_back({output.flag, given->second, output.value_name == "DIR"});
   io::check_outputs_distinct(outputs, {{"the mission", mission_file(o)}});
+  check_not_standard_output(outputs);
   const Results r = run_analyses(m, {d.id}, o.context);
   // Outputs are written only after every computation succeeded; each says on stderr what it wrote (stdout is the
   // result).
