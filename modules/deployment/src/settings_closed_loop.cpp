@@ -68,7 +68,9 @@ void parse_tension_gains(JsonObject& o, TensionGains& g) {
   if (!(g.gain_rate > 0))
     o.fail("gain_rate", fmt::format("b = {} must be > 0: without rate feedback the closed loop does not damp "
                                     "(Routh, s^4 + b s^3 + (a+4) s^2 + 3b s + 3(a-3))", g.gain_rate));
-  g.min_tension_N = o.number_or("min_tension_N", -1.0, Bound::non_negative(), doc::min_tension_N);
+  g.min_tension_N = o.number_or("min_tension_N", -1.0, Bound::non_negative(),
+                                Doc{doc::min_tension_N.meaning, "10⁻³ × 3ω²m_r l_r (a thousandth of the "
+                                                                "gravity-gradient tension at the reference length)"});
 }
 
 namespace {
@@ -126,11 +128,13 @@ void parse_closed_loop_law(JsonObject& o, const std::string& kind, Settings& s, 
 
 ObservedDeployment parse_observed(JsonObject o) {
   ObservedDeployment ob;
-  ob.final_length_m = o.number_or("final_length_m", -1, Bound::positive(), doc::final_length_m);
-  ob.deployment_time_s = o.number_or("deployment_time_s", -1, Bound::positive(), doc::deployment_time_s);
-  ob.max_libration_deg = o.number_or("max_libration_deg", -1, Bound::non_negative(), doc::max_libration_deg);
-  ob.final_speed_m_s = o.number_or("final_speed_m_s", -1, Bound::non_negative(), doc::final_speed_m_s);
-  ob.swing_deg = o.number_or("swing_deg", -1, Bound::non_negative(), doc::swing_deg);
+  // Each observation is optional: one the flight did not report is not compared (−1 inside, never shown).
+  auto observed = [](const Doc& d) { return Doc{d.meaning, "optional (not compared when absent)"}; };
+  ob.final_length_m = o.number_or("final_length_m", -1, Bound::positive(), observed(doc::final_length_m));
+  ob.deployment_time_s = o.number_or("deployment_time_s", -1, Bound::positive(), observed(doc::deployment_time_s));
+  ob.max_libration_deg = o.number_or("max_libration_deg", -1, Bound::non_negative(), observed(doc::max_libration_deg));
+  ob.final_speed_m_s = o.number_or("final_speed_m_s", -1, Bound::non_negative(), observed(doc::final_speed_m_s));
+  ob.swing_deg = o.number_or("swing_deg", -1, Bound::non_negative(), observed(doc::swing_deg));
   ob.source = o.string("source", doc::source);
   ob.outcome = o.choice_or("outcome", {"nominal", "marginal", "fails"}, "", doc::outcome);
   ob.outcome_basis = o.string_or("outcome_basis", "", doc::outcome_basis);
