@@ -181,7 +181,18 @@ const SchemaFields& described_schema(const std::string& kind) {
   if (std::find(schema_kinds().begin(), schema_kinds().end(), kind) == schema_kinds().end())
     throw InputError(fmt::format("no schema \"{}\" (expected mission, sweep or optimize)", kind));
   auto it = built.find(kind);
-  if (it == built.end()) it = built.emplace(kind, describe(kind)).first;
+  if (it == built.end()) {
+    try {
+      it = built.emplace(kind, describe(kind)).first;
+    } catch (const InputError& e) {
+      // The schema is read off the parsers running over the shipped examples, which name shipped tables: without
+      // them the failing example is not the user's file, so say what is missing instead.
+      throw InputError(fmt::format("the {} schema is read off the parsers over the built-in examples, and those "
+                                   "need the shipped data tables, which were not found ({}): set DTES_DATA_DIR to "
+                                   "the share/dtes directory of the installation",
+                                   kind, e.what()));
+    }
+  }
   return it->second;
 }
 
