@@ -58,6 +58,12 @@ TEST(Contradictions, ATradeFileIsNotAMission) {
   const std::string t = (dir / "t.json").string();
   expect_refused(dtes_run({"sweep", t, "--quiet"}), "/schema: expected \"dtes-mission/1\" (a mission), got \"dtes-sweep/1\"");
   expect_refused(dtes_run({"validate", t}), "a trade-study file, for dtes sweep");
+  // A success criterion in a grid's trade file (it belongs to a dispersion's success fraction) was ignored.
+  std::ofstream(dir / "g.json") << R"({"schema": "dtes-sweep/1", "mission": ")" << kSeds2
+                                << R"(", "vary": ["/tether/diameter_m=[7e-4,8e-4]"], "analyses": ["debris"],
+                                       "success": {"survival_min": 0.5}})";
+  expect_refused(dtes_run({"sweep", (dir / "g.json").string(), "--quiet"}),
+                 "g.json: /success: a success criterion belongs to a dispersion");
 }
 
 // `help` with a topic it does not have is a usage error (it printed the usage with exit 0); density's

@@ -182,13 +182,17 @@ PreparedSweep prepare_sweep(const Options& o) {
   std::vector<std::string> samples_of;
   std::optional<std::string> samples = o.samples, seed = o.seed, design = o.design;
   SuccessCriteria success;
+  bool trade_success = false;  // the success criterion belongs to a dispersion (the success fraction)
   if (auto trade = read_trade_study(doc, file)) {
     samples_of = trade->sample;
     trade_samples = trade->sample.size();
     if (!samples && trade->samples) samples = std::to_string(*trade->samples);
     if (!seed && trade->seed) seed = std::to_string(*trade->seed);
     if (!design && trade->design) design = trade->design;
-    if (trade->success) success = *trade->success;
+    if (trade->success) {
+      success = *trade->success;
+      trade_success = true;
+    }
     if (!o.columns) columns = trade->columns;
     trade_file = file;
     trade_varies = trade->vary.size();
@@ -216,6 +220,9 @@ PreparedSweep prepare_sweep(const Options& o) {
       throw;
     }
   set_sample_design(spec.dispersion, samples, seed, design, o.summary.has_value());
+  if (trade_success && !spec.dispersion.active())
+    throw InputError(trade_file, "/success", "a success criterion belongs to a dispersion (its success fraction): give "
+                                             "/sample and /samples (or --sample, --samples), or leave it out of a grid");
   spec.success = success;
   // An entry of the trade-study file that is wrong is blamed on that file and its JSON path, not on --vary/--set.
   auto in_trade_file = [&](const InputError& e, const char* key, std::size_t i) {
