@@ -169,8 +169,9 @@ void check_replaceable(const fs::path& dir, const std::vector<std::string>& exte
                                  "or name another directory",
                                  requested.string(), entry.lexically_relative(dir).string(), why));
   };
+  // An own name matches by its stem: "grid.csv" (the sweep's --out) owns grid.csv and grid.summary.json.
   auto own = [&](const std::string& name) {
-    return std::find(own_names.begin(), own_names.end(), name) != own_names.end();
+    return std::any_of(own_names.begin(), own_names.end(), [&](const std::string& n) { return first_stem(n) == name; });
   };
   std::error_code ec;
   std::vector<std::string> report_stems;

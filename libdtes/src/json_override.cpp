@@ -88,9 +88,8 @@ void apply_override(json& doc, const std::string& assignment) {
   }
   // "PTR=null" removes the field, so that an alternative key can be given instead; a field that is not there is
   // a typo to say, not a removal to skip (--set /deployment/stabilty=null would leave the maps running).
-  if (v.is_null() && (p.empty() || !target.contains(p.back())))
-    throw InputError(fmt::format("--set {}=null: the mission has no {} to remove", ptr,
-                                 p.empty() ? "document root" : "field " + ptr));
+  if (v.is_null() && !target.contains(p.back()))
+    throw InputError(fmt::format("--set {}=null: the mission has no field {} to remove", ptr, ptr));
   if (v.is_null()) target.erase(p.back());
   else target[p.back()] = std::move(v);
 }

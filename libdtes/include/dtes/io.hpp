@@ -63,8 +63,8 @@ class PendingFile {
 // InputError from the constructor when `target` is empty, an existing non-directory, the current directory or one
 // of its ancestors, or — if `replaceable_extensions` is not empty — an existing directory that is not a report: it
 // may hold only regular files with one of those extensions, at the top NAME.ext beside a NAME.md (the report's
-// own) or with a stem in `own_names` (manifest.json, …), and the subdirectories in `own_names` (figures/, …) one
-// level deep (so `--out ~` never wipes a home directory, nor `--out notes/` the notes in it).
+// own) or with the stem of a name in `own_names` (manifest, grid.csv, …), and the subdirectories in `own_names`
+// (figures/, …) one level deep (so `--out ~` never wipes a home directory, nor `--out notes/` the notes in it).
 class StagedDirectory {
  public:
   explicit StagedDirectory(const std::filesystem::path& target, std::vector<std::string> replaceable_extensions = {},

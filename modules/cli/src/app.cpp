@@ -15,7 +15,6 @@
 
 #include "app_options.hpp"
 #include "app_text.hpp"
-#include "dtes/cli/dispersion.hpp"
 #include "dtes/cli/density.hpp"
 #include "dtes/cli/init.hpp"
 #include "dtes/cli/mission.hpp"
@@ -25,7 +24,6 @@
 #include "dtes/cli/sweep.hpp"
 #include "dtes/error.hpp"
 #include "sweep_grid.hpp"
-#include "sweep_stream.hpp"
 #include "dtes/io.hpp"
 #include "dtes/io_error.hpp"
 #include "dtes/json_reader.hpp"
@@ -53,6 +51,10 @@ unsigned parse_threads(const std::string& v) {
   throw UsageError(fmt::format("--threads {}: expected an integer in [1, {}]", v, kMaxThreads));
 }
 
+}  // namespace
+
+namespace app {
+
 std::vector<Analysis> analysis_list(const std::string& csv) {
   std::vector<Analysis> out;
   // "" is one empty (unknown) name, as "a,,b" has one.
@@ -65,6 +67,13 @@ std::vector<Analysis> analysis_list(const std::string& csv) {
 }
 
 std::string stem_of(const std::string& file) { return std::filesystem::path(file).stem().string(); }
+
+// What a report directory may hold for it to be replaced as a whole (so `--out ~` never wipes a home directory).
+const std::vector<std::string> kReportExtensions = {".md", ".txt", ".html", ".json", ".svg", ".csv"};
+
+}  // namespace app
+
+namespace {
 
 const std::string& mission_file(const Options& o) { return o.mission; }
 
@@ -119,9 +128,6 @@ int single_analysis(const Options& o, const AnalysisDescriptor& d, std::ostream&
   return 0;
 }
 
-// What a report directory may hold for it to be replaced as a whole (so `--out ~` never wipes a home directory).
-const std::vector<std::string> kReportExtensions = {".md", ".txt", ".html", ".json", ".svg", ".csv"};
-
 int command_report(const Options& o, std::ostream& out) {
   const std::string& file = mission_file(o);
   const Mission m = load_mission(file, o.sets);
@@ -136,230 +142,6 @@ int command_report(const Options& o, std::ostream& out) {
   stage.commit();
   if (!o.quiet)
     out << fmt::format("wrote {}.md, .txt, .html, .json and figures/\n", (dir / stem_of(file)).lexically_normal().string());
-  return 0;
-}
-
-// A sweep as the command line and a trade-study file describe it, parsed and checked before any point runs.
-struct PreparedSweep {
-  std::string file, trade_file, dir;  // the mission, the trade-study file (empty: none), the mission's directory
-  nlohmann::json doc;                 // the mission after every --set
-  std::vector<std::string> varies;
-  SweepSpec spec;
-};
-
-// --samples, --seed, --design (the command line's, else the trade-study file's) into the dispersion's design; a
-// seed, design or --summary without samples is a usage error.
-void set_sample_design(SampleDesign& ds, const std::optional<std::string>& samples,
-                       const std::optional<std::string>& seed, const std::optional<std::string>& design, bool summary) {
-  auto count = [](const std::string& flag, const std::string& v, std::uint64_t hi) {
-    std::uint64_t n = 0;
-    if (!io::parse_count(v, hi, n)) throw UsageError(fmt::format("{} {}: expected an integer in [0, {}]", flag, v, hi));
-    return n;
-  };
-  if (samples) {
-    ds.samples = count("--samples", *samples, kMaxSamples);
-    if (ds.samples == 0) throw UsageError("--samples 0: expected at least 1");
-  }
-  if (seed) ds.seed = count("--seed", *seed, kMaxSeed);
-  if (design) ds.design = parse_design(*design);
-  if (!ds.active() && (seed || design || summary))
-    throw UsageError("--seed, --design and --summary belong to a dispersion: give --sample PTR=DIST --samples N");
-}
-
-PreparedSweep prepare_sweep(const Options& o) {
-  PreparedSweep ps;
-  std::string& file = ps.file;
-  std::vector<std::string>& varies = ps.varies;
-  std::vector<std::string> sets;
-  std::optional<std::string> analyses = o.analyses;
-  std::vector<std::string> columns;
-  if (o.columns) columns = detail::split_fields(*o.columns, ',');
-  nlohmann::json& doc = ps.doc;
-  doc = read_json_file(file = mission_file(o));
-  // A trade-study file (schema dtes-sweep/1) names its mission and axes; command-line --vary/--set add to them.
-  std::string& trade_file = ps.trade_file;  // the trade-study file, when the axes and overrides come (partly) from one
-  std::size_t trade_varies = 0, trade_sets = 0, trade_samples = 0;
-  std::vector<std::string> samples_of;
-  std::optional<std::string> samples = o.samples, seed = o.seed, design = o.design;
-  SuccessCriteria success;
-  bool trade_success = false;  // the success criterion belongs to a dispersion (the success fraction)
-  if (auto trade = read_trade_study(doc, file)) {
-    samples_of = trade->sample;
-    trade_samples = trade->sample.size();
-    if (!samples && trade->samples) samples = std::to_string(*trade->samples);
-    if (!seed && trade->seed) seed = std::to_string(*trade->seed);
-    if (!design && trade->design) design = trade->design;
-    if (trade->success) {
-      success = *trade->success;
-      trade_success = true;
-    }
-    if (!o.columns) columns = trade->columns;
-    trade_file = file;
-    trade_varies = trade->vary.size();
-    trade_sets = trade->set.size();
-    file = trade->mission_file;
-    varies = trade->vary;
-    sets = trade->set;
-    if (!analyses && !trade->analyses.empty()) {
-      std::string list;
-      for (const auto& a : trade->analyses) list += (list.empty() ? "" : ",") + a;
-      analyses = list;
-    }
-    doc = read_mission_document(file);
-  }
-  varies.insert(varies.end(), o.varies.begin(), o.varies.end());
-  sets.insert(sets.end(), o.sets.begin(), o.sets.end());
-  samples_of.insert(samples_of.end(), o.samples_of.begin(), o.samples_of.end());
-  if (varies.empty() && samples_of.empty())
-    throw UsageError("dtes sweep: give at least one --vary PTR=FROM:TO:N (or --sample PTR=DIST --samples N)");
-  SweepSpec& spec = ps.spec;
-  for (std::size_t i = 0; i < samples_of.size(); ++i) try {
-      spec.dispersion.inputs.push_back(parse_dispersed_input(samples_of[i]));
-    } catch (const InputError& e) {
-      if (i < trade_samples) throw InputError(trade_file, fmt::format("/sample/{}", i), e.what());
-      throw;
-    }
-  set_sample_design(spec.dispersion, samples, seed, design, o.summary.has_value());
-  if (trade_success && !spec.dispersion.active())
-    throw InputError(trade_file, "/success", "a success criterion belongs to a dispersion (its success fraction): give "
-                                             "/sample and /samples (or --sample, --samples), or leave it out of a grid");
-  spec.success = success;
-  // An entry of the trade-study file that is wrong is blamed on that file and its JSON path, not on --vary/--set.
-  auto in_trade_file = [&](const InputError& e, const char* key, std::size_t i) {
-    return InputError(trade_file, fmt::format("/{}/{}", key, i), e.what());
-  };
-  for (std::size_t i = 0; i < varies.size(); ++i) try {
-      spec.axes.push_back(parse_axis(varies[i]));
-    } catch (const InputError& e) {
-      if (i < trade_varies) throw in_trade_file(e, "vary", i);
-      throw;
-    }
-  if (analyses) spec.analyses = analysis_list(*analyses);
-  spec.columns = columns;
-  if (o.shard) parse_shard(*o.shard, spec);
-  spec.context = o.context;
-  spec.run_limit_s = o.max_hours * 3600;
-  for (std::size_t i = 0; i < sets.size(); ++i) try {
-      apply_override(doc, sets[i]);
-    } catch (const InputError& e) {
-      if (i < trade_sets) throw in_trade_file(e, "set", i);
-      throw;
-    }
-  // A field both set and swept (or dispersed) has two values: the axis would silently win at every point.
-  for (std::size_t i = 0; i < sets.size(); ++i) {
-    const std::string ptr = sets[i].substr(0, sets[i].find('='));
-    std::vector<std::string> written;
-    for (const auto& ax : spec.axes) written.push_back(ax.pointer);
-    for (const auto& in : spec.dispersion.inputs) written.push_back(in.pointer);
-    if (std::find(written.begin(), written.end(), ptr) == written.end()) continue;
-    const InputError e(fmt::format("--set {}: the field is also swept or dispersed (--vary / --sample {}), which "
-                                   "would replace the set value at every point: give it one way",
-                                   ptr, ptr));
-    if (i < trade_sets) throw in_trade_file(e, "set", i);
-    throw e;
-  }
-  const std::string dir = ps.dir = std::filesystem::path(file).parent_path().string();
-  // A bad --set value is blamed on that --set before the grid runs (as the run commands do), unless an axis writes
-  // the same field (then the points decide).
-  try {
-    (void)parse_mission(doc, file, dir);
-  } catch (const InputError& e) {
-    const auto i = blamed_override(e, file, sets);
-    bool swept = false;
-    for (const auto& a : spec.axes) swept = swept || e.location().rfind(a.pointer, 0) == 0;
-    // A --set of the trade-study file is blamed on that file's /set/i, a command-line one on the --set.
-    if (i && !swept) throw *i < trade_sets ? in_trade_file(e, "set", *i) : blame_overrides(e, file, sets);
-  }
-  spec.vary_specs = varies;
-  return ps;
-}
-
-int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
-  PreparedSweep ps = prepare_sweep(o);
-  const std::string &file = ps.file, &trade_file = ps.trade_file, &dir = ps.dir;
-  const nlohmann::json& doc = ps.doc;
-  SweepSpec& spec = ps.spec;
-  // A bar with elapsed time and ETA on a terminal, a line every ~10 s in a batch log (dtes/progress.hpp); the
-  // sweep calls this under its lock, once per finished point.
-  std::optional<Progress> bar;
-  auto progress = [&](std::size_t done, std::size_t total) {
-    if (!bar) bar.emplace("sweep", total);
-    bar->advance(done - bar->done());
-  };
-  // A dispersion's summary: beside the CSV (FILE.summary.json), only for a whole sweep (a shard's is written by
-  // the merge, from the joined table).
-  std::optional<std::filesystem::path> summary_path;
-  if (spec.dispersion.active()) {
-    if (o.summary) summary_path = *o.summary;
-    else if (o.out && spec.shard_count == 1) summary_path = summary_path_for(*o.out);
-  }
-  std::vector<io::NamedPath> outputs;
-  if (o.out) outputs.push_back({"--out", *o.out});
-  if (summary_path) outputs.push_back({o.summary ? "--summary" : "the summary beside --out", *summary_path});
-  if (o.report_dir) outputs.push_back({"--report", *o.report_dir, true});
-  std::vector<io::NamedPath> named_inputs{{"the mission", file}};
-  if (!trade_file.empty()) named_inputs.push_back({"the trade-study file", trade_file});
-  io::check_outputs_distinct(outputs, named_inputs);
-  // Each row goes to a spool as it is run and the CSV is written from it at the end: memory does not grow with the
-  // sweep (issue #28 item 8; sweep_stream.hpp). The text is to_csv's, byte for byte.
-  detail::SweepSpool spool(detail::input_columns(spec.axes, spec.dispersion.inputs));
-  SweepTable t = run_sweep_rows(doc, file, dir, spec, [&](std::size_t, SweepRow&& row) { spool.add(row); }, progress);
-  // The fingerprint covers, by content, every other file the run read (flux tables, space weather), so shards
-  // computed from an edited table do not merge; the mission and trade files count through `doc` and the axes.
-  for (const auto& in : io::inputs_read())
-    if (in.file != file && in.file != trade_file) spec.input_hashes.push_back(in.fnv1a64);
-  spec.fingerprint = t.fingerprint = sweep_fingerprint(doc, spec, DTES_VERSION);
-  t.columns = spool.columns();
-  std::optional<nlohmann::json> summary;
-  if (spec.dispersion.active()) {  // one pass over the spool, a grid point's rows at a time
-    DispersionSummaryBuilder builder(t);
-    Progress summing("sweep: the dispersion's statistics", spool.rows());  // a line every ~10 s, as the points
-    spool.for_each_row([&](const std::vector<std::string>& row) {
-      builder.add(row);
-      summing.advance();
-    });
-    summary = builder.finish();
-  }
-  // The CSV and the report are one output: both are prepared aside and put in place only when both could be
-  // written, so `--report R --out BAD` leaves R as it was.
-  std::optional<io::StagedDirectory> stage;
-  if (o.report_dir) {
-    const Mission m = parse_mission(doc, file, dir);
-    // A grid's report reads its table; a dispersion's only its summary.
-    const SweepTable table = summary ? t : spool.table(t);
-    const report::Document d = study_report(spec, table, doc, m.common.name, summary ? &*summary : nullptr);
-    // Beside the report's own files, the CSV and the summary this sweep writes into it (--out R/grid.csv).
-    std::vector<std::string> own = {"figures", "manifest"};
-    for (const std::optional<std::string>& f : {o.out, o.summary}) {
-      if (!f) continue;
-      const std::string name = std::filesystem::path(*f).filename().string();
-      own.push_back(name.substr(0, name.find('.')));
-    }
-    stage.emplace(*o.report_dir, kReportExtensions, own);
-    report::write_report(d, stage->path(), stem_of(mission_file(o)));
-  }
-  auto csv_text = [&](const io::PendingFile::ChunkWriter& write) { spool.write_csv(t, write); };
-  std::optional<io::PendingFile> csv_file;
-  if (o.out) csv_file.emplace(stage ? stage->staged(*o.out) : std::filesystem::path(*o.out), csv_text);
-  std::optional<io::PendingFile> summary_file;
-  if (summary_path)
-    summary_file.emplace(stage ? stage->staged(*summary_path) : *summary_path, summary->dump(1) + "\n");
-  if (csv_file) csv_file->commit();  // inside the staging directory (--out R/x.csv --report R), or beside it
-  if (summary_file) summary_file->commit();
-  if (stage) stage->commit();
-  if (!o.out) spool.write_csv(t, [&](std::string_view chunk) { out << chunk; });
-  // What was written, on stderr (stdout may be the CSV itself).
-  if (!o.quiet) {
-    const std::size_t points = spool.rows();
-    if (o.out) err << fmt::format("dtes: wrote {} ({} point{} × {} columns)\n", io::describe_output(*o.out), points,
-                                  points == 1 ? "" : "s", spool.columns().size());
-    if (summary_path)
-      err << fmt::format("dtes: wrote {} (the dispersion's summary)\n", io::describe_output(*summary_path));
-    else if (spec.dispersion.active() && spec.shard_count == 1)
-      err << "dtes: no summary written (the CSV went to standard output): a dispersion's summary goes beside "
-             "--out FILE.csv, or to --summary FILE\n";
-    if (o.report_dir) err << fmt::format("dtes: wrote the report into {}\n", *o.report_dir);
-  }
   return 0;
 }
 
@@ -442,14 +224,7 @@ int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::o
     try {
       std::vector<std::string> rest(args.rbegin(), args.rend() - 1);  // CLI11 takes the arguments reversed
       c.app->parse(rest);
-      // Arguments the command does not take, named in the order given (CLI11's own message lists them reversed).
-      if (const auto extra = c.app->remaining(); !extra.empty()) {
-        std::string list;
-        for (const auto& a : extra) list += (list.empty() ? "" : " ") + a;
-        err << fmt::format("dtes {}: not an argument this command takes: {}\n(run dtes {} --help for its options)\n",
-                           command, list, command);
-        return 2;
-      }
+      if (auto refused = detail::refuse_extras(*c.app, command, err)) return *refused;
     } catch (const CLI::CallForHelp&) {
       out << c.app->help();
       return 0;

@@ -86,8 +86,7 @@ Command make_command(const std::string& name, Options& o) {
         ->type_name("H")
         ->check(CLI::Validator(
             [](std::string& v) {  // CLI::Range lets NaN through (every comparison with it is false)
-              char* end = nullptr;
-              const double h = std::strtod(v.c_str(), &end);
+              const double h = std::strtod(v.c_str(), nullptr);  // not a number: CLI11's conversion says so
               return std::isfinite(h) && h >= 0 && h <= 1e6 ? std::string()
                                                             : "expected a number of hours in [0, 1000000], got " + v;
             },

@@ -1,15 +1,17 @@
 #pragma once
-// Private to the CLI's app.cpp and app_commands.cpp: the options every command fills in, and each command's own
+// Private to the CLI's app.cpp, app_sweep.cpp and app_commands.cpp: the options every command fills in, and each command's own
 // CLI11 parser (make_command: only the options that command takes).
 #include <CLI/CLI.hpp>
 
 #include <map>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "dtes/cli/mission.hpp"
 #include "dtes/error.hpp"
 #include "dtes/run_context.hpp"
 
@@ -43,5 +45,15 @@ struct Command {
 
 Command make_command(const std::string& name, Options& o);
 bool is_command(const std::string& name);
+
+// Shared by the commands (app.cpp): the analyses of an --only / --analyses list; a file's name without directory and
+// extension; what a report directory may hold for it to be replaced as a whole (so `--out ~` never wipes a home
+// directory).
+std::vector<Analysis> analysis_list(const std::string& csv);
+std::string stem_of(const std::string& file);
+extern const std::vector<std::string> kReportExtensions;
+
+// `dtes sweep` (app_sweep.cpp).
+int command_sweep(const Options& o, std::ostream& out, std::ostream& err);
 
 }  // namespace dtes::cli::app

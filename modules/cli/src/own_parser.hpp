@@ -3,7 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -11,25 +10,25 @@
 
 namespace dtes::cli::detail {
 
-// CLI11's message in the words of the other errors: extra arguments in the order given (CLI11 lists them
-// reversed, as it takes them) and an option given twice said so ("At Most 1 required but received 2").
+// CLI11's message in the words of the other errors: an option given twice is said so ("At Most 1 required but
+// received 2").
 inline std::string parse_error_text(const CLI::ParseError& e) {
   const std::string m = e.what();
-  if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
-    const auto colon = m.find(": ");
-    std::vector<std::string> extra;
-    for (std::size_t at = colon == std::string::npos ? m.size() : colon + 2; at < m.size();) {
-      const auto end = std::min(m.find(' ', at), m.size());
-      if (end > at) extra.push_back(m.substr(at, end - at));
-      at = end + 1;
-    }
-    std::string list;
-    for (auto it = extra.rbegin(); it != extra.rend(); ++it) list += (list.empty() ? "" : " ") + *it;
-    if (!list.empty()) return "not an argument this command takes: " + list;
-  }
   if (const auto at = m.find("At Most 1 required but received"); at != std::string::npos)
     return m.substr(0, at) + "given more than once (it takes one value)";
   return m;
+}
+
+// Arguments a command does not take, named in the order given (CLI11's own message lists them reversed): the
+// parser allows extras and the caller reports what remains.
+inline std::optional<int> refuse_extras(const CLI::App& app, const std::string& command, std::ostream& err) {
+  const auto extra = app.remaining();
+  if (extra.empty()) return std::nullopt;
+  std::string list;
+  for (const auto& a : extra) list += (list.empty() ? "" : " ") + a;
+  err << fmt::format("dtes {}: not an argument this command takes: {}\n(run dtes {} --help for its options)\n",
+                     command, list, command);
+  return 2;
 }
 
 // Parses args (args[0] is the command's name) with `app`. Returns the exit code to return at once — 0 after printing
@@ -38,7 +37,9 @@ inline std::optional<int> parse_own_command(CLI::App& app, const std::vector<std
                                             std::ostream& err) {
   try {
     std::vector<std::string> rest(args.rbegin(), args.rend() - 1);  // CLI11 takes them reversed, without the name
+    app.allow_extras();
     app.parse(rest);
+    if (auto refused = refuse_extras(app, args.front(), err)) return refused;
   } catch (const CLI::CallForHelp&) {
     out << app.help();
     return 0;

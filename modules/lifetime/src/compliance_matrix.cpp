@@ -24,7 +24,7 @@ std::string percentile_interval_text(const ComplianceEntry& e) {
 
 std::string margin_years_text(const ComplianceEntry& e) {
   const std::string shown = num(e.lifetime_years, 3);
-  if (shown.find('e') != std::string::npos || shown.find("×") != std::string::npos) return num(e.margin_years, 3);
+  if (shown.find("×") != std::string::npos) return num(e.margin_years, 3);  // scientific: m × 10ⁿ
   const auto dot = shown.find('.');
   const int decimals = dot == std::string::npos ? 0 : static_cast<int>(shown.size() - dot - 1);
   const std::string digits = fmt::format("{:.{}f}", std::abs(e.margin_years), decimals);
