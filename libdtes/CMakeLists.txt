@@ -10,6 +10,7 @@ add_library(dtes_core
   src/io_output.cpp
   src/io_inputs.cpp
   src/io_cleanup.cpp
+  src/cancel.cpp
   src/parallel.cpp
   src/integers.cpp
   src/progress.cpp

@@ -11,7 +11,8 @@ list(TRANSFORM DTES_MODULES PREPEND dtes_ OUTPUT_VARIABLE dtes_module_targets)  
 set_target_properties(dtes_core dtes_render ${dtes_module_targets} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(DTES_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
-pybind11_add_module(_dtes MODULE src/module.cpp src/mission.cpp src/sweep.cpp src/optimize.cpp)
+pybind11_add_module(_dtes MODULE src/module.cpp src/mission.cpp src/sweep.cpp src/optimize.cpp
+                     src/interrupt.cpp src/progress_stream.cpp)
 target_link_libraries(_dtes PRIVATE dtes::cli pybind11_json)
 target_compile_definitions(_dtes PRIVATE DTES_VERSION="${PROJECT_VERSION}")  # dtes.__version__
 dtes_compile_checks(_dtes)

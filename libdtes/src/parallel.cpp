@@ -1,5 +1,6 @@
 #include "dtes/parallel.hpp"
 
+#include "dtes/cancel.hpp"
 #include "dtes/error.hpp"
 #include "dtes/integers.hpp"
 
@@ -37,7 +38,10 @@ struct RegionGuard {
 void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsigned threads) {
   if (threads == 0) threads = default_threads();
   if (threads == 1 || n <= 1 || inside_parallel_region) {
-    for (std::size_t i = 0; i < n; ++i) f(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      throw_if_cancelled();
+      f(i);
+    }
     return;
   }
   std::atomic<std::size_t> next{0};
@@ -48,6 +52,7 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, unsi
     RegionGuard guard;
     for (std::size_t i; (i = next.fetch_add(1)) < n;) {
       try {
+        throw_if_cancelled();  // a cancelled run stops within one index on each worker
         f(i);
       } catch (...) {
         std::lock_guard lock(m);

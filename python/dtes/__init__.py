@@ -28,6 +28,10 @@ What each call returns:
 
 Bad input raises ``dtes.InputError`` (a ``ValueError``) with ``.path`` (the JSON pointer, or ``LINE[:COLUMN]`` of a
 text file), ``.source`` (the file, or the name given to a dict) and ``.message``.
+
+Long calls report their progress on ``sys.stderr`` (a bar on a terminal, a line every ~10 s elsewhere, as the CLI
+does; ``set_quiet(True)`` silences it) and stop on Ctrl-C: the running loops are cancelled within one piece of
+work (a sweep point, a Monte Carlo chunk), nothing half-written is left, and KeyboardInterrupt is raised.
 """
 import json
 import os
@@ -36,7 +40,7 @@ from . import _arguments, _dtes
 from ._dtes import InputError
 from .results import Results, Section, Table
 
-__all__ = ["Mission", "InputError", "Results", "Section", "Table", "sweep", "dispersion", "optimize"]
+__all__ = ["Mission", "InputError", "Results", "Section", "Table", "sweep", "dispersion", "optimize", "set_quiet"]
 __version__ = _dtes.__version__  # the project's version (CMake's project(VERSION)), as `dtes --version` says
 
 
@@ -49,6 +53,16 @@ def _input_error_init(self, *args, path="", source="", message=None):
 
 
 InputError.__init__ = _input_error_init
+
+
+def set_quiet(quiet=True):
+    """No progress on sys.stderr from now on (False: progress again), for the whole process, as the CLI's --quiet.
+    Returns the previous setting."""
+    if not isinstance(quiet, bool):
+        raise TypeError(f"set_quiet: expected True or False, got {quiet!r}")
+    previous = _dtes._quiet()
+    _dtes._set_quiet(quiet)
+    return previous
 
 
 def _assignments(overrides):

@@ -29,5 +29,6 @@ void bind_errors(pybind11::module_& m);   // dtes.InputError(ValueError) with .p
 void bind_mission(pybind11::module_& m);  // _Mission: load, from_json, run, deployment_series
 void bind_sweep(pybind11::module_& m);    // sweep(mission, axes, analyses, threads) -> (columns, rows)
 void bind_optimize(pybind11::module_& m); // _optimize(document, file, threads, out) -> (summary, columns, rows)
+void bind_progress(pybind11::module_& m); // progress on sys.stderr; _set_quiet(bool), _quiet()
 
 }  // namespace dtes::python

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "bindings.hpp"
+#include "interrupt.hpp"
 #include "dtes/cli/registry.hpp"
 #include "dtes/error.hpp"
 #include "dtes/json_reader.hpp"
@@ -179,21 +180,14 @@ void bind_mission(py::module_& m) {
       .def("run",
            [](PyMission& pm, const std::vector<std::string>& names) {
              const auto which = analyses_from_names(pm.mission, names);
-             cli::Results r;
-             {
-               py::gil_scoped_release nogil;
-               r = cli::run_analyses(pm.mission, which);
-             }
+             const cli::Results r = run_interruptible([&] { return cli::run_analyses(pm.mission, which); });
              return cli::results_json(pm.mission, r);
            },
            py::arg("analyses"))
       .def("deployment_series",
            [](PyMission& pm) {
-             cli::Results r;
-             {
-               py::gil_scoped_release nogil;
-               r = cli::run_analyses(pm.mission, {cli::Analysis::deployment});
-             }
+             const cli::Results r =
+                 run_interruptible([&] { return cli::run_analyses(pm.mission, {cli::Analysis::deployment}); });
              return series_arrays(*r.deployment);
            })
       // The benchmark's reference: the same C++ call `dtes deploy --json` makes (run_analyses + results_json),

@@ -53,4 +53,5 @@ PYBIND11_MODULE(_dtes, m) {
   dtes::python::bind_mission(m);
   dtes::python::bind_sweep(m);
   dtes::python::bind_optimize(m);
+  dtes::python::bind_progress(m);
 }

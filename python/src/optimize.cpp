@@ -4,6 +4,7 @@
 #include <pybind11_json/pybind11_json.hpp>
 
 #include "bindings.hpp"
+#include "interrupt.hpp"
 #include "dtes/cli/optimize.hpp"
 #include "dtes/json_reader.hpp"
 
@@ -25,15 +26,11 @@ void bind_optimize(py::module_& m) {
         RunContext ctx;
         ctx.threads = threads;
         ctx.quiet = true;
-        nlohmann::json summary;
-        cli::SweepTable table;
-        {
-          py::gil_scoped_release nogil;
+        const auto [summary, table] = run_interruptible([&] {
           const cli::Optimization o = cli::run_optimization(doc, file, ctx);
           if (!out_dir.empty()) cli::write_optimization(o, out_dir, stem);
-          summary = optimize::to_json(o.problem, o.outcome);
-          table = o.table;
-        }
+          return std::make_pair(optimize::to_json(o.problem, o.outcome), o.table);
+        });
         return std::make_tuple(summary, table.columns, table.rows);
       },
       py::arg("problem"), py::arg("file"), py::arg("stem"), py::arg("threads") = 0, py::arg("out") = "");

@@ -4,13 +4,16 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <optional>
 
 #include "bindings.hpp"
+#include "interrupt.hpp"
 #include "dtes/cli/registry.hpp"
 #include "dtes/cli/dispersion.hpp"
 #include "dtes/cli/sweep.hpp"
 #include "dtes/error.hpp"
 #include "dtes/json_reader.hpp"
+#include "dtes/progress.hpp"
 
 namespace py = pybind11;
 
@@ -40,6 +43,16 @@ cli::SweepSpec grid_spec(const std::vector<std::string>& varies, const std::vect
   spec.run_limit_s = max_hours * 3600;
   return spec;
 }
+
+// run_sweep with the CLI's "sweep" progress bar (on sys.stderr: progress_stream.cpp), once per finished point.
+cli::SweepTable run_with_progress(const PyMission& pm, const cli::SweepSpec& spec) {
+  std::optional<Progress> bar;
+  return cli::run_sweep(pm.mission.document, pm.mission.source, pm.mission.common.mission_dir, spec,
+                        [&](std::size_t done, std::size_t total) {
+                          if (!bar) bar.emplace("sweep", total);
+                          bar->advance(done - bar->done());
+                        });
+}
 }  // namespace
 
 void bind_sweep(py::module_& m) {
@@ -48,11 +61,7 @@ void bind_sweep(py::module_& m) {
       [](const PyMission& pm, const std::vector<std::string>& varies, const std::vector<std::string>& analyses,
          const std::vector<std::string>& columns, unsigned threads, double max_hours) {
         cli::SweepSpec spec = grid_spec(varies, analyses, columns, threads, max_hours);
-        cli::SweepTable t;
-        {
-          py::gil_scoped_release nogil;
-          t = cli::run_sweep(pm.mission.document, pm.mission.source, pm.mission.common.mission_dir, spec);
-        }
+        const cli::SweepTable t = run_interruptible([&] { return run_with_progress(pm, spec); });
         return std::make_pair(t.columns, t.rows);
       },
       py::arg("mission"), py::arg("vary"), py::arg("analyses"), py::arg("columns"), py::arg("threads") = 0,
@@ -75,13 +84,11 @@ void bind_sweep(py::module_& m) {
         spec.dispersion.seed = seed;
         spec.dispersion.design = cli::parse_design(design);
         if (!success_json.empty()) spec.success = cli::parse_success(parse_json_text(success_json, "success"), "success");
-        cli::SweepTable t;
-        std::string summary;
-        {
-          py::gil_scoped_release nogil;
-          t = cli::run_sweep(pm.mission.document, pm.mission.source, pm.mission.common.mission_dir, spec);
-          summary = cli::dispersion_summary(t).dump();
-        }
+        const auto [t, summary] = run_interruptible([&] {
+          cli::SweepTable table = run_with_progress(pm, spec);
+          std::string text = cli::dispersion_summary(table).dump();
+          return std::make_pair(std::move(table), std::move(text));
+        });
         return std::make_tuple(t.columns, t.rows, summary);
       },
       py::arg("mission"), py::arg("vary"), py::arg("sample"), py::arg("samples"), py::arg("seed"), py::arg("design"),

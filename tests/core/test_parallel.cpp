@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstdlib>
+#include <thread>
 #include <vector>
 
+#include "dtes/cancel.hpp"
 #include "dtes/error.hpp"
 #include "dtes/integers.hpp"
 #include "dtes/parallel.hpp"
@@ -66,4 +70,25 @@ TEST(Integers, ThreadCountsAreDigitsInOneTo1024) {
   EXPECT_EQ(n, UINT64_MAX);  // untouched by a refusal
   EXPECT_TRUE(dtes::io::parse_count("0", 10, n));
   EXPECT_EQ(n, 0u);
+}
+
+// A cancel request (Python's Ctrl-C, dtes/cancel.hpp) stops the loop before the next index on every worker, the
+// serial path included, and throws dtes::Cancelled; cleared, the loop runs in full again.
+TEST(Parallel, CancelStopsBeforeTheNextIndex) {
+  for (unsigned threads : {1u, 4u}) {
+    std::atomic<int> ran{0};
+    auto body = [&](std::size_t i) {
+      ran.fetch_add(1);
+      if (i == 0) dtes::request_cancel();  // as the signal handler does, from inside the work
+      else std::this_thread::sleep_for(std::chrono::milliseconds(1));  // uncancelled, 1 000 indices take 0.25-1 s
+    };
+    EXPECT_THROW(dtes::parallel_for(1000, body, threads), dtes::Cancelled);
+    EXPECT_GE(ran.load(), 1);
+    EXPECT_LE(ran.load(), static_cast<int>(2 * threads));  // about one index in flight per worker
+    EXPECT_TRUE(dtes::cancel_requested());
+    dtes::clear_cancel();
+    ran = 0;
+    dtes::parallel_for(1000, [&](std::size_t) { ran.fetch_add(1); }, threads);
+    EXPECT_EQ(ran.load(), 1000);
+  }
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Deterministic parallel loop: f(i) for i in [0, n) on `threads` workers; results are written by index, so the
-// output never depends on the thread count or scheduling. Exceptions from f are rethrown (the first by index).
+// output never depends on the thread count or scheduling. Exceptions from f are rethrown (the first by index);
+// a cancel request (dtes/cancel.hpp) is looked at before each index and throws dtes::Cancelled.
 #include <cstddef>
 #include <functional>
 

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "dtes/deployment/deployment.hpp"
+#include "dtes/cancel.hpp"
 #include "dtes/progress.hpp"
 #include "diagnostics.hpp"
 #include "events.hpp"
@@ -126,6 +127,7 @@ class ChainRun {
       ch_.set_modes(x_.data(), t_);
       events_at(x_, t_, ev_prev_);
       while (t_ < t_seg_end && !stop_) {
+        throw_if_cancelled();  // a cancelled run (Python's Ctrl-C) stops between steps
         integrate_step(t_seg_end);
         if (const auto reached = static_cast<std::size_t>(std::max(t_, 0.0)); reached > progress.done())
           progress.advance(reached - progress.done());

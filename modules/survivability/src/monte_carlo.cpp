@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "dtes/parallel.hpp"
+#include "dtes/cancel.hpp"
 #include "dtes/progress.hpp"
 #include "dtes/random.hpp"
 
@@ -365,6 +366,7 @@ MonteCarloOutput simulate(const MonteCarloInput& in) {
         Tally& t = tallies[w];
         t.severed_in_bin.assign(nt + 1, 0);
         for (long long b; (b = next_block.fetch_add(1)) < blocks;) {
+          throw_if_cancelled();  // Python's Ctrl-C: stop within a block
           const long long first = b * kBlockTrials;
           const long long count = std::min(kBlockTrials, in.trials - first);
           run_block(in, layout, first, count, ws, t);
