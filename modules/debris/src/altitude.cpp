@@ -23,7 +23,7 @@ AltitudeCutRates cut_rates_at_altitude(const Settings& s, const Common& common, 
   AltitudeCutRates r;
   r.altitude_km = altitude_km;
   r.cuts_per_strand_per_day = cuts_per_strand_per_day(sources, s.rule, D, L);
-  r.pair_cuts_per_day = pair_cuts_per_day(sources, s.rule, D, common.tether.strand_separation_m, L);
+  r.pair_cuts_per_day = tether_pair_cuts_per_day(sources, s.rule, common);
   return r;
 }
 

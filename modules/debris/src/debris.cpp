@@ -206,7 +206,7 @@ Result run(const Settings& s, const Common& common) {
     r.flight_calibration = calibrate(flights);
   }
   r.strand_separation_m = common.tether.strand_separation_m;
-  r.pair_cuts_per_day = pair_cuts_per_day(s.sources, s.rule, D, r.strand_separation_m, L);
+  r.pair_cuts_per_day = tether_pair_cuts_per_day(s.sources, s.rule, common);
 
   // The environment's band (MODEL.md §16) on the sources as given (K = 1: the percentile's scale taken out).
   const double nominal = r.total.cuts_per_day / s.environment_scale;
@@ -238,6 +238,12 @@ double pair_cuts_per_day(const std::vector<FluxSource>& sources, const CutRule& 
     per_year += L * src.geometry_factor * src.table.width_weighted_integral(lower, lim.upper, w0, w1);
   }
   return per_year / kDaysPerYear;
+}
+
+double tether_pair_cuts_per_day(const std::vector<FluxSource>& sources, const CutRule& rule, const Common& common) {
+  if (common.tether.strands < 2) return 0.0;
+  return pair_cuts_per_day(sources, rule, common.tether.diameter_m, common.tether.strand_separation_m,
+                           common.deployed_length_m);
 }
 
 }  // namespace dtes::debris

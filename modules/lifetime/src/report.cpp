@@ -303,8 +303,9 @@ void add_report_section(report::Document& doc, const Common& c, const Settings& 
   add_monte_carlo(sec, r);
 
   if (!r.flux_note.empty()) sec.note(r.flux_note);
-  sec.note("Lifetime: straight, vertical, massless tether (gravity-gradient stable); circular orbit-averaged decay of "
-           "the centre of mass; drag on the tether integrated exactly along its length (MODEL.md §10).");
+  sec.note("Lifetime: straight, vertical tether (gravity-gradient stable) whose strands' mass ρ·A·m·L is carried in the "
+           "system's inertia and sets its centre of mass; circular orbit-averaged decay of the centre of mass; drag on "
+           "the tether integrated exactly along its length (MODEL.md §10).");
   sec.note("Stated bias (issue #22): the tether's drag uses the centre of mass's orbital speed along its whole length; "
            "a vertical tether moves at ω(a + r), so the dense lower part is slower than assumed and its drag ∝ v² is "
            "overstated by ≈ 2|r|/a. An independent check measured the lifetime effect as +0.4 % at 20 km of tether "

@@ -59,9 +59,11 @@ survivability::Settings survivability_inputs(const Mission& m, const std::option
   const bool large_given = s.large_particle_cuts_per_day.has_value();
   if (!s.large_particle_cuts_per_day && debris_result) {
     s.large_particle_cuts_per_day = debris_result->pair_cuts_per_day;
-    s.large_particle_source = fmt::format("debris module: particles ≥ the strand separation {} mm ({})",
-                                          num(debris_result->strand_separation_m * 1e3, 3),
-                                          m.common.tether.strand_separation_source);
+    s.large_particle_source =
+        m.common.tether.strands < 2
+            ? std::string("none on one strand: a particle that cuts it is one of its own cuts, already in q")
+            : fmt::format("debris module: particles ≥ the strand separation {} mm ({})",
+                          num(debris_result->strand_separation_m * 1e3, 3), m.common.tether.strand_separation_source);
   }
   if (!m.survivability->cuts_per_strand_per_day && debris_result) add_rate_bands(s, *debris_result, large_given);
   return s;

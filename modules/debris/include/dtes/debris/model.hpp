@@ -99,6 +99,10 @@ bool covered(const std::vector<FluxSource>& sources, const CutRule& rule, double
 // 0 when no particle in the tables' range is that large. Throws like source_cut_rate outside a table.
 double pair_cuts_per_day(const std::vector<FluxSource>& sources, const CutRule& rule, double tether_diameter_m,
                          double strand_separation_m, double length_m);
+// The mission's pair rate: pair_cuts_per_day on its tether's diameter and separation, and 0 for a tether of one
+// strand, where a particle that cuts it is one of that strand's own cuts already (counted again as a common cause it
+// would be counted twice: survival e^(−(q + pair)T) instead of e^(−qT)).
+double tether_pair_cuts_per_day(const std::vector<FluxSource>& sources, const CutRule& rule, const Common& common);
 
 // A flight to hold the prediction against (MODEL.md §8 "Flight data").
 struct Observation {
