@@ -110,3 +110,21 @@ TEST(DeploymentFlights, VerdictsBesideTheFlightOutcomes) {
     }
   }
 }
+
+// Independent review: each config against the FLIGHTS.md facts it states. TiPS's 4 km weighed 5.5 kg [Q] (the
+// deployer's 1.375 g/m): with solid Spectra's 970 kg/m³ over the 2 mm envelope the tether was 12.2 kg, and the
+// lifetime carried that mass. YES2's note assumes a 280 km circular orbit (R = R_eq + 280 km, as the other flights'
+// radii are) and a reference that ends at 3.42 km: the radius was 273 km and the note said 3.30 km.
+TEST(DeploymentFlights, ConfigsCarryTheFlownMassesAndTheirNotesAssumptions) {
+  const Flight tips = fly("tips.json");
+  EXPECT_NEAR(tips.c.tether.mass_per_metre_kg_m() * 4000.0, 5.5, 0.001 * 5.5);
+  const Flight yes2 = fly("yes2.json");
+  EXPECT_NEAR(yes2.c.orbit.radius_m - 6378137.0, 280e3, 1.0);
+  const auto* ref = std::get_if<ReferenceTrackingLaw>(&yes2.s.closed_loop->law);
+  ASSERT_TRUE(ref);
+  // The reference table's integral (trapezoids of the exit speed): 10 + 570 + 2520 + 320 m.
+  EXPECT_NEAR(deployed_length(yes2.s).length_m, 3420.0, 1e-9 * 3420.0);
+  const double slip = row(yes2.r, "final length").model - 3420.0;
+  EXPECT_GT(slip, 5.0);
+  EXPECT_LT(slip, 30.0);  // the note's "~17 m"
+}
