@@ -1,10 +1,10 @@
 // Numbers of the committed missions pinned against an independent recomputation from MODEL.md (the reviewer's
-// Python, /work/xchk_scripts: not part of the build; the values are written here).
+// Python scripts, kept outside the repository; the values are written here).
 //
 // A tether of one strand has no pair of strands for a large particle to cut at once: a particle that cuts it is one
 // of that strand's own cuts, already in q. Counting the pair rate (particles ≥ 3 D) again as a common cause made the
 // two CubeSats' survival e^(−(q + pair)T) = 1.473 % instead of e^(−qT) = 1.512 % (independent review: Kessler + Grün
-// recomputed from MODEL.md §8 in Python, /work/xchk_scripts/surv_cubesats.py, q = 0.011483 per day).
+// recomputed from MODEL.md §8 in Python, q = 0.011483 per day).
 #include <gtest/gtest.h>
 
 #include <cmath>
