@@ -75,6 +75,26 @@ TEST(DeploymentFlights, TipsDeploysFourKilometresIn42Minutes) {
   EXPECT_NEAR(r.final_free_length_m, 4000.0, 1e-6 * 4000.0);  // locked at the spool length
 }
 
+TEST(DeploymentFlights, TipsBrakeStartsWhenTheFreeLengthReachesTheSchedulesRamp) {
+  // tips.json's schedule brakes from 3 500 m of free length (0 turns until then, a ramp to 3 at 4 000 m): t₁ is
+  // when the run's free length reaches 3 500 m, not the law's nominal 2 520 s (it was, before the independent
+  // review). The crossing on the 10 s samples, interpolated, is the check; the spool empties after it.
+  const Flight f = fly("tips.json");
+  const Result& r = f.r;
+  double t_cross = std::nan("");
+  for (std::size_t i = 1; i < r.samples.size() && std::isnan(t_cross); ++i) {
+    const Sample &a = r.samples[i - 1], &b = r.samples[i];
+    if (a.free_length_m < 3500.0 && b.free_length_m >= 3500.0)
+      t_cross = a.t_s + (b.t_s - a.t_s) * (3500.0 - a.free_length_m) / (b.free_length_m - a.free_length_m);
+  }
+  ASSERT_FALSE(std::isnan(t_cross));
+  std::printf("TiPS: brake starts at %.2f s (free length 3500 m on the samples at %.2f s), spool empty at %.1f s\n",
+              r.t_decel_start_s, t_cross, r.closed_loop->t_spool_locked_s);
+  EXPECT_NEAR(r.t_decel_start_s, t_cross, 0.5);  // l̇₀ ≈ 1.6 m/s: 0.5 s is under a metre of free length
+  EXPECT_GT(r.t_decel_start_s, 1000.0);
+  EXPECT_LT(r.t_decel_start_s, r.closed_loop->t_spool_locked_s - 300.0);
+}
+
 TEST(DeploymentFlights, Yes2StageOneEndsAt34km) {
   // van der Heide et al. 2009: stage 1 ended at 3.4 km (within ~20 m) with a ~10 deg swing.
   const Flight f = fly("yes2.json");

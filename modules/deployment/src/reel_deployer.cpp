@@ -5,6 +5,8 @@
 // (l₀ = spool_length_m, a located event).
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "dtes/report.hpp"
 #include "settings_detail.hpp"
 #include "tension_servo.hpp"
@@ -12,10 +14,23 @@
 
 namespace dtes::deployment::detail {
 
+// The free length at which the brake schedule first adds turns (where its ramp starts: the node before the first
+// rise above the initial turns); 0 when it brakes from the start; negative when its turns never rise.
+double brake_start_length_m(const DeployerSettings& d) {
+  const auto& x = d.schedule_length_m;
+  const auto& y = d.schedule_turns;
+  if (y.empty()) return -1;
+  if (y.front() > 0) return 0;
+  for (std::size_t i = 1; i < y.size(); ++i)
+    if (y[i] > y.front()) return x[i - 1];
+  return -1;
+}
+
 class PassiveDeployerReel final : public TensionServoReel {
  public:
   PassiveDeployerReel(const ClosedLoopSettings& s, const Common& c, const DeployerSettings& d)
-      : TensionServoReel(s, c, nullptr), d_(d), brake_{&d, deployer_linear_density(d, c)} {}
+      : TensionServoReel(s, c, nullptr), d_(d), brake_{&d, deployer_linear_density(d, c)},
+        brake_start_m_(brake_start_length_m(d)) {}
   double final_length_m() const override { return d_.spool_length_m; }
   void on_event(int i, double t, double* x) override {
     if (i == 2 && !locked_) {
@@ -23,7 +38,19 @@ class PassiveDeployerReel final : public TensionServoReel {
       t_locked_ = t;
       return;
     }
+    if (i == 3) {  // the free length reaches the schedule's ramp: the brake starts (t₁), once
+      if (t_brake_ < 0) t_brake_ = t;
+      return;
+    }
     TensionServoReel::on_event(i, t, x);
+  }
+  // t₁ is when the brake actually starts, located on the run (the law has no time of its own for it: the
+  // schedule is in free length): 0 when it brakes from the start, NaN when the ramp is never reached.
+  void report(Result& r) const override {
+    TensionServoReel::report(r);
+    if (brake_start_m_ < 0) r.t_decel_start_s = std::numeric_limits<double>::quiet_NaN();
+    else if (brake_start_m_ <= s_.initial_length_m) r.t_decel_start_s = 0;
+    else r.t_decel_start_s = t_brake_ >= 0 ? t_brake_ : std::numeric_limits<double>::quiet_NaN();
   }
 
  protected:
@@ -32,9 +59,10 @@ class PassiveDeployerReel final : public TensionServoReel {
     const double n = std::clamp(brake_.scheduled_turns(L), 0.0, d_.brake_turns_max);
     return {brake_.factor(n) * brake_.base_N(L, sep.rate_m_s), false, 0.0};
   }
-  int law_event_count() const override { return 1; }
-  double law_event(int, const ReelInput& in, const Tension&) const override {
-    return in.reel_state[0] - d_.spool_length_m;  // spool empty
+  int law_event_count() const override { return 2; }
+  double law_event(int k, const ReelInput& in, const Tension&) const override {
+    // 0: spool empty; 1: the brake's ramp reached (a kink in the commanded tension, and t₁)
+    return in.reel_state[0] - (k == 0 ? d_.spool_length_m : brake_start_m_);
   }
   double speed_lo() const override { return 0.0; }
   double speed_hi() const override { return locked_ ? 0.0 : s_.max_reel_speed_m_s; }
@@ -52,8 +80,9 @@ class PassiveDeployerReel final : public TensionServoReel {
  private:
   const DeployerSettings& d_;
   Brake brake_;
+  double brake_start_m_;
   bool locked_ = false;
-  double t_locked_ = -1;
+  double t_locked_ = -1, t_brake_ = -1;
 };
 
 }  // namespace dtes::deployment::detail

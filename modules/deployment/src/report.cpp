@@ -100,7 +100,8 @@ report::Table deployment_results_table(const Common& common, const Settings& s, 
   fig.caption = "Deployment results (paper values: AAS 97-406, MODEL.md §6)";
   fig.header = {"quantity", "value", "paper"};
   fig.rows = {
-      {"deceleration starts t₁ [s]", num(r.t_decel_start_s, 6), "38 998"},
+      {"deceleration starts t₁ [s]", std::isnan(r.t_decel_start_s) ? "never (the brake's ramp is not reached)"
+                                                                     : num(r.t_decel_start_s, 6), "38 998"},
       {"deployment ends t₂ [s]", num(r.t_deploy_end_s, 6), "40 998"},
       {"maximum tension [N]", num(r.max_tension_N, 4), "0.75"},
       {"gravity-gradient tension 3ω²m_r l_f [N]", num(r.gravity_gradient_tension_N, 4), "0.71"},
@@ -200,15 +201,19 @@ void add_deployment_figures(report::Section& sec, const Common& common, const Se
   report::Figure ft{"deployment_tension", "Tether tension", time_label, "tension [N]", {}, false, false, false,
                     std::string("Tension vs time") + (paper ? " (the paper's Fig. 6)" : "") +
                         "; the dashed lines mark the brake start t₁ and the reel stop t₂.", {}};
-  ft.markers = {{report::Marker::Axis::x, r.t_decel_start_s / time_unit_s,
-                 fmt::format("t₁ brake starts, {} {}", num(r.t_decel_start_s / time_unit_s, 4), hours ? "h" : "s")},
-                {report::Marker::Axis::x, r.t_deploy_end_s / time_unit_s,
-                 fmt::format("t₂ reel stops, {} {}", num(r.t_deploy_end_s / time_unit_s, 4), hours ? "h" : "s")}};
-  if (s.closed_loop && !reference_law(*s.closed_loop)) ft.markers.clear();  // no law phases to mark
+  const report::Marker reel_stop{report::Marker::Axis::x, r.t_deploy_end_s / time_unit_s,
+                                 fmt::format("t₂ reel stops, {} {}", num(r.t_deploy_end_s / time_unit_s, 4),
+                                             hours ? "h" : "s")};
+  const bool law_phases = !s.closed_loop || reference_law(*s.closed_loop);  // else no law phases to mark
+  if (law_phases && !std::isnan(r.t_decel_start_s))  // NaN: a deployer whose brake never starts
+    ft.markers.push_back({report::Marker::Axis::x, r.t_decel_start_s / time_unit_s,
+                          fmt::format("t₁ brake starts, {} {}", num(r.t_decel_start_s / time_unit_s, 4),
+                                      hours ? "h" : "s")});
+  if (law_phases) ft.markers.push_back(reel_stop);
   report::Figure fa{"deployment_libration", "Libration angle", time_label, "θ [rad]", {}, false, false, false,
                     std::string("In-plane angle θ = atan2(x₂ − x₁, z₂ − z₁), positive with the subsatellite ahead") +
                         (paper ? " (the paper's Fig. 5)." : "."), {}};
-  fa.markers = {ft.markers.empty() ? std::vector<report::Marker>{} : std::vector<report::Marker>{ft.markers[1]}};
+  if (law_phases) fa.markers = {reel_stop};
   report::Figure fl{"deployment_locus", "Subsatellite locus relative to the centre of mass", "x₂ − x_cm [m]",
                     "z₂ − z_cm [m] (toward the Earth)", {}, false, false, true,
                     std::string("Locus of the subsatellite relative to the centre of mass") +

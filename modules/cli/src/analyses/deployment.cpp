@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "dtes/cli/registry.hpp"
 #include "dtes/cli/schema_help.hpp"
@@ -106,8 +107,11 @@ AnalysisDescriptor deployment_descriptor() {
   };
   d.findings = [](report::Table& t, const Mission& m, const Results& r) {
     const auto& dr = *r.deployment;
-    t.rows.push_back({"deployment time", fmt::format("{} s ({} h); brake starts at {} s", num(dr.t_deploy_end_s, 6),
-                                                     num(dr.t_deploy_end_s / 3600, 3), num(dr.t_decel_start_s, 6)),
+    const std::string brake = std::isnan(dr.t_decel_start_s)
+                                  ? "the brake never starts"
+                                  : fmt::format("brake starts at {} s", num(dr.t_decel_start_s, 6));
+    t.rows.push_back({"deployment time", fmt::format("{} s ({} h); {}", num(dr.t_deploy_end_s, 6),
+                                                     num(dr.t_deploy_end_s / 3600, 3), brake),
                       fmt::format("deployment law `{}`", deployment::law_kind_name(*m.deployment))});
     const std::string margin = dr.max_tension_N > 0
                                    ? fmt::format("margin × {}", num(dr.breaking_load_N / dr.max_tension_N, 3))
