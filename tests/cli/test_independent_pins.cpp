@@ -46,6 +46,29 @@ TEST(SingleStrand, SurvivalIsTheStrandsOwnPoissonSurvivalWithoutAPairCommonCause
   EXPECT_NEAR(r2.debris->pair_cuts_per_day, 7.246e-5, 1e-3 * 7.246e-5);  // W = D + d − s from d ≥ s = 1.5 mm
 }
 
+// One strand: knots cannot protect it (any cut severs it), so both models size at n = 0. The per-period formula
+// (1 − q/(n+1))^(n+1) rose with n towards e^(−q) (an artefact of its binomial approximation), and the report said
+// "best 1.47 % at 106 knots" for the two CubeSats; two strands still search n.
+TEST(SingleStrand, KnotSizingIsNoKnots) {
+  nlohmann::json doc = dtes::read_json_file(kDir + "/two_cubesats.json");
+  doc["survivability"]["monte_carlo"]["trials"] = 0;
+  const Results r = run_analyses(parse_mission(doc, "two_cubesats.json", kDir), {Analysis::survivability});
+  ASSERT_TRUE(r.survivability);
+  for (const auto* model : {&r.survivability->paper, &r.survivability->accumulating}) {
+    ASSERT_TRUE(model->best_knots.has_value());
+    EXPECT_EQ(*model->best_knots, 0);
+    EXPECT_NEAR(model->best_survival, model->mission_survival, 1e-12);  // the mission's own 0 knots
+    EXPECT_FALSE(model->knots_for_target.has_value());                   // 1.5 % is far from 90 %
+  }
+  // Per-period at 106 knots would have been 1.476 % against 1.438 % at 0: the search would pick it.
+  const double q = r.debris->cuts_per_strand_per_day;
+  EXPECT_GT(std::pow(1 - q / 107, 107 * 365.0), std::pow(1 - q, 365.0));
+  doc["tether"]["strands"] = 2;
+  const Results r2 = run_analyses(parse_mission(doc, "two_cubesats.json", kDir), {Analysis::survivability});
+  ASSERT_TRUE(r2.survivability && r2.survivability->accumulating.best_knots);
+  EXPECT_GT(*r2.survivability->accumulating.best_knots, 0);
+}
+
 // MODEL.md §10: the intact decay carries the strands' mass ρ·A·m·L in the inertia and the centre of mass. The φ 0.3 mm
 // variant's strands are 4.07 kg (7.5 % of the system): the independent decay (log-linear activity table, exact tether
 // column, density averaged over the orbit's geodetic heights) gives 124.579 d at high long-term activity with that

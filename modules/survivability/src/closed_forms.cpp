@@ -21,6 +21,20 @@ double log_segment_survival(double x, int m) {
   return one_minus_p > 0 ? std::log(one_minus_p) : kNegInf;
 }
 
+// A single strand is severed by any cut, wherever the knots are: knots cannot protect it (they only add lethal hits
+// on themselves), so its sizing is n = 0. The per-period formula (1 − q/(n+1))^(n+1) does rise with n, but only
+// as its binomial approximation tends to the Poisson e^(−q): an artefact, not a design (independent review).
+template <class LogSurvival>
+KnotSizing sized(LogSurvival&& log_survival, int strands, double target) {
+  if (strands > 1) return size_knots(log_survival, target);
+  KnotSizing k;
+  k.best_knots = 0;
+  k.best_log_survival = log_survival(0LL);
+  k.target_reachable = k.best_log_survival >= std::log(target);
+  if (k.target_reachable) k.knots_for_target = 0;
+  return k;
+}
+
 }  // namespace
 
 double paper_log_alpha(double q_per_period, long long knots, int strands) {
@@ -48,23 +62,23 @@ double accumulating_log_survival_layout(double mu_per_strand, std::span<const do
 
 KnotSizing paper_knot_sizing(double q_per_period, double periods, int strands, double target,
                              double common_cause_events, double knot_events_per_knot) {
-  return size_knots(
+  return sized(
       [&](long long n) {
         const double la = paper_log_alpha(q_per_period, n, strands);
         return (periods == 0 ? 0.0 : la * periods) - common_cause_events -
                static_cast<double>(n) * knot_events_per_knot;
       },
-      target);
+      strands, target);
 }
 
 KnotSizing accumulating_knot_sizing(double mu_per_strand, int strands, double target, double common_cause_events,
                                     double knot_events_per_knot) {
-  return size_knots(
+  return sized(
       [&](long long n) {
         return accumulating_log_survival(mu_per_strand, n, strands) - common_cause_events -
                static_cast<double>(n) * knot_events_per_knot;
       },
-      target);
+      strands, target);
 }
 
 }  // namespace dtes::survivability
