@@ -8,6 +8,7 @@
 
 #include "dtes/constants.hpp"
 #include "dtes/debris/debris.hpp"
+#include "dtes/debris/environment.hpp"
 #include "dtes_test.hpp"
 
 using namespace dtes;
@@ -70,6 +71,22 @@ TEST(Flights, JointScaleFactorFromBothFlights) {
   }
   const double a = 0.018488 * 3.7, B = 8.962e-4 * 3652.5;  // closed form ln(1 + a/B)/a
   EXPECT_NEAR(*seds.result.flight_calibration->scale_mle, std::log1p(a / B) / a, 1e-3);
+}
+
+// TiPS's "about 10 years" is recalled (FLIGHTS.md [R]) and the calibration's only survival: the description gives the
+// calibration at 8 and 12 years too. The independent review's Python (the same likelihood, a log-uniform prior)
+// gave posterior medians 0.261 / 0.175 and maxima 0.377 / 0.252; the closed form of the maximum checks them here.
+TEST(Flights, CalibrationStatesItsSensitivityToTheRecalledTipsDuration) {
+  const std::string text = dtes::debris::calibration_description();
+  EXPECT_NE(text.find("a recalled figure: FLIGHTS.md [R]"), std::string::npos) << text;
+  EXPECT_NE(text.find("8 years: median 0.261, maximum likelihood 0.377"), std::string::npos) << text;
+  EXPECT_NE(text.find("12 years: median 0.175, maximum likelihood 0.252"), std::string::npos) << text;
+  const double a = 0.0184876 * 3.7;
+  for (double years : {8.0, 12.0}) {
+    const double B = 8.962154e-4 * years * 365.25;
+    const double k_hat = std::log1p(a / B) / a;  // dℓ/dk = 0 for one cut and one survival
+    EXPECT_NEAR(k_hat, years == 8 ? 0.377 : 0.252, 0.0005);
+  }
 }
 
 // The baseline's 20 cuts/day rests on the reconstructed Fig. 2 flux; the standard models at the same conditions

@@ -56,15 +56,36 @@ const RateFactorDistribution& shipped_calibration_posterior() {
   return d;
 }
 
+namespace {
+// TiPS's "about 10 years" whole is recalled, not published (FLIGHTS.md [R]), and it is the calibration's only
+// survival: the posterior median and the maximum likelihood with 8 and with 12 years, beside the headline's 10.
+const std::string& tips_duration_sensitivity() {
+  static const std::string text = [] {
+    std::string parts;
+    for (double years : {8.0, 12.0}) {
+      std::vector<FlightOutcome> flights = shipped_flights();
+      for (auto& f : flights)
+        if (f.flight == "TiPS") f.days = years * 365.25;
+      const FlightCalibration c = calibrate(flights);
+      parts += fmt::format("{}{} years: median {}, maximum likelihood {}", parts.empty() ? "" : "; ", years,
+                           report::num(calibration_posterior(flights).quantile(0.5), 3), report::num(*c.scale_mle, 3));
+    }
+    return parts;
+  }();
+  return text;
+}
+}  // namespace
+
 std::string calibration_description() {
   using report::num;
   const auto& d = shipped_calibration_posterior();
   const FlightCalibration c = calibrate(shipped_flights());
   return fmt::format("flight calibration: k × the model's rate, k from SEDS-2 (cut after 3.7 days) and TiPS (whole after "
-                     "10 years) under today's model; prior p(k) ∝ 1/k (log-uniform), posterior 5/50/95 % = {} / {} / "
-                     "{} (maximum likelihood {}, 95 % likelihood-ratio interval {} – {}; MODEL.md §16)",
+                     "10 years, a recalled figure: FLIGHTS.md [R]) under today's model; prior p(k) ∝ 1/k (log-uniform), "
+                     "posterior 5/50/95 % = {} / {} / {} (maximum likelihood {}, 95 % likelihood-ratio interval {} – {}; "
+                     "with TiPS whole {}; MODEL.md §16)",
                      num(d.quantile(0.05), 3), num(d.quantile(0.5), 3), num(d.quantile(0.95), 3),
-                     num(*c.scale_mle, 3), num(*c.scale_low, 2), num(*c.scale_high, 3));
+                     num(*c.scale_mle, 3), num(*c.scale_low, 2), num(*c.scale_high, 3), tips_duration_sensitivity());
 }
 
 EnvironmentBand make_band(EnvironmentBasis basis, std::string description, const RateFactorDistribution& d,
