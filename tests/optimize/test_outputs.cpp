@@ -155,5 +155,58 @@ TEST(Outputs, BadInputExitsTwoNamingThePathAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+
+// A result name that designates no single value: a whole section or table, several values (*), or text for an
+// objective. Each made every design infeasible and the run ended "no feasible design; closest: " (empty) with exit 0
+// (an adversarial pass); now exit 2 naming the objective or constraint, nothing written.
+TEST(Outputs, AResultWithoutASingleValueIsRefusedAtItsPath) {
+  const auto dir = test::fresh_temp_dir("optimize", "not_a_value");
+  auto refused = [&](const nlohmann::json& doc, const std::string& expected) {
+    const auto run = test::dtes_run({"optimize", write_problem(dir, doc).string(), "-o", (dir / "out").string()});
+    EXPECT_EQ(run.code, 2) << expected << ": " << run.err;
+    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << expected;
+  };
+  nlohmann::json doc = knots_problem("LN_COBYLA");
+  doc["objectives"][0] = {{"maximize", "/survivability/accumulating"}};
+  refused(doc, "/objectives/0/maximize: \"/survivability/accumulating\" is an object, not a single value");
+  doc["objectives"][0] = {{"maximize", "survivability"}};
+  refused(doc, "/objectives/0/maximize: \"survivability\" is an object");
+  doc["objectives"][0] = {{"minimize", "/survivability/exposure_basis"}};
+  refused(doc, "/objectives/0/minimize: \"/survivability/exposure_basis\" is text");
+  doc = knots_problem("LN_COBYLA");
+  doc["constraints"][0] = {{"result", "/survivability/accumulating"}, {"at_least", 0.1}};
+  refused(doc, "/constraints/0/result: \"/survivability/accumulating\" is an object");
+  doc["constraints"][0] = {{"result", "/survivability/environment_bands"}, {"at_least", 0.1}};
+  refused(doc, "/constraints/0/result: \"/survivability/environment_bands\" is an array");
+}
+
+// Every constraint met, but the objective null at every design (the 90 % target out of reach, so no knot count for
+// it): the no-feasible message named the met constraint as the one "farthest from being met, short by 0 %", or
+// without constraints said "No design could be run" after two designs had run. Now it names the objective.
+TEST(Outputs, NoFeasibleDesignBecauseTheObjectiveHasNoValueSaysSo) {
+  const auto dir = test::fresh_temp_dir("optimize", "objective_null");
+  nlohmann::json doc = knots_problem("LN_COBYLA");
+  doc["variables"] = {{{"pointer", "/tether/diameter_m"}, {"kind", "continuous"}, {"min", 1e-4}, {"max", 2e-4}}};
+  doc["objectives"][0] = {{"minimize", "survivability.per_period.knots_for_target"}};
+  doc["constraints"][0]["at_most"] = 10.0;  // met by every design (0.45–1.8 kg)
+  doc["solver"]["max_evaluations"] = 4;
+  for (const bool with_constraint : {true, false}) {
+    if (!with_constraint) doc.erase("constraints");
+    const auto run = test::dtes_run({"optimize", write_problem(dir, doc).string(), "-o", (dir / "out").string()});
+    ASSERT_EQ(run.code, 0) << run.err;
+    const nlohmann::json printed = nlohmann::json::parse(run.out);
+    ASSERT_TRUE(printed["no_feasible_design"].get<bool>()) << printed.dump();
+    EXPECT_EQ(printed["closest"].value("objective_without_value", ""), "survivability.per_period.knots_for_target");
+    EXPECT_EQ(printed["closest"]["farthest_constraint"], "") << printed.dump();
+    EXPECT_NE(run.err.find("the objective survivability.per_period.knots_for_target has no value (null) at any "
+                           "design run"), std::string::npos) << run.err;
+    const std::string md = io::read_file((dir / "out/opt.md").string());
+    EXPECT_NE(md.find("has no value (null) at any design run"), std::string::npos);
+    EXPECT_EQ(md.find("No design could be run"), std::string::npos);
+    EXPECT_EQ(md.find("short by 0 %"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace dtes::cli

@@ -107,7 +107,7 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   if (!quiet) {
     err << fmt::format("dtes: {}: stopped: {} ({} designs)\n", o.problem.solver.algorithm, r.stop_reason,
                        r.evaluations.size());
-    if (none) err << fmt::format("dtes: no feasible design found; closest: {}\n", r.closest_constraint);
+    if (none) err << fmt::format("dtes: no feasible design found: {}\n", optimize::no_feasible_design_text(r));
     err << fmt::format("dtes: wrote {}/ ({}evaluations.csv, optimization.json, {}.md)\n", dir.string(),
                        none ? "no best.json: no feasible design; " : "best.json, ", stem);
   }

@@ -94,6 +94,7 @@ nlohmann::json to_json(const Problem& p, const Outcome& o) {
   if (!answer && o.closest) {
     j["closest"] = evaluation_json(p, o.evaluations[*o.closest]);
     j["closest"]["farthest_constraint"] = o.closest_constraint;
+    if (!o.objective_without_value.empty()) j["closest"]["objective_without_value"] = o.objective_without_value;
   }
   nlohmann::json cons = nlohmann::json::array();
   for (const auto& c : o.constraints)

@@ -161,10 +161,7 @@ void add_report_section(report::Document& doc, const Problem& p, const Outcome& 
                                                                           "design")));
     answer_table(s, p, o, *o.chosen, "chosen design");
   } else {
-    s.paragraph(fmt::format("**No feasible design found.** {}", o.closest_constraint.empty()
-                                ? std::string("No design could be run.")
-                                : "Closest: evaluation " + std::to_string(*o.closest) + ", where the constraint "
-                                      "farthest from being met is " + o.closest_constraint + "."));
+    s.paragraph(fmt::format("**No feasible design found.** {}", no_feasible_design_text(o)));
   }
   constraint_table(s, p, o);
   s.figure(convergence_figure(p, o));

@@ -88,6 +88,11 @@ void pick_best(const Problem& p, Outcome& o) {
   if (o.best || !o.closest) return;
   // No feasible design: the constraint farthest from being met at the least violating one, with its shortfall.
   const Evaluation& c = o.evaluations[*o.closest];
+  if (c.total_violation() == 0) {  // infeasible only because an objective has no value (null) at every design
+    for (std::size_t k = 0; k < c.objectives.size() && o.objective_without_value.empty(); ++k)
+      if (!std::isfinite(c.objectives[k])) o.objective_without_value = p.objectives[k].result;
+    return;
+  }
   std::size_t worst = 0;
   for (std::size_t k = 1; k < c.violations.size(); ++k)
     if (c.violations[k] > c.violations[worst]) worst = k;
@@ -183,3 +188,16 @@ void fill_history(const Problem& p, Outcome& o, bool by_round) {
 }
 
 }  // namespace dtes::optimize::detail
+
+namespace dtes::optimize {
+
+std::string no_feasible_design_text(const Outcome& o) {
+  if (!o.closest) return "No design could be run.";
+  if (!o.objective_without_value.empty())
+    return fmt::format("Every constraint is met at evaluation {}, but the objective {} has no value (null) at any "
+                       "design run, so none can be ranked.", *o.closest, o.objective_without_value);
+  return fmt::format("Closest: evaluation {}, where the constraint farthest from being met is {}.", *o.closest,
+                     o.closest_constraint);
+}
+
+}  // namespace dtes::optimize

@@ -74,6 +74,9 @@ struct Outcome {
   std::optional<std::size_t> best;
   std::optional<std::size_t> closest;
   std::string closest_constraint;  // the constraint farthest from being met at `closest`, with the shortfall
+  // Every constraint met at `closest`, but no design gave the objective a value (null for every design: a target
+  // that is never reached, say): that objective's result name. Empty otherwise.
+  std::string objective_without_value;
   std::vector<ConstraintReport> constraints;  // at the best (or the closest) design
   // Two objectives: the feasible evaluations no other feasible one dominates, by objective 1.
   std::vector<std::size_t> pareto;
@@ -90,6 +93,10 @@ struct Outcome {
 // the outcome does not depend on it.
 Outcome solve(const Problem& p, const std::vector<double>& baseline, const Evaluator& evaluate,
               const ProgressFn& progress = {}, unsigned threads = 1);
+
+// Why no design is feasible, as a sentence: the constraint farthest from being met at the closest design, or the
+// objective that had no value at any design, or that no design could be run.
+std::string no_feasible_design_text(const Outcome& o);
 
 // The summary: solver, stop reason, best (or Pareto set) with designs, objectives and constraint margins.
 nlohmann::json to_json(const Problem& p, const Outcome& o);
