@@ -127,9 +127,15 @@ TEST(ReportContent, UnsettledVerdictsAndUnresolvedSlackAreWarned) {
   int straddling = 0;  // disposal probabilities whose Wilson interval straddles 0.9 (here the 5-year one)
   for (const auto& d : r.lifetime->severed.reliability) straddling += d.ci_low < 0.9 && d.ci_high > 0.9;
   EXPECT_EQ(straddling, 1) << "two_cubesats: 0.929 (0.885–0.957) against the 5-year limit";
-  EXPECT_EQ(count("verdict_unsettled", "/lifetime/monte_carlo/cases"), unsettled + straddling);
+  // two_cubesats' epoch lies in the space-weather file: the verdicts stand on the forecast's 200 draws, which
+  // /lifetime/compliance/cases sets; its own Monte Carlo's 100 cases (/lifetime/monte_carlo/cases) are not theirs
+  // (the warnings and the rows named that field, and raising it changed nothing: an adversarial pass).
+  EXPECT_EQ(count("verdict_unsettled", "/lifetime/compliance/cases"), unsettled + straddling);
+  EXPECT_EQ(count("verdict_unsettled", "/lifetime/monte_carlo/cases"), 0);
+  EXPECT_STREQ(dtes::lifetime::compliance_draws_field(*r.lifetime), "/lifetime/compliance/cases");
+  const std::string note = std::string(dtes::lifetime::kUnsettledNote) + " (/lifetime/compliance/cases)";
   int noted = 0;
-  for (const auto& row : r.lifetime->compliance_matrix) noted += row.basis.find(dtes::lifetime::kUnsettledNote) != std::string::npos;
+  for (const auto& row : r.lifetime->compliance_matrix) noted += row.basis.find(note) != std::string::npos;
   EXPECT_EQ(noted, 2 * unsettled) << "each unsettled verdict's rows: FCC/ESA share the 5-year, ISO/NASA the 25-year";
 }
 

@@ -43,18 +43,37 @@ struct Config {
   std::string name;
   const std::vector<ComplianceEntry>* entries;
   bool beyond_horizon;
+  std::string unsettled_note;  // unsettled_note(r): what an unsettled verdict's basis adds
 };
 
 std::vector<Config> configurations(const Result& r) {
-  std::vector<Config> out = {{"intact", &r.compliance, r.beyond_horizon && r.compliance.empty()}};
+  std::vector<Config> out = {{"intact", &r.compliance, r.beyond_horizon && r.compliance.empty(), unsettled_note(r)}};
   for (const auto& b : r.severed.bodies)
-    out.push_back({"severed: " + b.body + " body + remnant", &b.compliance, b.beyond_horizon});
+    out.push_back({"severed: " + b.body + " body + remnant", &b.compliance, b.beyond_horizon, unsettled_note(r)});
   return out;
 }
 
 // The row's basis is its configuration's own entry's: every configuration stands on the same basis, but the intact
 // entry's phrase ends with its own percentile's days from the epoch, which are not a severed piece's (`note` is
 // appended, e.g. that the ESA rows are not on the ESA method).
+}  // namespace
+
+const char* compliance_draws_field(const Result& r) {
+  // compliance_monte_carlo is kept when the verdicts' cases are not the mission's (run_compliance); the ESA method
+  // sweeps /lifetime/compliance/cases start epochs.
+  return r.monte_carlo && !r.compliance_monte_carlo && !r.esa_method ? "/lifetime/monte_carlo/cases"
+                                                                     : "/lifetime/compliance/cases";
+}
+
+std::string unsettled_note(const Result& r) {
+  const std::string field = compliance_draws_field(r);
+  return std::string(kUnsettledNote) + (field == "/lifetime/monte_carlo/cases"
+                                            ? " (/lifetime/monte_carlo/cases, or /lifetime/compliance/cases without it)"
+                                            : " (" + field + ")");
+}
+
+namespace {
+
 MatrixRow lifetime_row(const char* requirement, const std::string& clause, const Config& c, int rule,
                        const std::string& note = "") {
   const ComplianceEntry& e = (*c.entries)[static_cast<std::size_t>(rule)];
@@ -78,7 +97,7 @@ MatrixRow lifetime_row(const char* requirement, const std::string& clause, const
   m.limit_number = e.limit_years;
   m.verdict = e.pass ? "PASS" : "FAIL";
   m.basis = e.basis + note;
-  if (!e.settled()) m.basis += kUnsettledNote;
+  if (!e.settled()) m.basis += c.unsettled_note;
   return m;
 }
 

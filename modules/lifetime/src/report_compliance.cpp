@@ -32,7 +32,7 @@ std::string intact_atmosphere(const Result& r) {
 }
 
 std::vector<std::string> row(const std::string& configuration, const ComplianceEntry& e, bool beyond_horizon,
-                             const std::string& basis) {
+                             const std::string& basis, const std::string& unsettled) {
   // A body down before the end of the mission is said to be, with its date: "0 years after" would read as a limit met
   // at the last moment.
   const std::string date = beyond_horizon ? "after " + format_utc_date(e.decay_unix_s) : format_utc_date(e.decay_unix_s);
@@ -44,7 +44,7 @@ std::vector<std::string> row(const std::string& configuration, const ComplianceE
                                                           : margin_years_text(e);
   return {configuration, std::string(kComplianceRuleNames[static_cast<std::size_t>(e.rule)]), e.pass ? "PASS" : "FAIL",
           years, percentile_interval_text(e), num(e.limit_years), margin, date,
-          e.settled() ? basis : basis + kUnsettledNote};
+          e.settled() ? basis : basis + unsettled};
 }
 
 // Disposal reliability (NASA 4.8-1, ESA, ISO 24113) and the large-object collisions (NASA 4.5-1), with their bases.
@@ -107,10 +107,10 @@ void add_compliance_section(report::Document& doc, const Result& r) {
   t.header = {"configuration", "rule", "verdict", "years after end of mission", "its 95 % interval",
               "limit [years]", "margin [years]", "decay date", "basis"};
   for (const auto& e : r.compliance)
-    t.rows.push_back(row("intact", e, false, e.basis));
+    t.rows.push_back(row("intact", e, false, e.basis, unsettled_note(r)));
   for (const auto& b : r.severed.bodies)
     for (const auto& e : b.compliance)
-      t.rows.push_back(row("severed: " + b.body + " body + remnant", e, b.beyond_horizon, e.basis));
+      t.rows.push_back(row("severed: " + b.body + " body + remnant", e, b.beyond_horizon, e.basis, unsettled_note(r)));
   sec.table(std::move(t));
   add_reliability_and_collisions(sec, r);
 }

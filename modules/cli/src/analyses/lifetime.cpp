@@ -34,7 +34,7 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
                  path});
   // A verdict whose limit lies inside its percentile's interval is not decided by the draws (MODEL.md §15); the
   // warning names the field that sets them.
-  const char* draws_field = l.monte_carlo ? "/lifetime/monte_carlo/cases" : "/lifetime/compliance/cases";
+  const char* draws_field = lifetime::compliance_draws_field(l);
   auto unsettled = [&](const std::string& configuration, const lifetime::ComplianceEntry& e) {
     if (e.settled()) return;
     // How many draws would: the interval narrows as 1/√N, so its side toward the limit shrinks to the gap at about

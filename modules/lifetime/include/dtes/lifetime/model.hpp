@@ -216,8 +216,15 @@ std::string percentile_interval_text(const ComplianceEntry& e);
 // "−9.98", so that a row's numbers add up as the reader sees them.
 std::string margin_years_text(const ComplianceEntry& e);
 inline constexpr const char* kUnsettledNote = "; the limit lies within the percentile's 95 % interval: more draws to "
-                                              "decide (/lifetime/monte_carlo/cases, or /lifetime/compliance/cases "
-                                              "without it)";
+                                              "decide";
+struct Result;
+// The field that sets the verdicts' draws: the mission's /lifetime/monte_carlo/cases when the verdicts stand on its
+// cases (basis monte_carlo), else /lifetime/compliance/cases (the forecast's and the ESA method's draws, or a Monte
+// Carlo basis without the mission's own).
+const char* compliance_draws_field(const Result& r);
+// kUnsettledNote with that field: " (/lifetime/monte_carlo/cases, or /lifetime/compliance/cases without it)" when
+// the draws are the mission's Monte Carlo's, " (/lifetime/compliance/cases)" otherwise.
+std::string unsettled_note(const Result& r);
 
 // The tether's severing hazard along a decay (NASA-STD-8719.14 4.8-1, MODEL.md §15), filled by the caller that knows
 // the debris flux and the tether's survivability model (the CLI: debris::cut_rates_at_altitude and survivability's
