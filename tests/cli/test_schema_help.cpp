@@ -166,6 +166,19 @@ TEST(SchemaHelp, TheSweepAndOptimizationFilesAreDescribedToo) {
   EXPECT_NE(algorithm.out.find("LN_COBYLA"), std::string::npos) << algorithm.out;
 }
 
+// A variable's start lies in that variable's own [min, max]: the JSON Schema gave it the one describe input's
+// [0, 10] (read once, so the bound looked fixed), and a validator refused a valid file starting at 40 000 knots.
+TEST(SchemaHelp, AVariablesStartHasTheVariablesOwnBounds) {
+  const nlohmann::json schema = dtes::cli::json_schema("optimize");
+  const nlohmann::json& start = schema["properties"]["variables"]["items"]["properties"]["start"];
+  ASSERT_TRUE(start.is_object()) << schema["properties"]["variables"].dump();
+  EXPECT_FALSE(start.contains("minimum")) << start.dump();
+  EXPECT_FALSE(start.contains("maximum")) << start.dump();
+  const CliRun help = dtes_run({"help", "schema", "/variables/start"});
+  EXPECT_NE(help.out.find("its bounds depend on other fields"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("kind = continuous or kind = integer"), std::string::npos) << help.out;
+}
+
 TEST(SchemaHelp, AnUnreadKeyIsAnError) {
   const CliRun r = dtes_run({"help", "schema", "/tether/colour"});
   EXPECT_EQ(r.code, 2);
