@@ -177,6 +177,11 @@ std::filesystem::path data_file(const std::string& name) {
 
 bool parse_number(std::string token, double& out) {
   if (token.empty()) return false;
+  // Decimal only (after strtod's leading blanks): strtod would read hexadecimal too, "0x1d" with the Fortran 'd'
+  // below turned into 'e' as 0x1e = 30, not 29.
+  const std::size_t first = token.find_first_not_of(" \t");
+  if (first == std::string::npos || token.find_first_not_of("0123456789+-.eEdD", first) != std::string::npos)
+    return false;
   std::replace(token.begin(), token.end(), 'D', 'E');
   std::replace(token.begin(), token.end(), 'd', 'e');
   const char* begin = token.c_str();

@@ -36,6 +36,10 @@ TEST(Contradictions, SweepAxesThatSayTwoThingsAreRefused) {
                  "--set /tether/diameter_m: the field is also swept or dispersed");
   expect_refused(with({"--vary", "/tether/diameter_m=7e-4:8e-4:1"}), "N = 1 gives FROM alone");
   expect_refused(with({"--vary", "/tether/diameter_m=7e-4:7e-4:3"}), "FROM = TO gives 3 identical points");
+  // A list with a value twice ran that point twice (exit 0), as FROM = TO did; hexadecimal was read as a number.
+  expect_refused(with({"--vary", "/tether/diameter_m=[7e-4,8e-4,7e-4]"}), "7e-4 is listed twice");
+  expect_refused(with({"--vary", "/tether/diameter_m=7e-4,0.0007"}), "0.0007 is listed twice");
+  expect_refused(with({"--vary", "/tether/knots=0x10:0x20:2"}), "\"0x10\" is not a number");
   expect_refused(with({"--vary", "/tether/diameter_m=[7e-4,8e-4]", "--max-hours", "nan"}),
                  "--max-hours: expected a number of hours in [0, 1000000], got nan");
   EXPECT_EQ(with({"--vary", "/tether/diameter_m=7e-4:7e-4:1"}).code, 0);

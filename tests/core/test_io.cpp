@@ -16,6 +16,16 @@ TEST(Io, FortranExponents) {
   EXPECT_DOUBLE_EQ(v, 1.5e-3);
   EXPECT_FALSE(dtes::io::parse_number("1.5x", v));
   EXPECT_FALSE(dtes::io::parse_number("", v));
+  // Hexadecimal is not a table value: strtod read "0x10" as 16 (a --vary value too), and "0x1d", its 'd' taken for
+  // a Fortran exponent, as 0x1e = 30.
+  EXPECT_FALSE(dtes::io::parse_number("0x10", v));
+  EXPECT_FALSE(dtes::io::parse_number("0x1d", v));
+  EXPECT_FALSE(dtes::io::parse_number("0x1p3", v));
+  EXPECT_THROW(dtes::io::parse_csv_table("a,b\n1,0x1d\n", "t.csv"), dtes::InputError);
+  ASSERT_TRUE(dtes::io::parse_number(" 400", v));  // strtod's leading blanks, as before
+  EXPECT_DOUBLE_EQ(v, 400.0);
+  ASSERT_TRUE(dtes::io::parse_number("-2.5e+3", v));
+  EXPECT_DOUBLE_EQ(v, -2500.0);
 }
 
 TEST(Io, CsvTableAndFileLineErrors) {

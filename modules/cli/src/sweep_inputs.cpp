@@ -1,6 +1,7 @@
 // The sweep's inputs: a trade-study file, a --vary axis, a --shard (split from sweep.cpp).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -94,7 +95,13 @@ Axis parse_axis(const std::string& spec) {
       a.values.push_back(geometric ? from * std::pow(to / from, f) : from + (to - from) * f);
     }
   } else {
-    for (const auto& tok : detail::split_fields(rhs, ',')) a.values.push_back(number_or_throw(tok, spec));
+    for (const auto& tok : detail::split_fields(rhs, ',')) {
+      const double v = number_or_throw(tok, spec);
+      // A value listed twice runs the same point twice, as FROM = TO above would.
+      if (std::find(a.values.begin(), a.values.end(), v) != a.values.end())
+        throw InputError(fmt::format("--vary {}: {} is listed twice (each value is one point of the axis)", spec, tok));
+      a.values.push_back(v);
+    }
   }
   if (a.values.empty()) throw InputError(fmt::format("--vary {}: no values", spec));
   return a;
