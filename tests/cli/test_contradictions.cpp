@@ -77,6 +77,11 @@ TEST(Contradictions, HelpTopicsAndDensityOptionsAreChecked) {
   expect_refused(dtes_run({"help", "bogus"}), "help bogus: expected help, help COMMAND");
   expect_refused(dtes_run({"help", "materials", "extra"}), "help materials extra");
   EXPECT_EQ(dtes_run({"help", "materials"}).code, 0);
+  expect_refused(dtes_run({"--version", "extra"}), "--version takes nothing after it, got \"extra\"");
+  expect_refused(dtes_run({"--help", "deploy"}), "--help takes nothing after it, got \"deploy\"");
+  expect_refused(dtes_run({"-h", "x"}), "-h takes nothing after it");
+  EXPECT_EQ(dtes_run({"--version"}).code, 0);
+  EXPECT_EQ(dtes_run({"--help"}).code, 0);
   const auto dir = dtes::test::fresh_temp_dir("contradictions", "density");
   std::ofstream(dir / "p.csv") << "altitude_km\n200\n";
   const std::string points = (dir / "p.csv").string();

@@ -194,6 +194,10 @@ int run_or_check(const std::vector<std::string>& args, std::ostream& out, std::o
     // The command comes first; everything after it is that command's, parsed by its own CLI11 parser.
     if (args.empty()) throw UsageError("no command given");
     const std::string& first = args[0];
+    // `dtes --help deploy` and `dtes --version extra` printed the usage or the version and dropped the rest.
+    if ((first == "--help" || first == "-h" || first == "--version") && args.size() > 1)
+      throw UsageError(fmt::format("{} takes nothing after it, got \"{}\" (a command's options: dtes help COMMAND)",
+                                   first, args[1]));
     if (first == "--help" || first == "-h" || first == "help") {
       if (first == "help" && args.size() == 2 && args[1] == "materials") {
         out << materials_help();
