@@ -48,6 +48,29 @@ TEST(Sweep, BadGridPointNamesPointAndPath) {
   }
 }
 
+// A point that passes the mission reader but fails in its analysis (here a 10 000 km tether whose deployment reaches
+// the integrator's step limit: ~11 s of CPU, the cheapest such failure found) names the point and its swept values,
+// as a refused point does; the error said only "/deployment/relative_tolerance: the deployment could not be
+// integrated", whichever of thousands of points it was (an adversarial pass).
+TEST(Sweep, APointWhoseAnalysisFailsIsNamed) {
+  SweepSpec s;
+  s.axes = {parse_axis("/deployment/law/final_length_m=[1e7]")};
+  s.analyses = {Analysis::deployment};
+  nlohmann::json m = baseline();
+  for (const char* set : {"/deployment/law/brake_length_m=null", "/deployment/law/brake_distance_m=500",
+                          "/deployment/output_interval_s=1000", "/deployment/stability=null",
+                          "/survivability/monte_carlo/trials=0", "/lifetime=null"})
+    dtes::apply_override(m, set);
+  try {
+    run_sweep(m, kBaseline, kDir, s);
+    FAIL() << "expected InputError";
+  } catch (const dtes::InputError& e) {
+    EXPECT_EQ(e.location(), "/deployment/relative_tolerance") << e.what();
+    EXPECT_EQ(e.message().rfind("sweep point 0 (/deployment/law/final_length_m=10000000): the deployment could not "
+                                "be integrated", 0), 0u) << e.what();
+  }
+}
+
 TEST(Sweep, ShardedThenMergedEqualsSingleRunAndThreadsDoNotMatter) {
   SweepSpec s;
   s.vary_specs = {"/tether/diameter_m=1e-4:3e-4:3", "/tether/knots=[1000,40000]"};

@@ -284,6 +284,19 @@ std::vector<Analysis> analyses_of_columns(const std::vector<std::string>& column
   return out;
 }
 
+namespace {
+// An analysis that fails on one point (a deployment that cannot be integrated, say) names that point and its swept
+// values, as a point the mission reader refuses does: without them a grid of thousands gave no clue which point it
+// was.
+InputError at_point(const InputError& e, std::size_t p, const SweepRow& row) {
+  std::string where;
+  for (const auto& [name, value] : row)
+    if (name != "point") where += fmt::format("{}{}={}", where.empty() ? "" : ", ", name, value);
+  const std::string prefix = fmt::format("sweep point {} ({}): ", p, where);
+  return e.structured() ? InputError(e.source(), e.location(), prefix + e.message()) : InputError(prefix + e.what());
+}
+}  // namespace
+
 SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
                           const SweepSpec& s, const std::function<void(std::size_t, SweepRow&&)>& sink,
                           const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -300,7 +313,12 @@ SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source,
     SweepRow row;
     Mission m = point_mission(p, &row);
     request_outputs(m, request);  // only what the CSV's columns and the success flags read
-    PointResults point = run_point(m, analyses, s.context);
+    PointResults point;
+    try {
+      point = run_point(m, analyses, s.context);
+    } catch (const InputError& e) {
+      throw at_point(e, p, row);
+    }
     for (auto& cell : point.cells)
       if (kept_column(s.columns, cell.first)) row.push_back(std::move(cell));
     if (ds.active()) {
