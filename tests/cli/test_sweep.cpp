@@ -33,6 +33,12 @@ TEST(Sweep, AxisParsing) {
   parse_shard("2/3", s);
   EXPECT_EQ(s.shard_index, 2u);
   EXPECT_EQ(s.shard_count, 3u);
+  // Whole ends a whole number of steps apart give whole points exactly (an integer field refused point 193's
+  // 7369.000000000001: an adversarial pass).
+  const Axis knots = parse_axis("/tether/knots=1000:99967:3000");
+  ASSERT_EQ(knots.values.size(), 3000u);
+  for (std::size_t i = 0; i < knots.values.size(); ++i) ASSERT_EQ(knots.values[i], 1000.0 + 33.0 * i) << i;
+  EXPECT_EQ(knots.values[193], 7369.0);
 }
 
 TEST(Sweep, BadGridPointNamesPointAndPath) {

@@ -90,9 +90,16 @@ Axis parse_axis(const std::string& spec) {
       throw InputError(fmt::format("--vary {}: FROM = TO gives {} identical points: give different ends, or N = 1",
                                    spec, parts[2]));
     const auto n = static_cast<std::size_t>(nd);
+    // Whole ends a whole number of steps apart: whole points, exactly (from + (to − from)·i/(N − 1) gave
+    // 7369.000000000001 for 1000:99967:3000, which an integer field such as /tether/knots refuses).
+    const double span = to - from, steps = static_cast<double>(n - 1);
+    const bool whole_steps = !geometric && n > 1 && from == std::floor(from) && to == std::floor(to) &&
+                             std::abs(from) < 9e15 && std::abs(to) < 9e15 && std::fmod(span, steps) == 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
-      a.values.push_back(geometric ? from * std::pow(to / from, f) : from + (to - from) * f);
+      const double f = n == 1 ? 0.0 : static_cast<double>(i) / steps;
+      a.values.push_back(whole_steps ? from + static_cast<double>(i) * (span / steps)
+                         : geometric ? from * std::pow(to / from, f)
+                                     : from + span * f);
     }
   } else {
     for (const auto& tok : detail::split_fields(rhs, ',')) {
