@@ -36,6 +36,10 @@ TEST(Contradictions, SweepAxesThatSayTwoThingsAreRefused) {
                  "--set /tether/diameter_m: the field is also swept or dispersed");
   expect_refused(with({"--vary", "/tether/diameter_m=7e-4:8e-4:1"}), "N = 1 gives FROM alone");
   expect_refused(with({"--vary", "/tether/diameter_m=7e-4:7e-4:3"}), "FROM = TO gives 3 identical points");
+  // A list with a value twice ran that point twice (exit 0), as FROM = TO did; hexadecimal was read as a number.
+  expect_refused(with({"--vary", "/tether/diameter_m=[7e-4,8e-4,7e-4]"}), "7e-4 is listed twice");
+  expect_refused(with({"--vary", "/tether/diameter_m=7e-4,0.0007"}), "0.0007 is listed twice");
+  expect_refused(with({"--vary", "/tether/knots=0x10:0x20:2"}), "\"0x10\" is not a number");
   expect_refused(with({"--vary", "/tether/diameter_m=[7e-4,8e-4]", "--max-hours", "nan"}),
                  "--max-hours: expected a number of hours in [0, 1000000], got nan");
   EXPECT_EQ(with({"--vary", "/tether/diameter_m=7e-4:7e-4:1"}).code, 0);
@@ -73,6 +77,11 @@ TEST(Contradictions, HelpTopicsAndDensityOptionsAreChecked) {
   expect_refused(dtes_run({"help", "bogus"}), "help bogus: expected help, help COMMAND");
   expect_refused(dtes_run({"help", "materials", "extra"}), "help materials extra");
   EXPECT_EQ(dtes_run({"help", "materials"}).code, 0);
+  expect_refused(dtes_run({"--version", "extra"}), "--version takes nothing after it, got \"extra\"");
+  expect_refused(dtes_run({"--help", "deploy"}), "--help takes nothing after it, got \"deploy\"");
+  expect_refused(dtes_run({"-h", "x"}), "-h takes nothing after it");
+  EXPECT_EQ(dtes_run({"--version"}).code, 0);
+  EXPECT_EQ(dtes_run({"--help"}).code, 0);
   const auto dir = dtes::test::fresh_temp_dir("contradictions", "density");
   std::ofstream(dir / "p.csv") << "altitude_km\n200\n";
   const std::string points = (dir / "p.csv").string();

@@ -33,6 +33,12 @@ TEST(Sweep, AxisParsing) {
   parse_shard("2/3", s);
   EXPECT_EQ(s.shard_index, 2u);
   EXPECT_EQ(s.shard_count, 3u);
+  // Whole ends a whole number of steps apart give whole points exactly (an integer field refused point 193's
+  // 7369.000000000001: an adversarial pass).
+  const Axis knots = parse_axis("/tether/knots=1000:99967:3000");
+  ASSERT_EQ(knots.values.size(), 3000u);
+  for (std::size_t i = 0; i < knots.values.size(); ++i) ASSERT_EQ(knots.values[i], 1000.0 + 33.0 * i) << i;
+  EXPECT_EQ(knots.values[193], 7369.0);
 }
 
 TEST(Sweep, BadGridPointNamesPointAndPath) {
@@ -45,6 +51,29 @@ TEST(Sweep, BadGridPointNamesPointAndPath) {
   } catch (const dtes::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("sweep point 0"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("/tether/diameter_m"), std::string::npos) << e.what();
+  }
+}
+
+// A point that passes the mission reader but fails in its analysis (here a 10 000 km tether whose deployment reaches
+// the integrator's step limit: ~11 s of CPU, the cheapest such failure found) names the point and its swept values,
+// as a refused point does; the error said only "/deployment/relative_tolerance: the deployment could not be
+// integrated", whichever of thousands of points it was (an adversarial pass).
+TEST(Sweep, APointWhoseAnalysisFailsIsNamed) {
+  SweepSpec s;
+  s.axes = {parse_axis("/deployment/law/final_length_m=[1e7]")};
+  s.analyses = {Analysis::deployment};
+  nlohmann::json m = baseline();
+  for (const char* set : {"/deployment/law/brake_length_m=null", "/deployment/law/brake_distance_m=500",
+                          "/deployment/output_interval_s=1000", "/deployment/stability=null",
+                          "/survivability/monte_carlo/trials=0", "/lifetime=null"})
+    dtes::apply_override(m, set);
+  try {
+    run_sweep(m, kBaseline, kDir, s);
+    FAIL() << "expected InputError";
+  } catch (const dtes::InputError& e) {
+    EXPECT_EQ(e.location(), "/deployment/relative_tolerance") << e.what();
+    EXPECT_EQ(e.message().rfind("sweep point 0 (/deployment/law/final_length_m=10000000): the deployment could not "
+                                "be integrated", 0), 0u) << e.what();
   }
 }
 

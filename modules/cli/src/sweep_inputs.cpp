@@ -1,6 +1,7 @@
 // The sweep's inputs: a trade-study file, a --vary axis, a --shard (split from sweep.cpp).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -89,12 +90,25 @@ Axis parse_axis(const std::string& spec) {
       throw InputError(fmt::format("--vary {}: FROM = TO gives {} identical points: give different ends, or N = 1",
                                    spec, parts[2]));
     const auto n = static_cast<std::size_t>(nd);
+    // Whole ends a whole number of steps apart: whole points, exactly (from + (to − from)·i/(N − 1) gave
+    // 7369.000000000001 for 1000:99967:3000, which an integer field such as /tether/knots refuses).
+    const double span = to - from, steps = static_cast<double>(n - 1);
+    const bool whole_steps = !geometric && n > 1 && from == std::floor(from) && to == std::floor(to) &&
+                             std::abs(from) < 9e15 && std::abs(to) < 9e15 && std::fmod(span, steps) == 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
-      a.values.push_back(geometric ? from * std::pow(to / from, f) : from + (to - from) * f);
+      const double f = n == 1 ? 0.0 : static_cast<double>(i) / steps;
+      a.values.push_back(whole_steps ? from + static_cast<double>(i) * (span / steps)
+                         : geometric ? from * std::pow(to / from, f)
+                                     : from + span * f);
     }
   } else {
-    for (const auto& tok : detail::split_fields(rhs, ',')) a.values.push_back(number_or_throw(tok, spec));
+    for (const auto& tok : detail::split_fields(rhs, ',')) {
+      const double v = number_or_throw(tok, spec);
+      // A value listed twice runs the same point twice, as FROM = TO above would.
+      if (std::find(a.values.begin(), a.values.end(), v) != a.values.end())
+        throw InputError(fmt::format("--vary {}: {} is listed twice (each value is one point of the axis)", spec, tok));
+      a.values.push_back(v);
+    }
   }
   if (a.values.empty()) throw InputError(fmt::format("--vary {}: no values", spec));
   return a;
