@@ -222,11 +222,13 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
     return _records(header, rows, as_array, as_table), json.loads(summary)
 
 
-def optimize(problem, threads=0, out=None):
+def optimize(problem, threads=0, out=None, max_hours=24):
     """Design optimization with the CLI's engine (``dtes optimize``): `problem` is an optimization file's path or its
     content as a dict (schema "dtes-optimize/1"; a dict's "mission" is relative to the current directory). Each
     design runs exactly as a sweep point. out: also write the directory ``dtes optimize --out`` writes (the report
     named after the file's stem, as the CLI names it; report.md etc. for a dict). threads: 0 (every core) or [1, 1024].
+    max_hours: as --max-hours (default 24; 0: no limit): a budget whose first designs, timed, say it would take longer
+    is refused (InputError) before the rest runs.
 
     Returns a dict: the summary ``optimization.json`` holds ("best", "pareto", "constraints", "stop_reason", …), plus
     "evaluations" (one dict per design run, the CSV's columns) and, for two objectives, "front": NumPy arrays of the
@@ -240,7 +242,7 @@ def optimize(problem, threads=0, out=None):
     else:
         file, document, stem = "<dict>.json", problem, "report"
     summary, columns, rows = _dtes._optimize(document, file, _arguments.file_name(stem), _arguments.threads(threads),
-                                             _arguments.file_name(out) if out else b"")
+                                             _arguments.file_name(out) if out else b"", _arguments.hours(max_hours))
     summary["evaluations"] = [{c: _cell(c, v) for c, v in zip(columns, row)} for row in rows]
     if "pareto" in summary:
         import numpy as np

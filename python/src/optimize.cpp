@@ -21,11 +21,12 @@ void bind_optimize(py::module_& m) {
   m.def(
       "_optimize",
       [](const py::object& problem, const std::string& file, const std::string& stem, unsigned threads,
-         const std::string& out_dir) {
+         const std::string& out_dir, double max_hours) {
         const nlohmann::json doc = problem.is_none() ? read_json_file(file) : to_checked_json(problem, file);
         RunContext ctx;
         ctx.threads = threads;
         ctx.quiet = true;
+        ctx.run_limit_s = max_hours * 3600;  // checked in [0, 1e6] by the Python layer, as --max-hours
         const auto [summary, table] = run_interruptible([&] {
           const cli::Optimization o = cli::run_optimization(doc, file, ctx);
           if (!out_dir.empty()) cli::write_optimization(o, out_dir, stem);
@@ -33,7 +34,8 @@ void bind_optimize(py::module_& m) {
         });
         return std::make_tuple(summary, table.columns, table.rows);
       },
-      py::arg("problem"), py::arg("file"), py::arg("stem"), py::arg("threads") = 0, py::arg("out") = "");
+      py::arg("problem"), py::arg("file"), py::arg("stem"), py::arg("threads") = 0, py::arg("out") = "",
+      py::arg("max_hours") = 24.0);
 }
 
 }  // namespace dtes::python

@@ -105,3 +105,12 @@ def test_optimize_dict_report_is_named_report(baseline_path, tmp_path):
     # optimization.json is still the summary (not overwritten by a report of that stem)
     assert json.loads((tmp_path / "out" / "optimization.json").read_text())["stop_reason"] == r["stop_reason"]
     dtes.optimize(p, out=tmp_path / "out")  # the directory is recognised as this report's: replaced
+
+
+def test_optimize_max_hours_refuses_a_budget_too_long(baseline_path):
+    # As `dtes optimize --max-hours`: 10^5 designs timed on the first one against 3.6 ms; a bad value is refused.
+    problem = knots_problem(baseline_path, algorithm="LN_SBPLX", max_evaluations=100000)
+    with pytest.raises(dtes.InputError, match="optimize: a budget of 100000 designs, the first 1 took"):
+        dtes.optimize(problem, max_hours=1e-6, threads=1)
+    with pytest.raises(dtes.InputError, match="max_hours"):
+        dtes.optimize(problem, max_hours=float("nan"))

@@ -208,5 +208,29 @@ TEST(Outputs, NoFeasibleDesignBecauseTheObjectiveHasNoValueSaysSo) {
   }
 }
 
+// The run-time rule of every long loop (dtes/progress.hpp), now also for optimize (an adversarial pass: a budget of
+// 10⁷ designs showed an ETA of 338 hours and ran): the first designs, timed, against the whole budget, refused with
+// exit 2 before the rest runs, nothing written; --max-hours 0 lifts it, a bad value is a usage error.
+TEST(Outputs, ABudgetBeyondMaxHoursIsRefusedBeforeItRuns) {
+  const auto dir = test::fresh_temp_dir("optimize", "max_hours");
+  nlohmann::json doc = knots_problem("LN_COBYLA");
+  doc["solver"]["max_evaluations"] = 100000;
+  // 10⁵ designs of ≥ 0.1 ms each are ≥ 10 s on any machine; the limit is 3.6 ms.
+  auto run = test::dtes_run({"optimize", write_problem(dir, doc).string(), "-o", (dir / "out").string(),
+                             "--max-hours", "1e-6", "--threads", "1"});
+  EXPECT_EQ(run.code, 2) << run.err;
+  EXPECT_NE(run.err.find("optimize: a budget of 100000 designs, the first 1 took"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("lift it with --max-hours H"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  run = test::dtes_run({"optimize", write_problem(dir, doc).string(), "--max-hours", "nan"});
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.err.find("--max-hours"), std::string::npos) << run.err;
+  doc["solver"]["max_evaluations"] = 12;
+  run = test::dtes_run({"optimize", write_problem(dir, doc).string(), "-o", (dir / "out").string(), "--max-hours",
+                        "0", "--quiet"});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "optimization.json"));
+}
+
 }  // namespace
 }  // namespace dtes::cli

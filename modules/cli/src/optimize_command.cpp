@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <mutex>
 #include <optional>
 
@@ -78,9 +80,21 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   app.add_option("-o,--out", out_dir, "Output directory (default optimize/STEM).")->type_name("DIR");
   app.add_option("--threads", threads, "Worker threads (default: all cores, or $DTES_THREADS).")->type_name("N");
   app.add_flag("-q,--quiet", quiet, "No progress or summary on stderr.");
+  double max_hours = 24;
+  app.add_option("--max-hours", max_hours, "Refuse an optimization whose first designs, timed, say its budget needs "
+                                           "longer than H hours on its threads (default 24; 0: no limit).")
+      ->type_name("H")
+      ->check(CLI::Validator(
+          [](std::string& v) {  // CLI::Range lets NaN through (every comparison with it is false)
+            const double h = std::strtod(v.c_str(), nullptr);
+            return std::isfinite(h) && h >= 0 && h <= 1e6 ? std::string()
+                                                          : "expected a number of hours in [0, 1000000], got " + v;
+          },
+          "in [0, 1e6]"));
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
   RunContext ctx;
   ctx.quiet = quiet;
+  ctx.run_limit_s = max_hours * 3600;
   if (!threads.empty()) {  // the one thread rule (dtes::parse_threads)
     const auto n = dtes::parse_threads(threads);
     if (!n) throw InputError(fmt::format("--threads {}: expected an integer in [1, {}]", threads, kMaxThreads));

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -13,6 +15,7 @@
 #include "dtes/error.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/parallel.hpp"
+#include "dtes/progress.hpp"
 #include "sweep_grid.hpp"
 
 namespace dtes::cli {
@@ -257,7 +260,25 @@ Optimization run_optimization(const nlohmann::json& doc, const std::string& file
         },
         ctx.threads);
   };
-  o.outcome = optimize::solve(p, own, evaluate, progress, ctx.worker_threads());
+  // The run-time rule every long loop follows (dtes/progress.hpp): the first batch the solver runs (the mission's own
+  // design, or NLopt's first starts), timed, against the whole budget, refused before the rest runs.
+  const auto started = std::chrono::steady_clock::now();
+  std::atomic<bool> timed{false};
+  const optimize::ProgressFn guarded = [&](std::size_t more, std::size_t budget) {
+    if (more > 0 && !timed.exchange(true)) {
+      const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      const unsigned threads = ctx.worker_threads();
+      const double per_design = took * static_cast<double>(std::min<std::size_t>(threads, more)) /
+                                static_cast<double>(more);
+      refuse_beyond_run_time(
+          fmt::format("optimize: a budget of {} designs, the first {} took {}", budget, more, describe_duration(took)),
+          static_cast<double>(budget), per_design, threads, ctx.run_limit_s,
+          "lift it with --max-hours H (0: no limit), or lower the budget (/solver/max_evaluations, or "
+          "/solver/population and /solver/generations)");
+    }
+    if (progress) progress(more, budget);
+  };
+  o.outcome = optimize::solve(p, own, evaluate, guarded, ctx.worker_threads());
 
   std::vector<detail::Row> rows;
   std::vector<std::string> first{"point"};
