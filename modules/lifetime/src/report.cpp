@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "dtes/lifetime/lifetime.hpp"
@@ -98,6 +99,16 @@ void add_compliance_tables(report::Section& sec, const Result& r) {
   }
 }
 
+// Two lifetime-vs-length curves over the same lengths with the same lifetimes (to round-off).
+bool same_lifetimes(const std::vector<LengthLifetime>& a, const std::vector<LengthLifetime>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].length_m != b[i].length_m ||
+        !(std::abs(a[i].lifetime_days - b[i].lifetime_days) <= 1e-12 * std::abs(b[i].lifetime_days)))
+      return false;
+  return true;
+}
+
 // Lifetime vs tether length: the table under every activity band, and its figure.
 void add_lifetime_vs_length(report::Section& sec, const Common& c, const Result& r) {
   // Lifetime vs tether length, chosen atmosphere and every activity band.
@@ -138,8 +149,24 @@ void add_lifetime_vs_length(report::Section& sec, const Common& c, const Result&
       }
       return se;
     };
-    f.series.push_back(series("chosen atmosphere", r.by_length));
-    for (const auto& b : r.bands) f.series.push_back(series(level_label(b.level), b.by_length));
+    // The chosen atmosphere is often one of the levels (the paper's high short-term): its curve would lie exactly on
+    // that level's and hide it. It is then drawn as open circles over that line, named as that level.
+    const auto same = std::find_if(r.bands.begin(), r.bands.end(), [&](const ActivityBand& b) {
+      return same_lifetimes(r.by_length, b.by_length);
+    });
+    report::Series chosen = series("chosen atmosphere", r.by_length);
+    chosen.color = 0;
+    for (std::size_t l = 0; l < r.bands.size(); ++l) {
+      f.series.push_back(series(level_label(r.bands[l].level), r.bands[l].by_length));
+      f.series.back().color = static_cast<int>(l + 1) % 8;
+    }
+    if (same != r.bands.end()) {
+      chosen.name = fmt::format("chosen atmosphere (= {})", level_label(same->level));
+      chosen.points = chosen.open = true;
+      f.series.push_back(std::move(chosen));
+    } else {
+      f.series.insert(f.series.begin(), std::move(chosen));
+    }
     // The disposal limits as lifetimes from the epoch: end of mission + 5 and + 25 years.
     // The design: the mission's own tether length (issue #25 item 8).
     f.markers.push_back({report::Marker::Axis::x, r.tether_length_m / 1e3,
@@ -151,8 +178,13 @@ void add_lifetime_vs_length(report::Section& sec, const Common& c, const Result&
                                        kComplianceLimitYears[k] < 10 ? "FCC" : "ISO")});
     f.caption = fmt::format("Lifetime bands over the solar-activity levels: at {} km the density differs by up to two "
                             "orders of magnitude between low and high activity, and so does the lifetime. Dashed "
-                            "lines: the disposal limits (end of mission + 5 and + 25 years).",
-                            num(c.orbit.altitude_m() / 1e3, 3));
+                            "lines: the disposal limits (end of mission + 5 and + 25 years).{}",
+                            num(c.orbit.altitude_m() / 1e3, 3),
+                            same == r.bands.end()
+                                ? std::string()
+                                : fmt::format(" The chosen atmosphere's lifetimes are the {} level's (equal to 10⁻¹² "
+                                              "relative): open circles on that level's line.",
+                                              level_label(same->level)));
     sec.figure(f);
   }
 }
