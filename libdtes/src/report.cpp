@@ -298,6 +298,7 @@ nlohmann::json figures_json(const Document& doc) {
                              {"label", mk.label}});
         for (std::size_t k = 0; k < f->series.size(); ++k) figs.back()["series"][k]["points"] = f->series[k].points;
         if (f->x_dates) figs.back()["x_axis"] = "decimal_year_dates";
+        if (!f->subtitle.empty()) figs.back()["subtitle"] = f->subtitle;
         if (!f->y_names.empty()) {
           nlohmann::json names = nlohmann::json::array();
           for (const auto& [y, name] : f->y_names) names.push_back({{"y", y}, {"name", name}});

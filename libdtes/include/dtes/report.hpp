@@ -77,6 +77,9 @@ struct Figure {
   // A logarithmic axis spans at most this many decades below its top (a figure whose question lives in the upper
   // decades, survival against a 90 % target, asks for fewer).
   double log_decades = kMaxLogDecades;
+  // A line under the title, at 0.8 of its size: what the plotted values stand on when the title's words do not say
+  // it (a trade study's lifetime: "intact system: solar-cycle Monte Carlo median (…)").
+  std::string subtitle{};
 };
 
 // Something the reader must see before the numbers (slack while "stable", a mission longer than the orbit lasts, a

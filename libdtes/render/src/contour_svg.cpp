@@ -346,7 +346,7 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
   plcol0(1);
   plwidth(1.0);
   plbox(("bcnsti" + xopt).c_str(), 0, 0, ("bcnstvi" + yopt).c_str(), 0, 0);
-  draw_axis_labels(fig.x_label, fig.y_label, fig.title, g);
+  draw_axis_labels(fig.x_label, fig.y_label, fig.title, g, fig.subtitle);
 
   const char* cross = "×";
   draw_colour_bar_and_legend(p, legend_entry, cross);

@@ -2,6 +2,7 @@
 // What the line figures (report_svg.cpp) and the contour maps (contour_svg.cpp) share: PLplot's page setup, the
 // page size and the gap between the frame and whatever sits beside it (legend, colour bar).
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,25 @@ double linear_tick_that_fits(double lo, double hi, double frame_width, double fo
 // the size (the locus's "(scales not equal)") when given.
 void draw_axis_labels(const std::string& x_label, const std::string& y_label, const std::string& title,
                       const FigureGeometry& g, const std::string& note = "", bool y_exponent = false);
+// A linear length axis in metres reads in millimetres below 10 cm ("0.5" mm, not 5 × 10⁻⁴ m) and in kilometres from
+// 10 km (not under PLplot's "(x10⁴)"): report::length_axis_unit decides, and the values and the label's unit are
+// converted together (axis_units.cpp). Log axes keep metres (their ticks are decades).
+void prefer_length_units(Figure& f);
+// An axis's drawn extent, in its label's unit.
+struct AxisSpan {
+  double lo = 0, hi = 0;
+};
+// A unit to draw an axis in, and the factor its values take (the value in it is the value in the label's unit × it).
+struct UnitChange {
+  std::string unit;
+  double factor = 1;
+};
+// Where PLplot would write "(x10ᵏ)" beside an axis labelled "… [unit]" over any of `spans` (one axis, or both axes
+// of an equal-scales locus, which must keep one unit), the nearest unit of the same quantity (mm/s, mrad, µN, km,
+// years for days) over which it writes none; nullopt when none is needed or no unit of the label's quantity helps.
+std::optional<UnitChange> unit_without_exponent(const std::string& label, const std::vector<AxisSpan>& spans);
+// Converts one axis (x or y) of f: its label's unit (and the same words in the title) and every value along it.
+void change_axis_unit(Figure& f, bool x, const UnitChange& c);
 // A Figure with `contour` set; the caller holds PLplot's lock.
 FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out);
 

@@ -53,9 +53,11 @@ void draw_axis_labels(const std::string& x_label, const std::string& y_label, co
     draw("t", 2.0, title, 0.98 * (g.page_width - g.plot.x0), 0.0, 0.0);
   else
     draw("t", 2.0, title, 0.98 * 2 * std::min(cx, g.page_width - cx));
-  if (!note.empty()) {  // between the title and the frame, at 0.8 of the size
-    plschr(0, 0.8 * base);
-    plmtex("t", 0.9, 0.5, 0.5, note.c_str());
+  if (!note.empty()) {  // between the title and the frame, at 0.8 of the size, shrunk (to 60 % of that) to fit
+    const double room = 0.98 * 2 * std::min(cx, g.page_width - cx), need = 0.8 * width_of(note);
+    const double scale = need > room ? std::max(0.6, room / need) : 1.0;
+    plschr(0, 0.8 * scale * base);
+    plmtex("t", 0.9 / scale, 0.5, 0.5, note.c_str());
   }
   draw("b", 3.2, x_label, 0.98 * 2 * std::min(cx, g.page_width - cx));
   draw("l", 5.0, y_label, 0.98 * 2 * std::min(cy, g.page_height - cy));
@@ -212,42 +214,6 @@ std::vector<Marker> merge_coincident(const std::vector<Marker>& markers) {
   return out;
 }
 
-// A linear length axis in metres reads in millimetres below 10 cm ("0.5" mm, not 5 × 10⁻⁴ m) and in kilometres from
-// 10 km (not under PLplot's "(x10⁴)"): report::length_axis_unit decides, and the values and the label's unit are
-// converted together. Log axes keep metres (their ticks are decades).
-void prefer_length_units(Figure& f) {
-  auto unit_of = [&](const std::string& label, bool log, bool x) {
-    std::vector<double> v;
-    if (f.contour) v = x ? f.contour->x : f.contour->y;
-    for (const auto& s : f.series)
-      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) v.push_back(x ? s.x[i] : s.y[i]);
-    return length_axis_unit(label, log, v);
-  };
-  // The label's unit, and the same words in the title ("survival vs tether diameter D [m]"), in the new unit.
-  auto relabel = [&f](std::string& label, LengthUnit u) {
-    const std::string metres = label;
-    label.replace(label.size() - 4, 4, std::string(" [") + unit_name(u) + "]");
-    if (const auto at = f.title.find(metres); at != std::string::npos) f.title.replace(at, metres.size(), label);
-  };
-  for (const bool x : {true, false}) {
-    const LengthUnit u = x ? unit_of(f.x_label, f.log_x, true) : unit_of(f.y_label, f.log_y, false);
-    if (u == LengthUnit::m) continue;
-    const double k = per_metre(u);
-    relabel(x ? f.x_label : f.y_label, u);
-    if (f.contour) {  // a map: its grid's axes
-      for (double& v : x ? f.contour->x : f.contour->y) v *= k;
-      if (f.contour->design) (x ? f.contour->design->first : f.contour->design->second) *= k;
-      continue;
-    }
-    for (auto& s : f.series) for (double& v : x ? s.x : s.y) v *= k;
-    for (auto& b : f.bands) {
-      if (x) for (double& v : b.x) v *= k;
-      else { for (double& v : b.low) v *= k; for (double& v : b.high) v *= k; }
-    }
-    for (auto& mk : f.markers) if ((mk.axis == Marker::Axis::x) == x) mk.value *= k;
-  }
-}
-
 // Bands first, under the lines: a polygon along the low curve and back along the high one, in a light tint
 // (colour 12 + k: the series colour mixed 3:1 with white), with a thick line of that tint in the legend.
 void draw_bands(LinePlot& p) {
@@ -372,6 +338,28 @@ void draw_legend(LinePlot& p) {
   g.legend = Box{g.plot.x1 + kLegendGap * w, g.plot.x1 + (kLegendGap + lw) * w, g.plot.y1 - lh * h, g.plot.y1};
 }
 
+// An axis PLplot would label under "(x10ᵏ)" over its drawn range is drawn in the unit that spares it
+// (unit_without_exponent): "60 mm/s", not "6 (x10⁻²) m/s". An equal-scales locus keeps one unit on both axes;
+// log, date and categorical axes keep theirs.
+void prefer_units_without_exponent(Figure& fig) {
+  LinePlot probe{fig};
+  find_ranges(probe);
+  const AxisSpan x{probe.xr.lo, probe.xr.hi}, y{probe.yr.lo, probe.yr.hi};
+  const bool x_linear = !fig.log_x && !fig.x_dates, y_linear = !fig.log_y && fig.y_names.empty();
+  if (fig.equal_axes && x_linear && y_linear && fig.x_label.substr(fig.x_label.rfind(" [") + 1) ==
+                                                    fig.y_label.substr(fig.y_label.rfind(" [") + 1)) {
+    if (const auto c = unit_without_exponent(fig.x_label, {x, y})) {
+      change_axis_unit(fig, true, *c);
+      change_axis_unit(fig, false, *c);
+    }
+    return;
+  }
+  const auto cx = x_linear && !fig.equal_axes ? unit_without_exponent(fig.x_label, {x}) : std::nullopt;
+  const auto cy = y_linear && !fig.equal_axes ? unit_without_exponent(fig.y_label, {y}) : std::nullopt;
+  if (cx) change_axis_unit(fig, true, *cx);
+  if (cy) change_axis_unit(fig, false, *cy);
+}
+
 }  // namespace
 
 FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
@@ -380,6 +368,7 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
   prefer_length_units(fig);
   if (fig.contour) return contour_geometry(fig, svg_out);
   fig.markers = merge_coincident(fig.markers);
+  prefer_units_without_exponent(fig);
   LinePlot p{fig};
   find_ranges(p);
   const Range& xr = p.xr;
@@ -451,7 +440,9 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
     g.y_names.emplace_back(y, name);
   }
   const bool y_exponent = !fig.log_y && fig.y_names.empty() && plplot_label_scale(yr.lo, yr.hi) != 1.0;
-  draw_axis_labels(fig.x_label, fig.y_label, fig.title, g, scales_note, y_exponent);
+  const std::string note = fig.subtitle.empty() || scales_note.empty() ? fig.subtitle + scales_note
+                                                                       : fig.subtitle + " " + scales_note;
+  draw_axis_labels(fig.x_label, fig.y_label, fig.title, g, note, y_exponent);
 
   draw_bands(p);
   draw_series(p);
