@@ -13,7 +13,7 @@ endforeach()
 add_library(dtes_cli src/registry.cpp src/analyses/deployment.cpp src/analyses/debris.cpp
             src/analyses/survivability.cpp src/analyses/lifetime.cpp
             src/mission.cpp src/analyses.cpp src/warnings.cpp src/sweep.cpp src/sweep_inputs.cpp src/sweep_figures.cpp src/sweep_labels.cpp src/sweep_merge.cpp src/sweep_stream.cpp src/sweep_points.cpp src/sweep_merge_stream.cpp src/dispersion_figures.cpp src/dispersion.cpp
-            src/dispersion_summary.cpp src/init.cpp src/schema_help.cpp src/schema_describe.cpp src/density_command.cpp src/optimize_run.cpp
+            src/dispersion_summary.cpp src/study_notes.cpp src/init.cpp src/schema_help.cpp src/schema_describe.cpp src/density_command.cpp src/optimize_run.cpp
             src/optimize_command.cpp src/app.cpp src/app_sweep.cpp src/app_commands.cpp)
 # The describe pass's corpus (schema_describe.cpp): every shipped mission, trade-study and optimization file and the
 # describe inputs of schema/describe/, compiled in (regenerated when one changes or a file is added).

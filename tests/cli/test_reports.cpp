@@ -251,7 +251,8 @@ TEST_P(TradeStudyReport, RegeneratesByteIdentical) {
   const fs::path mission = trade->mission_file;
   const auto d = dtes::cli::study_report(
       spec, table, doc, dtes::cli::parse_mission(doc, mission.string(), mission.parent_path().string()).common.name,
-      summary ? &*summary : nullptr);
+      summary ? &*summary : nullptr,
+      dtes::cli::study_notes(doc, mission.string(), mission.parent_path().string(), spec));
   dtes::report::write_report(d, dir, stem);
   EXPECT_TRUE(same_file(dir / (stem + ".md"), committed / (stem + ".md"))) << "stale: run scripts/regenerate-reports";
   EXPECT_EQ(files_in(dir / "figures"), files_in(committed / "figures")) << "stale: run scripts/regenerate-reports";

@@ -43,12 +43,20 @@ TEST(LifetimeBasis, ShortTermLevelIsTheWorstCaseNotTheHeadline) {
   EXPECT_NEAR(*r.worst_case_days, r.chosen_atmosphere_days, 1e-9);
   EXPECT_GT(r.lifetime_days, 1.5 * *r.worst_case_days);
   EXPECT_NE(r.basis.find("high long-term"), std::string::npos) << r.basis;
+  // A study states this basis from the settings alone (headline_basis: the trade-study figures' subtitle), the same
+  // words, and the long-term level's model as the atmosphere the headline decays through.
+  const HeadlineBasis b = headline_basis(s);
+  EXPECT_EQ(b.text, r.basis);
+  EXPECT_EQ(b.atmosphere, make_atmosphere(activity_level_spec(s.atmosphere, ActivityLevel::high_long_term))->name());
+  EXPECT_NE(b.atmosphere, r.atmosphere_name);  // the chosen high short-term level is not what the headline flies
 }
 
 TEST(LifetimeBasis, MonteCarloMedianIsTheHeadlineWhenGiven) {
   nlohmann::json sec = lt_test::level_section("high_short_term");
   sec["monte_carlo"] = {{"cases", 9}, {"seed", 3}};
-  const Result r = baseline_run(sec, "2025-01-01", Outputs::headline());
+  Settings s;
+  Common c;
+  const Result r = baseline_run(sec, "2025-01-01", Outputs::headline(), 10, &s, &c);
   ASSERT_TRUE(r.monte_carlo.has_value());
   EXPECT_EQ(r.lifetime_days, r.monte_carlo->median_days);
   // An odd number of cases: the median is the middle case's lifetime itself.
@@ -56,6 +64,11 @@ TEST(LifetimeBasis, MonteCarloMedianIsTheHeadlineWhenGiven) {
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(r.lifetime_days, sorted[4]);
   EXPECT_NE(r.basis.find("Monte Carlo median (9 cases"), std::string::npos) << r.basis;
+  // The basis every run of these cases stands on (a study's, headline_basis) is this run's without its 5–95 %.
+  const HeadlineBasis b = headline_basis(s);
+  EXPECT_EQ(r.basis.rfind(b.text + ", 5–95 %: ", 0), 0u) << r.basis << " | " << b.text;
+  EXPECT_EQ(b.text.find("5–95"), std::string::npos) << b.text;
+  EXPECT_EQ(b.atmosphere, make_atmosphere(cycle_spec(s.atmosphere, s.monte_carlo.cycle))->name());
 }
 
 // Dates: decay = epoch + lifetime; compliance lifetime is measured from the end of the mission.

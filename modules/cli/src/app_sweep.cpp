@@ -239,7 +239,8 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
     const Mission m = parse_mission(doc, file, dir);
     // A grid's report reads its table; a dispersion's only its summary.
     const SweepTable table = summary ? t : spool.table(t);
-    const report::Document d = study_report(spec, table, doc, m.common.name, summary ? &*summary : nullptr);
+    const report::Document d = study_report(spec, table, doc, m.common.name, summary ? &*summary : nullptr,
+                                            study_notes(doc, file, dir, spec));
     // Beside the report's own files, the CSV and the summary this sweep writes into it (--out R/grid.csv).
     std::vector<std::string> own = {"figures", "manifest"};
     for (const std::optional<std::string>& f : {o.out, o.summary})

@@ -62,11 +62,27 @@ std::string probability_text(const nlohmann::json& p) {
                      p["successes"].get<std::size_t>(), p["n"].get<std::size_t>());
 }
 
+// The limits a column is judged against (StudyNotes: the lifetime's disposal limits) as vertical lines, those within
+// twice the largest sample (as the mission report's lifetime distribution draws them: a limit far beyond would
+// squeeze the distribution into a sliver); the caption's sentence on them.
+std::string mark_limits(report::Figure& f, const StudyColumnNotes& n, double largest) {
+  std::string beyond;
+  for (const auto& [value, name] : n.notes.limits) {
+    if (value <= 2 * largest) f.markers.push_back({report::Marker::Axis::x, value, name});
+    else beyond += fmt::format("{}{} ({} days)", beyond.empty() ? "" : ", ", name, report::num(value, 4));
+  }
+  if (n.notes.limits.empty()) return "";
+  return fmt::format(" Vertical lines: {}{}.{}", n.notes.limits_note,
+                     n.limits_vary ? " (the swept mission's: some samples' own missions set other limits)" : "",
+                     beyond.empty() ? "" : " Beyond twice the largest sample, not drawn: " + beyond + ".");
+}
+
 }  // namespace
 
 // The empirical CDF of each headline result at the first grid point (from its percentiles), its success threshold
-// marked when a criterion tests it.
-std::vector<report::Figure> distribution_figures(const nlohmann::json& s, const std::vector<std::string>& headline) {
+// marked when a criterion tests it, and the limits its notes give (the disposal limits on the lifetime's).
+std::vector<report::Figure> distribution_figures(const nlohmann::json& s, const std::vector<std::string>& headline,
+                                                 const StudyNotes& notes) {
   std::vector<report::Figure> out;
   const auto& g0 = s["groups"].front();
   const auto criteria = criteria_of(s);
@@ -97,10 +113,13 @@ std::vector<report::Figure> distribution_figures(const nlohmann::json& s, const 
         f.markers.push_back({report::Marker::Axis::x, *cr.threshold, "success threshold: " + cr.name});
         if (g0["success"].contains(cr.flag)) success = " " + probability_text(g0["success"][cr.flag]) + ".";
       }
-    f.caption = fmt::format("Empirical CDF of `{}` over {} samples ({}), drawn through its percentiles 0–100 %{}.{}",
+    const bool tested = !f.markers.empty();
+    const auto n = notes.find(c);
+    const std::string limits = n == notes.end() ? "" : mark_limits(f, n->second, f.series.front().x.back());
+    f.caption = fmt::format("Empirical CDF of `{}` over {} samples ({}), drawn through its percentiles 0–100 %{}.{}{}",
                             c, st["n"].get<std::size_t>(), grid_point_name(g0),
                             st.contains("quantile_rows") ? fmt::format(" of the first {}", st["quantile_rows"].get<std::size_t>()) : "",
-                            f.markers.empty() ? " No success criterion tests this result." : success);
+                            tested ? success : " No success criterion tests this result.", limits);
     out.push_back(std::move(f));
   }
   return out;

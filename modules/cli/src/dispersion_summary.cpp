@@ -296,10 +296,11 @@ nlohmann::json dispersion_summary(const SweepTable& t) {
 }
 
 report::Document study_report(const SweepSpec& spec, const SweepTable& t, const nlohmann::json& mission,
-                              const std::string& name, const nlohmann::json* summary) {
+                              const std::string& name, const nlohmann::json* summary, const StudyNotes& notes) {
   report::Document d;
   d.title = fmt::format("{}: {}", summary ? "Dispersion study" : "Trade study", name);
-  d.sections.push_back(summary ? dispersion_section(*summary, headline_sweep_columns()) : sweep_section(spec, t, mission));
+  d.sections.push_back(summary ? dispersion_section(*summary, headline_sweep_columns(), notes)
+                               : sweep_section(spec, t, mission, notes));
   return d;
 }
 
@@ -348,7 +349,8 @@ std::vector<report::Figure> quantile_figures(const nlohmann::json& s, const std:
 
 }  // namespace
 
-report::Section dispersion_section(const nlohmann::json& s, const std::vector<std::string>& headline) {
+report::Section dispersion_section(const nlohmann::json& s, const std::vector<std::string>& headline,
+                                   const StudyNotes& notes) {
   report::Section sec{"Dispersion", {}};
   std::string inputs;
   for (const auto& i : s["inputs"]) inputs += fmt::format("{}`{}`", inputs.empty() ? "" : ", ", i.get<std::string>());
@@ -418,7 +420,7 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
                          "the criteria evaluated.", missing));
   // The figures: each headline result's distribution with its success threshold, the success probabilities, the
   // quantiles over a grid, the tornado of sensitivities (dispersion_figures.cpp).
-  for (auto& f : detail::distribution_figures(s, headline)) sec.figure(std::move(f));
+  for (auto& f : detail::distribution_figures(s, headline, notes)) sec.figure(std::move(f));
   if (auto f = detail::success_figure(s)) sec.figure(std::move(*f));
   if (groups.size() > 1 && !s["vary"].empty())
     for (auto& f : quantile_figures(s, headline)) sec.figure(std::move(f));

@@ -391,7 +391,8 @@ std::string to_csv(const SweepTable& t) {
   return out;
 }
 
-report::Section sweep_section(const SweepSpec& s, const SweepTable& t, const nlohmann::json& mission) {
+report::Section sweep_section(const SweepSpec& s, const SweepTable& t, const nlohmann::json& mission,
+                              const StudyNotes& notes) {
   report::Section sec{"Trade study", {}};
   std::string axes;
   for (const auto& a : s.axes)
@@ -407,14 +408,14 @@ report::Section sweep_section(const SweepSpec& s, const SweepTable& t, const nlo
     main_figures.insert(main_figures.end(), d.sweep_columns.begin(), d.sweep_columns.end());
   // The maps first (the trade space at a glance), then the carpets (exact values): see sweep_figures.cpp.
   const MapPlan plan = plan_maps(s, t);
-  auto maps = contour_figures(s, t, mission, main_figures);
+  auto maps = contour_figures(s, t, mission, main_figures, notes);
   if (plan.slices > 0 && maps.empty())
     sec.paragraph("No contour maps: not every point of the grid has its row here (a shard of the sweep), or no "
                   "headline result has a value; the carpets show the points there are.");
   else if (!plan.note.empty())
     sec.paragraph(plan.note);
   for (auto& f : maps) sec.figure(std::move(f));
-  for (auto& f : carpet_figures(s, t, mission, main_figures)) sec.figure(std::move(f));
+  for (auto& f : carpet_figures(s, t, mission, main_figures, notes)) sec.figure(std::move(f));
   report::Table tab;
   tab.caption = t.rows.size() > 40 ? "First 40 points (the CSV has all)" : "All points";
   std::vector<std::size_t> show;

@@ -104,6 +104,23 @@ std::string level_description(const std::vector<double>& finite, bool log_z) {
                              report::num(levels[1] - levels[0], 4));
 }
 
+// A headline column's basis (study_notes: the lifetime's "intact system: solar-cycle Monte Carlo median (…)") under
+// the figure's title and in its caption: the same at every point checked, or the swept mission's, said to differ.
+void state_basis(report::Figure& f, const StudyNotes& notes, const std::string& column) {
+  const auto n = notes.find(column);
+  if (n == notes.end() || n->second.notes.basis.empty()) return;
+  const ColumnNotes& c = n->second.notes;
+  const std::string detail = c.basis_detail.empty() ? "" : "; " + c.basis_detail;
+  if (n->second.basis_varies) {
+    f.subtitle = "the basis differs between the points (see the caption)";
+    f.caption += fmt::format(" Basis of the swept mission: {}{}; the points' own missions differ in it (a swept field "
+                             "changes it): each point's is in its own mission report.", c.basis, detail);
+  } else {
+    f.subtitle = c.basis;
+    f.caption += fmt::format(" Basis at every point: {}{}.", c.basis, detail);
+  }
+}
+
 }  // namespace
 
 MapPlan plan_maps(const SweepSpec& s, const SweepTable& t) {
@@ -136,7 +153,7 @@ MapPlan plan_maps(const SweepSpec& s, const SweepTable& t) {
 // The maps come before the carpets: a review board reads the trade space as a whole first (where the result is
 // large, where it falls off, where the design sits in it), then the carpets for numbers.
 std::vector<report::Figure> contour_figures(const SweepSpec& s, const SweepTable& t, const nlohmann::json& mission,
-                                            const std::vector<std::string>& main_figures) {
+                                            const std::vector<std::string>& main_figures, const StudyNotes& notes) {
   std::vector<report::Figure> out;
   if (plan_maps(s, t).slices == 0) return out;
   auto col = [&](const std::string& name) -> std::optional<std::size_t> {
@@ -221,6 +238,7 @@ std::vector<report::Figure> contour_figures(const SweepSpec& s, const SweepTable
           blank ? fmt::format(" {} of the {} grid points have no value (the point failed or gives no number): the "
                               "cells touching them are left grey.", blank, nx * ny)
                 : "");
+      state_basis(f, notes, fname);
       f.contour = std::move(c);
       out.push_back(std::move(f));
     }
@@ -232,7 +250,7 @@ std::vector<report::Figure> contour_figures(const SweepSpec& s, const SweepTable
 // line per value of the second, and against the second with a line per value of the first), axes and legends named
 // from the schema, log scales where the values span decades.
 std::vector<report::Figure> carpet_figures(const SweepSpec& s, const SweepTable& t, const nlohmann::json& mission,
-                                           const std::vector<std::string>& main_figures) {
+                                           const std::vector<std::string>& main_figures, const StudyNotes& notes) {
   std::vector<report::Figure> out;
   auto col = [&](const std::string& name) -> std::optional<std::size_t> {
     for (std::size_t i = 0; i < t.columns.size(); ++i)
@@ -290,6 +308,7 @@ std::vector<report::Figure> carpet_figures(const SweepSpec& s, const SweepTable&
       if (const auto v = design_value(mission, s.axes[a].pointer))
         f.markers.push_back({report::Marker::Axis::x, *v,
                              design_label(s.axes[a].pointer, *v, report::length_axis_unit(f.x_label, f.log_x, all_x))});
+      state_basis(f, notes, fname);
       out.push_back(std::move(f));
     }
   return out;

@@ -16,11 +16,16 @@ inline std::string stated_days(double days, double censored_at_days) {
   return std::isnan(days) ? fmt::format("> {:.4g}", censored_at_days) : fmt::format("{:.4g}", days);
 }
 
+// The Monte Carlo's median as a basis, before one run's statistics: what every run of these cases stands on (a trade
+// study's lifetime column, headline_basis()).
+inline std::string monte_carlo_median_basis(int cases, const SolarCycle& cycle) {
+  return fmt::format("solar-cycle Monte Carlo median ({} cases, F10.7 {:g}–{:g} sfu over {:g} years)", cases,
+                     cycle.min_sfu, cycle.max_sfu, cycle.period_years);
+}
+
 inline std::string monte_carlo_basis(const MonteCarloResult& m,
                                      double censored_at_days = std::numeric_limits<double>::quiet_NaN()) {
-  return fmt::format("solar-cycle Monte Carlo median ({} cases, F10.7 {:g}–{:g} sfu over {:g} years), 5–95 %: "
-                     "{}–{} days",
-                     m.cases, m.cycle.min_sfu, m.cycle.max_sfu, m.cycle.period_years,
+  return fmt::format("{}, 5–95 %: {}–{} days", monte_carlo_median_basis(m.cases, m.cycle),
                      stated_days(m.p05_days, censored_at_days), stated_days(m.p95_days, censored_at_days));
 }
 

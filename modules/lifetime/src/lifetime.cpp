@@ -36,6 +36,16 @@ std::unique_ptr<Atmosphere> make_orbit_atmosphere(const Settings& s, const Atmos
 
 AtmosphereSpec long_term_spec(const Settings& s) { return long_term_counterpart(s.atmosphere); }
 
+HeadlineBasis headline_basis(const Settings& s) {
+  if (s.monte_carlo.cases > 0)
+    return {detail::monte_carlo_median_basis(s.monte_carlo.cases, s.monte_carlo.cycle),
+            make_atmosphere(cycle_spec(s.atmosphere, s.monte_carlo.cycle))->name()};
+  const AtmosphereSpec long_term = long_term_spec(s);
+  const std::string model = make_atmosphere(long_term)->name();
+  if (auto basis = long_term_basis(long_term)) return {*basis, model};
+  return {make_atmosphere(s.atmosphere)->name() + " (the model's own long-term value)", model};
+}
+
 TetheredSystem make_system(const Settings& s, const Common& c, double L) {
   const Body& low = s.lower_body == LowerBody::sub ? c.sub : c.main;
   const Body& up = s.lower_body == LowerBody::sub ? c.main : c.sub;
@@ -275,19 +285,15 @@ void paper_comparison(Result& r, const Settings& s, const Common& c, const RunCo
 
 // The headline on a long-term basis (issue #11 item 1): the solar-cycle Monte Carlo's median, else the long-term
 // decay history's end.
-void headline(Result& r, const Settings& s, const Common& c, const AtmosphereSpec& long_term, double history_days,
-              const RunContext& ctx) {
+void headline(Result& r, const Settings& s, const Common& c, double history_days, const RunContext& ctx) {
   if (s.monte_carlo.cases > 0) {
     r.monte_carlo = run_monte_carlo(s, c, s.monte_carlo, ctx);  // the compliance draws rerun its cases with history
     const auto& m = *r.monte_carlo;
     r.lifetime_days = m.median_days;
     r.basis = detail::monte_carlo_basis(m);
-  } else if (auto basis = long_term_basis(long_term)) {
-    r.lifetime_days = history_days;
-    r.basis = *basis;
   } else {
     r.lifetime_days = history_days;
-    r.basis = r.atmosphere_name + " (the model's own long-term value)";
+    r.basis = headline_basis(s).text;
   }
   if (r.beyond_horizon) r.basis += detail::horizon_note(s);
   r.decay_unix_s = s.epoch_unix_s + r.lifetime_days * constants::seconds_per_day;
@@ -342,7 +348,7 @@ Result run(const Settings& given, const Common& c, const RunContext& ctx, const 
   if (r.computed.paper_comparison && covered(20000) && covered(100000)) paper_comparison(r, s, c, ctx);
   // A caller reading only the verdicts may have the Monte Carlo's decays censored (verdict_censoring.cpp).
   if (want.compliance && run_censored_verdicts(r, s, c, covered(L), history_days, ctx)) return r;
-  headline(r, s, c, long_term, history_days, ctx);
+  headline(r, s, c, history_days, ctx);
   // Every compliance verdict, intact and severed, on one basis (compliance.cpp), as far as asked for.
   if (want.compliance) run_compliance(r, s, c, covered(L), history_days, hazard, large, ctx, &history);
   return r;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dtes/cli/registry.hpp"
+#include "dtes/constants.hpp"
 #include "dtes/cli/schema_help.hpp"
 #include "coupled_models.hpp"
 
@@ -74,6 +75,31 @@ void lifetime_warnings(const Mission& m, const Results& r, std::vector<report::W
                      draws_field});
     }
 }
+// What a study's lifetime column is (the headline's basis, without one run's 5–95 %) and the disposal limits it is
+// judged against, as lifetimes from the epoch like the column (end of mission + 5 and + 25 years, as the mission
+// report's lifetime figures draw them).
+std::vector<std::pair<std::string, ColumnNotes>> lifetime_column_notes(const Mission& m) {
+  if (!m.lifetime) return {};
+  const lifetime::Settings& s = *m.lifetime;
+  const lifetime::HeadlineBasis basis = lifetime::headline_basis(s);
+  ColumnNotes n;
+  n.basis = "intact system: " + basis.text;
+  n.basis_detail = "atmosphere: " + basis.atmosphere;
+  const double eom_days = (s.end_of_mission_unix_s - s.epoch_unix_s) / constants::seconds_per_day;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(lifetime::kComplianceRules); ++k) {
+    // "5-year limit (FCC 22-74)": the rule's name without its own "(5-year rule)", which the label's start says.
+    const std::string_view rule = lifetime::kComplianceRuleNames[k];
+    n.limits.emplace_back(eom_days + lifetime::kComplianceLimitYears[k] * constants::days_per_year,
+                          fmt::format("{}-year limit ({})", num(lifetime::kComplianceLimitYears[k]),
+                                      rule.substr(0, rule.find(" ("))));
+  }
+  n.limits_note = fmt::format("the disposal limits as lifetimes from the epoch {}: the end of the mission ({}, {}) + "
+                              "{} and + {} years",
+                              format_utc_date(s.epoch_unix_s), format_utc_date(s.end_of_mission_unix_s),
+                              s.end_of_mission_source, num(lifetime::kComplianceLimitYears[0]),
+                              num(lifetime::kComplianceLimitYears[1]));
+  return {{"lifetime.lifetime_days", std::move(n)}};
+}
 }  // namespace
 
 AnalysisDescriptor lifetime_descriptor() {
@@ -141,6 +167,7 @@ AnalysisDescriptor lifetime_descriptor() {
                         num(b.lifetime_days, 3) + " days", "activity table (CIRA-2012-style, provenance unconfirmed)"});
   };
   d.sweep_columns = {"lifetime.lifetime_days"};
+  d.column_notes = lifetime_column_notes;
   return d;
 }
 

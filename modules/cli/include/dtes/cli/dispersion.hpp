@@ -10,11 +10,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "dtes/cli/registry.hpp"
 #include "dtes/report.hpp"
 
 namespace dtes::cli {
@@ -137,12 +139,25 @@ class DispersionSummaryBuilder {
 std::optional<std::filesystem::path> summary_path_for(const std::string& csv);
 // The headline result columns every analysis names (AnalysisDescriptor::sweep_columns, registry order).
 std::vector<std::string> headline_sweep_columns();
-// The sweep report's dispersion section: statistics of the headline columns, success, tornado figures.
-report::Section dispersion_section(const nlohmann::json& summary, const std::vector<std::string>& headline_columns);
+// A study's headline column's notes (AnalysisDescriptor::column_notes: its basis, its limits) for the study's
+// figures: the swept mission's own, and whether the missions of its points (every grid point up to 1024, and the
+// first 16 samples of a dispersion's first grid point) differ from them in the basis or in the limits.
+struct StudyColumnNotes {
+  ColumnNotes notes;
+  bool basis_varies = false, limits_vary = false;
+};
+using StudyNotes = std::map<std::string, StudyColumnNotes>;
+// `mission`: the swept mission's document (after --set), read from `source` in `mission_dir` (study_notes.cpp).
+StudyNotes study_notes(const nlohmann::json& mission, const std::string& source, const std::string& mission_dir,
+                       const SweepSpec& spec);
+// The sweep report's dispersion section: statistics of the headline columns, success, tornado figures; `notes`
+// mark their limits on the distributions (the disposal limits on the lifetime's).
+report::Section dispersion_section(const nlohmann::json& summary, const std::vector<std::string>& headline_columns,
+                                   const StudyNotes& notes = {});
 // The study's report as `dtes sweep … --report DIR` writes it: a grid's section, or for a dispersion (`summary`, its
 // dispersion_summary) the dispersion's section (its grid is in there). `mission`: the swept mission's document,
-// `name` its /name.
+// `name` its /name, `notes` its study_notes.
 report::Document study_report(const SweepSpec& spec, const SweepTable& t, const nlohmann::json& mission,
-                              const std::string& name, const nlohmann::json* summary);
+                              const std::string& name, const nlohmann::json* summary, const StudyNotes& notes = {});
 
 }  // namespace dtes::cli

@@ -27,6 +27,16 @@ struct OutputOption {
   std::function<std::string(const std::string& value, const Mission&, const Results&)> write;
 };
 
+// What a result column stands on and the limits it is judged against (AnalysisDescriptor::column_notes): the words
+// and reference lines a study's figures of it carry beside the CSV's numbers.
+struct ColumnNotes {
+  std::string basis;         // one line under a figure's title ("intact system: solar-cycle Monte Carlo median (…)")
+  std::string basis_detail;  // for the caption, after the basis ("atmosphere: …")
+  std::vector<std::pair<double, std::string>> limits;  // in the column's unit, each with its name
+  std::string limits_note;   // for the caption: what the limits are, where they come from
+  bool operator==(const ColumnNotes&) const = default;
+};
+
 struct AnalysisDescriptor {
   Analysis id{};         // set by the registry, from analysis_list.hpp
   std::string name;     // set by the registry, from analysis_list.hpp: in --analyses/--only, the JSON results
@@ -68,6 +78,9 @@ struct AnalysisDescriptor {
   // swept ("/debris/lethal_ratio": "lethal ratio k_c") in figures and tables; a column or field not listed is named
   // from its key (sweep_column_label).
   std::vector<std::pair<std::string, std::string>> column_labels;
+  // The notes of its headline sweep columns, from one point's mission alone (nothing run): the lifetime's basis and
+  // disposal limits for the trade-study and dispersion figures of lifetime.lifetime_days; may be empty.
+  std::function<std::vector<std::pair<std::string, ColumnNotes>>(const Mission&)> column_notes;
   // The report's Warnings about this analysis's results (code, sentence with the numbers, JSON path); may be empty.
   std::function<void(const Mission&, const Results&, std::vector<report::Warning>&)> warnings;
   bool in_sweep_by_default = true;         // false: runs in a sweep only when named (the stability maps)

@@ -131,8 +131,10 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& name);
 // the grid's. parse_sweep_csv already refused CRLF line ends and non-numeric cells.
 SweepTable merge(const std::vector<SweepTable>& shards, const std::vector<std::string>& names);
 // `mission`: the swept mission's document; each swept field's own value there (the design) is marked on every
-// figure with that field on its x axis ("design: 0.1 mm"). Null: no design marks.
-report::Section sweep_section(const SweepSpec& s, const SweepTable& t, const nlohmann::json& mission = nullptr);
+// figure with that field on its x axis ("design: 0.1 mm"). Null: no design marks. `notes` (study_notes): the basis
+// each headline column's figures state under their titles and in their captions.
+report::Section sweep_section(const SweepSpec& s, const SweepTable& t, const nlohmann::json& mission = nullptr,
+                              const StudyNotes& notes = {});
 // Trade-study figure labels (src/sweep_labels.cpp): a column's readable name and unit ("orbit lifetime [days]"), and
 // whether positive values span two decades or more (then the axis is logarithmic).
 std::string sweep_column_label(const std::string& column);

@@ -443,6 +443,14 @@ void fill_severed_bodies(const Settings& s, const Common& common, SeveredResult&
 // The long-term atmosphere of the headline's deterministic basis: the high long-term level when the chosen
 // atmosphere is the activity table at the short-term level, else the chosen atmosphere.
 AtmosphereSpec long_term_spec(const Settings& s);
+// What the headline lifetime (Result::lifetime_days, a study's lifetime.lifetime_days column) stands on, from the
+// settings alone: Result::basis without one run's statistics (the Monte Carlo's 5–95 %), "solar-cycle Monte Carlo
+// median (200 cases, F10.7 68.7459–199.13 sfu over 33.5 years)", the long-term level's or the model's own; and the
+// name of the atmosphere model its decays fly through (the Monte Carlo's cycle-driven one, the long-term level).
+struct HeadlineBasis {
+  std::string text, atmosphere;
+};
+HeadlineBasis headline_basis(const Settings& s);
 
 // verdict_censoring.cpp: the headline Monte Carlo and the verdicts with its decays censored at the latest limit date
 // read (Settings::verdict_censoring_rules). False, r untouched, when that does not apply (another basis, the severed
