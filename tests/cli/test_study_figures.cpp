@@ -125,13 +125,13 @@ TEST(StudyFigures, TradeLifetimeFiguresStateTheirBasis) {
   for (const auto& f : figures) {
     const bool lifetime = f.caption.find("`lifetime.lifetime_days`") != std::string::npos;
     lifetime_figures += lifetime;
-    EXPECT_EQ(f.subtitle, lifetime ? n.notes.basis : "") << f.id;
+    EXPECT_EQ(f.subtitle, lifetime ? "intact system: solar-cycle Monte Carlo median" : "") << f.id;
     if (!lifetime) continue;
     EXPECT_NE(f.caption.find("Basis at every point: " + n.notes.basis + "; " + n.notes.basis_detail + "."),
               std::string::npos) << f.caption;
     std::string svg;
     dtes::report::figure_geometry(f, &svg);
-    EXPECT_EQ(count(dtes::test::svg_texts(svg), n.notes.basis), 1u) << f.id << ": drawn under the title";
+    EXPECT_EQ(count(dtes::test::svg_texts(svg), f.subtitle), 1u) << f.id << ": drawn under the title";
   }
   EXPECT_EQ(lifetime_figures, 3u);  // two carpets and the map
 

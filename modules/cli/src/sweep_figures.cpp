@@ -105,7 +105,7 @@ std::string level_description(const std::vector<double>& finite, bool log_z) {
 }
 
 // A headline column's basis (study_notes: the lifetime's "intact system: solar-cycle Monte Carlo median (…)") under
-// the figure's title and in its caption: the same at every point checked, or the swept mission's, said to differ.
+// the figure's title (its words before their parenthesis) and in full in its caption: the same at every point checked, or the swept mission's, said to differ.
 void state_basis(report::Figure& f, const StudyNotes& notes, const std::string& column) {
   const auto n = notes.find(column);
   if (n == notes.end() || n->second.notes.basis.empty()) return;
@@ -116,7 +116,9 @@ void state_basis(report::Figure& f, const StudyNotes& notes, const std::string& 
     f.caption += fmt::format(" Basis of the swept mission: {}{}; the points' own missions differ in it (a swept field "
                              "changes it): each point's is in its own mission report.", c.basis, detail);
   } else {
-    f.subtitle = c.basis;
+    // Its words before their parenthesis ("intact system: solar-cycle Monte Carlo median"): the whole basis, at the
+    // subtitle's size beside a legend, shrank to an unreadable line; the caption has it.
+    f.subtitle = c.basis.substr(0, c.basis.find(" ("));
     f.caption += fmt::format(" Basis at every point: {}{}.", c.basis, detail);
   }
 }
