@@ -60,7 +60,7 @@ TEST(StudyFigures, DispersionLifetimeDistributionMarksTheDisposalLimits) {
   EXPECT_DOUBLE_EQ(n.notes.limits[1].first, 10 + 25 * 365.25);
   EXPECT_NE(n.notes.limits[0].second.find("FCC 22-74"), std::string::npos) << n.notes.limits[0].second;
   EXPECT_NE(n.notes.limits[1].second.find("ISO 24113"), std::string::npos) << n.notes.limits[1].second;
-  EXPECT_NE(n.notes.limits[1].second.find("NASA-STD-8719.14"), std::string::npos) << n.notes.limits[1].second;
+  EXPECT_NE(n.notes.limits_note.find("ISO 24113:2023 / NASA-STD-8719.14"), std::string::npos) << n.notes.limits_note;
   EXPECT_FALSE(n.limits_vary);  // the drawn drag coefficient does not move the end of the mission
 
   // The dispersion_baseline's lifetimes, 700 to 21 000 days: both limits drawn, on an axis in years.
@@ -78,6 +78,9 @@ TEST(StudyFigures, DispersionLifetimeDistributionMarksTheDisposalLimits) {
   EXPECT_EQ(count(texts, "orbit lifetime [years]"), 1u);
   for (const auto& t : texts) EXPECT_EQ(t.find("x10"), std::string::npos) << t;
   for (const auto& mk : f.markers) EXPECT_EQ(count(texts, mk.label), 1u) << mk.label;  // named in the legend
+  EXPECT_EQ(f.markers[0].label, "5-year limit (FCC 22-74)");
+  EXPECT_EQ(f.markers[1].label, "25-year limit (ISO 24113)");
+  for (const auto& p : dtes::test::legend_problems(f, f.id)) ADD_FAILURE() << p;  // the legend stays on the page
   // Each limit at its place along the data: the CDF's polyline first (0 to 100 %), then the two lines.
   ASSERT_EQ(g.polylines.size(), 3u);
   const double x0 = g.polylines[0].front().first, x1 = g.polylines[0].back().first;

@@ -87,14 +87,17 @@ std::vector<std::pair<std::string, ColumnNotes>> lifetime_column_notes(const Mis
   n.basis_detail = "atmosphere: " + basis.atmosphere;
   const double eom_days = (s.end_of_mission_unix_s - s.epoch_unix_s) / constants::seconds_per_day;
   for (std::size_t k = 0; k < static_cast<std::size_t>(lifetime::kComplianceRules); ++k) {
-    // "5-year limit (FCC 22-74)": the rule's name without its own "(5-year rule)", which the label's start says.
-    const std::string_view rule = lifetime::kComplianceRuleNames[k];
+    // "5-year limit (FCC 22-74)", "25-year limit (ISO 24113)": the rule's first standard without its edition or its
+    // own "(5-year rule)" (the caption names each rule in full): the whole names ran the legend off the page.
+    const std::string_view name = lifetime::kComplianceRuleNames[k];
+    std::string rule(name.substr(0, name.find_first_of(":(/")));
+    while (!rule.empty() && rule.back() == ' ') rule.pop_back();
     n.limits.emplace_back(eom_days + lifetime::kComplianceLimitYears[k] * constants::days_per_year,
-                          fmt::format("{}-year limit ({})", num(lifetime::kComplianceLimitYears[k]),
-                                      rule.substr(0, rule.find(" ("))));
+                          fmt::format("{}-year limit ({})", num(lifetime::kComplianceLimitYears[k]), rule));
   }
-  n.limits_note = fmt::format("the disposal limits as lifetimes from the epoch {}: the end of the mission ({}, {}) + "
-                              "{} and + {} years",
+  n.limits_note = fmt::format("the disposal limits of {} and {} as lifetimes from the epoch {}: the end of the "
+                              "mission ({}, {}) + {} and + {} years",
+                              lifetime::kComplianceRuleNames[0], lifetime::kComplianceRuleNames[1],
                               format_utc_date(s.epoch_unix_s), format_utc_date(s.end_of_mission_unix_s),
                               s.end_of_mission_source, num(lifetime::kComplianceLimitYears[0]),
                               num(lifetime::kComplianceLimitYears[1]));
