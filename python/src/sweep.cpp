@@ -4,7 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
-#include <optional>
+#include <functional>
 
 #include "bindings.hpp"
 #include "interrupt.hpp"
@@ -13,7 +13,6 @@
 #include "dtes/cli/sweep.hpp"
 #include "dtes/error.hpp"
 #include "dtes/json_reader.hpp"
-#include "dtes/progress.hpp"
 
 namespace py = pybind11;
 
@@ -46,12 +45,8 @@ cli::SweepSpec grid_spec(const std::vector<std::string>& varies, const std::vect
 
 // run_sweep with the CLI's "sweep" progress bar (on sys.stderr: progress_stream.cpp), once per finished point.
 cli::SweepTable run_with_progress(const PyMission& pm, const cli::SweepSpec& spec) {
-  std::optional<Progress> bar;
-  return cli::run_sweep(pm.mission.document, pm.mission.source, pm.mission.common.mission_dir, spec,
-                        [&](std::size_t done, std::size_t total) {
-                          if (!bar) bar.emplace("sweep", total);
-                          bar->advance(done - bar->done());
-                        });
+  cli::SweepProgressBar bar;
+  return cli::run_sweep(pm.mission.document, pm.mission.source, pm.mission.common.mission_dir, spec, std::ref(bar));
 }
 }  // namespace
 

@@ -1,12 +1,11 @@
 // The command-line parsers of the CLI's commands (app_options.hpp): each command's options with their help text.
 #include <fmt/format.h>
 
-#include <cmath>
-#include <cstdlib>
 #include <string>
 
 #include "app_options.hpp"
 #include "app_text.hpp"
+#include "own_parser.hpp"
 #include "dtes/cli/init.hpp"
 #include "dtes/cli/registry.hpp"
 
@@ -84,13 +83,7 @@ Command make_command(const std::string& name, Options& o) {
     c.app->add_option("--max-hours", o.max_hours, "Refuse a sweep whose first point, timed, says it needs longer "
                                                   "than H hours on its threads (default 24; 0: no limit).")
         ->type_name("H")
-        ->check(CLI::Validator(
-            [](std::string& v) {  // CLI::Range lets NaN through (every comparison with it is false)
-              const double h = std::strtod(v.c_str(), nullptr);  // not a number: CLI11's conversion says so
-              return std::isfinite(h) && h >= 0 && h <= 1e6 ? std::string()
-                                                            : "expected a number of hours in [0, 1000000], got " + v;
-            },
-            "in [0, 1e6]"));
+        ->check(detail::max_hours_check());
     add_common(*c.app, o);
     c.app->footer(kVarySyntax);
   } else if (name == "init") {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -191,13 +192,8 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   const std::string &file = ps.file, &trade_file = ps.trade_file, &dir = ps.dir;
   const nlohmann::json& doc = ps.doc;
   SweepSpec& spec = ps.spec;
-  // A bar with elapsed time and ETA on a terminal, a line every ~10 s in a batch log (dtes/progress.hpp); the
-  // sweep calls this under its lock, once per finished point.
-  std::optional<Progress> bar;
-  auto progress = [&](std::size_t done, std::size_t total) {
-    if (!bar) bar.emplace("sweep", total);
-    bar->advance(done - bar->done());
-  };
+  SweepProgressBar bar;  // once per finished point
+  const auto progress = std::ref(bar);
   // A dispersion's summary: beside the CSV (FILE.summary.json), only for a whole sweep (a shard's is written by
   // the merge, from the joined table).
   std::optional<std::filesystem::path> summary_path;

@@ -2,8 +2,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <cmath>
-#include <cstdlib>
 #include <mutex>
 #include <optional>
 
@@ -84,13 +82,7 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   app.add_option("--max-hours", max_hours, "Refuse an optimization whose first designs, timed, say its budget needs "
                                            "longer than H hours on its threads (default 24; 0: no limit).")
       ->type_name("H")
-      ->check(CLI::Validator(
-          [](std::string& v) {  // CLI::Range lets NaN through (every comparison with it is false)
-            const double h = std::strtod(v.c_str(), nullptr);
-            return std::isfinite(h) && h >= 0 && h <= 1e6 ? std::string()
-                                                          : "expected a number of hours in [0, 1000000], got " + v;
-          },
-          "in [0, 1e6]"));
+      ->check(detail::max_hours_check());
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
   RunContext ctx;
   ctx.quiet = quiet;

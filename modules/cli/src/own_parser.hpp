@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -29,6 +31,18 @@ inline std::optional<int> refuse_extras(const CLI::App& app, const std::string& 
   err << fmt::format("dtes {}: not an argument this command takes: {}\n(run dtes {} --help for its options)\n",
                      command, list, command);
   return 2;
+}
+
+// --max-hours H (dtes sweep, dtes optimize): a finite number of hours in [0, 10⁶]. CLI::Range lets NaN through
+// (every comparison with it is false).
+inline CLI::Validator max_hours_check() {
+  return CLI::Validator(
+      [](std::string& v) {
+        const double h = std::strtod(v.c_str(), nullptr);  // not a number: CLI11's conversion says so
+        return std::isfinite(h) && h >= 0 && h <= 1e6 ? std::string()
+                                                      : "expected a number of hours in [0, 1000000], got " + v;
+      },
+      "in [0, 1e6]");
 }
 
 // Parses args (args[0] is the command's name) with `app`. Returns the exit code to return at once — 0 after printing

@@ -33,6 +33,24 @@ std::string margin_years_text(const ComplianceEntry& e) {
 }
 
 namespace {
+// The verdicts stand on the mission's own Monte Carlo cases. compliance_monte_carlo is kept when their cases are not
+// the mission's (run_compliance); the ESA method sweeps /lifetime/compliance/cases start epochs.
+bool verdicts_on_the_missions_cases(const Result& r) {
+  return r.monte_carlo && !r.compliance_monte_carlo && !r.esa_method;
+}
+}  // namespace
+
+const char* compliance_draws_field(const Result& r) {
+  return verdicts_on_the_missions_cases(r) ? "/lifetime/monte_carlo/cases" : "/lifetime/compliance/cases";
+}
+
+std::string unsettled_note(const Result& r) {
+  return std::string(kUnsettledNote) + (verdicts_on_the_missions_cases(r)
+                                            ? " (/lifetime/monte_carlo/cases, or /lifetime/compliance/cases without it)"
+                                            : " (/lifetime/compliance/cases)");
+}
+
+namespace {
 
 constexpr const char* kFcc = "FCC 22-74";
 constexpr const char* kEsa = "ESA ESSB-ST-U-007 (2023)";
@@ -43,37 +61,20 @@ struct Config {
   std::string name;
   const std::vector<ComplianceEntry>* entries;
   bool beyond_horizon;
-  std::string unsettled_note;  // unsettled_note(r): what an unsettled verdict's basis adds
+  std::string unsettled_note;  // unsettled_note(r), the same for every configuration: what an unsettled verdict adds
 };
 
 std::vector<Config> configurations(const Result& r) {
-  std::vector<Config> out = {{"intact", &r.compliance, r.beyond_horizon && r.compliance.empty(), unsettled_note(r)}};
+  const std::string unsettled = unsettled_note(r);
+  std::vector<Config> out = {{"intact", &r.compliance, r.beyond_horizon && r.compliance.empty(), unsettled}};
   for (const auto& b : r.severed.bodies)
-    out.push_back({"severed: " + b.body + " body + remnant", &b.compliance, b.beyond_horizon, unsettled_note(r)});
+    out.push_back({"severed: " + b.body + " body + remnant", &b.compliance, b.beyond_horizon, unsettled});
   return out;
 }
 
 // The row's basis is its configuration's own entry's: every configuration stands on the same basis, but the intact
 // entry's phrase ends with its own percentile's days from the epoch, which are not a severed piece's (`note` is
 // appended, e.g. that the ESA rows are not on the ESA method).
-}  // namespace
-
-const char* compliance_draws_field(const Result& r) {
-  // compliance_monte_carlo is kept when the verdicts' cases are not the mission's (run_compliance); the ESA method
-  // sweeps /lifetime/compliance/cases start epochs.
-  return r.monte_carlo && !r.compliance_monte_carlo && !r.esa_method ? "/lifetime/monte_carlo/cases"
-                                                                     : "/lifetime/compliance/cases";
-}
-
-std::string unsettled_note(const Result& r) {
-  const std::string field = compliance_draws_field(r);
-  return std::string(kUnsettledNote) + (field == "/lifetime/monte_carlo/cases"
-                                            ? " (/lifetime/monte_carlo/cases, or /lifetime/compliance/cases without it)"
-                                            : " (" + field + ")");
-}
-
-namespace {
-
 MatrixRow lifetime_row(const char* requirement, const std::string& clause, const Config& c, int rule,
                        const std::string& note = "") {
   const ComplianceEntry& e = (*c.entries)[static_cast<std::size_t>(rule)];

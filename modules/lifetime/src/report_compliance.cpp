@@ -106,11 +106,11 @@ void add_compliance_section(report::Document& doc, const Result& r) {
               "distribution-free 95 % interval from the draws' order statistics (MODEL.md §15)";
   t.header = {"configuration", "rule", "verdict", "years after end of mission", "its 95 % interval",
               "limit [years]", "margin [years]", "decay date", "basis"};
-  for (const auto& e : r.compliance)
-    t.rows.push_back(row("intact", e, false, e.basis, unsettled_note(r)));
+  const std::string unsettled = unsettled_note(r);
+  for (const auto& e : r.compliance) t.rows.push_back(row("intact", e, false, e.basis, unsettled));
   for (const auto& b : r.severed.bodies)
     for (const auto& e : b.compliance)
-      t.rows.push_back(row("severed: " + b.body + " body + remnant", e, b.beyond_horizon, e.basis, unsettled_note(r)));
+      t.rows.push_back(row("severed: " + b.body + " body + remnant", e, b.beyond_horizon, e.basis, unsettled));
   sec.table(std::move(t));
   add_reliability_and_collisions(sec, r);
 }

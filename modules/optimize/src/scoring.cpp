@@ -158,8 +158,8 @@ void check_result_names(const Problem& p, const Evaluation& e) {
   // A name that designates a whole object or array (a section, a table), several values for one objective, or text
   // for an objective has no number to compare: every design would be infeasible, and the run would end "no feasible
   // design" with exit 0.
-  auto leaf = [&](const std::string& name, const std::string& path) {
-    for (const nlohmann::json* v : result_values(e.results, name))
+  auto leaf = [&](const std::vector<const nlohmann::json*>& values, const std::string& name, const std::string& path) {
+    for (const nlohmann::json* v : values)
       if (v->is_object() || v->is_array())
         throw InputError(p.file, path, fmt::format("\"{}\" is {}, not a single value: name one of its members "
                                                    "(run the mission with --json to see them)", name,
@@ -167,8 +167,8 @@ void check_result_names(const Problem& p, const Evaluation& e) {
   };
   for (const auto& o : p.objectives) {
     const std::string path = o.path + (o.sense == Sense::minimize ? "/minimize" : "/maximize");
-    leaf(o.result, path);
     const auto values = result_values(e.results, o.result);
+    leaf(values, o.result, path);
     if (values.size() > 1)
       throw InputError(p.file, path, fmt::format("\"{}\" designates {} values, an objective one number: name one "
                                                  "element instead of *", o.result, values.size()));
@@ -176,7 +176,7 @@ void check_result_names(const Problem& p, const Evaluation& e) {
       throw InputError(p.file, path, fmt::format("\"{}\" is text ({}), not a number to {}", o.result,
                                                  values[0]->dump(), o.sense == Sense::minimize ? "minimize" : "maximize"));
   }
-  for (const auto& c : p.constraints) leaf(c.result, c.path + "/result");
+  for (const auto& c : p.constraints) leaf(result_values(e.results, c.result), c.result, c.path + "/result");
   // `equals` compares text (a verdict), the bounds numbers: a constraint of the other kind could never be met, and
   // would make every design infeasible without saying why.
   for (const auto& c : p.constraints)

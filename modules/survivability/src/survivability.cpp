@@ -243,10 +243,10 @@ void run_accumulating_monte_carlo(Result& r, const Settings& s, const RunContext
 // the optima, and at least to the knots table's largest listed count (table_knot_counts), so that every row the
 // table lists is on the curve too.
 std::vector<double> knot_curve(const Result& r, long long n, bool paper_case) {
-    long long hi = std::max(table_knot_counts(paper_case).back(), 10 * std::max(n, 1LL));
-    for (const auto& k : {r.paper.knots_for_target, r.accumulating.knots_for_target, r.paper.best_knots,
-                          r.accumulating.best_knots})
-      if (k) hi = std::max(hi, std::min(kMaxKnots, 10 * std::max(*k, 1LL)));
+  long long hi = std::max(table_knot_counts(paper_case).back(), 10 * std::max(n, 1LL));
+  for (const auto& k : {r.paper.knots_for_target, r.accumulating.knots_for_target, r.paper.best_knots,
+                        r.accumulating.best_knots})
+    if (k) hi = std::max(hi, std::min(kMaxKnots, 10 * std::max(*k, 1LL)));
   return log_grid(1, hi, kKnotPoints);
 }
 

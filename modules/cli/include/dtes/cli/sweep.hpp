@@ -28,6 +28,7 @@
 
 #include "dtes/cli/dispersion.hpp"
 #include "dtes/cli/mission.hpp"
+#include "dtes/progress.hpp"
 
 namespace dtes::cli {
 
@@ -124,6 +125,19 @@ SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source,
 // Runs the points of this shard. Every point is validated before any runs (InputError names the point and path).
 SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
                      const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress = {});
+// The "sweep" bar (dtes::Progress: elapsed time and ETA on a terminal, a line every ~10 s in a log) as the progress
+// callback of run_sweep / run_sweep_rows, which call it under their lock once per finished point: made at the first,
+// when the total is known. Pass it as std::ref(bar) (a Progress is not copied).
+class SweepProgressBar {
+ public:
+  void operator()(std::size_t done, std::size_t total) {
+    if (!bar_) bar_.emplace("sweep", total);
+    bar_->advance(done - bar_->done());
+  }
+
+ private:
+  std::optional<Progress> bar_;
+};
 std::string to_csv(const SweepTable& t);
 SweepTable parse_sweep_csv(const std::string& text, const std::string& name);
 // InputError naming the shard (its name in `names`) for: different fingerprints, grids or axes; a shard missing
