@@ -10,7 +10,7 @@ foreach(m IN LISTS DTES_CLI_MODULES)
 endforeach()
 # dtes_cli: the analysis registry (one descriptor per analysis in src/analyses/), mission loading, combined report,
 # sweeps and the command line (a library so tests can drive it); dtes: the executable.
-add_library(dtes_cli src/registry.cpp src/analyses/deployment.cpp src/analyses/debris.cpp
+add_library(dtes_cli src/registry.cpp src/analyses/deployment.cpp src/analyses/flight_band.cpp src/analyses/debris.cpp
             src/analyses/survivability.cpp src/analyses/lifetime.cpp
             src/mission.cpp src/analyses.cpp src/warnings.cpp src/sweep.cpp src/sweep_inputs.cpp src/sweep_figures.cpp src/sweep_labels.cpp src/sweep_merge.cpp src/sweep_stream.cpp src/sweep_points.cpp src/sweep_merge_stream.cpp src/dispersion_figures.cpp src/dispersion.cpp
             src/dispersion_summary.cpp src/study_notes.cpp src/init.cpp src/schema_help.cpp src/schema_describe.cpp src/density_command.cpp src/optimize_run.cpp

@@ -36,8 +36,8 @@ void expect_usage_error(const Run& r, const std::string& needle) {
   EXPECT_TRUE(r.out.empty()) << "stdout was: " << r.out;
 }
 
-const std::vector<std::string> kCommands = {"validate", "deploy", "stability", "debris", "survive",
-                                            "lifetime", "report",  "sweep",     "merge"};
+const std::vector<std::string> kCommands = {"validate", "deploy",  "stability", "flight-band", "debris", "survive",
+                                            "lifetime", "report", "sweep",     "merge"};
 
 }  // namespace
 
@@ -108,7 +108,7 @@ TEST(CliCommands, EachCommandHasItsOwnHelp) {
 
 TEST(CliCommands, RegistryNamesEveryAnalysisOnce) {
   const auto& all = dtes::cli::analysis_registry();
-  ASSERT_EQ(all.size(), 5u);
+  ASSERT_EQ(all.size(), 6u);
   for (const auto& d : all) {
     EXPECT_EQ(dtes::cli::descriptor_by_name(d.name), &d);
     EXPECT_EQ(&dtes::cli::descriptor(d.id), &d);
@@ -116,7 +116,7 @@ TEST(CliCommands, RegistryNamesEveryAnalysisOnce) {
     // Every analysis has a command whose help exists.
     EXPECT_EQ(dtes_run({d.command, "--help"}).code, 0) << d.command;
   }
-  EXPECT_EQ(dtes::cli::analysis_names(), "deployment, stability, debris, survivability or lifetime");
+  EXPECT_EQ(dtes::cli::analysis_names(), "deployment, stability, flight_band, debris, survivability or lifetime");
 }
 
 namespace {

@@ -4,8 +4,10 @@
 // (feed-forward: the tension that holds the reference on the local vertical; feedback: the Rupp gains, so that
 // on station — l_ref = l_r constant — it is tension_control and has its linear theory). With a `deployer` the
 // tension is realised by the barberpole brake as SEDS-2 flew: n = ln(T_c / (T₀ + Cρ l̇² g(L)))/(2π μ), clamped to
-// the brake range [0, brake_turns_max] (the achieved tension is the deployer's at that n; pay-out only). Without a
-// deployer an ideal tension actuator (T_c ≥ min_tension_N, |l̇₀| ≤ max_reel_speed_m_s).
+// the brake range [0, brake_turns_max] (the achieved tension is the deployer's at that n; pay-out only), and the
+// spool locks when it is empty (l₀ = spool_length_m, a located event, as the passive deployer's: a brake too weak
+// for the reference lets the whole spool out, and no more). Without a deployer an ideal tension actuator
+// (T_c ≥ min_tension_N, |l̇₀| ≤ max_reel_speed_m_s).
 #include <fmt/format.h>
 
 #include "dtes/report.hpp"
@@ -28,6 +30,14 @@ class ReferenceTrackingReel final : public TensionServoReel {
     return k;
   }
   void begin_segment(double t) override { piece_ = &law_.piece_at(t); }
+  void on_event(int i, double t, double* x) override {
+    if (use_brake_ && i == kSpoolEmptyEvent) {
+      if (!locked_) t_locked_ = t;
+      locked_ = true;
+      return;
+    }
+    TensionServoReel::on_event(i, t, x);
+  }
   double t_decel_start_s() const override { return law_.t_decel_start_s(); }
   double final_length_m() const override { return law_.final_length_m(); }
 
@@ -45,18 +55,23 @@ class ReferenceTrackingReel final : public TensionServoReel {
     note_turns(n);
     return {brake_.factor(n) * base, n != n_raw, n_raw};
   }
-  int law_event_count() const override { return use_brake_ ? 2 : 1; }
+  int law_event_count() const override { return use_brake_ ? 3 : 1; }
   double law_event(int i, const ReelInput& in, const Tension& T) const override {
     if (!use_brake_) return TensionServoReel::law_event(i, in, T);
-    return i == 0 ? T.raw - d_.brake_turns_max : -T.raw;  // brake range ends
+    if (i == 2) return in.reel_state[0] - d_.spool_length_m;  // the spool empty
+    return i == 0 ? T.raw - d_.brake_turns_max : -T.raw;      // brake range ends
   }
   double speed_lo() const override { return use_brake_ ? 0.0 : -s_.max_reel_speed_m_s; }
+  double speed_hi() const override { return locked_ ? 0.0 : s_.max_reel_speed_m_s; }
   void law_report(ClosedLoopReport& q) const override {
     q.max_brake_turns = n_max_seen_;
     q.min_brake_turns = n_min_seen_ > 1e299 ? 0 : n_min_seen_;
+    q.spool_locked = locked_;
+    q.t_spool_locked_s = t_locked_;
   }
 
  private:
+  static constexpr int kSpoolEmptyEvent = 2 + 2;  // after the two speed limits (TensionServoReel) and the brake range
   // Brake turns seen over the run (every right-hand-side evaluation, trial steps included: a bound, not a sample).
   void note_turns(double n) const {
     n_max_seen_ = std::max(n_max_seen_, n);
@@ -68,6 +83,8 @@ class ReferenceTrackingReel final : public TensionServoReel {
   DeployerSettings d_;
   Brake brake_;
   mutable double n_max_seen_ = 0, n_min_seen_ = 1e300;
+  bool locked_ = false;
+  double t_locked_ = -1;
 };
 
 }  // namespace dtes::deployment::detail

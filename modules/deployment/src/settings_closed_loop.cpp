@@ -140,6 +140,10 @@ ObservedDeployment parse_observed(JsonObject o) {
   ob.outcome_basis = o.string_or("outcome_basis", "", doc::outcome_basis);
   if (!ob.outcome.empty() && ob.outcome_basis.empty())
     o.fail("outcome_basis", "missing: say why the flight's deployment counts as \"" + ob.outcome + "\"");
+  // The model's band against these facts: the CLI's flight_band analysis reads it (it reruns whole missions).
+  if (o.has("model_band"))
+    o.raw("model_band", Doc{"the deployment rerun over a sample of the reconstruction's uncertain inputs (`dtes "
+                            "flight-band`)", "optional"});
   o.finish();
   return ob;
 }

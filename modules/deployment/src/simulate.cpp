@@ -377,7 +377,8 @@ Result run(const Settings& s, const Common& common) {
   if (s.closed_loop && s.tether_model == TetherModel::beads)
     throw InputError("/deployment/tether_model: the closed-loop laws and the deployer run with the massless tether "
                      "only (they measure the end-body distance)");
-  const bool deployer = s.closed_loop && is_passive(*s.closed_loop);
+  // A law on a spool (the passive deployer, reference tracking on the barberpole brake): the verdict's spool criterion.
+  const bool deployer = s.closed_loop && deployer_of(*s.closed_loop) != nullptr;
   if (s.tether_model == TetherModel::beads) {
     Result rb = run_beads(s, common);
     measure_deployment_end(rb);

@@ -129,7 +129,7 @@ void assess_slack(Assessment& a, const Result& r, const VerdictCriteria& c) {
 
 }  // namespace
 
-Verdict assess_deployment(const Result& r, const VerdictCriteria& c, bool passive_deployer, bool paper_case) {
+Verdict assess_deployment(const Result& r, const VerdictCriteria& c, bool on_spool, bool paper_case) {
   Verdict v;
   Assessment a(v);
   // 3-D: the angle from the local vertical, which holds both the in-plane and the out-of-plane swing.
@@ -149,7 +149,7 @@ Verdict assess_deployment(const Result& r, const VerdictCriteria& c, bool passiv
   a.add(r.collided ? VerdictLevel::fails : VerdictLevel::nominal, "recontact",
         r.collided ? fmt::format("the bodies met at t = {} s (run ended)", num(r.t_unstable_s, 5))
                    : "the bodies never came within 10⁻³ of the initial length of each other");
-  if (passive_deployer && r.closed_loop) {
+  if (on_spool && r.closed_loop) {
     const bool locked = r.closed_loop->spool_locked;
     a.add(locked && r.spool_lock_speed_m_s > c.fail_spool_lock_speed_m_s ? VerdictLevel::fails : VerdictLevel::nominal,
           "spool_exhaustion",

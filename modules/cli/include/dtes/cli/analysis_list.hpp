@@ -7,6 +7,7 @@
 // analysis: modules/cli/README.md, "Adding an analysis".
 #include <optional>
 
+#include "dtes/cli/analyses/flight_band.hpp"
 #include "dtes/cli/analyses/survivability_run.hpp"
 #include "dtes/debris/debris.hpp"
 #include "dtes/deployment/deployment.hpp"
@@ -17,6 +18,8 @@
   ENTRY(deployment, std::optional<deployment::Settings>, deployment::Result)                                         \
   /* the stability maps read /deployment; the mission says only whether it has /deployment/stability */             \
   ENTRY(stability, bool, deployment::StabilityResult)                                                                \
+  /* the model's band against a flight reads /deployment/observed/model_band and reruns the deployment */           \
+  ENTRY(flight_band, std::optional<FlightBandSettings>, FlightBandResult)                                            \
   ENTRY(debris, std::optional<debris::Settings>, debris::Result)                                                     \
   ENTRY(survivability, std::optional<survivability::Settings>, SurvivabilityRun)                                     \
   ENTRY(lifetime, std::optional<lifetime::Settings>, lifetime::Result)

@@ -204,7 +204,8 @@ struct Result {
 Result run(const Settings& s, const Common& common);  // dispatches on tether_model, then assesses the verdict
 // The verdict of a finished run against the criteria (run() fills Result::verdict with it).
 // `paper_case`: the mission reproduces AAS 97-406 (/reference_case), so the reel-out criterion is named as the paper's.
-Verdict assess_deployment(const Result& r, const VerdictCriteria& c, bool passive_deployer, bool paper_case = false);
+// `on_spool`: the law pays out from a spool (passive deployer, reference tracking on a deployer): the spool criterion.
+Verdict assess_deployment(const Result& r, const VerdictCriteria& c, bool on_spool, bool paper_case = false);
 Result run_beads(const Settings& s, const Common& common);
 
 struct SwingRatePoint {

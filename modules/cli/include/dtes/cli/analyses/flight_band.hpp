@@ -1,0 +1,59 @@
+#pragma once
+// The model's band against a flight (/deployment/observed/model_band; src/analyses/flight_band.cpp). A flight
+// reconstruction rests on inputs the flight did not publish (a deployer's friction, a brake's static tension, an
+// ejection speed): one run gives one number where the model's honest answer is a range. The band reruns the
+// deployment over a sample of those inputs, as a dispersion does (the same distributions, design and streams), and
+// places each flight fact in it: the flight value's percentile among the samples, or for a bound ("< 4°") the
+// probability that the model meets it, with its Wilson interval; likewise the flight's outcome among the samples'
+// deployment verdicts.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dtes/deployment/deployment.hpp"
+
+namespace dtes::cli {
+
+// (Plain types: the Mission holds this, and the dispersion's types sit above the Mission in dispersion.hpp.)
+struct FlightBandSettings {
+  std::vector<std::string> inputs;  // "POINTER=DIST" as `dtes sweep --sample` takes, each checked at load
+  std::size_t samples = 64;
+  std::uint64_t seed = 1;
+  bool latin_hypercube = true;      // else plain Monte Carlo
+  std::string basis;                // why these inputs and ranges (the reconstruction's assumptions)
+};
+
+// k of n with its 95 % Wilson score interval (dispersion.hpp's wilson_interval).
+struct BandProportion {
+  std::size_t successes = 0, n = 0;
+  double p = 0, low = 0, high = 0;
+};
+
+// One flight fact against the samples.
+struct FlightBandQuantity {
+  std::string quantity, unit;
+  double flight = 0;
+  bool upper_bound = false;  // the flight states "less than"
+  double nominal = 0;        // the mission's own run
+  double p05 = 0, p50 = 0, p95 = 0, min = 0, max = 0;
+  // The fraction of samples at or below the flight's value: the flight's percentile in the model's band (a value), or
+  // the probability that the model meets the flight's bound (a bound), with its 95 % Wilson interval.
+  BandProportion at_or_below;
+};
+
+struct FlightBandResult {
+  FlightBandSettings settings;
+  std::vector<FlightBandQuantity> quantities;
+  std::string flight_outcome;  // the flight's outcome in the verdict's terms ("" not given)
+  std::size_t nominal = 0, marginal = 0, fails = 0;  // the samples' deployment verdicts
+  BandProportion outcome_matched;  // samples whose verdict is the flight's outcome (n = 0 when no outcome is given)
+};
+
+// The band over the samples' flight comparisons (each the list deployment::compare_with_flight makes, in the
+// nominal run's order); `nominal` is the mission's own run. Pure: the tests feed it constructed samples.
+FlightBandResult flight_band_statistics(const FlightBandSettings& s, const deployment::Result& nominal,
+                                        const std::string& flight_outcome,
+                                        const std::vector<std::vector<deployment::FlightComparison>>& samples,
+                                        const std::vector<deployment::VerdictLevel>& verdicts);
+
+}  // namespace dtes::cli
