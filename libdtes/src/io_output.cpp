@@ -222,6 +222,24 @@ void reclaim_stale_stages(const fs::path& dir, const std::string& stem) {
   }
 }
 
+// The missing ancestors of `dir`, created outermost first; each one created is appended to `created` (so the
+// caller can remove them again). InputError (or IoError) naming the directory that could not be made.
+void create_missing_parents(const fs::path& dir, std::vector<fs::path>& created) {
+  std::vector<fs::path> missing;
+  std::error_code ec;
+  for (fs::path d = dir; !d.empty() && !fs::exists(d, ec) && d != d.parent_path(); d = d.parent_path())
+    missing.push_back(d);
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (::mkdir(it->c_str(), 0777) == 0) created.push_back(*it);
+    else if (errno != EEXIST) fail(errno, *it, "cannot create the directory");
+  }
+}
+
+void remove_created_parents(std::vector<fs::path>& created) noexcept {
+  for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());
+  created.clear();
+}
+
 std::string without_trailing_slashes(std::string s) {
   while (s.size() > 1 && s.back() == '/') s.pop_back();
   return s;
@@ -245,6 +263,14 @@ PendingFile::PendingFile(const fs::path& target, std::function<void(const ChunkW
   }
   const fs::path dir = dir_of(target_);
   const std::string stem = target_.filename().string().substr(0, kMaxNameStemBytes);
+  // A failure from here on throws out of the constructor (the destructor does not run): the parents it created go
+  // with it.
+  try {
+    create_missing_parents(dir, created_parents_);
+  } catch (...) {
+    remove_created_parents(created_parents_);
+    throw;
+  }
   int fd = -1;
   for (int attempt = 0; fd < 0; ++attempt) {
     temp_ = dir / fmt::format(".{}.{}.tmp", stem, unique_suffix());
@@ -254,7 +280,10 @@ PendingFile::PendingFile(const fs::path& target, std::function<void(const ChunkW
       const int err = errno;
       cleanup::release(slot_);
       slot_ = -1;
-      if (err != EEXIST || attempt > 100) fail(err, requested_, fmt::format("cannot create a file in {}", dir.string()));
+      if (err != EEXIST || attempt > 100) {
+        remove_created_parents(created_parents_);
+        fail(err, requested_, fmt::format("cannot create a file in {}", dir.string()));
+      }
     }
   }
   if (t.exists) ::fchmod(fd, t.mode & 07777);  // the replacement keeps the old file's permissions
@@ -266,6 +295,7 @@ PendingFile::PendingFile(const fs::path& target, std::function<void(const ChunkW
     ::unlink(temp_.c_str());
     cleanup::release(slot_);
     slot_ = -1;
+    remove_created_parents(created_parents_);
     throw;
   }
   if (err == 0 && ::fsync(fd) != 0 && errno != EINVAL) err = errno;
@@ -273,6 +303,7 @@ PendingFile::PendingFile(const fs::path& target, std::function<void(const ChunkW
   if (err != 0) {
     ::unlink(temp_.c_str());
     cleanup::release(slot_);
+    remove_created_parents(created_parents_);
     fail(err, requested_, "write failed");
   }
 }
@@ -293,7 +324,10 @@ void PendingFile::commit() {
 }
 
 PendingFile::~PendingFile() {
-  if (!committed_ && !direct_) ::unlink(temp_.c_str());
+  if (!committed_ && !direct_) {
+    ::unlink(temp_.c_str());
+    remove_created_parents(created_parents_);
+  }
   cleanup::release(slot_);
 }
 
@@ -346,18 +380,11 @@ StagedDirectory::StagedDirectory(const fs::path& target, std::vector<std::string
   }
   target_ = p;
   const fs::path dir = dir_of(target_);
-  std::vector<fs::path> missing;
-  std::error_code ec;
-  for (fs::path d = dir; !d.empty() && !fs::exists(d, ec) && d != d.parent_path(); d = d.parent_path())
-    missing.push_back(d);
-  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-    if (::mkdir(it->c_str(), 0777) == 0) {
-      created_parents_.push_back(*it);
-    } else if (errno != EEXIST) {
-      const int err = errno;
-      abandon();
-      fail(err, *it, "cannot create the directory");
-    }
+  try {
+    create_missing_parents(dir, created_parents_);
+  } catch (...) {
+    abandon();
+    throw;
   }
   const std::string stem = target_.filename().string().substr(0, kMaxNameStemBytes);
   reclaim_stale_stages(dir, stem);
@@ -417,8 +444,7 @@ void StagedDirectory::abandon() noexcept {
   if (!stage_.empty()) remove_all_quietly(stage_);
   cleanup::release(slot_);
   slot_ = -1;
-  for (auto it = created_parents_.rbegin(); it != created_parents_.rend(); ++it) ::rmdir(it->c_str());
-  created_parents_.clear();
+  remove_created_parents(created_parents_);
 }
 
 StagedDirectory::~StagedDirectory() {

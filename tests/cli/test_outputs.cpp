@@ -100,11 +100,13 @@ TEST(Outputs, ReportIntoAHomeLikeDirectoryIsRefused) {
 TEST(Outputs, SweepReportWithABadOutWritesNothing) {
   const auto d = temp_dir("badout");
   const fs::path rep = d / "R";
-  const CliRun r = dtes_run(sweep_args(d / "no_such_dir" / "t.csv", "", {"--report", rep.string()}));
+  spit(d / "notes.txt", "a file, so notes.txt/t.csv cannot be written");
+  const CliRun r = dtes_run(sweep_args(d / "notes.txt" / "t.csv", "", {"--report", rep.string()}));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_FALSE(fs::exists(rep));
   std::size_t left = 0;
-  for (const auto& e : fs::directory_iterator(d)) { ++left; ADD_FAILURE() << "left behind: " << e.path(); }
+  for (const auto& e : fs::directory_iterator(d))
+    if (e.path().filename() != "notes.txt") { ++left; ADD_FAILURE() << "left behind: " << e.path(); }
   EXPECT_EQ(left, 0u);
   // And with an existing report: it stays as it was.
   ASSERT_EQ(dtes_run(sweep_args(d / "t.csv", "", {"--report", rep.string()})).code, 0);
@@ -234,4 +236,24 @@ TEST(DispersionCli, AnIntegerFieldDrawnFromAContinuousDistributionSaysHowToSampl
   EXPECT_NE(r.err.find("--sample /tether/knots=uniform:1:100: /tether/knots: sweep point 0"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("sample an integer field with choice:[a,b,c]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// Every output creates its missing parents (as --report always did), and a command that fails after creating them
+// leaves none behind: --out new/t.csv made new/, then the summary could not be written, so new/ goes again.
+TEST(Outputs, OutputsCreateMissingParentsAndAFailureRemovesThem) {
+  const auto d = temp_dir("parents");
+  const std::string mission = dtes::test::kBaselineMission;
+  ASSERT_EQ(dtes_run({"deploy", mission, "--csv", (d / "a" / "b" / "d.csv").string(), "--quiet"}).code, 0);
+  EXPECT_TRUE(fs::is_regular_file(d / "a" / "b" / "d.csv"));
+  ASSERT_EQ(dtes_run({"sweep", mission, "--vary", "/tether/knots=[1000,2000]", "--analyses", "debris", "--quiet",
+                      "--out", (d / "c" / "t.csv").string(), "--report", (d / "e" / "R").string()}).code, 0);
+  EXPECT_TRUE(fs::is_regular_file(d / "c" / "t.csv"));
+  EXPECT_TRUE(fs::is_regular_file(d / "e" / "R" / "dtes_baseline.md"));
+  spit(d / "blocker", "a file, not a directory");
+  const CliRun r = dtes_run({"sweep", mission, "--sample", "/debris/flux_scale=lognormal:1:2", "--samples", "2",
+                             "--analyses", "debris", "--quiet", "--out", (d / "new" / "deeper" / "t.csv").string(),
+                             "--summary", (d / "blocker" / "s.json").string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find((d / "blocker" / "s.json").string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "new")) << "the parents --out created stay behind";
 }

@@ -71,7 +71,8 @@ TEST(Io, MissingColumnNamesTheHeaderLine) {
 
 
 TEST(Io, UnwritableOutputIsAnInputError) {
-  EXPECT_THROW(dtes::io::write_file_atomic("/nonexistent-dir/x.txt", "x"), dtes::InputError);
+  // A missing parent is created (io.hpp); one under /proc cannot be.
+  EXPECT_THROW(dtes::io::write_file_atomic("/proc/dtes-cannot-create/x.txt", "x"), dtes::InputError);
   EXPECT_THROW(dtes::io::create_directories("/proc/dtes-cannot-create"), dtes::InputError);
 }
 

@@ -168,11 +168,36 @@ TEST(IoOutput, EmptyNameIsRefused) {
   EXPECT_NE(msg.find("empty"), std::string::npos) << msg;
 }
 
-TEST(IoOutput, MissingDirectoryIsAnInputErrorWithTheSystemsReason) {
-  const std::string msg = message_of<dtes::InputError>([] { write_file_atomic("/nonexistent-dir/x.txt", "x"); });
-  EXPECT_NE(msg.find("/nonexistent-dir/x.txt"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("No such file or directory"), std::string::npos) << msg;
+TEST(IoOutput, AParentThatCannotBeADirectoryIsAnInputErrorWithTheSystemsReason) {
+  const auto d = scratch("parent_is_a_file");
+  write_file_atomic(d / "notes.txt", "a file, not a directory\n");
+  const std::string msg = message_of<dtes::InputError>([&] { write_file_atomic(d / "notes.txt" / "x" / "y.txt", "x"); });
+  EXPECT_NE(msg.find((d / "notes.txt" / "x" / "y.txt").string() + ": cannot write: Not a directory"), std::string::npos)
+      << msg;
   EXPECT_THROW(dtes::io::create_directories("/proc/dtes-cannot-create"), dtes::InputError);
+}
+
+// A file's missing parents are created as a report directory's are, and go again with a file never committed.
+TEST(IoOutput, AFileCreatesItsMissingParentsAndRemovesThemUncommitted) {
+  const auto d = scratch("file_parents");
+  write_file_atomic(d / "a" / "b" / "x.csv", "1\n");
+  EXPECT_EQ(read_file(d / "a" / "b" / "x.csv"), "1\n");
+  {
+    dtes::io::PendingFile never(d / "new" / "deeper" / "y.csv", "2\n");
+    EXPECT_TRUE(fs::is_directory(d / "new" / "deeper"));
+  }
+  EXPECT_EQ(names_in(d), std::vector<std::string>{"a"});
+  {  // content that cannot be made: the constructor throws, and the parents it made go with it
+    auto refuse = [](const dtes::io::PendingFile::ChunkWriter&) { throw dtes::InputError("refused while streaming"); };
+    EXPECT_THROW(dtes::io::PendingFile(d / "c" / "z.csv", refuse), dtes::InputError);
+  }
+  EXPECT_EQ(names_in(d), std::vector<std::string>{"a"});
+  {  // an existing (empty) parent is never removed
+    fs::create_directories(d / "kept");
+    dtes::io::PendingFile never(d / "kept" / "sub" / "w.csv", "3\n");
+  }
+  EXPECT_EQ(names_in(d / "kept"), std::vector<std::string>{});
+  EXPECT_TRUE(fs::is_directory(d / "kept"));
 }
 
 TEST(IoOutput, PendingFileTouchesNothingUntilCommitted) {

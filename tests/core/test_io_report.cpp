@@ -72,7 +72,9 @@ TEST(IoReport, SweepWithABadOutWritesNothing) {
   write_report_and_csv(with_figures({"old"}), d / "R", std::nullopt);
   const std::string before = io::read_file(d / "R" / "m.md");
   EXPECT_THROW(write_report_and_csv(with_figures({"new"}), d / "R", d), InputError);  // --out is a directory
-  EXPECT_THROW(write_report_and_csv(with_figures({"new"}), d / "R", d / "missing" / "t.csv"), InputError);
+  io::write_file_atomic(d / "blocker", "");  // a file: blocker/t.csv cannot be written (a missing parent is made)
+  EXPECT_THROW(write_report_and_csv(with_figures({"new"}), d / "R", d / "blocker" / "t.csv"), InputError);
+  fs::remove(d / "blocker");
   EXPECT_EQ(io::read_file(d / "R" / "m.md"), before);
   EXPECT_EQ(names_in(d / "R" / "figures"), std::vector<std::string>{"old.svg"});
   EXPECT_EQ(names_in(d), std::vector<std::string>{"R"});

@@ -27,6 +27,8 @@ namespace dtes::io {
 //  * a device, FIFO or socket (/dev/null, /dev/full, a named pipe), or a /proc file-descriptor link (/dev/stdout,
 //    /proc/self/fd/N; a regular file behind it is appended to): written directly, no rename;
 //  * an empty name or a directory: InputError saying so.
+// Missing parent directories are created, as a report directory's are (StagedDirectory), and removed again when
+// the file is not committed (a failed run leaves no empty directories behind).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
 // Two-phase form of write_file_atomic, for commands with several outputs that must all succeed or all be left as
@@ -48,6 +50,7 @@ class PendingFile {
  private:
   std::filesystem::path requested_, target_, temp_;
   std::function<void(const ChunkWriter&)> produce_;  // kept only for direct (device) targets
+  std::vector<std::filesystem::path> created_parents_;  // removed again (if empty) when not committed
   unsigned direct_mode_ = 0;
   bool direct_ = false, committed_ = false;
   int slot_ = -1;        // signal-cleanup registration of temp_

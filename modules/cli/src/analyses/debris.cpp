@@ -36,13 +36,11 @@ std::string write_flux_tables(const std::string& dir, const Mission&, const Resu
   if (r.debris->generated_tables.empty())
     throw InputError(fmt::format("--flux-out {}: this mission's flux sources are all tables it reads (no analytic model "
                                  "generated one), so there is nothing to write", dir));
-  // All the tables land or none (issue #28): each is written aside first, then all are moved in; a directory this
-  // call created is removed again when a table cannot be written.
-  std::error_code ec;
-  const bool existed = std::filesystem::exists(dir, ec);
-  io::create_directories(dir);
+  // All the tables land or none (issue #28): each is written aside first, then all are moved in. The first table
+  // creates the directory and its missing parents (io::PendingFile); when a table cannot be written the files go in
+  // reverse order, so the first one, last, removes the directories it created.
+  std::vector<std::unique_ptr<io::PendingFile>> files;
   try {
-    std::vector<std::unique_ptr<io::PendingFile>> files;
     for (std::size_t i = 0; i < r.debris->generated_tables.size(); ++i) {
       const auto& t = r.debris->generated_tables[i];
       files.push_back(std::make_unique<io::PendingFile>(
@@ -50,7 +48,7 @@ std::string write_flux_tables(const std::string& dir, const Mission&, const Resu
     }
     for (auto& f : files) f->commit();
   } catch (...) {
-    if (!existed) std::filesystem::remove(dir, ec);  // only if still empty
+    while (!files.empty()) files.pop_back();
     throw;
   }
   const auto n = r.debris->generated_tables.size();
