@@ -199,7 +199,7 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_
 def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success=None, analyses=None, set=None,
                threads=0, as_array=False, as_table=False, columns=None, max_hours=24):
     """A dispersion study with the CLI's sweep engine (``dtes sweep --sample``): `samples` draws (an integer in
-    [1, 10000000]) of the inputs `sample` ({pointer: "normal:MU:SIGMA" | "lognormal:MEDIAN:FACTOR" | "uniform:A:B" |
+    [2, 10000000]) of the inputs `sample` ({pointer: "normal:MU:SIGMA" | "lognormal:MEDIAN:FACTOR" | "uniform:A:B" |
     "triangular:A:MODE:B" | "choice:[a,b,c]"}) at every grid point of `vary` (optional, as for sweep). seed: an
     integer in [0, 2^53 - 1]; design "mc" or "lhs"; success: the trade file's "success" object as a dict.
     Returns (rows, summary): the rows as sweep() returns them (columns "point", the swept fields, "sample", the
@@ -208,7 +208,8 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
     as_table give the rows as sweep() does; columns keeps only those result columns, as for sweep() (the success
     flags are kept whatever it names); threads and max_hours as for sweep()."""
     varies, specs = _arguments.varies(vary, required=False), _arguments.samples_of(sample)
-    n = _arguments.integer("samples", samples, 1, _arguments.MAX_SAMPLES)
+    n = _arguments.integer("samples", samples, _arguments.MIN_SAMPLES, _arguments.MAX_SAMPLES,
+                           " (one sample has no spread: no standard deviation, no percentile interval)")
     s = _arguments.integer("seed", seed, 0, _arguments.MAX_SEED, " (2^53 - 1, as dtes sweep --seed)")
     if not isinstance(design, str):
         raise TypeError(f"design: expected \"mc\" or \"lhs\", got {design!r}")

@@ -70,8 +70,9 @@ void bind_sweep(py::module_& m) {
          double max_hours) {
         cli::SweepSpec spec = grid_spec(varies, analyses, columns, threads, max_hours);
         for (const auto& d : samples_of) spec.dispersion.inputs.push_back(cli::parse_dispersed_input(d));
-        if (samples < 1 || samples > cli::kMaxSamples)
-          throw InputError("dispersion: samples must be in [1, 10000000]");
+        if (samples < cli::kMinSamples || samples > cli::kMaxSamples)
+          throw InputError(fmt::format("dispersion: samples must be in [{}, {}] ({})", cli::kMinSamples,
+                                       cli::kMaxSamples, cli::kMinSamplesWhy));
         spec.dispersion.samples = samples;
         if (seed > cli::kMaxSeed)
           throw InputError(fmt::format("dispersion: seed {} is above {} (2^53 - 1, as dtes sweep --seed)", seed,

@@ -57,11 +57,20 @@ def test_seed_and_empty_axis_follow_the_cli(baseline_path):
     with pytest.raises(dtes.InputError, match="no values"):
         dtes.sweep(m, vary={"/tether/diameter_m": []}, analyses=["debris"])
     with pytest.raises(dtes.InputError, match="2\\^53 - 1"):
-        dtes.dispersion(m, sample={"/tether/diameter_m": "uniform:1e-4:2e-4"}, samples=1, seed=2**63,
+        dtes.dispersion(m, sample={"/tether/diameter_m": "uniform:1e-4:2e-4"}, samples=2, seed=2**63,
                         analyses=["debris"])
-    rows, _ = dtes.dispersion(m, sample={"/tether/diameter_m": "uniform:1e-4:2e-4"}, samples=1, seed=2**53 - 1,
+    rows, _ = dtes.dispersion(m, sample={"/tether/diameter_m": "uniform:1e-4:2e-4"}, samples=2, seed=2**53 - 1,
                               analyses=["debris"])
-    assert len(rows) == 1
+    assert len(rows) == 2
+
+
+def test_one_sample_is_refused_as_the_cli_refuses_it(baseline_path):
+    # One sample has no spread: an sd of 0 and zero-width intervals would be a claim, not a statistic.
+    m = dtes.Mission.load(baseline_path)
+    for n in (0, 1):
+        with pytest.raises(dtes.InputError, match=r"samples %d: expected an integer in \[2, 10000000\] \(one sample "
+                                                  r"has no spread" % n):
+            dtes.dispersion(m, sample={"/tether/diameter_m": "uniform:1e-4:2e-4"}, samples=n, analyses=["debris"])
 
 
 def _random_value(rng, depth):

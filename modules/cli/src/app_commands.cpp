@@ -63,13 +63,16 @@ Command make_command(const std::string& name, Options& o) {
                                               "columns below it: lifetime.severed); the points compute only what they "
                                               "read.")
         ->type_name("C,D");
-    c.app->add_option("-o,--out", o.out, "Write the CSV to FILE (default: standard output).")->type_name("FILE");
+    c.app->add_option("-o,--out", o.out, "Write the CSV to FILE (default: standard output; missing parent "
+                                         "directories are created, as --report's).")
+        ->type_name("FILE");
     c.app->add_option("--shard", o.shard, "Run only the points i with i mod N = K - 1 (join shards with dtes merge).")
         ->type_name("K/N");
     c.app->add_option("--sample", o.samples_of, "Disperse a field: PTR=DIST (repeatable; forms below); every grid point "
                                                 "gets --samples N samples.")
         ->type_name("PTR=DIST")->allow_extra_args(false);
-    c.app->add_option("--samples", o.samples, "Samples per grid point of a dispersion.")->type_name("N");
+    c.app->add_option("--samples", o.samples, "Samples per grid point of a dispersion (at least 2: one sample has "
+                                                "no spread).")->type_name("N");
     c.app->add_option("--seed", o.seed, "Seed of the dispersion (default 1): sample j is a function of (seed, j).")
         ->type_name("S");
     c.app->add_option("--design", o.design, "mc (plain Monte Carlo, the default) or lhs (Latin hypercube).")
@@ -78,7 +81,7 @@ Command make_command(const std::string& name, Options& o) {
                                               "FILE.summary.json).")
         ->type_name("FILE");
     c.app->add_option("--report", o.report_dir, "Also write a trade-study report (figures of the headline results) "
-                                                "to DIR.")
+                                                "to DIR (created with its missing parents).")
         ->type_name("DIR");
     c.app->add_option("--max-hours", o.max_hours, "Refuse a sweep whose first point, timed, says it needs longer "
                                                   "than H hours on its threads (default 24; 0: no limit).")

@@ -13,6 +13,7 @@
 #include "app_options.hpp"
 #include "dtes/cli/dispersion.hpp"
 #include "dtes/cli/mission.hpp"
+#include "dtes/cli/registry.hpp"
 #include "dtes/cli/sweep.hpp"
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
@@ -49,9 +50,9 @@ void set_sample_design(SampleDesign& ds, const std::optional<std::string>& sampl
     if (!io::parse_count(v, hi, n)) throw UsageError(fmt::format("{} {}: expected an integer in [0, {}]", flag, v, hi));
     return n;
   };
-  if (samples) {
+  if (samples) {  // the trade-study file's /samples was checked where it was read
     ds.samples = count("--samples", *samples, kMaxSamples);
-    if (ds.samples == 0) throw UsageError("--samples 0: expected at least 1");
+    if (ds.samples < kMinSamples) throw UsageError(fmt::format("--samples {}: {}", ds.samples, kMinSamplesWhy));
   }
   if (seed) ds.seed = count("--seed", *seed, kMaxSeed);
   if (design) ds.design = parse_design(*design);
@@ -68,6 +69,8 @@ struct SweepSources {
   std::optional<std::string> analyses, samples, seed, design;
   std::optional<SuccessCriteria> success;  // the trade-study file's (a dispersion's success fraction)
   std::size_t trade_varies = 0, trade_sets = 0, trade_samples = 0;
+  bool columns_from_trade = false, samples_from_trade = false;  // the file's (no --columns, no --samples)
+  std::vector<std::string> trade_analyses;  // the file's /analyses (checked even when --analyses replaces them)
 
   // An entry of the trade-study file that is wrong is blamed on that file and its JSON path, not on --vary/--set.
   InputError in_trade_file(const InputError& e, const char* key, std::size_t i) const {
@@ -88,17 +91,24 @@ SweepSources gather_sweep_sources(const Options& o) {
   if (auto trade = read_trade_study(s.doc, s.file)) {
     s.samples_of = trade->sample;
     s.trade_samples = trade->sample.size();
-    if (!s.samples && trade->samples) s.samples = std::to_string(*trade->samples);
+    if (!s.samples && trade->samples) {
+      s.samples = std::to_string(*trade->samples);
+      s.samples_from_trade = true;
+    }
     if (!s.seed && trade->seed) s.seed = std::to_string(*trade->seed);
     if (!s.design && trade->design) s.design = trade->design;
     s.success = trade->success;
-    if (!o.columns) s.columns = trade->columns;
+    if (!o.columns) {
+      s.columns = trade->columns;
+      s.columns_from_trade = !s.columns.empty();
+    }
     s.trade_file = s.file;
     s.trade_varies = trade->vary.size();
     s.trade_sets = trade->set.size();
     s.file = trade->mission_file;
     s.varies = trade->vary;
     s.sets = trade->set;
+    s.trade_analyses = trade->analyses;
     if (!s.analyses && !trade->analyses.empty()) {
       std::string list;
       for (const auto& a : trade->analyses) list += (list.empty() ? "" : ",") + a;
@@ -130,6 +140,39 @@ void check_sets_not_swept(const SweepSources& s, const SweepSpec& spec) {
   }
 }
 
+// Samples without inputs, or inputs without a count: blamed on the trade-study file's key when it gave the half
+// that is there (the option names otherwise, as checked_grid_size says them).
+void check_sample_count_given_with_inputs(const SweepSources& s, const SampleDesign& ds) {
+  if (ds.active() && ds.inputs.empty() && s.samples_from_trade)
+    throw InputError(s.trade_file, "/samples", "a number of samples needs the inputs to draw: give /sample "
+                                               "[\"/pointer=DIST\", …] (or --sample PTR=DIST)");
+  if (!ds.active() && !ds.inputs.empty() && s.trade_samples == ds.inputs.size())
+    throw InputError(s.trade_file, "/sample", "dispersed inputs need the number of samples: give /samples N "
+                                              "(or --samples N)");
+}
+
+// A field swept twice, or dispersed twice: blamed on the trade-study file's later entry when the file has both, on
+// the option (naming the file's entry) when the option repeats what the file gives; two options are
+// checked_grid_size's.
+void check_given_once(const SweepSources& s, const SweepSpec& spec) {
+  auto check = [&](const char* key, const char* option, std::size_t from_file, auto pointers) {
+    for (std::size_t b = 0; b < pointers.size(); ++b)
+      for (std::size_t a = 0; a < b && a < from_file; ++a) {
+        if (pointers[a] != pointers[b]) continue;
+        if (b < from_file)
+          throw InputError(s.trade_file, fmt::format("/{}/{}", key, b),
+                           fmt::format("{} is also /{}/{} (each field once)", pointers[b], key, a));
+        throw InputError(fmt::format("{} {}: the trade-study file {} already gives it (/{}/{}): give each field once",
+                                     option, pointers[b], s.trade_file, key, a));
+      }
+  };
+  std::vector<std::string> axes, inputs;
+  for (const auto& a : spec.axes) axes.push_back(a.pointer);
+  for (const auto& i : spec.dispersion.inputs) inputs.push_back(i.pointer);
+  check("vary", "--vary", s.trade_varies, axes);
+  check("sample", "--sample", s.trade_samples, inputs);
+}
+
 PreparedSweep prepare_sweep(const Options& o) {
   SweepSources s = gather_sweep_sources(o);
   PreparedSweep ps;
@@ -152,8 +195,15 @@ PreparedSweep prepare_sweep(const Options& o) {
       if (i < s.trade_varies) throw s.in_trade_file(e, "vary", i);
       throw;
     }
+  check_sample_count_given_with_inputs(s, spec.dispersion);
+  check_given_once(s, spec);
+  for (std::size_t i = 0; i < s.trade_analyses.size(); ++i)  // blamed on the file's /analyses/i, not on --analyses
+    if (!analysis_from_name(s.trade_analyses[i]))
+      throw InputError(s.trade_file, fmt::format("/analyses/{}", i),
+                       fmt::format("\"{}\": unknown analysis (expected {})", s.trade_analyses[i], analysis_names()));
   if (s.analyses) spec.analyses = analysis_list(*s.analyses);
   spec.columns = s.columns;
+  if (s.columns_from_trade) spec.columns_file = s.trade_file;
   if (o.shard) parse_shard(*o.shard, spec);
   spec.context = o.context;
   spec.run_limit_s = o.max_hours * 3600;

@@ -38,6 +38,8 @@ common options (the mission commands validate … report and sweep; the others t
   --threads N       worker threads (default: all cores, or $DTES_THREADS); also optimize
   --quiet           no progress or summary on stderr; also merge, init and optimize
   --help            the command's options; dtes --version
+outputs (--out, --csv, --report, --summary, --flux-out, merge's OUT): missing parent directories are created, and
+                    removed again when the command fails; a file or report lands whole or not at all
 
 )";
 inline constexpr const char* kUsageTail = R"(exit codes: 0 done, 2 bad input or usage (the message names the field or file:line), 3 I/O failure (disk full,

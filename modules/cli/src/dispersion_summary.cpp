@@ -65,13 +65,15 @@ nlohmann::json column_statistics(std::vector<double> v) {  // a copy: sorted her
   const double mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
   double ss = 0;
   for (double x : v) ss += (x - mean) * (x - mean);
-  const double sd = v.size() > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
-  nlohmann::json j = {{"n", v.size()}, {"mean", mean}, {"sd", sd}, {"mean_error", sd / std::sqrt(n)},
-                      {"min", v.front()}, {"max", v.back()}};
-  for (double p : {0.05, 0.5, 0.95}) {
+  // One value has no spread: its sd (and the mean's error) is undefined, null, not 0.
+  const double sd = v.size() > 1 ? std::sqrt(ss / (n - 1)) : NAN;
+  nlohmann::json j = {{"n", v.size()}, {"mean", mean}, {"sd", finite_or_null(sd)},
+                      {"mean_error", finite_or_null(sd / std::sqrt(n))}, {"min", v.front()}, {"max", v.back()}};
+  for (double p : {0.05, 0.5, 0.95}) {  // an unbounded side (too few samples) is null, and so is the error
     const QuantileEstimate q = quantile_estimate(v, p);
-    j[fmt::format("q{:02.0f}", p * 100)] = {{"value", q.value}, {"low", q.low}, {"high", q.high},
-                                            {"error", 0.5 * (q.high - q.low)}};
+    j[fmt::format("q{:02.0f}", p * 100)] = {{"value", q.value}, {"low", finite_or_null(q.low)},
+                                            {"high", finite_or_null(q.high)},
+                                            {"error", finite_or_null(0.5 * (q.high - q.low))}};
   }
   return j;
 }
@@ -99,16 +101,48 @@ double quantile_sorted(const std::vector<double>& x, double p) {
   return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
 }
 
+namespace {
+
+// P(lo ≤ B ≤ hi) for B ~ Binomial(n, p), 0 ≤ lo ≤ hi ≤ n, summed in log space (n up to kSummaryExactRows).
+double binomial_mass(double n, double p, double lo, double hi) {
+  double mass = 0;
+  for (double k = lo; k <= hi; ++k)
+    mass += std::exp(std::lgamma(n + 1) - std::lgamma(k + 1) - std::lgamma(n - k + 1) + k * std::log(p) +
+                     (n - k) * std::log1p(-p));
+  return mass;
+}
+
+}  // namespace
+
 QuantileEstimate quantile_estimate(const std::vector<double>& x, double p) {
   QuantileEstimate q{p, quantile_sorted(x, p), NAN, NAN};
   if (x.empty()) return q;
   const double n = static_cast<double>(x.size()), half = kZ95 * std::sqrt(n * p * (1 - p));
   // 1-based ranks l = ⌊np − half⌋, u = ⌈np + half⌉ + 1 (the count below the quantile is Binomial(n, p)),
   // clamped to the sample.
-  const double l = std::floor(n * p - half), u = std::ceil(n * p + half) + 1;
-  const auto rank = [&](double r) { return static_cast<std::size_t>(std::clamp(r, 1.0, n)) - 1; };
-  q.low = x[rank(l)];
-  q.high = x[rank(u)];
+  const double l = std::clamp(std::floor(n * p - half), 1.0, n), u = std::clamp(std::ceil(n * p + half) + 1, 1.0, n);
+  // [x_(l), x_(u)] holds the quantile when l ≤ B ≤ u − 1, B the count below it. The normal approximation (and the
+  // clamp) fall short of 95 % for few samples (3 samples: [x_(1), x_(2)] for 5 % holds it 14 % of the time), so the
+  // ranks widen within the sample, the side with more missing mass first, until the exact binomial coverage is
+  // 95 %; short of it at x_(1) and x_(n), a side is left unbounded (NaN: null in the summary), the side with more
+  // missing mass first. 5 and 95 % are bounded on both sides from n = 59, the median from n = 6.
+  double lo = l, hi = u - 1;  // the counts B covered (lo = 0 / hi = n: that side unbounded)
+  double coverage = binomial_mass(n, p, lo, hi);
+  while (coverage < 0.95 && (lo > 0 || hi < n)) {
+    const double below = binomial_mass(n, p, 0, lo - 1), above = binomial_mass(n, p, hi + 1, n);
+    const bool inside = lo > 1 || hi < n - 1;  // a side can still widen to another order statistic
+    const bool lower = inside ? lo > 1 && (below >= above || hi >= n - 1) : lo > 0 && (below >= above || hi >= n);
+    if (lower) {
+      --lo;
+      coverage += binomial_mass(n, p, lo, lo);
+    } else {
+      ++hi;
+      coverage += binomial_mass(n, p, hi, hi);
+    }
+  }
+  const auto rank = [&](double r) { return static_cast<std::size_t>(r) - 1; };
+  if (lo > 0) q.low = x[rank(lo)];
+  if (hi < n) q.high = x[rank(hi + 1)];
   return q;
 }
 
@@ -185,8 +219,12 @@ DispersionSummaryBuilder::DispersionSummaryBuilder(const SweepTable& t) : column
           {"methods",
            {{"quantile", "Hyndman-Fan type 7 (linear between order statistics, NumPy's default)"},
             {"quantile_interval", "distribution-free 95 % order-statistic interval, ranks n*p -/+ "
-                                  "1.96*sqrt(n*p*(1-p)) rounded outward (Conover 1999, 3.2); "
-                                  "error = half its width; conservative under LHS"},
+                                  "1.96*sqrt(n*p*(1-p)) rounded outward (Conover 1999, 3.2), widened until its "
+                                  "exact binomial coverage is 95 %; a side that would lie beyond the sample's "
+                                  "extremes is null (too few samples: 5 and 95 % are bounded from n = 59, the "
+                                  "median from n = 6); error = half its width (null with a side null); "
+                                  "conservative under LHS"},
+            {"sd", "sample standard deviation (divisor n - 1); null for a column with one value"},
             {"mean_error", "sd / sqrt(n)"},
             {"sensitivity", "Spearman rank correlation (average ranks for ties)"},
             {"success", "Wilson score 95 % interval"}}}};
@@ -244,9 +282,9 @@ void DispersionSummaryBuilder::close_group() {
     }
     if (!exact) {  // the moments and extremes of every sample; the quantiles of the kept ones
       const double n = static_cast<double>(a.n);
-      const double sd = a.n > 1 ? std::sqrt(a.welford_m2 / (n - 1)) : 0.0;
-      stats[name].update({{"n", a.n}, {"mean", (a.sum + a.compensation) / n}, {"sd", sd},
-                          {"mean_error", sd / std::sqrt(n)}, {"min", a.min}, {"max", a.max},
+      const double sd = a.n > 1 ? std::sqrt(a.welford_m2 / (n - 1)) : NAN;
+      stats[name].update({{"n", a.n}, {"mean", (a.sum + a.compensation) / n}, {"sd", finite_or_null(sd)},
+                          {"mean_error", finite_or_null(sd / std::sqrt(n))}, {"min", a.min}, {"max", a.max},
                           {"quantile_rows", a.kept.size()}});
     }
     if (is_input_[c]) {
@@ -255,7 +293,9 @@ void DispersionSummaryBuilder::close_group() {
       continue;
     }
     // Sensitivities: only for result cells present in every row, against the inputs (all present).
-    if (a.n != group_rows_ || a.kept.size() != kept_rows || stats[name]["sd"].get<double>() == 0) continue;
+    if (a.n != group_rows_ || a.kept.size() != kept_rows || !stats[name]["sd"].is_number() ||
+        stats[name]["sd"].get<double>() == 0)
+      continue;
     nlohmann::json rho = nlohmann::json::object();
     for (const auto& in : input_order_)
       if (by_input.count(in)) rho[in] = finite_or_null(spearman(*by_input[in], a.kept));
@@ -367,8 +407,15 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
            readable_criteria(s["success_criteria"].get<std::string>()) + ".");
   if (!s.contains("groups")) return sec;
   const auto& groups = s["groups"];
-  auto pm = [](const nlohmann::json& q) {
-    return fmt::format("{} ± {}", report::num(q["value"].get<double>()), report::num(q["error"].get<double>(), 2));
+  // A null (an sd of one value, an interval side beyond the sample's extremes) is "n/a", and a note says why.
+  bool any_unavailable = false;
+  auto num_or_na = [&](const nlohmann::json& v, int digits) {
+    if (v.is_number()) return report::num(v.get<double>(), digits);
+    any_unavailable = true;
+    return std::string("n/a");
+  };
+  auto pm = [&](const nlohmann::json& q) {
+    return fmt::format("{} ± {}", report::num(q["value"].get<double>()), num_or_na(q["error"], 2));
   };
   // Statistics per grid point (the first kTables; the summary JSON has every one), then one success table.
   constexpr std::size_t kTables = 8;
@@ -395,12 +442,14 @@ report::Section dispersion_section(const nlohmann::json& s, const std::vector<st
     for (const auto& c : cols) {
       if (!g["columns"].contains(c)) continue;
       const auto& st = g["columns"][c];
-      tab.rows.push_back({c, fmt::format("{} ± {}", report::num(st["mean"].get<double>()),
-                                         report::num(st["mean_error"].get<double>(), 2)),
-                          report::num(st["sd"].get<double>()), pm(st["q05"]), pm(st["q50"]), pm(st["q95"])});
+      tab.rows.push_back({c, fmt::format("{} ± {}", report::num(st["mean"].get<double>()), num_or_na(st["mean_error"], 2)),
+                          num_or_na(st["sd"], 4), pm(st["q05"]), pm(st["q50"]), pm(st["q95"])});
     }
     sec.table(std::move(tab));
   }
+  if (any_unavailable)
+    sec.note("n/a: too few values for the number (one value has no sd; a quantile's 95 % interval needs n ≥ 59 for "
+             "5 and 95 %, n ≥ 6 for the median, else a side is unbounded: null in the summary JSON).");
   if (groups.size() > kTables)
     sec.paragraph(fmt::format("Statistics tables for the first {} of {} grid points; the summary JSON has every one.",
                               kTables, groups.size()));

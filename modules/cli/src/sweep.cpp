@@ -256,17 +256,30 @@ ResultRequest sweep_request(const SweepSpec& s) {
   return request;
 }
 
-// A misspelt --columns name is an error, not a silently missing column (checked on the first block's rows).
-void check_columns_named(const std::vector<std::string>& columns, const std::vector<SweepRow>& rows) {
-  for (const auto& c : columns) {
+// A wrong column name is blamed where it was given: the trade-study file's /columns/i, else the --columns option.
+InputError column_error(const SweepSpec& s, std::size_t i, const std::string& why) {
+  if (!s.columns_file.empty())
+    return InputError(s.columns_file, fmt::format("/columns/{}", i), fmt::format("\"{}\": {}", s.columns[i], why));
+  return InputError(fmt::format("--columns {}: {}", s.columns[i], why));
+}
+
+// Why `c` cannot name a result column (empty: it can): a renamed result, or no analysis's name in front.
+std::string column_name_problem(const std::string& c) {
+  if (const auto renamed = renamed_result(c)) return renamed_result_message(c, *renamed);
+  if (!result_member(c)) return fmt::format("not a result column (it starts with an analysis name: {})", analysis_names());
+  return "";
+}
+
+// A misspelt column name is an error, not a silently missing column (checked on the first block's rows).
+void check_columns_named(const SweepSpec& s, const std::vector<SweepRow>& rows) {
+  for (std::size_t i = 0; i < s.columns.size(); ++i) {
+    const std::string& c = s.columns[i];
     bool found = rows.empty();
     for (const auto& row : rows)
       for (const auto& cell : row) found = found || kept_column({c}, cell.first);
     if (const auto renamed = renamed_result(c); renamed && !found)
-      throw InputError("--columns " + renamed_result_message(c, *renamed));
-    if (!found)
-      throw InputError(fmt::format("--columns {}: no such result column (the CSV of a sweep without --columns lists "
-                                   "them)", c));
+      throw column_error(s, i, renamed_result_message(c, *renamed));
+    if (!found) throw column_error(s, i, "no such result column (the CSV of a sweep without columns lists them)");
   }
 }
 
@@ -275,10 +288,9 @@ void check_columns_named(const std::vector<std::string>& columns, const std::vec
 std::vector<Analysis> analyses_of_columns(const std::vector<std::string>& columns) {
   std::vector<Analysis> out;
   for (const auto& c : columns) {
-    if (const auto renamed = renamed_result(c)) throw InputError("--columns " + renamed_result_message(c, *renamed));
+    if (const std::string why = column_name_problem(c); !why.empty())
+      throw InputError(fmt::format("--columns {}: {}", c, why));
     const auto hit = result_member(c);
-    if (!hit) throw InputError(fmt::format("--columns {}: not a result column (it starts with an analysis name: {})",
-                                           c, analysis_names()));
     if (std::find(out.begin(), out.end(), hit->first) == out.end()) out.push_back(hit->first);
   }
   return out;
@@ -307,6 +319,8 @@ SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source,
   const PointMissions point_mission(base, source, mission_dir, s);
   const double target = survival_target(base);
   const ResultRequest request = sweep_request(s);
+  for (std::size_t i = 0; i < s.columns.size(); ++i)
+    if (const std::string why = column_name_problem(s.columns[i]); !why.empty()) throw column_error(s, i, why);
   const std::vector<Analysis> analyses =
       s.analyses.empty() && !s.columns.empty() ? analyses_of_columns(request.names) : s.analyses;
   auto run_row = [&](std::size_t p) {
@@ -366,7 +380,7 @@ SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source,
           }
         },
         s.context.threads);
-    if (first == 0) check_columns_named(s.columns, rows);
+    if (first == 0) check_columns_named(s, rows);
     for (std::size_t i = 0; i < rows.size(); ++i) sink(point_at(first + i), std::move(rows[i]));
   }
   SweepTable t;

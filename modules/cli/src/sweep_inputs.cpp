@@ -35,12 +35,23 @@ std::optional<TradeStudy> read_trade_study(const nlohmann::json& doc, const std:
             .string();
     const Doc vary{"grid axes, each \"/json/pointer=FROM:TO:N\" (log:FROM:TO:N geometric) or \"/pointer=a,b,c\"",
                    "required unless `sample` is given"};
+    // An empty list is no grid: said as such (the reader's "at least 1 strings, got an array" did not say why).
+    if (t.has("vary") && doc["vary"].is_array() && doc["vary"].empty())
+      throw InputError::at_pointer("/vary", "an empty list has no grid axis: give at least one "
+                                            "\"/pointer=FROM:TO:N\" (or \"/pointer=[a,b,c]\"), or leave vary out of a "
+                                            "dispersion (one with `sample` and `samples`)");
     ts.vary = t.has("vary") || !t.has("sample") ? t.string_array("vary", vary) : std::vector<std::string>{};
     if (t.has("sample"))
       ts.sample = t.string_array("sample", Doc{"dispersion inputs, each \"/pointer=normal:MEAN:SD\" (lognormal, "
                                                "uniform, triangular:A:MODE:B, choice:[a,b,c])"});
-    if (t.has("samples"))
-      ts.samples = static_cast<std::size_t>(t.integer("samples", 1, kMaxSamples, Doc{"Monte Carlo draws of `sample`"}));
+    if (t.has("samples")) {
+      // 0 or 1 said with the reason (the reader's range alone does not give it); the range stays the schema's.
+      if (const auto& n = doc["samples"]; n.is_number_integer() && n.get<long long>() >= 0 &&
+                                          n.get<long long>() < static_cast<long long>(kMinSamples))
+        throw InputError::at_pointer("/samples", fmt::format("{}: {}", n.get<long long>(), kMinSamplesWhy));
+      ts.samples = static_cast<std::size_t>(
+          t.integer("samples", kMinSamples, kMaxSamples, Doc{"Monte Carlo draws of `sample` (at least 2)"}));
+    }
     if (t.has("seed"))
       ts.seed = static_cast<std::uint64_t>(
           t.integer("seed", 0, static_cast<long long>(kMaxSeed), Doc{"seed of the draws"}));

@@ -67,8 +67,10 @@ bool read_dispersion_line(const std::string& line, const std::string& name, std:
   };
   if (auto v = value_of("sample")) { t.sample.push_back(*v); return true; }
   if (auto v = value_of("samples")) {
-    if (!is_count(*v, kMaxSamples) || count_of(*v) < 1)
-      throw_file_error(name, lineno, fmt::format("# samples: expected an integer in [1, {}]", kMaxSamples));
+    if (!is_count(*v, kMaxSamples))
+      throw_file_error(name, lineno, fmt::format("# samples: expected an integer in [{}, {}]", kMinSamples, kMaxSamples));
+    if (count_of(*v) < kMinSamples)  // a CSV of an older dtes that ran one sample: its summary would claim an sd
+      throw_file_error(name, lineno, fmt::format("# samples {}: {}", *v, kMinSamplesWhy));
     t.samples = count_of(*v);
     return true;
   }

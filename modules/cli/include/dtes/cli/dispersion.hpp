@@ -57,6 +57,12 @@ struct SampleDesign {
   bool active() const { return samples > 0; }
 };
 inline constexpr std::size_t kMaxSamples = 10'000'000;
+// One sample has no spread: its standard deviation and every quantile interval are undefined, so a dispersion
+// (--samples, a trade file's /samples, Python's samples) takes at least two.
+inline constexpr std::size_t kMinSamples = 2;
+inline constexpr const char* kMinSamplesWhy =
+    "a dispersion needs at least 2 samples: one sample has no spread (no standard deviation, no percentile "
+    "interval)";
 
 // The values of every sample: value(j, k) is input k's value in sample j, rounded to the CSV's 10 significant
 // digits (the mission runs with exactly the value the CSV shows, so a row can be rerun with --set).

@@ -72,6 +72,8 @@ struct SweepSpec {
   // --columns: the result columns the CSV keeps (a column, or a prefix of columns: "lifetime.severed"); the points
   // then run only the analyses and outputs those (and the success flags) read. Empty: every column.
   std::vector<std::string> columns;
+  // The trade-study file the columns came from: a wrong one is blamed on its /columns/i (empty: on --columns).
+  std::string columns_file;
   // > 0: a shard whose first point, timed, says it would take longer than this on its threads is refused before
   // the others run (dtes::refuse_beyond_run_time; the CLI's --max-hours, default a day). 0: no limit.
   double run_limit_s = 0;
