@@ -192,3 +192,25 @@ TEST(Sweep, ATradeFilesUnknownAnalysisIsBlamedOnItsJsonPath) {
                  t.string() + ": /analyses/1: \"debriss\"");
   EXPECT_FALSE(fs::exists(d / "s.csv"));
 }
+
+// A dispersion shard's summary or report would give the statistics of every N-th sample under the study's sample
+// count: refused before anything runs (the merge writes the summary); a grid shard's report stays (carpets only).
+TEST(Dispersion, AShardsSummaryOrReportIsRefused) {
+  const auto d = temp_dir("shard_summary");
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--summary", (d / "s.json").string()},
+        std::vector<std::string>{"--report", (d / "R").string()}}) {
+    std::vector<std::string> args = {"sweep", kBaseline, "--sample", "/debris/flux_scale=lognormal:1:2", "--samples",
+                                     "4", "--analyses", "debris", "--quiet", "--shard", "1/2", "--out",
+                                     (d / "s.csv").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    expect_refusal(dtes_run(args), extra[0] + " with --shard 1/2: a shard of a dispersion holds part of each grid "
+                                              "point's samples");
+    EXPECT_FALSE(fs::exists(d / "s.csv"));
+    EXPECT_FALSE(fs::exists(extra[1]));
+  }
+  EXPECT_EQ(dtes_run({"sweep", kBaseline, "--vary", "/tether/knots=[1000,2000,3000]", "--analyses", "debris",
+                      "--quiet", "--shard", "1/2", "--out", (d / "g.csv").string(), "--report", (d / "G").string()})
+                .code,
+            0);
+}

@@ -78,7 +78,7 @@ Command make_command(const std::string& name, Options& o) {
     c.app->add_option("--design", o.design, "mc (plain Monte Carlo, the default) or lhs (Latin hypercube).")
         ->type_name("mc|lhs");
     c.app->add_option("--summary", o.summary, "Where the dispersion's summary JSON goes (default: beside --out, "
-                                              "FILE.summary.json).")
+                                              "FILE.summary.json; a shard has none: dtes merge writes it).")
         ->type_name("FILE");
     c.app->add_option("--report", o.report_dir, "Also write a trade-study report (figures of the headline results) "
                                                 "to DIR (created with its missing parents).")

@@ -242,6 +242,13 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   const std::string &file = ps.file, &trade_file = ps.trade_file, &dir = ps.dir;
   const nlohmann::json& doc = ps.doc;
   SweepSpec& spec = ps.spec;
+  // A shard of a dispersion holds every N-th sample of each grid point: its statistics would be of part of the
+  // samples under the study's sample count ("4 samples per grid point" over 2). The merge writes the summary.
+  if (spec.dispersion.active() && spec.shard_count > 1 && (o.summary || o.report_dir))
+    throw UsageError(fmt::format("{} with --shard {}/{}: a shard of a dispersion holds part of each grid point's "
+                                 "samples, so its statistics would not be the study's; join the shards' CSVs with "
+                                 "dtes merge OUT.csv SHARD.csv …, which writes OUT.summary.json from all of them",
+                                 o.summary ? "--summary" : "--report", spec.shard_index, spec.shard_count));
   SweepProgressBar bar;  // once per finished point
   const auto progress = std::ref(bar);
   // A dispersion's summary: beside the CSV (FILE.summary.json), only for a whole sweep (a shard's is written by
