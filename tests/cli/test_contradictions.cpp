@@ -86,10 +86,10 @@ TEST(Contradictions, HelpTopicsAndDensityOptionsAreChecked) {
   std::ofstream(dir / "p.csv") << "altitude_km\n200\n";
   const std::string points = (dir / "p.csv").string();
   expect_refused(dtes_run({"density", "--model", "vallado", "--points", points, "--harris-priester-exponent", "4"}),
-                 "harris_priester_exponent: only used with");
+                 "dtes density: --harris-priester-exponent: only used with");
   expect_refused(dtes_run({"density", "--model", "exponential", "--points", points, "--reference-altitude-km", "400",
                            "--reference-density-kg-m3", "1e-12", "--scale-height-km", "1e-3"}),
-                 "scale_height_km: ρ₀ exp((h₀ − h)/H) is inf kg/m³ at 0 km");
+                 "dtes density: --scale-height-km: ρ₀ exp((h₀ − h)/H) is inf kg/m³ at 0 km");
   const CliRun ok = dtes_run({"density", "--model", "exponential", "--points", points, "--reference-altitude-km", "400",
                               "--reference-density-kg-m3", "1e-12", "--scale-height-km", "60"});
   ASSERT_EQ(ok.code, 0) << ok.err;

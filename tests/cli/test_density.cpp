@@ -128,14 +128,14 @@ TEST(DensityCommand, OptionsGoThroughTheMissionsAtmosphereParser) {
   capped.back() = "min_altitude_km=3000";  // above the default max 2000 km: the parser's own cross-check
   r = dtes_run(capped);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("dtes density/max_altitude_km"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dtes density: --set max_altitude_km: "), std::string::npos) << r.err;
   r = dtes_run({"density", "--model", "vallado", "--level", "low", "--points", points});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("dtes density/level: only used with \"kind\": \"activity_table\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dtes density: --level: only used with \"kind\": \"activity_table\""), std::string::npos) << r.err;
   r = dtes_run({"density", "--model", "exponential", "--reference-altitude-km", "400", "--scale-height-km", "60",
                 "--points", points});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("dtes density/reference_density_kg_m3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dtes density: --reference-density-kg-m3: missing required field"), std::string::npos) << r.err;
   r = dtes_run({"density", "--help"});
   for (const char* kind : {"activity_table", "vallado", "harris_priester", "f107", "exponential", "nrlmsise00"})
     EXPECT_NE(r.out.find(kind), std::string::npos) << kind;

@@ -214,3 +214,27 @@ TEST(Dispersion, AShardsSummaryOrReportIsRefused) {
                 .code,
             0);
 }
+
+// Lists given empty or with a name twice: said, not read as "every column" or run as if named once.
+TEST(Sweep, EmptyColumnNamesAndRepeatedAnalysesAreRefused) {
+  const auto d = temp_dir("lists");
+  const std::string out = (d / "s.csv").string();
+  const std::vector<std::string> grid = {"sweep", kBaseline, "--vary", "/tether/knots=[1000,2000]", "--quiet",
+                                         "--out", out};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = grid;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return dtes_run(a);
+  };
+  expect_refusal(with({"--analyses", "debris", "--columns", ""}), "--columns: empty (give result column names");
+  expect_refusal(with({"--analyses", "debris", "--columns", "debris.cuts_per_day,,"}),
+                 "--columns : an empty column name (names are comma-separated");
+  expect_refusal(with({"--analyses", "debris,debris"}), "analysis \"debris\" is named twice in \"debris,debris\"");
+  expect_refusal(dtes_run({"report", kBaseline, "--only", "debris,survivability,debris", "--out", (d / "R").string()}),
+                 "analysis \"debris\" is named twice");
+  const fs::path t = trade_file(d, {{"vary", {"/tether/knots=[1000,2000]"}}, {"analyses", {"debris", "debris"}}});
+  expect_refusal(dtes_run({"sweep", t.string(), "--quiet", "--out", out}),
+                 t.string() + ": /analyses/1: \"debris\" is also /analyses/0");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(d / "R"));
+}

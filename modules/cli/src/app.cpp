@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -61,6 +62,9 @@ std::vector<Analysis> analysis_list(const std::string& csv) {
   for (const std::string& name : csv.empty() ? std::vector<std::string>{""} : detail::split_fields(csv, ',')) {
     const auto a = analysis_from_name(name);
     if (!a) throw UsageError(fmt::format("unknown analysis \"{}\" (expected {})", name, analysis_names()));
+    // Named twice is a slip (each analysis runs once): said, as a --vary axis or a list value given twice is.
+    if (std::find(out.begin(), out.end(), *a) != out.end())
+      throw UsageError(fmt::format("analysis \"{}\" is named twice in \"{}\" (each analysis once)", name, csv));
     out.push_back(*a);
   }
   return out;

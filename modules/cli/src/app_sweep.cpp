@@ -86,7 +86,10 @@ SweepSources gather_sweep_sources(const Options& o) {
   s.samples = o.samples;
   s.seed = o.seed;
   s.design = o.design;
-  if (o.columns) s.columns = detail::split_fields(*o.columns, ',');
+  if (o.columns) {  // "" would keep every column: the option given empty is a mistake, not "all"
+    if (o.columns->empty()) throw UsageError("--columns: empty (give result column names, comma-separated)");
+    s.columns = detail::split_fields(*o.columns, ',');
+  }
   s.doc = read_json_file(s.file = o.mission);
   if (auto trade = read_trade_study(s.doc, s.file)) {
     s.samples_of = trade->sample;
@@ -197,10 +200,16 @@ PreparedSweep prepare_sweep(const Options& o) {
     }
   check_sample_count_given_with_inputs(s, spec.dispersion);
   check_given_once(s, spec);
-  for (std::size_t i = 0; i < s.trade_analyses.size(); ++i)  // blamed on the file's /analyses/i, not on --analyses
-    if (!analysis_from_name(s.trade_analyses[i]))
+  for (std::size_t i = 0; i < s.trade_analyses.size(); ++i) {  // blamed on the file's /analyses/i, not on --analyses
+    const std::string& name = s.trade_analyses[i];
+    if (!analysis_from_name(name))
       throw InputError(s.trade_file, fmt::format("/analyses/{}", i),
-                       fmt::format("\"{}\": unknown analysis (expected {})", s.trade_analyses[i], analysis_names()));
+                       fmt::format("\"{}\": unknown analysis (expected {})", name, analysis_names()));
+    for (std::size_t k = 0; k < i; ++k)
+      if (s.trade_analyses[k] == name)
+        throw InputError(s.trade_file, fmt::format("/analyses/{}", i),
+                         fmt::format("\"{}\" is also /analyses/{} (each analysis once)", name, k));
+  }
   if (s.analyses) spec.analyses = analysis_list(*s.analyses);
   spec.columns = s.columns;
   if (s.columns_from_trade) spec.columns_file = s.trade_file;

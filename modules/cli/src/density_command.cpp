@@ -205,8 +205,20 @@ AtmosphereSpec density_spec(const DensityOptions& o) {
   }
   if (f107_model(o) && !a.contains("f107_sfu")) a["f107_sfu"] = 140;  // replaced at each point by its F10.7a
   Common common;  // no orbit: Harris-Priester's exponent is the option's, its bulge geometry the point's
-  JsonObject reader(a, "dtes density");
-  return parse_atmosphere(reader, {common, 0.0});
+  JsonObject reader(a, "");
+  try {
+    return parse_atmosphere(reader, {common, 0.0});
+  } catch (const InputError& e) {  // the key is an option's (or a --set KEY's), not a path of a file the user has
+    const std::string key = e.location().substr(e.location().rfind('/') + 1);
+    static const std::map<std::string, std::string> option_of = {
+        {"reference_altitude_km", "--reference-altitude-km"}, {"reference_density_kg_m3", "--reference-density-kg-m3"},
+        {"scale_height_km", "--scale-height-km"}, {"harris_priester_exponent", "--harris-priester-exponent"},
+        {"level", "--level"}};
+    if (!e.structured() || key.empty()) throw InputError("dtes density: " + std::string(e.what()));
+    const auto it = option_of.find(key);
+    throw InputError(fmt::format("dtes density: {}: {}", it != option_of.end() ? it->second : "--set " + key,
+                                 e.message()));
+  }
 }
 
 // The NRLMSISE-00 inputs of point `r` at time `u` (unix seconds) and altitude `h_km`.

@@ -265,6 +265,7 @@ InputError column_error(const SweepSpec& s, std::size_t i, const std::string& wh
 
 // Why `c` cannot name a result column (empty: it can): a renamed result, or no analysis's name in front.
 std::string column_name_problem(const std::string& c) {
+  if (c.empty()) return "an empty column name (names are comma-separated, e.g. deployment.max_tension_N,lifetime.severed)";
   if (const auto renamed = renamed_result(c)) return renamed_result_message(c, *renamed);
   if (!result_member(c)) return fmt::format("not a result column (it starts with an analysis name: {})", analysis_names());
   return "";
