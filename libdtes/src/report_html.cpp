@@ -68,10 +68,29 @@ void paragraph(std::ostringstream& o, const std::string& text, const char* cls =
   if (in_list) o << "</ul>\n";
 }
 
-// An SVG file's text without its XML declaration and DOCTYPE, which may not appear inside HTML.
-std::string inline_svg(const std::string& svg) {
+// An SVG file's text without its XML declaration and DOCTYPE, which may not appear inside HTML, its ids prefixed
+// with `prefix` (each figure's own): an id is the whole page's, and PLplot names every figure's clip paths alike
+// ("text-clipping0", the page's box), so every later figure's text was clipped by the first figure's box, a wider
+// figure's legend cut off mid-word ("noise: |ρ| < 0.098 (indepen") in the HTML though whole in the SVG file.
+std::string inline_svg(const std::string& svg, const std::string& prefix) {
   const auto start = svg.find("<svg");
-  return start == std::string::npos ? svg : svg.substr(start);
+  const std::string body = start == std::string::npos ? svg : svg.substr(start);
+  std::string out;
+  out.reserve(body.size() + body.size() / 50);
+  for (std::size_t i = 0; i < body.size();) {
+    bool matched = false;
+    for (const char* ref : {" id=\"", "\nid=\"", "url(#", "href=\"#"}) {
+      const std::string r = ref;
+      if (body.compare(i, r.size(), r) == 0) {
+        out += r + prefix;
+        i += r.size();
+        matched = true;
+        break;
+      }
+    }
+    if (!matched) out += body[i++];
+  }
+  return out;
 }
 
 constexpr const char* kStyle = R"(body{font-family:"DejaVu Sans",Arial,sans-serif;max-width:1150px;margin:2em auto;
@@ -128,7 +147,8 @@ std::string to_html(const Document& doc, const std::function<std::string(const F
         }
         o << "</table>\n";
       } else if (auto* f = std::get_if<Figure>(&b)) {
-        o << "<figure id=\"fig-" << escape(f->id) << "\">\n" << inline_svg(figure_svg(*f)) << "\n";
+        o << "<figure id=\"fig-" << escape(f->id) << "\">\n"
+          << inline_svg(figure_svg(*f), "fig-" + escape(f->id) + "-") << "\n";
         if (!f->caption.empty()) o << "<figcaption>" << inline_markup(f->caption) << "</figcaption>\n";
         o << "</figure>\n";
       }
