@@ -172,7 +172,8 @@ void draw_fills(ContourPlot& p) {
   const auto& zt = p.zt;
   const auto& lv = p.lv;
   const std::size_t nx = p.nx, ny = p.ny;
-  const double xlo = p.xlo, xhi = p.xhi, ylo = p.ylo, yhi = p.yhi;
+  // The grid's extent (the window is wider when a margin keeps the design point off the frame).
+  const double xlo = xs.front(), xhi = xs.back(), ylo = ys.front(), yhi = ys.back();
   auto to_page = [&](double x, double y) { return p.to_page(x, y); };
   const bool complete = p.complete;
   // Grey under everything: what no level fills (cells with a missing corner) shows as "no value".
@@ -208,12 +209,60 @@ void draw_fills(ContourPlot& p) {
     plwidth(0.6);
     plcont(rows.data(), ni, nj, 1, ni, 1, nj, lv.data(), static_cast<PLINT>(lv.size()), pltr1, &grid);
   }
+  if (p.xlo < xlo || p.ylo < ylo) {  // the swept range's edge, where the fills end, outlined
+    PLFLT ox[] = {xlo, xhi, xhi, xlo, xlo}, oy[] = {ylo, ylo, yhi, yhi, ylo};
+    plcol0(1);
+    plwidth(0.6);
+    plline(5, ox, oy);
+  }
   for (const auto& poly : fills) {
     std::vector<std::pair<double, double>> page;
     for (const auto& [x, y] : poly) page.push_back(to_page(x, y));
     g.fills.push_back(std::move(page));
   }
   recorded_fills = nullptr;
+}
+
+bool overlap(const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
+
+// The design point's own label ("design") beside its cross, inside the frame: up and right of it where there is
+// room, else on the other side; the line labels keep off it.
+constexpr double kDesignLabelScale = 0.62;
+Box design_label_box(const FigureGeometry& g, std::pair<double, double> at, double char_h, double cross_half) {
+  const double half_w = 0.5 * (0.68 * char_h * 6 + 6), half_h = 0.6 * char_h;  // "design": 6 glyphs
+  const double gap = cross_half + 3;
+  double cx = at.first + gap + half_w, cy = at.second + gap + half_h;
+  if (cx + half_w > g.plot.x1 - 2) cx = at.first - gap - half_w;
+  if (cy + half_h > g.plot.y1 - 2) cy = at.second - gap - half_h;
+  cx = std::clamp(cx, g.plot.x0 + half_w + 2, g.plot.x1 - half_w - 2);
+  cy = std::clamp(cy, g.plot.y0 + half_h + 2, g.plot.y1 - half_h - 2);
+  return Box{cx - half_w, cx + half_w, cy - half_h, cy + half_h};
+}
+
+// The design point, last, on a page-sized viewport: a black cross of lines on a wider white one, so that it reads on
+// every level's colour (a glyph took no halo: its stroke width is ignored), and its label on a white patch.
+void draw_design_point(ContourPlot& p, std::pair<double, double> at, double cross_half) {
+  FigureGeometry& g = p.g;
+  plvpor(0, 1, 0, 1);
+  plwind(0, g.page_width, 0, g.page_height);
+  for (const auto& [colour, width] : {std::pair{0, 5.0}, std::pair{1, 2.0}}) {
+    plcol0(colour);
+    plwidth(width);
+    PLFLT ax[] = {at.first - cross_half, at.first + cross_half}, ay[] = {at.second - cross_half, at.second + cross_half};
+    PLFLT bx[] = {at.first - cross_half, at.first + cross_half}, by[] = {at.second + cross_half, at.second - cross_half};
+    plline(2, ax, ay);
+    plline(2, bx, by);
+  }
+  g.polylines.push_back({at});
+  if (!g.design_label) return;
+  const Box& b = *g.design_label;
+  PLFLT lx[] = {b.x0, b.x1, b.x1, b.x0}, ly[] = {b.y0, b.y0, b.y1, b.y1};
+  plcol0(0);
+  plfill(4, lx, ly);
+  plcol0(1);
+  plschr(0, kDesignLabelScale);
+  plptex((b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2, 1, 0, 0.5, "design");
+  plschr(0, 1.0);
 }
 
 // Line labels in the real values, on a white patch, each at the crossing farthest from the labels placed so far
@@ -237,8 +286,12 @@ void draw_line_labels(ContourPlot& p) {
   plgspa(&sx0, &sx1, &sy0, &sy1);
   const double units_per_mm = g.page_width / (sx1 - sx0);
   const double char_h = char_mm * units_per_mm;
+  // Clear of the grid's edge (the frame's, or the outlined grid's inside a design point's margin).
+  const auto grid_lo = to_page(xs.front(), ys.front()), grid_hi = to_page(xs.back(), ys.back());
   std::vector<std::pair<double, double>> taken;
   if (c.design) taken.push_back(to_page(tx(c.design->first), ty(c.design->second)));
+  if (g.design_label) taken.emplace_back((g.design_label->x0 + g.design_label->x1) / 2,
+                                         (g.design_label->y0 + g.design_label->y1) / 2);
   for (std::size_t k = 0; k < lv.size(); ++k) {
     const std::string text = num(g.levels[k], 3);
     const double half_w = 0.5 * (0.68 * char_h * static_cast<double>(code_points(text)) + 6), half_h = 0.6 * char_h;
@@ -246,9 +299,12 @@ void draw_line_labels(ContourPlot& p) {
     std::pair<double, double> at;
     for (const auto& [x, y] : level_crossings(xs, ys, zt, lv[k])) {
       const auto pt = to_page(x, y);
-      const double edge = std::min({pt.first - g.plot.x0 - half_w, g.plot.x1 - pt.first - half_w,
-                                    pt.second - g.plot.y0 - half_h, g.plot.y1 - pt.second - half_h});
+      const double edge = std::min({pt.first - grid_lo.first - half_w, grid_hi.first - pt.first - half_w,
+                                    pt.second - grid_lo.second - half_h, grid_hi.second - pt.second - half_h});
       if (edge < 2) continue;
+      if (g.design_label && overlap(*g.design_label, Box{pt.first - half_w, pt.first + half_w, pt.second - half_h,
+                                                          pt.second + half_h}))
+        continue;
       double clear = edge + 1e6;
       for (const auto& q : taken) clear = std::min(clear, std::hypot(pt.first - q.first, pt.second - q.second));
       if (clear > best) { best = clear; at = pt; }
@@ -331,13 +387,31 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
   begin_svg_page(file, g.page_width, g.page_height);
   plscol0(12, 190, 190, 190);  // cells without a value
   viridis_colour_map();
-  plvpor(0.16 * kPlotWidth / g.page_width, 0.95 * kPlotWidth / g.page_width, kFrameBottom, kFrameTop);
-  p.xlo = p.xs.front(), p.xhi = p.xs.back(), p.ylo = p.ys.front(), p.yhi = p.ys.back();
+  // The text grows with the page's width, the margins with it; outward ticks reach 0.8 character heights up.
+  const double font = tick_font_units(g.page_width), char_h = font / 1.317, ticks_out = 0.8 * char_h;
+  const FrameMargins margins = frame_margins(g.page_height, font, !fig.subtitle.empty(), ticks_out);
+  plvpor(margins.left / g.page_width, 0.95 * kPlotWidth / g.page_width, margins.bottom / g.page_height,
+         1 - margins.top / g.page_height);
+  // A design point on the grid's edge (a swept range starting at the design) sat on the frame, half hidden by it
+  // and its ticks: the window then reaches 4 % past the grid on every side, the fills stopping at the outlined grid.
+  const double cross_half = 0.6 * char_h;
+  auto on_edge = [](double v, double lo, double hi) { return std::abs(v - lo) <= 0.02 * (hi - lo) ||
+                                                             std::abs(hi - v) <= 0.02 * (hi - lo); };
+  const bool design_on_edge =
+      design_inside && (on_edge(p.tx(c.design->first), p.xs.front(), p.xs.back()) ||
+                        on_edge(p.ty(c.design->second), p.ys.front(), p.ys.back()));
+  const double mx = design_on_edge ? 0.04 * (p.xs.back() - p.xs.front()) : 0,
+               my = design_on_edge ? 0.04 * (p.ys.back() - p.ys.front()) : 0;
+  p.xlo = p.xs.front() - mx, p.xhi = p.xs.back() + mx, p.ylo = p.ys.front() - my, p.yhi = p.ys.back() + my;
   plwind(p.xlo, p.xhi, p.ylo, p.yhi);
   PLFLT px0, px1, py0, py1;
   plgvpd(&px0, &px1, &py0, &py1);
   g.plot = {px0 * g.page_width, px1 * g.page_width, py0 * g.page_height, py1 * g.page_height};
   p.w = g.plot.x1 - g.plot.x0, p.h = g.plot.y1 - g.plot.y0;
+  std::pair<double, double> design_at{NAN, NAN};
+  if (design_inside) design_at = p.to_page(p.tx(c.design->first), p.ty(c.design->second));
+  const bool design_drawn = std::isfinite(design_at.first) && std::isfinite(design_at.second);
+  if (design_drawn) g.design_label = design_label_box(g, design_at, kDesignLabelScale * char_h, cross_half);
   draw_fills(p);
   draw_line_labels(p);
 
@@ -346,28 +420,11 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
   plcol0(1);
   plwidth(1.0);
   plbox(("bcnsti" + xopt).c_str(), 0, 0, ("bcnstvi" + yopt).c_str(), 0, 0);
-  draw_axis_labels(fig.x_label, fig.y_label, fig.title, g, fig.subtitle);
+  draw_axis_labels(fig.x_label, fig.y_label, fig.title, g, fig.subtitle, false, ticks_out);
 
   const char* cross = "×";
   draw_colour_bar_and_legend(p, legend_entry, cross);
-  // Last, on a page-sized viewport so that a design point on the grid's edge (a swept range starting at the design)
-  // is not clipped in half by the frame: a black cross on a white halo, readable on every level's colour.
-  if (design_inside) {
-    const auto at = p.to_page(p.tx(c.design->first), p.ty(c.design->second));
-    if (std::isfinite(at.first) && std::isfinite(at.second)) {
-      plvpor(0, 1, 0, 1);
-      plwind(0, g.page_width, 0, g.page_height);
-      PLFLT dx = at.first, dy = at.second;
-      plschr(0, 2.2);
-      plcol0(0);
-      plwidth(4);
-      plstring(1, &dx, &dy, cross);
-      plcol0(1);
-      plwidth(1.5);
-      plstring(1, &dx, &dy, cross);
-      g.polylines.push_back({at});
-    }
-  }
+  if (design_drawn) draw_design_point(p, design_at, cross_half);
   plend1();
   if (svg_out) *svg_out = io::read_scratch_file(file);
   return g;

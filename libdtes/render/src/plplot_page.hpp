@@ -16,6 +16,15 @@ constexpr double kLegendGap = 0.03;  // between the frame and a legend or colour
 // The frame's bottom and top, in page heights: room below for the tick labels and the x label with its descenders
 // (at 0.14 a "p" of the label was cut by the page's edge), above for the title.
 constexpr double kFrameBottom = 0.16, kFrameTop = 0.88;
+constexpr double kFrameLeft = 0.16 * kPlotWidth;  // page units: room for the y tick labels and the y label
+
+// The frame's margins in page units on a page page_height high whose text is font_units high (tick_font_units):
+// the fixed ones above, or more where the text needs it (PLplot's text grows with the page's width, a long legend's
+// page). note: a note under the title; ticks_out: how far outward ticks reach above the frame (a contour map's).
+struct FrameMargins {
+  double left = 0, bottom = 0, top = 0;
+};
+FrameMargins frame_margins(double page_height, double font_units, bool note, double ticks_out = 0);
 
 // The UTF-8 code points of a text (what the width estimates count as glyphs).
 inline std::size_t code_points(const std::string& s) {
@@ -56,9 +65,11 @@ std::string log_label_option(double lo, double hi);
 double linear_tick_that_fits(double lo, double hi, double frame_width, double font_units);
 // The title and axis labels at pllab's places, each shrunk to fit the page if it would not; the title kept right of
 // the frame's left edge when PLplot writes the y axis's "(x10ᵏ)" there (y_exponent), and a note under it at 0.8 of
-// the size (the locus's "(scales not equal)") when given.
+// the size (the locus's "(scales not equal)") when given, clear of the frame and of ticks reaching ticks_out above it
+// (frame_layout.cpp; frame_margins leaves the room).
 void draw_axis_labels(const std::string& x_label, const std::string& y_label, const std::string& title,
-                      const FigureGeometry& g, const std::string& note = "", bool y_exponent = false);
+                      const FigureGeometry& g, const std::string& note = "", bool y_exponent = false,
+                      double ticks_out = 0);
 // A linear length axis in metres reads in millimetres below 10 cm ("0.5" mm, not 5 × 10⁻⁴ m) and in kilometres from
 // 10 km (not under PLplot's "(x10⁴)"): report::length_axis_unit decides, and the values and the label's unit are
 // converted together (axis_units.cpp). Log axes keep metres (their ticks are decades).

@@ -29,41 +29,6 @@ double legend_width(const std::vector<std::string>& labels) {
   return std::min(1200.0, 170.0 + 15.5 * static_cast<double>(chars));
 }
 
-// pllab's places (2.0, 3.2 and 5.0 character heights from the frame), each text shrunk, down to 60 %, to fit the
-// page: a trade study's long title or y label would otherwise run off it. The estimate of a text's width (0.55 of
-// the character height per glyph, 28 units at full size) errs wide for sans-serif.
-void draw_axis_labels(const std::string& x_label, const std::string& y_label, const std::string& title,
-                      const FigureGeometry& g, const std::string& note, bool y_exponent) {
-  const double cx = (g.plot.x0 + g.plot.x1) / 2, cy = (g.plot.y0 + g.plot.y1) / 2;
-  PLFLT default_mm = 0, height_mm = 0;  // the page's character height, to scale from and restore
-  plgchr(&default_mm, &height_mm);
-  const double base = default_mm > 0 ? height_mm / default_mm : 1.0;
-  auto width_of = [](const std::string& text) { return 0.55 * 28 * static_cast<double>(code_points(text)); };
-  // at: where along the frame's edge (0–1) the text's point `just` (0 its start, 0.5 its middle) goes.
-  auto draw = [&](const char* side, double disp, const std::string& text, double room, double at = 0.5,
-                  double just = 0.5) {
-    const double need = width_of(text);
-    const double scale = need > room ? std::max(0.6, room / need) : 1.0;
-    plschr(0, base * scale);
-    plmtex(side, disp / scale, at, just, text.c_str());
-  };
-  // PLplot writes a y axis's "(x10ᵏ)" just left of the frame's top: a centred title wider than the frame would run
-  // over it, so such a title starts at the frame's left edge instead and may use the page to its right.
-  if (y_exponent && cx - 0.5 * width_of(title) < g.plot.x0)
-    draw("t", 2.0, title, 0.98 * (g.page_width - g.plot.x0), 0.0, 0.0);
-  else
-    draw("t", 2.0, title, 0.98 * 2 * std::min(cx, g.page_width - cx));
-  if (!note.empty()) {  // between the title and the frame, at 0.8 of the size, shrunk (to 60 % of that) to fit
-    const double room = 0.98 * 2 * std::min(cx, g.page_width - cx), need = 0.8 * width_of(note);
-    const double scale = need > room ? std::max(0.6, room / need) : 1.0;
-    plschr(0, 0.8 * scale * base);
-    plmtex("t", 0.9 / scale, 0.5, 0.5, note.c_str());
-  }
-  draw("b", 3.2, x_label, 0.98 * 2 * std::min(cx, g.page_width - cx));
-  draw("l", 5.0, y_label, 0.98 * 2 * std::min(cy, g.page_height - cy));
-  plschr(0, base);
-}
-
 void begin_svg_page(const std::string& file, double width, double height) {
   PLINT stream = 0;
   plmkstrm(&stream);
@@ -398,19 +363,20 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
   for (const auto& [y, name] : fig.y_names) name_chars = std::max(name_chars, code_points(name));
   const double left =
       fig.y_names.empty() ? 0.16 : std::min(0.55, 0.05 + 10.5 * static_cast<double>(name_chars) / kPlotWidth);
-  const double vx0 = left * kPlotWidth / g.page_width, vx1 = 0.95 * kPlotWidth / g.page_width;
-  const double vy0 = kFrameBottom, vy1 = kFrameTop;
   // Equal scales only where they leave a readable plot (a 14 km x 1 km locus would be a sliver); otherwise the
   // title says the scales differ.
   const double aspect = (yr.hi - yr.lo) / (xr.hi - xr.lo);
-  std::string scales_note;
-  if (fig.equal_axes && aspect > 0.25 && aspect < 4) {
-    plvpas(vx0, vx1, vy0, vy1, aspect);
-    scales_note = "(equal scales)";
-  } else {
-    plvpor(vx0, vx1, vy0, vy1);
-    if (fig.equal_axes) scales_note = "(scales not equal)";
-  }
+  const bool equal_scales = fig.equal_axes && aspect > 0.25 && aspect < 4;
+  const std::string scales_note = !fig.equal_axes ? "" : equal_scales ? "(equal scales)" : "(scales not equal)";
+  const std::string note = fig.subtitle.empty() || scales_note.empty() ? fig.subtitle + scales_note
+                                                                       : fig.subtitle + " " + scales_note;
+  // The text's size grows with the page's width: the margins with it (frame_margins).
+  const FrameMargins margins = frame_margins(g.page_height, tick_font_units(g.page_width), !note.empty());
+  const double vx0 = (fig.y_names.empty() ? margins.left : left * kPlotWidth) / g.page_width,
+               vx1 = 0.95 * kPlotWidth / g.page_width;
+  const double vy0 = margins.bottom / g.page_height, vy1 = 1 - margins.top / g.page_height;
+  if (equal_scales) plvpas(vx0, vx1, vy0, vy1, aspect);
+  else plvpor(vx0, vx1, vy0, vy1);
   plwind(xr.lo, xr.hi, yr.lo, yr.hi);
   PLFLT px0, px1, py0, py1;  // the viewport actually used (plvpas may shrink it), normalized page units
   plgvpd(&px0, &px1, &py0, &py1);
@@ -440,8 +406,6 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
     g.y_names.emplace_back(y, name);
   }
   const bool y_exponent = !fig.log_y && fig.y_names.empty() && plplot_label_scale(yr.lo, yr.hi) != 1.0;
-  const std::string note = fig.subtitle.empty() || scales_note.empty() ? fig.subtitle + scales_note
-                                                                       : fig.subtitle + " " + scales_note;
   draw_axis_labels(fig.x_label, fig.y_label, fig.title, g, note, y_exponent);
 
   draw_bands(p);

@@ -28,11 +28,13 @@ struct FigureGeometry {
   std::vector<int> series_styles, series_colors;
   // Contour maps (Figure::contour): the colour bar with its tick labels and title, the level values (real z, the
   // colour bar's labels), every filled polygon and every contour-line label box, all in page units. The design
-  // point, when drawn, is the one entry of polylines and named in `legend`.
+  // point, when drawn, is the one entry of polylines (its cross's centre), labelled beside it and named in `legend`;
+  // `plot` is then 4 % wider than the grid on every side when the design lies on the grid's edge.
   std::optional<Box> colorbar;
   std::vector<double> levels;
   std::vector<std::vector<std::pair<double, double>>> fills;
   std::vector<Box> line_labels;
+  std::optional<Box> design_label;  // the design point's "design" beside its cross, inside the frame
   // A date axis (Figure::x_dates): each labelled tick, at its x in data units (decimal years), as drawn.
   std::vector<std::pair<double, std::string>> x_date_ticks;
   // A categorical y axis (Figure::y_names): each name drawn, at its y in data units.

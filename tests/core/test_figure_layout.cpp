@@ -1,0 +1,192 @@
+// A review-board pass over the figures' layout: nothing clips when a long legend widens the page (PLplot's text
+// grows with the page's width), a note under a map's title clears its outward ticks, a design point on a map's edge
+// is drawn whole inside the frame and labelled, and the HTML's inlined figures do not borrow each other's clip paths.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "dtes/report.hpp"
+#include "dtes/report_svg.hpp"
+#include "figure_geometry.hpp"
+#include "svg_figure_check.hpp"
+
+using namespace dtes::report;
+using dtes::test::parse_svg_figure;
+using dtes::test::SvgFigure;
+using dtes::test::SvgText;
+
+namespace {
+
+// DejaVu Sans's ink, in ems of the font size, beyond what SvgText's box allows: descenders 0.236 below the baseline
+// (SvgText counts 0.1), capitals and brackets 0.76 above it.
+constexpr double kDescender = 0.236, kAscender = 0.76;
+
+const SvgText& text_named(const SvgFigure& f, const std::string& s) {
+  for (const auto& t : f.texts)
+    if (t.text == s) return t;
+  ADD_FAILURE() << "no text \"" << s << "\"";
+  static const SvgText none;
+  return none;
+}
+
+// The dispersion's CDF of survival: the success threshold's long legend entry widens the page to 1714 units, where
+// PLplot's text is 30 units high (23 on a page with a short legend).
+Figure cdf_with_legend(const std::string& threshold_label) {
+  Figure f{"distribution_5", "mission survival, accumulating-cut model: CDF", "mission survival, accumulating-cut model",
+           "fraction of samples ≤ x", {}, false, false, false, "", {}};
+  Series cdf{"empirical CDF", {}, {}};
+  for (int i = 0; i <= 100; ++i) {
+    cdf.x.push_back(0.65 * std::pow(i / 100.0, 3));
+    cdf.y.push_back(i / 100.0);
+  }
+  f.series = {cdf};
+  f.markers = {{Marker::Axis::x, 0.9, threshold_label}};
+  return f;
+}
+
+}  // namespace
+
+// The x label's descenders ("p", "g") ran off the page's bottom on the 1714-unit page and the y label touched its
+// left edge: the frame's margins grow with the text.
+TEST(FigureLayout, AxisLabelsStayOnThePageHoweverLongTheLegend) {
+  for (const std::string label : {std::string("threshold"), std::string("success threshold: survival (accumulating) ≥ 0.9"),
+                                  std::string("success threshold: survival (accumulating) ≥ 0.9, margin ≥ 2")}) {
+    std::string svg;
+    const auto g = figure_geometry(cdf_with_legend(label), &svg);
+    const SvgFigure f = parse_svg_figure(svg);
+    const SvgText& x = text_named(f, "mission survival, accumulating-cut model");
+    const SvgText& y = text_named(f, "fraction of samples ≤ x");
+    const SvgText& title = text_named(f, "mission survival, accumulating-cut model: CDF");
+    SCOPED_TRACE(label + ": page " + std::to_string(g.page_width) + ", text " + std::to_string(x.size));
+    EXPECT_GT(x.y - kDescender * x.size, 2.0);  // the x label's descenders above the page's bottom
+    EXPECT_GT(y.x - kAscender * y.size, 2.0);   // the y label's capitals right of the page's left edge
+    EXPECT_LT(title.y + kAscender * title.size, g.page_height - 2.0);
+    EXPECT_LT(x.y + kAscender * x.size, g.plot.y0);  // and the x label below the frame, as before
+    EXPECT_EQ(dtes::test::figure_problems(f, "cdf"), std::vector<std::string>{});
+  }
+  // A short legend keeps the fixed frame (0.16 of the page's height up, 0.16 of the plot's width in).
+  const auto g = figure_geometry(cdf_with_legend("x"));
+  EXPECT_NEAR(g.plot.y0, 0.16 * g.page_height, 0.5);
+  EXPECT_NEAR(g.plot.x0, 0.16 * 800, 0.5);
+}
+
+namespace {
+Figure grid_map(std::pair<double, double> design, const std::string& subtitle = "") {
+  Figure f;
+  f.id = "map";
+  f.title = "Map: orbit lifetime [days]";
+  f.subtitle = subtitle;
+  f.x_label = "deployed tether length [km]";
+  f.y_label = "tether diameter D [mm]";
+  ContourField c;
+  c.x = {10, 20, 30, 50};
+  c.y = {0.1, 0.2, 0.3, 0.5};
+  for (double x : c.x) {
+    c.z.emplace_back();
+    for (double y : c.y) c.z.back().push_back(60000 / x / (0.5 + 10 * y));
+  }
+  c.z_label = "orbit lifetime [days]";
+  c.design = design;
+  c.design_label = "design: 20 km, 0.1 mm";
+  f.contour = c;
+  return f;
+}
+}  // namespace
+
+// A map's title note ("intact system: solar-cycle Monte Carlo median") sat on the frame, its descenders crossed by
+// the outward ticks of the top edge.
+TEST(FigureLayout, AMapsNoteClearsTheOutwardTicksAndTheTitleClearsTheNote) {
+  std::string svg;
+  const auto g = figure_geometry(grid_map({20, 0.3}, "intact system: solar-cycle Monte Carlo median"), &svg);
+  const SvgFigure f = parse_svg_figure(svg);
+  double tick_top = g.plot.y1;  // the highest tick above the frame's top edge
+  for (const auto& l : f.lines)
+    if (l.stroke == "#000000" && l.points.size() == 2 && std::abs(l.points[0].first - l.points[1].first) < 0.01 &&
+        std::abs(std::min(l.points[0].second, l.points[1].second) - g.plot.y1) < 0.5)
+      tick_top = std::max(tick_top, std::max(l.points[0].second, l.points[1].second));
+  EXPECT_GT(tick_top, g.plot.y1 + 5);  // the map's ticks do point outward
+  const SvgText& note = text_named(f, "intact system: solar-cycle Monte Carlo median");
+  const SvgText& title = text_named(f, "Map: orbit lifetime [days]");
+  EXPECT_GT(note.y - kDescender * note.size, tick_top + 1);
+  EXPECT_GT(title.y - kDescender * title.size, note.y + kAscender * note.size);
+  EXPECT_LT(title.y + kAscender * title.size, g.page_height - 2);
+}
+
+// The trade study's design (20 km, 0.1 mm) lies on the grid's bottom edge: its cross sat on the frame, half under
+// the frame's line and ticks. The window now reaches past the grid, the cross lies whole inside the frame, drawn over
+// a white halo, and labelled; the fills and the level labels stay on the grid.
+TEST(FigureLayout, ADesignPointOnTheGridsEdgeIsWholeInsideTheFrameAndLabelled) {
+  std::string svg;
+  const auto g = figure_geometry(grid_map({20, 0.1}), &svg);
+  ASSERT_EQ(g.polylines.size(), 1u);
+  const auto [dx, dy] = g.polylines[0][0];
+  const double clear = 10;  // the cross's half size (0.6 character heights) and more
+  EXPECT_GT(dy - g.plot.y0, clear);
+  EXPECT_GT(g.plot.y1 - dy, clear);
+  EXPECT_GT(dx - g.plot.x0, clear);
+  // The grid's page box: the frame less 4 % of the grid's span on each side (1.08 spans in all).
+  const double gw = (g.plot.x1 - g.plot.x0) / 1.08, gh = (g.plot.y1 - g.plot.y0) / 1.08;
+  const Box grid{g.plot.x0 + 0.04 * gw, g.plot.x1 - 0.04 * gw, g.plot.y0 + 0.04 * gh, g.plot.y1 - 0.04 * gh};
+  EXPECT_NEAR(dy, grid.y0, 1e-6);  // still drawn at its value: the grid's bottom edge
+  for (const auto& poly : g.fills)
+    for (const auto& [x, y] : poly) {
+      EXPECT_GE(x, grid.x0 - 1e-6);
+      EXPECT_LE(y, grid.y1 + 1e-6);
+    }
+  for (const auto& b : g.line_labels) EXPECT_TRUE(dtes::test::inside(b, grid)) << b.x0 << " " << b.y0;
+  // The label, inside the frame, beside the cross and clear of every level label.
+  ASSERT_TRUE(g.design_label.has_value());
+  EXPECT_TRUE(dtes::test::inside(*g.design_label, g.plot));
+  EXPECT_LT(std::hypot((g.design_label->x0 + g.design_label->x1) / 2 - dx,
+                       (g.design_label->y0 + g.design_label->y1) / 2 - dy), 60);
+  for (const auto& b : g.line_labels) EXPECT_FALSE(dtes::test::overlaps(b, *g.design_label));
+  const auto texts = dtes::test::svg_texts(svg);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "design"), 1);
+  // The cross: black strokes over wider white ones through the design point.
+  const SvgFigure f = parse_svg_figure(svg);
+  int white = 0, black = 0;
+  for (const auto& l : f.lines) {
+    if (l.points.size() != 2) continue;
+    const double mx = (l.points[0].first + l.points[1].first) / 2, my = (l.points[0].second + l.points[1].second) / 2;
+    if (std::hypot(mx - dx, my - dy) > 0.5 || std::abs(l.points[0].first - l.points[1].first) < 1) continue;
+    if (l.stroke == "#FFFFFF" && l.width >= 4) ++white;
+    else if (l.stroke == "#000000" && l.width >= 1.5) ++black;
+  }
+  EXPECT_EQ(white, 2);
+  EXPECT_EQ(black, 2);
+  // A design inside the grid keeps the frame on the grid (no margin).
+  const auto inner = figure_geometry(grid_map({20, 0.3}));
+  EXPECT_NEAR(inner.polylines[0][0].first, inner.plot.x0 + 0.25 * (inner.plot.x1 - inner.plot.x0), 1e-6);
+}
+
+// Every inlined figure names its own clip paths: PLplot calls each figure's page box "text-clipping0", and the
+// page's first definition of an id is the one every reference finds.
+TEST(FigureLayout, HtmlFiguresUseTheirOwnClipPaths) {
+  Document d;
+  auto& s = d.add_section("S");
+  s.figure(cdf_with_legend("x"));
+  Figure wide = cdf_with_legend("noise: |ρ| < 0.098 (independent, 95 %) and then some more words");
+  wide.id = "wide";
+  s.figure(wide);
+  const std::string html = to_html(d, figure_svg);
+  std::map<std::string, int> defined;
+  const std::regex id_re(R"re(\sid="([^"]+)")re"), url_re(R"re(url\(#([^)]+)\))re");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), id_re); it != std::sregex_iterator(); ++it)
+    ++defined[(*it)[1].str()];
+  for (const auto& [id, n] : defined) EXPECT_EQ(n, 1) << id << " defined " << n << " times";
+  // Each figure's references resolve inside that figure.
+  std::size_t refs = 0;
+  for (std::size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1)) {
+    const std::string part = html.substr(at, html.find("</svg>", at) - at);
+    std::set<std::string> own;
+    for (auto it = std::sregex_iterator(part.begin(), part.end(), id_re); it != std::sregex_iterator(); ++it)
+      own.insert((*it)[1].str());
+    for (auto it = std::sregex_iterator(part.begin(), part.end(), url_re); it != std::sregex_iterator(); ++it, ++refs)
+      EXPECT_TRUE(own.count((*it)[1].str())) << (*it)[1].str();
+  }
+  EXPECT_GT(refs, 10u);
+  EXPECT_NE(html.find("id=\"fig-wide-text-clipping0\""), std::string::npos);
+}
