@@ -190,3 +190,17 @@ TEST(FigureLayout, HtmlFiguresUseTheirOwnClipPaths) {
   EXPECT_GT(refs, 10u);
   EXPECT_NE(html.find("id=\"fig-wide-text-clipping0\""), std::string::npos);
 }
+
+// TiPS's locus: 2.8 km across, 3.1 km up, its y label "z₂ − z_cm [m] (toward the Earth)". The label compared whole
+// with the x label's "[m]", the pair was not seen as one unit: x drawn under PLplot's "(x10³)", y in plain metres.
+TEST(FigureLayout, ALocusWithWordsAfterItsUnitReadsInKilometresOnBothAxes) {
+  Figure locus{"locus", "Subsatellite locus", "x₂ − x_cm [m]", "z₂ − z_cm [m] (toward the Earth)", {}, false, false,
+               true, "", {}};
+  locus.series = {Series{"subsatellite", {0, 2800, 0, -2800}, {0, 1400, 3100, 1400}}};
+  std::string svg;
+  figure_geometry(locus, &svg);
+  const auto texts = dtes::test::svg_texts(svg);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "x₂ − x_cm [km]"), 1);
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "z₂ − z_cm [km] (toward the Earth)"), 1);
+  for (const auto& t : texts) EXPECT_EQ(t.find("(x10"), std::string::npos) << t;
+}

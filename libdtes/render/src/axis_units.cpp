@@ -12,21 +12,25 @@
 
 namespace dtes::report::detail {
 
-namespace {
-
-// The label's unit: the text between its last " [" and the closing "]" that ends it ("minimum v₀ [m/s]" → "m/s").
+// The label's unit: the text between its last " [" and the "]" closing it ("minimum v₀ [m/s]" → "m/s"; a locus's
+// "z₂ − z_cm [m] (toward the Earth)" → "m": words may follow the unit).
 std::optional<std::string> label_unit(const std::string& label) {
-  if (label.empty() || label.back() != ']') return std::nullopt;
   const auto open = label.rfind(" [");
   if (open == std::string::npos) return std::nullopt;
-  return label.substr(open + 2, label.size() - open - 3);
+  const auto close = label.find(']', open);
+  if (close == std::string::npos) return std::nullopt;
+  return label.substr(open + 2, close - open - 2);
 }
 
-// The axis's label with `unit` for its own, and the same words in the title ("survival vs tether diameter D [m]").
+namespace {
+
+// The axis's label with `unit` for its own (the words after it kept), and the same words in the title ("survival
+// vs tether diameter D [m]").
 void relabel(Figure& f, bool x, const std::string& unit) {
   std::string& label = x ? f.x_label : f.y_label;
   const std::string before = label;
-  label.replace(label.rfind(" [") + 2, std::string::npos, unit + "]");
+  const auto open = label.rfind(" [") + 2;
+  label.replace(open, label.find(']', open) - open, unit);
   if (const auto at = f.title.find(before); at != std::string::npos) f.title.replace(at, before.size(), label);
 }
 

@@ -74,6 +74,8 @@ void draw_axis_labels(const std::string& x_label, const std::string& y_label, co
 // 10 km (not under PLplot's "(x10⁴)"): report::length_axis_unit decides, and the values and the label's unit are
 // converted together (axis_units.cpp). Log axes keep metres (their ticks are decades).
 void prefer_length_units(Figure& f);
+// The unit of an axis label "… [unit]" (words may follow: "z₂ − z_cm [m] (toward the Earth)"), if it has one.
+std::optional<std::string> label_unit(const std::string& label);
 // An axis's drawn extent, in its label's unit.
 struct AxisSpan {
   double lo = 0, hi = 0;

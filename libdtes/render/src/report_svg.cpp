@@ -311,8 +311,10 @@ void prefer_units_without_exponent(Figure& fig) {
   find_ranges(probe);
   const AxisSpan x{probe.xr.lo, probe.xr.hi}, y{probe.yr.lo, probe.yr.hi};
   const bool x_linear = !fig.log_x && !fig.x_dates, y_linear = !fig.log_y && fig.y_names.empty();
-  if (fig.equal_axes && x_linear && y_linear && fig.x_label.substr(fig.x_label.rfind(" [") + 1) ==
-                                                    fig.y_label.substr(fig.y_label.rfind(" [") + 1)) {
+  // Both axes in one unit, the words after it aside (a locus's y is "z₂ − z_cm [m] (toward the Earth)": compared
+  // whole, TiPS's 2.8 km locus kept metres with "(x10³)" under x only).
+  const auto x_unit = label_unit(fig.x_label);
+  if (fig.equal_axes && x_linear && y_linear && x_unit && x_unit == label_unit(fig.y_label)) {
     if (const auto c = unit_without_exponent(fig.x_label, {x, y})) {
       change_axis_unit(fig, true, *c);
       change_axis_unit(fig, false, *c);
