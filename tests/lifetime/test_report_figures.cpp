@@ -53,3 +53,26 @@ TEST(LifetimeFigures, ChosenAtmosphereOffTheLevelsKeepsItsLine) {
   EXPECT_FALSE(f.series.front().points);
   EXPECT_EQ(f.caption.find("open circles"), std::string::npos) << f.caption;
 }
+
+// The decay history's limit lines stand at the end of mission + 5 and + 25 years on a time axis from the epoch:
+// each is dated and the caption says where they count from (TiPS's "5-year limit" stood at 15 years unexplained).
+TEST(LifetimeFigures, DecayHistoryLimitLinesAreDatedFromTheEndOfMission) {
+  const Common c = lt_test::baseline_common();
+  Settings s = lt_test::settings_from(lt_test::level_section("moderate"), c);
+  const Result r = run(s, c);
+  report::Document doc;
+  add_report_section(doc, c, s, r);
+  const report::Figure* f = nullptr;
+  for (const auto& b : doc.sections.at(0).blocks)
+    if (const auto* fig = std::get_if<report::Figure>(&b); fig && fig->id == "lifetime_decay_history") f = fig;
+  ASSERT_NE(f, nullptr);
+  ASSERT_FALSE(f->markers.empty()) << "the moderate level's decay (about 5 years) reaches the 5-year limit";
+  const double eom_days = (r.end_of_mission_unix_s - r.epoch_unix_s) / 86400.0;
+  EXPECT_NEAR(f->markers[0].value, eom_days + 5 * 365.25, 1e-9);
+  const std::string date = format_utc_date(r.epoch_unix_s + f->markers[0].value * 86400);
+  EXPECT_EQ(f->markers[0].label, "5-year limit (" + date + ")");
+  EXPECT_NE(f->caption.find("dashed lines: the disposal limits, end of mission (" +
+                            format_utc_date(r.end_of_mission_unix_s) + ") + 5 years"),
+            std::string::npos)
+      << f->caption;
+}

@@ -201,15 +201,23 @@ void add_decay_history(report::Section& sec, const Result& r) {
     // The disposal limits where they fall within (or just past) the history, so the reader sees the margin.
     const double eom_days = (r.end_of_mission_unix_s - r.epoch_unix_s) / 86400.0;
     const double last_day = r.time_days.empty() ? 0 : r.time_days.back();
+    // Each dated, and the caption says where they count from: on a time axis from the epoch, TiPS's "5-year limit"
+    // stood at 15 years (its mission ends 10 years after the epoch) with nothing saying why.
+    std::string limits;
     for (int k = 0; k < kComplianceRules; ++k) {
       const double x = eom_days + kComplianceLimitYears[k] * 365.25;
-      if (x <= 1.5 * last_day)
-        f.markers.push_back({report::Marker::Axis::x, x, fmt::format("{}-year limit", num(kComplianceLimitYears[k]))});
+      if (x > 1.5 * last_day) continue;
+      const std::string date = format_utc_date(r.epoch_unix_s + x * 86400);
+      f.markers.push_back({report::Marker::Axis::x, x, fmt::format("{}-year limit ({})", num(kComplianceLimitYears[k]), date)});
+      limits += fmt::format("{}{} years", limits.empty() ? "" : " and + ", num(kComplianceLimitYears[k]));
     }
-    f.caption = fmt::format("{}; time from the epoch {}, re-entry on {}{}", r.history_basis,
+    if (!limits.empty())
+      limits = fmt::format("; dashed lines: the disposal limits, end of mission ({}) + {}",
+                           format_utc_date(r.end_of_mission_unix_s), limits);
+    f.caption = fmt::format("{}; time from the epoch {}, re-entry on {}{}{}", r.history_basis,
                             format_utc_date(r.epoch_unix_s),
                             format_utc_date(r.epoch_unix_s + (r.time_days.empty() ? 0 : r.time_days.back()) * 86400),
-                            history_caption_note(r));
+                            limits, history_caption_note(r));
     sec.figure(f);
     add_decay_history_table(sec, r);
     add_decay_history_by_date(sec, r);
