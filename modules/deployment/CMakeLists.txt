@@ -11,6 +11,7 @@ dtes_add_module(deployment
   src/output.cpp
   src/report.cpp
   src/report_closed_loop.cpp
+  src/flight_compare.cpp
   src/stability.cpp
   src/stability_compare.cpp
   src/verdict.cpp
@@ -21,6 +22,7 @@ dtes_add_module(deployment
   src/reel_tension_control.cpp
   src/reel_tracking.cpp
   src/settings_closed_loop.cpp
+  src/settings_observed.cpp
   src/settings_run_checks.cpp
   src/settings_detail.hpp
   src/law_phases.hpp

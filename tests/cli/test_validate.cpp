@@ -107,3 +107,17 @@ TEST(Validate, ADirectoryGivenAsAMissionSaysSo) {
   const auto d = temp_dir("dir");
   expect_input_error(dtes_run({"validate", d.string()}), "is a directory");
 }
+
+// A flight observation's precision that cannot be read (/deployment/observed, MODEL.md §6.1): exit 2 naming the
+// JSON path, from `validate` and from `deploy`, which writes nothing.
+TEST(Validate, FlightPrecisionErrorExits2) {
+  const std::string yes2 = std::string(DTES_SOURCE_DIR) + "/mission_configs/yes2.json";
+  expect_input_error(dtes_run({"validate", yes2, "--set",
+                               "/deployment/observed/swing_deg={\"value\":10,\"upper_bound\":12}"}),
+                     "/deployment/observed/swing_deg/upper_bound");
+  const fs::path out = temp_dir("flight_precision") / "d.csv";
+  expect_input_error(dtes_run({"deploy", yes2, "--csv", out.string(), "--set",
+                               "/deployment/observed/final_length_m={\"value\":3400,\"tolerance\":-20}"}),
+                     "/deployment/observed/final_length_m/tolerance");
+  EXPECT_FALSE(fs::exists(out));
+}

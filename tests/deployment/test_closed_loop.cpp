@@ -295,7 +295,7 @@ TEST(ClosedLoop, DeployerAndObservedInputErrorsNameThePath) {
   ASSERT_EQ(r.flight_comparison.size(), 2u);
   EXPECT_EQ(r.flight_comparison[0].quantity, "final length");
   EXPECT_EQ(r.flight_comparison[0].model, 20000.0);
-  EXPECT_TRUE(r.flight_comparison[1].upper_bound);
+  EXPECT_TRUE(r.flight_comparison[1].upper_bound());
   EXPECT_EQ(r.flight_comparison[1].model, std::abs(r.final_exit_velocity_m_s));
 }
 

@@ -19,6 +19,39 @@ nlohmann::json to_json(const LinearTheory& lt) {
           {"settling_offset_m", opt(lt.settling_offset_m)}};
 }
 
+namespace {
+
+// The flight rows (with the flight's stated precision) and the verdict against the flight (flight.hpp).
+void add_flight_json(nlohmann::json& j, const Result& r) {
+  if (!r.flight_comparison.empty()) {
+    nlohmann::json f = nlohmann::json::array();
+    // null: the flight states no precision for the figure (no within/outside to say).
+    auto if_precise = [](const FlightComparison& x, nlohmann::json v) { return x.has_precision() ? v : nullptr; };
+    for (const FlightComparison& x : r.flight_comparison)
+      f.push_back({{"quantity", x.quantity}, {"key", x.key}, {"unit", x.unit}, {"flight", x.flight},
+                   {"model", x.model}, {"difference", x.difference()}, {"flight_is_upper_bound", x.upper_bound()},
+                   {"within_bound", x.upper_bound() ? nlohmann::json(x.within_bound()) : nlohmann::json(nullptr)},
+                   {"flight_tolerance", x.tolerance > 0 ? nlohmann::json(x.tolerance) : nlohmann::json(nullptr)},
+                   {"within_flight_precision", if_precise(x, x.within_precision())},
+                   {"outside_by", if_precise(x, x.outside_by())}, {"reading", x.reading}, {"basis", x.basis}});
+    j["flight_comparison"] = f;
+  }
+  if (r.flight_verdict) {
+    const FlightVerdictComparison& c = *r.flight_verdict;
+    nlohmann::json informed = nlohmann::json::array(), not_observed = nlohmann::json::array();
+    for (const InformedCriterion& i : c.informed)
+      informed.push_back({{"criterion", i.criterion}, {"informed_by", i.informed_by}});
+    for (const VerdictReason& x : c.not_observed)
+      not_observed.push_back({{"criterion", x.criterion}, {"level", verdict_level_name(x.level)}});
+    const nlohmann::json level = c.model_level ? nlohmann::json(verdict_level_name(*c.model_level)) : nullptr;
+    j["flight_verdict"] = {{"flight_outcome", c.flight_outcome}, {"informed", informed},
+                           {"model_level_on_informed", level}, {"disagree", c.disagree},
+                           {"not_observed_in_flight", not_observed}};
+  }
+}
+
+}  // namespace
+
 nlohmann::json to_json(const Result& r) {
   nlohmann::json j;
   j["dimensions"] = r.dimensions;
@@ -98,15 +131,7 @@ nlohmann::json to_json(const Result& r) {
                         {"t_spool_locked_s", c.spool_locked ? nlohmann::json(c.t_spool_locked_s) : nlohmann::json(nullptr)}};
     if (c.linear) j["linear_theory"] = to_json(*c.linear);
   }
-  if (!r.flight_comparison.empty()) {
-    nlohmann::json f = nlohmann::json::array();
-    for (const FlightComparison& x : r.flight_comparison)
-      f.push_back({{"quantity", x.quantity}, {"unit", x.unit}, {"flight", x.flight}, {"model", x.model},
-                   {"difference", x.difference()}, {"flight_is_upper_bound", x.upper_bound},
-                   {"within_bound", x.upper_bound ? nlohmann::json(x.within_bound()) : nlohmann::json(nullptr)},
-                   {"basis", x.basis}});
-    j["flight_comparison"] = f;
-  }
+  add_flight_json(j, r);
   j["breaking_load_N"] = r.breaking_load_N;
   j["tension_margin"] = r.max_tension_N > 0 ? nlohmann::json(r.breaking_load_N / r.max_tension_N) : nlohmann::json(nullptr);
   j["steps"] = r.steps;

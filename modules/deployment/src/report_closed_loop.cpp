@@ -1,5 +1,6 @@
 // The closed-loop part of the "Deployment" report section (closed_loop.hpp): law and actuator limits, time at a
-// limit, the linearised closed loop's roots and decay times, and the flight comparison (flight, model, difference).
+// limit, the linearised closed loop's roots and decay times, and the flight comparison (flight with its stated
+// precision, model, difference; flight_compare.cpp builds the rows and the verdict sentence).
 #include <fmt/format.h>
 
 #include <cmath>
@@ -8,30 +9,6 @@
 #include "dtes/deployment/deployment.hpp"
 
 namespace dtes::deployment {
-
-std::vector<FlightComparison> compare_with_flight(const ObservedDeployment& ob, const Result& r) {
-  std::vector<FlightComparison> out;
-  const double deg = 180.0 / constants::pi;
-  if (ob.final_length_m > 0)
-    out.push_back({"final length", "m", ob.final_length_m, r.final_free_length_m, false,
-                   "free length at the end of the run"});
-  if (ob.deployment_time_s > 0 && r.t_deployed_s >= 0)
-    out.push_back({"deployment time", "s", ob.deployment_time_s, r.t_deployed_s, false,
-                   "free length within 0.5 % of its final value, or the spool locking"});
-  if (ob.max_libration_deg >= 0)
-    out.push_back({"libration after deployment", "deg", ob.max_libration_deg, r.libration_amplitude_rad * deg, true,
-                   fmt::format("max |θ| after the nominal end of deployment (over the whole run, short-tether "
-                               "phase included: {:.1f} deg)", r.max_libration_rad * deg)});
-  if (ob.swing_deg >= 0)
-    out.push_back({"swing at the end of deployment", "deg", ob.swing_deg, r.libration_amplitude_rad * deg, false,
-                   "max |θ| after the nominal end of deployment"});
-  if (ob.final_speed_m_s >= 0)
-    out.push_back({"final tether speed", "m/s", ob.final_speed_m_s, std::abs(r.final_exit_velocity_m_s), true,
-                   fmt::format("|l̇₀|, the tether's speed at the deployer, at the nominal end of deployment (the "
-                               "body distance rate l̇ there, axial oscillation included: {:.4f} m/s)",
-                               r.final_length_rate_m_s)});
-  return out;
-}
 
 void add_closed_loop_report(report::Section& sec, const Settings& s, const Result& r) {
   using report::num;
@@ -76,26 +53,18 @@ void add_closed_loop_report(report::Section& sec, const Settings& s, const Resul
     report::Table f;
     f.caption = fmt::format("Flight vs model ({})", s.observed ? s.observed->source : "");
     f.header = {"quantity", "flight", "model", "difference (model − flight)", "model basis"};
+    std::vector<std::string> readings;
     for (const FlightComparison& x : r.flight_comparison) {
-      std::string diff = num(x.difference(), 3) + " " + x.unit;
-      if (x.upper_bound) diff += x.within_bound() ? " (within the flight's bound)" : " (outside the flight's bound)";
-      else if (x.flight != 0) {
-        // Signed, with a Unicode minus (num's); 2 significant digits: the flights' references are read off plots.
-        const double pct = 100.0 * x.difference() / x.flight;
-        diff += fmt::format(" ({}{} %)", pct > 0 ? "+" : "", num(pct, 2));
-      }
-      f.rows.push_back({x.quantity, (x.upper_bound ? "< " : "") + num(x.flight, 4) + " " + x.unit,
-                        num(x.model, 4) + " " + x.unit, diff, x.basis});
+      f.rows.push_back({x.quantity, flight_figure_text(x), num(x.model, 4) + " " + x.unit, flight_difference_text(x),
+                        x.basis});
+      if (!x.reading.empty()) readings.push_back(fmt::format("{} {} — {}", x.quantity, flight_figure_text(x), x.reading));
     }
     sec.table(f);
+    // The precision a row is judged by is a reading of the source's words, an assumption: said as one.
+    if (!readings.empty())
+      sec.note(fmt::format("Flight precision as read from the source: {}.", fmt::join(readings, "; ")));
   }
-  if (s.observed && !s.observed->outcome.empty()) {
-    const bool agree = s.observed->outcome == verdict_level_name(r.verdict.level);
-    sec.note(fmt::format("Deployment verdict (MODEL.md §6.1) against the flight: the flight was {} ({}); the model's "
-                         "verdict is {}{}.",
-                         s.observed->outcome, s.observed->outcome_basis, verdict_summary(r.verdict),
-                         agree ? ", the same" : " — the model and the flight disagree: see the criteria above"));
-  }
+  if (s.observed && r.flight_verdict) sec.note(flight_verdict_text(*s.observed, *r.flight_verdict, r.verdict));
 }
 
 }  // namespace dtes::deployment

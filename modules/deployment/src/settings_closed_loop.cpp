@@ -1,5 +1,5 @@
-// /deployment/law for the closed-loop kinds and the passive deployer, and /deployment/observed (README "JSON
-// section"; closed_loop.hpp). Every error names its JSON path; the stability condition of the linearised closed
+// /deployment/law for the closed-loop kinds and the passive deployer (README "JSON section"; closed_loop.hpp;
+// /deployment/observed is read in settings_observed.cpp). Every error names its JSON path; the stability condition of the linearised closed
 // loop is checked here (an unstable gain set is an input error naming the gain).
 #include <fmt/format.h>
 
@@ -124,24 +124,6 @@ void parse_closed_loop_law(JsonObject& o, const std::string& kind, Settings& s, 
   const DeploymentLaw* reference = reference_law(c);
   s.law = reference ? *reference : DeploymentLaw::fixed_length(c.initial_length_m);
   s.closed_loop = c;
-}
-
-ObservedDeployment parse_observed(JsonObject o) {
-  ObservedDeployment ob;
-  // Each observation is optional: one the flight did not report is not compared (−1 inside, never shown).
-  auto observed = [](const Doc& d) { return Doc{d.meaning, "optional (not compared when absent)"}; };
-  ob.final_length_m = o.number_or("final_length_m", -1, Bound::positive(), observed(doc::final_length_m));
-  ob.deployment_time_s = o.number_or("deployment_time_s", -1, Bound::positive(), observed(doc::deployment_time_s));
-  ob.max_libration_deg = o.number_or("max_libration_deg", -1, Bound::non_negative(), observed(doc::max_libration_deg));
-  ob.final_speed_m_s = o.number_or("final_speed_m_s", -1, Bound::non_negative(), observed(doc::final_speed_m_s));
-  ob.swing_deg = o.number_or("swing_deg", -1, Bound::non_negative(), observed(doc::swing_deg));
-  ob.source = o.string("source", doc::source);
-  ob.outcome = o.choice_or("outcome", {"nominal", "marginal", "fails"}, "", doc::outcome);
-  ob.outcome_basis = o.string_or("outcome_basis", "", doc::outcome_basis);
-  if (!ob.outcome.empty() && ob.outcome_basis.empty())
-    o.fail("outcome_basis", "missing: say why the flight's deployment counts as \"" + ob.outcome + "\"");
-  o.finish();
-  return ob;
 }
 
 }  // namespace dtes::deployment::detail

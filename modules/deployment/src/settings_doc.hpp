@@ -38,11 +38,22 @@ inline const Doc linear_density_kg_m{"ρ of the wound tether", "from /tether (0:
 inline const Doc core_radius_ratio_squared{"(core radius / full spool radius)²: g(L) of the unwinding"};
 inline const Doc brake_turns_max{"the most brake turns the schedule may ask"};
 inline const Doc observed{"flight facts: the report prints flight, model and difference"};
-inline const Doc max_libration_deg{"the flight's largest libration after deployment, compared with the model's"};
-inline const Doc final_speed_m_s{"the flight's exit speed at the end of deployment"};
-inline const Doc swing_deg{"the flight's swing angle at the end of deployment"};
+inline const Doc max_libration_deg{"the flight's largest libration after deployment, compared with the model's "
+                                   "(informs the verdict's final_libration)"};
+inline const Doc final_speed_m_s{"the flight's exit speed at the end of deployment (informs spool_exhaustion)"};
+inline const Doc swing_deg{"the flight's swing angle at the end of deployment (informs final_libration)"};
+inline const Doc observed_value{"the flight's figure, in the quantity's unit", "this or `upper_bound`"};
+inline const Doc observed_tolerance{"± the precision the source states for the figure (same unit; \"within ~20 m\": "
+                                    "20); the table says whether the model lies within it", "none stated"};
+inline const Doc observed_upper_bound{"the source's \"less than\" figure (\"< 4°\": 4); the table says whether the "
+                                      "model meets it", "this or `value`"};
+inline const Doc observed_reading{"how the precision was read from the source's words (printed under the table)"};
 inline const Doc source{"where the flight facts come from"};
-inline const Doc outcome{"the flight in the verdict's terms, printed beside the model's verdict"};
+inline const Doc outcome{"the flight in the verdict's terms, compared with the model's verdict on the criteria the "
+                         "flight informs (MODEL.md §6.1)"};
 inline const Doc outcome_basis{"why the flight is judged so"};
+inline const Doc outcome_informs{"verdict criteria (/deployment/verdict keys: final_libration, recontact, ...) the "
+                                 "outcome speaks for beyond those its quantities measure; the model's other criteria "
+                                 "not met are reported as not observed in flight", "none"};
 
 }  // namespace dtes::deployment::doc

@@ -383,6 +383,8 @@ Result run(const Settings& s, const Common& common) {
     measure_deployment_end(rb);
     rb.orbital_period_s = 2 * constants::pi / common.orbit.rate_rad_s;
     rb.verdict = assess_deployment(rb, s.verdict, deployer, common.is_paper_case());
+    if (s.observed && !s.observed->outcome.empty())
+      rb.flight_verdict = compare_verdict_with_flight(*s.observed, rb.verdict);
     return rb;
   }
   Result r = s.dimensions == 3 ? simulate<3>(s, common) : simulate<2>(s, common);
@@ -401,6 +403,8 @@ Result run(const Settings& s, const Common& common) {
     r.undamped_tension_half_range_N = ru.on_station_tension_half_range_N;
   }
   r.verdict = assess_deployment(r, s.verdict, deployer, common.is_paper_case());
+  if (s.observed && !s.observed->outcome.empty())
+    r.flight_verdict = compare_verdict_with_flight(*s.observed, r.verdict);
   return r;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dtes/deployment/controllers.hpp"
+#include "dtes/deployment/flight.hpp"
 #include "dtes/deployment/law.hpp"
 
 namespace dtes {
@@ -41,31 +42,11 @@ bool is_passive(const ClosedLoopSettings& s);
 const DeployerSettings* deployer_of(const ClosedLoopSettings& s);
 const DeploymentLaw* reference_law(const ClosedLoopSettings& s);
 
-// Flight facts to compare with (`/deployment/observed`, FLIGHTS.md); a negative value: not given.
-struct ObservedDeployment {
-  double final_length_m = -1, deployment_time_s = -1, max_libration_deg = -1, final_speed_m_s = -1;
-  double swing_deg = -1;  // libration at the end of deployment (YES2 stage 1)
-  std::string source;
-  // The flight's outcome in the deployment verdict's terms (MODEL.md §6.1: "nominal", "marginal", "fails"; "" not
-  // given) and why, printed beside the model's verdict.
-  std::string outcome, outcome_basis;
-};
-
 // Δl = 3 l_r δ/(a − 3), δ = (l_r/R)(M₁ − M₂)/M (LinearTheory::settling_offset_m).
 double gravity_gradient_settling_offset_m(double gain_length, double reference_length_m, double orbit_radius_m,
                                           double main_mass_kg, double sub_mass_kg);
 // For tension_control, length_rate_control and reference_tracking (with its a, b); none for the others.
 std::optional<LinearTheory> linear_theory(const ClosedLoopSettings& s, double orbit_rate_rad_s);
-
-// One flight fact against the model (Result::flight_comparison; FLIGHTS.md "what a serious comparison reports").
-struct FlightComparison {
-  std::string quantity, unit;
-  double flight = 0, model = 0;
-  bool upper_bound = false;  // the flight states "less than" (SEDS-2's libration and final speed)
-  std::string basis;         // which model number it is compared with
-  double difference() const { return model - flight; }
-  bool within_bound() const { return model <= flight; }
-};
 
 // What a closed-loop run adds to Result.
 struct ClosedLoopReport {

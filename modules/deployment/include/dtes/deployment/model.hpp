@@ -147,6 +147,8 @@ struct Result {
   double t_deployed_s = -1;
   std::optional<ClosedLoopReport> closed_loop;  // closed-loop laws and the deployer only
   std::vector<FlightComparison> flight_comparison;  // with /deployment/observed
+  // With /deployment/observed/outcome: the verdict against the flight on the criteria the flight informs.
+  std::optional<FlightVerdictComparison> flight_verdict;
   double out_of_plane_amplitude_rad = 0;  // max |φ| for t >= t_deploy_end_s
   // 3-D: max angle between the tether and the local vertical for t >= t_deploy_end_s, acos(cos θ cos φ) (≥ |θ| and
   // |φ| while |θ| ≤ 90°, ≥ 90° beyond; the verdict's final libration in 3-D). 2-D: the in-plane amplitude.
