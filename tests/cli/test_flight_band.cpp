@@ -21,7 +21,7 @@ dep::FlightComparison fact(const std::string& q, double flight, double model, bo
   f.unit = "m";
   f.flight = flight;
   f.model = model;
-  f.upper_bound = bound;
+  f.kind = bound ? dep::ObservedQuantity::Kind::upper_bound : dep::ObservedQuantity::Kind::value;
   return f;
 }
 
@@ -50,14 +50,17 @@ double deployed_fact(const std::string& quantity, const std::string& set) {
 TEST(FlightBand, StatisticsPlaceTheFlightAmongTheSamples) {
   dep::Result nominal;
   nominal.flight_comparison = {fact("final length", 30, 31, false), fact("libration", 40, 2, true)};
-  std::vector<std::vector<dep::FlightComparison>> samples;
-  std::vector<dep::VerdictLevel> verdicts;
+  nominal.flight_comparison[0].tolerance = 10;  // "30 ± 10": samples 20..40 lie within it
+  std::vector<dtes::cli::BandSample> samples;
   for (int k = 1; k <= 100; ++k) {
-    samples.push_back({fact("final length", 30, k, false), fact("libration", 40, k, true)});
-    verdicts.push_back(k <= 70 ? dep::VerdictLevel::nominal : k <= 90 ? dep::VerdictLevel::marginal
-                                                                        : dep::VerdictLevel::fails);
+    dtes::cli::BandSample x;
+    x.facts = {fact("final length", 30, k, false), fact("libration", 40, k, true)};
+    x.verdict = k <= 70 ? dep::VerdictLevel::nominal : k <= 90 ? dep::VerdictLevel::marginal : dep::VerdictLevel::fails;
+    // On the informed criterion: nominal in samples 1..60 (the other failures are on criteria not observed).
+    x.informed_level = k <= 60 ? dep::VerdictLevel::nominal : dep::VerdictLevel::fails;
+    samples.push_back(x);
   }
-  const auto b = dtes::cli::flight_band_statistics({}, nominal, "nominal", samples, verdicts);
+  const auto b = dtes::cli::flight_band_statistics({}, nominal, "nominal", "final_libration", samples);
   ASSERT_EQ(b.quantities.size(), 2u);
   const auto& len = b.quantities[0];
   EXPECT_DOUBLE_EQ(len.nominal, 31);
@@ -69,12 +72,18 @@ TEST(FlightBand, StatisticsPlaceTheFlightAmongTheSamples) {
   EXPECT_EQ(len.at_or_below.successes, 30u);
   EXPECT_NEAR(len.at_or_below.low, 0.21895, 2e-5);
   EXPECT_NEAR(len.at_or_below.high, 0.39585, 2e-5);
+  EXPECT_EQ(len.within_precision.successes, 21u);
+  EXPECT_EQ(len.within_precision.n, 100u);
+  EXPECT_EQ(b.quantities[1].within_precision.n, 0u);  // a bound has no tolerance
   EXPECT_TRUE(b.quantities[1].upper_bound);
   EXPECT_DOUBLE_EQ(b.quantities[1].at_or_below.p, 0.40);  // the bound "< 40" met by samples 1..40
   EXPECT_EQ(b.nominal, 70u);
   EXPECT_EQ(b.marginal, 20u);
   EXPECT_EQ(b.fails, 10u);
-  EXPECT_DOUBLE_EQ(b.outcome_matched.p, 0.70);
+  EXPECT_DOUBLE_EQ(b.outcome_matched.p, 0.60);
+  // Nothing informed: the outcome is not compared.
+  for (auto& x : samples) x.informed_level.reset();
+  EXPECT_EQ(dtes::cli::flight_band_statistics({}, nominal, "nominal", "", samples).outcome_matched.n, 0u);
 }
 
 // A band whose one input can take only the mission's own value is the mission's run in every sample: the reruns

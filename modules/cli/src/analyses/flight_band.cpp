@@ -108,15 +108,24 @@ std::string placement(const FlightBandQuantity& q) {
   const std::string ci = fmt::format("95 % interval {}–{} %", num(100 * p.low, 2), num(100 * p.high, 2));
   if (q.upper_bound)
     return fmt::format("the model meets the bound in {} % of the samples ({})", num(100 * p.p, 3), ci);
-  if (p.successes == 0) return "below every sample (outside the band)";
-  if (p.successes == p.n) return "above every sample (outside the band)";
+  const BandProportion& w = q.within_precision;
+  const std::string within =
+      w.n == 0 ? ""
+               : fmt::format("; within the flight's ±{} {} in {} % of the samples (95 % interval {}–{} %)",
+                             num(q.tolerance), q.unit, num(100 * w.p, 3), num(100 * w.low, 2), num(100 * w.high, 2));
+  if (p.successes == 0) return "below every sample (outside the band)" + within;
+  if (p.successes == p.n) return "above every sample (outside the band)" + within;
   const bool inside = q.flight >= q.p05 && q.flight <= q.p95;
-  return fmt::format("at the band's {} % point ({} the 5–95 % band)", num(100 * p.p, 2),
-                     inside ? "inside" : "outside");
+  return fmt::format("at the band's {} % point ({} the 5–95 % band){}", num(100 * p.p, 2),
+                     inside ? "inside" : "outside", within);
 }
 
+// The flight is outside the model's band: a bound met by fewer than 5 % of the samples; a figure with a stated
+// precision that fewer than 5 % of the samples reach within it; a bare figure outside the 5–95 % band.
 bool outside_band(const FlightBandQuantity& q) {
-  return q.upper_bound ? q.at_or_below.p < 0.05 : (q.flight < q.p05 || q.flight > q.p95);
+  if (q.upper_bound) return q.at_or_below.p < 0.05;
+  if (q.within_precision.n > 0) return q.within_precision.p < 0.05;
+  return q.flight < q.p05 || q.flight > q.p95;
 }
 
 void add_band_section(report::Document& doc, const FlightBandResult& b) {
@@ -127,7 +136,7 @@ void add_band_section(report::Document& doc, const FlightBandResult& b) {
                           b.settings.seed);
   t.header = {"quantity", "flight", "model (the mission's run)", "model 5 / 50 / 95 %", "the flight in the band"};
   for (const FlightBandQuantity& q : b.quantities)
-    t.rows.push_back({q.quantity, (q.upper_bound ? "< " : "") + quantity_value(q.flight, q.unit),
+    t.rows.push_back({q.quantity, q.flight_text,
                       quantity_value(q.nominal, q.unit),
                       fmt::format("{} / {} / {} {}", num(q.p05, 4), num(q.p50, 4), num(q.p95, 4), q.unit),
                       placement(q)});
@@ -135,9 +144,12 @@ void add_band_section(report::Document& doc, const FlightBandResult& b) {
     t.rows.push_back({"deployment verdict", b.flight_outcome, "",
                       fmt::format("nominal {}, marginal {}, fails {} of {}", b.nominal, b.marginal, b.fails,
                                   b.settings.samples),
-                      fmt::format("the flight's outcome in {} % of the samples (95 % interval {}–{} %)",
-                                  num(100 * b.outcome_matched.p, 3), num(100 * b.outcome_matched.low, 2),
-                                  num(100 * b.outcome_matched.high, 2))});
+                      b.outcome_matched.n == 0
+                          ? std::string("not compared: the flight informs no verdict criterion")
+                          : fmt::format("on what the flight informs ({}), the flight's outcome in {} % of the samples "
+                                        "(95 % interval {}–{} %)",
+                                        b.informed_criteria, num(100 * b.outcome_matched.p, 3),
+                                        num(100 * b.outcome_matched.low, 2), num(100 * b.outcome_matched.high, 2))});
   sec.table(t);
   const std::string inputs = fmt::format("{}", fmt::join(b.settings.inputs, ", "));
   sec.note(fmt::format("Model band (/deployment/observed/model_band): the deployment rerun with the reconstruction's "
@@ -154,8 +166,10 @@ nlohmann::json band_json(const FlightBandResult& b) {
   nlohmann::json q = nlohmann::json::array();
   for (const FlightBandQuantity& x : b.quantities)
     q.push_back({{"quantity", x.quantity}, {"unit", x.unit}, {"flight", x.flight}, {"upper_bound", x.upper_bound},
-                 {"nominal", x.nominal}, {"p05", x.p05}, {"p50", x.p50}, {"p95", x.p95}, {"min", x.min},
+                 {"flight_tolerance", x.tolerance}, {"nominal", x.nominal}, {"p05", x.p05}, {"p50", x.p50}, {"p95", x.p95}, {"min", x.min},
                  {"max", x.max}, {"at_or_below_flight", proportion_json(x.at_or_below)},
+                 {"within_flight_precision", x.within_precision.n > 0 ? proportion_json(x.within_precision)
+                                                                       : nlohmann::json(nullptr)},
                  {"outside_band", outside_band(x)}});
   nlohmann::json j = {{"samples", b.settings.samples}, {"seed", b.settings.seed},
                       {"design", b.settings.latin_hypercube ? "lhs" : "mc"}, {"inputs", b.settings.inputs},
@@ -163,7 +177,8 @@ nlohmann::json band_json(const FlightBandResult& b) {
                       {"verdicts", {{"nominal", b.nominal}, {"marginal", b.marginal}, {"fails", b.fails}}}};
   if (!b.flight_outcome.empty()) {
     j["flight_outcome"] = b.flight_outcome;
-    j["outcome_matched"] = proportion_json(b.outcome_matched);
+    j["informed_criteria"] = b.informed_criteria;
+    j["outcome_matched"] = b.outcome_matched.n > 0 ? proportion_json(b.outcome_matched) : nlohmann::json(nullptr);
   }
   return j;
 }
@@ -172,40 +187,46 @@ FlightBandResult run_band(const Mission& m, const FlightBandSettings& s, const d
                           const RunContext& ctx) {
   const SampleDesign design = design_of(s);
   const SamplePlan plan(design);
-  std::vector<std::vector<deployment::FlightComparison>> samples(s.samples);
-  std::vector<deployment::VerdictLevel> verdicts(s.samples);
+  std::vector<BandSample> samples(s.samples);
   parallel_for(
       s.samples,
       [&](std::size_t j) {
         const Mission mj = band_mission(m, design, plan, j);
         const deployment::Result r = deployment::run(*mj.deployment, mj.common);
-        samples[j] = r.flight_comparison;
-        verdicts[j] = r.verdict.level;
+        samples[j].facts = r.flight_comparison;
+        samples[j].verdict = r.verdict.level;
+        samples[j].informed_level = deployment::compare_verdict_with_flight(*mj.deployment->observed, r.verdict).model_level;
       },
       ctx.threads);
-  return flight_band_statistics(s, nominal, m.deployment->observed->outcome, samples, verdicts);
+  const deployment::ObservedDeployment& ob = *m.deployment->observed;
+  std::vector<std::string> informed;
+  for (const auto& c : deployment::compare_verdict_with_flight(ob, nominal.verdict).informed)
+    informed.push_back(fmt::format("{} (from {})", c.criterion, c.informed_by));
+  return flight_band_statistics(s, nominal, ob.outcome, fmt::format("{}", fmt::join(informed, ", ")), samples);
 }
 
 }  // namespace
 
 FlightBandResult flight_band_statistics(const FlightBandSettings& s, const deployment::Result& nominal,
-                                        const std::string& flight_outcome,
-                                        const std::vector<std::vector<deployment::FlightComparison>>& samples,
-                                        const std::vector<deployment::VerdictLevel>& verdicts) {
+                                        const std::string& flight_outcome, const std::string& informed,
+                                        const std::vector<BandSample>& samples) {
   FlightBandResult b;
   b.settings = s;
   b.flight_outcome = flight_outcome;
+  b.informed_criteria = informed;
   for (std::size_t i = 0; i < nominal.flight_comparison.size(); ++i) {
     const deployment::FlightComparison& f = nominal.flight_comparison[i];
     FlightBandQuantity q;
     q.quantity = f.quantity;
     q.unit = f.unit;
     q.flight = f.flight;
-    q.upper_bound = f.upper_bound;
+    q.upper_bound = f.upper_bound();
+    q.tolerance = f.upper_bound() ? 0 : f.tolerance;
+    q.flight_text = deployment::flight_figure_text(f);
     q.nominal = f.model;
     std::vector<double> x;
     for (const auto& sample : samples)
-      for (const auto& c : sample)
+      for (const auto& c : sample.facts)
         if (c.quantity == f.quantity) x.push_back(c.model);
     std::sort(x.begin(), x.end());
     q.p05 = quantile_sorted(x, 0.05);
@@ -215,14 +236,21 @@ FlightBandResult flight_band_statistics(const FlightBandSettings& s, const deplo
     q.max = x.empty() ? NAN : x.back();
     const auto below = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), f.flight) - x.begin());
     q.at_or_below = proportion(below, x.size());
+    if (q.tolerance > 0) {
+      const auto within = std::count_if(x.begin(), x.end(), [&](double v) { return std::abs(v - f.flight) <= q.tolerance; });
+      q.within_precision = proportion(static_cast<std::size_t>(within), x.size());
+    }
     b.quantities.push_back(q);
   }
-  std::size_t matched = 0;
-  for (deployment::VerdictLevel v : verdicts) {
+  std::size_t matched = 0, compared = 0;
+  for (const BandSample& x : samples) {
+    const deployment::VerdictLevel v = x.verdict;
     (v == deployment::VerdictLevel::nominal ? b.nominal : v == deployment::VerdictLevel::marginal ? b.marginal : b.fails)++;
-    if (deployment::verdict_level_name(v) == flight_outcome) ++matched;
+    if (!x.informed_level) continue;
+    ++compared;
+    if (deployment::verdict_level_name(*x.informed_level) == flight_outcome) ++matched;
   }
-  if (!flight_outcome.empty()) b.outcome_matched = proportion(matched, verdicts.size());
+  if (!flight_outcome.empty() && compared > 0) b.outcome_matched = proportion(matched, compared);
   return b;
 }
 
@@ -232,7 +260,7 @@ AnalysisDescriptor flight_band_descriptor() {
   d.command = "flight-band";
   d.summary = "The model's band against a flight: the deployment rerun over a sample of the reconstruction's "
               "uncertain inputs, each flight fact placed in the band (percentile, or the probability of meeting a "
-              "bound), the flight's outcome among the samples' verdicts.";
+              "bound), the flight's outcome among the samples' verdicts on the criteria it informs.";
   d.usage = "[--json]           the deployment over the reconstruction's uncertain inputs against the flight";
   // Its settings sit in /deployment/observed (the deployment module keeps the key for it).
   d.parse = [](Mission& m, JsonObject&) {
@@ -265,8 +293,8 @@ AnalysisDescriptor flight_band_descriptor() {
     for (const FlightBandQuantity& q : r.flight_band->quantities)
       if (outside_band(q))
         w.push_back({"flight_outside_model_band",
-                     fmt::format("the flight's {} ({}{}) lies outside the model's band: {}", q.quantity,
-                                 q.upper_bound ? "< " : "", quantity_value(q.flight, q.unit), placement(q)),
+                     fmt::format("the flight's {} ({}) lies outside the model's band: {}", q.quantity, q.flight_text,
+                                 placement(q)),
                      kBandPath});
   };
   d.in_sweep_by_default = false;  // dozens of deployments per point

@@ -7,6 +7,7 @@
 // probability that the model meets it, with its Wilson interval; likewise the flight's outcome among the samples'
 // deployment verdicts.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,15 @@ struct FlightBandQuantity {
   std::string quantity, unit;
   double flight = 0;
   bool upper_bound = false;  // the flight states "less than"
+  double tolerance = 0;      // ± the flight's stated precision (0: none stated)
+  std::string flight_text;   // the table's flight figure ("~3400 m (±20)", "< 4 deg")
   double nominal = 0;        // the mission's own run
   double p05 = 0, p50 = 0, p95 = 0, min = 0, max = 0;
   // The fraction of samples at or below the flight's value: the flight's percentile in the model's band (a value), or
   // the probability that the model meets the flight's bound (a bound), with its 95 % Wilson interval.
   BandProportion at_or_below;
+  // With a stated precision: the fraction of samples within the flight's value ± tolerance (n = 0 without one).
+  BandProportion within_precision;
 };
 
 struct FlightBandResult {
@@ -46,14 +51,23 @@ struct FlightBandResult {
   std::vector<FlightBandQuantity> quantities;
   std::string flight_outcome;  // the flight's outcome in the verdict's terms ("" not given)
   std::size_t nominal = 0, marginal = 0, fails = 0;  // the samples' deployment verdicts
-  BandProportion outcome_matched;  // samples whose verdict is the flight's outcome (n = 0 when no outcome is given)
+  // The flight's outcome against each sample's verdict on the criteria the flight informs (MODEL.md §6.1 "Against
+  // a flight"): the samples whose level there is the flight's outcome (n = 0: no outcome, or no criterion informed).
+  std::string informed_criteria;  // "final_libration (from swing_deg)", ... ("" none)
+  BandProportion outcome_matched;
 };
 
-// The band over the samples' flight comparisons (each the list deployment::compare_with_flight makes, in the
-// nominal run's order); `nominal` is the mission's own run. Pure: the tests feed it constructed samples.
+// One rerun as the band reads it: its flight comparison (deployment::compare_with_flight's list), its verdict and
+// that verdict's level on the criteria the flight informs (none: nothing informed).
+struct BandSample {
+  std::vector<deployment::FlightComparison> facts;
+  deployment::VerdictLevel verdict = deployment::VerdictLevel::nominal;
+  std::optional<deployment::VerdictLevel> informed_level;
+};
+// The band over the samples; `nominal` is the mission's own run, `informed` the criteria the flight informs (text).
+// Pure: the tests feed it constructed samples.
 FlightBandResult flight_band_statistics(const FlightBandSettings& s, const deployment::Result& nominal,
-                                        const std::string& flight_outcome,
-                                        const std::vector<std::vector<deployment::FlightComparison>>& samples,
-                                        const std::vector<deployment::VerdictLevel>& verdicts);
+                                        const std::string& flight_outcome, const std::string& informed,
+                                        const std::vector<BandSample>& samples);
 
 }  // namespace dtes::cli
