@@ -287,7 +287,7 @@ TEST(DeploymentFlights, TipsVerdictIsComparedOnlyOnWhatTheFlightObserved) {
   const std::string text = flight_verdict_text(*f.s.observed, c, f.r.verdict);
   std::printf("%s\n", text.c_str());
   EXPECT_EQ(text.find("disagree"), std::string::npos) << text;
-  EXPECT_NE(text.find("inform recontact (from outcome_informs); on it the model's verdict is nominal, the same"),
+  EXPECT_NE(text.find("inform recontact (from `outcome_informs`); on it the model's verdict is nominal, the same"),
             std::string::npos) << text;
   EXPECT_NE(text.find("fails: final libration (fails); slack events (fails) — criteria not observed in flight, "
                       "which the flight neither confirms nor contradicts."),

@@ -88,6 +88,12 @@ std::string flight_difference_text(const FlightComparison& x) {
   return diff;
 }
 
+std::string informed_by_text(const InformedCriterion& c) {
+  std::string keys = c.informed_by, out = "`";
+  for (std::size_t at; (at = keys.find(", ")) != std::string::npos; keys.erase(0, at + 2)) out += keys.substr(0, at) + "`, `";
+  return out + keys + "`";
+}
+
 std::vector<InformedCriterion> flight_informed_criteria(const ObservedDeployment& ob) {
   std::vector<InformedCriterion> out;
   auto add = [&](const std::string& criterion, const std::string& by) {
@@ -149,7 +155,7 @@ std::string informed_sentence(const FlightVerdictComparison& c, const Verdict& v
   std::vector<VerdictReason> informed_reasons;
   for (std::size_t i = 0; i < c.informed.size(); ++i) {
     list += fmt::format("{}{} (from {})", i ? ", " : "", verdict_criterion_prose(c.informed[i].criterion),
-                        c.informed[i].informed_by);
+                        informed_by_text(c.informed[i]));
     for (const VerdictReason& r : v.reasons)
       if (r.criterion == c.informed[i].criterion) informed_reasons.push_back(r);
   }

@@ -108,16 +108,17 @@ std::string placement(const FlightBandQuantity& q) {
   const std::string ci = fmt::format("95 % interval {}–{} %", num(100 * p.low, 2), num(100 * p.high, 2));
   if (q.upper_bound)
     return fmt::format("the model meets the bound in {} % of the samples ({})", num(100 * p.p, 3), ci);
+  const std::string place =
+      p.successes == 0 ? "below every sample"
+      : p.successes == p.n
+          ? "above every sample"
+          : fmt::format("at the band's {} % point ({} the 5–95 % band)", num(100 * p.p, 2),
+                        q.flight >= q.p05 && q.flight <= q.p95 ? "inside" : "outside");
   const BandProportion& w = q.within_precision;
-  const std::string within =
-      w.n == 0 ? ""
-               : fmt::format("; within the flight's ±{} {} in {} % of the samples (95 % interval {}–{} %)",
-                             num(q.tolerance), q.unit, num(100 * w.p, 3), num(100 * w.low, 2), num(100 * w.high, 2));
-  if (p.successes == 0) return "below every sample (outside the band)" + within;
-  if (p.successes == p.n) return "above every sample (outside the band)" + within;
-  const bool inside = q.flight >= q.p05 && q.flight <= q.p95;
-  return fmt::format("at the band's {} % point ({} the 5–95 % band){}", num(100 * p.p, 2),
-                     inside ? "inside" : "outside", within);
+  if (w.n == 0) return place;
+  // With a stated precision what counts is how often the model lands within it; the figure's place follows.
+  return fmt::format("within the flight's ±{} {} in {} % of the samples (95 % interval {}–{} %); the flight's figure {}",
+                     num(q.tolerance), q.unit, num(100 * w.p, 3), num(100 * w.low, 2), num(100 * w.high, 2), place);
 }
 
 // The flight is outside the model's band: a bound met by fewer than 5 % of the samples; a figure with a stated
@@ -201,8 +202,9 @@ FlightBandResult run_band(const Mission& m, const FlightBandSettings& s, const d
   const deployment::ObservedDeployment& ob = *m.deployment->observed;
   std::vector<std::string> informed;
   for (const auto& c : deployment::compare_verdict_with_flight(ob, nominal.verdict).informed)
-    informed.push_back(fmt::format("{} (from {})", c.criterion, c.informed_by));
-  return flight_band_statistics(s, nominal, ob.outcome, fmt::format("{}", fmt::join(informed, ", ")), samples);
+    informed.push_back(fmt::format("{} from {}", deployment::verdict_criterion_prose(c.criterion),
+                                   deployment::informed_by_text(c)));
+  return flight_band_statistics(s, nominal, ob.outcome, fmt::format("{}", fmt::join(informed, "; ")), samples);
 }
 
 }  // namespace
@@ -284,17 +286,19 @@ AnalysisDescriptor flight_band_descriptor() {
     for (const FlightBandQuantity& q : r.flight_band->quantities) (outside_band(q) ? outside : inside).push_back(q.quantity);
     const auto listed = [](const std::vector<std::string>& v) { return v.empty() ? "none" : fmt::format("{}", fmt::join(v, ", ")); };
     t.rows.push_back({"flight in the model's band",
-                      fmt::format("inside: {}; outside: {}", listed(inside), listed(outside)),
-                      fmt::format("{} deployment runs over the reconstruction's uncertain inputs (5–95 % band; a bound "
-                                  "met in at least 5 % of them)", r.flight_band->settings.samples)});
+                      fmt::format("reproduced: {}; not reproduced: {}", listed(inside), listed(outside)),
+                      fmt::format("{} deployment runs over the reconstruction's uncertain inputs; reproduced: within "
+                                  "the flight's stated precision, or a bound met, in at least 5 % of the runs (a "
+                                  "figure without a precision: inside the 5–95 % band)",
+                                  r.flight_band->settings.samples)});
   };
   d.warnings = [](const Mission&, const Results& r, std::vector<report::Warning>& w) {
     if (!r.flight_band) return;
     for (const FlightBandQuantity& q : r.flight_band->quantities)
       if (outside_band(q))
         w.push_back({"flight_outside_model_band",
-                     fmt::format("the flight's {} ({}) lies outside the model's band: {}", q.quantity, q.flight_text,
-                                 placement(q)),
+                     fmt::format("the model's band does not reproduce the flight's {} ({}): {}", q.quantity,
+                                 q.flight_text, placement(q)),
                      kBandPath});
   };
   d.in_sweep_by_default = false;  // dozens of deployments per point

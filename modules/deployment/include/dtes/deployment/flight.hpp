@@ -74,6 +74,8 @@ struct InformedCriterion {
   std::string criterion, informed_by;
 };
 std::vector<InformedCriterion> flight_informed_criteria(const ObservedDeployment& ob);
+// What informs it, as report text: each mission key in a code span ("`swing_deg`, `outcome_informs`").
+std::string informed_by_text(const InformedCriterion& c);
 
 // The model's verdict against the flight's outcome on the informed criteria the model checked: the model's worst
 // level on them against the flight's outcome; the model's other criteria not met are "not observed in flight".
