@@ -33,11 +33,7 @@ class PassiveDeployerReel final : public TensionServoReel {
         brake_start_m_(brake_start_length_m(d)) {}
   double final_length_m() const override { return d_.spool_length_m; }
   void on_event(int i, double t, double* x) override {
-    if (i == 2 && !locked_) {
-      locked_ = true;
-      t_locked_ = t;
-      return;
-    }
+    if (i == 2 && spool_.lock(t)) return;
     if (i == 3) {  // the free length reaches the schedule's ramp: the brake starts (t₁), once
       if (t_brake_ < 0) t_brake_ = t;
       return;
@@ -62,13 +58,12 @@ class PassiveDeployerReel final : public TensionServoReel {
   int law_event_count() const override { return 2; }
   double law_event(int k, const ReelInput& in, const Tension&) const override {
     // 0: spool empty; 1: the brake's ramp reached (a kink in the commanded tension, and t₁)
-    return in.reel_state[0] - (k == 0 ? d_.spool_length_m : brake_start_m_);
+    return k == 0 ? spool_.event(in.reel_state[0], d_) : in.reel_state[0] - brake_start_m_;
   }
   double speed_lo() const override { return 0.0; }
-  double speed_hi() const override { return locked_ ? 0.0 : s_.max_reel_speed_m_s; }
+  double speed_hi() const override { return spool_.speed_hi(s_.max_reel_speed_m_s); }
   void law_report(ClosedLoopReport& q) const override {
-    q.spool_locked = locked_;
-    q.t_spool_locked_s = t_locked_;
+    spool_.report(q);
     q.min_brake_turns = 1e300;
     for (double n : d_.schedule_turns) {
       q.max_brake_turns = std::max(q.max_brake_turns, n);
@@ -81,8 +76,8 @@ class PassiveDeployerReel final : public TensionServoReel {
   const DeployerSettings& d_;
   Brake brake_;
   double brake_start_m_;
-  bool locked_ = false;
-  double t_locked_ = -1, t_brake_ = -1;
+  SpoolLock spool_;
+  double t_brake_ = -1;
 };
 
 }  // namespace dtes::deployment::detail

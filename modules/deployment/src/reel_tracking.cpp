@@ -32,8 +32,7 @@ class ReferenceTrackingReel final : public TensionServoReel {
   void begin_segment(double t) override { piece_ = &law_.piece_at(t); }
   void on_event(int i, double t, double* x) override {
     if (use_brake_ && i == kSpoolEmptyEvent) {
-      if (!locked_) t_locked_ = t;
-      locked_ = true;
+      spool_.lock(t);  // a crossing after the lock is the lock's, not a saturation
       return;
     }
     TensionServoReel::on_event(i, t, x);
@@ -58,16 +57,15 @@ class ReferenceTrackingReel final : public TensionServoReel {
   int law_event_count() const override { return use_brake_ ? 3 : 1; }
   double law_event(int i, const ReelInput& in, const Tension& T) const override {
     if (!use_brake_) return TensionServoReel::law_event(i, in, T);
-    if (i == 2) return in.reel_state[0] - d_.spool_length_m;  // the spool empty
+    if (i == 2) return spool_.event(in.reel_state[0], d_);  // the spool empty
     return i == 0 ? T.raw - d_.brake_turns_max : -T.raw;      // brake range ends
   }
   double speed_lo() const override { return use_brake_ ? 0.0 : -s_.max_reel_speed_m_s; }
-  double speed_hi() const override { return locked_ ? 0.0 : s_.max_reel_speed_m_s; }
+  double speed_hi() const override { return spool_.speed_hi(s_.max_reel_speed_m_s); }
   void law_report(ClosedLoopReport& q) const override {
     q.max_brake_turns = n_max_seen_;
     q.min_brake_turns = n_min_seen_ > 1e299 ? 0 : n_min_seen_;
-    q.spool_locked = locked_;
-    q.t_spool_locked_s = t_locked_;
+    spool_.report(q);
   }
 
  private:
@@ -83,8 +81,7 @@ class ReferenceTrackingReel final : public TensionServoReel {
   DeployerSettings d_;
   Brake brake_;
   mutable double n_max_seen_ = 0, n_min_seen_ = 1e300;
-  bool locked_ = false;
-  double t_locked_ = -1;
+  SpoolLock spool_;
 };
 
 }  // namespace dtes::deployment::detail

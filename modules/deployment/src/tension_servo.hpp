@@ -168,6 +168,25 @@ struct Brake {
     return y[i - 1] + (y[i] - y[i - 1]) * (L_m - x[i - 1]) / (x[i] - x[i - 1]);
   }
 };
+// A spool that locks when it is empty (l₀ = spool_length_m, a located event; the passive deployer's and reference
+// tracking's on a deployer): while locked the exit pays out nothing.
+struct SpoolLock {
+  bool locked = false;
+  double t_locked_s = -1;
+  double event(double free_length_m, const DeployerSettings& d) const { return free_length_m - d.spool_length_m; }
+  bool lock(double t) {  // true when this crossing locks it (the first)
+    if (locked) return false;
+    locked = true;
+    t_locked_s = t;
+    return true;
+  }
+  double speed_hi(double unlocked_m_s) const { return locked ? 0.0 : unlocked_m_s; }
+  void report(ClosedLoopReport& q) const {
+    q.spool_locked = locked;
+    q.t_spool_locked_s = t_locked_s;
+  }
+};
+
 inline double deployer_linear_density(const DeployerSettings& d, const Common& c) {
   return d.linear_density_kg_m > 0 ? d.linear_density_kg_m
                                    : c.tether.mass_per_metre_kg_m();

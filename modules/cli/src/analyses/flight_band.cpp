@@ -22,7 +22,7 @@ namespace {
 constexpr const char* kBandPath = "/deployment/observed/model_band";
 // Fewer samples make the 5 and 95 % points the extreme samples themselves (quantile_sorted interpolates between
 // order statistics: with n samples the 5 % point needs 0.05 (n − 1) ≥ 1, n ≥ 21).
-constexpr long long kMinSamples = 21, kMaxSamples = 10'000;
+constexpr long long kMinBandSamples = 21, kMaxBandSamples = 10'000;
 
 SampleDesign design_of(const FlightBandSettings& s) {
   SampleDesign d;
@@ -38,7 +38,7 @@ BandProportion proportion(std::size_t k, std::size_t n) {
   return {p.successes, p.n, p.p, p.low, p.high};
 }
 
-const nlohmann::json* band_json(const Mission& m) {
+const nlohmann::json* band_input(const Mission& m) {
   const nlohmann::json::json_pointer p(kBandPath);
   return m.document.contains(p) ? &m.document.at(p) : nullptr;
 }
@@ -91,7 +91,7 @@ FlightBandSettings parse_band(const Mission& m, const nlohmann::json& j) {
   }
   s.inputs = specs;
   s.samples = static_cast<std::size_t>(
-      o.integer_or("samples", 64, kMinSamples, kMaxSamples, Doc{"deployment runs in the band"}));
+      o.integer_or("samples", 64, kMinBandSamples, kMaxBandSamples, Doc{"deployment runs in the band"}));
   s.seed = static_cast<std::uint64_t>(o.integer_or("seed", 1, 0, 1LL << 53, Doc{"the samples' seed"}));
   s.latin_hypercube = o.choice_or("design", {"lhs", "mc"}, "lhs",
                                   Doc{"Latin hypercube (lhs) or plain Monte Carlo (mc) samples"}) == "lhs";
@@ -196,15 +196,16 @@ FlightBandResult run_band(const Mission& m, const FlightBandSettings& s, const d
         const deployment::Result r = deployment::run(*mj.deployment, mj.common);
         samples[j].facts = r.flight_comparison;
         samples[j].verdict = r.verdict.level;
-        samples[j].informed_level = deployment::compare_verdict_with_flight(*mj.deployment->observed, r.verdict).model_level;
+        if (r.flight_verdict) samples[j].informed_level = r.flight_verdict->model_level;  // run() compared it
       },
       ctx.threads);
-  const deployment::ObservedDeployment& ob = *m.deployment->observed;
   std::vector<std::string> informed;
-  for (const auto& c : deployment::compare_verdict_with_flight(ob, nominal.verdict).informed)
-    informed.push_back(fmt::format("{} from {}", deployment::verdict_criterion_prose(c.criterion),
-                                   deployment::informed_by_text(c)));
-  return flight_band_statistics(s, nominal, ob.outcome, fmt::format("{}", fmt::join(informed, "; ")), samples);
+  if (nominal.flight_verdict)
+    for (const auto& c : nominal.flight_verdict->informed)
+      informed.push_back(fmt::format("{} from {}", deployment::verdict_criterion_prose(c.criterion),
+                                     deployment::informed_by_text(c)));
+  return flight_band_statistics(s, nominal, m.deployment->observed->outcome, fmt::format("{}", fmt::join(informed, "; ")),
+                                samples);
 }
 
 }  // namespace
@@ -266,7 +267,7 @@ AnalysisDescriptor flight_band_descriptor() {
   d.usage = "[--json]           the deployment over the reconstruction's uncertain inputs against the flight";
   // Its settings sit in /deployment/observed (the deployment module keeps the key for it).
   d.parse = [](Mission& m, JsonObject&) {
-    if (const nlohmann::json* j = band_json(m); j && m.deployment && m.deployment->observed) {
+    if (const nlohmann::json* j = band_input(m); j && m.deployment && m.deployment->observed) {
       m.flight_band = parse_band(m, *j);
       const SampleDesign design = design_of(*m.flight_band);
       band_mission(m, design, SamplePlan(design), 0);  // a bad draw fails at load
