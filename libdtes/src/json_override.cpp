@@ -24,17 +24,26 @@ bool parse_index(const std::string& token, std::size_t& index) {
 }
 }  // namespace
 
+bool is_json_pointer(std::string_view text) {
+  if (!text.empty() && text[0] != '/') return false;
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '~' && (i + 1 == text.size() || (text[i + 1] != '0' && text[i + 1] != '1'))) return false;
+  return true;
+}
+
+std::string not_a_json_pointer(std::string_view text) {
+  return fmt::format("{} is not a JSON pointer (it starts with \"/\", and \"~\" is written \"~0\", \"/\" in a key "
+                     "\"~1\"); e.g. /tether/diameter_m", text);
+}
+
 void apply_override(json& doc, const std::string& assignment) {
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0 || assignment[0] != '/')
     throw InputError(fmt::format("--set {}: expected /json/pointer=VALUE", assignment));
   std::string ptr = assignment.substr(0, eq), value = assignment.substr(eq + 1);
-  json::json_pointer p;
-  try {
-    p = json::json_pointer(ptr);
-  } catch (const json::exception& e) {
-    throw InputError(fmt::format("--set {}: invalid JSON pointer", ptr));
-  }
+  if (!is_json_pointer(ptr))
+    throw InputError(fmt::format("--set {}: {}", assignment, not_a_json_pointer(ptr)));
+  const json::json_pointer p(ptr);
   json v;
   if (detail::json_too_deep_at(value) != std::string::npos)
     throw InputError(fmt::format("--set {}: the value is nested deeper than {} arrays/objects", ptr, kMaxJsonDepth));

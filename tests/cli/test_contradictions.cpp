@@ -117,7 +117,15 @@ TEST(Contradictions, UsageMistakesAreSaidInTheToolsWords) {
                            "--threads", "2"}),
                  "dtes density: not an argument this command takes: --quiet --threads 2");
   expect_refused(dtes_run({"report", kSeds2, "--out", "", "--quiet"}), "the report directory: the name is empty");
-  expect_refused(dtes_run({"help", "schema", "/~2"}), "help schema /~2: not a JSON pointer");
+  expect_refused(dtes_run({"help", "schema", "/~2"}), "help schema: /~2 is not a JSON pointer");
+  // Every pointer a user writes is checked the same way (RFC 6901: "~" only as "~0" or "~1"); before, a band's sample
+  // "/a~2" aborted inside nlohmann's json_pointer (found by fuzz_mission).
+  const std::string m = dtes::test::kBaselineMission;
+  expect_refused(dtes_run({"validate", m, "--set", "/tether/a~2=1"}), "--set /tether/a~2=1: /tether/a~2 is not a JSON pointer");
+  expect_refused(dtes_run({"sweep", m, "--vary", "/tether/a~=1,2", "--quiet"}),
+                 "--vary /tether/a~=1,2: /tether/a~ is not a JSON pointer");
+  expect_refused(dtes_run({"sweep", m, "--sample", "/tether/~3=uniform:1:2", "--samples", "4", "--quiet"}),
+                 "--sample /tether/~3=uniform:1:2: /tether/~3 is not a JSON pointer");
 }
 
 // --csv onto the file standard output goes to would interleave the printed JSON and the CSV (an invalid file, exit 0):

@@ -123,6 +123,8 @@ TEST(FlightBand, BadBandsAreInputErrorsNamingTheirPath) {
       {kBand + "/sample=[\"/deployment/observed/final_length_m=uniform:1:2\"]", kBand + "/sample/0"},
       {kBand + "/sample=[\"/deployment/law/no_such_input=uniform:1:2\"]", kBand + "/sample/0"},
       {kBand + "/sample=[\"/deployment/law/gain_length=bogus:1\"]", kBand + "/sample/0"},
+      // RFC 6901 allows "~" only as "~0" or "~1": the fuzzer's "/a~2" aborted the run before it was an input error.
+      {kBand + "/sample=[\"/deployment/law/gain~2length=uniform:1:2\"]", kBand + "/sample/0"},
       {kBand + "/samples=5", kBand + "/samples"},
       {kBand + "/design=\"grid\"", kBand + "/design"},
       // A draw the mission refuses (a negative friction coefficient) fails at load, naming the band and the sample.

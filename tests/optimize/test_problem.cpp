@@ -49,6 +49,7 @@ TEST(Problem, ErrorsNameTheFileAndPath) {
   EXPECT_NE(error_with("/variables/0/min", 10.5).find("/variables/0/min"), std::string::npos);
   EXPECT_NE(error_with("/variables/0/max", 10).find("/variables/0/max"), std::string::npos);
   EXPECT_NE(error_with("/variables/0/pointer", "tether").find("/variables/0/pointer"), std::string::npos);
+  EXPECT_NE(error_with("/variables/0/pointer", "/tether/k~2").find("/variables/0/pointer"), std::string::npos);
   EXPECT_NE(error_with("/variables/0/kind", "real").find("/variables/0/kind"), std::string::npos);
   EXPECT_NE(error_with("/variables/0/colour", 1).find("/variables/0/colour: unknown key"), std::string::npos);
   EXPECT_NE(error_with("/constraints/0/at_most", 1).find("/constraints/0"), std::string::npos);

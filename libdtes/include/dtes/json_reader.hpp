@@ -160,4 +160,11 @@ nlohmann::json read_json_file(const std::string& file);
 // is an error. Unknown keys are caught later by validation.
 void apply_override(nlohmann::json& doc, const std::string& assignment);
 
+// Whether TEXT is a JSON pointer RFC 6901 accepts ("" or "/a/b"; "~" only as "~0" or "~1"). Every pointer a user
+// writes (--set, --vary, --sample, a band's or an optimizer's variable) is checked with it before nlohmann's
+// json_pointer, which throws on a bad one, is built from it.
+bool is_json_pointer(std::string_view text);
+// "POINTER is not a JSON pointer (…the rule…)", the one wording of that error.
+std::string not_a_json_pointer(std::string_view text);
+
 }  // namespace dtes

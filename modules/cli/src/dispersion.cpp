@@ -101,6 +101,8 @@ DispersedInput parse_dispersed_input(const std::string& spec) {
     if (ch < 0x20 || ch == 0x7f) throw fail("a control character");
   DispersedInput in;
   in.pointer = spec.substr(0, eq);
+  if (!is_json_pointer(in.pointer))
+    throw fail(not_a_json_pointer(in.pointer));
   in.spec = spec;
   const std::string rhs = spec.substr(eq + 1);
   const auto colon = rhs.find(':');

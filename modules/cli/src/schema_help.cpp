@@ -7,6 +7,7 @@
 
 #include "app_options.hpp"
 #include "dtes/error.hpp"
+#include "dtes/json_reader.hpp"
 
 namespace dtes::cli {
 
@@ -85,13 +86,7 @@ std::string cell(std::string s) {
 }  // namespace
 
 std::string schema_help(const std::string& pointer) {
-  // RFC 6901: "~" only as "~0" or "~1", and a pointer starts with "/".
-  bool escapes_ok = pointer.empty() || pointer[0] == '/';
-  for (std::size_t at = pointer.find('~'); escapes_ok && at != std::string::npos; at = pointer.find('~', at + 1))
-    escapes_ok = at + 1 < pointer.size() && (pointer[at + 1] == '0' || pointer[at + 1] == '1');
-  if (!escapes_ok)
-    throw InputError(fmt::format("help schema {}: not a JSON pointer (it starts with \"/\", and \"~\" is written "
-                                 "\"~0\" or \"~1\"); e.g. /tether/diameter_m", pointer));
+  if (!is_json_pointer(pointer)) throw InputError("help schema: " + not_a_json_pointer(pointer));
   const std::string path = schema_path(pointer == "/" ? "" : pointer);
   for (const auto& kind : schema_kinds()) {
     const SchemaField* f = find_field(kind, path);

@@ -80,6 +80,8 @@ Axis parse_axis(const std::string& spec) {
     if (c < 0x20 || c == 0x7f) throw InputError(fmt::format("--vary: a control character in \"{}\"", spec.substr(0, eq)));
   Axis a;
   a.pointer = spec.substr(0, eq);
+  if (!is_json_pointer(a.pointer))
+    throw InputError(fmt::format("--vary {}: {}", spec, not_a_json_pointer(a.pointer)));
   std::string rhs = spec.substr(eq + 1);
   if (!rhs.empty() && rhs.front() == '[' && rhs.back() == ']') rhs = rhs.substr(1, rhs.size() - 2);
   if (rhs.find(':') != std::string::npos) {

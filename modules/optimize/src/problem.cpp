@@ -43,7 +43,7 @@ Variable parse_variable(const nlohmann::json& j, const std::string& path) {
   Variable v;
   v.path = path;
   v.pointer = o.string("pointer", Doc{"the mission field the variable sets (a JSON pointer: \"/tether/knots\")"});
-  if (v.pointer.empty() || v.pointer[0] != '/')
+  if (v.pointer.empty() || !is_json_pointer(v.pointer))
     throw InputError::at_pointer(o.path_of("pointer"), "expected a JSON pointer into the mission (\"/tether/knots\")");
   const std::string kind = o.choice("kind", {"continuous", "integer", "choice"},
                                      Doc{"integers: strands, knots; choice: a material name, a law kind, a list of "
