@@ -131,6 +131,11 @@ static std::vector<std::filesystem::path> running_binaries() {
 // the install's dtes_DATA_DIR. Weak: undefined (null) in the build tree and in the install's own bin/dtes.
 extern "C" const char* dtes_installed_data_dir() __attribute__((weak));
 
+bool path_exists(const std::filesystem::path& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) && !ec;
+}
+
 // data_file past $DTES_DATA_DIR: the share/dtes/ above the running binaries (or the install built against).
 static std::filesystem::path shipped_data_file(const std::string& name) {
   std::string looked;
@@ -141,12 +146,12 @@ static std::filesystem::path shipped_data_file(const std::string& name) {
       continue;
     }
     const auto p = root / name;
-    if (std::filesystem::exists(p)) return p;
+    if (path_exists(p)) return p;
     looked += fmt::format("{}{} (from {})", looked.empty() ? "" : "; ", p.string(), binary.string());
   }
   if (dtes_installed_data_dir && dtes_installed_data_dir()) {  // a program of one's own, outside the install
     const auto p = std::filesystem::path(dtes_installed_data_dir()) / name;
-    if (std::filesystem::exists(p)) return p;
+    if (path_exists(p)) return p;
     looked += fmt::format("{}{} (the install it was built against)", looked.empty() ? "" : "; ", p.string());
   }
   throw InputError(fmt::format("shipped data table \"{}\" not found: looked for {}; set DTES_DATA_DIR to an "
@@ -156,7 +161,7 @@ static std::filesystem::path shipped_data_file(const std::string& name) {
 std::filesystem::path data_file(const std::string& name) {
   if (const char* env = std::getenv("DTES_DATA_DIR"); env && *env) {
     const auto p = std::filesystem::path(env) / name;
-    if (!std::filesystem::exists(p))
+    if (!path_exists(p))
       throw InputError(fmt::format("{}: shipped data table \"{}\" not found in $DTES_DATA_DIR ({}; expected the "
                                    "layout of an installed share/dtes: <module>/<table>)", p.string(), name, env));
     return p;

@@ -138,3 +138,11 @@ TEST(FileErrors, NrlmsiseSpaceWeatherAndMsafeFilesNameTheirFieldAndLine) {
                  {"/lifetime/atmosphere/msafe_file: \"msafe.txt\": ", (c.dir / "msafe.txt").string() + ":3: expected a row"});
   }
 }
+
+// A file name longer than the system allows (ENAMETOOLONG) is a file that is not there, named by its field;
+// before, std::filesystem::exists threw on it and the run ended in an internal error (found by fuzz_mission).
+TEST(FileErrors, ANameTooLongIsAFileThatIsNotThere) {
+  const std::string name = "flux_" + std::string(300, 'i') + ".csv";
+  const Case c = mission_with("name_too_long", [&](nlohmann::json& m) { m["debris"]["flux"][0]["file"] = name; }, {});
+  expect_named(dtes_run({"validate", c.mission.string()}), {"/debris/flux/0/file: \"flux_iii", "no such file beside the mission"});
+}

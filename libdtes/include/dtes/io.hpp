@@ -172,6 +172,11 @@ struct NumericTable {
 // the file is missing.
 std::filesystem::path data_file(const std::string& name);
 
+// Whether PATH names something that exists; false also where it cannot be asked (a name longer than the system
+// allows, a directory without search permission), which std::filesystem::exists reports by throwing: the caller
+// then opens it and says why that fails, with the name.
+bool path_exists(const std::filesystem::path& path);
+
 // Parse a number allowing Fortran exponents ("1.0D-03", "0.9026E-08"); false if the whole token is not a number.
 bool parse_number(std::string token, double& out);
 

@@ -23,7 +23,7 @@ namespace {
 const std::vector<std::string> kOutputExtensions = {".md", ".txt", ".html", ".json", ".svg", ".csv"};
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::filesystem::create_directories(file.parent_path());
+  if (file.has_parent_path()) io::create_directories(file.parent_path());
   io::PendingFile(file, text).commit();
 }
 

@@ -13,6 +13,7 @@
 #include "dtes/cli/optimize.hpp"
 #include "dtes/cli/registry.hpp"
 #include "dtes/error.hpp"
+#include "dtes/io.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/parallel.hpp"
 #include "dtes/progress.hpp"
@@ -307,7 +308,7 @@ nlohmann::json design_mission(const Optimization& o, std::size_t evaluation, con
       for (auto& e : j) walk(e, key);
     } else if (j.is_string() && key.size() >= 4 && key.compare(key.size() - 4, 4, "file") == 0) {
       const std::filesystem::path f(j.get<std::string>());
-      if (f.is_relative() && std::filesystem::exists(from / f)) j = std::filesystem::relative(from / f, to).string();
+      if (f.is_relative() && io::path_exists(from / f)) j = std::filesystem::relative(from / f, to).string();
     }
   };
   walk(doc, "");

@@ -32,7 +32,7 @@ void detail::set_table_geometry(FluxSource& src) {
 std::filesystem::path detail::locate_table(const std::string& name, const Common& common) {
   std::filesystem::path p(name);
   // A bare name: the mission's directory if the file is there, else the tables shipped in modules/debris/data.
-  if (!p.has_parent_path() && !std::filesystem::exists(common.resolve(name))) return io::data_file("debris/" + name);
+  if (!p.has_parent_path() && !io::path_exists(common.resolve(name))) return io::data_file("debris/" + name);
   return common.resolve(name);
 }
 
