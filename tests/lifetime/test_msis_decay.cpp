@@ -2,6 +2,7 @@
 // settings and errors, and TiPS at 1 022 km.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iterator>
@@ -301,6 +302,41 @@ TEST(MsisTimeNodes, TenDayNodesAgreeWithTheDailyCache) {
   }
   const Settings s = lt_test::settings_from(msis_section({{"kind", "nrlmsise00"}}), at_epoch(c, "2024-06-01"));
   EXPECT_EQ(std::get<Nrlmsise00Spec>(s.atmosphere.model).time_node_days, 10);
+}
+
+// The interpolated model's corners (ln ρ linear between 10 km altitude nodes and between 10-day time nodes) are where
+// the decay's steps end, instead of steps across them rejected until small enough (issue #24): every time node the
+// decay passes and every node height the lower end passes is a point of the history, the lifetime is the converged
+// one, and rejected steps are the exception (they were 1.4 per accepted step).
+TEST(MsisDecay, StepsEndOnTheInterpolationsCorners) {
+  Common c = at_epoch(lt_test::baseline_common(20000), "2019-06-01");  // the solar minimum: years at 500 km
+  c.orbit.radius_m = 6378137.0 + 500e3;
+  const Settings s = lt_test::settings_from(msis_section({{"kind", "nrlmsise00"}}), c);
+  const auto atm = make_orbit_atmosphere(s, s.atmosphere);
+  EXPECT_EQ(atm->corner_height_below_m(123456.0), 120000.0);
+  EXPECT_EQ(atm->corner_height_below_m(120000.0), 110000.0);
+  EXPECT_EQ(atm->corner_time_after_s(0), 10 * 86400.0);  // the epoch is at midnight: nodes every 10 days from it
+  EXPECT_EQ(atm->corner_time_after_s(10 * 86400.0), 20 * 86400.0);
+  const TetheredSystem sys = make_system(s, c, 20000);
+  DecayOptions o = decay_options(s, c);
+  o.record_history = true;
+  const DecayResult r = decay(sys, *atm, c.orbit.altitude_m(), o);
+  ASSERT_GT(r.lifetime_s, 365 * 86400.0);
+  for (double corner = 10 * 86400.0; corner < r.lifetime_s; corner += 10 * 86400.0) {
+    // Within a minute of it (the landing's estimate is O(ds³) off: 2 s at most here, of steps of days).
+    const auto it = std::lower_bound(r.time_s.begin(), r.time_s.end(), corner - 60.0);
+    ASSERT_TRUE(it != r.time_s.end() && std::abs(*it - corner) <= 60.0) << "no step ends at the node " << corner << " s";
+  }
+  for (double corner = atm->corner_height_below_m(r.lower_altitude_m.front()); corner > r.lower_altitude_m.back();
+       corner -= 10e3) {
+    bool found = false;
+    for (double h : r.lower_altitude_m) found = found || std::abs(h - corner) < 1e-3;
+    ASSERT_TRUE(found) << "no step ends where the lower end is at the node " << corner << " m";
+  }
+  EXPECT_LT(r.rejected_steps, r.steps / 3);
+  DecayOptions tight = decay_options(s, c);
+  tight.relative_tolerance = 1e-12;
+  EXPECT_NEAR(r.lifetime_s / decay(sys, *atm, c.orbit.altitude_m(), tight).lifetime_s, 1.0, 1e-8);
 }
 
 // An eccentric 300 × 1 500 km orbit under NRLMSISE-00 (0–2500 km): e falls monotonically to re-entry.

@@ -38,6 +38,21 @@ struct RateMemo {
   double s = 0, k = 0;
   AtmosphereState state;
 };
+// A time corner closer than this is taken as passed (the step that landed on it ended that little short).
+constexpr double kPassedCorner_s = 1.0;
+
+// The height still to lose [m] before a tether end reaches the atmosphere's next corner height; a corner an end is
+// already on (within round-off) is passed.
+double to_height_corner(const TetheredSystem& sys, const Atmosphere& atm, double h) {
+  constexpr double kOnCorner_m = 1e-3;
+  double ds = HUGE_VAL;
+  for (const double end : {h + sys.upper_offset_m(), h - sys.lower_offset_m()}) {
+    double corner = atm.corner_height_below_m(end);
+    if (end - corner < kOnCorner_m) corner = atm.corner_height_below_m(corner);
+    ds = std::min(ds, end - corner);
+  }
+  return ds;
+}
 }  // namespace
 
 double TetheredSystem::drag_factor_kg_m(const Atmosphere& atm, double h, double t) const {
@@ -127,6 +142,20 @@ DecayResult decay(const TetheredSystem& sys, const Atmosphere& atm, double h0, c
       throw std::runtime_error(fmt::format("lifetime decay: step limit exceeded ({} steps, {} of them rejected, at "
                                            "centre-of-mass altitude {:.3f} km)",
                                            r.steps + r.rejected_steps, r.rejected_steps, (h0 - s) / 1e3));
+    // A step ends on the atmosphere's next corner rather than across it: across one the step has the error of a
+    // low-order method and is rejected, several times, until it is small enough (issue #24: this halved the
+    // NRLMSISE-00 decays' right-hand sides).
+    const double ds_wanted = ds;
+    ds = std::min(ds, to_height_corner(sys, atm, h0 - s));
+    if (const double corner_t = atm.corner_time_after_s(x[0]);
+        corner_t - x[0] > kPassedCorner_s && x[0] + ds * dxdt[0] > corner_t && s + (corner_t - x[0]) / dxdt[0] < span) {
+      // The height lost when t reaches the corner: the trapezoid rule between the rate here and the rate there (at
+      // the first estimate's height), within O(ds³) of it. A step that ends a little short or past it crosses the
+      // corner by seconds, which the error control does not notice.
+      const double gap = corner_t - x[0];
+      ds = std::min(ds, 2 * gap / (dxdt[0] + rate(s + gap / dxdt[0], corner_t)));
+    }
+    const bool clipped = ds < ds_wanted;
     // The last step lands on the span exactly (s is set, not summed), so the end condition is met exactly.
     const bool last = s + ds >= span;
     if (last) ds = span - s;
@@ -139,6 +168,7 @@ DecayResult decay(const TetheredSystem& sys, const Atmosphere& atm, double h0, c
         r.beyond_horizon = true;
         break;
       }
+      if (clipped) ds = std::max(ds, ds_wanted);  // past the corner, the step the control had chosen before it
       ds = std::min(ds, max_step);
     } else {
       ++r.rejected_steps;

@@ -341,6 +341,17 @@ double Nrlmsise00Atmosphere::log_node(NodeRow& row, long long day, long long nod
   return v;
 }
 
+double Nrlmsise00Atmosphere::corner_height_below_m(double h) const {
+  return (std::ceil(h / kNodeSpacing_m) - 1) * kNodeSpacing_m;
+}
+
+double Nrlmsise00Atmosphere::corner_time_after_s(double t) const {
+  // resolve()'s node boundaries: where days / n is a whole number.
+  const double n = s_.time_node_days;
+  const double days = epoch_days_ + std::max(t, 0.0) / constants::seconds_per_day;
+  return ((std::floor(days / n) + 1) * n - epoch_days_) * constants::seconds_per_day;
+}
+
 AtmosphereState Nrlmsise00Atmosphere::resolve(double t) const {
   // A Dormand–Prince stage can try a time before the epoch (its coefficients are not all positive) on a step it
   // then rejects: the atmosphere is held at the epoch there, never extrapolated to days the decay does not see.

@@ -115,6 +115,11 @@ class Atmosphere {
     return at_time(time_s).column_kg_m2(from_m, to_m);
   }
   bool time_varying() const { return time_varying_; }
+  // Where the model's density has a corner (its derivative jumps): an interpolated model's nodes. Between corners
+  // the density is smooth, so the decay ends its steps on them instead of letting the step-size control find each
+  // by rejected steps. The largest corner height below h [m] (−∞: none), the first corner time after t [s] (+∞).
+  virtual double corner_height_below_m(double /*altitude_m*/) const { return -HUGE_VAL; }
+  virtual double corner_time_after_s(double /*time_s*/) const { return HUGE_VAL; }
   void check_range(double altitude_m) const;
   // Whether h lies in [min, max] up to the band edges' round-off (1e-6 m; check_range's test).
   static bool in_range(double altitude_m, double min_m, double max_m) {

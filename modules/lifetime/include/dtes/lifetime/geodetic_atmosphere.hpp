@@ -22,6 +22,8 @@ class GeodeticAtmosphere final : public Atmosphere {
   double min_altitude_m() const override { return min_altitude_m_; }
   double max_altitude_m() const override { return max_altitude_m_; }
   double mean_offset_m() const { return mean_offset_m_; }
+  // The wrapped model's time corners (its height corners are spread over the offsets: none is declared).
+  double corner_time_after_s(double t) const override { return inner_->corner_time_after_s(t); }
 
  private:
   AtmosphereState resolve(double t) const override { return inner_->resolve(t); }
@@ -42,6 +44,8 @@ class TimeShiftedAtmosphere final : public Atmosphere {
   std::string name() const override { return inner_->name(); }
   double min_altitude_m() const override { return inner_->min_altitude_m(); }
   double max_altitude_m() const override { return inner_->max_altitude_m(); }
+  double corner_height_below_m(double h) const override { return inner_->corner_height_below_m(h); }
+  double corner_time_after_s(double t) const override { return inner_->corner_time_after_s(t + shift_s_) - shift_s_; }
 
  private:
   AtmosphereState resolve(double t) const override { return inner_->resolve(t + shift_s_); }

@@ -98,6 +98,9 @@ class Nrlmsise00Atmosphere final : public Atmosphere {
   // ln of the orbit-averaged density at a node altitude on a day (the cached quantity), uncached: for tests.
   double orbit_average_density_kg_m3(double altitude_m, long long day_since_1970) const;
   const Nrlmsise00Settings& settings() const { return s_; }
+  // The interpolation's corners: the altitude nodes (every 10 km) and the time nodes (every time_node_days).
+  double corner_height_below_m(double h) const override;
+  double corner_time_after_s(double t) const override;
 
  private:
   AtmosphereState resolve(double t) const override;
