@@ -53,6 +53,24 @@ double to_height_corner(const TetheredSystem& sys, const Atmosphere& atm, double
   }
   return ds;
 }
+
+// The step ds cut to end on the atmosphere's next corner rather than across it: across one a step has the error of a
+// low-order method and is rejected, several times, until it is small enough (issue #24: this halved the NRLMSISE-00
+// decays' right-hand sides). At height h with `left` still to lose, time t and rate dt/ds; rate(Δs, t) is the rate
+// Δs further down at time t.
+template <class Rate>
+double to_next_corner(double ds, const TetheredSystem& sys, const Atmosphere& atm, double h, double left, double t,
+                      double dt_ds, Rate&& rate) {
+  ds = std::min(ds, to_height_corner(sys, atm, h));
+  const double corner_t = atm.corner_time_after_s(t), gap = corner_t - t;
+  if (gap > kPassedCorner_s && t + ds * dt_ds > corner_t && gap / dt_ds < left) {
+    // The height lost when t reaches the corner: the trapezoid rule between the rate here and the rate there (at the
+    // first estimate's height), within O(ds³) of it. A step that ends a little short or past it crosses the corner
+    // by seconds, which the error control does not notice.
+    ds = std::min(ds, 2 * gap / (dt_ds + rate(gap / dt_ds, corner_t)));
+  }
+  return ds;
+}
 }  // namespace
 
 double TetheredSystem::drag_factor_kg_m(const Atmosphere& atm, double h, double t) const {
@@ -142,19 +160,9 @@ DecayResult decay(const TetheredSystem& sys, const Atmosphere& atm, double h0, c
       throw std::runtime_error(fmt::format("lifetime decay: step limit exceeded ({} steps, {} of them rejected, at "
                                            "centre-of-mass altitude {:.3f} km)",
                                            r.steps + r.rejected_steps, r.rejected_steps, (h0 - s) / 1e3));
-    // A step ends on the atmosphere's next corner rather than across it: across one the step has the error of a
-    // low-order method and is rejected, several times, until it is small enough (issue #24: this halved the
-    // NRLMSISE-00 decays' right-hand sides).
     const double ds_wanted = ds;
-    ds = std::min(ds, to_height_corner(sys, atm, h0 - s));
-    if (const double corner_t = atm.corner_time_after_s(x[0]);
-        corner_t - x[0] > kPassedCorner_s && x[0] + ds * dxdt[0] > corner_t && s + (corner_t - x[0]) / dxdt[0] < span) {
-      // The height lost when t reaches the corner: the trapezoid rule between the rate here and the rate there (at
-      // the first estimate's height), within O(ds³) of it. A step that ends a little short or past it crosses the
-      // corner by seconds, which the error control does not notice.
-      const double gap = corner_t - x[0];
-      ds = std::min(ds, 2 * gap / (dxdt[0] + rate(s + gap / dxdt[0], corner_t)));
-    }
+    ds = to_next_corner(ds, sys, atm, h0 - s, span - s, x[0], dxdt[0],
+                        [&](double further_m, double t) { return rate(s + further_m, t); });
     const bool clipped = ds < ds_wanted;
     // The last step lands on the span exactly (s is set, not summed), so the end condition is met exactly.
     const bool last = s + ds >= span;
