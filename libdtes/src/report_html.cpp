@@ -1,6 +1,9 @@
 // The report as one self-contained HTML page (issue #15): inline CSS, every figure's SVG inlined (no <img src>), no
 // script and no external resource, so the file opens in any browser on its own and can be mailed as it is.
+#include <algorithm>
+#include <iterator>
 #include <sstream>
+#include <string_view>
 
 #include "dtes/report.hpp"
 
@@ -77,18 +80,16 @@ std::string inline_svg(const std::string& svg, const std::string& prefix) {
   const std::string body = start == std::string::npos ? svg : svg.substr(start);
   std::string out;
   out.reserve(body.size() + body.size() / 50);
+  static constexpr std::string_view kRefs[] = {" id=\"", "\nid=\"", "url(#", "href=\"#"};
   for (std::size_t i = 0; i < body.size();) {
-    bool matched = false;
-    for (const char* ref : {" id=\"", "\nid=\"", "url(#", "href=\"#"}) {
-      const std::string r = ref;
-      if (body.compare(i, r.size(), r) == 0) {
-        out += r + prefix;
-        i += r.size();
-        matched = true;
-        break;
-      }
+    const auto ref = std::find_if(std::begin(kRefs), std::end(kRefs),
+                                  [&](std::string_view r) { return body.compare(i, r.size(), r) == 0; });
+    if (ref == std::end(kRefs)) {
+      out += body[i++];
+      continue;
     }
-    if (!matched) out += body[i++];
+    out.append(*ref).append(prefix);
+    i += ref->size();
   }
   return out;
 }

@@ -388,7 +388,7 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
   plscol0(12, 190, 190, 190);  // cells without a value
   viridis_colour_map();
   // The text grows with the page's width, the margins with it; outward ticks reach 0.8 character heights up.
-  const double font = tick_font_units(g.page_width), char_h = font / 1.317, ticks_out = 0.8 * char_h;
+  const double font = tick_font_units(g.page_width), char_h = char_height(font), ticks_out = 0.8 * char_h;
   const FrameMargins margins = frame_margins(g.page_height, font, !fig.subtitle.empty(), ticks_out);
   plvpor(margins.left / g.page_width, 0.95 * kPlotWidth / g.page_width, margins.bottom / g.page_height,
          1 - margins.top / g.page_height);

@@ -21,8 +21,6 @@ constexpr double kPad = 4;                                        // page units 
 constexpr double kTitleDisp = 2.0, kXLabelDisp = 3.2, kYLabelDisp = 5.0;  // pllab's places
 constexpr double kNoteScale = 0.8;                                // a note is 0.8 of the title's size
 
-double char_height(double font_units) { return font_units / 1.317; }
-
 // Baselines above the frame's top, in page units: the note's, clear of the frame and of outward ticks, and the
 // title's above the note's capitals.
 double note_baseline(double h, double ticks_out) { return ticks_out + 0.2 * h + kNoteScale * kDescent * h; }

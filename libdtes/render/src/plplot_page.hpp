@@ -26,6 +26,10 @@ struct FrameMargins {
 };
 FrameMargins frame_margins(double page_height, double font_units, bool note, double ticks_out = 0);
 
+// PLplot's character height in page units for a font `font_units` high (tick_font_units; the size is 1.317 × the
+// height, measured on PLplot 5.15's svg output).
+inline double char_height(double font_units) { return font_units / 1.317; }
+
 // The UTF-8 code points of a text (what the width estimates count as glyphs).
 inline std::size_t code_points(const std::string& s) {
   std::size_t n = 0;

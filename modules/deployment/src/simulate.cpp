@@ -379,13 +379,16 @@ Result run(const Settings& s, const Common& common) {
                      "only (they measure the end-body distance)");
   // A law on a spool (the passive deployer, reference tracking on the barberpole brake): the verdict's spool criterion.
   const bool deployer = s.closed_loop && deployer_of(*s.closed_loop) != nullptr;
+  // The verdict, and with a flight's outcome the verdict against it (either tether model).
+  auto judge = [&](Result& r) {
+    r.verdict = assess_deployment(r, s.verdict, deployer, common.is_paper_case());
+    if (s.observed && !s.observed->outcome.empty()) r.flight_verdict = compare_verdict_with_flight(*s.observed, r.verdict);
+  };
   if (s.tether_model == TetherModel::beads) {
     Result rb = run_beads(s, common);
     measure_deployment_end(rb);
     rb.orbital_period_s = 2 * constants::pi / common.orbit.rate_rad_s;
-    rb.verdict = assess_deployment(rb, s.verdict, deployer, common.is_paper_case());
-    if (s.observed && !s.observed->outcome.empty())
-      rb.flight_verdict = compare_verdict_with_flight(*s.observed, rb.verdict);
+    judge(rb);
     return rb;
   }
   Result r = s.dimensions == 3 ? simulate<3>(s, common) : simulate<2>(s, common);
@@ -403,9 +406,7 @@ Result run(const Settings& s, const Common& common) {
     r.undamped_length_half_range_m = ru.on_station_length_half_range_m;
     r.undamped_tension_half_range_N = ru.on_station_tension_half_range_N;
   }
-  r.verdict = assess_deployment(r, s.verdict, deployer, common.is_paper_case());
-  if (s.observed && !s.observed->outcome.empty())
-    r.flight_verdict = compare_verdict_with_flight(*s.observed, r.verdict);
+  judge(r);
   return r;
 }
 

@@ -346,10 +346,10 @@ double Nrlmsise00Atmosphere::corner_height_below_m(double h) const {
 }
 
 double Nrlmsise00Atmosphere::corner_time_after_s(double t) const {
-  // resolve()'s node boundaries: where days / n is a whole number.
-  const double n = s_.time_node_days;
-  const double days = epoch_days_ + std::max(t, 0.0) / constants::seconds_per_day;
-  return ((std::floor(days / n) + 1) * n - epoch_days_) * constants::seconds_per_day;
+  // The node after the one resolve() puts t in (its day counts from the epoch's day; epoch_days_ is the epoch's time
+  // of day in days).
+  const long long next_node = resolve(t).day - s_.epoch_day + s_.time_node_days;
+  return (static_cast<double>(next_node) - epoch_days_) * constants::seconds_per_day;
 }
 
 AtmosphereState Nrlmsise00Atmosphere::resolve(double t) const {

@@ -33,11 +33,6 @@ SampleDesign design_of(const FlightBandSettings& s) {
   return d;
 }
 
-BandProportion proportion(std::size_t k, std::size_t n) {
-  const Proportion p = wilson_interval(k, n);
-  return {p.successes, p.n, p.p, p.low, p.high};
-}
-
 const nlohmann::json* band_input(const Mission& m) {
   const nlohmann::json::json_pointer p(kBandPath);
   return m.document.contains(p) ? &m.document.at(p) : nullptr;
@@ -104,7 +99,7 @@ std::string quantity_value(double v, const std::string& unit) { return num(v, 4)
 
 // Where the flight stands in the band, in words.
 std::string placement(const FlightBandQuantity& q) {
-  const BandProportion& p = q.at_or_below;
+  const Proportion& p = q.at_or_below;
   const std::string ci = fmt::format("95 % interval {}–{} %", num(100 * p.low, 2), num(100 * p.high, 2));
   if (q.upper_bound)
     return fmt::format("the model meets the bound in {} % of the samples ({})", num(100 * p.p, 3), ci);
@@ -114,7 +109,7 @@ std::string placement(const FlightBandQuantity& q) {
           ? "above every sample"
           : fmt::format("at the band's {} % point ({} the 5–95 % band)", num(100 * p.p, 2),
                         q.flight >= q.p05 && q.flight <= q.p95 ? "inside" : "outside");
-  const BandProportion& w = q.within_precision;
+  const Proportion& w = q.within_precision;
   if (w.n == 0) return place;
   // With a stated precision what counts is how often the model lands within it; the figure's place follows.
   return fmt::format("within the flight's ±{} {} in {} % of the samples (95 % interval {}–{} %); the flight's figure {}",
@@ -159,7 +154,7 @@ void add_band_section(report::Document& doc, const FlightBandResult& b) {
                        inputs, b.settings.basis));
 }
 
-nlohmann::json proportion_json(const BandProportion& p) {
+nlohmann::json proportion_json(const Proportion& p) {
   return {{"successes", p.successes}, {"n", p.n}, {"p", p.p}, {"low", p.low}, {"high", p.high}};
 }
 
@@ -238,10 +233,11 @@ FlightBandResult flight_band_statistics(const FlightBandSettings& s, const deplo
     q.min = x.empty() ? NAN : x.front();
     q.max = x.empty() ? NAN : x.back();
     const auto below = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), f.flight) - x.begin());
-    q.at_or_below = proportion(below, x.size());
+    q.at_or_below = wilson_interval(below, x.size());
     if (q.tolerance > 0) {
+      // The flight's precision (the nominal row's: one observed block for every sample).
       const auto within = std::count_if(x.begin(), x.end(), [&](double v) { return std::abs(v - f.flight) <= q.tolerance; });
-      q.within_precision = proportion(static_cast<std::size_t>(within), x.size());
+      q.within_precision = wilson_interval(static_cast<std::size_t>(within), x.size());
     }
     b.quantities.push_back(q);
   }
@@ -253,7 +249,7 @@ FlightBandResult flight_band_statistics(const FlightBandSettings& s, const deplo
     ++compared;
     if (deployment::verdict_level_name(*x.informed_level) == flight_outcome) ++matched;
   }
-  if (!flight_outcome.empty() && compared > 0) b.outcome_matched = proportion(matched, compared);
+  if (!flight_outcome.empty() && compared > 0) b.outcome_matched = wilson_interval(matched, compared);
   return b;
 }
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "dtes/cli/proportion.hpp"
 #include "dtes/cli/registry.hpp"
 #include "dtes/report.hpp"
 
@@ -107,9 +108,6 @@ struct QuantileEstimate { double p, value, low, high; };
 QuantileEstimate quantile_estimate(const std::vector<double>& sorted, double p);
 // Spearman's ρ: Pearson correlation of the ranks (ties get their average rank); NaN when either column is constant.
 double spearman(const std::vector<double>& x, const std::vector<double>& y);
-// Wilson score interval (Wilson 1927) for k successes in n, at 95 % (z = 1.959964).
-struct Proportion { std::size_t successes = 0, n = 0; double p = 0, low = 0, high = 0; };
-Proportion wilson_interval(std::size_t k, std::size_t n);
 
 // summary.json of a dispersion sweep, from the table alone (so a merge of shards writes the same bytes).
 // One group per grid point of --vary (one group without --vary).

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dtes/cli/proportion.hpp"
 #include "dtes/deployment/deployment.hpp"
 
 namespace dtes::cli {
@@ -24,12 +25,6 @@ struct FlightBandSettings {
   std::string basis;                // why these inputs and ranges (the reconstruction's assumptions)
 };
 
-// k of n with its 95 % Wilson score interval (dispersion.hpp's wilson_interval).
-struct BandProportion {
-  std::size_t successes = 0, n = 0;
-  double p = 0, low = 0, high = 0;
-};
-
 // One flight fact against the samples.
 struct FlightBandQuantity {
   std::string quantity, unit;
@@ -41,9 +36,9 @@ struct FlightBandQuantity {
   double p05 = 0, p50 = 0, p95 = 0, min = 0, max = 0;
   // The fraction of samples at or below the flight's value: the flight's percentile in the model's band (a value), or
   // the probability that the model meets the flight's bound (a bound), with its 95 % Wilson interval.
-  BandProportion at_or_below;
+  Proportion at_or_below;
   // With a stated precision: the fraction of samples within the flight's value ± tolerance (n = 0 without one).
-  BandProportion within_precision;
+  Proportion within_precision;
 };
 
 struct FlightBandResult {
@@ -54,7 +49,7 @@ struct FlightBandResult {
   // The flight's outcome against each sample's verdict on the criteria the flight informs (MODEL.md §6.1 "Against
   // a flight"): the samples whose level there is the flight's outcome (n = 0: no outcome, or no criterion informed).
   std::string informed_criteria;  // "final_libration (from swing_deg)", ... ("" none)
-  BandProportion outcome_matched;
+  Proportion outcome_matched;
 };
 
 // One rerun as the band reads it: its flight comparison (deployment::compare_with_flight's list), its verdict and
