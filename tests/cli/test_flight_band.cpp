@@ -116,6 +116,25 @@ TEST(FlightBand, TheBandsExtremesAreTheDirectRunsOfItsInputs) {
   EXPECT_TRUE(found);
 }
 
+// The reconstructed reference's shape is an input of the band like the deployer's: the time SEDS-2's reference
+// reaches its top speed, drawn at its range's ends, gives the direct runs' libration at the band's extremes (the
+// reference scaled by `final_length_m` to 19.8 km at 6 480 s in both: Settings.TableLawScaledToAFinalLength...).
+TEST(FlightBand, TheReferencesShapeIsSampledLikeTheDeployersInputs) {
+  const std::string ptr = "/deployment/law/reference/table/5/0";
+  const auto b = band_of({kBand + "/sample=[\"" + ptr + "=choice:[4400,5200]\"]", kBand + "/samples=21"});
+  const double a = deployed_fact("libration after deployment", ptr + "=4400"),
+               c = deployed_fact("libration after deployment", ptr + "=5200");
+  bool found = false;
+  for (const auto& q : b.at("quantities")) {
+    if (q.at("quantity") != "libration after deployment") continue;
+    found = true;
+    EXPECT_DOUBLE_EQ(q.at("min").get<double>(), std::min(a, c));
+    EXPECT_DOUBLE_EQ(q.at("max").get<double>(), std::max(a, c));
+    EXPECT_GT(std::abs(a - c), 0.1);  // the shape moves the libration by more than a tenth of a degree
+  }
+  EXPECT_TRUE(found);
+}
+
 TEST(FlightBand, BadBandsAreInputErrorsNamingTheirPath) {
   const struct {
     std::string set, path;

@@ -76,6 +76,20 @@ TEST(Settings, TableLawErrorsNameTheRow) {
   EXPECT_EQ(m.settings.law.t_deploy_end_s(), 2000);
 }
 
+// final_length_m scales the rows' speeds by one factor (times kept): l₀ ends at that length at the last row's time,
+// each piece's speed in the rows' proportions (a reconstructed reference sampled in shape keeps its length and time).
+TEST(Settings, TableLawScaledToAFinalLengthKeepsItsShapeAndDuration) {
+  const std::string kind = "/deployment/law={\"kind\":\"table\",\"initial_length_m\":1,";
+  const auto m = baseline({kind + "\"table\":[[0,0.5],[1000,0.5],[2000,0]],\"final_length_m\":1501}"});
+  EXPECT_NEAR(final_length_m(m.settings), 1501, 1e-9);  // 750 m paid out by the rows, scaled by 2
+  EXPECT_EQ(m.settings.law.t_deploy_end_s(), 2000);
+  const auto& law = std::get<TableLaw>(*m.settings.law.spec());
+  EXPECT_EQ(law.exit_velocity_m_s, (std::vector<double>{1.0, 1.0, 0.0}));
+  expect_rejected({kind + "\"table\":[[0,0.5],[1000,0]],\"final_length_m\":1}"}, "/deployment/law/final_length_m");
+  expect_rejected({kind + "\"table\":[[0,0],[1000,0]],\"final_length_m\":100}"}, "/deployment/law/final_length_m");
+  expect_rejected({kind + "\"table\":[[0,0.5],[1000,0]],\"final_length_m\":-5}"}, "/deployment/law/final_length_m");
+}
+
 TEST(Settings, RunOptionsAreRangeChecked) {
   expect_rejected({"/deployment/dimensions=4"}, "/deployment/dimensions");
   expect_rejected({"/deployment/dimensions=2.5"}, "/deployment/dimensions");

@@ -20,6 +20,26 @@ const Doc kTableDoc{"[[t_s, exit_velocity_m_s], ...]: first time 0, times increa
 const Doc kFileDoc{"CSV with columns `t_s`, `exit_velocity_m_s`, relative to the mission's directory (errors name "
                    "FILE:LINE)",
                    "this or `table`"};
+const Doc kScaledLengthDoc{"scale every row's exit velocity by one factor so that l₀ reaches this length at the "
+                           "last row (the rows then give the profile's shape and duration, this its length: a "
+                           "reconstructed reference whose shape is sampled keeps the flight's length and time)",
+                           "the rows' own integral"};
+
+// The rows' exit velocities times one factor, so that l₀ = l_init + ∫v dt ends at `final_length_m` (the rows keep
+// their times: the shape and the duration stay, the speed scales).
+void scale_to_final_length(JsonObject& o, double final_length_m, TableLaw& law) {
+  const std::vector<double>& t = law.time_s;
+  std::vector<double>& v = law.exit_velocity_m_s;
+  double paid_out = 0;  // the rows' own ∫v dt (exact on the linear pieces)
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) paid_out += 0.5 * (v[i] + v[i + 1]) * (t[i + 1] - t[i]);
+  if (!(final_length_m > law.initial_length_m))
+    o.fail("final_length_m", fmt::format("{} m is not beyond the initial length {} m", final_length_m,
+                                         law.initial_length_m));
+  if (!(paid_out > 0))
+    o.fail("final_length_m", "the rows pay out nothing (every exit velocity 0): there is no shape to scale");
+  const double factor = (final_length_m - law.initial_length_m) / paid_out;
+  for (double& vi : v) vi *= factor;
+}
 
 // A tabulated law's rows: times from 0, increasing; exit velocities finite, ≥ 0, ending at 0. `where` names each row
 // (its JSON path, or its file:line).
@@ -84,6 +104,8 @@ TableLaw TableLaw::parse(JsonObject& o, const LawContext& ctx) {
     read_inline_rows(o, law);
   else
     read_file_rows(o, ctx.mission_dir, law);
+  if (const auto lf = o.optional_number("final_length_m", Bound::positive(), kScaledLengthDoc))
+    scale_to_final_length(o, *lf, law);
   return law;
 }
 
