@@ -88,6 +88,7 @@ TEST(Settings, TableLawScaledToAFinalLengthKeepsItsShapeAndDuration) {
   expect_rejected({kind + "\"table\":[[0,0.5],[1000,0]],\"final_length_m\":1}"}, "/deployment/law/final_length_m");
   expect_rejected({kind + "\"table\":[[0,0],[1000,0]],\"final_length_m\":100}"}, "/deployment/law/final_length_m");
   expect_rejected({kind + "\"table\":[[0,0.5],[1000,0]],\"final_length_m\":-5}"}, "/deployment/law/final_length_m");
+  expect_rejected({kind + "\"table\":[[0,1e-320],[1,0]],\"final_length_m\":1e300}"}, "/deployment/law/final_length_m");
 }
 
 TEST(Settings, RunOptionsAreRangeChecked) {

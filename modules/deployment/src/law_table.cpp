@@ -38,7 +38,12 @@ void scale_to_final_length(JsonObject& o, double final_length_m, TableLaw& law) 
   if (!(paid_out > 0))
     o.fail("final_length_m", "the rows pay out nothing (every exit velocity 0): there is no shape to scale");
   const double factor = (final_length_m - law.initial_length_m) / paid_out;
-  for (double& vi : v) vi *= factor;
+  for (double& vi : v) {
+    vi *= factor;
+    if (!std::isfinite(vi))  // rows paying out next to nothing, scaled past the largest number
+      o.fail("final_length_m", fmt::format("scaling the rows' {} m to {} m overflows their exit velocities",
+                                           paid_out, final_length_m - law.initial_length_m));
+  }
 }
 
 // A tabulated law's rows: times from 0, increasing; exit velocities finite, ≥ 0, ending at 0. `where` names each row
