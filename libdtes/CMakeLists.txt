@@ -1,6 +1,7 @@
 add_library(dtes_core
   src/json_reader.cpp
   src/json_values.cpp
+  src/input_wording.cpp
   src/json_override.cpp
   src/json_text.cpp
   src/schema_record.cpp

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "dtes/input_wording.hpp"
 #include "dtes/json_reader.hpp"
 
 namespace dtes {
@@ -37,16 +38,22 @@ std::string not_a_json_pointer(std::string_view text) {
 }
 
 void apply_override(json& doc, const std::string& assignment) {
+  using wording::Input;
+  // Each refusal names the --set (the Python module's set["PTR"]) as its source: what() is "--set PTR: WHY", and a
+  // caller that writes the field for another input (a sweep's point) can say WHY under that input's name.
+  auto refuse = [](const std::string& subject, const std::string& why) { return InputError(subject, "", why); };
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0 || assignment[0] != '/')
-    throw InputError(fmt::format("--set {}: expected /json/pointer=VALUE", assignment));
+    throw refuse(wording::entry(Input::set, assignment),
+                 wording::pick("expected /json/pointer=VALUE",
+                               "expected a JSON pointer as the key (\"/section/field\", e.g. \"/tether/diameter_m\")"));
   std::string ptr = assignment.substr(0, eq), value = assignment.substr(eq + 1);
-  if (!is_json_pointer(ptr))
-    throw InputError(fmt::format("--set {}: {}", assignment, not_a_json_pointer(ptr)));
+  if (!is_json_pointer(ptr)) throw refuse(wording::entry(Input::set, assignment), not_a_json_pointer(ptr));
+  const std::string field = wording::field(Input::set, ptr);
   const json::json_pointer p(ptr);
   json v;
   if (detail::json_too_deep_at(value) != std::string::npos)
-    throw InputError(fmt::format("--set {}: the value is nested deeper than {} arrays/objects", ptr, kMaxJsonDepth));
+    throw refuse(field, fmt::format("the value is nested deeper than {} arrays/objects", kMaxJsonDepth));
   try {
     v = json::parse(value);
   } catch (const json::exception&) {
@@ -65,32 +72,30 @@ void apply_override(json& doc, const std::string& assignment) {
     if (at->is_object()) {
       // A section the mission does not have is not created: that would switch on an analysis the mission leaves out.
       if (!at->contains(*step) && at == &doc)
-        throw InputError(fmt::format("--set {}: the mission has no section {} (--set fills in objects inside a "
-                                     "section; add the section to the mission file)", ptr, walked.to_string()));
+        throw refuse(field, fmt::format("the mission has no section {} ({} fills in objects inside a section; add the "
+                                        "section to the mission file)", walked.to_string(), wording::name(Input::set)));
       if (!at->contains(*step)) (*at)[*step] = json::object();
       at = &(*at)[*step];
     } else if (at->is_array()) {
       std::size_t index = 0;
       if (!parse_index(*step, index) || index >= at->size())
-        throw InputError(fmt::format("--set {}: \"{}\" is not an index of the {}-element array {}", ptr, *step,
-                                     at->size(), where));
+        throw refuse(field, fmt::format("\"{}\" is not an index of the {}-element array {}", *step, at->size(), where));
       at = &(*at)[index];
     } else {
-      throw InputError(fmt::format("--set {}: {} is {} in the mission, not an object or array", ptr, where,
-                                   describe(*at)));
+      throw refuse(field, fmt::format("{} is {} in the mission, not an object or array", where, describe(*at)));
     }
   }
   if (!(at->is_object() || at->is_array()))
-    throw InputError(fmt::format("--set {}: {} is {} in the mission, not an object or array", ptr,
-                                 parent.to_string().empty() ? "/" : parent.to_string(), describe(*at)));
+    throw refuse(field, fmt::format("{} is {} in the mission, not an object or array",
+                                    parent.to_string().empty() ? "/" : parent.to_string(), describe(*at)));
   json& target = *at;
   if (target.is_array()) {
     // An array element must exist already (no silent null padding); "null" removes it.
     const std::string& token = p.back();
     std::size_t index = 0;
     if (!parse_index(token, index) || index >= target.size())
-      throw InputError(fmt::format("--set {}: \"{}\" is not an index of the {}-element array {}", ptr, token,
-                                   target.size(), parent.to_string()));
+      throw refuse(field, fmt::format("\"{}\" is not an index of the {}-element array {}", token, target.size(),
+                                      parent.to_string()));
     if (v.is_null()) target.erase(index);
     else target[index] = std::move(v);
     return;
@@ -98,7 +103,7 @@ void apply_override(json& doc, const std::string& assignment) {
   // "PTR=null" removes the field, so that an alternative key can be given instead; a field that is not there is
   // a typo to say, not a removal to skip (--set /deployment/stabilty=null would leave the maps running).
   if (v.is_null() && !target.contains(p.back()))
-    throw InputError(fmt::format("--set {}=null: the mission has no field {} to remove", ptr, ptr));
+    throw refuse(wording::entry(Input::set, ptr + "=null"), fmt::format("the mission has no field {} to remove", ptr));
   if (v.is_null()) target.erase(p.back());
   else target[p.back()] = std::move(v);
 }

@@ -72,7 +72,7 @@ def _assignments(overrides):
     if not isinstance(overrides, dict):
         raise TypeError("set: expected a dict {json_pointer: value}")
     # Each value checked as a mission dict is (no bytes, no cycles, nesting limited), then written as JSON text.
-    return [f"{_arguments.pointer('set', ptr)}={_dtes._json_text(value, f'set {ptr}')}"
+    return [f"{_arguments.pointer('set', ptr)}={_dtes._json_text(value, _arguments.key('set', ptr))}"
             for ptr, value in overrides.items()]
 
 
@@ -210,7 +210,7 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
     varies, specs = _arguments.varies(vary, required=False), _arguments.samples_of(sample)
     n = _arguments.integer("samples", samples, _arguments.MIN_SAMPLES, _arguments.MAX_SAMPLES,
                            " (one sample has no spread: no standard deviation, no percentile interval)")
-    s = _arguments.integer("seed", seed, 0, _arguments.MAX_SEED, " (2^53 - 1, as dtes sweep --seed)")
+    s = _arguments.integer("seed", seed, 0, _arguments.MAX_SEED, " (2^53 - 1)")
     if not isinstance(design, str):
         raise TypeError(f"design: expected \"mc\" or \"lhs\", got {design!r}")
     names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)

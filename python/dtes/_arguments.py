@@ -1,8 +1,11 @@
 """The arguments of sweep(), dispersion() and optimize() checked as the CLI checks its options, before anything runs.
 
 Python would otherwise coerce what the CLI refuses: int(2.7) is 2 samples, int("3") is 3, float(True) is a swept 1.0,
-and a str where a list is due iterates as its characters. Each refusal names the argument and what was expected, as
-the CLI's messages name the option (``--samples 2.7: expected an integer in [0, 10000000]``)."""
+and a str where a list is due iterates as its characters. Each refusal names the argument as the Python call wrote it
+and what was expected (``samples=2.7: expected an integer in [2, 10000000]``, ``vary["/tether/diameter_m"]: no
+values``), never the CLI's option (--samples, --vary) the Python user did not type. The C++ side words its own
+refusals of these arguments the same way (libdtes/include/dtes/input_wording.hpp: ``set["/tether/diameter_m"] = -1:
+...``, ``columns[0] "deployment.nosuch": ...``, ``max_hours=H``)."""
 import numbers
 import os
 
@@ -16,7 +19,7 @@ MAX_HOURS = 1e6                   # --max-hours
 
 
 def _error(argument, value, expected):
-    return InputError(f"{argument} {value!r}: expected {expected}", path="", source="", message=f"expected {expected}")
+    return InputError(f"{argument}={value!r}: expected {expected}", path="", source="", message=f"expected {expected}")
 
 
 def integer(argument, value, lo, hi, note=""):
@@ -61,21 +64,28 @@ def names(argument, value):
     return out
 
 
+def key(argument, ptr):
+    """One entry of a dict argument as the call wrote it: vary["/tether/diameter_m"] (as the C++ side names it)."""
+    return f'{argument}["{ptr}"]'
+
+
 def pointer(argument, ptr):
-    """A JSON pointer key of `set`, `vary` or `sample`: the CLI writes each as "PTR=VALUE" and splits at the first
-    "=", so a pointer holding "=" would silently address another field with another value."""
+    """A JSON pointer key of `set`, `vary` or `sample`: each entry goes to the C++ side as the text "PTR=VALUE" (the
+    CLI's form), split at the first "=", so a pointer holding "=" would silently address another field."""
     if not isinstance(ptr, str):
         raise TypeError(f"{argument}: expected a JSON pointer (str) as key, got {ptr!r}")
     if "=" in ptr:
-        raise InputError(f"{argument} {ptr}: a JSON pointer with \"=\" cannot be given (the CLI's PTR=VALUE form "
-                         f"splits at the first \"=\")", path=ptr, source="", message="a JSON pointer with \"=\"")
+        raise InputError(f"{key(argument, ptr)}: a JSON pointer with \"=\" cannot be given (the entry is passed on "
+                         f"as PTR=VALUE, split at the first \"=\")", path=ptr, source="",
+                         message="a JSON pointer with \"=\"")
     return ptr
 
 
 def _axis_value(ptr, v):
     """One value of a vary list as the --vary text writes it: an int as itself, a float by repr (exact on reading)."""
     if isinstance(v, bool) or not isinstance(v, numbers.Real):
-        raise InputError(f"vary {ptr}: {v!r} is not a number (expected a list of numbers, or \"FROM:TO:N\")",
+        raise InputError(f"{key('vary', ptr)}: {v!r} is not a number (expected a list of numbers, or "
+                         f"\"FROM:TO:N\")",
                          path=ptr, source="", message=f"{v!r} is not a number")
     if isinstance(v, numbers.Integral):
         return str(int(v))
@@ -90,8 +100,8 @@ def varies(value, required):
     if not isinstance(value, dict):
         raise TypeError(f"vary: expected a dict {{json_pointer: [values] or \"FROM:TO:N\"}}, got {type(value).__name__}")
     if required and not value:
-        raise InputError("vary: give at least one axis {json_pointer: [values] or \"FROM:TO:N\"} (as dtes sweep "
-                         "asks for at least one --vary)", path="", source="", message="no axis")
+        raise InputError("vary: give at least one axis {json_pointer: [values] or \"FROM:TO:N\"} (a sweep is a grid; "
+                         "dispersion() draws without one)", path="", source="", message="no axis")
     out = []
     for ptr, values in value.items():
         pointer("vary", ptr)
@@ -101,9 +111,10 @@ def varies(value, required):
         if hasattr(values, "tolist"):  # a NumPy array
             values = values.tolist()
         if not isinstance(values, (list, tuple, range)):
-            raise TypeError(f"vary {ptr}: expected a list of numbers or \"FROM:TO:N\", got {type(values).__name__}")
+            raise TypeError(f"{key('vary', ptr)}: expected a list of numbers or \"FROM:TO:N\", "
+                            f"got {type(values).__name__}")
         if len(values) == 0:
-            raise InputError(f"vary {ptr}: no values", path=ptr, source="", message="no values")
+            raise InputError(f"{key('vary', ptr)}: no values", path=ptr, source="", message="no values")
         out.append(f"{ptr}=[{','.join(_axis_value(ptr, v) for v in values)}]")
     return out
 
@@ -116,7 +127,8 @@ def samples_of(value):
     for ptr, dist in value.items():
         pointer("sample", ptr)
         if not isinstance(dist, str):
-            raise TypeError(f"sample {ptr}: expected a distribution str (\"normal:MU:SIGMA\", ...), got {dist!r}")
+            raise TypeError(f"{key('sample', ptr)}: expected a distribution str (\"normal:MU:SIGMA\", ...), "
+                            f"got {dist!r}")
         out.append(f"{ptr}={dist}")
     return out
 

@@ -88,7 +88,11 @@ std::shared_ptr<PyMission> parsed(const py::object& document, const std::string&
     throw e.in_source(source);
   }
   auto pm = std::make_shared<PyMission>();
-  pm->mission = cli::parse_mission(std::move(doc), source, absolute_dir(dir));
+  try {
+    pm->mission = cli::parse_mission(std::move(doc), source, absolute_dir(dir));
+  } catch (const InputError& e) {
+    throw cli::blame_overrides(e, source, overrides);  // a bad value of `set` is that set's, as for load()
+  }
   return pm;
 }
 

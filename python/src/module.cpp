@@ -4,6 +4,7 @@
 
 #include "bindings.hpp"
 #include "dtes/error.hpp"
+#include "dtes/input_wording.hpp"
 
 #ifndef DTES_VERSION
 #define DTES_VERSION "0.0.0"
@@ -49,6 +50,9 @@ void bind_errors(py::module_& m) {
 PYBIND11_MODULE(_dtes, m) {
   m.doc() = "DTES mission analysis (the C++ core; use the dtes package, python/dtes/__init__.py)";
   m.attr("__version__") = DTES_VERSION;  // CMake's project(VERSION), the one `dtes --version` prints
+  // Errors name the arguments a Python user passed (set["/tether/diameter_m"] = -1, columns[0], max_hours), not
+  // the dtes program's options (--set, --columns, --max-hours) they never typed: input_wording.hpp.
+  dtes::wording::set_caller(dtes::wording::Caller::python);
   dtes::python::bind_errors(m);
   dtes::python::bind_mission(m);
   dtes::python::bind_sweep(m);

@@ -75,7 +75,7 @@ void bind_sweep(py::module_& m) {
                                        cli::kMaxSamples, cli::kMinSamplesWhy));
         spec.dispersion.samples = samples;
         if (seed > cli::kMaxSeed)
-          throw InputError(fmt::format("dispersion: seed {} is above {} (2^53 - 1, as dtes sweep --seed)", seed,
+          throw InputError(fmt::format("dispersion: seed {} is above {} (2^53 - 1)", seed,
                                        cli::kMaxSeed));
         spec.dispersion.seed = seed;
         spec.dispersion.design = cli::parse_design(design);

@@ -1,7 +1,7 @@
 """The arguments of sweep(), dispersion() and optimize() are checked as the CLI checks its options: what the CLI
 refuses (a fractional or negative count, a str for a number, a bool for a swept value, no axis, a run that would take
-longer than --max-hours) is refused here too, naming the argument and what was expected, never coerced by int() or
-float() and never split into characters."""
+longer than max_hours) is refused here too, naming the argument as the call wrote it (samples=2.7, vary["/a"]) and
+what was expected, never coerced by int() or float() and never split into characters."""
 import pytest
 
 import dtes
@@ -26,11 +26,12 @@ def test_dispersion_numbers_are_checked_not_coerced(mission, argument, value, ex
     kwargs = {"samples": 2, argument: value}
     with pytest.raises(dtes.InputError) as e:
         dtes.dispersion(mission, SAMPLE, analyses=["debris"], **kwargs)
-    assert str(e.value).startswith(f"{argument} {value!r}: expected") and expected in str(e.value)
+    assert str(e.value).startswith(f"{argument}={value!r}: expected") and expected in str(e.value)
+    assert "--" not in str(e.value)  # no CLI option the Python user did not type
 
 
 def test_sweep_threads_are_checked(mission):
-    with pytest.raises(dtes.InputError, match=r"threads 10000: expected an integer in \[1, 1024\]"):
+    with pytest.raises(dtes.InputError, match=r"threads=10000: expected an integer in \[1, 1024\]"):
         dtes.sweep(mission, vary=VARY, analyses=["debris"], threads=10000)
     # 0 (every core) and a NumPy integer are fine
     import numpy as np
@@ -43,7 +44,7 @@ def test_sweep_threads_are_checked(mission):
 def test_vary_values_must_be_numbers(mission, values, what):
     with pytest.raises(dtes.InputError) as e:
         dtes.sweep(mission, vary={"/tether/diameter_m": values}, analyses=["debris"])
-    assert f"vary /tether/diameter_m: {what}" in str(e.value) and e.value.path == "/tether/diameter_m"
+    assert f'vary["/tether/diameter_m"]: {what}' in str(e.value) and e.value.path == "/tether/diameter_m"
 
 
 def test_a_sweep_needs_an_axis(mission):
@@ -66,10 +67,10 @@ def test_a_bare_str_is_not_a_list_of_names(mission, argument):
 def test_a_pointer_holding_an_equals_sign_is_refused(baseline_path, mission):
     with pytest.raises(dtes.InputError) as e:
         dtes.Mission.load(baseline_path, set={"/name=x": "y"})
-    assert str(e.value).startswith('set /name=x: a JSON pointer with "="') and e.value.path == "/name=x"
-    with pytest.raises(dtes.InputError, match='vary /tether/diameter_m=1: a JSON pointer with "="'):
+    assert str(e.value).startswith('set["/name=x"]: a JSON pointer with "="') and e.value.path == "/name=x"
+    with pytest.raises(dtes.InputError, match=r'vary\["/tether/diameter_m=1"\]: a JSON pointer with "="'):
         dtes.sweep(mission, vary={"/tether/diameter_m=1": [1e-4]}, analyses=["debris"])
-    with pytest.raises(dtes.InputError, match='sample /tether/diameter_m=1: a JSON pointer with "="'):
+    with pytest.raises(dtes.InputError, match=r'sample\["/tether/diameter_m=1"\]: a JSON pointer with "="'):
         dtes.dispersion(mission, {"/tether/diameter_m=1": "normal:1e-4:5e-6"}, 2, analyses=["debris"])
     with pytest.raises(TypeError, match="set: expected a JSON pointer"):
         dtes.Mission.load(baseline_path, set={1: "y"})
@@ -84,6 +85,9 @@ def test_a_sweep_beyond_max_hours_is_refused_as_the_cli_refuses_it(cli, baseline
     assert out.returncode != 0 and "--max-hours" in out.stderr
     with pytest.raises(dtes.InputError) as e:
         dtes.sweep(mission, vary={"/tether/diameter_m": "1e-4:2e-4:100000"}, analyses=["lifetime"])
-    assert str(e.value).startswith("sweep: 100000 points, the first took") and "--max-hours" in str(e.value)
+    # The same refusal, its advice in Python's words: the argument max_hours, no --max-hours or --shard.
+    assert str(e.value).startswith("sweep: 100000 points, the first took")
+    assert str(e.value).endswith("; lift it with max_hours=H (0: no limit), or run fewer points")
+    assert "--" not in str(e.value)
     assert "sweep: 100000 points, the first took" in out.stderr
     assert len(dtes.sweep(mission, vary={"/tether/diameter_m": "1e-4:2e-4:2"}, analyses=["debris"], max_hours=0)) == 2

@@ -52,7 +52,7 @@ def test_summary_quantiles_are_a_plain_recount(baseline_path):
 
 def test_dispersion_bad_input(baseline_path):
     m = dtes.Mission.load(baseline_path)
-    with pytest.raises(dtes.InputError, match="--sample /tether/diameter_m=gamma:1:2"):
+    with pytest.raises(dtes.InputError, match=r'sample\["/tether/diameter_m"\] = "gamma:1:2": unknown distribution'):
         dtes.dispersion(m, {"/tether/diameter_m": "gamma:1:2"}, 10)
     with pytest.raises(dtes.InputError, match="/success/margin"):
         dtes.dispersion(m, SAMPLE, 10, success={"margin": 2}, analyses=["debris"])

@@ -10,10 +10,10 @@ def test_error_carries_json_path_and_source(baseline_path):
     with pytest.raises(dtes.InputError) as e:
         dtes.Mission.load(baseline_path, set={"/tether/diameter_m": -1})
     assert e.value.path == "/tether/diameter_m"
-    # a value that an override wrote is blamed on the override, as the CLI blames --set
-    assert e.value.source == "--set /tether/diameter_m=-1"
+    # a value that an override wrote is blamed on the override, as the CLI blames --set, in the call's own words
+    assert e.value.source == 'set["/tether/diameter_m"] = -1'
     assert "expected a tether strand's diameter in [1e-06, 0.1] m, got -1 m" in e.value.message
-    assert str(e.value).startswith("--set /tether/diameter_m=-1: /tether/diameter_m: ")
+    assert str(e.value).startswith('set["/tether/diameter_m"] = -1: /tether/diameter_m: ')
     assert isinstance(e.value, ValueError)
 
 
@@ -58,4 +58,97 @@ def test_unknown_analysis_and_missing_section(baseline_path):
 def test_bad_override_pointer(baseline_path):
     with pytest.raises(dtes.InputError) as e:
         dtes.Mission.load(baseline_path, set={"/no_such_section/x": 1})
-    assert "/no_such_section" in str(e.value)  # the --set names the pointer, as the CLI's message does
+    assert str(e.value) == ('set["/no_such_section/x"]: the mission has no section /no_such_section (set fills in '
+                            'objects inside a section; add the section to the mission file)')
+
+
+# Each refusal of an argument names it as the Python call wrote it, never as the CLI option (--vary, --set, ...) the
+# Python user did not type; the CLI's own messages (tests/cli) are unchanged.
+@pytest.fixture
+def mission(baseline_path):
+    return dtes.Mission.load(baseline_path)
+
+
+VARY = {"/tether/diameter_m": [1e-4, 2e-4]}
+SAMPLE = {"/tether/diameter_m": "uniform:1e-4:2e-4"}
+
+
+def _message(call):
+    with pytest.raises(dtes.InputError) as e:
+        call()
+    text = str(e.value)
+    assert "--" not in text, text
+    return e.value
+
+
+def test_columns_are_named_by_their_index(mission):
+    e = _message(lambda: dtes.sweep(mission, vary=VARY, analyses=["debris"], columns=["debris.cuts_per_day",
+                                                                                     "deployment.nosuch"]))
+    assert str(e).startswith('columns[1] "deployment.nosuch": no such result column')
+    e = _message(lambda: dtes.sweep(mission, vary=VARY, columns=["nosuch.x"]))
+    assert str(e).startswith('columns[0] "nosuch.x": not a result column (it starts with an analysis name: ')
+
+
+def test_vary_entries_are_named_by_their_key(mission):
+    e = _message(lambda: dtes.sweep(mission, vary={"/tether/nosuch": [1e-4, 2e-4]}))
+    assert str(e).startswith('vary["/tether/nosuch"]: /tether/nosuch: sweep point 0 (/tether/nosuch=0.0001): unknown '
+                             'key')
+    assert e.source == 'vary["/tether/nosuch"]' and e.path == "/tether/nosuch"
+    assert str(_message(lambda: dtes.sweep(mission, vary={"/tether/diameter_m": "1:2"}))) == \
+        'vary["/tether/diameter_m"] = "1:2": expected FROM:TO:N'
+    assert str(_message(lambda: dtes.sweep(mission, vary={"/tether/diameter_m": "1:2:1"}))) == \
+        'vary["/tether/diameter_m"] = "1:2:1": N = 1 gives FROM alone (TO would be dropped): write [FROM], or N ≥ 2'
+    assert str(_message(lambda: dtes.sweep(mission, vary={"/tether/diameter_m": [1e-4, 1e-4]}))) == \
+        'vary["/tether/diameter_m"]: 0.0001 is listed twice (each value is one point of the axis)'
+    assert str(_message(lambda: dtes.sweep(mission, vary={"tether": [1, 2]}))) == \
+        'vary["tether"]: expected a JSON pointer as the key ("/section/field", e.g. "/tether/diameter_m")'
+    # A field of a section the mission does not have: the axis's, not a "--set"'s
+    assert str(_message(lambda: dtes.sweep(mission, vary={"/nosuch/x": [1, 2]}))) == \
+        ('vary["/nosuch/x"]: sweep point 0: the mission has no section /nosuch (set fills in objects inside a section; '
+         'add the section to the mission file)')
+
+
+def test_sample_entries_are_named_by_their_key_and_value(mission):
+    assert str(_message(lambda: dtes.dispersion(mission, sample={"/tether/diameter_m": "uniform:1"}, samples=10))) \
+        == 'sample["/tether/diameter_m"] = "uniform:1": expected uniform:A:B'
+    e = _message(lambda: dtes.dispersion(mission, sample={"/tether/diameter_m": "uniform:0.1:1"}, samples=10))
+    assert str(e).startswith('sample["/tether/diameter_m"] = "uniform:0.1:1": /tether/diameter_m: sweep point 0 (')
+    assert str(_message(lambda: dtes.dispersion(mission, sample=SAMPLE, vary={"/tether/diameter_m": [1e-4, 2e-4]},
+                                                samples=10))) == \
+        'sample["/tether/diameter_m"]: also a vary axis (a field is swept or dispersed, not both)'
+    assert str(_message(lambda: dtes.dispersion(mission, sample={}, samples=10))) == \
+        'sample: no input to draw: give {json_pointer: "DIST"}'
+    assert str(_message(lambda: dtes.dispersion(mission, sample=SAMPLE, samples=10, design="sobol"))) == \
+        'design "sobol": expected "mc" (plain Monte Carlo) or "lhs" (Latin hypercube)'
+    assert str(_message(lambda: dtes.dispersion(mission, sample=SAMPLE, samples=10, seed=-1))) == \
+        "seed=-1: expected an integer in [0, 9007199254740991] (2^53 - 1)"
+    assert str(_message(lambda: dtes.dispersion(mission, sample=SAMPLE, samples=1))).startswith(
+        "samples=1: expected an integer in [2, 10000000]")
+
+
+def test_set_entries_are_named_by_their_key_and_value(baseline_path, mission):
+    e = _message(lambda: dtes.Mission.load(baseline_path, set={"/tether/diameter_m": -1}))
+    assert str(e).startswith('set["/tether/diameter_m"] = -1: /tether/diameter_m: expected a tether strand')
+    # with_set (a dict's mission) blames the set too, not the mission file the value never was in
+    e = _message(lambda: mission.with_set({"/tether/diameter_m": -1}))
+    assert e.source == 'set["/tether/diameter_m"] = -1' and e.path == "/tether/diameter_m"
+    assert str(_message(lambda: dtes.Mission.load(baseline_path, set={"tether": 1}))) == \
+        'set["tether"] = 1: expected a JSON pointer as the key ("/section/field", e.g. "/tether/diameter_m")'
+    assert str(_message(lambda: dtes.Mission.load(baseline_path, set={"/tether/nosuch": None}))) == \
+        'set["/tether/nosuch"] = None: the mission has no field /tether/nosuch to remove'
+    assert str(_message(lambda: dtes.Mission.load(baseline_path, set={"/tether/diameter_m/0": 1}))) == \
+        'set["/tether/diameter_m/0"]: /tether/diameter_m is 0.0001 in the mission, not an object or array'
+    e = _message(lambda: dtes.sweep(mission, vary=VARY, set={"/tether/knots": "many"}, analyses=["debris"]))
+    assert str(e).startswith('set["/tether/knots"] = "many": /tether/knots: ')
+
+
+def test_limits_are_named_by_the_argument(mission):
+    assert str(_message(lambda: dtes.sweep(mission, vary=VARY, max_hours=-1))) == \
+        "max_hours=-1: expected a number of hours in [0, 1000000] (0: no limit)"
+    assert str(_message(lambda: dtes.sweep(mission, vary=VARY, threads=2000))) == \
+        "threads=2000: expected an integer in [1, 1024]"
+    assert str(_message(lambda: dtes.sweep(mission, vary={}))).startswith("vary: give at least one axis")
+    e = _message(lambda: dtes.sweep(mission, vary={"/tether/knots": "1:10000:10000",
+                                                   "/tether/diameter_m": "1e-4:2e-4:10000"}, analyses=["debris"]))
+    assert str(e) == ("vary: the grid has 100000000 points, more than 10000000: split it over several calls (part of "
+                      "an axis's values in each) or give a coarser grid")

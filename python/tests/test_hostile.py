@@ -68,7 +68,7 @@ def test_one_sample_is_refused_as_the_cli_refuses_it(baseline_path):
     # One sample has no spread: an sd of 0 and zero-width intervals would be a claim, not a statistic.
     m = dtes.Mission.load(baseline_path)
     for n in (0, 1):
-        with pytest.raises(dtes.InputError, match=r"samples %d: expected an integer in \[2, 10000000\] \(one sample "
+        with pytest.raises(dtes.InputError, match=r"samples=%d: expected an integer in \[2, 10000000\] \(one sample "
                                                   r"has no spread" % n):
             dtes.dispersion(m, sample={"/tether/diameter_m": "uniform:1e-4:2e-4"}, samples=n, analyses=["debris"])
 

@@ -110,7 +110,21 @@ def test_optimize_dict_report_is_named_report(baseline_path, tmp_path):
 def test_optimize_max_hours_refuses_a_budget_too_long(baseline_path):
     # As `dtes optimize --max-hours`: 10^5 designs timed on the first one against 3.6 ms; a bad value is refused.
     problem = knots_problem(baseline_path, algorithm="LN_SBPLX", max_evaluations=100000)
-    with pytest.raises(dtes.InputError, match="optimize: a budget of 100000 designs, the first 1 took"):
+    with pytest.raises(dtes.InputError, match="optimize: a budget of 100000 designs, the first 1 took") as e:
         dtes.optimize(problem, max_hours=1e-6, threads=1)
+    # its advice names the argument, not the CLI's --max-hours
+    assert "; lift it with max_hours=H (0: no limit), or lower the budget (/solver/max_evaluations" in str(e.value)
+    assert "--" not in str(e.value)
     with pytest.raises(dtes.InputError, match="max_hours"):
         dtes.optimize(problem, max_hours=float("nan"))
+
+
+def test_a_bad_set_entry_of_the_problem_is_blamed_on_its_json_path(baseline_path):
+    # The problem's own /set/0, without a "--set" the Python user never typed (the CLI's message quotes it so).
+    problem = knots_problem(baseline_path)
+    problem["set"] = ["/nosuch/x=1"]
+    with pytest.raises(dtes.InputError) as e:
+        dtes.optimize(problem)
+    assert e.value.path == "/set/0" and e.value.source == "<dict>.json"
+    assert e.value.message == ("the mission has no section /nosuch (set fills in objects inside a section; add the "
+                               "section to the mission file)")

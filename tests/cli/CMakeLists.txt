@@ -5,7 +5,8 @@ add_executable(test_cli test_cli.cpp test_commands.cpp test_sweep.cpp test_repor
                test_dispersion.cpp test_until_reentry.cpp test_density.cpp test_sweep_contour.cpp test_reliability.cpp
                test_requests.cpp test_streaming.cpp test_file_errors.cpp test_round_off.cpp
                test_success_figure.cpp test_study_figures.cpp test_renamed_results.cpp test_converged_tolerance.cpp
-               test_contradictions.cpp test_independent_pins.cpp test_flight_band.cpp test_study_inputs.cpp)
+               test_contradictions.cpp test_independent_pins.cpp test_flight_band.cpp test_study_inputs.cpp
+               test_input_wording.cpp)
 target_link_libraries(test_cli PRIVATE dtes::cli GTest::gtest_main)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/modules/cli/src)  # the sweep internals (test_streaming)
 target_compile_definitions(test_cli PRIVATE DTES_BINARY="$<TARGET_FILE:dtes>")

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "dtes/error.hpp"
+#include "dtes/input_wording.hpp"
 #include "dtes/io.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/random.hpp"
@@ -91,12 +92,13 @@ double Distribution::mean() const {
 
 DispersedInput parse_dispersed_input(const std::string& spec) {
   auto fail = [&](const std::string& what) -> InputError {
-    return InputError(fmt::format("--sample {}: {}", spec, what));
+    return InputError(wording::entry(wording::Input::sample, spec), "", what);
   };
   const auto eq = spec.find('=');
   if (eq == std::string::npos || eq == 0 || spec[0] != '/')
-    throw fail("expected /json/pointer=DIST (normal:MU:SIGMA, lognormal:MEDIAN:FACTOR, uniform:A:B, "
-               "triangular:A:MODE:B or choice:[a,b,c])");
+    throw fail(wording::pick("expected /json/pointer=DIST (normal:MU:SIGMA, lognormal:MEDIAN:FACTOR, uniform:A:B, "
+                             "triangular:A:MODE:B or choice:[a,b,c])",
+                             "expected a JSON pointer as the key (\"/section/field\", e.g. \"/tether/diameter_m\")"));
   for (unsigned char ch : spec)  // the spec is written into the CSV's "# sample" line: one printable line
     if (ch < 0x20 || ch == 0x7f) throw fail("a control character");
   DispersedInput in;
@@ -154,7 +156,9 @@ DispersedInput parse_dispersed_input(const std::string& spec) {
 SampleDesignKind parse_design(const std::string& name) {
   if (name == "mc") return SampleDesignKind::monte_carlo;
   if (name == "lhs") return SampleDesignKind::latin_hypercube;
-  throw InputError(fmt::format("--design {}: expected mc (plain Monte Carlo) or lhs (Latin hypercube)", name));
+  throw InputError(wording::pick("--design " + name, fmt::format("design \"{}\"", name)), "",
+                   wording::pick("expected mc (plain Monte Carlo) or lhs (Latin hypercube)",
+                                 "expected \"mc\" (plain Monte Carlo) or \"lhs\" (Latin hypercube)"));
 }
 
 std::string design_name(SampleDesignKind d) { return d == SampleDesignKind::monte_carlo ? "mc" : "lhs"; }

@@ -7,6 +7,7 @@
 #include "dtes/cli/registry.hpp"
 #include "dtes/cli/schema_help.hpp"
 #include "dtes/error.hpp"
+#include "dtes/input_wording.hpp"
 
 namespace dtes::cli {
 
@@ -97,7 +98,7 @@ std::optional<std::size_t> blamed_override(const InputError& e, const std::strin
 
 InputError blame_overrides(const InputError& e, const std::string& file, const std::vector<std::string>& overrides) {
   const auto i = blamed_override(e, file, overrides);
-  return i ? InputError("--set " + overrides[*i], e.location(), e.message()) : e;
+  return i ? InputError(wording::entry(wording::Input::set, overrides[*i]), e.location(), e.message()) : e;
 }
 
 }  // namespace dtes::cli

@@ -13,6 +13,7 @@
 #include "dtes/cli/optimize.hpp"
 #include "dtes/cli/registry.hpp"
 #include "dtes/error.hpp"
+#include "dtes/input_wording.hpp"
 #include "dtes/io.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/parallel.hpp"
@@ -220,7 +221,7 @@ Optimization run_optimization(const nlohmann::json& doc, const std::string& file
   for (std::size_t i = 0; i < p.set.size(); ++i) try {
       apply_override(o.mission, p.set[i]);
     } catch (const InputError& e) {
-      throw InputError(file, fmt::format("/set/{}", i), e.what());
+      throw InputError(file, fmt::format("/set/{}", i), wording::in_file_entry(e));
     }
   o.mission_dir = std::filesystem::path(p.mission_file).parent_path().string();
   const std::vector<Analysis> analyses = analyses_of(p);
@@ -274,8 +275,8 @@ Optimization run_optimization(const nlohmann::json& doc, const std::string& file
       refuse_beyond_run_time(
           fmt::format("optimize: a budget of {} designs, the first {} took {}", budget, more, describe_duration(took)),
           static_cast<double>(budget), per_design, threads, ctx.run_limit_s,
-          "lift it with --max-hours H (0: no limit), or lower the budget (/solver/max_evaluations, or "
-          "/solver/population and /solver/generations)");
+          wording::pick("lift it with --max-hours H (0: no limit)", "lift it with max_hours=H (0: no limit)") +
+              ", or lower the budget (/solver/max_evaluations, or /solver/population and /solver/generations)");
     }
     if (progress) progress(more, budget);
   };

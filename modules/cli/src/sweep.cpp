@@ -20,6 +20,7 @@
 #include "sweep_figures.hpp"
 #include "sweep_grid.hpp"
 #include "dtes/error.hpp"
+#include "dtes/input_wording.hpp"
 #include "dtes/io.hpp"
 #include "dtes/renamed_results.hpp"
 #include "dtes/json_reader.hpp"
@@ -58,9 +59,12 @@ void refuse_beyond_memory(std::size_t points) {
   const double need = kBytesPerPoint * static_cast<double>(points);
   if (need > 0.5 * have)
     throw InputError(fmt::format("the sweep holds its {} points in memory until it writes the CSV: about {:.1f} GB "
-                                 "(~4.5 KB a point), more than half of this machine's {:.1f} GB; split it with "
-                                 "--shard K/N (a shard holds only its own points) and join the shards with dtes merge",
-                                 points, need / 1e9, have / 1e9));
+                                 "(~4.5 KB a point), more than half of this machine's {:.1f} GB; {}",
+                                 points, need / 1e9, have / 1e9,
+                                 wording::pick("split it with --shard K/N (a shard holds only its own points) and join "
+                                               "the shards with dtes merge",
+                                               "split it over several calls (part of an axis's values, or fewer "
+                                               "samples, in each)")));
 }
 
 void fnv1a(std::uint64_t& h, const std::string& bytes) {
@@ -256,11 +260,12 @@ ResultRequest sweep_request(const SweepSpec& s) {
   return request;
 }
 
-// A wrong column name is blamed where it was given: the trade-study file's /columns/i, else the --columns option.
+// A wrong column name is blamed where it was given: the trade-study file's /columns/i, else the --columns option
+// (the Python argument columns[i]).
 InputError column_error(const SweepSpec& s, std::size_t i, const std::string& why) {
   if (!s.columns_file.empty())
     return InputError(s.columns_file, fmt::format("/columns/{}", i), fmt::format("\"{}\": {}", s.columns[i], why));
-  return InputError(fmt::format("--columns {}: {}", s.columns[i], why));
+  return InputError(wording::column(i, s.columns[i]), "", why);
 }
 
 // Why `c` cannot name a result column (empty: it can): a renamed result, or no analysis's name in front.
@@ -288,9 +293,9 @@ void check_columns_named(const SweepSpec& s, const std::vector<SweepRow>& rows) 
 
 std::vector<Analysis> analyses_of_columns(const std::vector<std::string>& columns) {
   std::vector<Analysis> out;
-  for (const auto& c : columns) {
-    if (const std::string why = column_name_problem(c); !why.empty())
-      throw InputError(fmt::format("--columns {}: {}", c, why));
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const std::string& c = columns[i];
+    if (const std::string why = column_name_problem(c); !why.empty()) throw InputError(wording::column(i, c), "", why);
     const auto hit = result_member(c);
     if (std::find(out.begin(), out.end(), hit->first) == out.end()) out.push_back(hit->first);
   }
@@ -354,8 +359,9 @@ SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source,
     const unsigned threads = s.context.threads ? s.context.threads : default_threads();
     refuse_beyond_run_time(fmt::format("sweep: {} points, the first took {}", shard_points, describe_duration(took)),
                            static_cast<double>(shard_points), took, threads, s.run_limit_s,
-                           "lift it with --max-hours H, or split the sweep with --shard K/N over machines "
-                           "(dtes merge joins them), or run fewer points");
+                           wording::pick("lift it with --max-hours H, or split the sweep with --shard K/N over "
+                                         "machines (dtes merge joins them), or run fewer points",
+                                         "lift it with max_hours=H (0: no limit), or run fewer points"));
   }
   // Validate every point first (in parallel; the lowest failing point is reported), so a bad grid fails before any
   // work; the missions are parsed again by the workers so memory does not grow with the grid.

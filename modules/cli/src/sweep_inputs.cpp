@@ -7,6 +7,7 @@
 
 #include "dtes/cli/sweep.hpp"
 #include "dtes/error.hpp"
+#include "dtes/input_wording.hpp"
 #include "dtes/io.hpp"
 #include "dtes/json_reader.hpp"
 #include "sweep_grid.hpp"
@@ -15,10 +16,15 @@ namespace dtes::cli {
 
 namespace {
 
+// A refusal of the axis `spec`, named as its caller gave it (--vary SPEC, or vary["PTR"] in Python).
+InputError axis_error(const std::string& spec, const std::string& why) {
+  return InputError(wording::entry(wording::Input::vary, spec), "", why);
+}
+
 double number_or_throw(const std::string& token, const std::string& spec) {
   double v;
   if (!io::parse_number(token, v) || !std::isfinite(v))
-    throw InputError(fmt::format("--vary {}: \"{}\" is not a number", spec, token));
+    throw axis_error(spec, fmt::format("\"{}\" is not a number", token));
   return v;
 }
 
@@ -74,34 +80,38 @@ std::optional<TradeStudy> read_trade_study(const nlohmann::json& doc, const std:
 Axis parse_axis(const std::string& spec) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos || eq == 0 || spec[0] != '/')
-    throw InputError(fmt::format("--vary {}: expected /json/pointer=FROM:TO:N or /json/pointer=a,b,c", spec));
+    throw axis_error(spec, wording::pick("expected /json/pointer=FROM:TO:N or /json/pointer=a,b,c",
+                                         "expected a JSON pointer as the key (\"/section/field\", e.g. "
+                                         "\"/tether/diameter_m\")"));
   // The spec is written into the CSV's "# vary" line: one line, printable.
   for (unsigned char c : spec)
-    if (c < 0x20 || c == 0x7f) throw InputError(fmt::format("--vary: a control character in \"{}\"", spec.substr(0, eq)));
+    if (c < 0x20 || c == 0x7f)
+      throw InputError(wording::name(wording::Input::vary), "",
+                       fmt::format("a control character in \"{}\"", spec.substr(0, eq)));
   Axis a;
   a.pointer = spec.substr(0, eq);
   if (!is_json_pointer(a.pointer))
-    throw InputError(fmt::format("--vary {}: {}", spec, not_a_json_pointer(a.pointer)));
+    throw axis_error(spec, not_a_json_pointer(a.pointer));
   std::string rhs = spec.substr(eq + 1);
   if (!rhs.empty() && rhs.front() == '[' && rhs.back() == ']') rhs = rhs.substr(1, rhs.size() - 2);
   if (rhs.find(':') != std::string::npos) {
     bool geometric = false;
     if (rhs.rfind("log:", 0) == 0) { geometric = true; rhs = rhs.substr(4); }
     auto parts = detail::split_fields(rhs, ':');
-    if (parts.size() != 3) throw InputError(fmt::format("--vary {}: expected FROM:TO:N", spec));
+    if (parts.size() != 3) throw axis_error(spec, "expected FROM:TO:N");
     const double from = number_or_throw(parts[0], spec), to = number_or_throw(parts[1], spec);
     const double nd = number_or_throw(parts[2], spec);
     if (nd < 1 || nd != std::floor(nd) || nd > 1e6)
-      throw InputError(fmt::format("--vary {}: N must be an integer in [1, 1000000]", spec));
+      throw axis_error(spec, "N must be an integer in [1, 1000000]");
     if (geometric && (from <= 0 || to <= 0))
-      throw InputError(fmt::format("--vary {}: log spacing needs FROM, TO > 0", spec));
+      throw axis_error(spec, "log spacing needs FROM, TO > 0");
     // N = 1 would drop TO, and FROM = TO repeat one point N times: both say something else than was meant.
     if (nd == 1 && from != to)
-      throw InputError(fmt::format("--vary {}: N = 1 gives FROM alone (TO would be dropped): write /pointer=FROM, or "
-                                   "N ≥ 2", spec));
+      throw axis_error(spec, fmt::format("N = 1 gives FROM alone (TO would be dropped): write {}, or N ≥ 2",
+                                         wording::pick("/pointer=FROM", "[FROM]")));
     if (nd > 1 && from == to)
-      throw InputError(fmt::format("--vary {}: FROM = TO gives {} identical points: give different ends, or N = 1",
-                                   spec, parts[2]));
+      throw axis_error(spec,
+                       fmt::format("FROM = TO gives {} identical points: give different ends, or N = 1", parts[2]));
     const auto n = static_cast<std::size_t>(nd);
     // Whole ends a whole number of steps apart: whole points, exactly (from + (to − from)·i/(N − 1) gave
     // 7369.000000000001 for 1000:99967:3000, which an integer field such as /tether/knots refuses).
@@ -119,11 +129,11 @@ Axis parse_axis(const std::string& spec) {
       const double v = number_or_throw(tok, spec);
       // A value listed twice runs the same point twice, as FROM = TO above would.
       if (std::find(a.values.begin(), a.values.end(), v) != a.values.end())
-        throw InputError(fmt::format("--vary {}: {} is listed twice (each value is one point of the axis)", spec, tok));
+        throw axis_error(spec, fmt::format("{} is listed twice (each value is one point of the axis)", tok));
       a.values.push_back(v);
     }
   }
-  if (a.values.empty()) throw InputError(fmt::format("--vary {}: no values", spec));
+  if (a.values.empty()) throw axis_error(spec, "no values");
   return a;
 }
 

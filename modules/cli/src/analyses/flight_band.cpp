@@ -11,6 +11,7 @@
 #include "dtes/cli/dispersion.hpp"
 #include "dtes/cli/registry.hpp"
 #include "dtes/cli/schema_help.hpp"
+#include "dtes/input_wording.hpp"
 #include "dtes/parallel.hpp"
 
 namespace dtes::cli {
@@ -72,7 +73,7 @@ FlightBandSettings parse_band(const Mission& m, const nlohmann::json& j) {
     try {
       inputs.push_back(parse_dispersed_input(specs[k]));
     } catch (const InputError& e) {
-      throw InputError(m.source, at, e.what());
+      throw InputError(m.source, at, wording::in_file_entry(e));
     }
     const std::string& ptr = inputs.back().pointer;
     const nlohmann::json::json_pointer jp(ptr);
