@@ -162,6 +162,7 @@ TEST(Sweep, TradeFileErrorsNameTheFileNotAnOption) {
   fs::path t = trade_file(d, {{"vary", axis}, {"columns", {"debris.cuts_per_day", "nope.x"}}});
   expect_refusal(dtes_run({"sweep", t.string(), "--quiet", "--out", out}),
                  t.string() + ": /columns/1: \"nope.x\": not a result column", "--columns");
+  t = trade_file(d, {{"vary", axis}, {"columns", {"debris.cuts_per_day"}}});
   expect_refusal(dtes_run({"sweep", t.string(), "--columns", "nope.y", "--quiet", "--out", out}),
                  "--columns nope.y: not a result column");
   t = trade_file(d, {{"vary", axis}, {"columns", {"debris.no_such_result"}}});
@@ -180,6 +181,37 @@ TEST(Sweep, TradeFileErrorsNameTheFileNotAnOption) {
   expect_refusal(dtes_run({"sweep", t.string(), "--vary", "/tether/knots=[7,8]", "--quiet", "--out", out}),
                  "--vary /tether/knots: the trade-study file " + t.string() + " already gives it (/vary/0)");
   EXPECT_FALSE(fs::exists(out));
+}
+
+// --columns replaces the file's columns, but a wrong file is still a wrong file (as for its analyses): each of the
+// file's columns is checked by name (misspelt analysis, renamed result, empty) and blamed on its /columns/i.
+TEST(Sweep, ATradeFilesColumnsAreCheckedWhenTheOptionReplacesThem) {
+  const auto d = temp_dir("trade_columns");
+  const std::string out = (d / "s.csv").string();
+  const nlohmann::json axis = {"/tether/knots=[1000,40000]"};
+  const std::vector<std::string> replaced = {"sweep", "", "--columns", "debris.cuts_per_day", "--quiet", "--out", out};
+  auto run = [&](const fs::path& t) {
+    std::vector<std::string> args = replaced;
+    args[1] = t.string();
+    return dtes_run(args);
+  };
+  fs::path t = trade_file(d, {{"vary", axis}, {"columns", {"debris.cuts_per_day", "debriss.cuts_per_day"}}});
+  expect_refusal(run(t), t.string() + ": /columns/1: \"debriss.cuts_per_day\": not a result column (it starts with "
+                                      "an analysis name: ", "--columns");
+  t = trade_file(d, {{"vary", axis}, {"columns", {"survivability.paper.mission_survival"}}});
+  expect_refusal(run(t), t.string() + ": /columns/0: \"survivability.paper.mission_survival\": ", "--columns");
+  expect_refusal(run(t), "did you mean survivability.per_period.mission_survival");
+  t = trade_file(d, {{"vary", axis}, {"columns", {""}}});
+  expect_refusal(run(t), t.string() + ": /columns/0: \"\": an empty column name");
+  EXPECT_FALSE(fs::exists(out));
+  // A right file's columns, replaced: the option's are run (the file's static check passes; only one column kept).
+  t = trade_file(d, {{"vary", axis}, {"columns", {"lifetime.lifetime_days"}}});
+  const CliRun r = run(t);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream csv(out);
+  const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("debris.cuts_per_day"), std::string::npos);
+  EXPECT_EQ(text.find("lifetime."), std::string::npos);
 }
 
 TEST(Sweep, ATradeFilesUnknownAnalysisIsBlamedOnItsJsonPath) {

@@ -71,6 +71,7 @@ struct SweepSources {
   std::size_t trade_varies = 0, trade_sets = 0, trade_samples = 0;
   bool columns_from_trade = false, samples_from_trade = false;  // the file's (no --columns, no --samples)
   std::vector<std::string> trade_analyses;  // the file's /analyses (checked even when --analyses replaces them)
+  std::vector<std::string> trade_columns;   // the file's /columns (checked by name even when --columns replaces them)
 
   // An entry of the trade-study file that is wrong is blamed on that file and its JSON path, not on --vary/--set.
   InputError in_trade_file(const InputError& e, const char* key, std::size_t i) const {
@@ -112,6 +113,7 @@ SweepSources gather_sweep_sources(const Options& o) {
     s.varies = trade->vary;
     s.sets = trade->set;
     s.trade_analyses = trade->analyses;
+    s.trade_columns = trade->columns;
     if (!s.analyses && !trade->analyses.empty()) {
       std::string list;
       for (const auto& a : trade->analyses) list += (list.empty() ? "" : ",") + a;
@@ -176,6 +178,25 @@ void check_given_once(const SweepSources& s, const SweepSpec& spec) {
   check("sample", "--sample", s.trade_samples, inputs);
 }
 
+// The trade-study file's analyses and columns, blamed on its /analyses/i and /columns/i, even when --analyses or
+// --columns replaces them: a wrong file is still a wrong file (and the next run without the option would fail).
+// Columns by name alone (column_name_problem): whether a replaced column exists would need its analyses run.
+void check_trade_names(const SweepSources& s) {
+  for (std::size_t i = 0; i < s.trade_analyses.size(); ++i) {
+    const std::string& name = s.trade_analyses[i];
+    if (!analysis_from_name(name))
+      throw InputError(s.trade_file, fmt::format("/analyses/{}", i),
+                       fmt::format("\"{}\": unknown analysis (expected {})", name, analysis_names()));
+    for (std::size_t k = 0; k < i; ++k)
+      if (s.trade_analyses[k] == name)
+        throw InputError(s.trade_file, fmt::format("/analyses/{}", i),
+                         fmt::format("\"{}\" is also /analyses/{} (each analysis once)", name, k));
+  }
+  for (std::size_t i = 0; i < s.trade_columns.size(); ++i)
+    if (const std::string why = column_name_problem(s.trade_columns[i]); !why.empty())
+      throw InputError(s.trade_file, fmt::format("/columns/{}", i), fmt::format("\"{}\": {}", s.trade_columns[i], why));
+}
+
 PreparedSweep prepare_sweep(const Options& o) {
   SweepSources s = gather_sweep_sources(o);
   PreparedSweep ps;
@@ -200,16 +221,7 @@ PreparedSweep prepare_sweep(const Options& o) {
     }
   check_sample_count_given_with_inputs(s, spec.dispersion);
   check_given_once(s, spec);
-  for (std::size_t i = 0; i < s.trade_analyses.size(); ++i) {  // blamed on the file's /analyses/i, not on --analyses
-    const std::string& name = s.trade_analyses[i];
-    if (!analysis_from_name(name))
-      throw InputError(s.trade_file, fmt::format("/analyses/{}", i),
-                       fmt::format("\"{}\": unknown analysis (expected {})", name, analysis_names()));
-    for (std::size_t k = 0; k < i; ++k)
-      if (s.trade_analyses[k] == name)
-        throw InputError(s.trade_file, fmt::format("/analyses/{}", i),
-                         fmt::format("\"{}\" is also /analyses/{} (each analysis once)", name, k));
-  }
+  check_trade_names(s);
   if (s.analyses) spec.analyses = analysis_list(*s.analyses);
   spec.columns = s.columns;
   if (s.columns_from_trade) spec.columns_file = s.trade_file;

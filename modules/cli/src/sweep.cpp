@@ -268,13 +268,16 @@ InputError column_error(const SweepSpec& s, std::size_t i, const std::string& wh
   return InputError(wording::column(i, s.columns[i]), "", why);
 }
 
-// Why `c` cannot name a result column (empty: it can): a renamed result, or no analysis's name in front.
+}  // namespace
+
 std::string column_name_problem(const std::string& c) {
   if (c.empty()) return "an empty column name (names are comma-separated, e.g. deployment.max_tension_N,lifetime.severed)";
   if (const auto renamed = renamed_result(c)) return renamed_result_message(c, *renamed);
   if (!result_member(c)) return fmt::format("not a result column (it starts with an analysis name: {})", analysis_names());
   return "";
 }
+
+namespace {
 
 // A misspelt column name is an error, not a silently missing column (checked on the first block's rows).
 void check_columns_named(const SweepSpec& s, const std::vector<SweepRow>& rows) {

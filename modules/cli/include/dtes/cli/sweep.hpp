@@ -81,6 +81,10 @@ struct SweepSpec {
 // The analyses that result names ("deployment.max_tension_N", "/lifetime/compliance") belong to, in order of first
 // mention; InputError for a name that starts with no analysis's name.
 std::vector<Analysis> analyses_of_columns(const std::vector<std::string>& columns);
+// Why `column` cannot name a result column, by its name alone (empty: it can): empty, a renamed result (the
+// message names the new name), or no analysis's name in front. Whether the column exists is known only once the
+// first points have run (a sweep refuses one that is not there).
+std::string column_name_problem(const std::string& column);
 // 64-bit FNV-1a of the mission document (after --set), the axes' values, the analyses and the tool version, as 16
 // hex digits: shards of one sweep carry the same one, whatever the thread count or the mission file's name.
 std::string sweep_fingerprint(const nlohmann::json& mission, const SweepSpec& s, const std::string& version);
