@@ -1,6 +1,7 @@
-// Removal of temporary outputs on SIGINT/SIGTERM/SIGHUP. The handler may only use async-signal-safe calls, so the
-// registry is a fixed array of fixed-size path buffers (no allocation, no locks) and a staging directory is removed
-// with openat/getdents64/unlinkat; afterwards the previous disposition is restored and the signal raised again, so
+// Removal of temporary outputs on SIGINT/SIGTERM/SIGHUP, and then of the directories the run made for them (deepest
+// first, each only if empty: the file system as it was before the run). The handler may only use async-signal-safe
+// calls, so the registry is a fixed array of fixed-size path buffers (no allocation, no locks) and a staging
+// directory is removed with openat/getdents64/unlinkat; afterwards the previous disposition is restored and the signal raised again, so
 // the process still dies of the signal (exit status 130/143 in a shell) or the previous handler runs.
 #include "io_cleanup.hpp"
 
@@ -17,11 +18,11 @@
 namespace dtes::io::cleanup {
 namespace {
 
-constexpr int kSlots = 64;           // concurrent outputs of one process (a sweep writes a few at a time)
+constexpr int kSlots = 64;           // concurrent outputs of one process and the directories made for them
 constexpr std::size_t kPathBytes = 4096;
 constexpr int kMaxTreeDepth = 8;     // a report directory is two levels deep
 
-enum State : int { free_slot = 0, filling = 1, live_file = 2, live_tree = 3 };
+enum State : int { free_slot = 0, filling = 1, live_file = 2, live_tree = 3, live_directory = 4 };
 
 struct Slot {
   std::atomic<int> state{free_slot};
@@ -69,6 +70,25 @@ void remove_tree_at(int parent_fd, const char* name, int depth) {
   ::unlinkat(parent_fd, name, AT_REMOVEDIR);
 }
 
+// The directories the run created, once the files and trees in them are gone: the deepest first (a directory's path
+// is longer than its parent's), so a chain new/deeper/report goes whole; rmdir removes only an empty one, so one
+// that holds anything else (a file another program put there meanwhile) stays.
+void remove_created_directories() {
+  bool tried[kSlots] = {};
+  for (;;) {
+    int deepest = -1;
+    std::size_t longest = 0;
+    for (int i = 0; i < kSlots; ++i) {
+      if (tried[i] || g_slots[i].state.load(std::memory_order_acquire) != live_directory) continue;
+      const std::size_t n = std::strlen(g_slots[i].path);
+      if (deepest < 0 || n > longest) { deepest = i; longest = n; }
+    }
+    if (deepest < 0) return;
+    tried[deepest] = true;
+    ::rmdir(g_slots[deepest].path);
+  }
+}
+
 void on_signal(int sig) {
   const int saved_errno = errno;
   for (auto& s : g_slots) {
@@ -76,6 +96,7 @@ void on_signal(int sig) {
     if (state == live_file) ::unlink(s.path);
     else if (state == live_tree) remove_tree_at(AT_FDCWD, s.path, 0);
   }
+  remove_created_directories();
   ::sigaction(sig, sig == SIGINT ? &g_previous_int : sig == SIGHUP ? &g_previous_hup : &g_previous_term, nullptr);
   errno = saved_errno;
   ::raise(sig);  // blocked until this handler returns, then handled as before we were installed
@@ -108,7 +129,8 @@ int hold(const std::filesystem::path& path, Kind kind) {
     int expected = free_slot;
     if (!g_slots[i].state.compare_exchange_strong(expected, filling, std::memory_order_acquire)) continue;
     std::memcpy(g_slots[i].path, abs.c_str(), abs.size() + 1);
-    g_slots[i].state.store(kind == Kind::file ? live_file : live_tree, std::memory_order_release);
+    g_slots[i].state.store(kind == Kind::file ? live_file : kind == Kind::tree ? live_tree : live_directory,
+                           std::memory_order_release);
     return i;
   }
   return -1;

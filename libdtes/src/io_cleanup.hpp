@@ -5,7 +5,9 @@
 
 namespace dtes::io::cleanup {
 
-enum class Kind { file, tree };
+// file: unlinked; tree: removed with its content; created_directory: a directory the run made (a missing parent of an
+// output), removed after every file and tree, deepest first, and only if empty.
+enum class Kind { file, tree, created_directory };
 
 // Registers an absolute path for removal on SIGINT/SIGTERM/SIGHUP (installs the handler on first use, unless the signal
 // is ignored). Returns a slot for release(), or -1 if the fixed-size registry is full (the path then simply is not

@@ -223,20 +223,32 @@ void reclaim_stale_stages(const fs::path& dir, const std::string& stem) {
 }
 
 // The missing ancestors of `dir`, created outermost first; each one created is appended to `created` (so the
-// caller can remove them again). InputError (or IoError) naming the directory that could not be made.
-void create_missing_parents(const fs::path& dir, std::vector<fs::path>& created) {
+// caller can remove them again) and registered for removal on a signal. Registered after mkdir succeeded, never
+// before: a directory whose mkdir says EEXIST is someone else's (made meanwhile, or there all along) and a signal
+// must not take it. InputError (or IoError) naming the directory that could not be made.
+void create_missing_parents(const fs::path& dir, std::vector<CreatedDirectory>& created) {
   std::vector<fs::path> missing;
   std::error_code ec;
   for (fs::path d = dir; !d.empty() && !fs::exists(d, ec) && d != d.parent_path(); d = d.parent_path())
     missing.push_back(d);
   for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-    if (::mkdir(it->c_str(), 0777) == 0) created.push_back(*it);
+    if (::mkdir(it->c_str(), 0777) == 0) created.push_back({*it, cleanup::hold(*it, cleanup::Kind::created_directory)});
     else if (errno != EEXIST) fail(errno, *it, "cannot create the directory");
   }
 }
 
-void remove_created_parents(std::vector<fs::path>& created) noexcept {
-  for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());
+// Not committed: the directories made for the output go again, deepest first, each only if empty.
+void remove_created_parents(std::vector<CreatedDirectory>& created) noexcept {
+  for (auto it = created.rbegin(); it != created.rend(); ++it) {
+    ::rmdir(it->path.c_str());
+    cleanup::release(it->slot);
+  }
+  created.clear();
+}
+
+// Committed: the directories hold the output now, and a later signal leaves them.
+void keep_created_parents(std::vector<CreatedDirectory>& created) noexcept {
+  for (const CreatedDirectory& d : created) cleanup::release(d.slot);
   created.clear();
 }
 
@@ -318,6 +330,7 @@ void PendingFile::commit() {
   } else {
     cleanup::release(slot_);
     slot_ = -1;
+    keep_created_parents(created_parents_);
     fsync_directory(dir_of(target_));
   }
   committed_ = true;
@@ -437,6 +450,7 @@ void StagedDirectory::commit() {
   committed_ = true;
   cleanup::release(slot_);
   slot_ = -1;
+  keep_created_parents(created_parents_);
   fsync_directory(dir_of(target_));
 }
 

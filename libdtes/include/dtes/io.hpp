@@ -28,13 +28,21 @@ namespace dtes::io {
 //    /proc/self/fd/N; a regular file behind it is appended to): written directly, no rename;
 //  * an empty name or a directory: InputError saying so.
 // Missing parent directories are created, as a report directory's are (StagedDirectory), and removed again when
-// the file is not committed (a failed run leaves no empty directories behind).
+// the file is not committed or a signal stops the run (a failed or stopped run leaves no empty directories behind;
+// a directory that existed before is never removed).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
 // Two-phase form of write_file_atomic, for commands with several outputs that must all succeed or all be left as
 // they were: the constructor does all the writing (temporary file fsynced next to the target; a device target is
 // only checked), commit() renames it into place (a device is written then). Destroyed without commit(): the
 // temporary file is removed and the target is untouched.
+// A missing parent directory an output created, and its signal-cleanup registration: removed again (if empty) when
+// the output is not committed, and on SIGINT/SIGTERM/SIGHUP (deepest first), so a stopped run leaves none behind.
+struct CreatedDirectory {
+  std::filesystem::path path;
+  int slot = -1;
+};
+
 class PendingFile {
  public:
   PendingFile(const std::filesystem::path& target, std::string content);
@@ -50,7 +58,7 @@ class PendingFile {
  private:
   std::filesystem::path requested_, target_, temp_;
   std::function<void(const ChunkWriter&)> produce_;  // kept only for direct (device) targets
-  std::vector<std::filesystem::path> created_parents_;  // removed again (if empty) when not committed
+  std::vector<CreatedDirectory> created_parents_;  // removed again (if empty) when not committed
   unsigned direct_mode_ = 0;
   bool direct_ = false, committed_ = false;
   int slot_ = -1;        // signal-cleanup registration of temp_
@@ -84,7 +92,7 @@ class StagedDirectory {
  private:
   void abandon() noexcept;
   std::filesystem::path requested_, target_, stage_;
-  std::vector<std::filesystem::path> created_parents_;  // removed again (if empty) when not committed
+  std::vector<CreatedDirectory> created_parents_;  // removed again (if empty) when not committed
   bool committed_ = false;
   int slot_ = -1;
 };

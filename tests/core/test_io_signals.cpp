@@ -1,0 +1,108 @@
+// A run stopped by a signal leaves the file system as it was: its temporaries, its staging directory and the missing
+// parent directories it created for its outputs are gone (deepest first, each only if empty); a directory that was
+// there before stays, even an empty one (src/io_cleanup.cpp, src/io_output.cpp).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dtes/io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("dtes_io_signals_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::vector<std::string> names_in(const fs::path& dir) {  // sorted, hidden ones included
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The child makes a report under new/deeper/ (three directories it creates), a CSV under made/ inside the
+// pre-existing empty directory `was_empty`, and a CSV straight into the pre-existing `had_files`; then it is killed.
+void expect_created_parents_removed_on(int sig, const std::string& name) {
+  const auto d = scratch(name);
+  fs::create_directories(d / "was_empty");
+  fs::create_directories(d / "had_files");
+  dtes::io::write_file_atomic(d / "had_files" / "old.txt", "old\n");
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    try {
+      dtes::io::StagedDirectory report(d / "new" / "deeper" / "report");
+      dtes::io::write_file_atomic(report.path() / "r.md", "# report\n");
+      dtes::io::PendingFile in_empty(d / "was_empty" / "made" / "x.csv", "a\n");
+      dtes::io::PendingFile beside(d / "had_files" / "y.csv", "b\n");
+      const bool made = fs::is_directory(d / "new" / "deeper") && fs::is_directory(d / "was_empty" / "made");
+      if (::write(ready[1], made ? "1" : "0", 1) != 1) ::_exit(3);
+      for (;;) ::pause();
+    } catch (...) {
+      (void)!::write(ready[1], "0", 1);
+      ::_exit(3);
+    }
+  }
+  char c = 0;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  EXPECT_EQ(c, '1') << "the child did not create its outputs";
+  ::kill(child, sig);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status;
+  // new/ (and new/deeper/ in it) were the run's: gone. was_empty/ was there, empty: still there, still empty.
+  EXPECT_EQ(names_in(d), (std::vector<std::string>{"had_files", "was_empty"}));
+  EXPECT_TRUE(names_in(d / "was_empty").empty());
+  EXPECT_EQ(names_in(d / "had_files"), std::vector<std::string>{"old.txt"});
+  ::close(ready[0]);
+  ::close(ready[1]);
+}
+
+}  // namespace
+
+TEST(IoSignals, SigintRemovesTheDirectoriesTheRunCreated) { expect_created_parents_removed_on(SIGINT, "sigint"); }
+TEST(IoSignals, SigtermRemovesTheDirectoriesTheRunCreated) { expect_created_parents_removed_on(SIGTERM, "sigterm"); }
+
+// A committed output keeps the directories made for it: a later signal (another output still pending) leaves them.
+TEST(IoSignals, ACommittedOutputsDirectoriesStayOnALaterSignal) {
+  const auto d = scratch("committed");
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    try {
+      dtes::io::PendingFile first(d / "kept" / "deeper" / "a.csv", "a\n");
+      first.commit();
+      dtes::io::PendingFile second(d / "kept" / "deeper" / "more" / "b.csv", "b\n");
+      if (::write(ready[1], "1", 1) != 1) ::_exit(3);
+      for (;;) ::pause();
+    } catch (...) {
+      (void)!::write(ready[1], "0", 1);
+      ::_exit(3);
+    }
+  }
+  char c = 0;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  EXPECT_EQ(c, '1');
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_EQ(names_in(d / "kept" / "deeper"), std::vector<std::string>{"a.csv"});  // more/ was the second's: gone
+  ::close(ready[0]);
+  ::close(ready[1]);
+}
