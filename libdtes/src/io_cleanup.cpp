@@ -1,8 +1,9 @@
 // Removal of temporary outputs on SIGINT/SIGTERM/SIGHUP, and then of the directories the run made for them (deepest
 // first, each only if empty: the file system as it was before the run). The handler may only use async-signal-safe
 // calls, so the registry is a fixed array of fixed-size path buffers (no allocation, no locks) and a staging
-// directory is removed with openat/getdents64/unlinkat; afterwards the previous disposition is restored and the signal raised again, so
-// the process still dies of the signal (exit status 130/143 in a shell) or the previous handler runs.
+// directory is removed with openat/getdents64/unlinkat; afterwards the previous disposition is restored and the
+// signal raised again, so the process still dies of the signal (exit status 130/143 in a shell) or the previous
+// handler runs.
 #include "io_cleanup.hpp"
 
 #include <fcntl.h>
