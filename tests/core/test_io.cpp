@@ -6,6 +6,7 @@
 
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "scratch_dir.hpp"
 #include "dtes_test.hpp"
 
 TEST(Io, FortranExponents) {
@@ -76,20 +77,14 @@ TEST(Io, UnwritableOutputIsAnInputError) {
   EXPECT_THROW(dtes::io::create_directories("/proc/dtes-cannot-create"), dtes::InputError);
 }
 
-namespace {
-std::filesystem::path scratch_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("dtes_io_read_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
-}  // namespace
+using dtes::test::names_in;
+using dtes::test::scratch_dir;
 
 TEST(Io, EndlessInputIsBoundedNotBadAlloc) {
   const std::string msg = dtes::test::error_of([] { dtes::io::read_file("/dev/zero", 1 << 20); });
   EXPECT_EQ(msg.rfind("/dev/zero: larger than 1 MiB", 0), 0u) << msg;
   // A regular file over the default bound is refused from its size, before reading (a sparse file costs no disk).
-  const auto d = scratch_dir("huge");
+  const auto d = scratch_dir("io_read_huge");
   const auto huge = d / "huge.csv";
   { std::ofstream(huge) << "a,b\n"; }
   std::filesystem::resize_file(huge, dtes::io::kMaxInputFileBytes + 1);
@@ -99,7 +94,7 @@ TEST(Io, EndlessInputIsBoundedNotBadAlloc) {
 }
 
 TEST(Io, DirectoryGivenAsATableSaysSo) {
-  const auto d = scratch_dir("dir");
+  const auto d = scratch_dir("io_read_dir");
   const std::string msg = dtes::test::error_of([&] { dtes::io::read_csv_table(d); });
   EXPECT_EQ(msg, d.string() + ": is a directory, expected a file");
   EXPECT_NE(dtes::test::error_of([] { dtes::io::read_file(""); }).find("empty"), std::string::npos);
@@ -115,7 +110,7 @@ TEST(Io, Utf8ByteOrderMarkIsSkippedLikeInJson) {
   EXPECT_DOUBLE_EQ(t.rows[0][1], 2.5);
   const auto w = dtes::io::parse_whitespace_table(bom + "1.0 2.0\n", "f.dat");
   EXPECT_DOUBLE_EQ(w.rows[0][0], 1.0);
-  const auto d = scratch_dir("bom");
+  const auto d = scratch_dir("io_read_bom");
   { std::ofstream(d / "f.csv") << bom << "a,b\n1,2\n"; }
   EXPECT_EQ(dtes::io::read_file(d / "f.csv"), "a,b\n1,2\n");
   EXPECT_EQ(dtes::io::read_csv_table(d / "f.csv").columns[0], "a");

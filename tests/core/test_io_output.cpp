@@ -19,28 +19,16 @@
 
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "scratch_dir.hpp"
 #include "dtes/io_error.hpp"
 
 namespace fs = std::filesystem;
+using dtes::test::names_in;
+using dtes::test::scratch_dir;
 using dtes::io::read_file;
 using dtes::io::write_file_atomic;
 
 namespace {
-
-// A fresh, empty directory per test.
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("dtes_io_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::vector<std::string> names_in(const fs::path& dir) {  // sorted, hidden ones included
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 template <class E>
 std::string message_of(const std::function<void()>& f) {
@@ -66,7 +54,7 @@ struct ScopedEnv {
 }  // namespace
 
 TEST(IoOutput, RegularFileIsReplacedKeepingItsPermissionsAndNoTemporaryIsLeft) {
-  const auto d = scratch("regular");
+  const auto d = scratch_dir("io_regular");
   write_file_atomic(d / "a.csv", "old\n");
   fs::permissions(d / "a.csv", fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   write_file_atomic(d / "a.csv", "new\n");
@@ -93,7 +81,7 @@ TEST(IoOutput, DevFullIsAnIoErrorWithTheSystemsReason) {
 }
 
 TEST(IoOutput, FifoIsWrittenNotReplaced) {
-  const auto d = scratch("fifo");
+  const auto d = scratch_dir("io_fifo");
   const fs::path fifo = d / "pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   std::string received;
@@ -119,7 +107,7 @@ TEST(IoOutput, ProcSelfFdReachesTheOpenFile) {
   EXPECT_EQ(std::string(buf, n > 0 ? n : 0), "to the pipe");
 
   // A regular file behind the descriptor (as after `dtes ... --out /dev/stdout > file`): same file, appended to.
-  const auto d = scratch("procfd");
+  const auto d = scratch_dir("io_procfd");
   const int fd = ::open((d / "out.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::write(fd, "head\n", 5), 5);
@@ -135,7 +123,7 @@ TEST(IoOutput, ProcSelfFdReachesTheOpenFile) {
 }
 
 TEST(IoOutput, SymlinkIsKeptAndItsTargetReplaced) {
-  const auto d = scratch("symlink");
+  const auto d = scratch_dir("io_symlink");
   fs::create_directories(d / "runs");
   write_file_atomic(d / "runs" / "run1.csv", "old\n");
   fs::create_symlink("runs/run1.csv", d / "latest.csv");  // relative, resolved against the link's directory
@@ -153,7 +141,7 @@ TEST(IoOutput, SymlinkIsKeptAndItsTargetReplaced) {
 }
 
 TEST(IoOutput, DirectoryIsRefusedSayingSoAndLeftUntouched) {
-  const auto d = scratch("dir_target");
+  const auto d = scratch_dir("io_dir_target");
   write_file_atomic(d / "keep.txt", "x");
   const std::string msg = message_of<dtes::InputError>([&] { write_file_atomic(d, "content"); });
   EXPECT_NE(msg.find("is a directory"), std::string::npos) << msg;
@@ -169,7 +157,7 @@ TEST(IoOutput, EmptyNameIsRefused) {
 }
 
 TEST(IoOutput, AParentThatCannotBeADirectoryIsAnInputErrorWithTheSystemsReason) {
-  const auto d = scratch("parent_is_a_file");
+  const auto d = scratch_dir("io_parent_is_a_file");
   write_file_atomic(d / "notes.txt", "a file, not a directory\n");
   const std::string msg = message_of<dtes::InputError>([&] { write_file_atomic(d / "notes.txt" / "x" / "y.txt", "x"); });
   EXPECT_NE(msg.find((d / "notes.txt" / "x" / "y.txt").string() + ": cannot write: Not a directory"), std::string::npos)
@@ -179,7 +167,7 @@ TEST(IoOutput, AParentThatCannotBeADirectoryIsAnInputErrorWithTheSystemsReason) 
 
 // A file's missing parents are created as a report directory's are, and go again with a file never committed.
 TEST(IoOutput, AFileCreatesItsMissingParentsAndRemovesThemUncommitted) {
-  const auto d = scratch("file_parents");
+  const auto d = scratch_dir("io_file_parents");
   write_file_atomic(d / "a" / "b" / "x.csv", "1\n");
   EXPECT_EQ(read_file(d / "a" / "b" / "x.csv"), "1\n");
   {
@@ -201,7 +189,7 @@ TEST(IoOutput, AFileCreatesItsMissingParentsAndRemovesThemUncommitted) {
 }
 
 TEST(IoOutput, PendingFileTouchesNothingUntilCommitted) {
-  const auto d = scratch("pending");
+  const auto d = scratch_dir("io_pending");
   write_file_atomic(d / "a.csv", "old\n");
   {
     dtes::io::PendingFile f(d / "a.csv", "new\n");
@@ -217,7 +205,7 @@ TEST(IoOutput, PendingFileTouchesNothingUntilCommitted) {
 }
 
 TEST(IoOutput, TemporaryFileGoesToTmpdir) {
-  const auto d = scratch("tmpdir");
+  const auto d = scratch_dir("io_tmpdir");
   fs::path path;
   {
     ScopedEnv env("TMPDIR", d.string());
@@ -241,7 +229,7 @@ static void old_report(const fs::path& r) {
 }
 
 TEST(IoOutput, StagedDirectoryIsInvisibleUntilCommitThenReplacesTheWholeReport) {
-  const auto d = scratch("staged_commit");
+  const auto d = scratch_dir("io_staged_commit");
   const fs::path r = d / "report";
   old_report(r);
   dtes::io::StagedDirectory stage(r, {".md", ".svg"});
@@ -259,7 +247,7 @@ TEST(IoOutput, StagedDirectoryIsInvisibleUntilCommitThenReplacesTheWholeReport) 
 }
 
 TEST(IoOutput, StagedDirectoryAbandonedLeavesTheOldReportAndNoTrace) {
-  const auto d = scratch("staged_abort");
+  const auto d = scratch_dir("io_staged_abort");
   const fs::path r = d / "report";
   old_report(r);
   try {
@@ -279,7 +267,7 @@ TEST(IoOutput, StagedDirectoryAbandonedLeavesTheOldReportAndNoTrace) {
 }
 
 TEST(IoOutput, StagedDirectoryCreatesANewReportAndFollowsASymlink) {
-  const auto d = scratch("staged_new");
+  const auto d = scratch_dir("io_staged_new");
   {
     dtes::io::StagedDirectory stage(d / "fresh/");
     write_file_atomic(stage.path() / "m.md", "first\n");
@@ -296,7 +284,7 @@ TEST(IoOutput, StagedDirectoryCreatesANewReportAndFollowsASymlink) {
 }
 
 TEST(IoOutput, StagedDirectoryRefusesWhatIsNotAReportDirectory) {
-  const auto d = scratch("staged_refuse");
+  const auto d = scratch_dir("io_staged_refuse");
   old_report(d / "report");
   write_file_atomic(d / "report" / "thesis.docx", "precious");
   const std::string foreign =
@@ -321,7 +309,7 @@ TEST(IoOutput, StagedDirectoryRefusesWhatIsNotAReportDirectory) {
 // by --out would go with the old report. Only the report's own files (NAME.ext beside NAME.md, the command's own
 // names) and its own subdirectories, one level deep, may be replaced.
 TEST(IoOutput, StagedDirectoryKeepsADirectoryOfTheUsersFilesWithReportExtensions) {
-  const auto d = scratch("staged_users");
+  const auto d = scratch_dir("io_staged_users");
   const std::vector<std::string> ext = {".md", ".txt", ".json", ".svg", ".csv"};
   fs::create_directories(d / "notes");
   write_file_atomic(d / "notes" / "notes.txt", "keep");
@@ -349,7 +337,7 @@ TEST(IoOutput, StagedDirectoryKeepsADirectoryOfTheUsersFilesWithReportExtensions
 }
 
 TEST(IoOutput, StagedMapsPathsInsideTheReportOnly) {
-  const auto d = scratch("staged_map");
+  const auto d = scratch_dir("io_staged_map");
   dtes::io::StagedDirectory stage(d / "R");
   EXPECT_EQ(stage.staged(d / "R" / "trade.csv"), stage.path() / "trade.csv");
   EXPECT_EQ(stage.staged(d / "R" / "sub" / ".." / "x.csv"), stage.path() / "x.csv");
@@ -360,7 +348,7 @@ TEST(IoOutput, StagedMapsPathsInsideTheReportOnly) {
 // The child builds outputs, then is killed by `sig`: it must die of that signal, with its temporary file, its
 // staging directory and its half-written temporary all gone and the old report whole.
 static void expect_cleanup_on(int sig, const std::string& name) {
-  const auto d = scratch(name);
+  const auto d = scratch_dir("io_" + name);
   old_report(d / "report");
   int ready[2];
   ASSERT_EQ(::pipe(ready), 0);
@@ -403,7 +391,7 @@ TEST(IoOutput, SigintRemovesTemporariesAndStagingThenKills) { expect_cleanup_on(
 TEST(IoOutput, SighupRemovesTemporariesAndStagingThenKills) { expect_cleanup_on(SIGHUP, "sighup"); }
 
 TEST(IoOutput, StagesOfDeadProcessesAreReclaimedLiveOnesKept) {
-  const auto d = scratch("stale_stage");
+  const auto d = scratch_dir("io_stale_stage");
   const pid_t child = ::fork();  // a pid that surely has no process any more: a child we reaped
   if (child == 0) ::_exit(0);
   ASSERT_GT(child, 0);
@@ -426,7 +414,7 @@ TEST(IoInputs, ContentHashIsFnv1a64AndEveryReadIsRecorded) {
   // The published FNV-1a 64-bit check values (Fowler, Noll, Vo: the FNV test suite): "" and "a".
   EXPECT_EQ(dtes::io::fnv1a64_hex(""), "cbf29ce484222325");
   EXPECT_EQ(dtes::io::fnv1a64_hex("a"), "af63dc4c8601ec8c");
-  const auto d = scratch("inputs_read");
+  const auto d = scratch_dir("io_inputs_read");
   write_file_atomic(d / "t.csv", "a\n1\n");
   dtes::io::forget_inputs_read();
   (void)read_file(d / "t.csv");
@@ -439,7 +427,7 @@ TEST(IoInputs, ContentHashIsFnv1a64AndEveryReadIsRecorded) {
 }
 
 TEST(IoInputs, AnOutputOntoAnInputOrAnotherOutputIsRefusedByIdentity) {
-  const auto d = scratch("distinct");
+  const auto d = scratch_dir("io_distinct");
   write_file_atomic(d / "in.json", "{}");
   fs::create_hard_link(d / "in.json", d / "alias.json");
   fs::create_symlink("in.json", d / "link.json");

@@ -11,10 +11,13 @@
 
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "scratch_dir.hpp"
 #include "dtes/report.hpp"
 #include "dtes/report_svg.hpp"  // write_report(doc, dir, stem): the PLplot renderer moved to dtes::render
 
 namespace fs = std::filesystem;
+using dtes::test::names_in;
+using dtes::test::scratch_dir;
 using namespace dtes;
 
 namespace {
@@ -41,24 +44,10 @@ void write_report_and_csv(const report::Document& doc, const fs::path& dir, cons
   stage.commit();
 }
 
-std::vector<std::string> names_in(const fs::path& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("dtes_io_report_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 }  // namespace
 
 TEST(IoReport, OnlyIntoAnExistingReportLeavesNoStaleFigure) {
-  const auto d = scratch("only");
+  const auto d = scratch_dir("io_report_only");
   write_report_and_csv(with_figures({"deployment_tension", "debris_flux"}), d / "R", d / "R" / "m.csv");
   EXPECT_EQ(names_in(d / "R" / "figures"), (std::vector<std::string>{"debris_flux.svg", "deployment_tension.svg"}));
   EXPECT_EQ(names_in(d / "R"), (std::vector<std::string>{"figures", "m.csv", "m.html", "m.json", "m.md", "m.txt"}));
@@ -68,7 +57,7 @@ TEST(IoReport, OnlyIntoAnExistingReportLeavesNoStaleFigure) {
 }
 
 TEST(IoReport, SweepWithABadOutWritesNothing) {
-  const auto d = scratch("bad_out");
+  const auto d = scratch_dir("io_report_bad_out");
   write_report_and_csv(with_figures({"old"}), d / "R", std::nullopt);
   const std::string before = io::read_file(d / "R" / "m.md");
   EXPECT_THROW(write_report_and_csv(with_figures({"new"}), d / "R", d), InputError);  // --out is a directory

@@ -13,29 +13,18 @@
 #include <vector>
 
 #include "dtes/io.hpp"
+#include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
+using dtes::test::names_in;
+using dtes::test::scratch_dir;
 
 namespace {
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("dtes_io_signals_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::vector<std::string> names_in(const fs::path& dir) {  // sorted, hidden ones included
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 // The child makes a report under new/deeper/ (three directories it creates), a CSV under made/ inside the
 // pre-existing empty directory `was_empty`, and a CSV straight into the pre-existing `had_files`; then it is killed.
 void expect_created_parents_removed_on(int sig, const std::string& name) {
-  const auto d = scratch(name);
+  const auto d = scratch_dir("io_signals_" + name);
   fs::create_directories(d / "was_empty");
   fs::create_directories(d / "had_files");
   dtes::io::write_file_atomic(d / "had_files" / "old.txt", "old\n");
@@ -79,7 +68,7 @@ TEST(IoSignals, SigtermRemovesTheDirectoriesTheRunCreated) { expect_created_pare
 
 // A committed output keeps the directories made for it: a later signal (another output still pending) leaves them.
 TEST(IoSignals, ACommittedOutputsDirectoriesStayOnALaterSignal) {
-  const auto d = scratch("committed");
+  const auto d = scratch_dir("io_signals_committed");
   int ready[2];
   ASSERT_EQ(::pipe(ready), 0);
   const pid_t child = ::fork();
