@@ -68,6 +68,27 @@ LengthUnit length_axis_unit(const std::string& label, bool log_axis, const std::
 double per_metre(LengthUnit u) { return u == LengthUnit::mm ? 1e3 : u == LengthUnit::km ? 1e-3 : 1.0; }
 const char* unit_name(LengthUnit u) { return u == LengthUnit::mm ? "mm" : u == LengthUnit::km ? "km" : "m"; }
 
+std::optional<ShownUnit> shown_unit(const std::string& label, bool log_axis, const std::vector<double>& values) {
+  if (const LengthUnit u = length_axis_unit(label, log_axis, values); u != LengthUnit::m)
+    return ShownUnit{unit_name(u), per_metre(u)};
+  constexpr double kDaysPerYear = 365.25, kYearsFrom = 2;
+  const std::string days = " [days]";
+  if (log_axis || label.size() < days.size() || label.compare(label.size() - days.size(), days.size(), days) != 0)
+    return std::nullopt;
+  double most = -1;
+  for (double v : values)
+    if (std::isfinite(v)) most = std::max(most, std::abs(v));
+  if (most < kYearsFrom * kDaysPerYear) return std::nullopt;
+  return ShownUnit{"years", 1 / kDaysPerYear};
+}
+
+std::string label_in_unit(const std::string& label, const std::string& unit) {
+  const auto open = label.rfind('[');
+  const auto close = open == std::string::npos ? std::string::npos : label.find(']', open);
+  if (close == std::string::npos) return label;
+  return label.substr(0, open + 1) + unit + label.substr(close);
+}
+
 namespace {
 // "−7" as superscripts: "⁻⁷".
 std::string superscript(int e) {
@@ -165,7 +186,7 @@ static void md_table(std::ostringstream& o, const Table& t) {
   o << "\n";
 }
 
-std::string to_markdown(const Document& doc, const std::string& figure_dir) {
+std::string to_markdown(const Document& doc, const std::string& figure_dir, const FigureTitle& drawn_title) {
   std::ostringstream o;
   o << "# " << doc.title << "\n\n";
   for (const auto& p : doc.preamble) o << p << "\n\n";
@@ -181,7 +202,7 @@ std::string to_markdown(const Document& doc, const std::string& figure_dir) {
       else if (auto* n = std::get_if<Note>(&b)) o << "> **Assumption.** " << n->text << "\n\n";
       else if (auto* t = std::get_if<Table>(&b)) md_table(o, *t);
       else if (auto* f = std::get_if<Figure>(&b)) {
-        o << "![" << f->title << "](" << figure_dir << "/" << f->id << ".svg)\n\n";
+        o << "![" << (drawn_title ? drawn_title(*f) : f->title) << "](" << figure_dir << "/" << f->id << ".svg)\n\n";
         if (!f->caption.empty()) o << "*" << f->caption << "*\n\n";
       }
     }
@@ -252,7 +273,7 @@ static void text_table(std::ostringstream& o, const Table& t) {
   o << "\n";
 }
 
-std::string to_text(const Document& doc, bool figure_files) {
+std::string to_text(const Document& doc, bool figure_files, const FigureTitle& drawn_title) {
   std::ostringstream o;
   o << doc.title << "\n" << std::string(doc.title.size(), '=') << "\n\n";
   for (const auto& p : doc.preamble) o << wrap(p, 100) << "\n";
@@ -269,7 +290,7 @@ std::string to_text(const Document& doc, bool figure_files) {
       else if (auto* n = std::get_if<Note>(&b)) o << wrap("Assumption: " + n->text, 100, "  ") << "\n";
       else if (auto* t = std::get_if<Table>(&b)) text_table(o, *t);
       else if (auto* f = std::get_if<Figure>(&b)) {
-        o << "  [Figure " << f->id << ": " << f->title
+        o << "  [Figure " << f->id << ": " << (drawn_title ? drawn_title(*f) : f->title)
           << (figure_files ? " -> figures/" + f->id + ".svg]\n" : " (drawn by dtes report)]\n");
         if (!f->caption.empty()) o << wrap(f->caption, 100, "  ");
         o << "\n";
@@ -329,7 +350,7 @@ nlohmann::json warnings_json(const std::vector<Warning>& warnings) {
 }
 
 void write_report(const Document& doc, const std::filesystem::path& dir, const std::string& stem,
-                  const FigureRenderer& figure_svg) {
+                  const FigureRenderer& figure_svg, const FigureTitle& drawn_title) {
   std::set<std::string> ids;
   for (const auto& s : doc.sections)
     for (const auto& b : s.blocks)
@@ -343,8 +364,8 @@ void write_report(const Document& doc, const std::filesystem::path& dir, const s
   std::map<std::string, std::string> svg_by_id;
   for (const auto& [path, content] : files) svg_by_id[path.stem().string()] = content;
   files.emplace_back(dir / (stem + ".html"), to_html(doc, [&](const Figure& f) { return svg_by_id.at(f.id); }));
-  files.emplace_back(dir / (stem + ".md"), to_markdown(doc));
-  files.emplace_back(dir / (stem + ".txt"), to_text(doc));
+  files.emplace_back(dir / (stem + ".md"), to_markdown(doc, "figures", drawn_title));
+  files.emplace_back(dir / (stem + ".txt"), to_text(doc, true, drawn_title));
   files.emplace_back(dir / (stem + ".json"), figures_json(doc).dump(1) + "\n");
   io::create_directories(dir / "figures");
   for (const auto& [path, content] : files) io::write_file_atomic(path, content);

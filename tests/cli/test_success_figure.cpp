@@ -67,6 +67,61 @@ TEST(SuccessFigure, ProbabilitiesOfZeroAndOneStandOffTheFrame) {
   EXPECT_EQ(dtes::test::figure_problems(dtes::test::parse_svg_figure(svg), "success_1.svg"), std::vector<std::string>{});
 }
 
+// A Wilson interval at P = 0 or 1 (0.0095 wide over 400 samples) was shorter than the point's glyph and hidden under
+// it. Each interval's ends are now capped, the caps drawn after (over) the points and reaching beyond the glyph; the
+// caps stand at the Wilson interval's ends, on the point's row.
+TEST(SuccessFigure, WilsonIntervalsShowTheirEndsBeyondThePoints) {
+  nlohmann::json s = {{"success_criteria", "stable_deployment survival.accumulating>=0.9 compliance"}};
+  s["groups"] = nlohmann::json::array({{{"grid", nlohmann::json::object()},
+                                        {"success",
+                                         {{"success.stable_deployment", success_of(400, 400)},
+                                          {"success.survival", success_of(0, 400)},
+                                          {"success.compliance", success_of(203, 400)}}}}});
+  const auto f = dtes::cli::detail::success_figure(s);
+  ASSERT_TRUE(f.has_value());
+  std::string svg;
+  const auto g = dtes::report::figure_geometry(*f, &svg);
+  // Page x of probability 0 and 1: the two reference lines, drawn last.
+  ASSERT_GE(g.polylines.size(), 2u);
+  const double x0 = g.polylines[g.polylines.size() - 2][0].first, x1 = g.polylines.back()[0].first;
+  auto probability_at = [&](double x) { return (x - x0) / (x1 - x0); };
+  auto row_at = [&](double y) {  // rows 3 (top) to 1 on an axis from 0.5 to 3.5
+    return 0.5 + (y - g.plot.y0) / (g.plot.y1 - g.plot.y0) * 3;
+  };
+  // The point glyph's radius: half its DejaVu Sans advance (0.873 em) at the size drawn.
+  double glyph_radius = 0;
+  for (const auto& t : dtes::test::parse_svg_figure(svg).texts)
+    if (t.text == "●") glyph_radius = std::max(glyph_radius, 0.5 * 0.873 * t.size);
+  ASSERT_GT(glyph_radius, 0);
+  ASSERT_EQ(g.caps.size(), 6u);  // two per criterion, in the rows' order (top down)
+  const std::vector<std::pair<double, double>> expected = {wilson95(400, 400), wilson95(0, 400), wilson95(203, 400)};
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t end = 0; end < 2; ++end) {
+      const auto& [a, b] = g.caps[2 * r + end];
+      SCOPED_TRACE("row " + std::to_string(r) + " end " + std::to_string(end));
+      EXPECT_NEAR(a.first, b.first, 1e-9);  // across the horizontal interval
+      EXPECT_NEAR(probability_at(a.first), end == 0 ? expected[r].first : expected[r].second, 1e-9);
+      EXPECT_NEAR(row_at(0.5 * (a.second + b.second)), 3.0 - static_cast<double>(r), 1e-9);
+      EXPECT_GT(0.5 * std::abs(b.second - a.second), 1.5 * glyph_radius);  // beyond the point's glyph
+    }
+  EXPECT_NEAR(probability_at(g.caps[0].first.first), 0.990488, 1e-6);  // P = 1's interval: 0.9905 to 1
+  EXPECT_NEAR(probability_at(g.caps[3].first.first), 0.009512, 1e-6);  // P = 0's: 0 to 0.0095
+  // Over the points: the six caps are lines drawn after the points' three glyphs in the svg (blue, across the rows;
+  // the legend's glyph comes later).
+  std::size_t last_glyph = 0;
+  for (int k = 0; k < 3; ++k) {
+    last_glyph = svg.find("&#x25cf;", last_glyph + 1);
+    ASSERT_NE(last_glyph, std::string::npos);
+  }
+  const auto after = dtes::test::parse_svg_figure("<svg viewBox=\"0 0 1 1\">" + svg.substr(last_glyph));
+  std::size_t caps_after = 0;
+  for (const auto& l : after.lines)
+    caps_after += l.stroke == "#1F77B4" && l.points.size() == 2 && std::abs(l.points[0].first - l.points[1].first) < 0.01 &&
+                  std::abs(l.points[0].second - l.points[1].second) > 3 * glyph_radius;
+  EXPECT_EQ(caps_after, 6u);
+  EXPECT_EQ(dtes::test::figure_problems(dtes::test::parse_svg_figure(svg), "success_1.svg"), std::vector<std::string>{});
+}
+
 // The tornado: bars by |ρ| from the bottom up, inputs named on the axis, and the legend's entries in the bars' order
 // from the top down (the largest |ρ| first), each saying whether it lies within the independence band.
 TEST(TornadoFigure, LegendStandsInTheBarsOrder) {

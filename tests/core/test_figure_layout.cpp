@@ -109,7 +109,7 @@ TEST(FigureLayout, AMapsNoteClearsTheOutwardTicksAndTheTitleClearsTheNote) {
       tick_top = std::max(tick_top, std::max(l.points[0].second, l.points[1].second));
   EXPECT_GT(tick_top, g.plot.y1 + 5);  // the map's ticks do point outward
   const SvgText& note = text_named(f, "intact system: solar-cycle Monte Carlo median");
-  const SvgText& title = text_named(f, "Map: orbit lifetime [days]");
+  const SvgText& title = text_named(f, "Map: orbit lifetime [years]");  // 4 000 days at most
   EXPECT_GT(note.y - kDescender * note.size, tick_top + 1);
   EXPECT_GT(title.y - kDescender * title.size, note.y + kAscender * note.size);
   EXPECT_LT(title.y + kAscender * title.size, g.page_height - 2);
@@ -203,4 +203,104 @@ TEST(FigureLayout, ALocusWithWordsAfterItsUnitReadsInKilometresOnBothAxes) {
   EXPECT_EQ(std::count(texts.begin(), texts.end(), "x₂ − x_cm [km]"), 1);
   EXPECT_EQ(std::count(texts.begin(), texts.end(), "z₂ − z_cm [km] (toward the Earth)"), 1);
   for (const auto& t : texts) EXPECT_EQ(t.find("(x10"), std::string::npos) << t;
+}
+
+namespace {
+// DejaVu Sans's advance widths, in ems, of the legend texts below (the font's hmtx table, 2048 units an em): what the
+// viewer sets them in.
+constexpr double kDiameterKeyEm = 14.32861328125;  // "tether diameter D = 0.1 mm"
+constexpr double kDesignEm = 11.60791015625;       // "design: 20 km, 0.1 mm"
+
+// A trade study's carpet (reports/trade_length_diameter sweep_11): four diameters and the design length.
+Figure carpet() {
+  Figure f{"sweep_11", "orbit lifetime [days] vs deployed tether length [m]", "deployed tether length [m]",
+           "orbit lifetime [days]", {}, false, false, false, "", {}};
+  for (const char* d : {"0.1", "0.2", "0.3", "0.5"})
+    f.series.push_back(Series{std::string("tether diameter D = ") + d + " mm", {1e4, 2e4, 3e4, 5e4},
+                              {5400, 3200, 2500, 1750}});
+  f.markers = {{Marker::Axis::x, 2e4, "design: 20 km"}};
+  return f;
+}
+
+const SvgText* legend_text(const SvgFigure& f, const std::string& s) {
+  for (const auto& t : f.texts)
+    if (t.text == s && t.x > f.fx1) return &t;
+  return nullptr;
+}
+}  // namespace
+
+// The legend box took half the page, its labels a third of it: pllegend sized it by PLplot's Hershey measure of the
+// text and put 2.5 character heights between sample and text. The box now holds its longest label and line sample
+// with at most 15 % to spare, the label inside it, and the page ends just past it.
+TEST(FigureLayout, ALegendBoxFitsItsLongestLabel) {
+  std::string svg;
+  const auto g = figure_geometry(carpet(), &svg);
+  const SvgFigure f = parse_svg_figure(svg);
+  ASSERT_TRUE(g.legend.has_value());
+  const SvgText* key = legend_text(f, "tether diameter D = 0.1 mm");
+  ASSERT_NE(key, nullptr);
+  const double text = kDiameterKeyEm * key->size;
+  // The first entry's line sample: the blue horizontal line beside the frame, level with its text.
+  double sample = 0, sample_x0 = 0;
+  for (const auto& l : f.lines)
+    if (l.stroke == "#1F77B4" && l.points.size() == 2 && l.points[0].first > f.fx1 &&
+        std::abs(l.points[0].second - key->y) < key->size) {
+      sample_x0 = std::min(l.points[0].first, l.points[1].first);
+      sample = std::abs(l.points[1].first - l.points[0].first);
+    }
+  ASSERT_GT(sample, 0);
+  const double box = g.legend->x1 - g.legend->x0;
+  SCOPED_TRACE("box " + std::to_string(box) + ", text " + std::to_string(text) + ", sample " + std::to_string(sample));
+  EXPECT_LE(box, 1.15 * (text + sample));
+  EXPECT_GT(sample_x0, g.legend->x0);                // the sample inside the box
+  EXPECT_LT(key->x + text, g.legend->x1);            // and the label
+  EXPECT_GT(key->x, sample_x0 + sample);             // after the sample
+  EXPECT_LT(g.legend->x1, g.page_width);             // on the page,
+  EXPECT_GT(g.legend->x1, g.page_width - 3 * key->size);  // which ends just past it
+  EXPECT_GT(g.legend->x0, g.plot.x1);                // beside the frame
+  EXPECT_LT(g.page_width, 1200);                     // was 1373
+  EXPECT_EQ(dtes::test::figure_problems(f, "sweep_11"), std::vector<std::string>{});
+  // The svg draws one legend box, the one the geometry reports (a black 5-point polyline).
+  std::size_t boxes = 0;
+  for (const auto& l : f.lines)
+    if (l.stroke == "#000000" && l.points.size() == 5) {
+      ++boxes;
+      EXPECT_NEAR(std::max(l.points[0].first, l.points[2].first), g.legend->x1, 0.1);  // PLplot's integer device grid
+    }
+  EXPECT_EQ(boxes, 1u);
+}
+
+// However long the label, the box holds it and stays on the page (whose text grows with its width).
+TEST(FigureLayout, ALongLegendLabelWidensThePageToHoldIt) {
+  // Each label with its DejaVu Sans width in ems (the font's advance widths).
+  const std::vector<std::pair<std::string, double>> labels = {
+      {"x", 0.591796875},
+      {"success threshold: survival (accumulating) ≥ 0.9", 24.47900390625},
+      {"success threshold: survival (accumulating) ≥ 0.9, margin ≥ 2, and more", 36.21630859375}};
+  for (const auto& [label, em] : labels) {
+    std::string svg;
+    const auto g = figure_geometry(cdf_with_legend(label), &svg);
+    const SvgFigure f = parse_svg_figure(svg);
+    const SvgText* t = legend_text(f, label);
+    ASSERT_NE(t, nullptr) << label;
+    ASSERT_TRUE(g.legend.has_value());
+    EXPECT_LT(t->x + em * t->size, g.legend->x1) << label;
+    EXPECT_LE(g.legend->x1, g.page_width) << label;
+    EXPECT_EQ(g.page_width, std::round(g.page_width)) << label;  // whole units: the svg's page is the geometry's
+  }
+}
+
+// The map's "design: 20 km, 0.1 mm" box was twice as wide as its text.
+TEST(FigureLayout, AMapsDesignLegendFitsItsText) {
+  std::string svg;
+  const auto g = figure_geometry(grid_map({20, 0.3}), &svg);
+  const SvgFigure f = parse_svg_figure(svg);
+  const SvgText* t = legend_text(f, "design: 20 km, 0.1 mm");
+  ASSERT_NE(t, nullptr);
+  ASSERT_TRUE(g.legend.has_value());
+  const double text = kDesignEm * t->size;
+  EXPECT_LT(t->x + text, g.legend->x1);
+  // The cross's sample and the pads: under 4 of the text's sizes (they were 9).
+  EXPECT_LT(g.legend->x1 - g.legend->x0 - text, 4 * t->size);
+  EXPECT_LE(g.legend->x1, g.page_width);
 }

@@ -21,6 +21,9 @@ struct Series {
   bool muted = false;   // drawn in light grey (context behind the data: an optimizer's infeasible designs)
   bool open = false;    // points as open circles: a bound beside filled data, or points over a line left visible
   int color = -1;       // palette index 0–7 (a population's fixed colour across figures); −1: by the series' place
+  // Intervals: each run of points between NaNs an interval (an error bar), its two ends drawn as caps across it over
+  // every series' points, so that an interval shorter than a point's glyph (a Wilson interval at P = 0 or 1) shows.
+  bool caps = false;
 };
 
 // A reference line a caption promises (a phase time, a threshold, a design value, a percentile): drawn dashed across
@@ -119,10 +122,17 @@ struct Document {
   Section& add_section(std::string title);
 };
 
-std::string to_markdown(const Document& doc, const std::string& figure_dir = "figures");
+// The title a figure is drawn with: its axes' units as the renderer draws them (dtes::render's figure_as_drawn:
+// "… vs deployed tether length [km]" where the figure's data are in metres). The Markdown's alt text and the text's
+// figure line name a figure by it, so that they say the unit the figure shows; empty: the figure's own title.
+using FigureTitle = std::function<std::string(const Figure&)>;
+
+// drawn_title: each figure's alt text (write_report's; empty: the figure's own title).
+std::string to_markdown(const Document& doc, const std::string& figure_dir = "figures",
+                        const FigureTitle& drawn_title = {});
 // figure_files: the figures are written beside the text (a report directory: "-> figures/ID.svg"); false for a
-// command's text on stdout, which writes none ("in the report: dtes report").
-std::string to_text(const Document& doc, bool figure_files = true);
+// command's text on stdout, which writes none ("in the report: dtes report"). drawn_title as to_markdown's.
+std::string to_text(const Document& doc, bool figure_files = true, const FigureTitle& drawn_title = {});
 // One self-contained HTML page: inline CSS, each figure's SVG (figure_svg(id) gives its text) inlined, no external
 // resource, so it opens in a browser from anywhere.
 std::string to_html(const Document& doc, const std::function<std::string(const Figure&)>& figure_svg);
@@ -134,9 +144,10 @@ nlohmann::json figures_json(const Document& doc);  // {"figures":[{id,title,x_la
 using FigureRenderer = std::function<std::string(const Figure&)>;
 
 // Writes DIR/STEM.md, DIR/STEM.txt, DIR/STEM.html, DIR/STEM.json and DIR/figures/<id>.svg (from figure_svg); every file goes to a
-// temporary name first and is renamed into place, so a failure leaves no half-written output.
+// temporary name first and is renamed into place, so a failure leaves no half-written output. The JSON keeps each
+// figure's own title, labels and data (the modules' units).
 void write_report(const Document& doc, const std::filesystem::path& dir, const std::string& stem,
-                  const FigureRenderer& figure_svg);
+                  const FigureRenderer& figure_svg, const FigureTitle& drawn_title = {});
 
 // Indices (ascending) of about n of `size` samples, so figures of long time series stay small: the samples are cut
 // into buckets of consecutive indices and each bucket keeps, for every key (a plotted quantity of sample i), the
@@ -153,6 +164,19 @@ enum class LengthUnit { m, mm, km };
 LengthUnit length_axis_unit(const std::string& label, bool log_axis, const std::vector<double>& values);
 double per_metre(LengthUnit u);     // 1, 10³ or 10⁻³: the value in that unit is metres × this
 const char* unit_name(LengthUnit u);  // "m", "mm", "km"
+
+// The unit an axis labelled "… [unit]" is drawn in, when not its label's, and the factor its values take (the value
+// drawn is the value × factor): a length in metres as length_axis_unit says; a linear axis in days whose values reach
+// two years in years of 365.25 days (an orbit lifetime of 5 000 days reads as 13.7 years, as an analyst quotes it;
+// a log axis keeps days, its ticks are decades). The renderer converts an axis (or a map's colour bar) so, and a text
+// that names the axis's unit or quotes its values (a caption's contour levels, a design value) asks this.
+struct ShownUnit {
+  std::string unit;
+  double factor = 1;
+};
+std::optional<ShownUnit> shown_unit(const std::string& label, bool log_axis, const std::vector<double>& values);
+// The label with the unit in its last "[…]" replaced: ("deployed tether length [m]", "km") → "… [km]".
+std::string label_in_unit(const std::string& label, const std::string& unit);
 
 // The one number formatting of every report table and sentence (issue #15): `sig` significant digits, no trailing
 // noise, Unicode typography: "0.75", "−2.92", "1.25 × 10⁻⁷", "∞". Fixed notation from 10⁻³ up to 10⁶.

@@ -84,7 +84,7 @@ double tick_font_units(double page_width) {
   PLFLT default_mm = 0, height_mm = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0;
   plgchr(&default_mm, &height_mm);
   plgspa(&x0, &x1, &y0, &y1);
-  return x1 > x0 ? 1.317 * height_mm * page_width / (x1 - x0) : 23.0;
+  return x1 > x0 ? kSvgFontPerCharHeight * height_mm * page_width / (x1 - x0) : 23.0;
 }
 
 double text_width(const std::string& text, double font_units) {

@@ -1,7 +1,7 @@
-// Units a line figure's axes are drawn in: lengths in mm or km where metres would need many digits, and any axis on
-// which PLplot would write its "(x10ᵏ)" factor in the prefixed unit that spares it (0.06 m/s is 60 mm/s, 0.0457 rad
-// 45.7 mrad, 31 000 days 85 years). The values, markers, bands and the label's unit change together; the figure's
-// data (the report's JSON) keep the module's units.
+// Units a figure's axes are drawn in: lengths in mm or km where metres would need many digits, multi-year days in
+// years (report::shown_unit, which the texts naming the axes ask too), and any axis on which PLplot would write its
+// "(x10ᵏ)" factor in the prefixed unit that spares it (0.06 m/s is 60 mm/s, 0.0457 rad 45.7 mrad). The values,
+// markers, bands and the label's unit change together; the figure's data (the report's JSON) keep the module's units.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -26,13 +26,12 @@ namespace {
 
 // The axis's label with `unit` for its own (the words after it kept), and the same words in the title ("survival
 // vs tether diameter D [m]").
-void relabel(Figure& f, bool x, const std::string& unit) {
-  std::string& label = x ? f.x_label : f.y_label;
+void relabel(Figure& f, std::string& label, const std::string& unit) {
   const std::string before = label;
-  const auto open = label.rfind(" [") + 2;
-  label.replace(open, label.find(']', open) - open, unit);
+  label = label_in_unit(label, unit);
   if (const auto at = f.title.find(before); at != std::string::npos) f.title.replace(at, before.size(), label);
 }
+void relabel(Figure& f, bool x, const std::string& unit) { relabel(f, x ? f.x_label : f.y_label, unit); }
 
 // Every value drawn along one axis, times k: series, bands, markers, a map's grid and design point.
 void scale_axis(Figure& f, bool x, double k) {
@@ -68,19 +67,26 @@ bool needs_exponent(const AxisSpan& a, double k) { return plplot_label_scale(a.l
 
 }  // namespace
 
-void prefer_length_units(Figure& f) {
-  auto unit_of = [&](const std::string& label, bool log, bool x) {
+void prefer_shown_units(Figure& f) {
+  auto values_along = [&](bool x) {
     std::vector<double> v;
     if (f.contour) v = x ? f.contour->x : f.contour->y;
     for (const auto& s : f.series)
       for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) v.push_back(x ? s.x[i] : s.y[i]);
-    return length_axis_unit(label, log, v);
+    return v;
   };
-  for (const bool x : {true, false}) {
-    const LengthUnit u = x ? unit_of(f.x_label, f.log_x, true) : unit_of(f.y_label, f.log_y, false);
-    if (u == LengthUnit::m) continue;
-    relabel(f, x, unit_name(u));
-    scale_axis(f, x, per_metre(u));
+  for (const bool x : {true, false})
+    if (const auto u = shown_unit(x ? f.x_label : f.y_label, x ? f.log_x : f.log_y, values_along(x))) {
+      relabel(f, x, u->unit);
+      scale_axis(f, x, u->factor);
+    }
+  if (!f.contour) return;
+  ContourField& c = *f.contour;  // the colour bar's quantity, and the title naming it ("Map: orbit lifetime [days]")
+  std::vector<double> z;
+  for (const auto& column : c.z) z.insert(z.end(), column.begin(), column.end());
+  if (const auto u = shown_unit(c.z_label, c.log_z, z)) {
+    relabel(f, c.z_label, u->unit);
+    for (auto& column : c.z) for (double& v : column) v *= u->factor;
   }
 }
 

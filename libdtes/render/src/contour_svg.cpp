@@ -324,6 +324,10 @@ void draw_line_labels(ContourPlot& p) {
   plschr(0, 1.0);
 }
 
+// The design point's legend: its cross (1.4 times the text's size, pllegend centres it a quarter of its character
+// width into the sample) in a sample 1.3 heights wide.
+constexpr LegendStyle kDesignLegend{1.3};
+
 // Beside the frame: the colour bar, level with its top, and the design point's legend entry below it.
 void draw_colour_bar_and_legend(ContourPlot& p, const std::string& legend_entry, const char* cross) {
   const ContourField& c = p.c;
@@ -353,17 +357,16 @@ void draw_colour_bar_and_legend(ContourPlot& p, const std::string& legend_entry,
   }
   // The design point's legend entry below the colour bar, level with the frame's bottom.
   if (c.design) {
-    PLINT opt = PL_LEGEND_SYMBOL, col = 1, sym_col = 1, sym_n = 1, style = 1;
-    PLFLT width = 1, sym_scale = 1.4;
-    const char* texts[] = {legend_entry.c_str()};
-    const char* symbols[] = {cross};
-    PLFLT lw = 0, lh = 0;
+    LegendEntries e;
+    e.opts = {PL_LEGEND_SYMBOL};
+    e.colors = e.symcolors = e.text_colors = {1};
+    e.styles = e.symnumbers = {1};
+    e.widths = {1};
+    e.symscales = {1.4};
+    e.texts = {legend_entry.c_str()};
+    e.symbols = {cross};
     plcol0(1);
-    pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-             PL_POSITION_LEFT | PL_POSITION_BOTTOM | PL_POSITION_INSIDE, 1 + kLegendGap, 0.0, 0.05, 0, 1, 1, 0, 0, 1,
-             &opt, 1.0, 0.8, 2.0, 0.0, &col, texts, nullptr, nullptr, nullptr, nullptr, &col, &style, &width,
-             &sym_col, &sym_scale, &sym_n, symbols);
-    g.legend = Box{g.plot.x1 + kLegendGap * w, g.plot.x1 + (kLegendGap + lw) * w, g.plot.y0, g.plot.y0 + lh * h};
+    g.legend = draw_fitted_legend(e, g, false, kDesignLegend);
   }
 }
 
@@ -379,7 +382,7 @@ FigureGeometry contour_geometry(const Figure& fig, std::string* svg_out) {
                              c.design->second >= c.y.front() && c.design->second <= c.y.back();
   const std::string legend_entry = design_inside ? design_text : design_text + " (outside the map)";
   // The colour bar's title runs across above it (about 10 units per character at its text scale).
-  g.page_width = kPlotWidth + std::max({190.0, c.design ? legend_width({legend_entry}) : 0.0,
+  g.page_width = kPlotWidth + std::max({190.0, c.design ? legend_width({legend_entry}, kDesignLegend) : 0.0,
                                         90.0 + 10.0 * static_cast<double>(code_points(c.z_label))});
   g.page_height = kPageHeight;
   const io::TemporaryFile scratch("dtes-fig");

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include <plplot.h>
+
 #include "dtes/report_svg.hpp"
 
 namespace dtes::report::detail {
@@ -28,7 +30,8 @@ FrameMargins frame_margins(double page_height, double font_units, bool note, dou
 
 // PLplot's character height in page units for a font `font_units` high (tick_font_units; the size is 1.317 × the
 // height, measured on PLplot 5.15's svg output).
-inline double char_height(double font_units) { return font_units / 1.317; }
+constexpr double kSvgFontPerCharHeight = 1.317;
+inline double char_height(double font_units) { return font_units / kSvgFontPerCharHeight; }
 
 // The UTF-8 code points of a text (what the width estimates count as glyphs).
 inline std::size_t code_points(const std::string& s) {
@@ -40,8 +43,36 @@ inline std::size_t code_points(const std::string& s) {
 // Starts a PLplot stream drawing to `file` with the svg driver: a page of width x height units, white background,
 // colour map 0 = white, black, the eight series colours (2–9), grid grey (10), marker grey (11).
 void begin_svg_page(const std::string& file, double width, double height);
-// Page width a legend with these labels needs beside the plot.
-double legend_width(const std::vector<std::string>& labels);
+// PLplot's default character height in page units on a page page_width × page_height units: 4 mm per 200 mm of the
+// page's mean side (plP_subpInit), so (width + height) / 100; a long legend's wider page has larger text.
+inline double default_char_height(double page_width, double page_height) { return (page_width + page_height) / 100; }
+// Width in page units of a text set font_units high in DejaVu Sans (the sans-serif PLplot's svg output is shown in),
+// from the font's advance widths (text_metrics.cpp): what a box around the text must hold.
+double glyph_text_width(const std::string& text, double font_units);
+
+// A legend's entries in pllegend's parallel arrays.
+struct LegendEntries {
+  std::vector<PLINT> opts{}, colors{}, styles{}, symcolors{}, symnumbers{}, text_colors{};
+  std::vector<PLFLT> widths{}, symscales{};
+  std::vector<const char*> texts{}, symbols{};
+};
+// A legend's look, in character heights of the page's default size: its line (or symbol) sample's width; the text
+// at 0.8 of the page's size; 0.6 of a height between the box and the sample or the text, 0.8 between the two, and a
+// height between the box and the page's right edge.
+struct LegendStyle {
+  double sample_heights = 3.0;
+};
+constexpr double kLegendTextScale = 0.8, kLegendPad = 0.6, kLegendTextGap = 0.8, kLegendPageMargin = 1.0;
+// Page width a legend with these labels needs beside the plot (beyond kPlotWidth): the frame's gap, its box fitted
+// to the longest label (fitted_legend_width) on a page whose text grows with the page, and a margin to the edge.
+double legend_width(const std::vector<std::string>& labels, const LegendStyle& style = {});
+// The box width of a legend of these labels on a page page_width units wide: the sample, the gap, the longest text
+// and the pads on either side.
+double fitted_legend_width(const std::vector<std::string>& labels, const LegendStyle& style, double page_width);
+// Draws a legend beside the frame `plot` (g.plot), its box's left edge kLegendGap frame widths right of it, level
+// with the frame's top (at_top) or bottom, the box fitted to its longest text (pllegend's own box is as wide as
+// PLplot's Hershey measure of the text); the box drawn, in page units (legend.cpp).
+Box draw_fitted_legend(const LegendEntries& e, const FigureGeometry& g, bool at_top, const LegendStyle& style = {});
 // A date x axis (Figure::x_dates) over the window [lo, hi] × [ylo, yhi], on a frame frame_width page units wide,
 // labels font_units high: grid, ticks, labels; what it labelled.
 std::vector<std::pair<double, std::string>> draw_date_axis(double lo, double hi, double ylo, double yhi,
@@ -75,9 +106,10 @@ void draw_axis_labels(const std::string& x_label, const std::string& y_label, co
                       const FigureGeometry& g, const std::string& note = "", bool y_exponent = false,
                       double ticks_out = 0);
 // A linear length axis in metres reads in millimetres below 10 cm ("0.5" mm, not 5 × 10⁻⁴ m) and in kilometres from
-// 10 km (not under PLplot's "(x10⁴)"): report::length_axis_unit decides, and the values and the label's unit are
-// converted together (axis_units.cpp). Log axes keep metres (their ticks are decades).
-void prefer_length_units(Figure& f);
+// 10 km (not under PLplot's "(x10⁴)"), a linear axis in days reaching two years in years, and so does a map's colour
+// bar: report::shown_unit decides, and the values and the label's unit (and the title's words naming the axis) are
+// converted together (axis_units.cpp). Log axes keep their units (their ticks are decades).
+void prefer_shown_units(Figure& f);
 // The unit of an axis label "… [unit]" (words may follow: "z₂ − z_cm [m] (toward the Earth)"), if it has one.
 std::optional<std::string> label_unit(const std::string& label);
 // An axis's drawn extent, in its label's unit.

@@ -21,14 +21,6 @@ const int kPalette[][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {255, 1
                            {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127}};
 }  // namespace
 
-// Page width the legend needs beside the plot: its line sample and the longest label (up to about 15 units per character
-// at the legend's text scale; the legend test checks the box stays on the page).
-double legend_width(const std::vector<std::string>& labels) {
-  std::size_t chars = 0;
-  for (const auto& l : labels) chars = std::max(chars, code_points(l));
-  return std::min(1200.0, 170.0 + 15.5 * static_cast<double>(chars));
-}
-
 void begin_svg_page(const std::string& file, double width, double height) {
   PLINT stream = 0;
   plmkstrm(&stream);
@@ -100,25 +92,23 @@ struct LinePlot {
   const Figure& fig;
   Range xr{}, yr{};
   FigureGeometry g{};
-  std::vector<PLINT> opts{}, colors{}, styles{}, symcolors{}, symnumbers{}, text_colors{};
-  std::vector<PLFLT> widths{}, symscales{};
-  std::vector<const char*> texts{}, symbols{};
+  LegendEntries legend{};
   double tx(double v) const { return fig.log_x ? (v > 0 ? std::log10(v) : NAN) : v; }
   double ty(double v) const { return fig.log_y ? (v > 0 ? std::log10(v) : NAN) : v; }
   // One legend entry in PLplot's parallel arrays: a line (or symbol) sample of colour `color`, its text in
   // `text_color`.
   void add_legend_entry(PLINT opt, PLINT color, PLINT text_color, PLINT style, PLFLT width, const char* text,
                         const char* glyph = kFilledDot) {
-    opts.push_back(opt);
-    colors.push_back(color);
-    text_colors.push_back(text_color);
-    styles.push_back(style);
-    widths.push_back(width);
-    symcolors.push_back(color);
-    symnumbers.push_back(1);
-    symscales.push_back(kGlyphScale);
-    texts.push_back(text);
-    symbols.push_back(glyph);
+    legend.opts.push_back(opt);
+    legend.colors.push_back(color);
+    legend.text_colors.push_back(text_color);
+    legend.styles.push_back(style);
+    legend.widths.push_back(width);
+    legend.symcolors.push_back(color);
+    legend.symnumbers.push_back(1);
+    legend.symscales.push_back(kGlyphScale);
+    legend.texts.push_back(text);
+    legend.symbols.push_back(glyph);
   }
   std::pair<double, double> to_page(double x, double y) const {
     return std::pair{g.plot.x0 + (x - xr.lo) / (xr.hi - xr.lo) * (g.plot.x1 - g.plot.x0),
@@ -259,6 +249,43 @@ void draw_series(LinePlot& p) {
   }
 }
 
+// The caps of interval series (Series::caps), after every series so that they lie over the points' glyphs: across
+// each interval's two ends, 0.75 of a character height either side (a point's glyph reaches 0.37 of one), in the
+// series' colour.
+void draw_interval_caps(LinePlot& p) {
+  const double half = 0.75 * char_height(tick_font_units(p.g.page_width));
+  const double per_x = (p.xr.hi - p.xr.lo) / (p.g.plot.x1 - p.g.plot.x0), per_y = (p.yr.hi - p.yr.lo) / (p.g.plot.y1 - p.g.plot.y0);
+  for (std::size_t k = 0; k < p.fig.series.size(); ++k) {
+    const auto& s = p.fig.series[k];
+    if (!s.caps) continue;
+    plcol0(p.g.series_colors[k]);
+    plwidth(1.5);
+    pllsty(1);
+    auto cap = [&](double x, double y, double dx, double dy) {  // (dx, dy): the interval's direction, page units
+      const double n = std::hypot(dx, dy);
+      const double ux = n > 0 ? -dy / n : 0, uy = n > 0 ? dx / n : 1;  // across it
+      PLFLT xs[] = {x - half * ux * per_x, x + half * ux * per_x}, ys[] = {y - half * uy * per_y, y + half * uy * per_y};
+      plline(2, xs, ys);
+      p.g.caps.emplace_back(p.to_page(xs[0], ys[0]), p.to_page(xs[1], ys[1]));
+    };
+    std::vector<std::pair<double, double>> run;
+    auto flush = [&] {
+      if (run.size() >= 2) {
+        const auto a = p.to_page(run.front().first, run.front().second), b = p.to_page(run.back().first, run.back().second);
+        cap(run.front().first, run.front().second, b.first - a.first, b.second - a.second);
+        cap(run.back().first, run.back().second, b.first - a.first, b.second - a.second);
+      }
+      run.clear();
+    };
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      const double x = p.tx(s.x[i]), y = p.ty(s.y[i]);
+      if (std::isfinite(x) && std::isfinite(y)) run.emplace_back(x, y);
+      else flush();
+    }
+    flush();
+  }
+}
+
 // Markers: dashed reference lines across the whole frame.
 void draw_markers(LinePlot& p) {
   const Figure& fig = p.fig;
@@ -288,19 +315,9 @@ void draw_markers(LinePlot& p) {
 }
 
 void draw_legend(LinePlot& p) {
-  FigureGeometry& g = p.g;
-  PLFLT lw = 0, lh = 0;
   plcol0(1);
   plwidth(1.0);
-  const PLFLT text_scale = 0.8;
-  pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_LEFT | PL_POSITION_TOP | PL_POSITION_INSIDE,
-           1 + kLegendGap, 0.0, 0.1, 0, 1, 1, 0, 0, static_cast<PLINT>(p.opts.size()), p.opts.data(), 1.0, text_scale, 2.0,
-           0.0, p.text_colors.data(), p.texts.data(), nullptr, nullptr, nullptr, nullptr, p.colors.data(), p.styles.data(),
-           p.widths.data(), p.symcolors.data(), p.symscales.data(), p.symnumbers.data(), p.symbols.data());
-  // pllegend reports its size in normalized viewport units; "inside, top left" with an x offset of 1 + gap puts
-  // its top left corner at (1 + gap, 1) of the viewport: beside the frame, level with its top.
-  const double w = g.plot.x1 - g.plot.x0, h = g.plot.y1 - g.plot.y0;
-  g.legend = Box{g.plot.x1 + kLegendGap * w, g.plot.x1 + (kLegendGap + lw) * w, g.plot.y1 - lh * h, g.plot.y1};
+  p.g.legend = draw_fitted_legend(p.legend, p.g, true);
 }
 
 // An axis PLplot would label under "(x10ᵏ)" over its drawn range is drawn in the unit that spares it
@@ -329,13 +346,19 @@ void prefer_units_without_exponent(Figure& fig) {
 
 }  // namespace
 
-FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
-  std::lock_guard lock(plplot_mutex);
+Figure figure_as_drawn(const Figure& given) {
   Figure fig = given;
-  prefer_length_units(fig);
-  if (fig.contour) return contour_geometry(fig, svg_out);
+  prefer_shown_units(fig);
+  if (fig.contour) return fig;
   fig.markers = merge_coincident(fig.markers);
   prefer_units_without_exponent(fig);
+  return fig;
+}
+
+FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
+  std::lock_guard lock(plplot_mutex);
+  const Figure fig = figure_as_drawn(given);
+  if (fig.contour) return contour_geometry(fig, svg_out);
   LinePlot p{fig};
   find_ranges(p);
   const Range& xr = p.xr;
@@ -412,6 +435,7 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
 
   draw_bands(p);
   draw_series(p);
+  draw_interval_caps(p);
   draw_markers(p);
   if (has_legend) draw_legend(p);
   plend1();
@@ -426,7 +450,7 @@ std::string figure_svg(const Figure& fig) {
 }
 
 void write_report(const Document& doc, const std::filesystem::path& dir, const std::string& stem) {
-  write_report(doc, dir, stem, figure_svg);
+  write_report(doc, dir, stem, figure_svg, [](const Figure& f) { return figure_as_drawn(f).title; });
 }
 
 }  // namespace dtes::report

@@ -144,6 +144,8 @@ std::optional<report::Figure> success_figure(const nlohmann::json& s) {
   f.markers.push_back({report::Marker::Axis::x, 0.0, "none succeed: P = 0"});
   f.markers.push_back({report::Marker::Axis::x, 1.0, "all succeed: P = 1"});
   report::Series interval{"Wilson 95 % interval", {}, {}, false}, point{"observed fraction", {}, {}, true};
+  // Capped: at P = 0 or 1 of 400 samples the interval (0.0095) is shorter than the point's glyph, which hid it.
+  interval.caps = true;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const double y = static_cast<double>(rows.size() - i);  // the first criterion on top
     const auto& p = *rows[i].second;

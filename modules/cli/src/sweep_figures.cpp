@@ -24,28 +24,27 @@ std::optional<double> design_value(const nlohmann::json& mission, const std::str
   return mission.at(p).get<double>();
 }
 // "0.0001 m" from the value and the field's label "tether diameter [m]"; "0.1 mm" or "20 km" where the figure shows
-// that length in millimetres or kilometres (report::length_axis_unit), so that a label and its axis speak one unit.
-std::string value_with_unit(const std::string& pointer, double v, report::LengthUnit shown = report::LengthUnit::m) {
-  if (shown != report::LengthUnit::m)
-    return report::num(v * report::per_metre(shown), 4) + " " + report::unit_name(shown);
+// that field in another unit (report::shown_unit), so that a label and its axis speak one unit.
+std::string value_with_unit(const std::string& pointer, double v, const std::optional<report::ShownUnit>& shown) {
+  if (shown) return report::num(v * shown->factor, 4) + " " + shown->unit;
   const std::string label = sweep_column_label(pointer);
   const auto open = label.rfind('['), close = label.rfind(']');
   const std::string unit = open != std::string::npos && close > open ? " " + label.substr(open + 1, close - open - 1) : "";
   return report::num(v, 4) + unit;
 }
-std::string design_label(const std::string& pointer, double v, report::LengthUnit shown) {
+std::string design_label(const std::string& pointer, double v, const std::optional<report::ShownUnit>& shown) {
   return "design: " + value_with_unit(pointer, v, shown);
 }
-// The unit of a length named outside any axis (a carpet's legend key, a map's slice): as an axis of its values
-// would be drawn.
-report::LengthUnit field_unit(const std::string& pointer, const std::vector<double>& values) {
-  return report::length_axis_unit(sweep_column_label(pointer), false, values);
+// The unit of a field named outside any axis (a carpet's legend key, a map's slice): as an axis of its values would
+// be drawn.
+std::optional<report::ShownUnit> field_unit(const std::string& pointer, const std::vector<double>& values) {
+  return report::shown_unit(sweep_column_label(pointer), false, values);
 }
 // "tether diameter D = 0.2 mm" (the unit moved from the label to the value), or "knots n = 1000".
-std::string field_equals(const std::string& pointer, double v, report::LengthUnit shown) {
+std::string field_equals(const std::string& pointer, double v, const std::optional<report::ShownUnit>& shown) {
   std::string label = sweep_column_label(pointer);
-  if (shown == report::LengthUnit::m) return fmt::format("{} = {}", label, report::num(v, 4));
-  label.erase(label.size() - 4);  // " [m]"
+  if (!shown) return fmt::format("{} = {}", label, report::num(v, 4));
+  label.erase(label.rfind(" ["));  // " [m]"
   return fmt::format("{} = {}", label, value_with_unit(pointer, v, shown));
 }
 
@@ -92,16 +91,23 @@ std::optional<std::map<std::vector<std::size_t>, std::size_t>> rows_by_grid_plac
   return row_of;
 }
 
-// The caption's sentence on a map's contour levels.
-std::string level_description(const std::vector<double>& finite, bool log_z) {
+// The caption's sentence on a map's contour levels, in the unit its colour bar shows (the renderer's, from the same
+// report::shown_unit): levels of the values drawn, and the unit named when it is not the CSV column's.
+std::string level_description(const std::vector<double>& finite, bool log_z, const std::string& z_label) {
+  const auto shown = report::shown_unit(z_label, log_z, finite);
+  const double k = shown ? shown->factor : 1;
   const auto [lo, hi] = std::minmax_element(finite.begin(), finite.end());
-  const auto levels = report::contour_levels(*lo, *hi, log_z);
-  return log_z ? fmt::format("{} log-spaced levels from {} to {} (contours of log₁₀ of the value, interpolated "
+  const auto levels = report::contour_levels(*lo * k, *hi * k, log_z);
+  const auto open = z_label.rfind('[');
+  const std::string in = shown ? ", in " + shown->unit : "";
+  const std::string column =
+      shown ? fmt::format("the column is in {}; ", z_label.substr(open + 1, z_label.find(']', open) - open - 1)) : "";
+  return log_z ? fmt::format("{} log-spaced levels from {} to {}{} ({}contours of log₁₀ of the value, interpolated "
                              "linearly in it between grid points)", levels.size(), report::num(levels.front(), 3),
-                             report::num(levels.back(), 3))
-               : fmt::format("{} levels from {} to {} in steps of {} (interpolated linearly between grid points)",
+                             report::num(levels.back(), 3), in, column)
+               : fmt::format("{} levels from {} to {} in steps of {}{} ({}interpolated linearly between grid points)",
                              levels.size(), report::num(levels.front(), 4), report::num(levels.back(), 4),
-                             report::num(levels[1] - levels[0], 4));
+                             report::num(levels[1] - levels[0], 4), in, column);
 }
 
 // A headline column's basis (study_notes: the lifetime's "intact system: solar-cycle Monte Carlo median (…)") under
@@ -220,8 +226,8 @@ std::vector<report::Figure> contour_figures(const SweepSpec& s, const SweepTable
       if (design_x && design_y) {
         c.design = std::pair{*design_x, *design_y};
         // In the units the map's axes are drawn in (millimetres for a fine diameter, km for a long tether).
-        const auto x_unit = report::length_axis_unit(sweep_column_label(s.axes[0].pointer), spans_decades(c.x), c.x);
-        const auto y_unit = report::length_axis_unit(sweep_column_label(s.axes[1].pointer), spans_decades(c.y), c.y);
+        const auto x_unit = report::shown_unit(sweep_column_label(s.axes[0].pointer), spans_decades(c.x), c.x);
+        const auto y_unit = report::shown_unit(sweep_column_label(s.axes[1].pointer), spans_decades(c.y), c.y);
         c.design_label = fmt::format("design: {}, {}", value_with_unit(s.axes[0].pointer, *design_x, x_unit),
                                      value_with_unit(s.axes[1].pointer, *design_y, y_unit));
       }
@@ -232,7 +238,7 @@ std::vector<report::Figure> contour_figures(const SweepSpec& s, const SweepTable
       f.title = "Map: " + c.z_label + (where.empty() ? "" : " at " + where);
       f.log_x = spans_decades(c.x);
       f.log_y = spans_decades(c.y);
-      const std::string level_text = level_description(finite, c.log_z);
+      const std::string level_text = level_description(finite, c.log_z, c.z_label);
       f.caption = fmt::format(
           "Column `{}` of the sweep CSV over `{}` (x) and `{}` (y){}: {}; the grid points are the corners of the "
           "cells.{}{}", fname, s.axes[0].pointer, s.axes[1].pointer, where.empty() ? "" : " at " + where, level_text,
@@ -272,7 +278,7 @@ std::vector<report::Figure> carpet_figures(const SweepSpec& s, const SweepTable&
       std::map<std::string, report::Series> groups;
       std::vector<std::string> order;
       std::vector<double> all_x, all_y;
-      std::vector<report::LengthUnit> key_unit;  // each key field's unit (millimetres when all below 10 cm, ...)
+      std::vector<std::optional<report::ShownUnit>> key_unit;  // each key field's unit (mm when all below 10 cm, ...)
       for (auto c : other) {
         std::vector<double> column;
         for (const auto& r : t.rows)
@@ -309,7 +315,7 @@ std::vector<report::Figure> carpet_figures(const SweepSpec& s, const SweepTable&
       // The design point: the mission's own value of the field on the x axis.
       if (const auto v = design_value(mission, s.axes[a].pointer))
         f.markers.push_back({report::Marker::Axis::x, *v,
-                             design_label(s.axes[a].pointer, *v, report::length_axis_unit(f.x_label, f.log_x, all_x))});
+                             design_label(s.axes[a].pointer, *v, report::shown_unit(f.x_label, f.log_x, all_x))});
       state_basis(f, notes, fname);
       out.push_back(std::move(f));
     }

@@ -37,6 +37,8 @@ struct FigureGeometry {
   std::optional<Box> design_label;  // the design point's "design" beside its cross, inside the frame
   // A date axis (Figure::x_dates): each labelled tick, at its x in data units (decimal years), as drawn.
   std::vector<std::pair<double, std::string>> x_date_ticks;
+  // Interval series (Series::caps): each end's cap as drawn, its two ends in page units, in the series' order.
+  std::vector<std::pair<std::pair<double, double>, std::pair<double, double>>> caps;
   // A categorical y axis (Figure::y_names): each name drawn, at its y in data units.
   std::vector<std::pair<double, std::string>> y_names;
 };
@@ -58,10 +60,16 @@ std::vector<DateTick> date_ticks(double lo, double hi, double frame_width = 632,
 std::vector<double> contour_levels(double lo, double hi, bool log_scale);
 
 std::string figure_svg(const Figure& fig);  // SVG text drawn by PLplot's svg driver (one plot at a time)
+// The figure as it is drawn: each axis (and a map's colour bar) in the unit it is shown in (report::shown_unit's
+// kilometres, millimetres, years; on a line figure the prefixed unit that spares PLplot's "(x10ᵏ)"), its values,
+// markers, bands and the title's words naming it converted with it; reference lines at one value merged. What
+// figure_svg draws, and the title the report's text names the figure by (write_report's drawn_title).
+Figure figure_as_drawn(const Figure& fig);
 // The same drawing, returning its geometry as well (the svg text goes to *svg when given).
 FigureGeometry figure_geometry(const Figure& fig, std::string* svg = nullptr);
 
-// write_report(doc, dir, stem, figure_svg): the Markdown, text, HTML, JSON and figures/<id>.svg files of a report.
+// write_report(doc, dir, stem, figure_svg, figure_as_drawn(f).title): the Markdown, text, HTML, JSON and
+// figures/<id>.svg files of a report, the text naming each figure by the title it is drawn with.
 void write_report(const Document& doc, const std::filesystem::path& dir, const std::string& stem);
 
 }  // namespace dtes::report
