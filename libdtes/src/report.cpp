@@ -249,7 +249,8 @@ static std::string wrap_paragraph(const std::string& text, std::size_t width) {
       blank = false;
       item = line.substr(first + (starts_bullet ? 2 : 0));
     } else {
-      item += " " + line.substr(first);
+      item += ' ';
+      item.append(line, first);
     }
   }
   flush();

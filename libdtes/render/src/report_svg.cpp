@@ -408,8 +408,9 @@ FigureGeometry figure_geometry(const Figure& given, std::string* svg_out) {
   g.plot = {px0 * g.page_width, px1 * g.page_width, py0 * g.page_height, py1 * g.page_height};
   // Light grid first, then the black frame with ticks and labels ("l": log-labelled axis).
   // A date axis draws its own grid, ticks and labels on month or year starts (date_axis.cpp).
-  const std::string xopt = fig.log_x ? "l" + log_label_option(xr.lo, xr.hi) : "",
-                    yopt = fig.log_y ? "l" + log_label_option(yr.lo, yr.hi) : "";
+  // (appended, not "l" + string: GCC 12's -Wrestrict misreads that inlined insert)
+  const std::string xopt = fig.log_x ? std::string("l").append(log_label_option(xr.lo, xr.hi)) : "",
+                    yopt = fig.log_y ? std::string("l").append(log_label_option(yr.lo, yr.hi)) : "";
   const bool dates = fig.x_dates && !fig.log_x;
   plcol0(10);
   plwidth(0.5);
