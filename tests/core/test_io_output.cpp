@@ -19,6 +19,7 @@
 
 #include "dtes/error.hpp"
 #include "dtes/io.hpp"
+#include "killed_child.hpp"
 #include "scratch_dir.hpp"
 #include "dtes/io_error.hpp"
 
@@ -350,39 +351,19 @@ TEST(IoOutput, StagedMapsPathsInsideTheReportOnly) {
 static void expect_cleanup_on(int sig, const std::string& name) {
   const auto d = scratch_dir("io_" + name);
   old_report(d / "report");
-  int ready[2];
-  ASSERT_EQ(::pipe(ready), 0);
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    try {
-      ::setenv("TMPDIR", d.c_str(), 1);
-      dtes::io::TemporaryFile scratch_file("dtes-fig");
-      dtes::io::StagedDirectory stage(d / "report");
-      fs::create_directories(stage.path() / "figures");
-      write_file_atomic(stage.path() / "figures" / "new.svg", "<svg/>");
-      dtes::io::PendingFile pending(d / "out.csv", "a,b\n");
-      // report, its staging directory, the pending file's temporary, the scratch file
-      const bool all_there = fs::exists(scratch_file.path()) && names_in(d).size() == 4;
-      if (::write(ready[1], all_there ? "1" : "0", 1) != 1) ::_exit(3);
-      for (;;) ::pause();
-    } catch (...) {
-      (void)!::write(ready[1], "0", 1);
-      ::_exit(3);
-    }
-  }
-  char c = 0;
-  ASSERT_EQ(::read(ready[0], &c, 1), 1);
-  EXPECT_EQ(c, '1') << "the child did not create its outputs";
-  ::kill(child, sig);
-  int status = 0;
-  ASSERT_EQ(::waitpid(child, &status, 0), child);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status;
+  EXPECT_TRUE(dtes::test::killed_after_making(sig, [&](const dtes::test::WaitForSignal& wait_for_signal) {
+    ::setenv("TMPDIR", d.c_str(), 1);
+    dtes::io::TemporaryFile scratch_file("dtes-fig");
+    dtes::io::StagedDirectory stage(d / "report");
+    fs::create_directories(stage.path() / "figures");
+    write_file_atomic(stage.path() / "figures" / "new.svg", "<svg/>");
+    dtes::io::PendingFile pending(d / "out.csv", "a,b\n");
+    // report, its staging directory, the pending file's temporary, the scratch file
+    wait_for_signal(fs::exists(scratch_file.path()) && names_in(d).size() == 4);
+  }));
   EXPECT_EQ(names_in(d), std::vector<std::string>{"report"});
   EXPECT_EQ(read_file(d / "report" / "m.md"), "old report\n");
   EXPECT_EQ(names_in(d / "report" / "figures"), (std::vector<std::string>{"kept.svg", "stale.svg"}));
-  ::close(ready[0]);
-  ::close(ready[1]);
 }
 
 TEST(IoOutput, SigtermRemovesTemporariesAndStagingThenKills) { expect_cleanup_on(SIGTERM, "sigterm"); }

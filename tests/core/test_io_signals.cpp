@@ -3,8 +3,6 @@
 // there before stays, even an empty one (src/io_cleanup.cpp, src/io_output.cpp).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <csignal>
@@ -13,6 +11,7 @@
 #include <vector>
 
 #include "dtes/io.hpp"
+#include "killed_child.hpp"
 #include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -28,37 +27,17 @@ void expect_created_parents_removed_on(int sig, const std::string& name) {
   fs::create_directories(d / "was_empty");
   fs::create_directories(d / "had_files");
   dtes::io::write_file_atomic(d / "had_files" / "old.txt", "old\n");
-  int ready[2];
-  ASSERT_EQ(::pipe(ready), 0);
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    try {
-      dtes::io::StagedDirectory report(d / "new" / "deeper" / "report");
-      dtes::io::write_file_atomic(report.path() / "r.md", "# report\n");
-      dtes::io::PendingFile in_empty(d / "was_empty" / "made" / "x.csv", "a\n");
-      dtes::io::PendingFile beside(d / "had_files" / "y.csv", "b\n");
-      const bool made = fs::is_directory(d / "new" / "deeper") && fs::is_directory(d / "was_empty" / "made");
-      if (::write(ready[1], made ? "1" : "0", 1) != 1) ::_exit(3);
-      for (;;) ::pause();
-    } catch (...) {
-      (void)!::write(ready[1], "0", 1);
-      ::_exit(3);
-    }
-  }
-  char c = 0;
-  ASSERT_EQ(::read(ready[0], &c, 1), 1);
-  EXPECT_EQ(c, '1') << "the child did not create its outputs";
-  ::kill(child, sig);
-  int status = 0;
-  ASSERT_EQ(::waitpid(child, &status, 0), child);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status;
+  EXPECT_TRUE(dtes::test::killed_after_making(sig, [&](const dtes::test::WaitForSignal& wait_for_signal) {
+    dtes::io::StagedDirectory report(d / "new" / "deeper" / "report");
+    dtes::io::write_file_atomic(report.path() / "r.md", "# report\n");
+    dtes::io::PendingFile in_empty(d / "was_empty" / "made" / "x.csv", "a\n");
+    dtes::io::PendingFile beside(d / "had_files" / "y.csv", "b\n");
+    wait_for_signal(fs::is_directory(d / "new" / "deeper") && fs::is_directory(d / "was_empty" / "made"));
+  }));
   // new/ (and new/deeper/ in it) were the run's: gone. was_empty/ was there, empty: still there, still empty.
   EXPECT_EQ(names_in(d), (std::vector<std::string>{"had_files", "was_empty"}));
   EXPECT_TRUE(names_in(d / "was_empty").empty());
   EXPECT_EQ(names_in(d / "had_files"), std::vector<std::string>{"old.txt"});
-  ::close(ready[0]);
-  ::close(ready[1]);
 }
 
 }  // namespace
@@ -69,29 +48,11 @@ TEST(IoSignals, SigtermRemovesTheDirectoriesTheRunCreated) { expect_created_pare
 // A committed output keeps the directories made for it: a later signal (another output still pending) leaves them.
 TEST(IoSignals, ACommittedOutputsDirectoriesStayOnALaterSignal) {
   const auto d = scratch_dir("io_signals_committed");
-  int ready[2];
-  ASSERT_EQ(::pipe(ready), 0);
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    try {
-      dtes::io::PendingFile first(d / "kept" / "deeper" / "a.csv", "a\n");
-      first.commit();
-      dtes::io::PendingFile second(d / "kept" / "deeper" / "more" / "b.csv", "b\n");
-      if (::write(ready[1], "1", 1) != 1) ::_exit(3);
-      for (;;) ::pause();
-    } catch (...) {
-      (void)!::write(ready[1], "0", 1);
-      ::_exit(3);
-    }
-  }
-  char c = 0;
-  ASSERT_EQ(::read(ready[0], &c, 1), 1);
-  EXPECT_EQ(c, '1');
-  ::kill(child, SIGTERM);
-  int status = 0;
-  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(dtes::test::killed_after_making(SIGTERM, [&](const dtes::test::WaitForSignal& wait_for_signal) {
+    dtes::io::PendingFile first(d / "kept" / "deeper" / "a.csv", "a\n");
+    first.commit();
+    dtes::io::PendingFile second(d / "kept" / "deeper" / "more" / "b.csv", "b\n");
+    wait_for_signal(true);
+  }));
   EXPECT_EQ(names_in(d / "kept" / "deeper"), std::vector<std::string>{"a.csv"});  // more/ was the second's: gone
-  ::close(ready[0]);
-  ::close(ready[1]);
 }
