@@ -12,14 +12,6 @@ namespace dtes::wording {
 namespace {
 std::atomic<bool> python_caller{false};  // set once at import; atomic because worker threads build messages too
 
-const char* option_of(Input in) {
-  switch (in) {
-    case Input::set: return "--set";
-    case Input::vary: return "--vary";
-    case Input::sample: return "--sample";
-  }
-  return "";
-}
 const char* argument_of(Input in) {
   switch (in) {
     case Input::set: return "set";
@@ -28,6 +20,8 @@ const char* argument_of(Input in) {
   }
   return "";
 }
+// The option is the argument's name behind "--": one table for both wordings.
+std::string option_of(Input in) { return std::string("--") + argument_of(in); }
 
 // A set value as Python wrote it: the JSON literals null, true, false are None, True, False there.
 std::string python_value(std::string_view json) {
@@ -45,7 +39,7 @@ std::string pick(std::string_view command_line, std::string_view python_words) {
   return std::string(python() ? python_words : command_line);
 }
 
-std::string name(Input in) { return python() ? argument_of(in) : option_of(in); }
+std::string name(Input in) { return python() ? std::string(argument_of(in)) : option_of(in); }
 
 std::string field(Input in, std::string_view pointer) {
   return python() ? fmt::format("{}[\"{}\"]", argument_of(in), pointer) : fmt::format("{} {}", option_of(in), pointer);

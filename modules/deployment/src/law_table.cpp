@@ -25,13 +25,18 @@ const Doc kScaledLengthDoc{"scale every row's exit velocity by one factor so tha
                            "reconstructed reference whose shape is sampled keeps the flight's length and time)",
                            "the rows' own integral"};
 
+// l₀ paid out over row i's linear piece: the exact integral of the interpolated exit velocity.
+double piece_length_m(const std::vector<double>& t, const std::vector<double>& v, std::size_t i) {
+  return 0.5 * (v[i] + v[i + 1]) * (t[i + 1] - t[i]);
+}
+
 // The rows' exit velocities times one factor, so that l₀ = l_init + ∫v dt ends at `final_length_m` (the rows keep
 // their times: the shape and the duration stay, the speed scales).
 void scale_to_final_length(JsonObject& o, double final_length_m, TableLaw& law) {
   const std::vector<double>& t = law.time_s;
   std::vector<double>& v = law.exit_velocity_m_s;
   double paid_out = 0;  // the rows' own ∫v dt (exact on the linear pieces)
-  for (std::size_t i = 0; i + 1 < t.size(); ++i) paid_out += 0.5 * (v[i] + v[i + 1]) * (t[i + 1] - t[i]);
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) paid_out += piece_length_m(t, v, i);
   if (!(final_length_m > law.initial_length_m))
     o.fail("final_length_m", fmt::format("{} m is not beyond the initial length {} m", final_length_m,
                                          law.initial_length_m));
@@ -135,7 +140,7 @@ LawPhases TableLaw::phases() const {
     p.free_length_m = l;
     p.exit_velocity_m_s = v[i];
     p.acceleration_m_s2 = (v[i + 1] - v[i]) / (t[i + 1] - t[i]);
-    l += 0.5 * (v[i] + v[i + 1]) * (t[i + 1] - t[i]);  // exact integral of the linear segment
+    l += piece_length_m(t, v, i);
     law.pieces.push_back(p);
   }
   LawPiece s;
