@@ -20,7 +20,10 @@
 //   ExpNoRateCoupling  Exponential with the transverse rates ẇ evaluated at l̇ = l̇₀(t) (not the model; two
 //                  evaluations per call, so only its steps count): whether the axial oscillation's rate, through
 //                  ẇ's −2l̇w/l, is what the axial mode still costs the exact-axial step (it is not: 4 301 steps).
-// Counters: steps and rhs (right-hand-side evaluations), the figures BENCHMARKS.md records.
+//   Imex           the additive Runge–Kutta 5(4) of axial_imex.hpp, implicit (L-stable) on the tension and stretch
+//                  rate only: whether an implicit axial treatment lets the step grow (it does not: 7 577 steps);
+//   Dopri5Tight, ImexTight  the same at 1e-11, whose final state is the others' reference.
+// Counters: steps and rhs (right-hand-side evaluations), the figures BENCHMARKS.md records, and the final l, l̇, θ.
 #include <benchmark/benchmark.h>
 
 // odeint's controlled steppers copy a default-constructed error stepper whose std::array buffers are filled before
@@ -33,6 +36,7 @@
 #include "../deployment/baseline_mission.hpp"
 #include "tether_strands.hpp"
 #include "axial_exponential.hpp"
+#include "axial_imex.hpp"
 #include "two_body.hpp"
 
 namespace {
@@ -44,10 +48,11 @@ using S = State<2, 0>;
 using Checker = dtes::deployment::detail::TwoBodyErrorChecker<2, 0>;
 
 enum class Method { dopri5, dopri5_pi, fehlberg78, bulirsch_stoer, quasi_static, exponential, exponential_quasi_static,
-                    exponential_no_rate_coupling };
+                    exponential_no_rate_coupling, imex };
 
 struct Counts {
   long steps = 0, rhs = 0;
+  double l_end = 0, theta_end = 0, ldot_end = 0;
 };
 
 // The run's parameters and initial state (simulate.cpp's TwoBodyRun constructor, massless, no damper).
@@ -138,6 +143,14 @@ struct AxialSystem {
     const double inv_l0 = 1.0 / k.l0, cA = sys.p->damping.cA(k.l0);
     return {-sys.p->inv_mr * (sys.p->EA - cA * k.l0dot * inv_l0) * inv_l0, -sys.p->inv_mr * cA * inv_l0};
   }
+  // The block and the law's (l₀, l̇₀), about which the IMEX prototype takes it (axial_imex.hpp).
+  std::array<double, 4> axial_affine(const S& s, double t) const {
+    const auto f = detail::two_body_frame<2, 0>(s, *sys.p);
+    const TetherKinematics k = kinematics<2, 0, OpenLoopReel>(f, s, *sys.reel, t);
+    const double inv_l0 = 1.0 / k.l0, cA = sys.p->damping.cA(k.l0);
+    return {-sys.p->inv_mr * (sys.p->EA - cA * k.l0dot * inv_l0) * inv_l0, -sys.p->inv_mr * cA * inv_l0, k.l0,
+            k.l0dot};
+  }
 };
 
 // The exponential prototype from t to t_end.
@@ -201,6 +214,10 @@ Counts integrate(Method method, double tol) {
     } else if (method == Method::exponential_quasi_static) {
       NoAxialBlock<decltype(quasi_static)> reduced{&quasi_static};
       exponential_segment(reduced, x, t, te, dt, tol, n);
+    } else if (method == Method::imex) {
+      AxialSystem axial{sys, false};
+      detail::AxialImexARK<S, Checker, Lay<2>::l> ark{Checker{tol, tol}};
+      step_segment(ark, axial, x, t, te, dt, n);
     } else if (method == Method::fehlberg78) {
       odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<S>, Checker> c{Checker{tol, tol}};
       n.steps += static_cast<long>(odeint::integrate_adaptive(c, std::ref(sys), x, t, te, dt));
@@ -210,22 +227,89 @@ Counts integrate(Method method, double tol) {
     }
     t = te;
   }
+  n.l_end = x[Lay<2>::l];
+  n.ldot_end = x[Lay<2>::ldot];
+  n.theta_end = std::atan2(x[Lay<2>::e], x[Lay<2>::e + 1]);
   return n;
 }
 
-void BM_DeploymentStepLevers(benchmark::State& state, Method method) {
+void BM_DeploymentStepLevers(benchmark::State& state, Method method, double tol = 1e-8) {
   Counts n;
   for (auto _ : state) {
-    n = integrate(method, 1e-8);
+    n = integrate(method, tol);
     benchmark::DoNotOptimize(n.steps);
   }
   state.counters["steps"] = static_cast<double>(n.steps);
   state.counters["rhs"] = static_cast<double>(n.rhs);
+  state.counters["l_end"] = n.l_end;
+  state.counters["ldot_end"] = n.ldot_end;
+  state.counters["theta_end"] = n.theta_end;
 }
+
+// StepProbe (MODEL.md §2.1): one step of size h = 1 … 64 s from the reference state at t0 (Dormand–Prince at
+// 1e-13), by the IMEX prototype and by the run's Dormand–Prince, each against the reference integrated over the
+// same step: the errors in l, l̇ and w, the embedded estimates of l̇'s, and the IMEX step's error norm (stderr);
+// then whether the reference carries an axial oscillation there (l̇'s second differences on a 0.5 s grid).
+void BM_DeploymentStepProbe(benchmark::State& state) {
+  const fixture::Mission m = fixture::baseline();
+  const Params p = baseline_params(m);
+  OpenLoopReel reel(m.settings.law);
+  Counts n;
+  TwoBody<2, 0, OpenLoopReel> sys{&p, &reel, true, false, &n.rhs};
+  AxialSystem axial{sys, false};
+  const double t0 = state.range(0);
+  reel.begin_segment(0);
+  S x = initial_state(m, p);
+  double dt = 0.01;
+  dopri5_segment(std::ref(sys), x, 0, t0, dt, 1e-13, n);
+  for (auto _ : state) {
+  }
+  for (double h : {1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0}) {
+    S ref = x;
+    double dt2 = 0.01;
+    dopri5_segment(std::ref(sys), ref, t0, t0 + h, dt2, 1e-13, n);
+    detail::AxialImexARK<S, Checker, Lay<2>::l> ark{Checker{1e-8, 1e-8}};
+    ark.initialize(x, t0, h);
+    const double en = ark.trial(axial, h);
+    const S& y = ark.trial_state();
+    using odeint_dp = odeint::runge_kutta_dopri5<S>;
+    odeint_dp dp;
+    S ydp = x, edp;
+    dp.do_step(std::ref(sys), ydp, t0, h, edp);
+    std::fprintf(stderr, "h %5.1f s  IMEX: δl %.3e δl̇ %.3e δw %.3e est. δl̇ %.3e norm %.3g | Dormand–Prince: δl %.3e δl̇ %.3e δw %.3e est. δl̇ %.3e\n", h,
+                 y[Lay<2>::l] - ref[Lay<2>::l], y[Lay<2>::ldot] - ref[Lay<2>::ldot], y[Lay<2>::w] - ref[Lay<2>::w],
+                 ark.trial_error()[Lay<2>::ldot], en, ydp[Lay<2>::l] - ref[Lay<2>::l],
+                 ydp[Lay<2>::ldot] - ref[Lay<2>::ldot], ydp[Lay<2>::w] - ref[Lay<2>::w], edp[Lay<2>::ldot]);
+  }
+  // The reference's l̇ on a 0.5 s grid over 200 s, minus its cubic fit: the axial oscillation left.
+  std::vector<double> ts, vs;
+  S y = x;
+  double dt3 = 0.01;
+  for (int i = 0; i <= 400; ++i) {
+    const double ta = t0 + 0.5 * i;
+    if (i > 0) dopri5_segment(std::ref(sys), y, ta - 0.5, ta, dt3, 1e-13, n);
+    ts.push_back(ta - t0);
+    vs.push_back(y[Lay<2>::ldot]);
+  }
+  double vmax = -1e9, vmin = 1e9;
+  for (std::size_t i = 1; i + 1 < vs.size(); ++i) {
+    const double curv = vs[i + 1] - 2 * vs[i] + vs[i - 1];
+    vmax = std::max(vmax, curv);
+    vmin = std::min(vmin, curv);
+  }
+  ReelInput at0;
+  at0.t_s = t0;
+  std::fprintf(stderr, "l̇'s second difference on 0.5 s over 200 s: %.3e … %.3e m/s (ω₁ = %.4f rad/s)\n", vmin, vmax,
+               std::sqrt(p.EA * p.inv_mr / reel.evaluate(at0, nullptr).free_length_m));
+}
+BENCHMARK(BM_DeploymentStepProbe)->Arg(20000)->Iterations(1);
 
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Dopri5, Method::dopri5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Dopri5Tight, Method::dopri5, 1e-11)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Imex, Method::imex)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DeploymentStepLevers, ImexTight, Method::imex, 1e-11)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Dopri5PI, Method::dopri5_pi)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, Fehlberg78, Method::fehlberg78)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DeploymentStepLevers, BulirschStoer, Method::bulirsch_stoer)->Unit(benchmark::kMillisecond);
