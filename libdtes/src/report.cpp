@@ -73,7 +73,7 @@ std::optional<ShownUnit> shown_unit(const std::string& label, bool log_axis, con
     return ShownUnit{unit_name(u), per_metre(u)};
   constexpr double kDaysPerYear = 365.25, kYearsFrom = 2;
   const std::string days = " [days]";
-  if (log_axis || label.size() < days.size() || label.compare(label.size() - days.size(), days.size(), days) != 0)
+  if (label.size() < days.size() || label.compare(label.size() - days.size(), days.size(), days) != 0)
     return std::nullopt;
   double most = -1;
   for (double v : values)

@@ -4,6 +4,7 @@
 // drawn figure passes the figure checks (tests/support/svg_figure_check.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -145,4 +146,24 @@ TEST(TornadoFigure, LegendStandsInTheBarsOrder) {
   std::string svg;
   dtes::report::figure_geometry(f, &svg);
   EXPECT_EQ(dtes::test::figure_problems(dtes::test::parse_svg_figure(svg), f.id), std::vector<std::string>{});
+}
+
+// A lifetime criterion is named in the days it is given in, and in years from two years on, as the lifetime axes
+// read (report::shown_unit): "lifetime ≥ 3650 days" alone left the reader to divide by 365.25.
+TEST(SuccessFigure, ALifetimeCriterionOfYearsSaysItsYears) {
+  auto names_of = [](const std::string& criteria) {
+    nlohmann::json s = {{"success_criteria", criteria}};
+    s["groups"] = nlohmann::json::array({{{"grid", nlohmann::json::object()},
+                                          {"success", {{"success.lifetime", success_of(10, 40)},
+                                                       {"success.all", success_of(10, 40)}}}}});
+    const auto f = dtes::cli::detail::success_figure(s);
+    std::vector<std::string> names;
+    if (f) for (const auto& [y, name] : f->y_names) names.push_back(name);
+    return names;
+  };
+  const auto years = names_of("lifetime_days>=3650");
+  EXPECT_NE(std::find(years.begin(), years.end(), "lifetime ≥ 3650 days (9.993 years)"), years.end())
+      << ::testing::PrintToString(years);
+  const auto days = names_of("lifetime_days>=100");
+  EXPECT_NE(std::find(days.begin(), days.end(), "lifetime ≥ 100 days"), days.end()) << ::testing::PrintToString(days);
 }

@@ -47,10 +47,15 @@ TEST(FigureUnits, MultiYearDaysReadInYearsLengthsInKilometresOrMillimetres) {
   ASSERT_TRUE(years.has_value());
   EXPECT_EQ(years->unit, "years");
   EXPECT_DOUBLE_EQ(years->factor, 1 / kDaysPerYear);
-  // Under two years the days stay; so does a log axis (decades) and a label whose unit is not last.
+  // Under two years the days stay, on a log axis too, and so does a label whose unit is not last; a log axis that
+  // reaches two years (lifetime vs tether length, 30 days to 137 years on the baseline) is in years like a linear one.
   EXPECT_FALSE(shown_unit("orbit lifetime [days]", false, {100, 730}).has_value());
   EXPECT_TRUE(shown_unit("orbit lifetime [days]", false, {100, 731}).has_value());
-  EXPECT_FALSE(shown_unit("orbit lifetime [days]", true, {100, 30000}).has_value());
+  EXPECT_FALSE(shown_unit("orbit lifetime [days]", true, {1, 730}).has_value());
+  const auto log_years = shown_unit("orbit lifetime [days]", true, {30, 50000});
+  ASSERT_TRUE(log_years.has_value());
+  EXPECT_EQ(log_years->unit, "years");
+  EXPECT_DOUBLE_EQ(log_years->factor, 1 / 365.25);
   EXPECT_FALSE(shown_unit("time [days] (after the stop)", false, {100, 30000}).has_value());
   const auto km = shown_unit("deployed tether length [m]", false, {1e4, 5e4});
   ASSERT_TRUE(km.has_value());

@@ -166,9 +166,10 @@ double per_metre(LengthUnit u);     // 1, 10³ or 10⁻³: the value in that uni
 const char* unit_name(LengthUnit u);  // "m", "mm", "km"
 
 // The unit an axis labelled "… [unit]" is drawn in, when not its label's, and the factor its values take (the value
-// drawn is the value × factor): a length in metres as length_axis_unit says; a linear axis in days whose values reach
-// two years in years of 365.25 days (an orbit lifetime of 5 000 days reads as 13.7 years, as an analyst quotes it;
-// a log axis keeps days, its ticks are decades). The renderer converts an axis (or a map's colour bar) so, and a text
+// drawn is the value × factor): a length in metres as length_axis_unit says; an axis in days whose values reach two
+// years in years of 365.25 days, linear or log (an orbit lifetime of 5 000 days reads as 13.7 years, as an analyst
+// quotes it, and the 5- and 25-year limits' lines sit at 5 and 25 on a log axis's decades of years). The renderer
+// converts an axis (or a map's colour bar) so, and a text
 // that names the axis's unit or quotes its values (a caption's contour levels, a design value) asks this.
 struct ShownUnit {
   std::string unit;

@@ -33,6 +33,14 @@ struct Criterion {
   std::string flag, name, column;
   std::optional<double> threshold;
 };
+// The criterion in the days it is given in, and in years from two years on (as the lifetime axes are drawn:
+// report::shown_unit): "lifetime ≥ 3650 days (9.993 years)".
+std::string lifetime_criterion_label(double days) {
+  std::string label = "lifetime ≥ " + report::num(days) + " days";
+  if (const auto u = report::shown_unit("lifetime [days]", false, {days}))
+    label += fmt::format(" ({} {})", report::num(days * u->factor), u->unit);
+  return label;
+}
 std::vector<Criterion> criteria_of(const nlohmann::json& s) {
   std::vector<Criterion> out;
   std::istringstream in(s["success_criteria"].get<std::string>());
@@ -49,7 +57,7 @@ std::vector<Criterion> criteria_of(const nlohmann::json& s) {
       c = {"success.survival", fmt::format("survival ({}) ≥ {}", key.substr(9), report::num(*v)),
            "survivability." + key.substr(9) + ".mission_survival", v};
     else if (key == "compliance") c = {"success.compliance", "compliance (every rule PASS)", "", std::nullopt};
-    else if (key == "lifetime_days") c = {"success.lifetime", "lifetime ≥ " + report::num(*v) + " days", "lifetime.lifetime_days", v};
+    else if (key == "lifetime_days") c = {"success.lifetime", lifetime_criterion_label(*v), "lifetime.lifetime_days", v};
     else continue;
     out.push_back(c);
   }
