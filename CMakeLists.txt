@@ -40,6 +40,13 @@ endif()
 find_package(pagmo 2.18 CONFIG REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12's -Wrestrict misreads libstdc++'s inlined std::string concatenation ("x" + s) at -O2 as an overlapping
+# memcpy of 2⁶³ bytes (GCC bugs 105329 and 105651, fixed in GCC 13): Debian 12's compiler printed it for a handful of
+# correct lines. Off for that compiler only, so that a warning in the build log is one to read.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DtesModule)

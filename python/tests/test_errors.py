@@ -126,6 +126,18 @@ def test_sample_entries_are_named_by_their_key_and_value(mission):
         "samples=1: expected an integer in [2, 10000000]")
 
 
+def test_a_dispersion_beyond_half_the_memory_is_refused_in_python_words(mission):
+    # The call holds its rows until it returns (about 4.5 KB a point): 10⁷ samples, 45 GB, are refused before any
+    # work on a machine with less than 90 GB, with advice a Python caller can take (no --shard, no dtes merge).
+    import os
+    if os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE") > 80e9:
+        pytest.skip("this machine holds 10^7 samples' rows in half its memory")
+    e = str(_message(lambda: dtes.dispersion(mission, sample=SAMPLE, samples=10_000_000)))
+    assert e.startswith("the call holds its 10000000 points in memory until it returns them: about 45.0 GB"), e
+    assert e.endswith("split it over several calls (part of an axis's values, or fewer samples, in each)"), e
+    assert "--" not in e and "merge" not in e
+
+
 def test_set_entries_are_named_by_their_key_and_value(baseline_path, mission):
     e = _message(lambda: dtes.Mission.load(baseline_path, set={"/tether/diameter_m": -1}))
     assert str(e).startswith('set["/tether/diameter_m"] = -1: /tether/diameter_m: expected a tether strand')

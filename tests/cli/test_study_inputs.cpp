@@ -36,7 +36,9 @@ fs::path trade_file(const fs::path& dir, nlohmann::json members) {
 void expect_refusal(const CliRun& r, const std::string& said, const std::string& not_said = "") {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find(said), std::string::npos) << r.err;
-  if (!not_said.empty()) EXPECT_EQ(r.err.find(not_said), std::string::npos) << r.err;
+  if (!not_said.empty()) {
+    EXPECT_EQ(r.err.find(not_said), std::string::npos) << r.err;
+  }
 }
 
 // P(lo ≤ B ≤ hi), B ~ Binomial(n, p): the coverage of [x_(lo), x_(hi + 1)], computed here on its own.

@@ -52,7 +52,7 @@ Figure cdf_with_legend(const std::string& threshold_label) {
 // The x label's descenders ("p", "g") ran off the page's bottom on the 1714-unit page and the y label touched its
 // left edge: the frame's margins grow with the text.
 TEST(FigureLayout, AxisLabelsStayOnThePageHoweverLongTheLegend) {
-  for (const std::string label : {std::string("threshold"), std::string("success threshold: survival (accumulating) ≥ 0.9"),
+  for (const std::string& label : {std::string("threshold"), std::string("success threshold: survival (accumulating) ≥ 0.9"),
                                   std::string("success threshold: survival (accumulating) ≥ 0.9, margin ≥ 2")}) {
     std::string svg;
     const auto g = figure_geometry(cdf_with_legend(label), &svg);

@@ -183,8 +183,9 @@ TEST(Module, ReportSectionHasFluxPlotTablesAndTrades) {
         EXPECT_EQ(f->series[k].color, s.sources[k].population == Population::debris ? 1 : 2) << k;
       }
       for (const auto& b2 : doc.sections[0].blocks)
-        if (auto* flux = std::get_if<report::Figure>(&b2); flux && flux->id == "debris_flux")
+        if (auto* flux = std::get_if<report::Figure>(&b2); flux && flux->id == "debris_flux") {
           for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(flux->series[k].color, f->series[k].color) << k;
+        }
       for (std::size_t k = 0; k < 2; ++k) {
         double sum = 0;
         for (double y : f->series[k].y) sum += y;

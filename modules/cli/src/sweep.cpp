@@ -58,9 +58,10 @@ void refuse_beyond_memory(std::size_t points) {
   if (have <= 0) return;
   const double need = kBytesPerPoint * static_cast<double>(points);
   if (need > 0.5 * have)
-    throw InputError(fmt::format("the sweep holds its {} points in memory until it writes the CSV: about {:.1f} GB "
-                                 "(~4.5 KB a point), more than half of this machine's {:.1f} GB; {}",
-                                 points, need / 1e9, have / 1e9,
+    throw InputError(fmt::format("{} {} points in memory until it {}: about {:.1f} GB (~4.5 KB a point), more than "
+                                 "half of this machine's {:.1f} GB; {}",
+                                 wording::pick("the sweep holds its", "the call holds its"), points,
+                                 wording::pick("writes the CSV", "returns them"), need / 1e9, have / 1e9,
                                  wording::pick("split it with --shard K/N (a shard holds only its own points) and join "
                                                "the shards with dtes merge",
                                                "split it over several calls (part of an axis's values, or fewer "
@@ -412,7 +413,8 @@ SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source,
 
 SweepTable run_sweep(const nlohmann::json& base, const std::string& source, const std::string& mission_dir,
                      const SweepSpec& s, const std::function<void(std::size_t, std::size_t)>& progress) {
-  refuse_beyond_memory(checked_grid_size(s) / s.shard_count + 1);
+  const std::size_t points = checked_grid_size(s);
+  refuse_beyond_memory((points + s.shard_count - 1) / s.shard_count);  // the largest shard's
   std::vector<SweepRow> rows;
   SweepTable t = run_sweep_rows(base, source, mission_dir, s, [&](std::size_t, SweepRow&& r) {
     rows.push_back(std::move(r));
