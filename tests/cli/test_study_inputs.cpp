@@ -6,7 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
 #include <variant>
+#include <vector>
 
 #include "cli_run.hpp"
 #include "dtes/cli/dispersion.hpp"
@@ -269,4 +272,72 @@ TEST(Sweep, EmptyColumnNamesAndRepeatedAnalysesAreRefused) {
                  t.string() + ": /analyses/1: \"debris\" is also /analyses/0");
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(d / "R"));
+}
+
+// The file given to dtes sweep is a mission or a trade study by its /schema. A trade file of another version (or
+// none) was read as a mission: "give at least one --vary", or with --vary "sweep point 0: --set /tether/...: the
+// mission has no section". Said at /schema; nothing written.
+TEST(Sweep, AFileOfAnotherSchemaIsSaidAtSchema) {
+  const auto d = temp_dir("schema");
+  const std::string out = (d / "s.csv").string();
+  const nlohmann::json axis = {"/tether/knots=[1000,40000]"};
+  for (const nlohmann::json& schema : {nlohmann::json("dtes-sweep/2"), nlohmann::json(nullptr)}) {
+    nlohmann::json t = {{"mission", kBaseline}, {"vary", axis}};
+    if (!schema.is_null()) t["schema"] = schema;
+    std::ofstream(d / "t.json") << t.dump();
+    for (const bool with_axis : {false, true}) {
+      std::vector<std::string> args = {"sweep", (d / "t.json").string(), "--quiet", "--out", out};
+      if (with_axis) args.insert(args.end(), {"--vary", "/tether/diameter_m=1e-4:2e-4:2"});
+      expect_refusal(dtes_run(args), (d / "t.json").string() + ": /schema: expected \"dtes-mission/1\" (a mission) "
+                                     "or \"dtes-sweep/1\" (a trade-study file), got " +
+                                     (schema.is_null() ? std::string("none") : "\"dtes-sweep/2\""),
+                     "--set");
+    }
+  }
+  std::ofstream(d / "a.json") << "[1]";
+  expect_refusal(dtes_run({"sweep", (d / "a.json").string(), "--vary", "/tether/knots=[1,2]", "--quiet"}),
+                 (d / "a.json").string() + ": /: expected an object (a mission or a trade-study file), got a JSON "
+                                           "array");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A trade file's /seed or /design in a grid (no samples) was blamed on "--seed, --design and --summary", options the
+// command line did not give; the options keep their message.
+TEST(Sweep, ATradeFilesSeedOrDesignWithoutSamplesIsBlamedOnItsKey) {
+  const auto d = temp_dir("seed");
+  const std::string out = (d / "s.csv").string();
+  const nlohmann::json axis = {"/tether/knots=[1000,40000]"};
+  for (const auto& [key, value] : {std::pair<std::string, nlohmann::json>{"seed", 5}, {"design", "lhs"}}) {
+    const fs::path t = trade_file(d, {{"vary", axis}, {key, value}});
+    expect_refusal(dtes_run({"sweep", t.string(), "--quiet", "--out", out}),
+                   t.string() + ": /" + key + ": belongs to a dispersion (it shapes the draws)", "--seed");
+  }
+  expect_refusal(dtes_run({"sweep", trade_file(d, {{"vary", axis}}).string(), "--seed", "3", "--quiet", "--out", out}),
+                 "--seed, --design and --summary belong to a dispersion");
+  // The file's dispersion without its count is still said as such, not as a seed without samples.
+  const fs::path t = trade_file(d, {{"sample", {"/debris/flux_scale=lognormal:1:2"}}, {"seed", 5}});
+  expect_refusal(dtes_run({"sweep", t.string(), "--quiet", "--out", out}),
+                 t.string() + ": /sample: dispersed inputs need the number of samples");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A column named twice was written once, silently (--analyses and --only refuse a repeat); an axis that writes into
+// a section the mission lacks is named as the --vary it is, not as a --set.
+TEST(Sweep, ARepeatedColumnAndAnAxisIntoAMissingSectionAreNamed) {
+  const auto d = temp_dir("column_twice");
+  const std::string out = (d / "s.csv").string();
+  expect_refusal(dtes_run({"sweep", kBaseline, "--vary", "/tether/knots=[1000,2000]", "--analyses", "debris",
+                           "--columns", "debris.cuts_per_day,debris.cuts_per_day", "--quiet", "--out", out}),
+                 "--columns debris.cuts_per_day: named twice (each column once)");
+  const fs::path t = trade_file(d, {{"vary", {"/tether/knots=[1000,2000]"}},
+                                    {"columns", {"debris.cuts_per_day", "debris.cuts_per_day"}}});
+  expect_refusal(dtes_run({"sweep", t.string(), "--quiet", "--out", out}),
+                 t.string() + ": /columns/1: \"debris.cuts_per_day\": named twice");
+  nlohmann::json m = nlohmann::json::parse(dtes::io::read_file(kBaseline));
+  m.erase("survivability");
+  std::ofstream(d / "m.json") << m.dump();
+  expect_refusal(dtes_run({"sweep", (d / "m.json").string(), "--vary", "/survivability/target=0.5:0.9:3", "--quiet",
+                           "--out", out}),
+                 "--vary /survivability/target: sweep point 0: the mission has no section /survivability", "--set /");
+  EXPECT_FALSE(fs::exists(out));
 }

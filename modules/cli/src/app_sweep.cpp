@@ -8,6 +8,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app_options.hpp"
@@ -41,10 +42,10 @@ struct PreparedSweep {
   SweepSpec spec;
 };
 
-// --samples, --seed, --design (the command line's, else the trade-study file's) into the dispersion's design; a
-// seed, design or --summary without samples is a usage error.
+// --samples, --seed, --design (the command line's, else the trade-study file's) into the dispersion's design
+// (check_design_has_samples refuses a seed or design without samples).
 void set_sample_design(SampleDesign& ds, const std::optional<std::string>& samples,
-                       const std::optional<std::string>& seed, const std::optional<std::string>& design, bool summary) {
+                       const std::optional<std::string>& seed, const std::optional<std::string>& design) {
   auto count = [](const std::string& flag, const std::string& v, std::uint64_t hi) {
     std::uint64_t n = 0;
     if (!io::parse_count(v, hi, n)) throw UsageError(fmt::format("{} {}: expected an integer in [0, {}]", flag, v, hi));
@@ -56,8 +57,6 @@ void set_sample_design(SampleDesign& ds, const std::optional<std::string>& sampl
   }
   if (seed) ds.seed = count("--seed", *seed, kMaxSeed);
   if (design) ds.design = parse_design(*design);
-  if (!ds.active() && (seed || design || summary))
-    throw UsageError("--seed, --design and --summary belong to a dispersion: give --sample PTR=DIST --samples N");
 }
 
 // What a sweep is made of, before parsing: the trade-study file's entries (when there is one) and then the command
@@ -70,6 +69,7 @@ struct SweepSources {
   std::optional<SuccessCriteria> success;  // the trade-study file's (a dispersion's success fraction)
   std::size_t trade_varies = 0, trade_sets = 0, trade_samples = 0;
   bool columns_from_trade = false, samples_from_trade = false;  // the file's (no --columns, no --samples)
+  bool seed_from_trade = false, design_from_trade = false;       // the file's (no --seed, no --design)
   std::vector<std::string> trade_analyses;  // the file's /analyses (checked even when --analyses replaces them)
   std::vector<std::string> trade_columns;   // the file's /columns (checked by name even when --columns replaces them)
 
@@ -78,6 +78,19 @@ struct SweepSources {
     return InputError(trade_file, fmt::format("/{}/{}", key, i), e.what());
   }
 };
+
+// The file given to dtes sweep is a trade study or a mission, by its /schema: another schema, or none, is said at
+// /schema (read as a mission it went on to "give at least one --vary", or to a point's missing section).
+void check_sweep_input_schema(const nlohmann::json& doc, const std::string& file) {
+  if (!doc.is_object())
+    throw InputError(file, "/", fmt::format("expected an object (a mission or a trade-study file), got a JSON {}",
+                                            doc.type_name()));
+  const auto schema = doc.find("schema");
+  if (schema != doc.end() && *schema == kMissionSchema) return;
+  const std::string got = schema == doc.end() ? "none" : schema->dump();
+  throw InputError(file, "/schema", fmt::format("expected \"{}\" (a mission) or \"{}\" (a trade-study file), got {}",
+                                                kMissionSchema, kSweepSchema, got));
+}
 
 // A trade-study file (schema dtes-sweep/1) names its mission and axes; command-line --vary/--set add to them, and
 // the command line's --samples, --seed, --design, --columns and --analyses win over the file's.
@@ -99,8 +112,14 @@ SweepSources gather_sweep_sources(const Options& o) {
       s.samples = std::to_string(*trade->samples);
       s.samples_from_trade = true;
     }
-    if (!s.seed && trade->seed) s.seed = std::to_string(*trade->seed);
-    if (!s.design && trade->design) s.design = trade->design;
+    if (!s.seed && trade->seed) {
+      s.seed = std::to_string(*trade->seed);
+      s.seed_from_trade = true;
+    }
+    if (!s.design && trade->design) {
+      s.design = trade->design;
+      s.design_from_trade = true;
+    }
     s.success = trade->success;
     if (!o.columns) {
       s.columns = trade->columns;
@@ -120,6 +139,8 @@ SweepSources gather_sweep_sources(const Options& o) {
       s.analyses = list;
     }
     s.doc = read_mission_document(s.file);
+  } else {
+    check_sweep_input_schema(s.doc, s.file);
   }
   s.varies.insert(s.varies.end(), o.varies.begin(), o.varies.end());
   s.sets.insert(s.sets.end(), o.sets.begin(), o.sets.end());
@@ -154,6 +175,18 @@ void check_sample_count_given_with_inputs(const SweepSources& s, const SampleDes
   if (!ds.active() && !ds.inputs.empty() && s.trade_samples == ds.inputs.size())
     throw InputError(s.trade_file, "/sample", "dispersed inputs need the number of samples: give /samples N "
                                               "(or --samples N)");
+}
+
+// A seed, design or --summary without samples: there is no dispersion for it to shape. The trade-study file's
+// /seed or /design is blamed on that key (the options' message named --seed for a file that gave none).
+void check_design_has_samples(const SweepSources& s, const SampleDesign& ds, bool summary) {
+  if (ds.active()) return;
+  for (const auto& [given, key] : {std::pair{s.seed_from_trade, "/seed"}, std::pair{s.design_from_trade, "/design"}})
+    if (given)
+      throw InputError(s.trade_file, key, "belongs to a dispersion (it shapes the draws): give /sample and /samples "
+                                          "(or --sample, --samples), or leave it out of a grid");
+  if (s.seed || s.design || summary)
+    throw UsageError("--seed, --design and --summary belong to a dispersion: give --sample PTR=DIST --samples N");
 }
 
 // A field swept twice, or dispersed twice: blamed on the trade-study file's later entry when the file has both, on
@@ -207,7 +240,7 @@ PreparedSweep prepare_sweep(const Options& o) {
       if (i < s.trade_samples) throw s.in_trade_file(e, "sample", i);
       throw;
     }
-  set_sample_design(spec.dispersion, s.samples, s.seed, s.design, o.summary.has_value());
+  set_sample_design(spec.dispersion, s.samples, s.seed, s.design);
   if (s.success && !spec.dispersion.active())
     throw InputError(s.trade_file, "/success", "a success criterion belongs to a dispersion (its success fraction): "
                                                "give /sample and /samples (or --sample, --samples), or leave it out "
@@ -220,6 +253,7 @@ PreparedSweep prepare_sweep(const Options& o) {
       throw;
     }
   check_sample_count_given_with_inputs(s, spec.dispersion);
+  check_design_has_samples(s, spec.dispersion, o.summary.has_value());
   check_given_once(s, spec);
   check_trade_names(s);
   if (s.analyses) spec.analyses = analysis_list(*s.analyses);

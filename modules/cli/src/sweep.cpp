@@ -328,8 +328,12 @@ SweepTable run_sweep_rows(const nlohmann::json& base, const std::string& source,
   const PointMissions point_mission(base, source, mission_dir, s);
   const double target = survival_target(base);
   const ResultRequest request = sweep_request(s);
-  for (std::size_t i = 0; i < s.columns.size(); ++i)
+  for (std::size_t i = 0; i < s.columns.size(); ++i) {
     if (const std::string why = column_name_problem(s.columns[i]); !why.empty()) throw column_error(s, i, why);
+    // A repeat was dropped silently (each column is written once), as --analyses and --only refuse theirs.
+    if (std::find(s.columns.begin(), s.columns.begin() + i, s.columns[i]) != s.columns.begin() + i)
+      throw column_error(s, i, "named twice (each column once)");
+  }
   const std::vector<Analysis> analyses =
       s.analyses.empty() && !s.columns.empty() ? analyses_of_columns(request.names) : s.analyses;
   auto run_row = [&](std::size_t p) {

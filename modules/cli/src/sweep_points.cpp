@@ -56,9 +56,8 @@ Mission PointMissions::operator()(std::size_t p, SweepRow* in) const {
     try {
       apply_override(doc, fmt::format("{}={}", ptr, jv.dump()));
     } catch (const InputError& e) {
-      // The field is an axis's or a draw's, not a set's: Python names its input (the command line's message has
-      // always quoted the --set that apply_override words it as).
-      if (!wording::python()) throw InputError(fmt::format("sweep point {}: {}", p, e.what()));
+      // The field is an axis's or a draw's, not a set's: named by its input (--vary PTR, --sample PTR; vary["PTR"]
+      // in Python), not as the --set that apply_override words it as.
       throw InputError(wording::field(input, ptr), "", fmt::format("sweep point {}: {}", p, e.message()));
     }
     where += fmt::format("{}{}={:.10g}", where.empty() ? "" : ", ", ptr, v);
