@@ -142,6 +142,15 @@ TEST(Init, UnknownKindIsAUsageErrorNamingKind) {
   EXPECT_NE(r.err.find("--kind space-elevator: expected one of cubesat-pair, paper-baseline"), std::string::npos) << r.err;
 }
 
+// --force without --out had nothing to replace (the mission goes to standard output) and was silently ignored.
+TEST(Init, ForceWithoutOutIsAUsageError) {
+  const CliRun r = dtes_run({"init", "--kind", "cubesat-pair", "--force"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("--force replaces an existing --out FILE; without --out the mission goes to standard output"),
+            std::string::npos) << r.err;
+}
+
 TEST(Init, HelpMaterialsListsEveryValueWithItsSource) {
   const CliRun r = dtes_run({"help", "materials"});
   EXPECT_EQ(r.code, 0);

@@ -188,6 +188,18 @@ TEST(SchemaHelp, AnUnreadKeyIsAnError) {
   EXPECT_EQ(dtes_run({"help", "schema", "--json-schema", "missions"}).code, 2);
 }
 
+// --kind and --depth once each, as every command's options (a repeat silently took the last value).
+TEST(SchemaHelp, ARepeatedMarkdownOptionIsRefused) {
+  for (const char* option : {"--depth", "--kind"}) {
+    const std::string first = option == std::string("--depth") ? "1" : "mission";
+    const std::string second = option == std::string("--depth") ? "2" : "sweep";
+    const CliRun r = dtes_run({"help", "schema", "--markdown", "/tether", option, first, option, second});
+    EXPECT_EQ(r.code, 2) << option;
+    EXPECT_NE(r.err.find(std::string("help schema: ") + option + " given more than once"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(dtes_run({"help", "schema", "--markdown", "/tether", "--kind", "mission", "--depth", "1"}).code, 0);
+}
+
 TEST(SchemaHelp, UnknownKeysAreMatchedAgainstEveryBranchOfTheSchema) {
   // A Grün key in a Kessler source: the Kessler branch never asks for it, the described schema knows it.
   const auto dir = dtes::test::fresh_temp_dir("schema", "suggest");

@@ -150,6 +150,10 @@ int command_report(const Options& o, std::ostream& out) {
 }
 
 int command_init(const Options& o, std::ostream& out, std::ostream& err) {
+  // Without --out the mission goes to standard output: there is no file for --force to replace (it was ignored).
+  if (o.force && !o.out)
+    throw UsageError("--force replaces an existing --out FILE; without --out the mission goes to standard output "
+                     "(give --out FILE, or leave --force out)");
   return write_starter(*o.kind, o.out, o.force, o.quiet, out, err);
 }
 

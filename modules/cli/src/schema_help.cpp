@@ -154,6 +154,9 @@ std::string schema_help_command(const std::vector<std::string>& args) {
     int depth = 0;
     for (std::size_t i = 2; i < args.size(); i += 2) {
       if (i + 1 >= args.size()) throw app::UsageError(usage);
+      // Each option once, as every command's options: a repeat silently took the last value.
+      for (std::size_t k = 2; k < i; k += 2)
+        if (args[k] == args[i]) throw app::UsageError(fmt::format("help schema: {} given more than once", args[i]));
       if (args[i] == "--kind") kind = args[i + 1];
       else if (args[i] == "--depth" && args[i + 1].size() == 1 && args[i + 1][0] >= '0' && args[i + 1][0] <= '9')
         depth = args[i + 1][0] - '0';
