@@ -306,6 +306,8 @@ static NumericTable parse_table(const std::string& text, const std::string& name
     t.rows.push_back(std::move(row));
     t.line_of_row.push_back(lineno);
   }
+  // An empty file has no line 0 to name: said at line 1.
+  if (lineno == 0) throw_file_error(name, 1, csv ? "empty file (expected a header line, then rows)" : "empty file");
   if (csv && !header_done) throw_file_error(name, lineno, "no header line");
   if (t.rows.empty()) throw_file_error(name, lineno, "no data rows");
   return t;

@@ -146,3 +146,22 @@ TEST(FileErrors, ANameTooLongIsAFileThatIsNotThere) {
   const Case c = mission_with("name_too_long", [&](nlohmann::json& m) { m["debris"]["flux"][0]["file"] = name; }, {});
   expect_named(dtes_run({"validate", c.mission.string()}), {"/debris/flux/0/file: \"flux_iii", "no such file beside the mission"});
 }
+
+// A flux table named "" resolved to the shipped tables' directory ("... is a directory"), and an empty table was
+// said at line 0: the name is said empty, as the other file fields say it, and the empty file at its line 1.
+TEST(FileErrors, AnEmptyFluxTableNameOrFileIsSaidSo) {
+  const nlohmann::json table = {{"kind", "table"},           {"file", ""},         {"format", "csv"},
+                                 {"quantity", "cumulative"}, {"source", "debris"}, {"geometry", "cross_section"}};
+  const nlohmann::json master = {{"kind", "master"}, {"file", ""}, {"geometry", "cross_section"}};
+  for (const nlohmann::json& source : {table, master}) {
+    const Case c = mission_with("flux_unnamed_" + source["kind"].get<std::string>(),
+                                [&](nlohmann::json& m) { m["debris"]["flux"][0] = source; }, {});
+    const CliRun r = dtes_run({"validate", c.mission.string()});
+    expect_named(r, {"/debris/flux/0/file: \"\": input file name is empty"});
+    EXPECT_EQ(r.err.find("is a directory"), std::string::npos) << r.err;
+  }
+  const Case c = mission_with("flux_empty", [](nlohmann::json& m) { m["debris"]["flux"][0]["file"] = "empty.csv"; },
+                              {{"empty.csv", ""}});
+  expect_named(dtes_run({"validate", c.mission.string()}),
+               {(c.dir / "empty.csv").string() + ":1: empty file (expected a header line, then rows)"});
+}

@@ -135,3 +135,12 @@ TEST(Io, AFileThatIsNotATableIsNotEchoed) {
   const std::string empty = dtes::test::error_of([] { dtes::io::parse_csv_table("a,b\n1,\n", "t.csv"); });
   EXPECT_EQ(empty, "t.csv:2: column 2 (b): expected a number, got an empty cell");
 }
+
+// An empty table has no line 0: its error is at line 1 (it said "f.csv:0: no header line"); a file of comments only
+// keeps its own line.
+TEST(Io, AnEmptyTableIsSaidAtLineOne) {
+  EXPECT_EQ(dtes::test::error_of([] { dtes::io::parse_csv_table("", "f.csv"); }),
+            "f.csv:1: empty file (expected a header line, then rows)");
+  EXPECT_EQ(dtes::test::error_of([] { dtes::io::parse_whitespace_table("", "f.dat"); }), "f.dat:1: empty file");
+  EXPECT_EQ(dtes::test::error_of([] { dtes::io::parse_csv_table("# a\n# b\n", "f.csv"); }), "f.csv:2: no header line");
+}

@@ -30,6 +30,8 @@ void detail::set_table_geometry(FluxSource& src) {
 }
 
 std::filesystem::path detail::locate_table(const std::string& name, const Common& common) {
+  // "" resolved to the shipped tables' directory (the error then named that directory), as other file fields say it.
+  if (name.empty()) throw InputError("input file name is empty");
   std::filesystem::path p(name);
   // A bare name: the mission's directory if the file is there, else the tables shipped in modules/debris/data.
   if (!p.has_parent_path() && !io::path_exists(common.resolve(name))) return io::data_file("debris/" + name);
