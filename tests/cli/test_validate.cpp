@@ -121,3 +121,15 @@ TEST(Validate, FlightPrecisionErrorExits2) {
                      "/deployment/observed/final_length_m/tolerance");
   EXPECT_FALSE(fs::exists(out));
 }
+
+// A Monte Carlo of one trial or one case has no spread (the survivability table said "0 % ± 0 %", the lifetime's
+// 5 / 50 / 95 % were one lifetime): refused at its path, as a dispersion of one sample is; 2 and 0 (off) still run.
+TEST(Validate, AOneDrawMonteCarloIsRefused) {
+  expect_input_error(dtes_run({"validate", kBaseline, "--set", "/survivability/monte_carlo/trials=1"}),
+                     "/survivability/monte_carlo/trials: 1 trial has no spread (its standard error is 0");
+  expect_input_error(dtes_run({"validate", kBaseline, "--set", "/lifetime/monte_carlo/cases=1"}),
+                     "/lifetime/monte_carlo/cases: expected an integer in [2, 1000000], got 1");
+  for (const char* ok : {"/survivability/monte_carlo/trials=0", "/survivability/monte_carlo/trials=2",
+                         "/lifetime/monte_carlo/cases=2"})
+    EXPECT_EQ(dtes_run({"validate", kBaseline, "--set", ok, "--quiet"}).code, 0) << ok;
+}

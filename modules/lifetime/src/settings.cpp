@@ -347,7 +347,8 @@ Settings parse_settings(JsonObject& section, const Common& common, const std::op
   const bool lengths_are_list = lengths_given && section.raw("tether_lengths_m", doc::tether_lengths_m).is_array();
   s.tether_lengths_m = parse_lengths(section, common);
   if (auto mc = section.optional_object("monte_carlo", doc::monte_carlo)) {
-    s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 1, 1000000, doc::mc_cases));
+    // One case has no spread: its 5 / 50 / 95 % lines were one lifetime, drawn as a distribution.
+    s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 2, 1000000, doc::mc_cases));
     s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, (1LL << 53), doc::mc_seed));
     if (auto c = mc->optional_object("solar_cycle", doc::mc_solar_cycle)) s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
     mc->finish();

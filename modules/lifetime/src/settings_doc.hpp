@@ -33,7 +33,7 @@ inline const Doc lengths_to{"last length of the table (≥ from)"};
 inline const Doc lengths_count{"lengths from `from` to `to`, evenly spaced (≥ 2 if to ≠ from)"};
 inline const Doc monte_carlo{"the solar-cycle Monte Carlo: a random cycle phase per case; needs the activity table to "
                              "cover the configuration", "none"};
-inline const Doc mc_cases{"cases of the Monte Carlo"};
+inline const Doc mc_cases{"cases of the Monte Carlo (at least 2: one case has no spread)"};
 inline const Doc mc_seed{"seed of the random phases"};
 inline const Doc mc_solar_cycle{"the cycle the phases are drawn on",
                                 "the atmosphere's cycle if `kind` is `f107` with `solar_cycle`, else the record cycle"};

@@ -79,8 +79,13 @@ Settings parse_settings(JsonObject& section, const Common& common) {
   if (auto mc = section.optional_object("monte_carlo", Doc{"the Monte Carlo of the knotted tether (every cut drawn; its work is "
                                                            "bounded: module README, Monte Carlo limits)", "100000 trials"})) {
     s.monte_carlo.trials = mc->integer_or("trials", s.monte_carlo.trials, 0, 10'000'000'000LL,
-                                         Doc{"Monte Carlo trials; 0: not run (closed forms only); the expected work "
-                                             "is bounded (an error says how many trials fit)"});
+                                         Doc{"Monte Carlo trials, at least 2 (one has no spread); 0: not run (closed "
+                                             "forms only); the expected work is bounded (an error says how many "
+                                             "trials fit)"});
+    // One trial is a survival of 0 or 1 with a standard error of 0: the report said "0 % ± 0 %".
+    if (s.monte_carlo.trials == 1)
+      mc->fail("trials", "1 trial has no spread (its standard error is 0, whatever the survival): give at least 2, or "
+                         "0 to skip the Monte Carlo");
     s.monte_carlo.trials_path = mc->path_of("trials");
     s.monte_carlo.seed = static_cast<std::uint64_t>(
         mc->integer_or("seed", static_cast<long long>(s.monte_carlo.seed), 0, std::numeric_limits<long long>::max(),
