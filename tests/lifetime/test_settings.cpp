@@ -97,7 +97,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"RangeBackwards", "/tether_lengths_m", {{"from", 5000}, {"to", 1000}, {"count", 3}},
                  "/lifetime/tether_lengths_m/to: must be ≥ from"},
         BadInput{"NoMonteCarloCases", "/monte_carlo", {{"cases", 0}},
-                 "/lifetime/monte_carlo/cases: expected an integer in [1, 1000000]"}),
+                 "/lifetime/monte_carlo/cases: expected an integer in [2, 1000000]"},
+        // One case has no spread: its 5 / 50 / 95 % were that one lifetime.
+        BadInput{"OneMonteCarloCase", "/monte_carlo", {{"cases", 1}},
+                 "/lifetime/monte_carlo/cases: expected an integer in [2, 1000000], got 1"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 TEST(Settings, AltitudesOutsideTheModelsRange) {
