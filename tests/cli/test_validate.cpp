@@ -79,6 +79,16 @@ TEST(Validate, ABadSetValueIsBlamedOnTheSet) {
   expect_input_error(dtes_run({"validate", m, "--set", "/tether/knots=10"}), m + ": /tether/diameter_m:");
 }
 
+// An object a --set creates on its way to its field (a mistyped sub-object) is that --set's: the error at it names
+// the --set, not the file that does not have it; an error at a parent the file has stays the file's.
+TEST(Validate, AnObjectASetCreatedIsBlamedOnTheSet) {
+  const CliRun r = dtes_run({"validate", kBaseline, "--set", "/tether/nosuch/x=1"});
+  expect_input_error(r, "--set /tether/nosuch/x=1: /tether/nosuch: unknown key");
+  EXPECT_EQ(r.err.find(kBaseline), std::string::npos) << "the mission file has no /tether/nosuch: " << r.err;
+  const auto m = variant("typo_in_file", "\"diameter_m\": 1.0e-4", "\"diameter_m\": 1.0e-4, \"typo\": {}");
+  expect_input_error(dtes_run({"validate", m, "--set", "/tether/typo/x=1"}), m + ": /tether/typo: unknown key");
+}
+
 TEST(Validate, ATradeFilesBadEntryNamesTheTradeFile) {
   const auto d = temp_dir("trade");
   fs::copy_file(kBaseline, d / "dtes_baseline.json");

@@ -89,11 +89,25 @@ std::optional<std::size_t> blamed_override(const InputError& e, const std::strin
                                            const std::vector<std::string>& overrides) {
   // Only an error about a JSON path of the mission itself can be an override's (a table keeps its own file:line).
   if (!e.structured() || e.source() != file || e.location().empty() || e.location().front() != '/') return {};
+  auto pointer_of = [&](std::size_t i) { return overrides[i].substr(0, overrides[i].find('=')); };
   for (std::size_t i = overrides.size(); i-- > 0;) {
-    const std::string ptr = overrides[i].substr(0, overrides[i].find('='));
+    const std::string ptr = pointer_of(i);
     if (e.location() == ptr || e.location().rfind(ptr + "/", 0) == 0) return i;
   }
-  return {};
+  // An error at an object a --set created on its way to the field (--set /tether/typo/x=1 makes /tether/typo, whose
+  // "unknown key" the file does not have): the last --set under it, when the file itself has no such field. The
+  // file is read again only here, on the way to the message.
+  std::optional<std::size_t> under;
+  for (std::size_t i = overrides.size(); i-- > 0 && !under;)
+    if (pointer_of(i).rfind(e.location() + "/", 0) == 0) under = i;
+  if (!under) return {};
+  try {
+    const nlohmann::json file_doc = read_mission_document(file);
+    if (file_doc.contains(nlohmann::json::json_pointer(e.location()))) return {};
+  } catch (const std::exception&) {
+    return {};
+  }
+  return under;
 }
 
 InputError blame_overrides(const InputError& e, const std::string& file, const std::vector<std::string>& overrides) {

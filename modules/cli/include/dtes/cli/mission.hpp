@@ -42,7 +42,8 @@ struct MissionCheck {
 };
 MissionCheck check_mission(const std::string& file, const std::vector<std::string>& overrides);
 // The error `e` of a mission read from `file` with `overrides` applied, blamed on the last --set that wrote the
-// field it names (or a parent of it); `e` unchanged when no --set did.
+// field it names (or a parent of it, or an object it created on its way: a field the file does not have); `e`
+// unchanged when no --set did.
 InputError blame_overrides(const InputError& e, const std::string& file, const std::vector<std::string>& overrides);
 // The index in `overrides` of that --set, or none.
 std::optional<std::size_t> blamed_override(const InputError& e, const std::string& file,
