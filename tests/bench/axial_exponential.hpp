@@ -25,6 +25,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "axial_stepper_clock.hpp"
+
 namespace dtes::deployment::detail {
 
 // φ₀ … φ₃ of one complex argument z = x + iy (re[k], im[k]): Taylor below |z| = 0.2 (to zʲ/(j + 3)!, j = 12:
@@ -98,20 +100,15 @@ inline std::array<Mat2, 4> axial_phi(double tau, double a21, double a22) {
 // The stepper, with the interface of odeint's dense-output steppers that simulate.cpp uses. State: a std::array; the axial pair
 // at indices IL (l) and IL + 1 (l̇). The system: sys(x, dxdt, t) and sys.axial_block(x, t) → {a21, a22}.
 template <class State, class Checker, int IL>
-class AxialExponentialRK {
+class AxialExponentialRK : public AxialStepperClock<State> {
+  using Base = AxialStepperClock<State>;
+  using Base::x_, Base::t_, Base::dt_, Base::have_f_;
+
  public:
+  using Base::initialize, Base::current_time, Base::current_time_step, Base::current_state;
   static constexpr int IV = IL + 1;
   explicit AxialExponentialRK(Checker c) : checker_(c) {}
 
-  void initialize(const State& x, double t, double dt) {
-    x_ = x;
-    t_ = t;
-    dt_ = dt;
-    have_f_ = false;
-  }
-  double current_time() const { return t_; }
-  double current_time_step() const { return dt_; }
-  const State& current_state() const { return x_; }
   const State& previous_state() const { return x_old_; }
 
   // One accepted step (retried with a smaller step until the error is within the tolerance).
@@ -240,9 +237,8 @@ class AxialExponentialRK {
   }
 
   Checker checker_;
-  State x_{}, x_old_{}, f_old_{}, x_new_{}, f_{}, f_new_{}, p0_{}, p1_{}, p2_{};
-  double t_ = 0, t_old_ = 0, dt_ = 0, h_ = 1, a21_ = 0, a22_ = 0;
-  bool have_f_ = false;
+  State x_old_{}, f_old_{}, x_new_{}, f_{}, f_new_{}, p0_{}, p1_{}, p2_{};
+  double t_old_ = 0, h_ = 1, a21_ = 0, a22_ = 0;
 };
 
 }  // namespace dtes::deployment::detail

@@ -19,6 +19,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "axial_stepper_clock.hpp"
+
 namespace dtes::deployment::detail {
 
 struct Ark548Tableau {
@@ -92,20 +94,15 @@ inline const Ark548Tableau& ark548() {
 // The stepper, with the interface of odeint's steppers that the step levers use. State: a std::array; the axial
 // pair at indices IL (l) and IL + 1 (l̇). The system: sys(x, dxdt, t) and sys.axial_block(x, t) → {a21, a22}.
 template <class State, class Checker, int IL>
-class AxialImexARK {
+class AxialImexARK : public AxialStepperClock<State> {
+  using Base = AxialStepperClock<State>;
+  using Base::x_, Base::t_, Base::dt_, Base::have_f_;
+
  public:
+  using Base::initialize, Base::current_time, Base::current_time_step, Base::current_state;
   static constexpr int IV = IL + 1;
   explicit AxialImexARK(Checker c) : checker_(c) {}
 
-  void initialize(const State& x, double t, double dt) {
-    x_ = x;
-    t_ = t;
-    dt_ = dt;
-    have_f_ = false;
-  }
-  double current_time() const { return t_; }
-  double current_time_step() const { return dt_; }
-  const State& current_state() const { return x_; }
 
   template <class System>
   std::pair<double, double> do_step(System& sys) {
@@ -191,10 +188,8 @@ class AxialImexARK {
   }
 
   Checker checker_;
-  State x_{}, x_new_{}, err_{};
+  State x_new_{}, err_{};
   std::array<State, 8> fe_{}, fi_{};
-  double t_ = 0, dt_ = 0;
-  bool have_f_ = false;
 };
 
 }  // namespace dtes::deployment::detail
