@@ -473,15 +473,6 @@ TEST(Dispersion, ReportNamesCriteriaNotEvaluated) {
                        "tension_margin>=2, survival.accumulating>=0.9, compliance"), std::string::npos) << notes;
 }
 
-// A scaled flux is stated in the debris report beside the rates it scales (and only then).
-TEST(DispersionCli, DebrisReportStatesTheFluxScale) {
-  const auto scaled = dtes::test::dtes_run({"debris", kBaseline, "--set", "/debris/flux_scale=2.5"});
-  ASSERT_EQ(scaled.code, 0) << scaled.err;
-  EXPECT_NE(scaled.out.find("/debris/flux_scale = 2.5"), std::string::npos) << scaled.out.substr(0, 2000);
-  EXPECT_EQ(dtes::test::dtes_run({"debris", kBaseline}).out.find("flux_scale"), std::string::npos);
-  EXPECT_EQ(dtes::test::dtes_run({"debris", kBaseline, "--set", "/debris/flux_scale=0"}).code, 2);
-}
-
 // Issue #27: the environment drawn like any other input — sampling its percentile uniformly is inverse-CDF sampling
 // of the rate factor K, so the sampled cut rates' 5/50/95 % are the model's rate × 3^(Φ⁻¹(p)) (stated ×/÷ 3).
 TEST(Dispersion, EnvironmentPercentileDrawsTheEnvironment) {

@@ -257,3 +257,12 @@ TEST(Outputs, OutputsCreateMissingParentsAndAFailureRemovesThem) {
   EXPECT_NE(r.err.find((d / "blocker" / "s.json").string()), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "new")) << "the parents --out created stay behind";
 }
+
+// A scaled flux is stated in the debris report beside the rates it scales (and only then).
+TEST(Outputs, DebrisReportStatesTheFluxScale) {
+  const auto scaled = dtes::test::dtes_run({"debris", kBaseline, "--set", "/debris/flux_scale=2.5"});
+  ASSERT_EQ(scaled.code, 0) << scaled.err;
+  EXPECT_NE(scaled.out.find("/debris/flux_scale = 2.5"), std::string::npos) << scaled.out.substr(0, 2000);
+  EXPECT_EQ(dtes::test::dtes_run({"debris", kBaseline}).out.find("flux_scale"), std::string::npos);
+  EXPECT_EQ(dtes::test::dtes_run({"debris", kBaseline, "--set", "/debris/flux_scale=0"}).code, 2);
+}
