@@ -29,7 +29,21 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
 
 }  // namespace
 
+void check_report_stem(const std::string& stem, const std::string& file) {
+  // The report is STEM.md/.txt/.html/.json beside the command's own files: its figure data (STEM.json) would replace
+  // the answer's mission, its results or the summary when the optimization file is named after one of them.
+  static const std::vector<std::pair<std::string, std::string>> own = {
+      {"best", "the answer's mission file"}, {"best.results", "the answer's results"},
+      {"optimization", "the optimization's summary"}};
+  for (const auto& [name, what] : own)
+    if (stem == name)
+      throw InputError(file, "", fmt::format("the report is named after this file ({0}.md, .txt, .html, .json), "
+                                             "and {0}.json is {1} the output directory also holds: rename the "
+                                             "optimization file", name, what));
+}
+
 void write_optimization(const Optimization& o, const std::filesystem::path& dir, const std::string& stem) {
+  check_report_stem(stem, o.problem.file);
   const optimize::Outcome& r = o.outcome;
   io::StagedDirectory stage(dir, kOutputExtensions,
                           {"figures", "manifest", "pareto", "best", "evaluations", "optimization"});
@@ -95,6 +109,7 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   Progress::set_quiet(quiet);
   const std::string stem = std::filesystem::path(file).stem().string();
   const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path("optimize") / stem : std::filesystem::path(out_dir);
+  check_report_stem(stem, file);  // before any design runs
   // A bar with elapsed time and ETA on a terminal, a line every ~10 s in a log (dtes/progress.hpp), against the
   // budget (a solver that converges first ends it early); parallel starts report at once, hence the lock.
   std::optional<Progress> bar;

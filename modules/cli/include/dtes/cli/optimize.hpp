@@ -36,6 +36,9 @@ std::string to_csv(const Optimization& o);
 // DIR/evaluations.csv, DIR/optimization.json, DIR/best.json (+ .results.json), DIR/pareto/design_K.json (two
 // objectives), DIR/STEM.md/.txt/.html/.json and figures/: all put in place together.
 void write_optimization(const Optimization& o, const std::filesystem::path& dir, const std::string& stem);
+// InputError when the report's STEM.json would be one of write_optimization's own files (best.json,
+// best.results.json, optimization.json): called before any design runs (and by write_optimization itself).
+void check_report_stem(const std::string& stem, const std::string& file);
 
 // args as after "dtes": args[0] == "optimize"; parses its own options (like run_density).
 int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

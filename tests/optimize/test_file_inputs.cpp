@@ -1,0 +1,49 @@
+// `dtes optimize` on optimization files that contradict themselves or their outputs (a second adversarial pass):
+// each is exit 2 naming the file and the JSON path (or the file itself), before any design runs, nothing written.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../cli/cli_run.hpp"
+#include "dtes_test.hpp"
+#include "dtes/io.hpp"
+
+namespace dtes::cli {
+namespace {
+
+nlohmann::json knots_problem() {
+  return {{"schema", "dtes-optimize/1"},
+          {"mission", test::kBaselineMission},
+          {"set", {"/survivability/monte_carlo/trials=0"}},
+          {"analyses", {"survivability"}},
+          {"variables", {{{"pointer", "/tether/knots"}, {"kind", "integer"}, {"min", 1000}, {"max", 200000}}}},
+          {"objectives", {{{"maximize", "survivability.accumulating.mission_survival"}}}},
+          {"solver", {{"algorithm", "LN_SBPLX"}, {"max_evaluations", 4}}}};
+}
+
+test::CliRun run(const std::filesystem::path& dir, const std::string& name, const nlohmann::json& doc) {
+  std::ofstream(dir / name) << doc.dump(2);
+  return test::dtes_run({"optimize", (dir / name).string(), "-o", (dir / "out").string(), "-q"});
+}
+
+// The report is named after the optimization file, so a file called optimization.json, best.json or
+// best.results.json had the report's figure data (STEM.json) written over the summary, the answer's mission or its
+// results, exit 0 (the lost file found by an adversarial pass). Now refused, naming the file, before any design runs.
+TEST(FileInputs, AFileNamedAfterAnOutputIsRefusedBeforeItRuns) {
+  const auto dir = test::fresh_temp_dir("optimize", "stem");
+  for (const std::string stem : {"optimization", "best", "best.results"}) {
+    const auto r = run(dir, stem + ".json", knots_problem());
+    EXPECT_EQ(r.code, 2) << stem << ": " << r.err;
+    EXPECT_NE(r.err.find(stem + ".json: the report is named after this file (" + stem + ".md, .txt, .html, .json), "
+                         "and " + stem + ".json is"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << stem;
+  }
+  // Any other name is the report's own: evaluations.json beside evaluations.csv is no clash.
+  const auto r = run(dir, "evaluations.json", knots_problem());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "evaluations.md"));
+  EXPECT_EQ(read_json_file((dir / "out" / "best.json").string()).value("schema", ""), "dtes-mission/1");
+}
+
+}  // namespace
+}  // namespace dtes::cli
