@@ -59,6 +59,20 @@ TEST(Problem, ErrorsNameTheFileAndPath) {
   EXPECT_NE(error_with("/objectives/0/maximize", "a b").find("/objectives/0/maximize"), std::string::npos);
 }
 
+// An integer design reaches the mission as a 64-bit integer: max 1e20 was rounded to -2^63, so the bound check
+// said "/tether/knots = -9223372036854775808 is not valid" of a bound written 1e20 (an adversarial pass). Bounds
+// beyond 2^53 are refused at the bound, with what was written; 2^53 itself is accepted.
+TEST(Problem, IntegerBoundsBeyondTwoToThe53AreRefusedAtTheBound) {
+  const std::string max = error_with("/variables/0/max", 1e20);
+  EXPECT_NE(max.find("dir/opt.json: /variables/0/max: an integer variable's bounds must lie in [-2^53, 2^53] "
+                     "(9007199254740992), got 1e+20"), std::string::npos) << max;
+  EXPECT_NE(error_with("/variables/0/min", -1e300).find("/variables/0/min: an integer variable's bounds"),
+            std::string::npos);
+  nlohmann::json doc = minimal();
+  doc["variables"][0]["max"] = 9007199254740992.0;
+  EXPECT_EQ(parse_problem(doc, "o.json").variables[0].max, 9007199254740992.0);
+}
+
 TEST(Problem, TwoObjectivesNeedPagmoAndAPopulationInFours) {
   nlohmann::json doc = minimal();
   doc["objectives"].push_back({{"minimize", "survivability.tether_mass_kg"}});

@@ -16,6 +16,7 @@ namespace dtes::optimize {
 namespace {
 
 constexpr long long kMaxEvaluations = 10'000'000;
+constexpr double kMaxWhole = 9007199254740992.0;  // 2^53: every whole number up to it is a double
 
 std::string join(const std::vector<std::string>& v) {
   std::string out;
@@ -69,6 +70,13 @@ Variable parse_variable(const nlohmann::json& j, const std::string& path) {
     if (v.kind == VariableKind::integer && (v.min != std::floor(v.min) || v.max != std::floor(v.max)))
       throw InputError::at_pointer(o.path_of(v.min != std::floor(v.min) ? "min" : "max"),
                                    "an integer variable needs whole bounds");
+    // An integer design is written into the mission as a 64-bit integer: beyond 2^53 the solver's doubles no longer
+    // hold every whole number, and beyond 2^63 the conversion has no value (1e20 reached the mission as -2^63).
+    if (v.kind == VariableKind::integer)
+      for (const auto& [key, b] : {std::pair{"min", v.min}, std::pair{"max", v.max}})
+        if (std::abs(b) > kMaxWhole)
+          throw InputError::at_pointer(o.path_of(key), fmt::format("an integer variable's bounds must lie in [-2^53, "
+                                                                 "2^53] ({:.0f}), got {:g}", kMaxWhole, b));
     const std::string scale = o.choice_or("scale", {"linear", "log"}, "linear",
                                             Doc{"continuous only: `log`: the solver moves in log(value) (bounds "
                                                 "spanning decades)"});
