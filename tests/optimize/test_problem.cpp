@@ -73,6 +73,16 @@ TEST(Problem, IntegerBoundsBeyondTwoToThe53AreRefusedAtTheBound) {
   EXPECT_EQ(parse_problem(doc, "o.json").variables[0].max, 9007199254740992.0);
 }
 
+// A start between two whole numbers was rounded without a word (the solver began at another design than written).
+TEST(Problem, AnIntegerVariablesStartMustBeWhole) {
+  const std::string e = error_with("/variables/0/start", 1000.5);
+  EXPECT_NE(e.find("dir/opt.json: /variables/0/start: an integer variable starts at a whole number, got 1000.5"),
+            std::string::npos) << e;
+  nlohmann::json doc = minimal();
+  doc["variables"][0]["start"] = 2000;
+  EXPECT_EQ(parse_problem(doc, "o.json").variables[0].start, 2000);
+}
+
 TEST(Problem, TwoObjectivesNeedPagmoAndAPopulationInFours) {
   nlohmann::json doc = minimal();
   doc["objectives"].push_back({{"minimize", "survivability.tether_mass_kg"}});

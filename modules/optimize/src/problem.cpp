@@ -85,6 +85,9 @@ Variable parse_variable(const nlohmann::json& j, const std::string& path) {
       throw InputError::at_pointer(o.path_of("scale"), "log scale needs a continuous variable with min > 0");
     if (o.has("start")) v.start = o.number("start", Bound::in_closed(v.min, v.max),
                                                    Doc{"the first design of the (first) local start", "the mission's own value"});
+    if (v.start && v.kind == VariableKind::integer && *v.start != std::floor(*v.start))  // it was rounded unsaid
+      throw InputError::at_pointer(o.path_of("start"), fmt::format("an integer variable starts at a whole number, "
+                                                                   "got {}", *v.start));
   }
   o.finish();
   return v;
