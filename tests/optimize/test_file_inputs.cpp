@@ -45,5 +45,20 @@ TEST(FileInputs, AFileNamedAfterAnOutputIsRefusedBeforeItRuns) {
   EXPECT_EQ(read_json_file((dir / "out" / "best.json").string()).value("schema", ""), "dtes-mission/1");
 }
 
+// A pointer that cannot be written into the mission (through a number) was blamed on the first variable's bound, in
+// the words of a --set the user never typed ("/variables/0/min: ... --set /tether/knots/: ..."). Now its variable.
+TEST(FileInputs, APointerThatCannotBeWrittenIsBlamedOnItsVariable) {
+  const auto dir = test::fresh_temp_dir("optimize", "pointer");
+  nlohmann::json doc = knots_problem();
+  doc["variables"].push_back({{"pointer", "/tether/strands/x"}, {"kind", "continuous"}, {"min", 1}, {"max", 2}});
+  const auto r = run(dir, "opt.json", doc);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("opt.json: /variables/1/pointer: /tether/strands/x cannot be set in the mission: "
+                       "/tether/strands is 2 in the mission, not an object or array"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("--set"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace dtes::cli

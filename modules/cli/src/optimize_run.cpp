@@ -28,12 +28,19 @@ using optimize::VariableKind;
 
 namespace {
 
-// The mission with each variable's value written (integers as JSON integers, so integer fields validate).
+// The mission with each variable's value written (integers as JSON integers, so integer fields validate). A pointer
+// that cannot be written (through a number, into an array past its end) is that variable's error, in the file's
+// words: it was blamed on the first variable's bound, as a "--set" the user never typed.
 nlohmann::json with_design(const Optimization& o, const std::vector<double>& design) {
   nlohmann::json doc = o.mission;
   for (std::size_t k = 0; k < o.problem.variables.size(); ++k) {
     const Variable& v = o.problem.variables[k];
-    apply_override(doc, v.pointer + "=" + optimize::design_value(v, design[k]).dump());
+    try {
+      apply_override(doc, v.pointer + "=" + optimize::design_value(v, design[k]).dump());
+    } catch (const InputError& e) {
+      throw InputError(o.problem.file, v.path + "/pointer", fmt::format("{} cannot be set in the mission: {}",
+                                                                        v.pointer, e.message()));
+    }
   }
   return doc;
 }
@@ -68,8 +75,9 @@ void check_bounds(const Optimization& o, const std::vector<double>& own) {
     base[k] = std::isfinite(own[k]) ? std::clamp(own[k], vars[k].min, vars[k].max) : 0.5 * (vars[k].min + vars[k].max);
   // The design in the middle first: a mission invalid there is invalid at every bound, and is blamed on the
   // variable whose pointer the error names (an unknown key, a value of the wrong kind), not on the first bound tried.
+  const nlohmann::json middle = with_design(o, base);  // a pointer it cannot write is its variable's error
   try {
-    (void)parse_mission(with_design(o, base), o.problem.mission_file, o.mission_dir);
+    (void)parse_mission(middle, o.problem.mission_file, o.mission_dir);
   } catch (const InputError& e) {
     for (std::size_t k = 0; k < vars.size(); ++k)
       if (e.location().rfind(vars[k].pointer, 0) == 0)
@@ -86,8 +94,9 @@ void check_bounds(const Optimization& o, const std::vector<double>& own) {
     for (const auto& [value, key] : probes) {
       std::vector<double> d = base;
       d[k] = vars[k].kind == VariableKind::integer ? std::round(value) : value;
+      const nlohmann::json probe = with_design(o, d);
       try {
-        (void)parse_mission(with_design(o, d), o.problem.mission_file, o.mission_dir);
+        (void)parse_mission(probe, o.problem.mission_file, o.mission_dir);
       } catch (const InputError& e) {
         throw InputError(o.problem.file, vars[k].path + key,
                          fmt::format("the mission with {} = {} is not valid: {}", vars[k].pointer,
