@@ -60,5 +60,18 @@ TEST(FileInputs, APointerThatCannotBeWrittenIsBlamedOnItsVariable) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+// "set" and a variable on one field: the variable replaced the set value at every design, so the set was silently
+// ignored (exit 0). As a sweep refuses a field both --set and swept, this is refused at the set.
+TEST(FileInputs, AFieldBothSetAndVariedIsRefusedAtTheSet) {
+  const auto dir = test::fresh_temp_dir("optimize", "set_varied");
+  nlohmann::json doc = knots_problem();
+  doc["set"].push_back("/tether/knots=5000");
+  const auto r = run(dir, "opt.json", doc);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("opt.json: /set/1: /tether/knots is also a variable (/variables/0), which would replace the "
+                       "set value at every design"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace dtes::cli

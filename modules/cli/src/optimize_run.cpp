@@ -106,6 +106,19 @@ void check_bounds(const Optimization& o, const std::vector<double>& own) {
   }
 }
 
+// A field both in "set" and a variable has two values: the variable would replace the set one at every design.
+void check_sets_not_varied(const optimize::Problem& p) {
+  for (std::size_t i = 0; i < p.set.size(); ++i) {
+    const std::string ptr = p.set[i].substr(0, p.set[i].find('='));
+    for (const Variable& v : p.variables)
+      if (v.pointer == ptr)
+        throw InputError(p.file, fmt::format("/set/{}", i),
+                         fmt::format("{} is also a variable ({}), which would replace the set value at every "
+                                     "design: give it one way (a variable's start is its \"start\")",
+                                     ptr, v.path));
+  }
+}
+
 // The results the objectives and constraints read: each design computes only those (issue #24 item 1, #26 item 5).
 std::vector<std::string> names_read(const optimize::Problem& p) {
   std::vector<std::string> out;
@@ -226,6 +239,7 @@ Optimization run_optimization(const nlohmann::json& doc, const std::string& file
   Optimization o;
   o.problem = optimize::parse_problem(doc, file);
   const optimize::Problem& p = o.problem;
+  check_sets_not_varied(p);
   o.mission = read_mission_document(p.mission_file);
   for (std::size_t i = 0; i < p.set.size(); ++i) try {
       apply_override(o.mission, p.set[i]);
