@@ -180,3 +180,14 @@ TEST(DensityCommand, ErrorsNameFileLineAndColumn) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--points"), std::string::npos) << r.err;
 }
+
+// `--out ""` (a shell variable left unset) printed the CSV to standard output without a word, as if no --out had
+// been given (an adversarial pass); it is a name left empty, refused as the other commands refuse it.
+TEST(DensityCommand, AnEmptyOutNameIsRefused) {
+  const auto dir = dtes::test::fresh_temp_dir("density", "empty_out");
+  const std::string points = write(dir / "p.csv", "altitude_km\n700\n");
+  const auto r = dtes_run({"density", "--model", "vallado", "--points", points, "--out", ""});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--out: the name is empty (expected a path)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}

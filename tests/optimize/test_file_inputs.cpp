@@ -73,5 +73,16 @@ TEST(FileInputs, AFieldBothSetAndVariedIsRefusedAtTheSet) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+// `--out ""` (a shell variable left unset) wrote the default optimize/STEM directory without a word; it is a name
+// left empty, refused as sweep's and report's are, before any design runs.
+TEST(FileInputs, AnEmptyOutNameIsRefused) {
+  const auto dir = test::fresh_temp_dir("optimize", "empty_out");
+  std::ofstream(dir / "opt.json") << knots_problem().dump(2);
+  const auto r = test::dtes_run({"optimize", (dir / "opt.json").string(), "--out", "", "-q"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--out: the name is empty (expected a path)"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists("optimize/opt"));
+}
+
 }  // namespace
 }  // namespace dtes::cli

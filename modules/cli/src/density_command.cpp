@@ -172,6 +172,12 @@ void add_density_options(CLI::App& app, DensityOptions& o) {
   app.add_option("-o,--out", o.out, "Write the CSV to FILE (atomically; default: standard output).")->type_name("FILE");
 }
 
+// `--out ""` is a name left empty (a shell variable unset), not standard output: it printed the CSV unsaid.
+void check_out_named(const CLI::App& app, const DensityOptions& o) {
+  if (app.get_option("--out")->count() > 0 && o.out.empty())
+    throw InputError("--out: the name is empty (expected a path)");
+}
+
 // The options as the mission's /lifetime/atmosphere object, read by the mission's parser (errors name the key under
 // "dtes density"): the F10.7 and NRLMSISE-00 models take their space weather from each point instead.
 AtmosphereSpec density_spec(const DensityOptions& o) {
@@ -315,6 +321,7 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
   app.get_formatter()->column_width(30);
   add_density_options(app, o);
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
+  check_out_named(app, o);
   checked_model(o);
   const bool msis = msis_model(o);
   const bool uses_weather = msis || f107_model(o);

@@ -89,7 +89,8 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   app.set_help_flag("-h,--help", "Print this command's options and exit.");
   app.get_formatter()->column_width(26);
   app.add_option("OPTIMIZATION", file, "The optimization file (dtes-optimize/1 JSON).")->required()->type_name("");
-  app.add_option("-o,--out", out_dir, "Output directory (default optimize/STEM).")->type_name("DIR");
+  const CLI::Option* out_option =
+      app.add_option("-o,--out", out_dir, "Output directory (default optimize/STEM).")->type_name("DIR");
   app.add_option("--threads", threads, "Worker threads (default: all cores, or $DTES_THREADS).")->type_name("N");
   app.add_flag("-q,--quiet", quiet, "No progress or summary on stderr.");
   double max_hours = 24;
@@ -98,6 +99,8 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
       ->type_name("H")
       ->check(detail::max_hours_check());
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
+  if (out_option->count() > 0 && out_dir.empty())  // it was the default directory, unsaid
+    throw InputError("--out: the name is empty (expected a path)");
   RunContext ctx;
   ctx.quiet = quiet;
   ctx.run_limit_s = max_hours * 3600;
