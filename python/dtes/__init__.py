@@ -240,10 +240,14 @@ def optimize(problem, threads=0, out=None, max_hours=24):
     if isinstance(problem, (str, bytes, os.PathLike)):
         file, document = _arguments.file_name(problem), None
         stem = os.path.splitext(os.path.basename(os.fsdecode(problem)))[0]
-    else:
+    elif isinstance(problem, dict):
         file, document, stem = "<dict>.json", problem, "report"
+    else:  # None read a file "<dict>.json" ("cannot open"); a list was called "<dict>.json" too
+        raise TypeError(f"problem: expected an optimization file's path or its content as a dict, got "
+                        f"{type(problem).__name__}")
+    out_dir = _arguments.output_name("out", out)
     summary, columns, rows = _dtes._optimize(document, file, _arguments.file_name(stem), _arguments.threads(threads),
-                                             _arguments.file_name(out) if out else b"", _arguments.hours(max_hours))
+                                             out_dir, _arguments.hours(max_hours))
     summary["evaluations"] = [{c: _cell(c, v) for c, v in zip(columns, row)} for row in rows]
     if "pareto" in summary:
         import numpy as np

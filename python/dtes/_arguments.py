@@ -136,3 +136,15 @@ def samples_of(value):
 def file_name(path):
     """A path as the bytes the C++ side opens (os.fsencode: a name that is not UTF-8 opens too)."""
     return os.fsencode(path)
+
+
+def output_name(argument, path):
+    """An output path as file_name() gives it, or b"" for None (no output). An empty name is refused: it wrote
+    nothing and said nothing (out="" was taken as no output), where the CLI refuses --out "" naming it."""
+    if path is None:
+        return b""
+    name = file_name(path)
+    if not name:
+        raise InputError(f"{argument}={path!r}: the name is empty (expected a path)", path="", source="",
+                         message="the name is empty (expected a path)")
+    return name

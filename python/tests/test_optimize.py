@@ -128,3 +128,22 @@ def test_a_bad_set_entry_of_the_problem_is_blamed_on_its_json_path(baseline_path
     assert e.value.path == "/set/0" and e.value.source == "<dict>.json"
     assert e.value.message == ("the mission has no section /nosuch (set fills in objects inside a section; add the "
                                "section to the mission file)")
+
+
+def test_optimize_refuses_none_an_empty_out_and_a_report_over_its_own_outputs(baseline_path, tmp_path):
+    # None was read as a file "<dict>.json" ("cannot open"); out="" wrote nothing and said nothing; a file named
+    # optimization.json had the report's figure data written over the summary (an adversarial pass).
+    with pytest.raises(TypeError, match="problem: expected an optimization file's path or its content as a dict, "
+                                        "got NoneType"):
+        dtes.optimize(None)
+    problem = knots_problem(baseline_path, algorithm="LN_SBPLX", max_evaluations=3)
+    with pytest.raises(dtes.InputError, match="out='': the name is empty") as e:
+        dtes.optimize(problem, out="")
+    assert "--" not in str(e.value)
+    f = tmp_path / "optimization.json"
+    f.write_text(json.dumps(problem))
+    with pytest.raises(dtes.InputError, match="the report is named after this file") as e:
+        dtes.optimize(f, out=tmp_path / "o")
+    assert e.value.source == str(f)
+    assert not (tmp_path / "o").exists()
+    assert dtes.optimize(f)["stop_reason"]  # without out= there is no report to clash
