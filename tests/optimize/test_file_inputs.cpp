@@ -84,5 +84,24 @@ TEST(FileInputs, AnEmptyOutNameIsRefused) {
   EXPECT_FALSE(std::filesystem::exists("optimize/opt"));
 }
 
+// The output directory is replaced whole, and nothing checked that it held none of the inputs: an optimization of
+// an earlier run's best.json into that run's directory replaced its mission, and with no feasible design deleted it
+// (exit 0; an adversarial pass). Refused as report --out is, naming both, before any design runs.
+TEST(FileInputs, AnOutputDirectoryHoldingTheMissionIsRefusedBeforeItRuns) {
+  const auto dir = test::fresh_temp_dir("optimize", "holds_input");
+  ASSERT_EQ(run(dir, "first.json", knots_problem()).code, 0);
+  const std::string mission = io::read_file((dir / "out" / "best.json").string());
+  nlohmann::json doc = knots_problem();
+  doc["mission"] = (dir / "out" / "best.json").string();
+  doc["set"] = nlohmann::json::array();
+  doc["constraints"] = {{{"result", "survivability.accumulating.mission_survival"}, {"at_least", 2}}};  // never met
+  const auto r = run(dir, "second.json", doc);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("holds the input"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("best.json"), std::string::npos) << r.err;
+  EXPECT_EQ(io::read_file((dir / "out" / "best.json").string()), mission);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "first.md"));
+}
+
 }  // namespace
 }  // namespace dtes::cli

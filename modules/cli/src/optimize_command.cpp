@@ -122,7 +122,10 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
     if (!bar) bar.emplace("optimize", total);
     bar->advance(more);
   };
-  const Optimization o = run_optimization(read_json_file(file), file, ctx, progress);
+  // The directory is replaced whole: one holding an input (a mission that is an earlier run's best.json) would lose
+  // it, so it is refused once the inputs are read, before any design runs.
+  const auto output_holds_no_input = [&] { io::check_outputs_distinct({{"--out", dir, true}}); };
+  const Optimization o = run_optimization(read_json_file(file), file, ctx, progress, output_holds_no_input);
   bar.reset();
   write_optimization(o, dir, stem);
   const optimize::Outcome& r = o.outcome;

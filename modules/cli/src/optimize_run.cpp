@@ -235,7 +235,7 @@ std::string design_cell(const Variable& v, double design) {
 }  // namespace
 
 Optimization run_optimization(const nlohmann::json& doc, const std::string& file, const RunContext& ctx,
-                              const optimize::ProgressFn& progress) {
+                              const optimize::ProgressFn& progress, const std::function<void()>& before_designs) {
   Optimization o;
   o.problem = optimize::parse_problem(doc, file);
   const optimize::Problem& p = o.problem;
@@ -255,6 +255,7 @@ Optimization run_optimization(const nlohmann::json& doc, const std::string& file
   }
   const std::vector<double> own = mission_design(o);
   check_bounds(o, own);
+  if (before_designs) before_designs();
 
   // Each design computes only what the objectives and constraints read (#24 item 1), its lifetime Monte Carlo
   // censored when they read its verdicts alone, its lifetime shared by designs differing in the knots alone (#26).

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -27,9 +28,11 @@ struct Optimization {
 
 // `doc` is the optimization file's content, `file` its name (relative paths and messages). InputError naming the
 // file and JSON path for a bad problem, a variable bound that makes the mission invalid, or a result name the
-// analyses do not give.
+// analyses do not give. `before_designs` runs once every input is read (the file, the mission, its tables) and
+// before the first design: the command's check that its output directory holds none of them.
 Optimization run_optimization(const nlohmann::json& doc, const std::string& file, const RunContext& ctx,
-                              const optimize::ProgressFn& progress = {});
+                              const optimize::ProgressFn& progress = {},
+                              const std::function<void()>& before_designs = {});
 // The mission document of one evaluated design (relative file references rewritten for `out_dir`).
 nlohmann::json design_mission(const Optimization& o, std::size_t evaluation, const std::filesystem::path& out_dir);
 std::string to_csv(const Optimization& o);
