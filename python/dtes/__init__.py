@@ -155,6 +155,17 @@ class Mission:
         return f"dtes.Mission({self.name!r}, source={self.source!r}, analyses={self.analyses})"
 
 
+def _set_not_swept(overrides, **inputs):
+    """A field both in `set` and in `vary` or `sample` has two values: the axis or the draw replaced the set one at
+    every point, silently (the CLI refuses --set with --vary or --sample on one field)."""
+    for ptr in overrides or {}:
+        for argument, given in inputs.items():
+            if given and ptr in given:
+                raise InputError(f"{_arguments.key('set', ptr)}: the field is also in {_arguments.key(argument, ptr)}, "
+                                 f"which would replace the set value at every point: give it one way",
+                                 path=ptr, source="", message=f"the field is also in {argument}")
+
+
 def _cell(column, text):
     if text == "":
         return float("nan")  # an analysis that gave no such figure at this point
@@ -190,6 +201,7 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_
     varies = _arguments.varies(vary, required=True)
     names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
+    _set_not_swept(set, vary=vary)
     if set:
         mission = mission.with_set(set)
     header, rows = _dtes._sweep(mission._core, varies, names, kept, n_threads, hours)
@@ -216,6 +228,7 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
     names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
     success_text = _dtes._json_text(success, "success") if success is not None else ""
+    _set_not_swept(set, vary=vary, sample=sample)
     if set:
         mission = mission.with_set(set)
     header, rows, summary = _dtes._dispersion(mission._core, varies, specs, n, s, design, success_text, names, kept,

@@ -91,3 +91,18 @@ def test_a_sweep_beyond_max_hours_is_refused_as_the_cli_refuses_it(cli, baseline
     assert "--" not in str(e.value)
     assert "sweep: 100000 points, the first took" in out.stderr
     assert len(dtes.sweep(mission, vary={"/tether/diameter_m": "1e-4:2e-4:2"}, analyses=["debris"], max_hours=0)) == 2
+
+
+def test_a_field_both_set_and_swept_or_dispersed_is_refused(mission):
+    # The axis (or the draw) replaced the set value at every point without a word, where the CLI refuses --set with
+    # --vary or --sample on one field (an adversarial pass).
+    with pytest.raises(dtes.InputError) as e:
+        dtes.sweep(mission, VARY, analyses=["debris"], set={"/tether/diameter_m": 3e-4})
+    assert str(e.value).startswith('set["/tether/diameter_m"]: the field is also in vary["/tether/diameter_m"], which '
+                                   'would replace the set value at every point')
+    assert e.value.path == "/tether/diameter_m" and "--" not in str(e.value)
+    with pytest.raises(dtes.InputError, match=r'also in sample\["/tether/diameter_m"\]'):
+        dtes.dispersion(mission, SAMPLE, samples=2, analyses=["debris"], set={"/tether/diameter_m": 3e-4})
+    # another field is set as before
+    rows = dtes.sweep(mission, VARY, analyses=["debris"], set={"/tether/knots": 5000})
+    assert [r["/tether/diameter_m"] for r in rows] == [1e-4, 2e-4]
