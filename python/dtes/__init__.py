@@ -137,13 +137,13 @@ class Mission:
         """Run the named analyses (none: every one the mission describes, like ``dtes report``).
 
         Returns the dict ``dtes <command> --json`` prints: {"schema", "mission", "<analysis>": {...}}."""
-        return self._core.run(list(analyses))
+        return self._core.run(_arguments.analysis_names("run", analyses))
 
     def results(self, *analyses):
         """Run the named analyses (none: every one the mission describes) and return a typed :class:`Results`:
         ``results().lifetime.lifetime_days`` (a float), ``.lifetime.by_length`` (a :class:`Table`),
         ``.deployment.verdict.checks`` (a Table), series as NumPy arrays; ``.json`` is the dict ``run`` returns."""
-        return Results(self.run(*analyses))
+        return Results(self._core.run(_arguments.analysis_names("results", analyses)))
 
     def deployment_series(self):
         """The deployment's time series (paper's frame) as a dict of NumPy arrays, named as in ``dtes deploy --csv``:
@@ -153,6 +153,14 @@ class Mission:
 
     def __repr__(self):
         return f"dtes.Mission({self.name!r}, source={self.source!r}, analyses={self.analyses})"
+
+
+def _core_of(mission):
+    """The C++ mission of a sweep's or dispersion's `mission` argument (a str or None failed on its ._core)."""
+    if not isinstance(mission, Mission):
+        raise TypeError(f"mission: expected a dtes.Mission (Mission.load(path) or Mission.from_dict(d)), got "
+                        f"{type(mission).__name__}")
+    return mission._core
 
 
 def _set_not_swept(overrides, **inputs):
@@ -201,10 +209,11 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_
     varies = _arguments.varies(vary, required=True)
     names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
+    _core_of(mission)
     _set_not_swept(set, vary=vary)
     if set:
         mission = mission.with_set(set)
-    header, rows = _dtes._sweep(mission._core, varies, names, kept, n_threads, hours)
+    header, rows = _dtes._sweep(_core_of(mission), varies, names, kept, n_threads, hours)
     return _records(header, rows, as_array, as_table)
 
 
@@ -228,10 +237,11 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
     names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
     success_text = _dtes._json_text(success, "success") if success is not None else ""
+    _core_of(mission)
     _set_not_swept(set, vary=vary, sample=sample)
     if set:
         mission = mission.with_set(set)
-    header, rows, summary = _dtes._dispersion(mission._core, varies, specs, n, s, design, success_text, names, kept,
+    header, rows, summary = _dtes._dispersion(_core_of(mission), varies, specs, n, s, design, success_text, names, kept,
                                               n_threads, hours)
     return _records(header, rows, as_array, as_table), json.loads(summary)
 

@@ -64,6 +64,18 @@ def names(argument, value):
     return out
 
 
+def analysis_names(method, value):
+    """Mission.run(*names) / results(*names): each name a str. A list given as one argument (run(["debris"])) or a
+    non-str failed in the extension with "incompatible function arguments" and its C++ signature."""
+    for v in value:
+        if isinstance(v, (list, tuple)):
+            raise TypeError(f"{method}: expected analysis names as separate arguments ({method}('debris', "
+                            f"'survivability')), got the {type(v).__name__} {v!r} (write {method}(*{v!r}))")
+        if not isinstance(v, str):
+            raise TypeError(f"{method}: expected analysis names (str), got {v!r}")
+    return list(value)
+
+
 def key(argument, ptr):
     """One entry of a dict argument as the call wrote it: vary["/tether/diameter_m"] (as the C++ side names it)."""
     return f'{argument}["{ptr}"]'

@@ -164,3 +164,21 @@ def test_limits_are_named_by_the_argument(mission):
                                                    "/tether/diameter_m": "1e-4:2e-4:10000"}, analyses=["debris"]))
     assert str(e) == ("vary: the grid has 100000000 points, more than 10000000: split it over several calls (part of "
                       "an axis's values in each) or give a coarser grid")
+
+
+def test_wrong_argument_types_are_said_in_python_words(baseline_path):
+    # A list given to run()/results() as one argument, a number as a name, or a path where a Mission is due failed with
+    # pybind11's "incompatible function arguments" and a C++ signature, or an AttributeError on "._core".
+    m = dtes.Mission.load(baseline_path)
+    with pytest.raises(TypeError) as e:
+        m.results(["debris"])
+    assert str(e.value) == ("results: expected analysis names as separate arguments (results('debris', "
+                            "'survivability')), got the list ['debris'] (write results(*['debris']))")
+    with pytest.raises(TypeError, match=r"^run: expected analysis names \(str\), got None$"):
+        m.run(None)
+    for call in (lambda: dtes.sweep(str(baseline_path), {"/tether/knots": [1000]}, analyses=["debris"]),
+                 lambda: dtes.dispersion(None, {"/tether/diameter_m": "normal:1e-4:5e-6"}, samples=2)):
+        with pytest.raises(TypeError, match=r"^mission: expected a dtes.Mission \(Mission.load\(path\) or "
+                                            r"Mission.from_dict\(d\)\), got (str|NoneType)$"):
+            call()
+    assert m.run("debris")["debris"]["cuts_per_day"] > 0  # names as arguments, as before
