@@ -191,3 +191,31 @@ TEST(DensityCommand, AnEmptyOutNameIsRefused) {
   EXPECT_NE(r.err.find("--out: the name is empty (expected a path)"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
 }
+
+// A quoted cell of a carried-through column ("Fukuoka, Japan") was split at its comma ("expected 5 cells (as the
+// header), got 6"), and one with doubled quotes came out with them undone, unquoted (a CSV no reader reads back).
+// Cells are read as RFC 4180 on one line and written quoted again when they need it.
+TEST(DensityCommand, QuotedCellsAreReadAndWrittenAsCsv) {
+  const auto dir = dtes::test::fresh_temp_dir("density", "quoted");
+  const std::string points = write(dir / "q.csv", "\"site, name\",altitude_km,note\r\n"
+                                                  "\"Fukuoka, Japan\",700,\"say \"\"hi\"\"\"\r\n"
+                                                  "plain, 700 ,\"x\"\r\n");
+  auto r = dtes_run({"density", "--model", "vallado", "--points", points});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string header, first, second;
+  std::getline(lines, header);
+  std::getline(lines, first);
+  std::getline(lines, second);
+  EXPECT_EQ(header, "\"site, name\",altitude_km,note,density_kg_m3");
+  EXPECT_EQ(first.rfind("\"Fukuoka, Japan\",700,\"say \"\"hi\"\"\",", 0), 0u) << first;
+  EXPECT_EQ(second.rfind("plain,700,x,", 0), 0u) << second;
+  const std::string open = write(dir / "open.csv", "altitude_km,note\n700,\"not closed\n");
+  r = dtes_run({"density", "--model", "vallado", "--points", open});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("open.csv:2: a quoted cell is not closed"), std::string::npos) << r.err;
+  const std::string after = write(dir / "after.csv", "altitude_km,note\n700,\"a\"b\n");
+  r = dtes_run({"density", "--model", "vallado", "--points", after});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("after.csv:2: text after a quoted cell's closing quote"), std::string::npos) << r.err;
+}

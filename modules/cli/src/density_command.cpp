@@ -72,13 +72,48 @@ struct PointsTable {
   }
 };
 
-// A CSV cell as written, one pair of enclosing double quotes removed ("altitude_km" is the column altitude_km).
-std::string unquoted(std::string cell) {
-  if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"') {
-    cell = cell.substr(1, cell.size() - 2);
-    for (std::size_t i = cell.find("\"\""); i != std::string::npos; i = cell.find("\"\"", i + 1)) cell.erase(i, 1);
+std::string trimmed(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+// One line of the points file as its cells (RFC 4180 on one line): a quoted cell may hold commas and doubled quotes
+// ("Kyushu, Japan", "say ""hi"""). Split at every comma first, a quoted cell with a comma was two cells ("expected
+// 5 cells (as the header), got 6"), and one with "" lost a quote. Unquoted cells are trimmed, as the tables' are.
+std::vector<std::string> points_cells(const std::string& text, const std::string& file, int line) {
+  std::vector<std::string> cells;
+  std::size_t i = 0;
+  while (true) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+    std::string cell;
+    if (i < text.size() && text[i] == '"') {
+      for (++i;; ++i) {
+        if (i >= text.size())
+          throw InputError(fmt::format("{}:{}: a quoted cell is not closed (a cell cannot span lines)", file, line));
+        if (text[i] == '"' && i + 1 < text.size() && text[i + 1] == '"') cell += text[++i];
+        else if (text[i] == '"') break;
+        else cell += text[i];
+      }
+      for (++i; i < text.size() && (text[i] == ' ' || text[i] == '\t'); ++i) {}
+      if (i < text.size() && text[i] != ',')
+        throw InputError(fmt::format("{}:{}: text after a quoted cell's closing quote (expected a comma)", file, line));
+    } else {
+      const std::size_t end = std::min(text.find(',', i), text.size());
+      cell = trimmed(text.substr(i, end - i));
+      i = end;
+    }
+    cells.push_back(std::move(cell));
+    if (i >= text.size()) return cells;
+    ++i;  // the comma
   }
-  return cell;
+}
+
+// A cell as the output CSV writes it: quoted when it holds a comma, a quote or edge spaces (as it came in).
+std::string csv_cell(const std::string& cell) {
+  if (cell.find_first_of(",\"") == std::string::npos && trimmed(cell) == cell) return cell;
+  std::string quoted = "\"";
+  for (char c : cell) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
 }
 
 PointsTable read_points(const std::string& file) {
@@ -91,8 +126,7 @@ PointsTable read_points(const std::string& file) {
     ++n;
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (text.find_first_not_of(" \t") == std::string::npos) continue;
-    auto cells = io::split_csv_line(text);
-    for (auto& c : cells) c = unquoted(std::move(c));
+    auto cells = points_cells(text, file, n);
     if (t.header.empty()) {
       t.header = cells;
       for (std::size_t i = 0; i < cells.size(); ++i)
@@ -359,7 +393,12 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
   const bool add_weather = sw.has_value();
   const std::vector<std::string> header = output_header(t, weather_columns, add_weather, msis);
   if (!o.out.empty()) io::check_outputs_distinct({{"--out", o.out}});  // not onto --points or --space-weather
-  std::string csv = fmt::format("{}\n", fmt::join(header, ","));
+  std::string csv;
+  auto write_line = [&csv](const std::vector<std::string>& cells) {
+    for (std::size_t c = 0; c < cells.size(); ++c) csv += (c ? "," : "") + csv_cell(cells[c]);
+    csv += "\n";
+  };
+  write_line(header);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const double h_km = t.number(r, "altitude_km", why);
     std::vector<std::string> cells = t.rows[r];
@@ -399,7 +438,7 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
     }
     cells.push_back(cell(rho));
     if (msis) cells.insert(cells.end(), {cell(mass_density), cell(temperature), cell(exospheric)});
-    csv += fmt::format("{}\n", fmt::join(cells, ","));
+    write_line(cells);
   }
   if (o.out.empty()) out << csv;
   else io::write_file_atomic(o.out, csv);
