@@ -96,6 +96,20 @@ TEST(Problem, TwoObjectivesNeedPagmoAndAPopulationInFours) {
   EXPECT_NE(error_of([&] { (void)parse_problem(doc, "o.json"); }).find("two-objective"), std::string::npos);
 }
 
+// MOEA/D with a population of 20 or fewer ran the mission's design and the first population, then failed with
+// pagmo's own text ("/solver: pagmo refused the problem: function: evolve where: ./src/algorithms/moead.cpp, 141
+// ..."). Now refused at /solver/population before any design runs.
+TEST(Problem, MoeadNeedsAPopulationAboveItsNeighbourhood) {
+  nlohmann::json doc = minimal();
+  doc["objectives"].push_back({{"minimize", "survivability.tether_mass_kg"}});
+  doc["solver"] = {{"algorithm", "moead"}, {"population", 20}, {"generations", 5}};
+  const std::string e = error_of([&] { (void)parse_problem(doc, "o.json"); });
+  EXPECT_NE(e.find("o.json: /solver/population: MOEA/D needs a population above its 20 neighbours (at least 21), "
+                   "got 20"), std::string::npos) << e;
+  doc["solver"]["population"] = 21;
+  EXPECT_EQ(parse_problem(doc, "o.json").solver.population, 21);
+}
+
 TEST(Problem, ChoicesAreIndexedAndWrittenBack) {
   nlohmann::json doc = minimal();
   doc["variables"].push_back({{"pointer", "/tether/material"}, {"kind", "choice"}, {"values", {"dyneema", "kevlar"}}});

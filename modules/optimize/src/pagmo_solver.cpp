@@ -116,8 +116,8 @@ Outcome solve_pagmo(const Problem& p, const std::vector<double>& baseline, const
       (void)pagmo::algorithm{algo}.evolve(population);
     } else {
       pagmo::population population(prob, pop, seed);
-      pagmo::moead algo(static_cast<unsigned>(s.generations), "grid", "tchebycheff", 20, 1.0, 0.5, 20., 0.9, 2, true,
-                        seed);
+      pagmo::moead algo(static_cast<unsigned>(s.generations), "grid", "tchebycheff", kMoeadNeighbours, 1.0, 0.5, 20.,
+                        0.9, 2, true, seed);
       (void)pagmo::algorithm{algo}.evolve(population);
     }
   } catch (const BudgetReached&) {

@@ -160,10 +160,17 @@ Solver parse_solver(JsonObject& s, std::size_t objectives) {
   } else {
     // NSGA-II's tournament selection takes the population in fours (pagmo refuses other sizes).
     v.population = static_cast<int>(s.integer("population", 8, 100'000,
-                                                 Doc{"NSGA-II needs a multiple of 4; budget population × (generations + 1)",
+                                                 Doc{"NSGA-II needs a multiple of 4, MOEA/D more than 20; budget population × (generations + "
+                                                     "1)",
                                                      "required with two objectives"}));
     if (v.algorithm == "nsga2" && v.population % 4 != 0)
       throw InputError::at_pointer(s.path_of("population"), "NSGA-II needs a population that is a multiple of 4");
+    // MOEA/D's weight vectors each take their kMoeadNeighbours nearest as the neighbourhood: pagmo refused a smaller
+    // population only after the first designs ran, in its own words ("function: evolve where: ./src/...").
+    if (v.algorithm == "moead" && v.population <= kMoeadNeighbours)
+      throw InputError::at_pointer(s.path_of("population"),
+                                   fmt::format("MOEA/D needs a population above its {} neighbours (at least {}), got {}",
+                                               kMoeadNeighbours, kMoeadNeighbours + 1, v.population));
     v.generations = static_cast<int>(s.integer("generations", 1, 1'000'000,
                                                   Doc{"generations (two objectives)", "required with two objectives"}));
     v.max_evaluations = static_cast<long long>(v.population) * (v.generations + 1);

@@ -44,6 +44,9 @@ struct Constraint {
   std::string describe() const;  // "survivability.per_period.mission_survival ≥ 0.9", "… = \"PASS\""
 };
 
+// MOEA/D's neighbourhood: each weight vector's nearest this many (pagmo's T); the population must exceed it.
+inline constexpr int kMoeadNeighbours = 20;
+
 // The solver and its settings. One objective: an NLopt algorithm by its NLopt name (LN_COBYLA, LN_BOBYQA, LN_SBPLX,
 // LN_NELDERMEAD, GN_ISRES, GN_DIRECT_L, GN_CRS2_LM, GN_ESCH …); two objectives: pagmo's nsga2 or moead.
 struct Solver {
