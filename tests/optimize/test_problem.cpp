@@ -83,6 +83,16 @@ TEST(Problem, AnIntegerVariablesStartMustBeWhole) {
   EXPECT_EQ(parse_problem(doc, "o.json").variables[0].start, 2000);
 }
 
+// An empty "mission" named the optimization file's directory, refused as "input file name is empty" with neither
+// file nor path; an analysis named twice ran (the CLI's --analyses refuses it). Both are said at their path now.
+TEST(Problem, AnEmptyMissionAndAnAnalysisNamedTwiceAreSaidAtTheirPath) {
+  EXPECT_NE(error_with("/mission", "").find("dir/opt.json: /mission: expected a mission file name, got \"\""),
+            std::string::npos);
+  const std::string e = error_with("/analyses", {"survivability", "debris", "survivability"});
+  EXPECT_NE(e.find("dir/opt.json: /analyses/2: \"survivability\" is also /analyses/0 (each analysis once)"),
+            std::string::npos) << e;
+}
+
 TEST(Problem, TwoObjectivesNeedPagmoAndAPopulationInFours) {
   nlohmann::json doc = minimal();
   doc["objectives"].push_back({{"minimize", "survivability.tether_mass_kg"}});

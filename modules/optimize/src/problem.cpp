@@ -222,8 +222,10 @@ Problem parse_problem(const nlohmann::json& doc, const std::string& file) {
     p.file = file;
     if (t.string("schema", Doc{"the file's format: \"dtes-optimize/1\""}) != kSchema)
       throw InputError::at_pointer("/schema", fmt::format("expected \"{}\"", kSchema));
-    p.mission_file = (std::filesystem::path(file).parent_path() / t.string("mission", Doc{"the mission file, relative to this one"}))
-                         .string();
+    const std::string mission = t.string("mission", Doc{"the mission file, relative to this one"});
+    if (mission.empty())  // it named the directory, and the reader said "input file name is empty", of no file
+      throw InputError::at_pointer("/mission", "expected a mission file name, got \"\"");
+    p.mission_file = (std::filesystem::path(file).parent_path() / mission).string();
     p.description = t.string_or("description", "", Doc{"free text"});
     if (t.has("set")) p.set = t.string_array("set", 0, Doc{"overrides applied to the mission first (as `--set`; `null` removes a "
                                                           "field)"});
@@ -231,6 +233,11 @@ Problem parse_problem(const nlohmann::json& doc, const std::string& file) {
                                                                      "objectives and constraints need: it is the cost of "
                                                                      "every evaluation)", "every analysis the mission "
                                                                      "describes"});
+    for (std::size_t a = 0; a < p.analyses.size(); ++a)  // as --analyses refuses "debris,debris"
+      for (std::size_t b = 0; b < a; ++b)
+        if (p.analyses[a] == p.analyses[b])
+          throw InputError::at_pointer(fmt::format("/analyses/{}", a),
+                                       fmt::format("\"{}\" is also /analyses/{} (each analysis once)", p.analyses[a], b));
     p.variables = parse_list<Variable>(t, "variables", 1, 50, parse_variable,
                                        Doc{"the design variables (1 to 50)", "", "an array of objects"});
     for (std::size_t a = 0; a < p.variables.size(); ++a)
