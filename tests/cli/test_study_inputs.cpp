@@ -343,3 +343,13 @@ TEST(Sweep, ARepeatedColumnAndAnAxisIntoAMissingSectionAreNamed) {
                  "--vary /survivability/target: sweep point 0: the mission has no section /survivability", "--set /");
   EXPECT_FALSE(fs::exists(out));
 }
+
+// An empty "mission" named the trade file's own directory and was said as "input file name is empty", with neither
+// the trade file nor the key (an adversarial pass); optimize's /mission said the same.
+TEST(Sweep, ATradeFilesEmptyMissionIsSaidAtItsKey) {
+  const auto d = temp_dir("empty_mission");
+  expect_refusal(dtes_run({"sweep", trade_file(d, {{"mission", ""}, {"vary", {"/tether/knots=[1,2]"}}}).string(),
+                           "--quiet", "--out", (d / "s.csv").string()}),
+                 (d / "t.json").string() + ": /mission: expected a mission file name, got \"\"");
+  EXPECT_FALSE(fs::exists(d / "s.csv"));
+}
