@@ -219,3 +219,19 @@ TEST(DensityCommand, QuotedCellsAreReadAndWrittenAsCsv) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("after.csv:2: text after a quoted cell's closing quote"), std::string::npos) << r.err;
 }
+
+// The f107 model's flux is each point's F10.7a: --set f107_sfu=100 was replaced by it without a word (exit 0), and
+// --set solar_cycle=true was refused as "--set f107_sfu: give exactly one of ...", an option the user never gave.
+TEST(DensityCommand, AFluxSourceSetForTheF107ModelIsRefusedByItsKey) {
+  const auto dir = dtes::test::fresh_temp_dir("density", "f107_set");
+  const std::string points = write(dir / "p.csv", "altitude_km,f107a_sfu\n400,150\n");
+  for (const std::string key : {"f107_sfu=100", "solar_cycle=true", "space_weather_file=\"sw.csv\""}) {
+    const auto r = dtes_run({"density", "--model", "f107", "--points", points, "--set", key});
+    EXPECT_EQ(r.code, 2) << key;
+    const std::string name = key.substr(0, key.find('='));
+    EXPECT_NE(r.err.find("dtes density: --set " + name + ": the f107 model takes each point's F10.7a"),
+              std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+  EXPECT_EQ(dtes_run({"density", "--model", "f107", "--points", points}).code, 0);
+}

@@ -243,7 +243,13 @@ AtmosphereSpec density_spec(const DensityOptions& o) {
                        "and space weather)");
     return {Nrlmsise00Spec{}, shipped_atmosphere_tables()};
   }
-  if (f107_model(o) && !a.contains("f107_sfu")) a["f107_sfu"] = 140;  // replaced at each point by its F10.7a
+  // The F10.7 table's flux is each point's F10.7a: a flux source given by --set was replaced without a word
+  // (f107_sfu) or refused as the placeholder's ("--set f107_sfu: give exactly one of ..." for solar_cycle).
+  for (const char* key : {"f107_sfu", "solar_cycle", "space_weather_file"})
+    if (f107_model(o) && a.contains(key))
+      throw InputError(fmt::format("dtes density: --set {}: the f107 model takes each point's F10.7a (its f107a_sfu "
+                                   "column, or the --space-weather file's value at its date), not {}", key, key));
+  if (f107_model(o)) a["f107_sfu"] = 140;  // a placeholder, replaced at each point by its F10.7a
   Common common;  // no orbit: Harris-Priester's exponent is the option's, its bulge geometry the point's
   JsonObject reader(a, "");
   try {
