@@ -1,6 +1,7 @@
 // Per-command argument parsing (CLI11): each command takes only its own options, an option it does not take is a
 // usage error naming that option (exit code 2, nothing run or written), and every command has its own --help.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <algorithm>
@@ -199,4 +200,22 @@ TEST(CliCommands, ThreadsStillWorks) {
   EXPECT_EQ(dtes_run({"validate", kBaseline, "--threads", "1", "--quiet"}).code, 0);
   // The count travels in the run context, not through the process environment (issue #10: no hidden globals).
   EXPECT_EQ(std::getenv("DTES_THREADS"), nullptr);
+}
+
+// Stability maps asked for on a mission with no /deployment/stability section (so validation had not checked the
+// law's kind for them) and a closed-loop law: refused mid-run as "/deployment/law/kind: ..." with no mission file
+// named (an adversarial pass). Now said with the file, as validation says it, for the command and the report alike.
+TEST(CliCommands, StabilityOfAClosedLoopLawNamesTheMissionFile) {
+  const std::string seds2 = kSource + "/mission_configs/seds2.json";
+  const fs::path out = fs::temp_directory_path() / ("dtes_stability_closed_loop_" + std::to_string(::getpid()));
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"stability", seds2},
+        std::vector<std::string>{"report", seds2, "--only", "stability", "--out", out.string(), "--quiet"}}) {
+    const auto r = dtes_run(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("seds2.json: /deployment/law/kind: the stability maps (/deployment/stability) vary the exit "
+                         "velocity and brake length of a \"constant_then_brake\" law, this mission has \"a "
+                         "closed-loop law\""), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
 }

@@ -153,6 +153,14 @@ AnalysisDescriptor stability_descriptor() {
   d.needs = [](const Mission&) { return std::vector<Analysis>{}; };
   d.run = [](const Mission& m, const RunContext& ctx, Results& r) {
     require_section(m.deployment.has_value(), m, "/deployment");
+    // The maps' own checks (the law's kind, the horizon's records), which validation makes only when the mission has
+    // a /deployment/stability section: asked for without one (dtes stability, report --only stability), a
+    // closed-loop law was refused mid-run as "/deployment/law/kind: ..." without the mission file.
+    try {
+      deployment::check_run_bounds(*m.deployment, m.common, true);
+    } catch (const InputError& e) {
+      throw e.in_source(m.source);
+    }
     r.stability = deployment::run_stability(*m.deployment, m.common, ctx);
   };
   d.has_result = [](const Results& r) { return r.stability.has_value(); };
