@@ -219,3 +219,14 @@ TEST(CliCommands, StabilityOfAClosedLoopLawNamesTheMissionFile) {
   }
   EXPECT_FALSE(fs::exists(out));
 }
+
+// A bad --only or --analyses list was said without its option ("dtes: unknown analysis \" survivability\" ...");
+// the message now starts with the option, as every other usage error does.
+TEST(CliCommands, AnUnknownOrRepeatedAnalysisNamesItsOption) {
+  expect_usage_error(dtes_run({"report", kBaseline, "--only", "debris, survivability"}),
+                     "--only: unknown analysis \" survivability\" (expected deployment");
+  expect_usage_error(dtes_run({"report", kBaseline, "--only", "debris,debris"}),
+                     "--only: analysis \"debris\" is named twice in \"debris,debris\"");
+  expect_usage_error(dtes_run({"sweep", kBaseline, "--vary", "/tether/knots=[1,2]", "--analyses", "debri"}),
+                     "--analyses: unknown analysis \"debri\"");
+}

@@ -56,15 +56,16 @@ unsigned parse_threads(const std::string& v) {
 
 namespace app {
 
-std::vector<Analysis> analysis_list(const std::string& csv) {
+std::vector<Analysis> analysis_list(const std::string& csv, const std::string& option) {
   std::vector<Analysis> out;
   // "" is one empty (unknown) name, as "a,,b" has one.
   for (const std::string& name : csv.empty() ? std::vector<std::string>{""} : detail::split_fields(csv, ',')) {
     const auto a = analysis_from_name(name);
-    if (!a) throw UsageError(fmt::format("unknown analysis \"{}\" (expected {})", name, analysis_names()));
+    if (!a) throw UsageError(fmt::format("{}: unknown analysis \"{}\" (expected {})", option, name, analysis_names()));
     // Named twice is a slip (each analysis runs once): said, as a --vary axis or a list value given twice is.
     if (std::find(out.begin(), out.end(), *a) != out.end())
-      throw UsageError(fmt::format("analysis \"{}\" is named twice in \"{}\" (each analysis once)", name, csv));
+      throw UsageError(fmt::format("{}: analysis \"{}\" is named twice in \"{}\" (each analysis once)", option, name,
+                                   csv));
     out.push_back(*a);
   }
   return out;
@@ -135,7 +136,8 @@ int single_analysis(const Options& o, const AnalysisDescriptor& d, std::ostream&
 int command_report(const Options& o, std::ostream& out) {
   const std::string& file = mission_file(o);
   const Mission m = load_mission(file, o.sets);
-  std::vector<Analysis> which = o.only ? analysis_list(*o.only) : available_analyses(m);
+  std::vector<Analysis> which =
+      o.only ? analysis_list(*o.only, "--only") : available_analyses(m);
   const std::filesystem::path dir = o.out ? std::filesystem::path(*o.out) : std::filesystem::path("reports") / stem_of(file);
   io::check_outputs_distinct({{"the report directory", dir, true}}, {{"the mission", file}});
   const Results r = run_analyses(m, which, o.context);

@@ -49,7 +49,8 @@ bool is_command(const std::string& name);
 // Shared by the commands (app.cpp): the analyses of an --only / --analyses list; a file's name without directory and
 // extension; what a report directory may hold for it to be replaced as a whole (so `--out ~` never wipes a home
 // directory).
-std::vector<Analysis> analysis_list(const std::string& csv);
+// `option` ("--only", "--analyses") names the list in its errors.
+std::vector<Analysis> analysis_list(const std::string& csv, const std::string& option);
 std::string stem_of(const std::string& file);
 extern const std::vector<std::string> kReportExtensions;
 

@@ -256,7 +256,7 @@ PreparedSweep prepare_sweep(const Options& o) {
   check_design_has_samples(s, spec.dispersion, o.summary.has_value());
   check_given_once(s, spec);
   check_trade_names(s);
-  if (s.analyses) spec.analyses = analysis_list(*s.analyses);
+  if (s.analyses) spec.analyses = analysis_list(*s.analyses, "--analyses");
   spec.columns = s.columns;
   if (s.columns_from_trade) spec.columns_file = s.trade_file;
   if (o.shard) parse_shard(*o.shard, spec);
