@@ -155,12 +155,11 @@ class Mission:
         return f"dtes.Mission({self.name!r}, source={self.source!r}, analyses={self.analyses})"
 
 
-def _core_of(mission):
-    """The C++ mission of a sweep's or dispersion's `mission` argument (a str or None failed on its ._core)."""
+def _require_mission(mission):
+    """A sweep's or dispersion's `mission` argument is a Mission (a str or None failed on its ._core)."""
     if not isinstance(mission, Mission):
         raise TypeError(f"mission: expected a dtes.Mission (Mission.load(path) or Mission.from_dict(d)), got "
                         f"{type(mission).__name__}")
-    return mission._core
 
 
 def _set_not_swept(overrides, **inputs):
@@ -209,11 +208,11 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_
     varies = _arguments.varies(vary, required=True)
     names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
-    _core_of(mission)
+    _require_mission(mission)
     _set_not_swept(set, vary=vary)
     if set:
         mission = mission.with_set(set)
-    header, rows = _dtes._sweep(_core_of(mission), varies, names, kept, n_threads, hours)
+    header, rows = _dtes._sweep(mission._core, varies, names, kept, n_threads, hours)
     return _records(header, rows, as_array, as_table)
 
 
@@ -237,11 +236,11 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
     names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
     success_text = _dtes._json_text(success, "success") if success is not None else ""
-    _core_of(mission)
+    _require_mission(mission)
     _set_not_swept(set, vary=vary, sample=sample)
     if set:
         mission = mission.with_set(set)
-    header, rows, summary = _dtes._dispersion(_core_of(mission), varies, specs, n, s, design, success_text, names, kept,
+    header, rows, summary = _dtes._dispersion(mission._core, varies, specs, n, s, design, success_text, names, kept,
                                               n_threads, hours)
     return _records(header, rows, as_array, as_table), json.loads(summary)
 

@@ -32,7 +32,8 @@ using namespace dtes::lifetime;
 const char* const kShippedSpaceWeather = "lifetime/space_weather/SW-All.csv";
 
 struct DensityOptions {
-  std::string model, points, level, space_weather, out;
+  std::string model, points, level, space_weather;
+  std::optional<std::string> out;  // none: standard output ("" is refused as a name left empty)
   std::optional<double> hp_exponent;  // Montenbruck & Gill §3.5.2: 2 (default) for low inclinations, up to 6 for polar
   std::optional<double> ref_altitude_km, ref_density, scale_height_km;
   std::vector<std::string> set;  // KEY=VALUE: any key of the kind (/lifetime/atmosphere)
@@ -206,12 +207,6 @@ void add_density_options(CLI::App& app, DensityOptions& o) {
   app.add_option("-o,--out", o.out, "Write the CSV to FILE (atomically; default: standard output).")->type_name("FILE");
 }
 
-// `--out ""` is a name left empty (a shell variable unset), not standard output: it printed the CSV unsaid.
-void check_out_named(const CLI::App& app, const DensityOptions& o) {
-  if (app.get_option("--out")->count() > 0 && o.out.empty())
-    throw InputError("--out: the name is empty (expected a path)");
-}
-
 // The options as the mission's /lifetime/atmosphere object, read by the mission's parser (errors name the key under
 // "dtes density"): the F10.7 and NRLMSISE-00 models take their space weather from each point instead.
 AtmosphereSpec density_spec(const DensityOptions& o) {
@@ -361,7 +356,6 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
   app.get_formatter()->column_width(30);
   add_density_options(app, o);
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
-  check_out_named(app, o);
   checked_model(o);
   const bool msis = msis_model(o);
   const bool uses_weather = msis || f107_model(o);
@@ -398,7 +392,9 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
 
   const bool add_weather = sw.has_value();
   const std::vector<std::string> header = output_header(t, weather_columns, add_weather, msis);
-  if (!o.out.empty()) io::check_outputs_distinct({{"--out", o.out}});  // not onto --points or --space-weather
+  // Not onto --points or --space-weather; `--out ""` (a name left empty, a shell variable unset) is refused there,
+  // not taken as standard output.
+  if (o.out) io::check_outputs_distinct({{"--out", *o.out}});
   std::string csv;
   auto write_line = [&csv](const std::vector<std::string>& cells) {
     for (std::size_t c = 0; c < cells.size(); ++c) csv += (c ? "," : "") + csv_cell(cells[c]);
@@ -446,8 +442,8 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
     if (msis) cells.insert(cells.end(), {cell(mass_density), cell(temperature), cell(exospheric)});
     write_line(cells);
   }
-  if (o.out.empty()) out << csv;
-  else io::write_file_atomic(o.out, csv);
+  if (!o.out) out << csv;
+  else io::write_file_atomic(*o.out, csv);
   return 0;
 }
 

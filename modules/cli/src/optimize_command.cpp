@@ -80,7 +80,8 @@ void write_optimization(const Optimization& o, const std::filesystem::path& dir,
 }
 
 int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  std::string file, out_dir, threads;
+  std::string file, threads;
+  std::optional<std::string> out_dir;  // none: optimize/STEM
   bool quiet = false;
   CLI::App app("Design optimization (MODEL.md §17): the design variables of an optimization file (dtes-optimize/1) "
                "searched by NLopt (one objective) or pagmo2 NSGA-II / MOEA/D (two), each design run as a sweep point. "
@@ -89,8 +90,7 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   app.set_help_flag("-h,--help", "Print this command's options and exit.");
   app.get_formatter()->column_width(26);
   app.add_option("OPTIMIZATION", file, "The optimization file (dtes-optimize/1 JSON).")->required()->type_name("");
-  const CLI::Option* out_option =
-      app.add_option("-o,--out", out_dir, "Output directory (default optimize/STEM).")->type_name("DIR");
+  app.add_option("-o,--out", out_dir, "Output directory (default optimize/STEM).")->type_name("DIR");
   app.add_option("--threads", threads, "Worker threads (default: all cores, or $DTES_THREADS).")->type_name("N");
   app.add_flag("-q,--quiet", quiet, "No progress or summary on stderr.");
   double max_hours = 24;
@@ -99,8 +99,6 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
       ->type_name("H")
       ->check(detail::max_hours_check());
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;
-  if (out_option->count() > 0 && out_dir.empty())  // it was the default directory, unsaid
-    throw InputError("--out: the name is empty (expected a path)");
   RunContext ctx;
   ctx.quiet = quiet;
   ctx.run_limit_s = max_hours * 3600;
@@ -111,7 +109,9 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   }
   Progress::set_quiet(quiet);
   const std::string stem = std::filesystem::path(file).stem().string();
-  const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path("optimize") / stem : std::filesystem::path(out_dir);
+  // `--out ""` (a name left empty) is not the default directory: check_outputs_distinct refuses it below.
+  const std::filesystem::path dir =
+      out_dir ? std::filesystem::path(*out_dir) : std::filesystem::path("optimize") / stem;
   check_report_stem(stem, file);  // before any design runs
   // A bar with elapsed time and ETA on a terminal, a line every ~10 s in a log (dtes/progress.hpp), against the
   // budget (a solver that converges first ends it early); parallel starts report at once, hence the lock.

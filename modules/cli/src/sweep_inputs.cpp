@@ -10,6 +10,7 @@
 #include "dtes/input_wording.hpp"
 #include "dtes/io.hpp"
 #include "dtes/json_reader.hpp"
+#include "dtes/study_mission.hpp"
 #include "sweep_grid.hpp"
 
 namespace dtes::cli {
@@ -36,10 +37,7 @@ std::optional<TradeStudy> read_trade_study(const nlohmann::json& doc, const std:
     JsonObject t(doc, "");
     TradeStudy ts;
     t.string("schema", Doc{"the file's format: \"dtes-sweep/1\""});
-    const std::string mission = t.string("mission", Doc{"the mission file, relative to this one"});
-    if (mission.empty())  // it named the trade file's directory, said as "input file name is empty", of no file
-      throw InputError::at_pointer("/mission", "expected a mission file name, got \"\"");
-    ts.mission_file = (std::filesystem::path(file).parent_path() / mission).string();
+    ts.mission_file = study_mission_file(t, file);
     const Doc vary{"grid axes, each \"/json/pointer=FROM:TO:N\" (log:FROM:TO:N geometric) or \"/pointer=a,b,c\"",
                    "required unless `sample` is given"};
     // An empty list is no grid: said as such (the reader's "at least 1 strings, got an array" did not say why).

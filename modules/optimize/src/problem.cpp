@@ -10,6 +10,7 @@
 #include "dtes/error.hpp"
 #include "dtes/json_reader.hpp"
 #include "dtes/renamed_results.hpp"
+#include "dtes/study_mission.hpp"
 
 namespace dtes::optimize {
 
@@ -222,10 +223,7 @@ Problem parse_problem(const nlohmann::json& doc, const std::string& file) {
     p.file = file;
     if (t.string("schema", Doc{"the file's format: \"dtes-optimize/1\""}) != kSchema)
       throw InputError::at_pointer("/schema", fmt::format("expected \"{}\"", kSchema));
-    const std::string mission = t.string("mission", Doc{"the mission file, relative to this one"});
-    if (mission.empty())  // it named the directory, and the reader said "input file name is empty", of no file
-      throw InputError::at_pointer("/mission", "expected a mission file name, got \"\"");
-    p.mission_file = (std::filesystem::path(file).parent_path() / mission).string();
+    p.mission_file = study_mission_file(t, file);
     p.description = t.string_or("description", "", Doc{"free text"});
     if (t.has("set")) p.set = t.string_array("set", 0, Doc{"overrides applied to the mission first (as `--set`; `null` removes a "
                                                           "field)"});
