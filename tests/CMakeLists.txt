@@ -5,6 +5,16 @@
 include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)  # shared test helpers (dtes_test.hpp)
 # Tests find mission_configs/ and their data through dtes::test::source_path().
 add_compile_definitions(DTES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(DTES_BUILD_BENCHMARKS)
+  add_subdirectory(bench)  # before the -O1 below: a benchmark's own loop is compiled as the libraries are
+endif()
+# The tests' own code is set-up and assertions: GCC compiles it at -O1 in Release, which takes a third less time than
+# -O3 (the optimizer was 60 % of a test file's compile time; BENCHMARKS.md "CI time"). The libraries and programs
+# under test keep -O3, and the results are the same bits at either level: without -ffast-math or an -march that
+# brings FMA, GCC changes no floating-point result between optimization levels.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options($<$<CONFIG:Release>:-O1>)
+endif()
 add_subdirectory(core)
 foreach(m IN LISTS DTES_MODULES)  # the top CMakeLists.txt finds the modules
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
@@ -12,9 +22,6 @@ foreach(m IN LISTS DTES_MODULES)  # the top CMakeLists.txt finds the modules
   endif()
 endforeach()
 add_subdirectory(validation)
-if(DTES_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
-endif()
 add_subdirectory(install)
 if(DTES_FUZZ AND TARGET dtes_cli)
   add_subdirectory(fuzz)
