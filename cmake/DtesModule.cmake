@@ -15,8 +15,16 @@ endfunction()
 # dtes_compile_checks(TARGET): the project's own warnings made errors on TARGET (every dtes library and program; not
 # third-party code): a switch on an enum that misses an enumerator (-Wswitch, issue #23 item 3), so a kind added to an
 # enum cannot be silently unhandled.
+# With DTES_FUZZ (clang), every dtes library also carries libFuzzer's coverage instrumentation
+# (-fsanitize=fuzzer-no-link), so the fuzz targets are guided by the coverage of the code they test, not only of their
+# harness. The programs and tests linking those libraries need nothing more: the sanitizer runtime defines the
+# coverage callbacks. One tree (build-fuzz/) then serves both the sanitized suite and the fuzzers.
 function(dtes_compile_checks target)
   target_compile_options(${target} PRIVATE -Werror=switch)
+  get_target_property(type ${target} TYPE)
+  if(DTES_FUZZ AND type STREQUAL "STATIC_LIBRARY")
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 # dtes_module_data(MODULE DIR): the module's shipped tables. io::data_file("MODULE/NAME") finds them in the
