@@ -9,6 +9,7 @@ add_library(dtes_core
   src/geodesy.cpp
   src/io.cpp
   src/io_output.cpp
+  src/io_report_directory.cpp
   src/io_inputs.cpp
   src/io_cleanup.cpp
   src/cancel.cpp

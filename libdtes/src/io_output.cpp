@@ -23,17 +23,16 @@
 #include "dtes/io.hpp"
 #include "dtes/io_error.hpp"
 #include "io_cleanup.hpp"
+#include "io_output_shared.hpp"
 
 namespace dtes::io {
-namespace {
 
 namespace fs = std::filesystem;
-constexpr int kMaxSymlinkHops = 40;          // as the kernel's ELOOP limit
-constexpr std::size_t kMaxNameStemBytes = 200;  // room for ".NAME.XXXXXXXXXXXXXXXX.tmp" within NAME_MAX (255)
-constexpr std::size_t kMaxReportEntries = 10000;
+
+namespace detail {
 
 // The device failed a sound request (exit code 3); anything else is the user's choice of path (exit code 2).
-bool is_device_failure(int err) { return err == ENOSPC || err == EDQUOT || err == EIO || err == EFBIG; }
+static bool is_device_failure(int err) { return err == ENOSPC || err == EDQUOT || err == EIO || err == EFBIG; }
 
 [[noreturn]] void fail(int err, const fs::path& file, std::string_view what) {
   const std::string msg = fmt::format("{}: {}: {}", file.string(), what, std::strerror(err));
@@ -42,6 +41,26 @@ bool is_device_failure(int err) { return err == ENOSPC || err == EDQUOT || err =
 }
 
 fs::path dir_of(const fs::path& p) { return p.has_parent_path() ? p.parent_path() : fs::path("."); }
+
+fs::path follow_link(const fs::path& link, const fs::path& requested) {
+  std::error_code ec;
+  const fs::path to = fs::read_symlink(link, ec);
+  if (ec) fail(ec.value(), requested, "cannot follow the symbolic link");
+  return to.is_absolute() ? to : dir_of(link) / to;
+}
+
+std::string without_trailing_slashes(std::string s) {
+  while (s.size() > 1 && s.back() == '/') s.pop_back();
+  return s;
+}
+
+}  // namespace detail
+
+using namespace detail;
+
+namespace {
+
+constexpr std::size_t kMaxNameStemBytes = 200;  // room for ".NAME.XXXXXXXXXXXXXXXX.tmp" within NAME_MAX (255)
 
 // /proc/self/fd/N and friends are "magic" links: opening them reaches the open file, renaming over them is
 // impossible, and their text ("pipe:[123]") is no path.
@@ -81,13 +100,6 @@ void fsync_directory(const fs::path& dir) {  // makes the rename durable; best e
   if (fd < 0) return;
   ::fsync(fd);
   ::close(fd);
-}
-
-fs::path follow_link(const fs::path& link, const fs::path& requested) {
-  std::error_code ec;
-  const fs::path to = fs::read_symlink(link, ec);
-  if (ec) fail(ec.value(), requested, "cannot follow the symbolic link");
-  return to.is_absolute() ? to : dir_of(link) / to;
 }
 
 struct OutputTarget {
@@ -147,63 +159,6 @@ void remove_all_quietly(const fs::path& p) noexcept {
   fs::remove_all(p, ec);
 }
 
-// Our own leftovers of an interrupted write (".NAME.XXXX.tmp") may be replaced with the report they belong to.
-bool is_leftover_temporary(const fs::path& file) {
-  const std::string n = file.filename().string();
-  return n.size() > 5 && n[0] == '.' && n.ends_with(".tmp");
-}
-
-// What a report directory holds: the report's own files NAME.ext (one stem per .md, e.g. m.md, m.txt,
-// m.summary.json), the command's own names beside them (manifest.json, optimize's best.json …) and its own
-// subdirectories (figures/ …), one level deep. A file with a report extension is not enough: notes.txt or a
-// sub/other.json of the user's would go with the old report.
-std::string first_stem(const fs::path& file) {
-  const std::string n = file.filename().string();
-  return n.substr(0, n.find('.'));
-}
-
-void check_replaceable(const fs::path& dir, const std::vector<std::string>& extensions,
-                       const std::vector<std::string>& own_names, const fs::path& requested) {
-  auto refuse = [&](const fs::path& entry, const char* why) {
-    throw InputError(fmt::format("{}: exists and holds {}, {} (a report replaces the whole directory); move it away "
-                                 "or name another directory",
-                                 requested.string(), entry.lexically_relative(dir).string(), why));
-  };
-  // An own name matches by its stem: "grid.csv" (the sweep's --out) owns grid.csv and grid.summary.json.
-  auto own = [&](const std::string& name) {
-    return std::any_of(own_names.begin(), own_names.end(), [&](const std::string& n) { return first_stem(n) == name; });
-  };
-  std::error_code ec;
-  std::vector<std::string> report_stems;
-  std::vector<fs::path> top_files;
-  std::size_t entries = 0;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
-    if (++entries > kMaxReportEntries)
-      throw InputError(fmt::format("{}: holds more than {} files, which is not a report; name another directory",
-                                   requested.string(), kMaxReportEntries));
-    const fs::file_status st = it->symlink_status(ec);
-    if (ec) break;
-    if (is_leftover_temporary(it->path())) continue;
-    if (fs::is_directory(st)) {
-      if (it.depth() > 0 || !own(it->path().filename().string())) refuse(it->path(), "which is not a report's subdirectory");
-      continue;
-    }
-    const std::string ext = it->path().extension().string();
-    if (!fs::is_regular_file(st) || std::find(extensions.begin(), extensions.end(), ext) == extensions.end())
-      refuse(it->path(), "which is not a report file");
-    if (it.depth() > 0) continue;
-    top_files.push_back(it->path());
-    if (ext == ".md") report_stems.push_back(first_stem(it->path()));
-  }
-  if (ec) fail(ec.value(), requested, "cannot list the directory");
-  for (const fs::path& f : top_files) {
-    const std::string stem = first_stem(f);
-    if (!own(stem) && std::find(report_stems.begin(), report_stems.end(), stem) == report_stems.end())
-      refuse(f, report_stems.empty() ? "and no report (no .md file)" : "which is not one of the report's files");
-  }
-}
-
 // ".NAME.staging-PID-HEX" directories of processes that no longer exist (killed by SIGKILL, or by a signal whose
 // handler could not run): removed before a new report is staged beside them. A live process's stage is left alone.
 void reclaim_stale_stages(const fs::path& dir, const std::string& stem) {
@@ -250,11 +205,6 @@ void remove_created_parents(std::vector<CreatedDirectory>& created) noexcept {
 void keep_created_parents(std::vector<CreatedDirectory>& created) noexcept {
   for (const CreatedDirectory& d : created) cleanup::release(d.slot);
   created.clear();
-}
-
-std::string without_trailing_slashes(std::string s) {
-  while (s.size() > 1 && s.back() == '/') s.pop_back();
-  return s;
 }
 
 }  // namespace
@@ -360,38 +310,8 @@ void create_directories(const fs::path& dir) {
 StagedDirectory::StagedDirectory(const fs::path& target, std::vector<std::string> replaceable_extensions,
                                  std::vector<std::string> own_names)
     : requested_(without_trailing_slashes(target.string())) {
-  if (requested_.empty()) throw InputError("output directory name is empty");
-  fs::path p = requested_;
-  bool exists = false;
-  struct stat st {};
-  for (int hop = 0;; ++hop) {  // a symlink to a report directory is kept; the directory it names is replaced
-    if (::lstat(p.c_str(), &st) != 0) {
-      const int err = errno;
-      if (err != ENOENT) fail(err, requested_, "cannot use as the report directory");
-      break;
-    }
-    if (!S_ISLNK(st.st_mode)) {
-      exists = true;
-      if (!S_ISDIR(st.st_mode))
-        throw InputError(fmt::format("{}: exists and is not a directory", requested_.string()));
-      break;
-    }
-    if (hop >= kMaxSymlinkHops) fail(ELOOP, requested_, "cannot use as the report directory");
-    p = follow_link(p, requested_);
-  }
-  if (exists) {
-    std::error_code ec;
-    p = fs::canonical(p, ec);
-    if (ec) fail(ec.value(), requested_, "cannot use as the report directory");
-    const fs::path cwd = fs::canonical(fs::current_path());
-    const fs::path rel = cwd.lexically_relative(p);  // "." or "sub/dir" when the swap would pull the cwd away
-    if (p == p.root_path() || (!rel.empty() && *rel.begin() != ".."))
-      throw InputError(fmt::format("{}: is the current directory or contains it; a report replaces its whole "
-                                   "directory, so name one of its own",
-                                   requested_.string()));
-    if (!replaceable_extensions.empty()) check_replaceable(p, replaceable_extensions, own_names, requested_);
-  }
-  target_ = p;
+  const ReportTarget t = report_target(requested_, replaceable_extensions, own_names);
+  target_ = t.path;
   const fs::path dir = dir_of(target_);
   try {
     create_missing_parents(dir, created_parents_);
@@ -414,7 +334,7 @@ StagedDirectory::StagedDirectory(const fs::path& target, std::vector<std::string
       fail(err, requested_, fmt::format("cannot create a staging directory in {}", dir.string()));
     }
   }
-  if (exists) ::chmod(stage_.c_str(), st.st_mode & 07777);
+  if (t.exists) ::chmod(stage_.c_str(), t.mode & 07777);
 }
 
 fs::path StagedDirectory::staged(const fs::path& file) const {

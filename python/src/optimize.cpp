@@ -22,7 +22,10 @@ void bind_optimize(py::module_& m) {
       "_optimize",
       [](const py::object& problem, const std::string& file, const std::string& stem, unsigned threads,
          const std::string& out_dir, double max_hours) {
-        if (!out_dir.empty()) cli::check_report_stem(stem, file);  // before any design runs, as the command
+        if (!out_dir.empty()) {  // before any design runs, as the command
+          cli::check_report_stem(stem, file);
+          cli::check_output_directory(out_dir);
+        }
         const nlohmann::json doc = problem.is_none() ? read_json_file(file) : to_checked_json(problem, file);
         RunContext ctx;
         ctx.threads = threads;

@@ -147,3 +147,16 @@ def test_optimize_refuses_none_an_empty_out_and_a_report_over_its_own_outputs(ba
     assert e.value.source == str(f)
     assert not (tmp_path / "o").exists()
     assert dtes.optimize(f)["stop_reason"]  # without out= there is no report to clash
+
+
+def test_optimize_refuses_an_out_directory_that_is_not_a_report_before_any_design_runs(baseline_path, tmp_path):
+    # Refused only when the output was written, after every design ran; now before the first (whose result name,
+    # which no design gives, would be the error otherwise).
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "notes.txt").write_text("mine\n")
+    problem = knots_problem(baseline_path, algorithm="LN_SBPLX", max_evaluations=3)
+    problem["objectives"] = [{"maximize": "survivability.nosuch"}]
+    with pytest.raises(dtes.InputError) as e:
+        dtes.optimize(problem, out=tmp_path / "out")
+    assert str(e.value).startswith(f"{tmp_path / 'out'}: exists and holds notes.txt, and no report (no .md file)")
+    assert (tmp_path / "out" / "notes.txt").read_text() == "mine\n"

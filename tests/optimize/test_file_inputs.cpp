@@ -103,5 +103,27 @@ TEST(FileInputs, AnOutputDirectoryHoldingTheMissionIsRefusedBeforeItRuns) {
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "first.md"));
 }
 
+// --out DIR onto an existing directory that is not an earlier optimization's (notes of the user's) was refused only
+// when the output was written, after the whole run (hours of designs, then exit 2). Now refused before any design
+// runs: the objective below names a result no design gives, which the first design would say.
+TEST(FileInputs, AnOutputDirectoryThatIsNotAReportIsRefusedBeforeAnyDesignRuns) {
+  const auto dir = test::fresh_temp_dir("optimize", "not_a_report");
+  std::filesystem::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "notes.txt") << "mine\n";
+  nlohmann::json doc = knots_problem();
+  doc["objectives"] = {{{"maximize", "survivability.nosuch"}}};
+  const auto r = run(dir, "opt.json", doc);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "dtes: error: " + (dir / "out").string() + ": exists and holds notes.txt, and no report (no .md "
+                   "file) (a report replaces the whole directory); move it away or name another directory\n");
+  EXPECT_EQ(io::read_file((dir / "out" / "notes.txt").string()), "mine\n");
+  // A file where the directory would be is refused so too.
+  std::ofstream(dir / "file") << "x";
+  std::ofstream(dir / "opt.json") << doc.dump(2);
+  const auto f = test::dtes_run({"optimize", (dir / "opt.json").string(), "-o", (dir / "file").string(), "-q"});
+  EXPECT_EQ(f.code, 2) << f.err;
+  EXPECT_EQ(f.err, "dtes: error: " + (dir / "file").string() + ": exists and is not a directory\n");
+}
+
 }  // namespace
 }  // namespace dtes::cli

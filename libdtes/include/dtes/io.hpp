@@ -96,6 +96,11 @@ class StagedDirectory {
   bool committed_ = false;
   int slot_ = -1;
 };
+// What StagedDirectory(target, replaceable_extensions, own_names) would refuse, refused now (the same InputError)
+// and nothing created: for a command that runs long before it writes its report directory.
+void check_report_directory(const std::filesystem::path& target,
+                            const std::vector<std::string>& replaceable_extensions = {},
+                            const std::vector<std::string>& own_names = {"figures", "manifest"});
 
 // A scratch file in $TMPDIR (std::filesystem::temp_directory_path(): TMPDIR, else the system default), created
 // empty with a unique name "PREFIX.XXXXXX"; removed on destruction and on SIGINT/SIGTERM/SIGHUP. InputError if the

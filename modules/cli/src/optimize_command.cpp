@@ -19,8 +19,10 @@ namespace dtes::cli {
 
 namespace {
 
-// What an output directory may hold for it to be replaced as a whole (as `dtes report`).
+// What an output directory may hold for it to be replaced as a whole (as `dtes report`): a report's files and the
+// command's own names beside them.
 const std::vector<std::string> kOutputExtensions = {".md", ".txt", ".html", ".json", ".svg", ".csv"};
+const std::vector<std::string> kOwnNames = {"figures", "manifest", "pareto", "best", "evaluations", "optimization"};
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
   if (file.has_parent_path()) io::create_directories(file.parent_path());
@@ -42,11 +44,14 @@ void check_report_stem(const std::string& stem, const std::string& file) {
                                              "optimization file", name, what));
 }
 
+void check_output_directory(const std::filesystem::path& dir) {
+  io::check_report_directory(dir, kOutputExtensions, kOwnNames);
+}
+
 void write_optimization(const Optimization& o, const std::filesystem::path& dir, const std::string& stem) {
   check_report_stem(stem, o.problem.file);
   const optimize::Outcome& r = o.outcome;
-  io::StagedDirectory stage(dir, kOutputExtensions,
-                          {"figures", "manifest", "pareto", "best", "evaluations", "optimization"});
+  io::StagedDirectory stage(dir, kOutputExtensions, kOwnNames);
   const std::filesystem::path at = stage.path();
   write_text(at / "evaluations.csv", to_csv(o));
   nlohmann::json summary = optimize::to_json(o.problem, r);
@@ -113,6 +118,7 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   const std::filesystem::path dir =
       out_dir ? std::filesystem::path(*out_dir) : std::filesystem::path("optimize") / stem;
   check_report_stem(stem, file);  // before any design runs
+  if (!dir.empty()) check_output_directory(dir);  // an existing directory that is not one it may replace
   // A bar with elapsed time and ETA on a terminal, a line every ~10 s in a log (dtes/progress.hpp), against the
   // budget (a solver that converges first ends it early); parallel starts report at once, hence the lock.
   std::optional<Progress> bar;

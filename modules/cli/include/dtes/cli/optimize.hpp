@@ -39,6 +39,10 @@ std::string to_csv(const Optimization& o);
 // DIR/evaluations.csv, DIR/optimization.json, DIR/best.json (+ .results.json), DIR/pareto/design_K.json (two
 // objectives), DIR/STEM.md/.txt/.html/.json and figures/: all put in place together.
 void write_optimization(const Optimization& o, const std::filesystem::path& dir, const std::string& stem);
+// InputError when `dir` is a directory write_optimization would refuse to replace (it exists and holds anything but
+// an earlier optimization's files: a report's, best.json, evaluations.csv, pareto/ …; or it is not a directory):
+// called before any design runs, as write_optimization would refuse it only at the end.
+void check_output_directory(const std::filesystem::path& dir);
 // InputError when the report's STEM.json would be one of write_optimization's own files (best.json,
 // best.results.json, optimization.json): called before any design runs (and by write_optimization itself).
 void check_report_stem(const std::string& stem, const std::string& file);
