@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <mutex>
 
 #include "dtes/error.hpp"
@@ -17,6 +18,13 @@ namespace fs = std::filesystem;
 
 std::mutex g_inputs_mutex;  // sweeps parse their points' missions (and read tables) on every core
 std::vector<InputRead> g_inputs;
+std::vector<InputsReadDuring*> g_calls;  // the InputsReadDuring alive (under g_inputs_mutex)
+
+void add_once(std::vector<InputRead>& list, const InputRead& r) {
+  for (const auto& e : list)
+    if (e.file == r.file && e.fnv1a64 == r.fnv1a64) return;
+  list.push_back(r);
+}
 
 struct Identity {
   bool exists = false, regular = false, directory = false;
@@ -63,9 +71,23 @@ void record_input_read(const fs::path& path, std::uint64_t device, std::uint64_t
 
 void note_input_read(const InputRead& r) {
   std::lock_guard lock(g_inputs_mutex);
-  for (const auto& e : g_inputs)
-    if (e.file == r.file && e.fnv1a64 == r.fnv1a64) return;
-  g_inputs.push_back(r);
+  for (InputsReadDuring* call : g_calls) add_once(call->reads_, r);
+  add_once(g_inputs, r);
+}
+
+InputsReadDuring::InputsReadDuring() {
+  std::lock_guard lock(g_inputs_mutex);
+  g_calls.push_back(this);
+}
+
+InputsReadDuring::~InputsReadDuring() {
+  std::lock_guard lock(g_inputs_mutex);
+  g_calls.erase(std::find(g_calls.begin(), g_calls.end(), this));
+}
+
+std::vector<InputRead> InputsReadDuring::reads() const {
+  std::lock_guard lock(g_inputs_mutex);
+  return reads_;
 }
 
 std::optional<InputRead> last_read_of(const std::string& file) {
@@ -109,6 +131,11 @@ std::string describe_output(const fs::path& path) {
 }
 
 void check_outputs_distinct(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs) {
+  check_outputs_distinct(outputs, inputs, inputs_read());
+}
+
+void check_outputs_distinct(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs,
+                            const std::vector<InputRead>& reads) {
   struct Entry {
     NamedPath named;
     Identity id;
@@ -117,7 +144,7 @@ void check_outputs_distinct(const std::vector<NamedPath>& outputs, const std::ve
   auto entry = [](const NamedPath& n) { return Entry{n, identity_of(n.path), canonical_name(n.path)}; };
   std::vector<Entry> ins;
   for (const auto& n : inputs) ins.push_back(entry(n));
-  for (const auto& r : inputs_read()) {
+  for (const auto& r : reads) {
     Entry e = entry({"an input the run read", r.file});
     if (r.regular) e.id = {true, true, false, r.device, r.inode};  // the file as it was read
     ins.push_back(std::move(e));

@@ -6,6 +6,7 @@
 #include "bindings.hpp"
 #include "interrupt.hpp"
 #include "dtes/cli/optimize.hpp"
+#include "dtes/io.hpp"
 #include "dtes/json_reader.hpp"
 
 namespace py = pybind11;
@@ -26,13 +27,20 @@ void bind_optimize(py::module_& m) {
           cli::check_report_stem(stem, file);
           cli::check_output_directory(out_dir);
         }
+        // This call's inputs (the process's list holds every earlier call's and is never cleared here).
+        const io::InputsReadDuring inputs;
         const nlohmann::json doc = problem.is_none() ? read_json_file(file) : to_checked_json(problem, file);
         RunContext ctx;
         ctx.threads = threads;
         ctx.quiet = true;
         ctx.run_limit_s = max_hours * 3600;  // checked in [0, 1e6] by the Python layer, as --max-hours
+        // The directory is replaced whole: one holding an input (a mission that is an earlier run's best.json)
+        // would lose it, so it is refused once the inputs are read, before any design runs (as the command does).
+        const auto output_holds_no_input = [&] {
+          if (!out_dir.empty()) io::check_outputs_distinct({{"out", out_dir, true}}, {}, inputs.reads());
+        };
         const auto [summary, table] = run_interruptible([&] {
-          const cli::Optimization o = cli::run_optimization(doc, file, ctx);
+          const cli::Optimization o = cli::run_optimization(doc, file, ctx, {}, output_holds_no_input);
           if (!out_dir.empty()) cli::write_optimization(o, out_dir, stem);
           return std::make_pair(optimize::to_json(o.problem, o.outcome), o.table);
         });

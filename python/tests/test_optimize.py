@@ -160,3 +160,25 @@ def test_optimize_refuses_an_out_directory_that_is_not_a_report_before_any_desig
         dtes.optimize(problem, out=tmp_path / "out")
     assert str(e.value).startswith(f"{tmp_path / 'out'}: exists and holds notes.txt, and no report (no .md file)")
     assert (tmp_path / "out" / "notes.txt").read_text() == "mine\n"
+
+
+def test_optimize_refuses_an_out_directory_holding_one_of_its_inputs(baseline_path, tmp_path):
+    # `dtes optimize FILE --out DIR` refuses a DIR holding an input (an earlier run's best.json as the mission)
+    # before any design runs; Python had no such check (the process's list of files read, never cleared, is not one
+    # call's) and replaced the directory: with no feasible design, best.json was gone. Now refused from this call's
+    # own inputs, and only those.
+    out = tmp_path / "out"
+    dtes.optimize(knots_problem(baseline_path, algorithm="LN_SBPLX", max_evaluations=3), out=out)
+    best = out / "best.json"
+    before = best.read_bytes()
+    second = knots_problem(best, algorithm="LN_SBPLX", max_evaluations=3)
+    second["set"] = []
+    second["constraints"] = [{"result": "survivability.accumulating.mission_survival", "at_least": 2}]  # never met
+    with pytest.raises(dtes.InputError) as e:
+        dtes.optimize(second, out=out)
+    assert str(e.value) == (f"{out} (out): holds the input {best} (an input the run read); the report replaces its "
+                            f"whole directory (name another directory)")
+    assert best.read_bytes() == before and (out / "report.md").exists()
+    # A file an earlier call read (the process's list keeps it) is no input of this one: the directory is replaced.
+    dtes.Mission.load(best)
+    assert dtes.optimize(knots_problem(baseline_path, algorithm="LN_SBPLX", max_evaluations=3), out=out)["best"]

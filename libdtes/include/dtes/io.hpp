@@ -141,6 +141,21 @@ struct InputRead {
 };
 std::vector<InputRead> inputs_read();  // in order of first read; one entry per name and content
 void forget_inputs_read();             // a fresh list (each in-process run of the CLI starts with one)
+// The inputs read while it exists, on any thread (read_file, note_input_read), one entry per name and content as
+// inputs_read(), whatever the process's list already held: the inputs of one call in a process that makes many
+// calls and keeps one list (the Python module). Calls running at once on other threads add theirs too.
+class InputsReadDuring {
+ public:
+  InputsReadDuring();
+  InputsReadDuring(const InputsReadDuring&) = delete;
+  InputsReadDuring& operator=(const InputsReadDuring&) = delete;
+  ~InputsReadDuring();
+  std::vector<InputRead> reads() const;
+
+ private:
+  friend void note_input_read(const InputRead& read);
+  std::vector<InputRead> reads_;  // under the inputs' lock
+};
 // For caches of parsed files: the record of the latest read of `file` (to keep with the parsed value), and the same
 // record noted again when the cached value is used instead of reading the file (so a run's list is whole).
 std::optional<InputRead> last_read_of(const std::string& file);
@@ -156,8 +171,11 @@ struct NamedPath {
 // Refuses (InputError naming both) before anything is computed: an output that is an input (the same file by
 // st_dev/st_ino, through any symlink or hard link) or holds one inside it (a report directory), and two outputs
 // that are one file (by identity when it exists, by canonical name when it does not). Devices, FIFOs and /proc fd
-// links (/dev/null, /dev/stdout) may repeat. `inputs` adds to inputs_read().
+// links (/dev/null, /dev/stdout) may repeat. `inputs` adds to inputs_read(), or to `reads` (one call's,
+// InputsReadDuring) given instead of the process's list.
 void check_outputs_distinct(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs = {});
+void check_outputs_distinct(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs,
+                            const std::vector<InputRead>& reads);
 // Where an output lands: the final target of a symbolic link (as write_file_atomic replaces it), else `path`.
 std::filesystem::path output_target(const std::filesystem::path& path);
 // Physical memory of the machine in bytes (sysconf), 0 if unknown: the bound of work that holds its data in memory.
