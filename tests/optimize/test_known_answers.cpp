@@ -139,6 +139,23 @@ TEST(KnownAnswer, FrontOfFewestKnotsAgainstSurvival) {
   ASSERT_TRUE(r.chosen);
 }
 
+// modules/optimize/README.md said MOEA/D refuses integer variables; it runs them, every design rounded to a whole
+// count before it runs (the README now says so; a documentation fix, pinned here).
+TEST(KnownAnswer, MoeadRunsIntegerVariablesRounded) {
+  const Optimization o = run(problem(
+      kKnots, {{{"minimize", "survivability.inputs.knots"}}, {{"maximize", "survivability.accumulating.mission_survival"}}},
+      {{"algorithm", "moead"}, {"population", 24}, {"generations", 3}, {"seed", 1}}));
+  ASSERT_GT(o.outcome.evaluations.size(), 24u);
+  for (const Evaluation& e : o.outcome.evaluations) {
+    EXPECT_EQ(knots_of(o, e.index), std::round(knots_of(o, e.index))) << e.index;
+    EXPECT_EQ(e.results["survivability"]["inputs"]["knots"].get<double>(), knots_of(o, e.index)) << e.index;
+  }
+  ASSERT_FALSE(o.outcome.pareto.empty());
+  EXPECT_NE(o.outcome.solver_description.find("MOEA/D"), std::string::npos) << o.outcome.solver_description;
+  EXPECT_NE(o.outcome.solver_description.find("1 integer/choice variable in pagmo's integer part"), std::string::npos)
+      << o.outcome.solver_description;
+}
+
 TEST(KnownAnswer, SameSeedSameResultForAnyThreadCount) {
   const nlohmann::json doc = problem(
       kKnots, {{{"minimize", "survivability.inputs.knots"}}, {{"maximize", "survivability.accumulating.mission_survival"}}},

@@ -123,7 +123,8 @@ Outcome solve_pagmo(const Problem& p, const std::vector<double>& baseline, const
   } catch (const BudgetReached&) {
     o.budget_exhausted = true;
   } catch (const std::invalid_argument& e) {
-    // pagmo's own refusals (e.g. MOEA/D with integer variables, a population too small for its weights).
+    // pagmo's own refusals (e.g. a population too small for its weights; MOEA/D takes integer variables, rounded as
+    // every design is by Session::snap).
     throw InputError(p.file, "/solver", fmt::format("pagmo refused the problem: {}", e.what()));
   }
   o.evaluations = std::move(session.log());
