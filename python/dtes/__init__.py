@@ -206,7 +206,7 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_
     …; numbers as the CSV writes them, 10 significant digits), with as_array=True a NumPy structured array, or with
     as_table=True a :class:`Table` (columns in the CSV's order; ``table[column]`` a NumPy array; ``to_dataframe()``)."""
     varies = _arguments.varies(vary, required=True)
-    names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
+    names, kept = _arguments.analyses(analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
     _require_mission(mission)
     _set_not_swept(set, vary=vary)
@@ -233,7 +233,7 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
     s = _arguments.integer("seed", seed, 0, _arguments.MAX_SEED, " (2^53 - 1)")
     if not isinstance(design, str):
         raise TypeError(f"design: expected \"mc\" or \"lhs\", got {design!r}")
-    names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
+    names, kept = _arguments.analyses(analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
     success_text = _dtes._json_text(success, "success") if success is not None else ""
     _require_mission(mission)

@@ -64,16 +64,33 @@ def names(argument, value):
     return out
 
 
+def _once_each(out, call):
+    """Each analysis named once, as the CLI's --analyses and --only refuse a repeat ('--only: analysis "debris" is
+    named twice in "debris,debris"'); `call` is the argument as the call wrote it (analyses=[...], run(...))."""
+    for i, v in enumerate(out):
+        if v in out[:i]:
+            what = f'analysis "{v}" is named twice (each analysis once)'
+            raise InputError(f"{call}: {what}", path="", source="", message=what)
+    return out
+
+
+def analyses(value):
+    """sweep()'s and dispersion()'s `analyses`: names() of analyses, each once."""
+    out = names("analyses", value)
+    return _once_each(out, f"analyses={out!r}")
+
+
 def analysis_names(method, value):
-    """Mission.run(*names) / results(*names): each name a str. A list given as one argument (run(["debris"])) or a
-    non-str failed in the extension with "incompatible function arguments" and its C++ signature."""
+    """Mission.run(*names) / results(*names): each name a str, each once. A list given as one argument
+    (run(["debris"])) or a non-str failed in the extension with "incompatible function arguments" and its C++
+    signature."""
     for v in value:
         if isinstance(v, (list, tuple)):
             raise TypeError(f"{method}: expected analysis names as separate arguments ({method}('debris', "
                             f"'survivability')), got the {type(v).__name__} {v!r} (write {method}(*{v!r}))")
         if not isinstance(v, str):
             raise TypeError(f"{method}: expected analysis names (str), got {v!r}")
-    return list(value)
+    return _once_each(list(value), f"{method}({', '.join(repr(v) for v in value)})")
 
 
 def key(argument, ptr):

@@ -106,3 +106,26 @@ def test_a_field_both_set_and_swept_or_dispersed_is_refused(mission):
     # another field is set as before
     rows = dtes.sweep(mission, VARY, analyses=["debris"], set={"/tether/knots": 5000})
     assert [r["/tether/diameter_m"] for r in rows] == [1e-4, 2e-4]
+
+
+def test_an_analysis_named_twice_is_refused_as_the_cli_refuses_it(cli, baseline_path, mission):
+    # The CLI refuses '--analyses debris,debris' ('--analyses: analysis "debris" is named twice in ...'); Python ran
+    # it (an adversarial pass). Refused here in the call's own words, before anything runs.
+    import subprocess
+
+    out = subprocess.run([cli, "sweep", str(baseline_path), "--vary", "/tether/knots=[1000,2000]", "--analyses",
+                          "debris,debris", "--quiet"], capture_output=True, text=True)
+    assert out.returncode == 2 and 'analysis "debris" is named twice' in out.stderr
+    with pytest.raises(dtes.InputError) as e:
+        dtes.sweep(mission, VARY, analyses=["debris", "survivability", "debris"])
+    assert str(e.value) == ("analyses=['debris', 'survivability', 'debris']: analysis \"debris\" is named twice (each "
+                            "analysis once)")
+    assert isinstance(e.value, ValueError) and e.value.message == 'analysis "debris" is named twice (each analysis once)'
+    with pytest.raises(dtes.InputError, match=r"^analyses=\['debris', 'debris'\]: analysis \"debris\" is named twice"):
+        dtes.dispersion(mission, SAMPLE, 2, analyses=["debris", "debris"])
+    with pytest.raises(dtes.InputError) as e:
+        mission.run("debris", "debris")
+    assert str(e.value) == "run('debris', 'debris'): analysis \"debris\" is named twice (each analysis once)"
+    with pytest.raises(dtes.InputError, match=r"^results\('debris', 'debris'\): analysis \"debris\" is named twice"):
+        mission.results("debris", "debris")
+    assert {"debris", "survivability"} <= set(mission.run("debris", "survivability"))  # two names, each once
