@@ -204,10 +204,12 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_
     longer is refused before the others run.
     Returns one dict per grid point (columns as in the CSV: "point", the swept fields, "deployment.max_tension_N",
     …; numbers as the CSV writes them, 10 significant digits), with as_array=True a NumPy structured array, or with
-    as_table=True a :class:`Table` (columns in the CSV's order; ``table[column]`` a NumPy array; ``to_dataframe()``)."""
+    as_table=True a :class:`Table` (columns in the CSV's order; ``table[column]`` a NumPy array; ``to_dataframe()``);
+    not both (InputError)."""
     varies = _arguments.varies(vary, required=True)
     names, kept = _arguments.analyses(analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
+    _arguments.row_form(as_array, as_table)
     _require_mission(mission)
     _set_not_swept(set, vary=vary)
     if set:
@@ -235,6 +237,7 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
         raise TypeError(f"design: expected \"mc\" or \"lhs\", got {design!r}")
     names, kept = _arguments.analyses(analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
+    _arguments.row_form(as_array, as_table)
     success_text = _dtes._json_text(success, "success") if success is not None else ""
     _require_mission(mission)
     _set_not_swept(set, vary=vary, sample=sample)

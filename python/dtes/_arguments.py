@@ -93,6 +93,14 @@ def analysis_names(method, value):
     return _once_each(list(value), f"{method}({', '.join(repr(v) for v in value)})")
 
 
+def row_form(as_array, as_table):
+    """The rows' form: dicts, as_array=True a NumPy structured array, as_table=True a Table; both asked for was a
+    Table, without a word."""
+    if as_array and as_table:
+        what = "the rows come as one of them (as_array: a NumPy structured array; as_table: a Table): give one"
+        raise InputError(f"as_array={as_array!r} and as_table={as_table!r}: {what}", path="", source="", message=what)
+
+
 def key(argument, ptr):
     """One entry of a dict argument as the call wrote it: vary["/tether/diameter_m"] (as the C++ side names it)."""
     return f'{argument}["{ptr}"]'

@@ -129,3 +129,17 @@ def test_an_analysis_named_twice_is_refused_as_the_cli_refuses_it(cli, baseline_
     with pytest.raises(dtes.InputError, match=r"^results\('debris', 'debris'\): analysis \"debris\" is named twice"):
         mission.results("debris", "debris")
     assert {"debris", "survivability"} <= set(mission.run("debris", "survivability"))  # two names, each once
+
+
+def test_as_array_and_as_table_together_are_refused(mission):
+    # Both asked for silently gave a Table (an adversarial pass): one form or the other, said before anything runs.
+    expected = ("as_array=True and as_table=True: the rows come as one of them (as_array: a NumPy structured array; "
+                "as_table: a Table): give one")
+    with pytest.raises(dtes.InputError) as e:
+        dtes.sweep(mission, VARY, analyses=["debris"], as_array=True, as_table=True)
+    assert str(e.value) == expected and isinstance(e.value, ValueError)
+    with pytest.raises(dtes.InputError) as e:
+        dtes.dispersion(mission, SAMPLE, 2, analyses=["debris"], as_array=True, as_table=True)
+    assert str(e.value) == expected
+    assert isinstance(dtes.sweep(mission, VARY, analyses=["debris"], as_table=True), dtes.Table)
+    assert dtes.sweep(mission, VARY, analyses=["debris"], as_array=True).dtype.names[0] == "point"
