@@ -95,13 +95,15 @@ class Mission:
 
     @classmethod
     def from_dict(cls, document, set=None, source="<dict>", mission_dir="."):
-        """A mission from a dict; `source` names it in errors, `mission_dir` resolves the files it names.
+        """A mission from a dict; `source` names it in errors (None: the default "<dict>", as None is "not given" for
+        the other arguments), `mission_dir` resolves the files it names.
 
         The dict must be plain JSON: str keys; str, int, finite float, bool, None, list and dict values, nested at
         most 64 deep (a self-referential dict is refused); bytes and other types raise InputError naming the path.
         NumPy values count as the Python values their tolist() gives (np.bool_ a bool, an array a list).
         `mission_dir` is made absolute now, so a later os.chdir does not change which tables the mission reads."""
-        return cls(_dtes._Mission.from_json(document, source, _arguments.file_name(mission_dir), _assignments(set)))
+        return cls(_dtes._Mission.from_json(document, _arguments.source_name(source),
+                                            _arguments.file_name(mission_dir), _assignments(set)))
 
     def with_set(self, set):
         """The same mission with fields overridden ({pointer: value}; None removes), validated again."""

@@ -175,6 +175,17 @@ def file_name(path):
     return os.fsencode(path)
 
 
+def source_name(value):
+    """Mission.from_dict's `source`, the name errors give the dict: None is the default "<dict>" (None is "not given"
+    for every argument that has a default), a str (or a path) as file_name() gives it. None failed with pybind11's
+    "incompatible function arguments" and the C++ signature."""
+    if value is None:
+        return file_name("<dict>")
+    if not isinstance(value, (str, bytes, os.PathLike)):
+        raise TypeError(f"source: expected a name for the dict in errors (str), or None, got {type(value).__name__}")
+    return file_name(value)
+
+
 def output_name(argument, path):
     """An output path as file_name() gives it, or b"" for None (no output). An empty name is refused: it wrote
     nothing and said nothing (out="" was taken as no output), where the CLI refuses --out "" naming it."""

@@ -182,3 +182,18 @@ def test_wrong_argument_types_are_said_in_python_words(baseline_path):
                                             r"Mission.from_dict\(d\)\), got (str|NoneType)$"):
             call()
     assert m.run("debris")["debris"]["cuts_per_day"] > 0  # names as arguments, as before
+
+
+def test_from_dict_takes_none_as_no_source_given(baseline_path):
+    # source=None failed with pybind11's "incompatible function arguments" and the C++ signature; None is "not
+    # given" for every argument with a default (set=None, out=None, analyses=None), so it names the dict "<dict>".
+    doc = json.loads(baseline_path.read_text())
+    m = dtes.Mission.from_dict(doc, source=None, mission_dir=baseline_path.parent)
+    assert m.source == "<dict>" == dtes.Mission.from_dict(doc, mission_dir=baseline_path.parent).source
+    doc["tether"]["diameter_m"] = -1
+    with pytest.raises(dtes.InputError) as e:
+        dtes.Mission.from_dict(doc, source=None, mission_dir=baseline_path.parent)
+    assert e.value.source == "<dict>" and str(e.value).startswith("<dict>: /tether/diameter_m: ")
+    with pytest.raises(TypeError) as t:
+        dtes.Mission.from_dict(doc, source=5)
+    assert str(t.value) == "source: expected a name for the dict in errors (str), or None, got int"
