@@ -14,7 +14,7 @@ from ._dtes import InputError
 MAX_THREADS = 1024                # dtes::kMaxThreads (--threads, $DTES_THREADS)
 MIN_SAMPLES = 2                   # cli::kMinSamples (--samples): one sample has no spread
 MAX_SAMPLES = 10_000_000          # cli::kMaxSamples (--samples)
-MAX_SEED = 9_007_199_254_740_991  # cli::kMaxSeed (--seed): 2^53 - 1
+MAX_SEED = 9_007_199_254_740_991  # dtes::kMaxSeed (--seed, every seed): 2^53 - 1
 MAX_HOURS = 1e6                   # --max-hours
 
 

@@ -74,9 +74,8 @@ void bind_sweep(py::module_& m) {
           throw InputError(fmt::format("dispersion: samples must be in [{}, {}] ({})", cli::kMinSamples,
                                        cli::kMaxSamples, cli::kMinSamplesWhy));
         spec.dispersion.samples = samples;
-        if (seed > cli::kMaxSeed)
-          throw InputError(fmt::format("dispersion: seed {} is above {} (2^53 - 1)", seed,
-                                       cli::kMaxSeed));
+        if (seed > kMaxSeed)
+          throw InputError(fmt::format("dispersion: seed {} is above {} (2^53 - 1)", seed, kMaxSeed));
         spec.dispersion.seed = seed;
         spec.dispersion.design = cli::parse_design(design);
         if (!success_json.empty()) spec.success = cli::parse_success(parse_json_text(success_json, "success"), "success");

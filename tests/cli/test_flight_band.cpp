@@ -156,6 +156,24 @@ TEST(FlightBand, BadBandsAreInputErrorsNamingTheirPath) {
   }
 }
 
+// The band's seed went to 2^53, the sweep's to 2^53 - 1 (the lifetime Monte Carlo's to 2^53 too): one bound now,
+// dtes::kMaxSeed = 2^53 - 1, the largest integer no other integer rounds to as a double.
+TEST(FlightBand, EverySeedHasTheSweepsBound) {
+  const std::string baseline = std::string(DTES_SOURCE_DIR) + "/mission_configs/dtes_baseline.json";
+  for (const auto& [mission, seed] : {std::pair{kSeds2, kBand + "/seed"},
+                                      std::pair{baseline, std::string("/lifetime/monte_carlo/seed")}}) {
+    const auto r = dtes_run({"validate", mission, "--set", seed + "=9007199254740992"});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("dtes: error: --set " + seed + "=9007199254740992: " + seed + ": expected an integer in "
+                         "[0, 9007199254740991], got 9007199254740992\n"), std::string::npos) << r.err;
+    EXPECT_EQ(dtes_run({"validate", mission, "--set", seed + "=9007199254740991", "--quiet"}).code, 0) << seed;
+  }
+  const auto sweep = dtes_run({"sweep", kSeds2, "--analyses", "debris", "--sample", "/debris/lethal_ratio=uniform:0.2:0.4",
+                               "--samples", "2", "--seed", "9007199254740992", "--quiet"});
+  EXPECT_EQ(sweep.code, 2) << sweep.err;
+  EXPECT_NE(sweep.err.find("9007199254740991"), std::string::npos) << sweep.err;
+}
+
 // What the band found: SEDS-2's reconstruction with a brake too weak for its reference (μ = 0.12 against the
 // assumed 0.18) let 64 km out of a 20 km spool. Reference tracking on a deployer now locks the spool when it is
 // empty, as the passive deployer does, and the verdict's spool criterion judges the stop (2.9 m/s at the lock,

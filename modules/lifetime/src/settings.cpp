@@ -8,6 +8,7 @@
 #include "dtes/constants.hpp"
 #include "dtes/error.hpp"
 #include "dtes/geodesy.hpp"
+#include "dtes/integers.hpp"
 #include "dtes/io.hpp"
 #include "dtes/lifetime/lifetime.hpp"
 #include "parsed_file_cache.hpp"
@@ -349,7 +350,7 @@ Settings parse_settings(JsonObject& section, const Common& common, const std::op
   if (auto mc = section.optional_object("monte_carlo", doc::monte_carlo)) {
     // One case has no spread: its 5 / 50 / 95 % lines were one lifetime, drawn as a distribution.
     s.monte_carlo.cases = static_cast<int>(mc->integer("cases", 2, 1000000, doc::mc_cases));
-    s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, (1LL << 53), doc::mc_seed));
+    s.monte_carlo.seed = static_cast<std::uint64_t>(mc->integer_or("seed", 1, 0, static_cast<long long>(kMaxSeed), doc::mc_seed));
     if (auto c = mc->optional_object("solar_cycle", doc::mc_solar_cycle)) s.monte_carlo.cycle = parse_solar_cycle(*c, Bound::positive());
     mc->finish();
   }

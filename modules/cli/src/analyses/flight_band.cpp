@@ -12,6 +12,7 @@
 #include "dtes/cli/registry.hpp"
 #include "dtes/cli/schema_help.hpp"
 #include "dtes/input_wording.hpp"
+#include "dtes/integers.hpp"
 #include "dtes/parallel.hpp"
 
 namespace dtes::cli {
@@ -88,7 +89,8 @@ FlightBandSettings parse_band(const Mission& m, const nlohmann::json& j) {
   s.inputs = specs;
   s.samples = static_cast<std::size_t>(
       o.integer_or("samples", 64, kMinBandSamples, kMaxBandSamples, Doc{"deployment runs in the band"}));
-  s.seed = static_cast<std::uint64_t>(o.integer_or("seed", 1, 0, 1LL << 53, Doc{"the samples' seed"}));
+  s.seed = static_cast<std::uint64_t>(
+      o.integer_or("seed", 1, 0, static_cast<long long>(kMaxSeed), Doc{"the samples' seed"}));
   s.latin_hypercube = o.choice_or("design", {"lhs", "mc"}, "lhs",
                                   Doc{"Latin hypercube (lhs) or plain Monte Carlo (mc) samples"}) == "lhs";
   s.basis = o.string("basis", Doc{"why these inputs and ranges: the reconstruction's assumptions they stand for"});

@@ -28,13 +28,14 @@
 
 #include "dtes/cli/dispersion.hpp"
 #include "dtes/cli/mission.hpp"
+#include "dtes/integers.hpp"
 #include "dtes/progress.hpp"
 
 namespace dtes::cli {
 
 inline constexpr std::size_t kMaxSweepPoints = 10'000'000;  // grid points of one sweep (run_sweep refuses more)
-// One rule for each number a sweep writes and a merge reads back (issue #28), checked by both:
-inline constexpr std::uint64_t kMaxSeed = 9'007'199'254'740'991ULL;  // 2^53 - 1: exact in a JSON number too
+// One rule for each number a sweep writes and a merge reads back (issue #28), checked by both: the seed's is
+// dtes::kMaxSeed (dtes/integers.hpp, every seed's), and
 inline constexpr unsigned kMaxShardCount = 1'000'000'000;           // N of --shard K/N
 
 struct Axis {
