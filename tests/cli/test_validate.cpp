@@ -89,6 +89,25 @@ TEST(Validate, AnObjectASetCreatedIsBlamedOnTheSet) {
   expect_input_error(dtes_run({"validate", m, "--set", "/tether/typo/x=1"}), m + ": /tether/typo: unknown key");
 }
 
+// A section a --set removed, asked for by --only (or its own command), was said missing from the mission file, which
+// has it ("dtes_baseline.json: /lifetime: missing ..."). Blamed on the --set now, as a field a --set wrote is.
+TEST(Validate, ASectionASetRemovedIsBlamedOnTheSet) {
+  const fs::path out = temp_dir("removed_section") / "report";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"report", kBaseline, "--only", "lifetime", "--set", "/lifetime=null", "--out",
+                                 out.string(), "--quiet"},
+        std::vector<std::string>{"lifetime", kBaseline, "--set", "/lifetime=null"}}) {
+    const CliRun r = dtes_run(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err, "dtes: error: --set /lifetime=null: /lifetime: missing (this analysis needs that section)\n");
+  }
+  EXPECT_FALSE(fs::exists(out));
+  // A mission file without the section is still blamed itself, whatever else a --set changed.
+  const std::string seds2 = std::string(DTES_SOURCE_DIR) + "/mission_configs/seds2.json";
+  EXPECT_EQ(dtes_run({"lifetime", seds2, "--set", "/name=\"x\""}).err,
+            "dtes: error: " + seds2 + ": /lifetime: missing (this analysis needs that section)\n");
+}
+
 TEST(Validate, ATradeFilesBadEntryNamesTheTradeFile) {
   const auto d = temp_dir("trade");
   fs::copy_file(kBaseline, d / "dtes_baseline.json");

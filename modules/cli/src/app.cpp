@@ -104,6 +104,16 @@ void check_not_standard_output(const std::vector<io::NamedPath>& outputs) {
   }
 }
 
+// run_analyses, an error about the mission blamed as load_mission blames one: a section a --set removed (--only
+// lifetime --set /lifetime=null) is missing by that --set, not by the mission file, which has it.
+Results run_blamed(const Mission& m, const Options& o, const std::vector<Analysis>& which) {
+  try {
+    return run_analyses(m, which, o.context);
+  } catch (const InputError& e) {
+    throw blame_overrides(e, mission_file(o), o.sets);
+  }
+}
+
 // Prints one analysis: the JSON member, or the text of its report sections.
 int single_analysis(const Options& o, const AnalysisDescriptor& d, std::ostream& out, std::ostream& err) {
   const Mission m = load_mission(mission_file(o), o.sets);
@@ -113,7 +123,7 @@ int single_analysis(const Options& o, const AnalysisDescriptor& d, std::ostream&
       outputs.push_back({output.flag, given->second, output.value_name == "DIR"});
   io::check_outputs_distinct(outputs, {{"the mission", mission_file(o)}});
   check_not_standard_output(outputs);
-  const Results r = run_analyses(m, {d.id}, o.context);
+  const Results r = run_blamed(m, o, {d.id});
   // Outputs are written only after every computation succeeded; each says on stderr what it wrote (stdout is the
   // result).
   for (const auto& output : d.outputs)
@@ -140,7 +150,7 @@ int command_report(const Options& o, std::ostream& out) {
       o.only ? analysis_list(*o.only, "--only") : available_analyses(m);
   const std::filesystem::path dir = o.out ? std::filesystem::path(*o.out) : std::filesystem::path("reports") / stem_of(file);
   io::check_outputs_distinct({{"the report directory", dir, true}}, {{"the mission", file}});
-  const Results r = run_analyses(m, which, o.context);
+  const Results r = run_blamed(m, o, which);
   // The report is built aside and swapped in whole: a reader never sees a mix, and `--only` into an existing report
   // leaves none of the old report's figures behind.
   io::StagedDirectory stage(dir, kReportExtensions);
