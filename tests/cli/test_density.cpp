@@ -235,3 +235,35 @@ TEST(DensityCommand, AFluxSourceSetForTheF107ModelIsRefusedByItsKey) {
   }
   EXPECT_EQ(dtes_run({"density", "--model", "f107", "--points", points}).code, 0);
 }
+
+// A hexadecimal number (0x1p9 = 512) was read in a points cell and in the numeric options (std::stod and CLI11's
+// strtold read it), where every other number dtes reads is decimal (an adversarial pass). Refused now in the words
+// any other text that is not a number gets: the cell's file:line:column, CLI11's "Could not convert"; nothing written.
+TEST(DensityCommand, AHexadecimalNumberIsRefusedAsAnyOtherNonNumber) {
+  const auto dir = dtes::test::fresh_temp_dir("density", "hex");
+  const std::string hex = write(dir / "hex.csv", "altitude_km\n700\n0x1p9\n");
+  const auto out = dir / "out.csv";
+  auto r = dtes_run({"density", "--model", "vallado", "--points", hex, "--out", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "dtes: error: " + hex + ":3:1 (altitude_km): expected a number, got \"0x1p9\"\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const std::string points = write(dir / "p.csv", "altitude_km\n400\n");
+  const std::vector<std::string> exponential = {"density", "--model", "exponential", "--points", points,
+                                                "--reference-density-kg-m3", "1e-12", "--scale-height-km", "60"};
+  for (const std::string& value : {"0x1p9", "abc"}) {
+    std::vector<std::string> args = exponential;
+    args.insert(args.end(), {"--reference-altitude-km", value});
+    r = dtes_run(args);
+    EXPECT_EQ(r.code, 2) << value;
+    EXPECT_EQ(r.err, "dtes density: Could not convert: --reference-altitude-km = " + value +
+                         "\n(run dtes density --help for its options)\n");
+  }
+  std::vector<std::string> args = exponential;
+  args.insert(args.end(), {"--reference-altitude-km", "400"});
+  EXPECT_EQ(dtes_run(args).code, 0);
+  // --max-hours, the other number CLI11 reads, is decimal too.
+  r = dtes_run({"sweep", dtes::test::kBaselineMission, "--vary", "/tether/knots=[1000,2000]", "--analyses", "debris",
+                "--max-hours", "0x1p3", "--quiet"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "dtes sweep: Could not convert: --max-hours = 0x1p3\n(run dtes sweep --help for its options)\n");
+}

@@ -83,8 +83,9 @@ Command make_command(const std::string& name, Options& o) {
     c.app->add_option("--report", o.report_dir, "Also write a trade-study report (figures of the headline results) "
                                                 "to DIR (created with its missing parents).")
         ->type_name("DIR");
-    c.app->add_option("--max-hours", o.max_hours, "Refuse a sweep whose first point, timed, says it needs longer "
-                                                  "than H hours on its threads (default 24; 0: no limit).")
+    detail::decimal(c.app->add_option("--max-hours", o.max_hours, "Refuse a sweep whose first point, timed, says it "
+                                                                  "needs longer than H hours on its threads (default "
+                                                                  "24; 0: no limit)."))
         ->type_name("H")
         ->check(detail::max_hours_check());
     add_common(*c.app, o);

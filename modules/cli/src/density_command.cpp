@@ -61,10 +61,8 @@ struct PointsTable {
   double number(std::size_t r, const std::string& name, const std::string& why) const {
     const std::size_t c = column(name, why);
     const std::string& cell = rows[r][c];
-    std::size_t pos = 0;
-    double v = 0;
-    try { v = std::stod(cell, &pos); } catch (const std::exception&) { pos = 0; }
-    if (cell.empty() || pos != cell.size() || !std::isfinite(v))
+    double v = 0;  // the tables' one number rule: decimal only (std::stod read 0x1p9 as 512), finite
+    if (!io::parse_number(cell, v))
       throw InputError(fmt::format("{}:{}:{} ({}): expected a number, got \"{}\"", file, line[r], c + 1, name, cell));
     return v;
   }
@@ -195,12 +193,14 @@ void add_density_options(CLI::App& app, DensityOptions& o) {
       ->type_name("FILE");
   app.add_option("--level", o.level, "activity_table: low, moderate, high_long_term or high_short_term.")
       ->type_name("LEVEL");
-  app.add_option("--harris-priester-exponent", o.hp_exponent, "harris_priester: n in cos^n(psi/2), [1, 12] "
-                                                               "(default 2, low inclination; 6 for polar orbits).")
+  using detail::decimal;  // the numbers decimal, as the points' cells
+  decimal(app.add_option("--harris-priester-exponent", o.hp_exponent, "harris_priester: n in cos^n(psi/2), [1, 12] "
+                                                                       "(default 2, low inclination; 6 for polar "
+                                                                       "orbits)."))
       ->type_name("N");
-  app.add_option("--reference-altitude-km", o.ref_altitude_km, "exponential: h0 [km].")->type_name("KM");
-  app.add_option("--reference-density-kg-m3", o.ref_density, "exponential: rho0 [kg/m3].")->type_name("RHO");
-  app.add_option("--scale-height-km", o.scale_height_km, "exponential: H [km].")->type_name("KM");
+  decimal(app.add_option("--reference-altitude-km", o.ref_altitude_km, "exponential: h0 [km]."))->type_name("KM");
+  decimal(app.add_option("--reference-density-kg-m3", o.ref_density, "exponential: rho0 [kg/m3]."))->type_name("RHO");
+  decimal(app.add_option("--scale-height-km", o.scale_height_km, "exponential: H [km]."))->type_name("KM");
   app.add_option("--set", o.set, "KEY=VALUE: any other key of the kind's /lifetime/atmosphere object (VALUE as JSON, "
                                  "else a string), e.g. --set min_altitude_km=100. Repeatable.")
       ->type_name("KEY=VALUE");

@@ -99,8 +99,9 @@ int run_optimize(const std::vector<std::string>& args, std::ostream& out, std::o
   app.add_option("--threads", threads, "Worker threads (default: all cores, or $DTES_THREADS).")->type_name("N");
   app.add_flag("-q,--quiet", quiet, "No progress or summary on stderr.");
   double max_hours = 24;
-  app.add_option("--max-hours", max_hours, "Refuse an optimization whose first designs, timed, say its budget needs "
-                                           "longer than H hours on its threads (default 24; 0: no limit).")
+  detail::decimal(app.add_option("--max-hours", max_hours, "Refuse an optimization whose first designs, timed, say its "
+                                                           "budget needs longer than H hours on its threads (default "
+                                                           "24; 0: no limit)."))
       ->type_name("H")
       ->check(detail::max_hours_check());
   if (auto done = detail::parse_own_command(app, args, out, err)) return *done;

@@ -33,6 +33,21 @@ inline std::optional<int> refuse_extras(const CLI::App& app, const std::string& 
   return 2;
 }
 
+// A number option (--max-hours, density's --reference-altitude-km ...) decimal, as every number dtes reads (the
+// tables' io::parse_number, JSON, --vary): CLI11 converts with strtold, which reads hexadecimal too (0x1p9 was 512).
+// Refused in the words CLI11 refuses any other text that is not a number with ("Could not convert: --max-hours =
+// 0x1p3"). NaN and infinity are left to the option's own range check, which names them.
+inline CLI::Option* decimal(CLI::Option* option) {
+  const std::string name = option->get_name();
+  option->check(CLI::Validator(
+      [name](std::string& v) {
+        if (v.find_first_of("xX") != std::string::npos) throw CLI::ConversionError(name, std::vector<std::string>{v});
+        return std::string();
+      },
+      ""));
+  return option;
+}
+
 // --max-hours H (dtes sweep, dtes optimize): a finite number of hours in [0, 10⁶]. CLI::Range lets NaN through
 // (every comparison with it is false).
 inline CLI::Validator max_hours_check() {
