@@ -197,9 +197,19 @@ TEST(CliCommands, ThreadsStillWorks) {
   ASSERT_EQ(two.code, 0) << two.err;
   EXPECT_EQ(one.out, two.out);
   EXPECT_EQ(std::count(one.out.begin(), one.out.end(), '\n'), 7);  // fingerprint, vary, header, three points, end
-  EXPECT_EQ(dtes_run({"validate", kBaseline, "--threads", "1", "--quiet"}).code, 0);
   // The count travels in the run context, not through the process environment (issue #10: no hidden globals).
   EXPECT_EQ(std::getenv("DTES_THREADS"), nullptr);
+}
+
+// validate computes nothing, yet took --threads N and did nothing with it (this file pinned that it was accepted): now
+// refused as any option the command does not take, a usage error.
+TEST(CliCommands, ValidateTakesNoThreads) {
+  const auto r = dtes_run({"validate", kBaseline, "--threads", "1", "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "dtes validate: not an argument this command takes: --threads 1\n(run dtes validate --help for its "
+                   "options)\n");
+  EXPECT_EQ(dtes_run({"validate", "--help"}).out.find("--threads"), std::string::npos);
+  EXPECT_EQ(dtes_run({"validate", kBaseline, "--quiet"}).code, 0);
 }
 
 // Stability maps asked for on a mission with no /deployment/stability section (so validation had not checked the

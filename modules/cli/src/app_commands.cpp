@@ -17,11 +17,14 @@ void add_mission(CLI::App& app, Options& o, const char* what = "The mission desc
   app.add_option("MISSION", o.mission, what)->required()->type_name("");
 }
 
-void add_common(CLI::App& app, Options& o) {
+// `threads`: the command runs work in parallel (validate computes nothing, so it takes no --threads: one given was
+// accepted and did nothing).
+void add_common(CLI::App& app, Options& o, bool threads = true) {
   app.add_option("--set", o.sets, "Override a mission field by JSON pointer, validated like the file (repeatable); "
                                   "VALUE null removes the field.")
       ->type_name("PTR=VALUE")->allow_extra_args(false);
-  app.add_option("--threads", o.threads, "Worker threads (default: all cores, or $DTES_THREADS).")->type_name("N");
+  if (threads)
+    app.add_option("--threads", o.threads, "Worker threads (default: all cores, or $DTES_THREADS).")->type_name("N");
   app.add_flag("-q,--quiet", o.quiet, "No progress or summary on stderr.");
 }
 
@@ -40,7 +43,7 @@ Command make_command(const std::string& name, Options& o) {
             "found (the first of each part: orbit, each body, tether, each section), each naming its JSON path "
             "(exit code 2).");
     add_mission(*c.app, o);
-    add_common(*c.app, o);
+    add_common(*c.app, o, false);
   } else if (name == "report") {
     new_app("The combined report: DIR/NAME.md, .txt, .json and figures/*.svg, for every analysis the mission "
             "describes.");
