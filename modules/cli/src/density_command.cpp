@@ -343,6 +343,26 @@ std::optional<SpaceWeatherTable> space_weather_file(const DensityOptions& o, con
   return parse_space_weather_table(io::read_file(file), file);
 }
 
+// Point r's space weather: the file's at its date, else its own columns (F10.7a; NRLMSISE-00 also F10.7 and Ap).
+MsisSpaceWeather weather_at(const PointsTable& t, std::size_t r, const std::optional<SpaceWeatherTable>& sw, bool msis,
+                            const std::string& why) {
+  MsisSpaceWeather w;
+  if (sw) {
+    const double u = unix_time(t, r, why + " with a space-weather file");
+    const long long day = static_cast<long long>(std::floor(u / 86400.0));
+    if (!sw->lookup(day, w))
+      throw InputError(fmt::format("{}: {} is outside the space-weather file {} ({} to {})", t.where(r, "date_utc"),
+                                   format_date(day), sw->file, sw->first_date, sw->last_date));
+    return w;
+  }
+  w.f107a_sfu = t.number(r, "f107a_sfu", why);
+  if (msis) {
+    w.f107_previous_day_sfu = t.number(r, "f107_sfu", why);
+    w.ap_daily = t.number(r, "ap", why);
+  }
+  return w;
+}
+
 }  // namespace
 
 int run_density(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -368,23 +388,6 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
       msis ? std::vector<std::string>{"f107_sfu", "f107a_sfu", "ap"} : std::vector<std::string>{"f107a_sfu"};
   const std::optional<SpaceWeatherTable> sw =
       uses_weather ? space_weather_file(o, t, weather_columns) : std::nullopt;
-  auto weather_at = [&](std::size_t r) {
-    MsisSpaceWeather w;
-    if (sw) {
-      const double u = unix_time(t, r, why + " with a space-weather file");
-      const long long day = static_cast<long long>(std::floor(u / 86400.0));
-      if (!sw->lookup(day, w))
-        throw InputError(fmt::format("{}: {} is outside the space-weather file {} ({} to {})", t.where(r, "date_utc"),
-                                     format_date(day), sw->file, sw->first_date, sw->last_date));
-      return w;
-    }
-    w.f107a_sfu = t.number(r, "f107a_sfu", why);
-    if (msis) {
-      w.f107_previous_day_sfu = t.number(r, "f107_sfu", why);
-      w.ap_daily = t.number(r, "ap", why);
-    }
-    return w;
-  };
 
   // Every other model is built once, evaluated at the altitude (at t = 0: its time dependence is its flux, fixed).
   const auto* harris_priester = std::get_if<HarrisPriesterSpec>(&spec.model);
@@ -412,7 +415,7 @@ int run_density(const std::vector<std::string>& args, std::ostream& out, std::os
     };
     double rho = 0, mass_density = 0, temperature = 0, exospheric = 0;
     MsisSpaceWeather w;
-    if (uses_weather) w = weather_at(r);
+    if (uses_weather) w = weather_at(t, r, sw, msis, why);
     if (msis) {
       const double u = unix_time(t, r, why);
       const nrlmsise00::Inputs in = msis_inputs(t, r, why, u, w, h_km);
