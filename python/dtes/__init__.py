@@ -95,13 +95,15 @@ class Mission:
 
     @classmethod
     def from_dict(cls, document, set=None, source="<dict>", mission_dir="."):
-        """A mission from a dict; `source` names it in errors, `mission_dir` resolves the files it names.
+        """A mission from a dict; `source` names it in errors (None: the default "<dict>", as None is "not given" for
+        the other arguments), `mission_dir` resolves the files it names.
 
         The dict must be plain JSON: str keys; str, int, finite float, bool, None, list and dict values, nested at
         most 64 deep (a self-referential dict is refused); bytes and other types raise InputError naming the path.
         NumPy values count as the Python values their tolist() gives (np.bool_ a bool, an array a list).
         `mission_dir` is made absolute now, so a later os.chdir does not change which tables the mission reads."""
-        return cls(_dtes._Mission.from_json(document, source, _arguments.file_name(mission_dir), _assignments(set)))
+        return cls(_dtes._Mission.from_json(document, _arguments.source_name(source),
+                                            _arguments.file_name(mission_dir), _assignments(set)))
 
     def with_set(self, set):
         """The same mission with fields overridden ({pointer: value}; None removes), validated again."""
@@ -204,10 +206,12 @@ def sweep(mission, vary, analyses=None, set=None, threads=0, as_array=False, as_
     longer is refused before the others run.
     Returns one dict per grid point (columns as in the CSV: "point", the swept fields, "deployment.max_tension_N",
     …; numbers as the CSV writes them, 10 significant digits), with as_array=True a NumPy structured array, or with
-    as_table=True a :class:`Table` (columns in the CSV's order; ``table[column]`` a NumPy array; ``to_dataframe()``)."""
+    as_table=True a :class:`Table` (columns in the CSV's order; ``table[column]`` a NumPy array; ``to_dataframe()``);
+    not both (InputError)."""
     varies = _arguments.varies(vary, required=True)
-    names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
+    names, kept = _arguments.analyses(analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
+    _arguments.row_form(as_array, as_table)
     _require_mission(mission)
     _set_not_swept(set, vary=vary)
     if set:
@@ -233,8 +237,9 @@ def dispersion(mission, sample, samples, seed=1, design="mc", vary=None, success
     s = _arguments.integer("seed", seed, 0, _arguments.MAX_SEED, " (2^53 - 1)")
     if not isinstance(design, str):
         raise TypeError(f"design: expected \"mc\" or \"lhs\", got {design!r}")
-    names, kept = _arguments.names("analyses", analyses), _arguments.names("columns", columns)
+    names, kept = _arguments.analyses(analyses), _arguments.names("columns", columns)
     n_threads, hours = _arguments.threads(threads), _arguments.hours(max_hours)
+    _arguments.row_form(as_array, as_table)
     success_text = _dtes._json_text(success, "success") if success is not None else ""
     _require_mission(mission)
     _set_not_swept(set, vary=vary, sample=sample)

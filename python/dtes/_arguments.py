@@ -14,7 +14,7 @@ from ._dtes import InputError
 MAX_THREADS = 1024                # dtes::kMaxThreads (--threads, $DTES_THREADS)
 MIN_SAMPLES = 2                   # cli::kMinSamples (--samples): one sample has no spread
 MAX_SAMPLES = 10_000_000          # cli::kMaxSamples (--samples)
-MAX_SEED = 9_007_199_254_740_991  # cli::kMaxSeed (--seed): 2^53 - 1
+MAX_SEED = 9_007_199_254_740_991  # dtes::kMaxSeed (--seed, every seed): 2^53 - 1
 MAX_HOURS = 1e6                   # --max-hours
 
 
@@ -64,16 +64,41 @@ def names(argument, value):
     return out
 
 
+def _once_each(out, call):
+    """Each analysis named once, as the CLI's --analyses and --only refuse a repeat ('--only: analysis "debris" is
+    named twice in "debris,debris"'); `call` is the argument as the call wrote it (analyses=[...], run(...))."""
+    for i, v in enumerate(out):
+        if v in out[:i]:
+            what = f'analysis "{v}" is named twice (each analysis once)'
+            raise InputError(f"{call}: {what}", path="", source="", message=what)
+    return out
+
+
+def analyses(value):
+    """sweep()'s and dispersion()'s `analyses`: names() of analyses, each once."""
+    out = names("analyses", value)
+    return _once_each(out, f"analyses={out!r}")
+
+
 def analysis_names(method, value):
-    """Mission.run(*names) / results(*names): each name a str. A list given as one argument (run(["debris"])) or a
-    non-str failed in the extension with "incompatible function arguments" and its C++ signature."""
+    """Mission.run(*names) / results(*names): each name a str, each once. A list given as one argument
+    (run(["debris"])) or a non-str failed in the extension with "incompatible function arguments" and its C++
+    signature."""
     for v in value:
         if isinstance(v, (list, tuple)):
             raise TypeError(f"{method}: expected analysis names as separate arguments ({method}('debris', "
                             f"'survivability')), got the {type(v).__name__} {v!r} (write {method}(*{v!r}))")
         if not isinstance(v, str):
             raise TypeError(f"{method}: expected analysis names (str), got {v!r}")
-    return list(value)
+    return _once_each(list(value), f"{method}({', '.join(repr(v) for v in value)})")
+
+
+def row_form(as_array, as_table):
+    """The rows' form: dicts, as_array=True a NumPy structured array, as_table=True a Table; both asked for was a
+    Table, without a word."""
+    if as_array and as_table:
+        what = "the rows come as one of them (as_array: a NumPy structured array; as_table: a Table): give one"
+        raise InputError(f"as_array={as_array!r} and as_table={as_table!r}: {what}", path="", source="", message=what)
 
 
 def key(argument, ptr):
@@ -148,6 +173,17 @@ def samples_of(value):
 def file_name(path):
     """A path as the bytes the C++ side opens (os.fsencode: a name that is not UTF-8 opens too)."""
     return os.fsencode(path)
+
+
+def source_name(value):
+    """Mission.from_dict's `source`, the name errors give the dict: None is the default "<dict>" (None is "not given"
+    for every argument that has a default), a str (or a path) as file_name() gives it. None failed with pybind11's
+    "incompatible function arguments" and the C++ signature."""
+    if value is None:
+        return file_name("<dict>")
+    if not isinstance(value, (str, bytes, os.PathLike)):
+        raise TypeError(f"source: expected a name for the dict in errors (str), or None, got {type(value).__name__}")
+    return file_name(value)
 
 
 def output_name(argument, path):

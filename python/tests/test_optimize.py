@@ -147,3 +147,38 @@ def test_optimize_refuses_none_an_empty_out_and_a_report_over_its_own_outputs(ba
     assert e.value.source == str(f)
     assert not (tmp_path / "o").exists()
     assert dtes.optimize(f)["stop_reason"]  # without out= there is no report to clash
+
+
+def test_optimize_refuses_an_out_directory_that_is_not_a_report_before_any_design_runs(baseline_path, tmp_path):
+    # Refused only when the output was written, after every design ran; now before the first (whose result name,
+    # which no design gives, would be the error otherwise).
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "notes.txt").write_text("mine\n")
+    problem = knots_problem(baseline_path, algorithm="LN_SBPLX", max_evaluations=3)
+    problem["objectives"] = [{"maximize": "survivability.nosuch"}]
+    with pytest.raises(dtes.InputError) as e:
+        dtes.optimize(problem, out=tmp_path / "out")
+    assert str(e.value).startswith(f"{tmp_path / 'out'}: exists and holds notes.txt, and no report (no .md file)")
+    assert (tmp_path / "out" / "notes.txt").read_text() == "mine\n"
+
+
+def test_optimize_refuses_an_out_directory_holding_one_of_its_inputs(baseline_path, tmp_path):
+    # `dtes optimize FILE --out DIR` refuses a DIR holding an input (an earlier run's best.json as the mission)
+    # before any design runs; Python had no such check (the process's list of files read, never cleared, is not one
+    # call's) and replaced the directory: with no feasible design, best.json was gone. Now refused from this call's
+    # own inputs, and only those.
+    out = tmp_path / "out"
+    dtes.optimize(knots_problem(baseline_path, algorithm="LN_SBPLX", max_evaluations=3), out=out)
+    best = out / "best.json"
+    before = best.read_bytes()
+    second = knots_problem(best, algorithm="LN_SBPLX", max_evaluations=3)
+    second["set"] = []
+    second["constraints"] = [{"result": "survivability.accumulating.mission_survival", "at_least": 2}]  # never met
+    with pytest.raises(dtes.InputError) as e:
+        dtes.optimize(second, out=out)
+    assert str(e.value) == (f"{out} (out): holds the input {best} (an input the run read); the report replaces its "
+                            f"whole directory (name another directory)")
+    assert best.read_bytes() == before and (out / "report.md").exists()
+    # A file an earlier call read (the process's list keeps it) is no input of this one: the directory is replaced.
+    dtes.Mission.load(best)
+    assert dtes.optimize(knots_problem(baseline_path, algorithm="LN_SBPLX", max_evaluations=3), out=out)["best"]
