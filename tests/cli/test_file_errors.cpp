@@ -1,12 +1,14 @@
 // A file the mission points at that cannot be read, or holds a bad row, is an input error naming both the JSON
 // field that points at it and the file's line (issue #25 item 3), with exit code 2 and nothing written: the
 // deployment law's `file`, the f107 atmosphere's `space_weather_file`, NRLMSISE-00's `space_weather_file` and
-// `msafe_file`.
+// `msafe_file`. And a report directory that may not be replaced, refused before the run.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
@@ -164,4 +166,35 @@ TEST(FileErrors, AnEmptyFluxTableNameOrFileIsSaidSo) {
                               {{"empty.csv", ""}});
   expect_named(dtes_run({"validate", c.mission.string()}),
                {(c.dir / "empty.csv").string() + ":1: empty file (expected a header line, then rows)"});
+}
+
+// A report directory the command may not replace (it holds a file that is no report's) is refused before the run, as
+// optimize's is: the deployment set here cannot be integrated, so a refusal after the run would name that instead.
+TEST(FileErrors, AReportDirectoryItMayNotReplaceIsRefusedBeforeTheRun) {
+  const fs::path dir = dtes::test::fresh_temp_dir("file_errors", "not_a_report");
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "notes.txt") << "mine\n";
+  const std::vector<std::string> failing = {
+      "--set", "/deployment/law/brake_length_m=null", "--set", "/deployment/law/brake_distance_m=500",
+      "--set", "/deployment/output_interval_s=1000",  "--set", "/deployment/stability=null",
+      "--set", "/survivability/monte_carlo/trials=0", "--set", "/lifetime=null",
+      "-q"};
+  const std::string refused = "dtes: error: " + (dir / "out").string() +
+                              ": exists and holds notes.txt, and no report (no .md file) (a report replaces the "
+                              "whole directory); move it away or name another directory\n";
+  std::vector<std::string> report = {"report", dtes::test::kBaselineMission, "--only", "deployment", "--set",
+                                     "/deployment/law/final_length_m=1e7", "--out", (dir / "out").string()};
+  report.insert(report.end(), failing.begin(), failing.end());
+  const CliRun r = dtes_run(report);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, refused);
+  std::vector<std::string> sweep = {"sweep", dtes::test::kBaselineMission, "--vary",
+                                    "/deployment/law/final_length_m=[1e7]", "--analyses", "deployment",
+                                    "--out", (dir / "grid.csv").string(), "--report", (dir / "out").string()};
+  sweep.insert(sweep.end(), failing.begin(), failing.end());
+  const CliRun s = dtes_run(sweep);
+  EXPECT_EQ(s.code, 2) << s.err;
+  EXPECT_EQ(s.err, refused);
+  EXPECT_EQ(dtes::io::read_file((dir / "out" / "notes.txt").string()), "mine\n");
+  EXPECT_FALSE(fs::exists(dir / "grid.csv"));
 }

@@ -150,6 +150,7 @@ int command_report(const Options& o, std::ostream& out) {
       o.only ? analysis_list(*o.only, "--only") : available_analyses(m);
   const std::filesystem::path dir = o.out ? std::filesystem::path(*o.out) : std::filesystem::path("reports") / stem_of(file);
   io::check_outputs_distinct({{"the report directory", dir, true}}, {{"the mission", file}});
+  io::check_report_directory(dir, kReportExtensions);  // one it may not replace is refused before the run
   const Results r = run_blamed(m, o, which);
   // The report is built aside and swapped in whole: a reader never sees a mix, and `--only` into an existing report
   // leaves none of the old report's figures behind.

@@ -230,6 +230,15 @@ void check_trade_names(const SweepSources& s) {
       throw InputError(s.trade_file, fmt::format("/columns/{}", i), fmt::format("\"{}\": {}", s.trade_columns[i], why));
 }
 
+// What a --report directory may hold besides a report's own files: the CSV and the summary this sweep writes into
+// it (--out R/grid.csv).
+std::vector<std::string> report_own_names(const Options& o) {
+  std::vector<std::string> own = {"figures", "manifest"};
+  for (const std::optional<std::string>& f : {o.out, o.summary})
+    if (f) own.push_back(std::filesystem::path(*f).filename().string());
+  return own;
+}
+
 PreparedSweep prepare_sweep(const Options& o) {
   SweepSources s = gather_sweep_sources(o);
   PreparedSweep ps;
@@ -320,6 +329,8 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
   std::vector<io::NamedPath> named_inputs{{"the mission", file}};
   if (!trade_file.empty()) named_inputs.push_back({"the trade-study file", trade_file});
   io::check_outputs_distinct(outputs, named_inputs);
+  // A --report directory it may not replace is refused now, not after the points have run.
+  if (o.report_dir) io::check_report_directory(*o.report_dir, kReportExtensions, report_own_names(o));
   // Each row goes to a spool as it is run and the CSV is written from it at the end: memory does not grow with the
   // sweep (issue #28 item 8; sweep_stream.hpp). The text is to_csv's, byte for byte.
   detail::SweepSpool spool(detail::input_columns(spec.axes, spec.dispersion.inputs));
@@ -349,11 +360,7 @@ int command_sweep(const Options& o, std::ostream& out, std::ostream& err) {
     const SweepTable table = summary ? t : spool.table(t);
     const report::Document d = study_report(spec, table, doc, m.common.name, summary ? &*summary : nullptr,
                                             study_notes(doc, file, dir, spec));
-    // Beside the report's own files, the CSV and the summary this sweep writes into it (--out R/grid.csv).
-    std::vector<std::string> own = {"figures", "manifest"};
-    for (const std::optional<std::string>& f : {o.out, o.summary})
-      if (f) own.push_back(std::filesystem::path(*f).filename().string());
-    stage.emplace(*o.report_dir, kReportExtensions, own);
+    stage.emplace(*o.report_dir, kReportExtensions, report_own_names(o));
     report::write_report(d, stage->path(), stem_of(o.mission));
   }
   auto csv_text = [&](const io::PendingFile::ChunkWriter& write) { spool.write_csv(t, write); };
