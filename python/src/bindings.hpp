@@ -13,6 +13,9 @@ namespace dtes::python {
 // the baseline deployment takes milliseconds (BENCHMARKS.md), and every call runs what the CLI runs.
 struct PyMission {
   cli::Mission mission;
+  // The `set` it was made with, as --set strings: an error the run finds (a section a set removed) is blamed on the
+  // set that caused it, as the CLI blames --set (cli::blame_overrides).
+  std::vector<std::string> overrides;
 };
 
 // A Python value as JSON, every refusal an InputError naming `source` and the JSON path (mission.cpp).

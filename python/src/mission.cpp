@@ -76,6 +76,7 @@ std::shared_ptr<PyMission> loaded(const std::string& file, const std::vector<std
   } catch (const InputError& e) {
     throw cli::blame_overrides(e, file, overrides);
   }
+  pm->overrides = overrides;
   return pm;
 }
 
@@ -93,7 +94,18 @@ std::shared_ptr<PyMission> parsed(const py::object& document, const std::string&
   } catch (const InputError& e) {
     throw cli::blame_overrides(e, source, overrides);  // a bad value of `set` is that set's, as for load()
   }
+  pm->overrides = overrides;
   return pm;
+}
+
+// The analyses run, an error about the mission blamed as at load: a section a `set` removed
+// (set={"/lifetime": None}, then run("lifetime")) is missing by that set, not by the file, which has it.
+cli::Results run_blamed(const PyMission& pm, const std::vector<cli::Analysis>& which) {
+  try {
+    return run_interruptible([&] { return cli::run_analyses(pm.mission, which); });
+  } catch (const InputError& e) {
+    throw cli::blame_overrides(e, pm.mission.source, pm.overrides);
+  }
 }
 
 }  // namespace
@@ -184,15 +196,12 @@ void bind_mission(py::module_& m) {
       .def("run",
            [](PyMission& pm, const std::vector<std::string>& names) {
              const auto which = analyses_from_names(pm.mission, names);
-             const cli::Results r = run_interruptible([&] { return cli::run_analyses(pm.mission, which); });
-             return cli::results_json(pm.mission, r);
+             return cli::results_json(pm.mission, run_blamed(pm, which));
            },
            py::arg("analyses"))
       .def("deployment_series",
            [](PyMission& pm) {
-             const cli::Results r =
-                 run_interruptible([&] { return cli::run_analyses(pm.mission, {cli::Analysis::deployment}); });
-             return series_arrays(*r.deployment);
+             return series_arrays(*run_blamed(pm, {cli::Analysis::deployment}).deployment);
            })
       // The benchmark's reference: the same C++ call `dtes deploy --json` makes (run_analyses + results_json),
       // timed in C++ with no Python in the loop; seconds per call, one entry per repeat.

@@ -197,3 +197,18 @@ def test_from_dict_takes_none_as_no_source_given(baseline_path):
     with pytest.raises(TypeError) as t:
         dtes.Mission.from_dict(doc, source=5)
     assert str(t.value) == "source: expected a name for the dict in errors (str), or None, got int"
+
+
+def test_a_section_a_set_removed_is_blamed_on_that_set_when_the_analysis_runs(baseline_path):
+    # The file has /lifetime; set= removed it, so the run's "missing" is that set's, as the CLI blames --set
+    m = dtes.Mission.load(baseline_path, set={"/lifetime": None})
+    with pytest.raises(dtes.InputError) as e:
+        m.run("lifetime")
+    assert e.value.path == "/lifetime"
+    assert e.value.source == 'set["/lifetime"] = None'
+    assert str(e.value) == 'set["/lifetime"] = None: /lifetime: missing (this analysis needs that section)'
+    # A mission that lacks the section of itself is blamed itself
+    doc = m.document
+    with pytest.raises(dtes.InputError) as e:
+        dtes.Mission.from_dict(doc, source="no_lifetime", mission_dir=baseline_path.parent).run("lifetime")
+    assert str(e.value) == "no_lifetime: /lifetime: missing (this analysis needs that section)"
